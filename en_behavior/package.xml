@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>en_behavior</name>
+  <version>0.1.0</version>
+  <description>Hierarchical behaviour architecture with a central memory and failure recovery (continue, cancel and replace, halt and resume); the brain node wraps it for ROS.</description>
+  <maintainer email="dev@rs-stack.invalid">rs_stack developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>rospy</depend>
+  <depend>std_msgs</depend>
+  <depend>rs_msgs</depend>
+  <depend>rs_util</depend>
+  <depend>rs_behavior_recovery</depend>
+  <test_depend>rostest</test_depend>
+</package>

@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>rs_behavior_recovery</name>
+  <version>0.1.0</version>
+  <description>Recoverers and exploration schemes (Naive, epsilon-greedy, Interval Estimation): a ROS-independent Python library that learns which recovery solution fits a failure.</description>
+  <maintainer email="dev@rs-stack.invalid">rs_stack developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>rs_util</depend>
+  <test_depend>rostest</test_depend>
+</package>

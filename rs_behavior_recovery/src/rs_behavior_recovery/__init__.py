@@ -1,0 +1,1 @@
+"""rs_behavior_recovery."""

@@ -1,0 +1,21 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(rs_msgs)
+
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
+
+add_message_files(FILES
+  KeyValue.msg
+  ConceptProperty.msg
+  Concept.msg
+  SymbolicRepresentation.msg
+  FailureEvent.msg
+  RecoveryDecision.msg
+  Experience.msg
+  SolutionStatistics.msg
+  BehaviourCommand.msg
+  BehaviourStatus.msg
+)
+add_service_files(FILES GetStatistics.srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs)

@@ -1,0 +1,3 @@
+# One property of a perceived concept, e.g. kind "colour", value "red".
+string kind
+string value

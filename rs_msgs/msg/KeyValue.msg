@@ -1,0 +1,3 @@
+# A named parameter of a behaviour, as text (e.g. entrance: "1").
+string key
+string value

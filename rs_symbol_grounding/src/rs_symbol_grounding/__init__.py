@@ -1,0 +1,1 @@
+"""rs_symbol_grounding."""
