@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Sets the workspace up (tools/setup.sh) and runs every test:
+#   - pytest for the ROS-free modules of each package,
+#   - the C++ unit tests and rostests registered with catkin (make run_tests),
+#   - the cross-package rostests in tests/, each launched with its own roscore by rostest.
+# Ends with one line "tests: N passed, N failed" and exits non-zero when anything failed.
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+bash tools/setup.sh
+
+set +u
+# shellcheck disable=SC1091
+source devel/setup.bash
+set -u
+PYTHON="$ROOT/.venv/bin/python"
+RESULTS="$ROOT/build/test_results"
+rm -rf "$RESULTS"
+mkdir -p "$RESULTS"
+# Plots are drawn without a screen.
+export MPLBACKEND=Agg
+status=0
+
+echo "== pytest"
+"$PYTHON" -m pytest -q -p no:cacheprovider --junitxml="$RESULTS/pytest.xml" || status=1
+
+echo "== catkin run_tests"
+make -C build -s run_tests >"$RESULTS/run_tests.log" 2>&1 || { tail -n 40 "$RESULTS/run_tests.log"; status=1; }
+
+echo "== rostest tests/"
+while IFS= read -r launch; do
+  name="$(basename "$(dirname "$launch")")_$(basename "$launch" .test)"
+  echo "-- $launch"
+  rostest --results-base-dir="$RESULTS/rostest" --results-filename="$name.xml" "$launch" \
+    >"$RESULTS/$name.log" 2>&1 || { tail -n 40 "$RESULTS/$name.log"; status=1; }
+  grep -E "SUMMARY|RESULT|TESTS:|ERRORS:|FAILURES:" "$RESULTS/$name.log" | tr '\n' ' '; echo
+done < <(find tests -name '*.test' | sort)
+
+# One closing line over every junit file written above.
+"$PYTHON" - "$RESULTS" <<'PY' || status=1
+import pathlib, sys, xml.etree.ElementTree as ET
+passed = failed = skipped = 0
+for path in pathlib.Path(sys.argv[1]).rglob("*.xml"):
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as error:
+        print(f"unreadable test result {path}: {error}")
+        failed += 1
+        continue
+    for case in root.iter("testcase"):
+        if case.find("failure") is not None or case.find("error") is not None:
+            failed += 1
+        elif case.find("skipped") is not None:
+            skipped += 1
+        else:
+            passed += 1
+print(f"tests: {passed} passed, {failed} failed, {skipped} skipped")
+sys.exit(1 if failed or not passed else 0)
+PY
+exit $status
