@@ -1,0 +1,54 @@
+"""The Naive exploration scheme (thesis 4.3.1, SPEC 5)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from rs_behavior_recovery.action_values import ArmStatistics
+from rs_behavior_recovery.exploration.base import (
+    Exploration,
+    ExplorationScheme,
+    Reason,
+    Selection,
+    all_available,
+    code,
+    greedy,
+    random_choice,
+    take,
+)
+
+
+class Naive(Exploration):
+    """Uniformly random for the first ``n`` attempts of a run, then greedy.
+
+    Greedy scores an action by its mean reward, an action never tried scoring 0. The
+    thesis's exploitation phase is "after training" (4.2, 4.3.1), so by default the
+    rewards of attempts after the ``n`` training attempts are not learned from: the
+    robot exploits what training learned and can settle on a suboptimal solution, which
+    is the weakness the thesis finds (4.5). ``keep_learning=True`` keeps updating the
+    means while exploiting (still without exploring).
+    """
+
+    scheme = ExplorationScheme.NAIVE
+
+    def __init__(self, n: int = 25, keep_learning: bool = False) -> None:
+        if n < 0:
+            raise ValueError(f"n must be >= 0, got {n}")
+        self.n = n
+        self.keep_learning = keep_learning
+
+    def select(self, arms: ArmStatistics, attempt: np.ndarray, rng: np.random.Generator,
+               available: np.ndarray | None = None) -> Selection:
+        available = all_available(arms, available)
+        training = np.asarray(attempt) < self.n
+        explored = random_choice(available, rng)
+        exploited = greedy(arms.mean, available, rng)
+        action = np.where(training, explored, exploited)
+        reason = np.where(training, code(Reason.RANDOM), code(Reason.GREEDY))
+        score = np.where(training, np.nan, take(arms.mean, exploited))
+        return Selection(action, reason, score)
+
+    def learns(self, attempt: np.ndarray) -> np.ndarray:
+        if self.keep_learning:
+            return np.ones(np.shape(attempt), dtype=bool)
+        return np.asarray(attempt) < self.n

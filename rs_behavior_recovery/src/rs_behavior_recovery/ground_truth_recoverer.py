@@ -1,0 +1,108 @@
+"""The live robot's ground-truth recoverer: the batch learner with one run (thesis chapter 4)."""
+
+from __future__ import annotations
+
+from typing import Mapping
+
+import numpy as np
+
+from rs_behavior_recovery.exploration import Reason, make_exploration
+from rs_behavior_recovery.ground_truth import GroundTruthBatch, GroundTruthConfig
+from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
+from rs_behavior_recovery.solutions import SOLUTIONS, Solution
+
+
+_VERBS = {
+    Solution.CONTINUE.value: "continue",
+    Solution.PUSH.value: "push",
+    Solution.ASK.value: "ask",
+    Solution.ALTERNATIVE_ROUTE.value: "take an alternative route",
+}
+"""How explanations say each solution."""
+
+
+class GroundTruthRecoverer(Recoverer):
+    """Learns the best solution per ground-truth failure label (``FailureContext.label``).
+
+    A label gets a state index when first seen; option names map onto the solutions of
+    :data:`SOLUTIONS` (a name outside them gets a new action). The learning itself is
+    :class:`GroundTruthBatch` with ``n_runs = 1``, the code the experiments run.
+    """
+
+    def __init__(self, config: GroundTruthConfig | None = None, random_state=None) -> None:
+        self.config = config if config is not None else GroundTruthConfig()
+        self.random_state = random_state
+        self.batch_ = GroundTruthBatch(make_exploration(self.config.exploration), n_runs=1,
+                                       random_state=random_state)
+        self.states_: dict[str, int] = {}
+        self.actions_: list[str] = [solution.value for solution in SOLUTIONS]
+
+    # -- Recoverer -------------------------------------------------------------------------
+    def choose(self, context: FailureContext) -> Decision:
+        state = self._state(context)
+        available = self._available(context.options)
+        selection = self.batch_.choose(np.array([state]), available[None, :])
+        action = int(selection.action[0])
+        solution = self.actions_[action]
+        return Decision(solution=solution, state=context.label,
+                        explanation=self._explain(context.label, action,
+                                                  selection.reason_of(0)))
+
+    def learn(self, context: FailureContext, decision: Decision, reward: float) -> None:
+        state = self._state(context)
+        action = self._action(decision.solution)
+        self.batch_.learn(np.array([state]), np.array([action]), np.array([float(reward)]))
+
+    def statistics(self) -> list[tuple[str, str, int, float, float]]:
+        table = self.batch_.table_
+        count, mean, std = table.count()[0], table.mean()[0], table.std()[0]
+        return [(label, self.actions_[a], int(count[s, a]), float(mean[s, a]), float(std[s, a]))
+                for label, s in self.states_.items() for a in range(len(self.actions_))]
+
+    # -- mapping names to indices ----------------------------------------------------------
+    def _state(self, context: FailureContext) -> int:
+        if context.label is None:
+            raise ValueError("the ground-truth recoverer needs FailureContext.label")
+        return self.states_.setdefault(context.label, len(self.states_))
+
+    def _action(self, name: str) -> int:
+        if name not in self.actions_:
+            self.actions_.append(name)
+            self.batch_.add_action()
+        return self.actions_.index(name)
+
+    def _available(self, options) -> np.ndarray:
+        if not options:
+            raise ValueError("the failing behaviour declares no options")
+        indices = [self._action(name) for name in options]
+        available = np.zeros(len(self.actions_), dtype=bool)
+        available[indices] = True
+        return available
+
+    def _explain(self, label: str, action: int, reason: Reason) -> str:
+        table = self.batch_.table_
+        state = self.states_[label]
+        n = int(table.count()[0, state, action])
+        mean = float(table.mean()[0, state, action])
+        name = _VERBS.get(self.actions_[action], self.actions_[action].replace("_", " "))
+        if reason is Reason.RANDOM:
+            return f"I will {name} to explore: a random choice in state '{label}'."
+        if reason is Reason.UNTRIED:
+            return f"I will {name}, because I have not tried it yet in state '{label}'."
+        if reason is Reason.UPPER_BOUND:
+            if n == 0:
+                return f"I will {name}, because I have not tried it yet in state '{label}'."
+            if n == 1:
+                return (f"I will {name}, because in state '{label}' I have tried it only once, "
+                        "too few to rule it out.")
+            return (f"I will {name}, because in state '{label}' it has the best optimistic "
+                    f"estimate of its reward (mean {mean:.2f} over {n} tries).")
+        return (f"I will {name}, because in state '{label}' it earned the best reward so far "
+                f"(mean {mean:.2f} over {n} tries).")
+
+
+def create_ground_truth(config: Mapping | None = None, random_state=None) -> GroundTruthRecoverer:
+    """A :class:`GroundTruthRecoverer` from a (nested or dotted) config mapping."""
+    from rs_util.config import load_config
+
+    return GroundTruthRecoverer(load_config(GroundTruthConfig, config), random_state)
