@@ -1,0 +1,195 @@
+"""Asking a recoverer, timing the attempt, rewarding and remembering it (thesis 4.1-4.4).
+
+A :class:`FailureHandler` is shared by all failure-prone behaviours of a brain. When one
+of them fails, it builds the :class:`~rs_behavior_recovery.recoverer.FailureContext`
+(the failure, the declared options, the ground-truth label if known, the last
+observation from the central memory), asks the recoverer, and later closes the
+:class:`Attempt`: reward of 4.2, ``learn``, one experience of 4.4 in the store, and a
+report to the :class:`RecoveryListener` (the brain node publishes and speaks there).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import logging
+from typing import Any, Callable, Sequence
+
+from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
+from rs_behavior_recovery.solutions import Technique
+
+from en_behavior.behaviour import Behaviour, Failure
+from en_behavior.experience import Experience, ExperienceStore, InMemoryExperienceStore
+from en_behavior.memory import Memory
+from en_behavior.reward import TimingOrigin, recovery_reward
+
+LOG = logging.getLogger(__name__)
+
+
+@dataclasses.dataclass
+class Attempt:
+    """One recovery attempt in progress: what failed, what was chosen, when."""
+
+    number: int
+    context: FailureContext
+    decision: Decision
+    technique: Technique
+    failed_at: float
+    """``t_f``: the failure's stamp."""
+    origin: float
+    """Where ``d_o`` starts (``t_f``, or the original's start; see :mod:`en_behavior.reward`)."""
+    replaced_at: float | None = None
+    """When the original was cancelled (Cancel and replace)."""
+    alternative_started_at: float | None = None
+
+
+class RecoveryListener:
+    """Told what the failure handling does; the default ignores everything."""
+
+    def on_decision(self, attempt: Attempt) -> None:
+        """A recoverer chose a solution; it is about to be carried out."""
+
+    def on_experience(self, attempt: Attempt, experience: Experience) -> None:
+        """An attempt ended and was remembered."""
+
+    def on_give_up(self, behaviour: Behaviour, failure: Failure, why: str) -> None:
+        """A behaviour failed for good: its parent must handle it."""
+
+    def on_error(self, message: str) -> None:
+        """Something was wrong with a decision; the behaviour gives up instead."""
+
+
+def describe_observation(value: Any) -> str:
+    """An observation as text for the experience: symbols joined by spaces."""
+    if value is None:
+        return ""
+    if isinstance(value, (list, tuple)) and all(isinstance(item, str) for item in value):
+        return " ".join(value) if value else "nothing"
+    return str(value)
+
+
+class FailureHandler:
+    """Recovers failing behaviours with a recoverer; shared by the whole brain.
+
+    ``recoverer=None`` means every failure is given up (thesis 4.1, 1.). ``max_attempts``
+    is how many attempts one failing behaviour gets before it gives up. The observation
+    handed to the recoverer is the last one named ``observation_key`` in the memory, if
+    it is at most ``max_observation_age`` seconds older than the failure.
+    """
+
+    def __init__(
+        self,
+        recoverer: Recoverer | None,
+        store: ExperienceStore | None = None,
+        listener: RecoveryListener | None = None,
+        max_attempts: int = 1,
+        observation_key: str = "symbols",
+        failure_key: str = "failure",
+        max_observation_age: float = 5.0,
+        timing_origin: TimingOrigin = TimingOrigin.FAILURE,
+        describe: Callable[[Any], str] = describe_observation,
+    ) -> None:
+        if max_attempts < 1:
+            raise ValueError(f"max_attempts must be at least 1, got {max_attempts}")
+        self.recoverer = recoverer
+        self.store = store if store is not None else InMemoryExperienceStore()
+        self.listener = listener or RecoveryListener()
+        self.max_attempts = max_attempts
+        self.observation_key = observation_key
+        self.failure_key = failure_key
+        self.max_observation_age = max_observation_age
+        self.timing_origin = timing_origin
+        self.describe = describe
+        self.attempts = 0
+
+    def context(self, behaviour: Behaviour, failure: Failure, options: Sequence[str]) -> FailureContext:
+        """What the recoverer sees of ``behaviour``'s ``failure``."""
+        memory = behaviour.memory
+        assert memory is not None
+        label = failure.label or self._reported_label(memory, behaviour, failure)
+        observation = memory.last(self.observation_key)
+        if observation is not None and failure.stamp - observation.stamp > self.max_observation_age:
+            observation = None
+        return FailureContext(
+            behaviour=behaviour.name,
+            options=tuple(options),
+            parameters=dict(behaviour.parameters),
+            label=label,
+            observation=None if observation is None else observation.value,
+            stamp=failure.stamp,
+        )
+
+    def decide(self, behaviour: Behaviour, context: FailureContext, technique_of: Callable[[str], Technique]) -> Attempt | None:
+        """Ask the recoverer; ``None`` means give up (no recoverer, or a bad decision)."""
+        if self.recoverer is None:
+            return None
+        try:
+            decision = self.recoverer.choose(context)
+        except Exception as error:  # a broken recoverer must not stop the brain
+            self.listener.on_error(f"the recoverer failed on {context.behaviour}: {error!r}")
+            return None
+        if decision.solution not in context.options:
+            self.listener.on_error(
+                f"the recoverer chose {decision.solution!r}, which {context.behaviour} does "
+                f"not declare (options: {', '.join(context.options)})"
+            )
+            return None
+        self.attempts += 1
+        origin = context.stamp
+        if self.timing_origin is TimingOrigin.START and behaviour.started_at is not None:
+            origin = min(behaviour.started_at, context.stamp)
+        attempt = Attempt(
+            number=self.attempts,
+            context=context,
+            decision=decision,
+            technique=technique_of(decision.solution),
+            failed_at=context.stamp,
+            origin=origin,
+        )
+        self.listener.on_decision(attempt)
+        return attempt
+
+    def close(self, attempt: Attempt, resolved: bool, ended_at: float) -> Experience:
+        """The attempt ended at ``ended_at``: reward (4.2), learn, remember (4.4)."""
+        if attempt.technique is Technique.CANCEL_AND_REPLACE and attempt.replaced_at is not None:
+            d_o = max(0.0, attempt.replaced_at - attempt.origin)
+            started = attempt.alternative_started_at or attempt.replaced_at
+            d_a = max(0.0, ended_at - started)
+        else:
+            d_o, d_a = max(0.0, ended_at - attempt.origin), 0.0
+        reward = recovery_reward(attempt.technique, resolved, d_o, d_a)
+        if self.recoverer is not None:
+            self.recoverer.learn(attempt.context, attempt.decision, reward)
+        context = attempt.context
+        experience = Experience(
+            attempt=attempt.number,
+            behaviour=context.behaviour,
+            parameters=dict(context.parameters),
+            observation=self.describe(context.observation),
+            state=context.label or attempt.decision.state,
+            solution=attempt.decision.solution,
+            technique=attempt.technique.value,
+            success=resolved,
+            duration=d_o + d_a,
+            d_o=d_o,
+            d_a=d_a,
+            reward=reward,
+            stamp=attempt.failed_at,
+        )
+        self.store.add(experience)
+        self.listener.on_experience(attempt, experience)
+        return experience
+
+    def give_up(self, behaviour: Behaviour, failure: Failure, why: str) -> None:
+        """Report that ``behaviour`` fails for good."""
+        LOG.info("%s gives up: %s (%s)", behaviour.name, failure.reason, why)
+        self.listener.on_give_up(behaviour, failure, why)
+
+    def _reported_label(self, memory: Memory, behaviour: Behaviour, failure: Failure) -> str | None:
+        """The label of a failure event in memory about this behaviour, near the failure."""
+        for observation in reversed(memory.recent(self.failure_key, self.max_observation_age)):
+            report = observation.value
+            if getattr(report, "behaviour", behaviour.name) == behaviour.name:
+                label = getattr(report, "label", None)
+                if label and abs(observation.stamp - failure.stamp) <= self.max_observation_age:
+                    return str(label)
+        return None
