@@ -1,0 +1,98 @@
+"""Behaviours carried out by an external executor (a robot driver or a simulator).
+
+A :class:`RemoteBehaviour` runs inside the hierarchy like any other behaviour, but its
+work is done elsewhere: its life-cycle transitions become :class:`Command` messages to an
+:class:`Executor`, and it ends when the executor reports ``finished`` or ``failed``. The
+brain node implements the executor with the ``behaviour/command`` and
+``behaviour/status`` topics; tests use an in-process one.
+"""
+
+from __future__ import annotations
+
+import abc
+import dataclasses
+import itertools
+from typing import Any, Mapping
+
+from en_behavior.behaviour import Behaviour
+from en_behavior.state import BehaviourState, Command
+
+
+@dataclasses.dataclass(frozen=True)
+class ExecutorStatus:
+    """An executor's report on one behaviour instance."""
+
+    id: int
+    behaviour: str
+    state: BehaviourState
+    stamp: float
+    """When the executor reached ``state`` (its clock, which is the brain's clock in ROS)."""
+    reason: str = ""
+    label: str = ""
+
+
+class Executor(abc.ABC):
+    """Carries out remote behaviours. Neither method may block."""
+
+    @abc.abstractmethod
+    def send(self, command: Command, behaviour: RemoteBehaviour) -> None:
+        """Ask for ``command`` on ``behaviour`` (delivered in the body step of the tick)."""
+
+    @abc.abstractmethod
+    def status(self, id: int) -> ExecutorStatus | None:
+        """The newest report on instance ``id``, or ``None`` if there is none."""
+
+    def forget(self, id: int) -> None:
+        """Instance ``id`` ended: its reports are no longer needed."""
+
+
+_ids = itertools.count(1)
+
+
+class RemoteBehaviour(Behaviour):
+    """A behaviour whose execution is delegated to ``executor``.
+
+    Each start sends ``start`` again (Continue starts the same instance anew). The report
+    that was the newest when the latest command went out is ignored, so a stale
+    ``failed`` cannot end the restarted or resumed behaviour.
+    """
+
+    def __init__(
+        self,
+        name: str,
+        executor: Executor,
+        parameters: Mapping[str, Any] | None = None,
+    ) -> None:
+        super().__init__(name, parameters)
+        self.executor = executor
+        self.id = next(_ids)
+        self._stale: ExecutorStatus | None = None
+
+    def on_start(self) -> None:
+        self._command(Command.START)
+
+    def on_halt(self) -> None:
+        self._command(Command.HALT)
+
+    def on_resume(self) -> None:
+        self._command(Command.RESUME)
+
+    def on_cancel(self) -> None:
+        self._command(Command.CANCEL)
+        self.executor.forget(self.id)
+
+    def update(self) -> None:
+        status = self.executor.status(self.id)
+        if status is None or status is self._stale:
+            return
+        if status.state is BehaviourState.FINISHED:
+            self.finish(stamp=status.stamp)
+            self.executor.forget(self.id)
+        elif status.state is BehaviourState.FAILED:
+            self.fail(status.reason or "failed", label=status.label or None, stamp=status.stamp)
+        elif status.state is BehaviourState.CANCELLED:
+            self.cancel()
+
+    def _command(self, command: Command) -> None:
+        self._stale = self.executor.status(self.id)
+        self.executor.send(command, self)
