@@ -1,0 +1,155 @@
+"""The 2340 failure situations of the dataset (thesis 3.8, SPEC 9) as a seeded plan.
+
+Each situation is the ground truth of one failure in front of an entrance: the concepts
+present (type, colour, location, distance, noisy pose) and the robot's noisy pose. The
+plan is deterministic for its seed, plain data and cheap to build, so that a simulator
+can render exactly these scenes and the experiments can use their labels directly.
+
+Split (SPEC 9): 13 configurations of the blocking position (nothing, or one of 3 types x
+4 colours at nearby-middle), each with 60 situations without distractors (780) and 120
+with distractors (1560): one to all of the other concept types (at most one concept per
+type) at distinct non-blocking positions, with random colours.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+
+import numpy as np
+
+from rs_exp.concepts import (
+    BLOCKING_POSITION,
+    NOTHING,
+    POSITIONS,
+    Colour,
+    ConceptType,
+    Distance,
+    Location,
+)
+
+SITUATION_SEED = 38
+"""Seed of the plan (thesis section 3.8)."""
+BLOCKING_ONLY_PER_CONFIGURATION = 60
+WITH_DISTRACTORS_PER_CONFIGURATION = 120
+POSITION_NOISE = 0.25
+"""Half width in metres of the uniform position noise, per axis (thesis 3.8)."""
+ORIENTATION_NOISE = 0.5
+"""Half width in radians of the uniform orientation noise (thesis 3.8)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Layout:
+    """Nominal concept positions in the robot's nominal frame (x ahead, y left), metres.
+
+    The same numbers as the simulator's ``layout`` block (``rs_exp/urdf/simulator.yaml``).
+    """
+
+    nearby: float = 1.8
+    distant: float = 3.0
+    nearby_offset: float = 0.7
+    distant_offset: float = 1.1
+
+    def nominal(self, distance: Distance, location: Location) -> tuple[float, float]:
+        ahead = self.nearby if distance is Distance.NEARBY else self.distant
+        offset = self.nearby_offset if distance is Distance.NEARBY else self.distant_offset
+        side = {Location.LEFT: 1.0, Location.MIDDLE: 0.0, Location.RIGHT: -1.0}[location]
+        return ahead, side * offset
+
+
+@dataclasses.dataclass(frozen=True)
+class Pose2D:
+    """A planar pose: metres and radians."""
+
+    x: float
+    y: float
+    yaw: float
+
+
+@dataclasses.dataclass(frozen=True)
+class Concept:
+    """One observable concept of a situation, with its exact (noisy) pose."""
+
+    type: ConceptType
+    colour: Colour
+    location: Location
+    distance: Distance
+    pose: Pose2D
+
+    @property
+    def symbol(self) -> str:
+        """``distance-location-colour-type``, e.g. ``nearby-middle-red-ball``."""
+        return f"{self.distance.value}-{self.location.value}-{self.colour.value}-{self.type.value}"
+
+    @property
+    def blocks(self) -> bool:
+        return (self.distance, self.location) == BLOCKING_POSITION
+
+
+@dataclasses.dataclass(frozen=True)
+class Situation:
+    """One failure situation: its concepts and the robot pose."""
+
+    index: int
+    concepts: tuple[Concept, ...]
+    robot: Pose2D
+
+    @property
+    def blocking(self) -> Concept | None:
+        """The concept at the blocking position, if any."""
+        return next((concept for concept in self.concepts if concept.blocks), None)
+
+    @property
+    def has_distractors(self) -> bool:
+        return any(not concept.blocks for concept in self.concepts)
+
+    @property
+    def label(self) -> str:
+        """The ground-truth label: the sorted symbols of the full scene, or ``nothing``."""
+        return " ".join(sorted(concept.symbol for concept in self.concepts)) or NOTHING
+
+
+def configurations() -> list[tuple[ConceptType, Colour] | None]:
+    """The 13 blocking configurations: nothing, then every (type, colour)."""
+    return [None] + [(kind, colour) for kind in ConceptType for colour in Colour]
+
+
+@functools.lru_cache(maxsize=4)
+def build_situations(seed: int = SITUATION_SEED, layout: Layout = Layout()) -> tuple[Situation, ...]:
+    """The 2340 situations: per configuration 60 without and then 120 with distractors."""
+    rng = np.random.default_rng(seed)
+    situations: list[Situation] = []
+    others = [position for position in POSITIONS if position != BLOCKING_POSITION]
+    for configuration in configurations():
+        for n in range(BLOCKING_ONLY_PER_CONFIGURATION + WITH_DISTRACTORS_PER_CONFIGURATION):
+            placed: list[tuple[ConceptType, Colour, tuple[Distance, Location]]] = []
+            if configuration is not None:
+                placed.append((*configuration, BLOCKING_POSITION))
+            if n >= BLOCKING_ONLY_PER_CONFIGURATION:
+                placed += _distractors(configuration, others, rng)
+            concepts = tuple(_concept(kind, colour, position, layout, rng)
+                             for kind, colour, position in placed)
+            situations.append(Situation(len(situations), concepts, _noisy(0.0, 0.0, rng)))
+    return tuple(situations)
+
+
+def _distractors(configuration, others, rng: np.random.Generator):
+    """One to all of the remaining types, each at its own non-blocking position."""
+    free = [kind for kind in ConceptType if configuration is None or kind != configuration[0]]
+    k = int(rng.integers(1, len(free) + 1))
+    kinds = rng.choice(len(free), size=k, replace=False)
+    positions = rng.choice(len(others), size=k, replace=False)
+    colours = rng.integers(0, len(Colour), size=k)
+    palette = list(Colour)
+    return [(free[i], palette[c], others[p]) for i, p, c in zip(kinds, positions, colours)]
+
+
+def _concept(kind, colour, position, layout: Layout, rng: np.random.Generator) -> Concept:
+    distance, location = position
+    return Concept(kind, colour, location, distance, _noisy(*layout.nominal(distance, location),
+                                                           rng))
+
+
+def _noisy(x: float, y: float, rng: np.random.Generator) -> Pose2D:
+    dx, dy = rng.uniform(-POSITION_NOISE, POSITION_NOISE, size=2)
+    return Pose2D(x + dx, y + dy, float(rng.uniform(-ORIENTATION_NOISE, ORIENTATION_NOISE)))
