@@ -1,0 +1,131 @@
+"""Validation of scenario files: every field checked, errors naming file and field."""
+
+from __future__ import annotations
+
+import enum
+from pathlib import Path
+from typing import Any
+
+from rs_behavior_recovery.solutions import Solution
+from rs_exp.concepts import NOTHING, Colour, ConceptType
+from rs_exp.scenario import (
+    BestRule,
+    BestSolution,
+    Draw,
+    Scenario,
+    ScenarioError,
+    SituationSet,
+    StateLabel,
+)
+
+FIELDS = {"name", "description", "thesis", "situations", "state", "best", "attempts", "draw",
+          "introduce_every"}
+REQUIRED = ("situations", "state", "best", "attempts")
+BEST_FIELDS = {"rule", "solutions", "choices", "nothing"}
+
+
+def parse_scenario(data: Any, path: Path) -> Scenario:
+    """A :class:`Scenario` from the parsed YAML ``data`` of the file at ``path``."""
+    where = str(path)
+    if not isinstance(data, dict):
+        raise ScenarioError(f"{where}: expected a mapping of fields")
+    for key in data:
+        if key not in FIELDS:
+            raise ScenarioError(f"{where}: field '{key}' is unknown "
+                                f"(known: {', '.join(sorted(FIELDS))})")
+    for key in REQUIRED:
+        if key not in data:
+            raise ScenarioError(f"{where}: missing field '{key}'")
+    situations = _enum(SituationSet, data["situations"], where, "situations")
+    attempts = _positive(data["attempts"], where, "attempts")
+    every = data.get("introduce_every")
+    scenario = Scenario(
+        name=_string(data.get("name", path.stem), where, "name"),
+        situations=situations,
+        state=_enum(StateLabel, data["state"], where, "state"),
+        best=_best(data["best"], situations, where),
+        attempts=attempts,
+        draw=_enum(Draw, data.get("draw", Draw.SITUATION.value), where, "draw"),
+        introduce_every=None if every is None else _positive(every, where, "introduce_every"),
+        description=_string(data.get("description", ""), where, "description"),
+        path=where,
+    )
+    return scenario
+
+
+def _best(block: Any, situations: SituationSet, where: str) -> BestSolution:
+    if not isinstance(block, dict):
+        raise ScenarioError(f"{where}: field 'best' must be a mapping with a 'rule'")
+    for key in block:
+        if key not in BEST_FIELDS:
+            raise ScenarioError(f"{where}: field 'best.{key}' is unknown "
+                                f"(known: {', '.join(sorted(BEST_FIELDS))})")
+    if "rule" not in block:
+        raise ScenarioError(f"{where}: missing field 'best.rule'")
+    rule = _enum(BestRule, block["rule"], where, "best.rule")
+    needs_nothing = situations is not SituationSet.BLOCKING_SOMETHING
+    nothing = None
+    if "nothing" in block:
+        nothing = _solution(block["nothing"], where, "best.nothing")
+
+    if rule is BestRule.RANDOM_PER_RUN:
+        choices = block.get("choices")
+        if not isinstance(choices, list) or not choices:
+            raise ScenarioError(f"{where}: field 'best.choices' must be a non-empty list")
+        parsed = tuple(_solution(c, where, f"best.choices[{i}]") for i, c in enumerate(choices))
+        if needs_nothing and nothing is None:
+            raise ScenarioError(f"{where}: missing field 'best.nothing'")
+        return BestSolution(rule, choices=parsed, nothing=nothing)
+
+    keys = [kind.value for kind in ConceptType] if rule is BestRule.BY_TYPE \
+        else [colour.value for colour in Colour]
+    mapping = block.get("solutions")
+    if not isinstance(mapping, dict):
+        raise ScenarioError(f"{where}: field 'best.solutions' must be a mapping")
+    allowed = set(keys) | ({NOTHING} if rule is BestRule.BY_TYPE else set())
+    for key in mapping:
+        if key not in allowed:
+            raise ScenarioError(f"{where}: field 'best.solutions.{key}' is unknown "
+                                f"(known: {', '.join(sorted(allowed))})")
+    if rule is BestRule.BY_TYPE and needs_nothing and nothing is None:
+        keys = keys + [NOTHING]
+    solutions = {}
+    for key in keys:
+        if key not in mapping:
+            raise ScenarioError(f"{where}: missing field 'best.solutions.{key}'")
+        solutions[key] = _solution(mapping[key], where, f"best.solutions.{key}")
+    if NOTHING in mapping and NOTHING not in solutions:
+        solutions[NOTHING] = _solution(mapping[NOTHING], where, f"best.solutions.{NOTHING}")
+    if rule is BestRule.BY_COLOUR and needs_nothing and nothing is None:
+        raise ScenarioError(f"{where}: missing field 'best.nothing'")
+    return BestSolution(rule, solutions=solutions, nothing=nothing)
+
+
+def _enum(kind: type[enum.Enum], value: Any, where: str, field: str):
+    try:
+        return kind(value)
+    except ValueError:
+        known = ", ".join(member.value for member in kind)
+        raise ScenarioError(f"{where}: field '{field}' is {value!r}, expected one of {known}") \
+            from None
+
+
+def _solution(value: Any, where: str, field: str) -> Solution:
+    try:
+        return Solution(value)
+    except ValueError:
+        known = ", ".join(s.value for s in Solution)
+        raise ScenarioError(f"{where}: field '{field}' names unknown solution {value!r} "
+                            f"(known: {known})") from None
+
+
+def _positive(value: Any, where: str, field: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+        raise ScenarioError(f"{where}: field '{field}' must be a positive integer, got {value!r}")
+    return value
+
+
+def _string(value: Any, where: str, field: str) -> str:
+    if not isinstance(value, str):
+        raise ScenarioError(f"{where}: field '{field}' must be a string")
+    return value
