@@ -1,0 +1,69 @@
+"""Batch learners for the experiments, by recoverer name.
+
+The runner drives a learner with one failure per run per attempt: the state indices
+(ground truth) and the dataset situations (for recoverers that perceive the scene
+themselves). A recoverer joins the experiments with one factory in :data:`FACTORIES`.
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Protocol
+
+import numpy as np
+
+from rs_behavior_recovery.exploration import make_exploration
+from rs_behavior_recovery.ground_truth import GroundTruthBatch, GroundTruthConfig
+from rs_behavior_recovery.registry import RecovererName
+from rs_exp.methods import Method
+from rs_exp.scenario import Scenario
+from rs_util.config import load_config
+
+
+class BatchLearner(Protocol):
+    """What the runner needs of a recoverer: arrays in, arrays out, one row per run."""
+
+    def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
+        """The chosen solution index per run."""
+
+    def learn(self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray,
+              rewards: np.ndarray) -> None:
+        """Credit each run's action with its reward."""
+
+
+class GroundTruthLearner:
+    """:class:`GroundTruthBatch` told the scenario's state labels (thesis chapter 4)."""
+
+    def __init__(self, batch: GroundTruthBatch, n_states: int) -> None:
+        self.batch = batch
+        batch.table_.ensure_states(n_states)
+
+    def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
+        return self.batch.choose(states).action
+
+    def learn(self, states, situations, actions, rewards) -> None:
+        self.batch.learn(states, actions, rewards)
+
+
+def _ground_truth(method: Method, n_runs: int, random_state, scenario: Scenario):
+    config = load_config(GroundTruthConfig, method.config())
+    batch = GroundTruthBatch(make_exploration(config.exploration), n_runs=n_runs,
+                             random_state=random_state)
+    return GroundTruthLearner(batch, scenario.n_states)
+
+
+FACTORIES: dict[RecovererName, Callable[..., BatchLearner]] = {
+    RecovererName.GROUND_TRUTH: _ground_truth,
+}
+
+
+def make_batch_learner(method: Method, n_runs: int, random_state,
+                       scenario: Scenario) -> BatchLearner:
+    """The batch learner of ``method`` for ``n_runs`` runs of ``scenario``."""
+    try:
+        name = RecovererName(method.recoverer)
+    except ValueError:
+        known = ", ".join(name.value for name in FACTORIES)
+        raise ValueError(f"unknown recoverer {method.recoverer!r} (known: {known})") from None
+    if name not in FACTORIES:
+        raise ValueError(f"recoverer {name.value!r} has no batch learner yet")
+    return FACTORIES[name](method, n_runs, random_state, scenario)

@@ -1,0 +1,61 @@
+"""Named methods of the experiments: a recoverer with an exploration preset.
+
+A method is written ``<recoverer>/<exploration>``, e.g. ``ground_truth/naive25``. The
+exploration presets are the settings of thesis 4.5, with optional overrides after
+commas: ``egreedy,epsilon=0.1``, ``ie,quantile=z``, ``naive25,keep_learning=true``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+from typing import Any
+
+import yaml
+
+from rs_behavior_recovery.exploration import ExplorationScheme
+
+NAIVE_PRESET = re.compile(r"naive(\d+)$")
+
+
+@dataclasses.dataclass(frozen=True)
+class Method:
+    """A recoverer and its exploration preset, as in the curves' legends."""
+
+    recoverer: str = "ground_truth"
+    exploration: str = "egreedy"
+
+    @property
+    def name(self) -> str:
+        return f"{self.recoverer}/{self.exploration}"
+
+    @classmethod
+    def parse(cls, text: str) -> Method:
+        """``ground_truth/ie`` -> ``Method("ground_truth", "ie")``."""
+        recoverer, _, exploration = text.partition("/")
+        return cls(recoverer, exploration or "egreedy")
+
+    def config(self) -> dict[str, Any]:
+        """The recoverer config mapping this method stands for."""
+        return {"exploration": exploration_config(self.exploration)}
+
+
+def exploration_config(preset: str) -> dict[str, Any]:
+    """The exploration config of a preset: ``naive<N>``, ``egreedy``, ``ie`` (+ overrides)."""
+    head, *overrides = [part.strip() for part in preset.split(",")]
+    naive = NAIVE_PRESET.match(head)
+    if naive:
+        config: dict[str, Any] = {"scheme": ExplorationScheme.NAIVE.value, "n": int(naive[1])}
+    else:
+        try:
+            config = {"scheme": ExplorationScheme(head).value}
+        except ValueError:
+            known = ", ".join(s.value for s in ExplorationScheme if s is not ExplorationScheme.NAIVE)
+            raise ValueError(f"unknown exploration preset {head!r} (known: naive<N>, {known})") \
+                from None
+    for override in overrides:
+        key, sep, value = override.partition("=")
+        if not sep:
+            raise ValueError(f"exploration override {override!r} is not key=value")
+        config[key.strip()] = yaml.safe_load(value)
+    return config

@@ -1,0 +1,119 @@
+"""Runs learning curves: any recoverer x exploration x scenario, N runs x M attempts (3.7).
+
+Runs are split into fixed blocks of :data:`BLOCK_RUNS`; block ``i`` of a curve draws all
+of its randomness from ``SeedSequence(seed).spawn(n_blocks)[i]``, so a seed gives the same
+curve bit for bit whatever the number of worker processes. Every method of a seed faces
+the same failures (common random numbers), which sharpens comparisons between methods.
+Inside a block the runs are vectorised: one ``(R, A)`` numpy step per attempt.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import multiprocessing
+import os
+
+import numpy as np
+from tqdm import tqdm
+
+from rs_exp.curve import Curve
+from rs_exp.learners import make_batch_learner
+from rs_exp.methods import Method
+from rs_exp.reward import RewardModel
+from rs_exp.scenario import Scenario, load_scenario
+
+BLOCK_RUNS = 250
+"""Runs per block; part of the seeding contract (changing it changes the curves)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class CurveSpec:
+    """One learning curve to run."""
+
+    scenario: str
+    """Scenario name or file path."""
+    method: Method
+    runs: int = 1000
+    attempts: int | None = None
+    """Attempts per run; ``None``: the scenario's."""
+    seed: int = 0
+
+
+@dataclasses.dataclass(frozen=True)
+class _Block:
+    spec: CurveSpec
+    index: int
+    runs: int
+    seed: np.random.SeedSequence
+
+
+def run_curves(specs: list[CurveSpec], jobs: int | None = None, progress: bool = True,
+               rewards: str | None = None) -> list[Curve]:
+    """Run every curve of ``specs`` over ``jobs`` processes (default: all cores)."""
+    blocks = [block for spec in specs for block in _blocks(spec)]
+    jobs = max(1, min(jobs or os.cpu_count() or 1, len(blocks)))
+    work = functools.partial(run_block, rewards=rewards)
+    bar = tqdm(total=sum(b.runs for b in blocks), unit="run", disable=not progress,
+               desc="runs", leave=False)
+    results = []
+    if jobs == 1:
+        for block in blocks:
+            results.append(work(block))
+            bar.update(block.runs)
+    else:
+        with multiprocessing.get_context("fork").Pool(jobs) as pool:
+            for result, block in zip(pool.imap(work, blocks), blocks):
+                results.append(result)
+                bar.update(block.runs)
+    bar.close()
+    curves, start = [], 0
+    for spec in specs:
+        n_blocks = len(_blocks(spec))
+        performance = np.concatenate(results[start:start + n_blocks], axis=0)
+        start += n_blocks
+        curves.append(Curve(_scenario(spec.scenario).name, spec.method.name, performance))
+    return curves
+
+
+def run_curve(spec: CurveSpec, jobs: int | None = None, progress: bool = True) -> Curve:
+    """Run one curve (see :func:`run_curves`)."""
+    return run_curves([spec], jobs, progress)[0]
+
+
+def _blocks(spec: CurveSpec) -> list[_Block]:
+    n_blocks = -(-spec.runs // BLOCK_RUNS)
+    seeds = np.random.SeedSequence(spec.seed).spawn(n_blocks)
+    return [_Block(spec, i, min(BLOCK_RUNS, spec.runs - i * BLOCK_RUNS), seeds[i])
+            for i in range(n_blocks)]
+
+
+@functools.lru_cache(maxsize=None)
+def _scenario(name: str) -> Scenario:
+    return load_scenario(name)
+
+
+@functools.lru_cache(maxsize=None)
+def _rewards(path: str | None) -> RewardModel:
+    return RewardModel.from_file(path)
+
+
+def run_block(block: _Block, rewards: str | None = None) -> np.ndarray:
+    """Performance (runs, attempts) of one block: 1 where the best solution was chosen."""
+    scenario = _scenario(block.spec.scenario)
+    model = _rewards(rewards)
+    failure_seed, reward_seed, learner_seed = block.seed.spawn(3)
+    failures = scenario.draw_runs(block.runs, np.random.default_rng(failure_seed),
+                                  block.spec.attempts)
+    reward_rng = np.random.default_rng(reward_seed)
+    learner = make_batch_learner(block.spec.method, block.runs, learner_seed, scenario)
+    performance = np.empty(failures.state.shape, dtype=bool)
+    for t in range(failures.state.shape[1]):
+        states, best = failures.state[:, t], failures.best[:, t]
+        situations = failures.situation[:, t]
+        chosen = learner.choose(states, situations)
+        success, duration = model.sample(chosen, best, reward_rng)
+        # Learning uses the rewards of 4.2; the 0/1 performance only measures (3.7).
+        learner.learn(states, situations, chosen, model.reward(success, duration))
+        performance[:, t] = chosen == best
+    return performance
