@@ -1,0 +1,118 @@
+"""Observation strings and sentences, both ways (thesis 3.6, 6.2; SPEC 7)."""
+
+import itertools
+
+import pytest
+
+from rs_behavior_recovery.symbolic.concepts import (
+    NOTHING,
+    Concept,
+    concept_from_mapping,
+    concept_from_symbol,
+    symbols,
+    to_concepts,
+)
+from rs_behavior_recovery.symbolic.errors import OntologyError, SentenceError
+from rs_behavior_recovery.symbolic.ontology import Facet, Ontology
+from rs_behavior_recovery.symbolic.sentence import generate_sentence, parse_sentence
+
+ONTOLOGY = Ontology.from_file()
+THESIS = "There is a red ball nearby on the left and a distant person in the middle."
+
+
+def all_scenes_of_up_to_three_concepts():
+    """Every scene of at most one concept per type with all three properties."""
+    configurations = [dict(colour=c, location=loc, distance=d)
+                      for c in ONTOLOGY.words(Facet.COLOUR)
+                      for loc in ONTOLOGY.words(Facet.LOCATION)
+                      for d in ONTOLOGY.words(Facet.DISTANCE)]
+    types = ONTOLOGY.words(Facet.TYPE)
+    for n in range(len(types) + 1):
+        for chosen in itertools.combinations(types, n):
+            for properties in itertools.product(configurations, repeat=n):
+                yield [Concept(t, **p) for t, p in zip(chosen, properties)]
+
+
+def test_the_vocabulary_comes_from_the_ontology_file():
+    assert ONTOLOGY.words(Facet.TYPE) == ["box", "ball", "person"]
+    assert ONTOLOGY.words(Facet.COLOUR) == ["red", "green", "blue", "yellow"]
+    assert ONTOLOGY.words(Facet.LOCATION) == ["middle", "left", "right"]
+    assert ONTOLOGY.words(Facet.DISTANCE) == ["nearby", "distant"]
+
+
+def test_an_observation_string_joins_distance_colour_location_and_type():
+    box = Concept("box", colour="blue", location="right", distance="distant")
+    assert box.symbol == "distant-blue-right-box"
+    assert concept_from_symbol("distant-blue-right-box", ONTOLOGY) == box
+
+
+def test_an_empty_observation_is_the_single_symbol_nothing():
+    assert symbols([]) == (NOTHING,)
+    assert to_concepts([NOTHING], ONTOLOGY) == []
+    assert to_concepts("There is nothing.", ONTOLOGY) == []
+
+
+def test_observations_read_as_mappings_strings_or_sentences_agree():
+    mapping = {"type": "ball", "colour": "red", "location": "left", "distance": "nearby"}
+    from_mapping = concept_from_mapping(mapping, ONTOLOGY)
+    assert to_concepts(["nearby-red-left-ball"], ONTOLOGY) == [from_mapping]
+    assert to_concepts(THESIS, ONTOLOGY)[0] == from_mapping
+
+
+def test_the_thesis_sentence_is_parsed_and_generated_back_verbatim():
+    concepts = parse_sentence(THESIS, ONTOLOGY)
+    assert concepts == [Concept("ball", "red", "left", "nearby"),
+                        Concept("person", None, "middle", "distant")]
+    assert generate_sentence(concepts, ONTOLOGY) == THESIS
+
+
+def test_every_scene_of_up_to_three_concepts_survives_the_round_trip():
+    count = 0
+    for scene in all_scenes_of_up_to_three_concepts():
+        sentence = generate_sentence(scene, ONTOLOGY)
+        assert parse_sentence(sentence, ONTOLOGY) == scene, sentence
+        count += 1
+    assert count == 1 + 3 * 24 + 3 * 24**2 + 24**3
+
+
+def test_every_subset_of_properties_survives_the_round_trip():
+    full = Concept("person", "green", "right", "distant")
+    for mask in itertools.product([False, True], repeat=3):
+        words = {f: (w if keep else None) for f, w, keep in
+                 zip(("colour", "location", "distance"), ("green", "right", "distant"), mask)}
+        concept = full.replace(**words)
+        assert parse_sentence(generate_sentence([concept], ONTOLOGY), ONTOLOGY) == [concept]
+
+
+def test_the_parser_accepts_the_variants_the_grammar_allows():
+    expected = [Concept("box", "blue", None, "nearby"), Concept("ball", None, "left", None),
+                Concept("person")]
+    for sentence in ("There are a nearby blue box, a ball on the left, and a person",
+                     "there is a blue box nearby and a ball on the left and a person.",
+                     "THERE IS A BLUE BOX NEARBY, A BALL ON THE LEFT AND A PERSON."):
+        assert parse_sentence(sentence, ONTOLOGY) == expected
+
+
+@pytest.mark.parametrize("sentence, word, message", [
+    ("There is a purple ball.", "purple", "unknown word 'purple'"),
+    ("There is a red ball on the top.", "top", "a broken phrase 'on the top'"),
+    ("There is a red.", None, "ends where a noun"),
+    ("There is a ball red.", "red", r"'red' \(colour\) cannot stand after the noun"),
+    ("There is a ball nearby distant.", "distant", "a second distance 'distant'"),
+    ("There is a ball box.", "box", "a second noun 'box'"),
+    ("There is a ball a box.", "a", "expected a property word, found 'a'"),
+    ("Here is a ball.", "here", "expected 'there'"),
+    ("There is nothing and a ball.", "and", "after the end of the scene"),
+    ("There is a ball and.", None, "expected 'a' or 'an', found the end"),
+])
+def test_a_broken_sentence_raises_an_error_naming_the_word(sentence, word, message):
+    with pytest.raises(SentenceError, match=message) as caught:
+        parse_sentence(sentence, ONTOLOGY)
+    assert caught.value.word == word
+
+
+def test_an_unknown_word_in_an_observation_string_is_named():
+    with pytest.raises(OntologyError, match="unknown word 'purple'"):
+        concept_from_symbol("nearby-purple-left-ball", ONTOLOGY)
+    with pytest.raises(OntologyError, match="'red' is a colour, not a location"):
+        concept_from_mapping({"type": "ball", "location": "red"}, ONTOLOGY)
