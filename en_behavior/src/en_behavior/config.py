@@ -1,0 +1,156 @@
+"""The brain's typed configuration: defaults in code, validated by :func:`load_config`.
+
+The same dotted keys serve a YAML file and the brain node's private ROS parameters
+(``~rate``, ``~task/entrances``, ``~exploration/scheme``, ...). The defaults are the
+thesis's experiment: the ground-truth recoverer (chapter 4) with the registry's
+default exploration (ε-greedy, ε = 0.05, thesis 4.6), a top-level behaviour that enters
+the room through one of three entrances and declares push and ask (Halt and resume) and
+alternative_route (Cancel and replace) besides Continue (thesis 3.6.1, 4.1).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import Any, Iterator, Mapping
+
+from rs_util.config import ConfigError, to_dict
+from rs_util.config import load_config as _load
+
+from en_behavior.reward import TimingOrigin
+
+
+@dataclasses.dataclass(frozen=True)
+class PerceptionSource:
+    """A perception topic whose messages go into the central memory under ``key``."""
+
+    topic: str
+    type: str
+    """Message type, ``package/Message``."""
+    key: str
+    """Name of the observations in the memory."""
+
+
+DEFAULT_PERCEPTION = (
+    {"topic": "failure", "type": "rs_msgs/FailureEvent", "key": "failure"},
+    {"topic": "symbols", "type": "rs_msgs/SymbolicRepresentation", "key": "symbols"},
+)
+
+
+@dataclasses.dataclass(frozen=True)
+class TaskConfig:
+    """The top-level, failure-prone behaviour and the solutions it declares (thesis 4.1)."""
+
+    behaviour: str = "enter_room"
+    entrances: list = dataclasses.field(default_factory=lambda: [1, 2, 3])
+    """Each episode starts at one of these, drawn with the brain's seed."""
+    recoveries: list = dataclasses.field(default_factory=lambda: ["push", "ask"])
+    """Recovery behaviours (Halt and resume)."""
+    alternatives: list = dataclasses.field(default_factory=lambda: ["alternative_route"])
+    """Alternative behaviours (Cancel and replace)."""
+    max_attempts: int = 1
+    """Recovery attempts per failure before the behaviour gives up."""
+
+    def __post_init__(self) -> None:
+        _require_list("task.entrances", self.entrances, (int, str), allow_empty=False)
+        _require_list("task.recoveries", self.recoveries, (str,))
+        _require_list("task.alternatives", self.alternatives, (str,))
+        if self.max_attempts < 1:
+            raise ValueError(f"task.max_attempts must be at least 1, got {self.max_attempts}")
+
+
+@dataclasses.dataclass(frozen=True)
+class BrainConfig:
+    """Everything the brain node reads."""
+
+    recoverer: str = "ground_truth"
+    """A name known to ``rs_behavior_recovery.registry``."""
+    exploration: dict = dataclasses.field(default_factory=dict)
+    """Exploration overrides for the recoverer, e.g. ``{"scheme": "egreedy"}``; empty: its defaults."""
+    recoverer_config: dict = dataclasses.field(default_factory=dict)
+    """Other overrides of the recoverer's config schema."""
+    seed: int = 0
+    """Seeds the recoverer and the choice of entrances."""
+    rate: float = 10.0
+    """Brain ticks per second (of ROS time, simulated or not)."""
+    attempts: int = 0
+    """Stop after this many recovery attempts; 0: run forever."""
+    timing_origin: TimingOrigin = TimingOrigin.FAILURE
+    """Where d_o starts (docs/architecture.md)."""
+    task: TaskConfig = dataclasses.field(default_factory=TaskConfig)
+    perception: list = dataclasses.field(default_factory=lambda: [dict(s) for s in DEFAULT_PERCEPTION])
+    observation_key: str = "symbols"
+    """Memory name of the observation handed to the recoverer."""
+    failure_key: str = "failure"
+    """Memory name of failure events (their label is used when a status has none)."""
+    max_observation_age: float = 5.0
+    """Seconds an observation may precede the failure and still describe it."""
+    memory_capacity: int = 100
+    """Observations kept per name."""
+
+    def __post_init__(self) -> None:
+        if not self.rate > 0:
+            raise ValueError(f"rate must be positive, got {self.rate}")
+        if self.attempts < 0:
+            raise ValueError(f"attempts must be 0 (forever) or positive, got {self.attempts}")
+        if self.max_observation_age < 0:
+            raise ValueError(f"max_observation_age cannot be negative, got {self.max_observation_age}")
+        if self.memory_capacity < 1:
+            raise ValueError(f"memory_capacity must be at least 1, got {self.memory_capacity}")
+        sources = self.perception_sources  # validates
+        if len({source.topic for source in sources}) != len(sources):
+            raise ValueError("perception topics must be unique")
+
+    @property
+    def perception_sources(self) -> tuple[PerceptionSource, ...]:
+        """``perception`` as typed sources."""
+        sources = []
+        for n, entry in enumerate(self.perception):
+            if not isinstance(entry, Mapping) or set(entry) != {"topic", "type", "key"}:
+                raise ValueError(f"perception[{n}] must have exactly topic, type and key: {entry!r}")
+            if not all(isinstance(entry[k], str) and entry[k] for k in entry):
+                raise ValueError(f"perception[{n}]: topic, type and key must be non-empty strings")
+            if "/" not in entry["type"]:
+                raise ValueError(f"perception[{n}]: type {entry['type']!r} is not package/Message")
+            sources.append(PerceptionSource(entry["topic"], entry["type"], entry["key"]))
+        return tuple(sources)
+
+    def recoverer_overrides(self) -> dict[str, Any]:
+        """The config handed to ``registry.create`` with the recoverer's name."""
+        overrides = dict(self.recoverer_config)
+        if self.exploration:
+            overrides["exploration"] = dict(self.exploration)
+        return overrides
+
+
+def load_config(source: Mapping[str, Any] | str | None = None, where: str = "") -> BrainConfig:
+    """A validated :class:`BrainConfig` from defaults overridden by ``source``.
+
+    Raises ``rs_util.config.ConfigError`` naming the offending key.
+    """
+    return _load(BrainConfig, source, where=where)
+
+
+def flatten(config: BrainConfig) -> Iterator[tuple[str, Any]]:
+    """``(dotted key, value)`` of every setting, for logging what was read."""
+
+    def walk(prefix: str, value: Any) -> Iterator[tuple[str, Any]]:
+        if isinstance(value, dict) and value:
+            for key, inner in value.items():
+                yield from walk(f"{prefix}.{key}" if prefix else key, inner)
+        else:
+            yield prefix, value
+
+    yield from walk("", to_dict(config))
+
+
+def _require_list(key: str, value: Any, kinds: tuple[type, ...], allow_empty: bool = True) -> None:
+    if not isinstance(value, (list, tuple)):
+        raise ValueError(f"{key} must be a list, got {value!r}")
+    if not allow_empty and not value:
+        raise ValueError(f"{key} must not be empty")
+    for item in value:
+        if isinstance(item, bool) or not isinstance(item, kinds):
+            raise ValueError(f"{key}: {item!r} is not a {' or '.join(k.__name__ for k in kinds)}")
+
+
+__all__ = ["BrainConfig", "ConfigError", "PerceptionSource", "TaskConfig", "flatten", "load_config"]
