@@ -7,6 +7,8 @@ catkin_package(CATKIN_DEPENDS rospy std_msgs rs_msgs)
 
 # Node scripts are listed here as they are added.
 set(NODES)
+# Experiment executables (ROS-free, run with rosrun or directly).
+list(APPEND NODES scripts/run_experiment scripts/reproduce)
 if(NODES)
   catkin_install_python(PROGRAMS ${NODES} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()

@@ -52,7 +52,7 @@ def run_curves(specs: list[CurveSpec], jobs: int | None = None, progress: bool =
                rewards: str | None = None) -> list[Curve]:
     """Run every curve of ``specs`` over ``jobs`` processes (default: all cores)."""
     blocks = [block for spec in specs for block in _blocks(spec)]
-    jobs = max(1, min(jobs or os.cpu_count() or 1, len(blocks)))
+    jobs = max(1, min(jobs or available_cores(), len(blocks)))
     work = functools.partial(run_block, rewards=rewards)
     bar = tqdm(total=sum(b.runs for b in blocks), unit="run", disable=not progress,
                desc="runs", leave=False)
@@ -74,6 +74,13 @@ def run_curves(specs: list[CurveSpec], jobs: int | None = None, progress: bool =
         start += n_blocks
         curves.append(Curve(_scenario(spec.scenario).name, spec.method.name, performance))
     return curves
+
+
+def available_cores() -> int:
+    """Cores this process may run on (its CPU affinity, where the OS reports one)."""
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1
 
 
 def run_curve(spec: CurveSpec, jobs: int | None = None, progress: bool = True) -> Curve:

@@ -1,0 +1,140 @@
+"""Reproduce the thesis figures: ``rosrun rs_exp reproduce [--quick] [--out DIR]``.
+
+For every figure of :data:`rs_exp.figures.FIGURES` (or those named by ``--figures``) it runs
+all curves (1000 runs each, the thesis's 3.7; ``--quick``: 100 runs, a smoke check that
+finishes well within 3 minutes) and writes into the results folder (default
+``<workspace>/results``):
+
+- ``<figure>.png``: one panel per scenario, one curve per method, 95% bands;
+- ``<figure>/<scenario>__<method>.csv``: ``attempt,mean,ci_low,ci_high`` per curve;
+- ``<figure>/welch.csv``: Welch's t-test of per-run final means against the reference;
+- ``summary.csv``: ``figure,scenario,method,final_mean,auc,runs,attempts``;
+- ``metrics.csv``: ``name,value,unit`` (state counts, wall times);
+- ``REPORT.md``: the figures with each number beside the thesis's.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import os
+import sys
+import time
+from pathlib import Path
+
+from rs_exp.curve import Curve
+from rs_exp.figures import FIGURES, FigureSpec, figure
+from rs_exp.plotting import save_figure
+from rs_exp.report import write_report
+from rs_exp.results_io import SUMMARY_COLUMNS, merge_rows, update_metrics
+from rs_exp.runner import CurveSpec, run_curves
+from rs_exp.scenario import load_scenario
+from rs_util.stats import welch_t_test
+
+FULL_RUNS = 1000
+QUICK_RUNS = 100
+
+
+def default_results_dir() -> Path:
+    """``<workspace>/results``: the source space holding this package, else ``./results``."""
+    root = Path(__file__).resolve().parents[3]
+    if (root / "rs_exp").is_dir():
+        return root / "results"
+    return Path.cwd() / "results"
+
+
+def figure_specs(spec: FigureSpec, runs: int, seed: int) -> list[CurveSpec]:
+    """The curves of a figure: every scenario x method."""
+    return [CurveSpec(scenario, method, runs=runs, seed=seed)
+            for scenario in spec.scenarios for method in spec.methods]
+
+
+def reproduce_figure(spec: FigureSpec, out: Path, runs: int, seed: int, jobs: int | None,
+                     progress: bool = True) -> tuple[list[Curve], float]:
+    """Run, plot and tabulate one figure; returns its curves and its wall time in seconds."""
+    start = time.perf_counter()
+    curves = run_curves(figure_specs(spec, runs, seed), jobs=jobs, progress=progress)
+    wall = time.perf_counter() - start
+
+    folder = out / spec.key
+    folder.mkdir(parents=True, exist_ok=True)
+    for curve in curves:
+        curve.write_csv(folder / f"{curve.file_stem()}.csv")
+    panels = [(scenario, [c for c in curves if c.scenario == scenario])
+              for scenario in spec.scenarios]
+    save_figure(panels, out / f"{spec.key}.png", spec.title)
+    merge_rows(out / "summary.csv", SUMMARY_COLUMNS,
+               [{"figure": spec.key, "scenario": c.scenario, "method": c.method,
+                 "final_mean": f"{c.final_mean:.4f}", "auc": f"{c.auc:.4f}", "runs": c.runs,
+                 "attempts": c.attempts} for c in curves],
+               key=("figure", "scenario", "method"))
+    _write_welch(spec, curves, folder / "welch.csv")
+    return curves, wall
+
+
+def _write_welch(spec: FigureSpec, curves: list[Curve], path: Path) -> None:
+    with open(path, "w", newline="", encoding="utf-8") as stream:
+        writer = csv.writer(stream)
+        writer.writerow(["scenario", "method", "reference", "mean", "reference_mean", "t", "p"])
+        for scenario in spec.scenarios:
+            reference = [c for c in curves if c.scenario == scenario and c.method == spec.reference]
+            if not reference:
+                continue
+            for curve in curves:
+                if curve.scenario != scenario or curve.method == spec.reference:
+                    continue
+                test = welch_t_test(curve.final_means, reference[0].final_means)
+                writer.writerow([scenario, curve.method, spec.reference, f"{test.mean_a:.4f}",
+                                 f"{test.mean_b:.4f}", f"{test.statistic:.3f}",
+                                 f"{test.p_value:.3g}"])
+
+
+def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(
+        prog="reproduce", description=__doc__.split("\n\n")[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+        epilog="Outputs: <figure>.png, <figure>/*.csv, summary.csv, metrics.csv, REPORT.md.")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="results folder (default: <workspace>/results)")
+    parser.add_argument("--quick", action="store_true",
+                        help=f"{QUICK_RUNS} runs per curve instead of {FULL_RUNS} (smoke check)")
+    parser.add_argument("--runs", type=int, default=None, help="runs per curve (overrides --quick)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of all runs (default 0)")
+    parser.add_argument("--jobs", type=int, default=None,
+                        help="worker processes (default: all cores); results do not depend on it")
+    parser.add_argument("--figures", nargs="+", default=[f.key for f in FIGURES],
+                        metavar="KEY", help="figures to run (default: all: "
+                        f"{', '.join(f.key for f in FIGURES)})")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bars")
+    return parser.parse_args(argv)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parse_args(argv)
+    out = args.out or default_results_dir()
+    out.mkdir(parents=True, exist_ok=True)
+    runs = args.runs or (QUICK_RUNS if args.quick else FULL_RUNS)
+    total = time.perf_counter()
+    metrics: list[tuple[str, object, str]] = []
+    for key in args.figures:
+        spec = figure(key)
+        print(f"{spec.key}: {len(spec.scenarios) * len(spec.methods)} curves x {runs} runs",
+              flush=True)
+        curves, wall = reproduce_figure(spec, out, runs, args.seed, args.jobs,
+                                        progress=not args.no_progress)
+        metrics.append((f"{spec.key}.wall_s", f"{wall:.2f}", "s"))
+        for curve in curves:
+            print(f"  {curve.scenario:<12} {curve.method:<40} final {curve.final_mean:.3f}"
+                  f"  auc {curve.auc:.3f}")
+        print(f"  wall time {wall:.1f} s", flush=True)
+    for name in sorted({s for key in args.figures for s in figure(key).scenarios}):
+        metrics.append((f"{name}.n_states", load_scenario(name).n_states, "states"))
+    metrics += [("reproduce.runs_per_curve", runs, "runs"), ("reproduce.seed", args.seed, ""),
+                ("reproduce.wall_s", f"{time.perf_counter() - total:.2f}", "s")]
+    update_metrics(out / "metrics.csv", metrics)
+    print(f"report: {write_report(out)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
