@@ -1,0 +1,54 @@
+"""The situation plan has the split of SPEC 9 and the scene rules of thesis 3.6."""
+
+from collections import Counter
+
+import numpy as np
+
+from rs_exp.concepts import BLOCKING_POSITION, NOTHING
+from rs_exp.situations import Layout, build_situations
+
+
+def test_there_are_2340_situations_780_of_them_without_distractors():
+    situations = build_situations()
+    assert len(situations) == 2340
+    plain = [s for s in situations if not s.has_distractors]
+    assert len(plain) == 780
+    configurations = Counter((s.blocking.type, s.blocking.colour) if s.blocking else None
+                             for s in plain)
+    assert len(configurations) == 13 and set(configurations.values()) == {60}
+
+
+def test_each_configuration_has_120_situations_with_distractors():
+    with_distractors = [s for s in build_situations() if s.has_distractors]
+    configurations = Counter((s.blocking.type, s.blocking.colour) if s.blocking else None
+                             for s in with_distractors)
+    assert len(configurations) == 13 and set(configurations.values()) == {120}
+
+
+def test_a_scene_has_at_most_one_concept_per_type_and_one_per_position():
+    for situation in build_situations():
+        types = [c.type for c in situation.concepts]
+        positions = [(c.distance, c.location) for c in situation.concepts]
+        assert len(types) == len(set(types)) <= 3
+        assert len(positions) == len(set(positions))
+        assert sum(p == BLOCKING_POSITION for p in positions) <= 1
+
+
+def test_poses_carry_the_thesis_noise_around_the_nominal_positions():
+    layout = Layout()
+    for situation in build_situations()[::7]:
+        assert abs(situation.robot.x) <= 0.25 and abs(situation.robot.y) <= 0.25
+        for concept in situation.concepts:
+            x, y = layout.nominal(concept.distance, concept.location)
+            assert abs(concept.pose.x - x) <= 0.25 and abs(concept.pose.y - y) <= 0.25
+            assert abs(concept.pose.yaw) <= 0.5
+
+
+def test_the_plan_is_deterministic_and_labels_are_sorted_scene_symbols():
+    a, b = build_situations(seed=1), build_situations(seed=1)
+    assert [s.label for s in a] == [s.label for s in b]
+    assert a[0].label == NOTHING
+    for situation in a[::11]:
+        symbols = situation.label.split(" ")
+        assert symbols == sorted(symbols) or symbols == [NOTHING]
+    assert np.mean([s.label == t.label for s, t in zip(build_situations(seed=2), a)]) < 1
