@@ -3,10 +3,10 @@
 import csv
 
 import numpy as np
-
-from rs_exp import experiment
 from rs_exp.methods import Method, exploration_config
 from rs_exp.runner import BLOCK_RUNS, CurveSpec, run_curve, run_curves
+
+from rs_exp import experiment
 
 
 def test_the_same_seed_gives_the_same_curve_bit_for_bit():
@@ -21,7 +21,7 @@ def test_the_curve_does_not_depend_on_the_number_of_jobs():
              for preset in ("egreedy", "naive25")]
     serial = run_curves(specs, jobs=1, progress=False)
     parallel = run_curves(specs, jobs=2, progress=False)
-    for a, b in zip(serial, parallel):
+    for a, b in zip(serial, parallel, strict=True):
         assert np.array_equal(a.performance, b.performance)
         assert a.performance.shape == (BLOCK_RUNS + 30, 200)
 

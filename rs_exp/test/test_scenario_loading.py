@@ -2,7 +2,6 @@
 
 import pytest
 import yaml
-
 from rs_exp.scenario import (
     SCENARIO_DIR,
     BestRule,

@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_exp.scenario import load_scenario
 
@@ -18,7 +17,7 @@ def best_by_label(failures):
     """label -> set of best solutions seen, per run."""
     pairs = {}
     for run in range(failures.state.shape[0]):
-        for s, b in zip(failures.state[run], failures.best[run]):
+        for s, b in zip(failures.state[run], failures.best[run], strict=True):
             pairs.setdefault((run, failures.labels[s]), set()).add(int(b))
     return pairs
 
@@ -62,7 +61,7 @@ def test_scenario3_labels_the_full_scene_and_its_best_solution_ignores_distracto
     situations = build_situations()
     for run in range(0, 200, 20):
         by_blocking = {}
-        for index, best in zip(failures.situation[run], failures.best[run]):
+        for index, best in zip(failures.situation[run], failures.best[run], strict=True):
             blocking = situations[index].blocking
             key = None if blocking is None else (blocking.type, blocking.colour)
             by_blocking.setdefault(key, set()).add(int(best))

@@ -3,7 +3,6 @@
 from collections import Counter
 
 import numpy as np
-
 from rs_exp.concepts import BLOCKING_POSITION, NOTHING
 from rs_exp.situations import Layout, build_situations
 
@@ -51,4 +50,5 @@ def test_the_plan_is_deterministic_and_labels_are_sorted_scene_symbols():
     for situation in a[::11]:
         symbols = situation.label.split(" ")
         assert symbols == sorted(symbols) or symbols == [NOTHING]
-    assert np.mean([s.label == t.label for s, t in zip(build_situations(seed=2), a)]) < 1
+    other = build_situations(seed=2)
+    assert np.mean([s.label == t.label for s, t in zip(other, a, strict=True)]) < 1

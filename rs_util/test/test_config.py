@@ -4,7 +4,6 @@ import dataclasses
 import enum
 
 import pytest
-
 from rs_util.config import ConfigError, load_config, to_dict
 
 

@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-
 from rs_util.stats import mean_ci, welch_t_test
 
 

@@ -20,7 +20,6 @@ from rs_behavior_recovery.exploration import (
     Exploration,
     ExplorationConfig,
     Selection,
-    make_exploration,
 )
 from rs_behavior_recovery.solutions import SOLUTIONS
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Mapping
+from collections.abc import Mapping
 
 import numpy as np
 
@@ -10,7 +10,6 @@ from rs_behavior_recovery.exploration import Reason, make_exploration
 from rs_behavior_recovery.ground_truth import GroundTruthBatch, GroundTruthConfig
 from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
-
 
 _VERBS = {
     Solution.CONTINUE.value: "continue",

@@ -9,7 +9,7 @@ that overrides the defaults of the recoverer's typed config schema.
 from __future__ import annotations
 
 import enum
-from typing import Callable, Mapping
+from collections.abc import Callable, Mapping
 
 from rs_behavior_recovery.recoverer import Recoverer
 

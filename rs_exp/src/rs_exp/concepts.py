@@ -9,7 +9,7 @@ from __future__ import annotations
 import enum
 
 
-class ConceptType(str, enum.Enum):
+class ConceptType(enum.StrEnum):
     """What may stand in front of an entrance."""
 
     BOX = "box"
@@ -20,7 +20,7 @@ class ConceptType(str, enum.Enum):
     """A person."""
 
 
-class Colour(str, enum.Enum):
+class Colour(enum.StrEnum):
     """The colour of a concept (thesis 3.6.3)."""
 
     RED = "red"
@@ -33,7 +33,7 @@ class Colour(str, enum.Enum):
     """Yellow."""
 
 
-class Location(str, enum.Enum):
+class Location(enum.StrEnum):
     """Lateral position as the robot faces the entrance (figure 3.5)."""
 
     LEFT = "left"
@@ -44,7 +44,7 @@ class Location(str, enum.Enum):
     """Right of it."""
 
 
-class Distance(str, enum.Enum):
+class Distance(enum.StrEnum):
     """Row of the position, seen from the robot (figure 3.5)."""
 
     NEARBY = "nearby"

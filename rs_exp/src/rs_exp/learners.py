@@ -7,16 +7,17 @@ themselves). A recoverer joins the experiments with one factory in :data:`FACTOR
 
 from __future__ import annotations
 
-from typing import Callable, Protocol
+from collections.abc import Callable
+from typing import Protocol
 
 import numpy as np
-
 from rs_behavior_recovery.exploration import make_exploration
 from rs_behavior_recovery.ground_truth import GroundTruthBatch, GroundTruthConfig
 from rs_behavior_recovery.registry import RecovererName
+from rs_util.config import load_config
+
 from rs_exp.methods import Method
 from rs_exp.scenario import Scenario
-from rs_util.config import load_config
 
 
 class BatchLearner(Protocol):

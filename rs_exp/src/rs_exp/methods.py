@@ -12,7 +12,6 @@ import re
 from typing import Any
 
 import yaml
-
 from rs_behavior_recovery.exploration import ExplorationScheme
 
 NAIVE_PRESET = re.compile(r"naive(\d+)$")
@@ -50,7 +49,8 @@ def exploration_config(preset: str) -> dict[str, Any]:
         try:
             config = {"scheme": ExplorationScheme(head).value}
         except ValueError:
-            known = ", ".join(s.value for s in ExplorationScheme if s is not ExplorationScheme.NAIVE)
+            others = [s for s in ExplorationScheme if s is not ExplorationScheme.NAIVE]
+            known = ", ".join(s.value for s in others)
             raise ValueError(f"unknown exploration preset {head!r} (known: naive<N>, {known})") \
                 from None
     for override in overrides:

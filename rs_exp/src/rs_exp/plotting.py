@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from typing import Sequence
+from collections.abc import Sequence
 
 import matplotlib
 
@@ -34,7 +34,7 @@ def save_figure(panels: Sequence[tuple[str, Sequence[Curve]]], path: str | os.Pa
                 title: str = "") -> None:
     """A row of panels, one per ``(title, curves)``, written to ``path``."""
     figure, axes = plt.subplots(1, len(panels), figsize=(5.0 * len(panels), 4.0), squeeze=False)
-    for ax, (panel_title, curves) in zip(axes[0], panels):
+    for ax, (panel_title, curves) in zip(axes[0], panels, strict=True):
         plot_panel(ax, curves, panel_title)
     if title:
         figure.suptitle(title)

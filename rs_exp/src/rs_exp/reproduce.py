@@ -17,10 +17,11 @@ from __future__ import annotations
 
 import argparse
 import csv
-import os
 import sys
 import time
 from pathlib import Path
+
+from rs_util.stats import welch_t_test
 
 from rs_exp.curve import Curve
 from rs_exp.figures import FIGURES, FigureSpec, figure
@@ -29,7 +30,6 @@ from rs_exp.report import write_report
 from rs_exp.results_io import SUMMARY_COLUMNS, merge_rows, update_metrics
 from rs_exp.runner import CurveSpec, run_curves
 from rs_exp.scenario import load_scenario
-from rs_util.stats import welch_t_test
 
 FULL_RUNS = 1000
 QUICK_RUNS = 100

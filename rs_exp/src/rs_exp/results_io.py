@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import csv
 import os
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import Iterable, Mapping, Sequence
 
 SUMMARY_COLUMNS = ("figure", "scenario", "method", "final_mean", "auc", "runs", "attempts")
 METRICS_COLUMNS = ("name", "value", "unit")

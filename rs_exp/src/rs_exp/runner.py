@@ -63,7 +63,7 @@ def run_curves(specs: list[CurveSpec], jobs: int | None = None, progress: bool =
             bar.update(block.runs)
     else:
         with multiprocessing.get_context("fork").Pool(jobs) as pool:
-            for result, block in zip(pool.imap(work, blocks), blocks):
+            for result, block in zip(pool.imap(work, blocks), blocks, strict=True):
                 results.append(result)
                 bar.update(block.runs)
     bar.close()
@@ -95,12 +95,12 @@ def _blocks(spec: CurveSpec) -> list[_Block]:
             for i in range(n_blocks)]
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _scenario(name: str) -> Scenario:
     return load_scenario(name)
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _rewards(path: str | None) -> RewardModel:
     return RewardModel.from_file(path)
 

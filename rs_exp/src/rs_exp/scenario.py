@@ -19,13 +19,14 @@ import dataclasses
 import enum
 import functools
 import os
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 import yaml
-
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
+
 from rs_exp.concepts import NOTHING, Colour, ConceptType
 from rs_exp.situations import Situation, build_situations
 
@@ -37,7 +38,7 @@ class ScenarioError(ValueError):
     """A scenario file is malformed; the message names the file and the field."""
 
 
-class SituationSet(str, enum.Enum):
+class SituationSet(enum.StrEnum):
     """Which of the 2340 dataset situations a scenario draws from."""
 
     BLOCKING = "blocking"
@@ -48,7 +49,7 @@ class SituationSet(str, enum.Enum):
     """All 2340, distractors included."""
 
 
-class StateLabel(str, enum.Enum):
+class StateLabel(enum.StrEnum):
     """How a situation becomes the ground-truth state the recoverer is told."""
 
     BLOCKING_TYPE = "blocking_type"
@@ -59,7 +60,7 @@ class StateLabel(str, enum.Enum):
     """The full scene, distractors included (scenario 3)."""
 
 
-class BestRule(str, enum.Enum):
+class BestRule(enum.StrEnum):
     """How the designated best solution of a situation is determined."""
 
     BY_TYPE = "by_type"
@@ -71,7 +72,7 @@ class BestRule(str, enum.Enum):
     """A fixed solution per blocking colour (``solutions``); ``nothing`` is fixed."""
 
 
-class Draw(str, enum.Enum):
+class Draw(enum.StrEnum):
     """How each attempt's failure is drawn from the scenario's situations."""
 
     SITUATION = "situation"

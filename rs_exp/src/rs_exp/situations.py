@@ -115,7 +115,8 @@ def configurations() -> list[tuple[ConceptType, Colour] | None]:
 
 
 @functools.lru_cache(maxsize=4)
-def build_situations(seed: int = SITUATION_SEED, layout: Layout = Layout()) -> tuple[Situation, ...]:
+def build_situations(seed: int = SITUATION_SEED,
+                     layout: Layout = Layout()) -> tuple[Situation, ...]:
     """The 2340 situations: per configuration 60 without and then 120 with distractors."""
     rng = np.random.default_rng(seed)
     situations: list[Situation] = []
@@ -141,7 +142,8 @@ def _distractors(configuration, others, rng: np.random.Generator):
     positions = rng.choice(len(others), size=k, replace=False)
     colours = rng.integers(0, len(Colour), size=k)
     palette = list(Colour)
-    return [(free[i], palette[c], others[p]) for i, p, c in zip(kinds, positions, colours)]
+    chosen = zip(kinds, positions, colours, strict=True)
+    return [(free[i], palette[c], others[p]) for i, p, c in chosen]
 
 
 def _concept(kind, colour, position, layout: Layout, rng: np.random.Generator) -> Concept:

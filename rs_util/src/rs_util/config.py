@@ -13,7 +13,8 @@ import dataclasses
 import enum
 import os
 import typing
-from typing import Any, Mapping, TypeVar
+from collections.abc import Mapping
+from typing import Any, TypeVar
 
 import yaml
 
@@ -102,7 +103,8 @@ def _convert(kind: Any, value: Any, key: str, where: str) -> Any:
             return kind(value)
         except ValueError:
             allowed = ", ".join(str(member.value) for member in kind)
-            raise ConfigError(f"{origin}: '{key}' is {value!r}, expected one of {allowed}") from None
+            message = f"{origin}: '{key}' is {value!r}, expected one of {allowed}"
+            raise ConfigError(message) from None
     if kind is bool:
         if not isinstance(value, bool):
             raise ConfigError(f"{origin}: '{key}' must be true or false, got {value!r}")

@@ -1,4 +1,4 @@
-"""Statistics of learning curves: confidence intervals of a mean, Welch's t-test (thesis 3.7, 8.1)."""
+"""Statistics of learning curves: confidence interval of a mean, Welch's t-test (3.7, 8.1)."""
 
 from __future__ import annotations
 
