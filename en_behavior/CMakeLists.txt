@@ -5,10 +5,6 @@ find_package(catkin REQUIRED COMPONENTS rospy std_msgs rs_msgs)
 catkin_python_setup()
 catkin_package(CATKIN_DEPENDS rospy std_msgs rs_msgs)
 
-# Node scripts are listed here as they are added.
-set(NODES)
-if(NODES)
-  catkin_install_python(PROGRAMS ${NODES} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endif()
+catkin_install_python(PROGRAMS nodes/brain DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)

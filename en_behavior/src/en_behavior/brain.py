@@ -10,6 +10,7 @@ ticks its sub-behaviours), then lets the body act on what the behaviours asked f
 
 from __future__ import annotations
 
+import threading
 from typing import Callable, Sequence
 
 from en_behavior.behaviour import Behaviour
@@ -42,6 +43,8 @@ class Brain:
         self.sensors = tuple(sensors)
         self.body = tuple(body)
         self.ticks = 0
+        self.lock = threading.Lock()
+        """Held during a tick: other threads (a service) read a consistent state under it."""
 
     @property
     def clock(self) -> Clock:
@@ -59,13 +62,14 @@ class Brain:
 
     def tick(self) -> None:
         """One pass: sensor integration, behaviours, body."""
-        for integrate in self.sensors:
-            integrate(self.memory)
-        if self.root.state is BehaviourState.RUNNING:
-            self.root.tick()
-        for act in self.body:
-            act()
-        self.ticks += 1
+        with self.lock:
+            for integrate in self.sensors:
+                integrate(self.memory)
+            if self.root.state is BehaviourState.RUNNING:
+                self.root.tick()
+            for act in self.body:
+                act()
+            self.ticks += 1
 
     def run(
         self,

@@ -33,6 +33,8 @@ class Attempt:
     context: FailureContext
     decision: Decision
     technique: Technique
+    reason: str
+    """Why the behaviour failed."""
     failed_at: float
     """``t_f``: the failure's stamp."""
     origin: float
@@ -101,13 +103,16 @@ class FailureHandler:
         self.describe = describe
         self.attempts = 0
 
-    def context(self, behaviour: Behaviour, failure: Failure, options: Sequence[str]) -> FailureContext:
+    def context(
+        self, behaviour: Behaviour, failure: Failure, options: Sequence[str]
+    ) -> FailureContext:
         """What the recoverer sees of ``behaviour``'s ``failure``."""
         memory = behaviour.memory
         assert memory is not None
         label = failure.label or self._reported_label(memory, behaviour, failure)
         observation = memory.last(self.observation_key)
-        if observation is not None and failure.stamp - observation.stamp > self.max_observation_age:
+        too_old = failure.stamp - self.max_observation_age
+        if observation is not None and observation.stamp < too_old:
             observation = None
         return FailureContext(
             behaviour=behaviour.name,
@@ -118,10 +123,18 @@ class FailureHandler:
             stamp=failure.stamp,
         )
 
-    def decide(self, behaviour: Behaviour, context: FailureContext, technique_of: Callable[[str], Technique]) -> Attempt | None:
-        """Ask the recoverer; ``None`` means give up (no recoverer, or a bad decision)."""
+    def decide(
+        self,
+        behaviour: Behaviour,
+        failure: Failure,
+        options: Sequence[str],
+        technique_of: Callable[[str], Technique],
+    ) -> Attempt | None:
+        """Ask the recoverer about ``behaviour``'s ``failure``; ``None`` means give up
+        (there is no recoverer, or it made no valid choice)."""
         if self.recoverer is None:
             return None
+        context = self.context(behaviour, failure, options)
         try:
             decision = self.recoverer.choose(context)
         except Exception as error:  # a broken recoverer must not stop the brain
@@ -142,6 +155,7 @@ class FailureHandler:
             context=context,
             decision=decision,
             technique=technique_of(decision.solution),
+            reason=failure.reason,
             failed_at=context.stamp,
             origin=origin,
         )
@@ -184,7 +198,9 @@ class FailureHandler:
         LOG.info("%s gives up: %s (%s)", behaviour.name, failure.reason, why)
         self.listener.on_give_up(behaviour, failure, why)
 
-    def _reported_label(self, memory: Memory, behaviour: Behaviour, failure: Failure) -> str | None:
+    def _reported_label(
+        self, memory: Memory, behaviour: Behaviour, failure: Failure
+    ) -> str | None:
         """The label of a failure event in memory about this behaviour, near the failure."""
         for observation in reversed(memory.recent(self.failure_key, self.max_observation_age)):
             report = observation.value

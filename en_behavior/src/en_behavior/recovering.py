@@ -145,8 +145,9 @@ class Recovering(Behaviour):
         if self.attempts_made >= self.handler.max_attempts:
             self._give_up(replaced_by or failure, f"{self.attempts_made} attempt(s) made")
             return
-        context = self.handler.context(self.original, failure, self.declaration.options)
-        attempt = self.handler.decide(self.original, context, self.declaration.technique)
+        attempt = self.handler.decide(
+            self.original, failure, self.declaration.options, self.declaration.technique
+        )
         if attempt is None:
             self._give_up(replaced_by or failure, "no recovery chosen")
             return

@@ -1,0 +1,127 @@
+"""The ``brain`` node: the behaviour architecture and failure recovery on ROS (appendix B.3).
+
+``rosrun en_behavior brain``. Reads its private parameters into a validated
+:class:`~en_behavior.config.BrainConfig` (logging every value), builds the recoverer
+with ``rs_behavior_recovery.registry.create``, and ticks the top-level behaviour at
+``~rate`` Hz of ROS time (simulated time when ``use_sim_time`` is set):
+
+* sensor integration: perception topics (``failure``, ``symbols``, ...) into memory;
+* behaviours: episodes of ``enter_room`` with failure recovery;
+* body: ``rs_msgs/BehaviourCommand`` on ``behaviour/command`` to the executor, whose
+  ``rs_msgs/BehaviourStatus`` reports arrive on ``behaviour/status``.
+
+Publishes ``recovery/decision``, ``recovery/experience`` and ``say``; serves
+``recovery/statistics`` (``rs_msgs/GetStatistics``). See docs/architecture.md.
+"""
+
+from __future__ import annotations
+
+import sys
+import threading
+
+import numpy as np
+import rospy
+from rs_behavior_recovery import registry
+from rs_behavior_recovery.recoverer import Recoverer
+from rs_msgs.msg import SolutionStatistics
+from rs_msgs.srv import GetStatistics, GetStatisticsResponse
+
+from en_behavior.brain import Brain
+from en_behavior.clock import Clock
+from en_behavior.config import BrainConfig, ConfigError, flatten, load_config
+from en_behavior.experience import ExperienceStore, InMemoryExperienceStore
+from en_behavior.failure_handling import FailureHandler
+from en_behavior.memory import Memory
+from en_behavior.ros_executor import TopicExecutor
+from en_behavior.ros_perception import PerceptionCache
+from en_behavior.ros_reporter import RosRecoveryReporter
+from en_behavior.task import build_task
+
+
+class RosClock(Clock):
+    """ROS time: follows ``/clock`` when ``use_sim_time`` is set."""
+
+    def now(self) -> float:
+        return rospy.get_time()
+
+
+class StatisticsService:
+    """``recovery/statistics``: what was tried and learned so far."""
+
+    def __init__(self, store: ExperienceStore, recoverer: Recoverer, lock: threading.Lock):
+        self.store = store
+        self.recoverer = recoverer
+        self.lock = lock
+
+    def setup(self) -> None:
+        rospy.Service("recovery/statistics", GetStatistics, self.handle)
+
+    def handle(self, request) -> GetStatisticsResponse:
+        behaviour = request.behaviour or None
+        summary = self.store.summary(behaviour)
+        with self.lock:  # the recoverer's tables change during ticks
+            rows = self.recoverer.statistics()
+        statistics = [SolutionStatistics(state=str(state), solution=solution, count=count,
+                                         mean_reward=mean, std_reward=std)
+                      for state, solution, count, mean, std in rows]
+        return GetStatisticsResponse(attempts=summary.attempts, successes=summary.successes,
+                                     mean_reward=summary.mean_reward, statistics=statistics)
+
+
+def read_config() -> BrainConfig:
+    """The private parameters as a validated config; every value is logged."""
+    config = load_config(rospy.get_param("~", {}), where=rospy.get_name())
+    for key, value in flatten(config):
+        rospy.loginfo("%s: %s = %r", rospy.get_name(), key, value)
+    return config
+
+
+def main(argv: list[str] | None = None) -> None:
+    rospy.init_node("brain", argv=argv if argv is not None else sys.argv)
+    try:
+        config = read_config()
+        recoverer = registry.create(config.recoverer, config.recoverer_overrides(),
+                                    random_state=config.seed)
+    except (ConfigError, ValueError) as error:
+        rospy.logfatal("%s: %s", rospy.get_name(), error)
+        raise SystemExit(2) from error
+    rospy.loginfo("%s: recoverer %s (%s)", rospy.get_name(), config.recoverer,
+                  type(recoverer).__name__)
+
+    # __init__ configures ...
+    clock = RosClock()
+    memory = Memory(clock, capacity=config.memory_capacity)
+    store = InMemoryExperienceStore()
+    reporter = RosRecoveryReporter()
+    handler = FailureHandler(recoverer, store=store, listener=reporter,
+                             max_attempts=config.task.max_attempts,
+                             observation_key=config.observation_key,
+                             failure_key=config.failure_key,
+                             max_observation_age=config.max_observation_age,
+                             timing_origin=config.timing_origin)
+    executor = TopicExecutor()
+    perception = PerceptionCache(config.perception_sources)
+    done = (lambda: handler.attempts >= config.attempts) if config.attempts else (lambda: False)
+    root = build_task(config.task, executor, handler, np.random.default_rng(config.seed),
+                      until=done)
+    brain = Brain(root, memory, rate=config.rate, sensors=[perception.integrate],
+                  body=[executor.flush])
+    service = StatisticsService(store, recoverer, brain.lock)
+
+    # ... setup() creates the middleware ...
+    reporter.setup()
+    executor.setup()
+    perception.setup()
+    service.setup()
+    while not rospy.is_shutdown() and rospy.get_time() == 0.0:
+        rospy.sleep(0.01)  # with use_sim_time, wait for the first /clock message
+
+    # ... and the loop ticks.
+    try:
+        brain.run(sleep=rospy.sleep, should_stop=rospy.is_shutdown)
+    except rospy.ROSInterruptException:
+        return
+    summary = store.summary()
+    rospy.loginfo("%s: done after %d attempts, %d resolved, mean reward %.4f",
+                  rospy.get_name(), summary.attempts, summary.successes, summary.mean_reward)
+    rospy.spin()  # keep answering recovery/statistics

@@ -1,0 +1,101 @@
+"""Perception topics into the central memory (brain node side).
+
+One subscriber per configured :class:`~en_behavior.config.PerceptionSource`. A callback
+only converts the message and caches it under a lock; the brain's sensor-integration
+step moves the cache into the memory, so the memory changes only between ticks' phases
+in a fixed order. Known message types get a converter to plain Python values (what the
+recoverers read); other types are kept as messages.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import threading
+from typing import Any, Callable
+
+import roslib.message
+import rospy
+from rs_behavior_recovery.symbolic.concepts import Concept
+from rs_behavior_recovery.symbolic.concepts import symbols as observation_strings
+
+from en_behavior.config import PerceptionSource
+from en_behavior.memory import Memory
+
+
+PROPERTY_KINDS = ("colour", "location", "distance")
+"""The ``rs_msgs/ConceptProperty`` kinds an observation string is made of."""
+
+
+@dataclasses.dataclass(frozen=True)
+class FailureReport:
+    """An ``rs_msgs/FailureEvent`` as kept in the memory."""
+
+    behaviour_id: int
+    behaviour: str
+    parameters: dict
+    reason: str
+    label: str
+
+
+def failure_report(message: Any) -> FailureReport:
+    return FailureReport(message.behaviour_id, message.behaviour,
+                         {p.key: p.value for p in message.parameters}, message.reason,
+                         message.label)
+
+
+def symbols(message: Any) -> tuple[str, ...]:
+    """An ``rs_msgs/SymbolicRepresentation`` as its observation strings (SPEC 7), e.g.
+    ``("nearby-red-middle-ball",)``; ``("nothing",)`` when no concept was seen."""
+    concepts = []
+    for concept in message.concepts:
+        words = {p.kind: p.value for p in concept.properties if p.kind in PROPERTY_KINDS}
+        concepts.append(Concept(type=concept.type, **words))
+    return observation_strings(concepts)
+
+
+CONVERTERS: dict[str, Callable[[Any], Any]] = {
+    "rs_msgs/FailureEvent": failure_report,
+    "rs_msgs/SymbolicRepresentation": symbols,
+}
+
+
+class PerceptionCache:
+    """Subscribes to the perception topics and hands their news to the memory."""
+
+    def __init__(self, sources: tuple[PerceptionSource, ...]) -> None:
+        self.sources = sources
+        self._lock = threading.Lock()
+        self._pending: list[tuple[str, Any, float]] = []
+
+    def setup(self) -> None:
+        """Create one subscriber per source; an unknown message type is an error."""
+        for source in self.sources:
+            message_class = roslib.message.get_message_class(source.type)
+            if message_class is None:
+                raise ValueError(f"perception topic {source.topic!r}: unknown message type "
+                                 f"{source.type!r}")
+            convert = CONVERTERS.get(source.type, lambda message: message)
+            rospy.Subscriber(source.topic, message_class, self._callback,
+                             callback_args=(source, convert), queue_size=100)
+            rospy.loginfo("perception: %s (%s) -> memory '%s'", source.topic, source.type,
+                          source.key)
+
+    def integrate(self, memory: Memory) -> None:
+        """Sensor integration: move everything received since the last tick into memory."""
+        with self._lock:
+            pending, self._pending = self._pending, []
+        for key, value, stamp in pending:
+            memory.add(key, value, stamp)
+
+    def _callback(self, message: Any, args: tuple[PerceptionSource, Callable]) -> None:
+        source, convert = args
+        try:
+            value = convert(message)
+        except Exception as error:  # a malformed message must not stop the brain
+            rospy.logerr("perception topic %s: cannot read %s message: %r", source.topic,
+                         source.type, error)
+            return
+        header = getattr(message, "header", None)
+        stamp = header.stamp.to_sec() if header is not None else 0.0
+        with self._lock:
+            self._pending.append((source.key, value, stamp or rospy.get_time()))
