@@ -52,3 +52,16 @@ def test_the_plan_is_deterministic_and_labels_are_sorted_scene_symbols():
         assert symbols == sorted(symbols) or symbols == [NOTHING]
     other = build_situations(seed=2)
     assert np.mean([s.label == t.label for s, t in zip(other, a, strict=True)]) < 1
+
+
+def test_each_distractor_scene_is_recorded_twice_with_its_own_noise():
+    with_distractors = [s for s in build_situations() if s.has_distractors]
+    for first, second in zip(with_distractors[::2], with_distractors[1::2], strict=True):
+        assert first.label == second.label
+        assert first.concepts[0].pose != second.concepts[0].pose
+
+
+def test_the_full_scenes_number_about_what_the_thesis_counts():
+    # The thesis counts 741 states in scenario 3; 60 uniform draws of distractor sets per
+    # configuration give 13 x (1 + about 56).
+    assert 700 <= len({s.label for s in build_situations()}) <= 780

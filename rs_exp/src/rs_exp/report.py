@@ -23,9 +23,10 @@ NOTES = """\
 - Each attempt draws one of the scenario's dataset situations uniformly (the randomised
   order of the recorded dataset, 3.8). In scenarios 1 and 2 "nothing" therefore has 60 of
   780 situations (7.7% of the attempts); scenario 3 draws from all 2340.
-- Scenario 3's state is the full scene. The seeded situation plan (13 blocking
-  configurations x (60 without + 120 with distractors)) gives the state count in the
-  metrics table; the thesis counts 741 for its recorded dataset.
+- Scenario 3's state is the full scene. The seeded situation plan has per blocking
+  configuration 60 situations without distractors and 60 distractor scenes (uniform
+  draws from all valid distractor sets) recorded twice; it gives the state count in the
+  metrics table, against the thesis's 741 (= 13 x 57, which is what 60 such draws yield).
 - Naive(N) picks uniformly at random for a run's first N attempts, then exploits what
   training learned without learning further (SPEC 5); the figure *naive-learning* shows
   the variant that keeps learning while exploiting.

@@ -7,14 +7,23 @@ can render exactly these scenes and the experiments can use their labels directl
 
 Split (SPEC 9): 13 configurations of the blocking position (nothing, or one of 3 types x
 4 colours at nearby-middle), each with 60 situations without distractors (780) and 120
-with distractors (1560): one to all of the other concept types (at most one concept per
-type) at distinct non-blocking positions, with random colours.
+with distractors (1560). A configuration's distractor scenes are 60 draws, uniform with
+replacement, from all its valid distractor sets (one to all of the other concept types,
+at most one concept per type, at distinct non-blocking positions, any colours), each
+recorded twice with its own pose noise.
+
+Why 60 x 2: the thesis counts 741 = 13 x 57 full-scene states (4.5). 60 uniform draws
+from the 360 distractor sets of a blocking concept give about 55 distinct scenes, so
+13 x (1 + ~56) is what such a recording yields; 120 independent draws per configuration
+would give about 1130 states instead. The split is configurable through the constants
+below.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import functools
+import itertools
 
 import numpy as np
 
@@ -31,7 +40,9 @@ from rs_exp.concepts import (
 SITUATION_SEED = 38
 """Seed of the plan (thesis section 3.8)."""
 BLOCKING_ONLY_PER_CONFIGURATION = 60
-WITH_DISTRACTORS_PER_CONFIGURATION = 120
+DISTRACTOR_SCENES_PER_CONFIGURATION = 60
+RECORDINGS_PER_DISTRACTOR_SCENE = 2
+"""60 distractor scenes x 2 recordings = 120 situations with distractors per configuration."""
 POSITION_NOISE = 0.25
 """Half width in metres of the uniform position noise, per axis (thesis 3.8)."""
 ORIENTATION_NOISE = 0.5
@@ -117,33 +128,42 @@ def configurations() -> list[tuple[ConceptType, Colour] | None]:
 @functools.lru_cache(maxsize=4)
 def build_situations(seed: int = SITUATION_SEED,
                      layout: Layout = Layout()) -> tuple[Situation, ...]:
-    """The 2340 situations: per configuration 60 without and then 120 with distractors."""
+    """The 2340 situations: per configuration 60 without, then 120 with distractors."""
     rng = np.random.default_rng(seed)
     situations: list[Situation] = []
-    others = [position for position in POSITIONS if position != BLOCKING_POSITION]
     for configuration in configurations():
-        for n in range(BLOCKING_ONLY_PER_CONFIGURATION + WITH_DISTRACTORS_PER_CONFIGURATION):
-            placed: list[tuple[ConceptType, Colour, tuple[Distance, Location]]] = []
-            if configuration is not None:
-                placed.append((*configuration, BLOCKING_POSITION))
-            if n >= BLOCKING_ONLY_PER_CONFIGURATION:
-                placed += _distractors(configuration, others, rng)
+        blocking = [] if configuration is None else [(*configuration, BLOCKING_POSITION)]
+        scenes = [blocking] * BLOCKING_ONLY_PER_CONFIGURATION
+        choices = distractor_sets(None if configuration is None else configuration[0])
+        for pick in rng.integers(0, len(choices), size=DISTRACTOR_SCENES_PER_CONFIGURATION):
+            scenes += [blocking + list(choices[pick])] * RECORDINGS_PER_DISTRACTOR_SCENE
+        for placed in scenes:
+            # Every recording has its own noise on the concepts' and the robot's poses.
             concepts = tuple(_concept(kind, colour, position, layout, rng)
                              for kind, colour, position in placed)
             situations.append(Situation(len(situations), concepts, _noisy(0.0, 0.0, rng)))
     return tuple(situations)
 
 
-def _distractors(configuration, others, rng: np.random.Generator):
-    """One to all of the remaining types, each at its own non-blocking position."""
-    free = [kind for kind in ConceptType if configuration is None or kind != configuration[0]]
-    k = int(rng.integers(1, len(free) + 1))
-    kinds = rng.choice(len(free), size=k, replace=False)
-    positions = rng.choice(len(others), size=k, replace=False)
-    colours = rng.integers(0, len(Colour), size=k)
-    palette = list(Colour)
-    chosen = zip(kinds, positions, colours, strict=True)
-    return [(free[i], palette[c], others[p]) for i, p, c in chosen]
+Placement = tuple[ConceptType, Colour, tuple[Distance, Location]]
+
+
+@functools.lru_cache(maxsize=None)
+def distractor_sets(blocking: ConceptType | None) -> tuple[tuple[Placement, ...], ...]:
+    """Every valid set of distractors beside a blocking concept of type ``blocking``.
+
+    One to all of the other types (at most one concept per type), each at its own
+    non-blocking position, in any colour: 360 sets beside a concept, 4860 beside nothing.
+    """
+    free = [kind for kind in ConceptType if kind != blocking]
+    others = [position for position in POSITIONS if position != BLOCKING_POSITION]
+    sets = []
+    for k in range(1, len(free) + 1):
+        for kinds in itertools.combinations(free, k):
+            for positions in itertools.permutations(others, k):
+                for colours in itertools.product(Colour, repeat=k):
+                    sets.append(tuple(zip(kinds, colours, positions, strict=True)))
+    return tuple(sets)
 
 
 def _concept(kind, colour, position, layout: Layout, rng: np.random.Generator) -> Concept:
