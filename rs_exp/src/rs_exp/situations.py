@@ -148,7 +148,7 @@ def build_situations(seed: int = SITUATION_SEED,
 Placement = tuple[ConceptType, Colour, tuple[Distance, Location]]
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def distractor_sets(blocking: ConceptType | None) -> tuple[tuple[Placement, ...], ...]:
     """Every valid set of distractors beside a blocking concept of type ``blocking``.
 
