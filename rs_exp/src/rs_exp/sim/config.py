@@ -1,0 +1,182 @@
+"""Typed configuration of the simulator, with the defaults of `rs_exp/urdf/simulator.yaml`.
+
+The schema and its defaults live here; the YAML file lists the same values with their
+reasons, and a test keeps the two equal. `load_config` merges a YAML file and/or a dict of
+dotted keys (`{"camera.fx": 525.0}`) over the defaults and rejects unknown keys.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+DATA_DIR = Path(__file__).resolve().parents[3] / "urdf"
+"""The package's data folder: URDFs, object models and `simulator.yaml`."""
+
+RGB = tuple[float, float, float]
+RGBA = tuple[float, float, float, float]
+
+
+@dataclass(frozen=True)
+class PhysicsConfig:
+    timestep: float = 1.0 / 240.0
+    gravity: float = 9.81
+    solver_iterations: int = 50
+
+
+@dataclass(frozen=True)
+class RobotConfig:
+    urdf: str = "rita.urdf"
+    max_wheel_torque: float = 5.0
+    lift_position: float = 0.0
+
+
+@dataclass(frozen=True)
+class CameraConfig:
+    link: str = "top_camera_link"
+    frame_id: str = "top_camera_rgb_optical_frame"
+    width: int = 640
+    height: int = 480
+    fx: float = 570.3
+    fy: float = 570.3
+    cx: float = 319.5
+    cy: float = 239.5
+    near_clip: float = 0.05
+    far_clip: float = 25.0
+    min_depth: float = 0.5
+    max_depth: float = 4.5
+    depth_noise_k: float = 0.0015
+    light_direction: tuple[float, float, float] = (0.4, -0.3, 1.0)
+    shadows: bool = True
+
+
+@dataclass(frozen=True)
+class LaserConfig:
+    link: str = "laser_link"
+    frame_id: str = "laser_link"
+    angle_min: float = -2.0944
+    angle_max: float = 2.0944
+    beams: int = 683
+    range_min: float = 0.02
+    range_max: float = 5.6
+
+
+@dataclass(frozen=True)
+class ArenaConfig:
+    room_size: float = 6.0
+    wall_thickness: float = 0.1
+    wall_height: float = 2.5
+    door_width: float = 1.0
+    door_height: float = 2.0
+    floor_size: float = 30.0
+    floor_rgba: RGBA = (0.55, 0.55, 0.57, 1.0)
+    room_floor_rgba: RGBA = (0.62, 0.58, 0.52, 1.0)
+    wall_rgba: RGBA = (0.93, 0.92, 0.88, 1.0)
+    lintel_rgba: RGBA = (0.45, 0.42, 0.40, 1.0)
+
+
+@dataclass(frozen=True)
+class LayoutConfig:
+    stand_distance: float = 3.6
+    nearby: float = 1.8
+    distant: float = 3.0
+    nearby_offset: float = 0.7
+    distant_offset: float = 1.1
+
+
+@dataclass(frozen=True)
+class ObjectsConfig:
+    box_mass: float = 80.0
+    box_friction: float = 1.0
+    ball_mass: float = 0.45
+    ball_friction: float = 0.6
+    ball_rolling_friction: float = 0.0005
+    ball_restitution: float = 0.5
+    person_mass: float = 70.0
+    person_max_force: float = 3000.0
+    step_aside_distance: float = 1.2
+    step_aside_speed: float = 0.6
+
+
+@dataclass(frozen=True)
+class ColoursConfig:
+    red: RGB = (0.85, 0.08, 0.08)
+    green: RGB = (0.10, 0.70, 0.15)
+    blue: RGB = (0.10, 0.20, 0.85)
+    yellow: RGB = (0.95, 0.85, 0.10)
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    physics: PhysicsConfig = field(default_factory=PhysicsConfig)
+    robot: RobotConfig = field(default_factory=RobotConfig)
+    camera: CameraConfig = field(default_factory=CameraConfig)
+    lower_camera: CameraConfig = field(
+        default_factory=lambda: CameraConfig(
+            link="lower_camera_link", frame_id="lower_camera_rgb_optical_frame"
+        )
+    )
+    laser: LaserConfig = field(default_factory=LaserConfig)
+    arena: ArenaConfig = field(default_factory=ArenaConfig)
+    layout: LayoutConfig = field(default_factory=LayoutConfig)
+    objects: ObjectsConfig = field(default_factory=ObjectsConfig)
+    colours: ColoursConfig = field(default_factory=ColoursConfig)
+
+
+def load_config(
+    path: str | Path | None = None, overrides: dict[str, Any] | None = None
+) -> SimConfig:
+    """The defaults, updated by the YAML file at `path`, then by dotted-key `overrides`."""
+    config = SimConfig()
+    if path is not None:
+        with open(path, encoding="utf-8") as stream:
+            config = _merge(config, yaml.safe_load(stream) or {}, "")
+    for key, value in (overrides or {}).items():
+        nested: Any = value
+        for part in reversed(key.split(".")):
+            nested = {part: nested}
+        config = _merge(config, nested, "")
+    return config
+
+
+def _merge(node: Any, values: dict[str, Any], prefix: str) -> Any:
+    """A copy of dataclass `node` with `values` (a nested dict) applied and type-checked."""
+    if not isinstance(values, dict):
+        raise ValueError(f"config section {prefix or '<root>'!r} must be a mapping")
+    hints = typing.get_type_hints(type(node))
+    names = {f.name for f in dataclasses.fields(node)}
+    changes = {}
+    for key, value in values.items():
+        dotted = f"{prefix}{key}"
+        if key not in names:
+            raise ValueError(f"unknown config key {dotted!r} (known: {', '.join(sorted(names))})")
+        current = getattr(node, key)
+        if dataclasses.is_dataclass(current):
+            changes[key] = _merge(current, value, dotted + ".")
+        else:
+            changes[key] = _coerce(hints[key], value, dotted)
+    return dataclasses.replace(node, **changes)
+
+
+def _coerce(hint: Any, value: Any, dotted: str) -> Any:
+    origin = typing.get_origin(hint)
+    try:
+        if origin is tuple:
+            items = typing.get_args(hint)
+            if len(value) != len(items):
+                raise ValueError(f"expected {len(items)} values")
+            return tuple(_coerce(item, v, dotted) for item, v in zip(items, value, strict=True))
+        if hint is bool:
+            if not isinstance(value, bool):
+                raise ValueError("expected true or false")
+            return value
+        if hint is int and isinstance(value, float) and not value.is_integer():
+            raise ValueError("expected an integer")
+        return hint(value)
+    except (TypeError, ValueError) as error:
+        raise ValueError(f"config key {dotted!r}: bad value {value!r} ({error})") from None
