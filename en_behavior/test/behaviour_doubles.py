@@ -2,14 +2,13 @@
 
 from __future__ import annotations
 
-from typing import Sequence
-
-from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
+from collections.abc import Sequence
 
 from en_behavior.behaviour import Behaviour
 from en_behavior.clock import FakeClock
 from en_behavior.failure_handling import RecoveryListener
 from en_behavior.memory import Memory
+from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
 
 
 class Scripted(Behaviour):

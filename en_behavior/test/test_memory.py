@@ -3,7 +3,6 @@
 import threading
 
 import pytest
-
 from en_behavior.clock import FakeClock
 from en_behavior.memory import Memory
 

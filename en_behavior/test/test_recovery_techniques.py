@@ -5,9 +5,13 @@ duration below can be counted in ticks.
 """
 
 import pytest
-from behaviour_doubles import RecordingListener, Scripted, ScriptedRecoverer, set_up, \
-    tick_until_ended
-
+from behaviour_doubles import (
+    RecordingListener,
+    Scripted,
+    ScriptedRecoverer,
+    set_up,
+    tick_until_ended,
+)
 from en_behavior.behaviour import Behaviour
 from en_behavior.clock import FakeClock
 from en_behavior.failure_handling import FailureHandler

@@ -1,9 +1,8 @@
 """The reward of thesis 4.2."""
 
 import pytest
-from rs_behavior_recovery.solutions import Technique
-
 from en_behavior.reward import recovery_reward
+from rs_behavior_recovery.solutions import Technique
 
 
 @pytest.mark.parametrize("technique", [Technique.CONTINUE, Technique.HALT_AND_RESUME])

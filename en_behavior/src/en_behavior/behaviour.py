@@ -14,7 +14,8 @@ clock, the hooks (:meth:`on_start`, :meth:`update`, ...) never block.
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from en_behavior.clock import Clock
 from en_behavior.memory import Memory

@@ -11,7 +11,7 @@ ticks its sub-behaviours), then lets the body act on what the behaviours asked f
 from __future__ import annotations
 
 import threading
-from typing import Callable, Sequence
+from collections.abc import Callable, Sequence
 
 from en_behavior.behaviour import Behaviour
 from en_behavior.clock import Clock

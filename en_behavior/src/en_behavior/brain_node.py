@@ -21,10 +21,7 @@ import threading
 
 import numpy as np
 import rospy
-from rs_behavior_recovery import registry
 from rs_behavior_recovery.recoverer import Recoverer
-from rs_msgs.msg import SolutionStatistics
-from rs_msgs.srv import GetStatistics, GetStatisticsResponse
 
 from en_behavior.brain import Brain
 from en_behavior.clock import Clock
@@ -36,6 +33,9 @@ from en_behavior.ros_executor import TopicExecutor
 from en_behavior.ros_perception import PerceptionCache
 from en_behavior.ros_reporter import RosRecoveryReporter
 from en_behavior.task import build_task
+from rs_behavior_recovery import registry
+from rs_msgs.msg import SolutionStatistics
+from rs_msgs.srv import GetStatistics, GetStatisticsResponse
 
 
 class RosClock(Clock):

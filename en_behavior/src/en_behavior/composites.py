@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 from en_behavior.behaviour import Behaviour
 from en_behavior.state import BehaviourState

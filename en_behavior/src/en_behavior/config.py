@@ -11,7 +11,8 @@ alternative_route (Cancel and replace) besides Continue (thesis 3.6.1, 4.1).
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Iterator, Mapping
+from collections.abc import Iterator, Mapping
+from typing import Any
 
 from rs_util.config import ConfigError, to_dict
 from rs_util.config import load_config as _load
@@ -65,7 +66,7 @@ class BrainConfig:
     recoverer: str = "ground_truth"
     """A name known to ``rs_behavior_recovery.registry``."""
     exploration: dict = dataclasses.field(default_factory=dict)
-    """Exploration overrides for the recoverer, e.g. ``{"scheme": "egreedy"}``; empty: its defaults."""
+    """Exploration overrides for the recoverer, e.g. ``{"epsilon": 0.1}``; empty: its defaults."""
     recoverer_config: dict = dataclasses.field(default_factory=dict)
     """Other overrides of the recoverer's config schema."""
     seed: int = 0
@@ -77,7 +78,9 @@ class BrainConfig:
     timing_origin: TimingOrigin = TimingOrigin.FAILURE
     """Where d_o starts (docs/architecture.md)."""
     task: TaskConfig = dataclasses.field(default_factory=TaskConfig)
-    perception: list = dataclasses.field(default_factory=lambda: [dict(s) for s in DEFAULT_PERCEPTION])
+    perception: list = dataclasses.field(
+        default_factory=lambda: [dict(source) for source in DEFAULT_PERCEPTION])
+    """Perception topics: a list of ``{topic, type, key}``."""
     observation_key: str = "symbols"
     """Memory name of the observation handed to the recoverer."""
     failure_key: str = "failure"
@@ -93,7 +96,8 @@ class BrainConfig:
         if self.attempts < 0:
             raise ValueError(f"attempts must be 0 (forever) or positive, got {self.attempts}")
         if self.max_observation_age < 0:
-            raise ValueError(f"max_observation_age cannot be negative, got {self.max_observation_age}")
+            raise ValueError(
+                f"max_observation_age cannot be negative, got {self.max_observation_age}")
         if self.memory_capacity < 1:
             raise ValueError(f"memory_capacity must be at least 1, got {self.memory_capacity}")
         sources = self.perception_sources  # validates
@@ -106,7 +110,8 @@ class BrainConfig:
         sources = []
         for n, entry in enumerate(self.perception):
             if not isinstance(entry, Mapping) or set(entry) != {"topic", "type", "key"}:
-                raise ValueError(f"perception[{n}] must have exactly topic, type and key: {entry!r}")
+                raise ValueError(
+                    f"perception[{n}] must have exactly topic, type and key: {entry!r}")
             if not all(isinstance(entry[k], str) and entry[k] for k in entry):
                 raise ValueError(f"perception[{n}]: topic, type and key must be non-empty strings")
             if "/" not in entry["type"]:

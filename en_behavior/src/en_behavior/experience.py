@@ -11,7 +11,8 @@ from __future__ import annotations
 import abc
 import dataclasses
 import threading
-from typing import Any, Iterator, Mapping
+from collections.abc import Iterator, Mapping
+from typing import Any
 
 
 @dataclasses.dataclass(frozen=True)

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import dataclasses
 import logging
-from typing import Any, Callable, Sequence
+from collections.abc import Callable, Sequence
+from typing import Any
 
 from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
 from rs_behavior_recovery.solutions import Technique

@@ -13,7 +13,8 @@ import bisect
 import collections
 import dataclasses
 import threading
-from typing import Any, Callable, Deque
+from collections.abc import Callable
+from typing import Any
 
 from en_behavior.clock import Clock
 
@@ -39,7 +40,7 @@ class Memory:
         self.clock = clock
         self.capacity = capacity
         self._lock = threading.Lock()
-        self._observations: dict[str, Deque[Observation]] = {}
+        self._observations: dict[str, collections.deque[Observation]] = {}
 
     def add(self, name: str, value: Any, stamp: float | None = None) -> Observation:
         """Remember ``value`` under ``name``, stamped now unless ``stamp`` is given."""

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import enum
-from typing import Callable, Mapping
+from collections.abc import Callable, Mapping
 
 from rs_behavior_recovery.solutions import Solution, Technique
 

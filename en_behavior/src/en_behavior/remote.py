@@ -12,7 +12,8 @@ from __future__ import annotations
 import abc
 import dataclasses
 import itertools
-from typing import Any, Mapping
+from collections.abc import Mapping
+from typing import Any
 
 from en_behavior.behaviour import Behaviour
 from en_behavior.state import BehaviourState, Command
@@ -42,7 +43,7 @@ class Executor(abc.ABC):
     def status(self, id: int) -> ExecutorStatus | None:
         """The newest report on instance ``id``, or ``None`` if there is none."""
 
-    def forget(self, id: int) -> None:
+    def forget(self, id: int) -> None:  # noqa: B027 - optional, nothing to do by default
         """Instance ``id`` ended: its reports are no longer needed."""
 
 

@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import dataclasses
 import threading
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import roslib.message
 import rospy
@@ -20,7 +21,6 @@ from rs_behavior_recovery.symbolic.concepts import symbols as observation_string
 
 from en_behavior.config import PerceptionSource
 from en_behavior.memory import Memory
-
 
 PROPERTY_KINDS = ("colour", "location", "distance")
 """The ``rs_msgs/ConceptProperty`` kinds an observation string is made of."""

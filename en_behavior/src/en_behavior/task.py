@@ -11,7 +11,7 @@ behaviour's parameters (e.g. the entrance), plus, for alternatives, all ``entran
 
 from __future__ import annotations
 
-from typing import Callable
+from collections.abc import Callable
 
 import numpy as np
 
