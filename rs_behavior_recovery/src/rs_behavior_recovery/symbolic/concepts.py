@@ -10,6 +10,7 @@ way" carries evidence too.
 from __future__ import annotations
 
 import dataclasses
+import enum
 from typing import Any, Iterable, Mapping, Sequence
 
 from rs_behavior_recovery.symbolic.errors import OntologyError
@@ -71,7 +72,7 @@ def concept_from_mapping(data: Mapping[str, Any], ontology: Ontology) -> Concept
         value = data.get(facet.value)
         if value is None:
             continue
-        word = str(value).lower()
+        word = str(value.value if isinstance(value, enum.Enum) else value).lower()
         if ontology.facet(word) is not facet:
             raise OntologyError(f"'{word}' is a {ontology.facet(word).value}, "
                                 f"not a {facet.value}")
@@ -88,7 +89,9 @@ def to_concepts(observation: Any, ontology: Ontology) -> list[Concept]:
     """Concepts of an observation: ``None``, a list of concepts, mappings or strings.
 
     A string in the list is an observation string (``nothing`` stands for no concept);
-    a single string is a sentence (see :mod:`.sentence`).
+    a single string is a sentence (see :mod:`.sentence`). Any other item with the
+    attributes ``type``, ``colour``, ``location`` and ``distance`` (words or enums of
+    words, such as the ground truth of a dataset situation) is read as a mapping.
     """
     if observation is None:
         return []
@@ -105,6 +108,9 @@ def to_concepts(observation: Any, ontology: Ontology) -> list[Concept]:
         elif isinstance(item, str):
             if item.lower() != NOTHING:
                 concepts.append(concept_from_symbol(item, ontology))
+        elif hasattr(item, "type"):
+            concepts.append(concept_from_mapping(
+                {f.value: getattr(item, f.value, None) for f in SYMBOL_ORDER}, ontology))
         else:
             raise OntologyError(f"cannot read {item!r} as a concept")
     return concepts

@@ -165,8 +165,9 @@ def build_representation(entry: Any, ontology: Ontology, formulas: Mapping[str, 
     name = str(entry.get("name", kind.value))
     allowed = {"name", "kind", *_FIELDS[kind]}
     if set(entry) - allowed or set(_FIELDS[kind]) - set(entry):
+        given = sorted(set(entry) - {"name", "kind"})
         raise RepresentationError(f"{where}: representation '{name}' ({kind.value}) takes the "
-                                  f"fields {sorted(_FIELDS[kind])}, got {sorted(set(entry) - {'name', 'kind'})}")
+                                  f"fields {sorted(_FIELDS[kind])}, got {given}")
     if kind is RepresentationKind.ORIGINAL:
         return Original(name, ontology)
     if kind is RepresentationKind.ONTOLOGY:

@@ -1,0 +1,83 @@
+"""Settings of the symbolic recoverer (``config/symbolic.yaml`` holds the same defaults)."""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+from pathlib import Path
+from typing import Mapping
+
+from rs_behavior_recovery.symbolic.errors import RepresentationError
+from rs_behavior_recovery.symbolic.formulas import load_formulas
+from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Ontology
+from rs_behavior_recovery.symbolic.representations import Representation, load_representations
+
+
+@dataclasses.dataclass(frozen=True)
+class SymbolicConfig:
+    """The data files and options; a relative path is read from the package's ``config``."""
+
+    epsilon: float = 0.0
+    """Epsilon-greedy on top of the Bayesian choice; 0 = off, the thesis setting (SPEC 7)."""
+    ontology: str = "ontology.yaml"
+    formulas: str = "formulas.yaml"
+    representations: str = "representations.yaml"
+    use: tuple[str, ...] = ()
+    """Names of the representations to use, in this order; empty = all of the file.
+    ``[original]`` is the plain Bayesian approach of 6.2."""
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.epsilon <= 1.0:
+            raise ValueError(f"epsilon must lie in [0, 1], got {self.epsilon}")
+        object.__setattr__(self, "use", tuple(str(name) for name in self.use))
+
+
+def load_symbolic_config(source: Mapping | str | os.PathLike | None = None) -> SymbolicConfig:
+    """Defaults overridden by a mapping (nested or dotted keys) or a YAML file."""
+    from rs_util.config import load_config
+
+    return load_config(SymbolicConfig, source)
+
+
+def build(config: SymbolicConfig) -> tuple[Ontology, list[Representation]]:
+    """The ontology and the representations a config names."""
+    ontology = Ontology.from_file(_resolve(config.ontology))
+    formulas = load_formulas(_resolve(config.formulas), ontology)
+    representations = load_representations(_resolve(config.representations), ontology, formulas)
+    if config.use:
+        by_name = {r.name: r for r in representations}
+        missing = [name for name in config.use if name not in by_name]
+        if missing:
+            raise RepresentationError(f"'use' names unknown representations {missing}; "
+                                      f"known: {sorted(by_name)}")
+        representations = [by_name[name] for name in config.use]
+    return ontology, representations
+
+
+def _resolve(path: str) -> Path:
+    path = Path(os.path.expanduser(path))
+    return path if path.is_absolute() else CONFIG_DIR / path
+
+
+PRESETS: dict[str, dict] = {
+    "dynamic": {},
+    "bayes": {"use": ["original"]},
+}
+"""Named settings for experiment method names (``symbolic/dynamic``, ``symbolic/bayes``):
+all representations of 6.3.4 (equation 6.9), or the original one alone (6.2)."""
+
+
+def preset_config(preset: str) -> dict:
+    """The config mapping of a preset with ``key=value`` overrides: ``dynamic,epsilon=0.05``."""
+    import yaml
+
+    head, *overrides = [part.strip() for part in preset.split(",")]
+    if head not in PRESETS:
+        raise ValueError(f"unknown symbolic preset {head!r} (known: {', '.join(PRESETS)})")
+    config = dict(PRESETS[head])
+    for override in overrides:
+        key, sep, value = override.partition("=")
+        if not sep:
+            raise ValueError(f"symbolic override {override!r} is not key=value")
+        config[key.strip()] = yaml.safe_load(value)
+    return config
