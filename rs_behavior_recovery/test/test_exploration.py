@@ -149,3 +149,15 @@ def test_bad_hyperparameters_are_rejected():
         ExplorationConfig(epsilon=1.5)
     with pytest.raises(ValueError):
         ExplorationConfig(scheme=ExplorationScheme.INTERVAL_ESTIMATION, alpha=0.0)
+
+
+def test_naive_reasons_switch_from_random_to_greedy_exactly_at_attempt_n():
+    batch = GroundTruthBatch(Naive(n=7), n_runs=3, random_state=0)
+    states = np.zeros(3, dtype=int)
+    reasons = []
+    for _ in range(12):
+        selection = batch.choose(states)
+        reasons.append({selection.reason_of(r) for r in range(3)})
+        batch.learn(states, selection.action, np.full(3, 0.1))
+    assert reasons == [{Reason.RANDOM}] * 7 + [{Reason.GREEDY}] * 5
+    assert batch.table_.count().sum() == 3 * 7  # nothing learned after training
