@@ -3,7 +3,8 @@
 Public API: `Simulator` (the facade), the scene vocabulary (`Scene`, `SceneObject`,
 `Pose2D`, `ObjectType`, `Colour`, `Location`, `Distance`, `ArenaMode`, `Entrance`), the
 geometry of figure 3.5 (`Layout`), sensor data (`RgbdFrame`, `CameraInfo`, `PointCloud`,
-`LaserScan`) and the configuration (`SimConfig`, `load_config`). See docs/simulator.md.
+`LaserScan`), `scene_from_situation` for the planned dataset situations, and the
+configuration (`SimConfig`, `load_config`). See docs/simulator.md.
 """
 
 from .camera import CameraInfo, RgbdFrame, metric_depth
@@ -12,6 +13,7 @@ from .config import DATA_DIR, SimConfig, load_config
 from .laser import LaserScan
 from .layout import Entrance, Layout
 from .simulator import Simulator
+from .situation_scene import scene_from_situation
 from .types import (
     ArenaMode,
     Colour,
@@ -47,4 +49,5 @@ __all__ = [
     "load_config",
     "metric_depth",
     "point_cloud",
+    "scene_from_situation",
 ]

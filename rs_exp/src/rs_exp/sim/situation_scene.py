@@ -1,0 +1,59 @@
+"""From a planned failure situation (`rs_exp.situations`) to a scene the simulator builds.
+
+A situation gives every pose in the robot's nominal frame at an entrance (x ahead, y left,
+the robot's own noise as an offset from the origin). Here that frame is put at the stand
+pose of an entrance, or at the origin of the empty place. A concept's yaw is its noise
+about facing the robot, so a person with yaw 0 looks at the robot.
+
+Duck-typed (`SituationLike`), so the simulator does not depend on the planner's module.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Protocol
+
+from .layout import Entrance, Layout
+from .types import ArenaMode, Pose2D, Scene, SceneObject
+
+
+class PoseLike(Protocol):
+    x: float
+    y: float
+    yaw: float
+
+
+class ConceptLike(Protocol):
+    type: object  # str or a str enum: "box", "ball", "person"
+    colour: object  # "red", "green", "blue", "yellow"
+    pose: PoseLike
+
+
+class SituationLike(Protocol):
+    concepts: tuple[ConceptLike, ...]
+    robot: PoseLike
+
+
+def scene_from_situation(
+    situation: SituationLike,
+    layout: Layout,
+    entrance: Entrance | int = Entrance.WEST,
+    mode: ArenaMode = ArenaMode.ARENA,
+) -> Scene:
+    """The scene of `situation` in front of `entrance` (ignored in the empty place)."""
+    mode = ArenaMode(mode)
+    stand = layout.stand_pose(entrance) if mode is ArenaMode.ARENA else Pose2D(0.0, 0.0, 0.0)
+    objects = []
+    for concept in situation.concepts:
+        local = Pose2D(concept.pose.x, concept.pose.y, concept.pose.yaw + math.pi)
+        world = stand.compose(local)
+        objects.append(
+            SceneObject(_name(concept.type), _name(concept.colour), world.x, world.y, world.yaw)
+        )
+    robot = stand.compose(Pose2D(situation.robot.x, situation.robot.y, situation.robot.yaw))
+    return Scene(tuple(objects), robot, mode)
+
+
+def _name(value: object) -> str:
+    """An enum's value or a plain string; the scene's enums validate it."""
+    return str(getattr(value, "value", value))
