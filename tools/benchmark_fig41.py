@@ -3,7 +3,8 @@
 
 Runs scenarios 1-3 x {naive25, naive100, egreedy, ie} (rs_exp.figures.FIG_4_1) a number
 of times (default 3), prints every wall time and the median, and records the median in
-``results/metrics.csv`` as ``benchmark.fig41_wall_s``. Target: at most 60 s on 2 cores.
+``results/metrics.csv`` as ``benchmark.fig41_wall_s`` (and refreshes ``REPORT.md``).
+Target: at most 60 s on 2 cores.
 
 Usage: ``tools/benchmark_fig41.py [--repeats 3] [--jobs N] [--out results]`` with the
 workspace's ``devel/setup.bash`` sourced.
@@ -18,6 +19,7 @@ import time
 from pathlib import Path
 
 from rs_exp.figures import FIG_4_1
+from rs_exp.report import write_report
 from rs_exp.reproduce import FULL_RUNS, default_results_dir, figure_specs
 from rs_exp.results_io import update_metrics
 from rs_exp.runner import available_cores, run_curves
@@ -49,6 +51,8 @@ def main(argv: list[str] | None = None) -> int:
     out = args.out or default_results_dir()
     update_metrics(out / "metrics.csv", [("benchmark.fig41_wall_s", f"{median:.2f}", "s"),
                                          ("benchmark.fig41_processes", cores, "processes")])
+    if (out / "summary.csv").is_file():
+        write_report(out)  # the report's metrics table includes the benchmark
     return 0
 
 
