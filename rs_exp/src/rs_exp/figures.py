@@ -61,7 +61,9 @@ FIG_4_1 = FigureSpec(
         Claim("scenario3", "ground_truth/egreedy", "≈ 0.315 (table 8.1)", 0.2, 0.45),
     ),
     note=("Thesis 4.5: all schemes exceed 0.8 in scenario 1, IE reaches 1.0, ε-greedy stays "
-          "below 1.0 (5% random choices); scenarios 2 and 3 are much harder (more states)."),
+          "below 1.0 (5% random choices); scenarios 2 and 3 are much harder (more states). "
+          "Thesis 4.6 calls IE the best scheme overall: compare the scenario 3 rows, where "
+          "each new full-scene state costs IE two tries of every solution."),
 )
 
 NAIVE_LEARNING = FigureSpec(
