@@ -113,17 +113,18 @@ def test_the_empty_place_shows_only_the_objects():
 
 
 def test_in_the_arena_the_robot_sees_floor_wall_and_the_door_opening():
-    layout_scene = Scene((), Pose2D(0.0, 0.0, 0.0))
-    with Simulator() as sim:
+    with Simulator(FAST) as sim:
         stand = sim.layout.stand_pose(Entrance.SOUTH)
-        sim.build(Scene(layout_scene.objects, stand))
+        sim.build(Scene((), stand))
         frame = sim.render()
-    # Floor at the bottom of the image, wall above it, the lintel over the middle.
-    assert (frame.labels[-1] >= 0).all() and np.isfinite(frame.depth[-1]).all()
-    wall_row = frame.depth[150]
-    assert np.nanmedian(wall_row[:100]) == pytest.approx(3.6, abs=0.3)
+        names = sim.body_names
+    seen = np.vectorize(lambda body: names.get(body, "nothing"))(frame.labels)
+    # Floor at the bottom of the image, the wall 3.6 m ahead above it, the door in between.
+    assert (seen[-1] == "floor").all() and np.isfinite(frame.depth[-1]).all()
+    assert (seen[150, :100] == "wall").all()
+    assert np.nanmedian(frame.depth[150, :100]) == pytest.approx(3.6, abs=0.3)
     # Through the door, the room's far wall is out of range: no depth in the middle.
-    assert np.isnan(frame.depth[200, 300:340]).all()
+    assert (seen[200, 300:340] == "wall").all() and np.isnan(frame.depth[200, 300:340]).all()
 
 
 def test_the_blocking_position_lies_nearby_in_the_middle_between_robot_and_entrance():

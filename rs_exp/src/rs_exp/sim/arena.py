@@ -20,20 +20,22 @@ INVISIBLE = (1.0, 1.0, 1.0, 0.0)
 """The renderer skips fully transparent visuals: the empty place's ground plane."""
 
 
-def build_world(client: int, mode: ArenaMode, layout: Layout) -> list[int]:
-    """Create the ground and, in the arena, the room; returns the body ids."""
+def build_world(client: int, mode: ArenaMode, layout: Layout) -> dict[int, str]:
+    """Create the ground and, in the arena, the room; returns what each body id is:
+    "floor", "wall" (with the lintels over the doors) or, in the empty place, "ground"."""
     arena = layout.arena
     if mode is ArenaMode.EMPTY:
-        return [_ground(client, arena, INVISIBLE)]
-    bodies = [_ground(client, arena, arena.floor_rgba)]
+        return {_ground(client, arena, INVISIBLE): "ground"}
+    bodies = {_ground(client, arena, arena.floor_rgba): "floor"}
     half = arena.room_size / 2.0
-    bodies.append(
-        _box(client, (half, half, 0.0005), (0.0, 0.0, 0.0005), arena.room_floor_rgba, collide=False)
+    room_floor = _box(
+        client, (half, half, 0.0005), (0.0, 0.0, 0.0005), arena.room_floor_rgba, collide=False
     )
-    for entrance in Entrance:
-        bodies += _wall(client, arena, layout.entrance_frame(entrance), door=True)
+    bodies[room_floor] = "floor"
     north = Pose2D(0.0, half + arena.wall_thickness, -math.pi / 2.0)  # framed like an entrance
-    bodies += _wall(client, arena, north, door=False)
+    walls = [(layout.entrance_frame(entrance), True) for entrance in Entrance] + [(north, False)]
+    for frame, door in walls:
+        bodies.update(dict.fromkeys(_wall(client, arena, frame, door), "wall"))
     return bodies
 
 

@@ -46,6 +46,9 @@ class Simulator:
         self.laser = LaserScanner(self.config.laser)
         self.scene: Scene | None = None
         self.obstacles: dict[str, Obstacle] = {}
+        self.body_names: dict[int, str] = {}
+        """What each pybullet body id (the labels of an `RgbdFrame`) is: an obstacle's name,
+        "rita", "floor", "wall" or, in the empty place, "ground"."""
         self.time = 0.0
 
     # -- lifetime -----------------------------------------------------------------------
@@ -77,12 +80,13 @@ class Simulator:
             fixedTimeStep=physics.timestep, numSolverIterations=physics.solver_iterations,
             deterministicOverlappingPairs=1, physicsClientId=self.client,
         )
-        build_world(self.client, scene.mode, self.layout)
-        self.robot.spawn(self.client, scene.robot)
+        self.body_names = build_world(self.client, scene.mode, self.layout)
+        self.body_names[self.robot.spawn(self.client, scene.robot)] = "rita"
         self.obstacles = {
             spec.name: spawn_obstacle(self.client, spec, self.config.objects, self.config.colours)
             for spec in scene.objects
         }
+        self.body_names.update({o.body: name for name, o in self.obstacles.items()})
         self.scene = scene
         self.time = 0.0
 

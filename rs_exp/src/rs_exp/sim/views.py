@@ -32,7 +32,7 @@ def top_view(client: int, robot: Pose2D, ahead: float, size=OVERVIEW_SIZE) -> np
 def side_view(client: int, robot: Pose2D, ahead: float, size=OVERVIEW_SIZE) -> np.ndarray:
     """Looking across the stretch from the robot's right, at about eye height."""
     centre = robot.compose(Pose2D(ahead / 2.0, 0.0))
-    distance = ahead + 3.0
+    distance = 3.0 * ahead  # far off, so that the perspective flattens out
     eye = robot.compose(Pose2D(ahead / 2.0, -distance))
     span = (ahead + 2.5) * size[1] / size[0]
     fov = math.degrees(2.0 * math.atan(span / 2.0 / distance))
