@@ -104,6 +104,7 @@ def test_the_parser_accepts_the_variants_the_grammar_allows():
     ("Here is a ball.", "here", "expected 'there'"),
     ("There is nothing and a ball.", "and", "after the end of the scene"),
     ("There is a ball and.", None, "expected 'a' or 'an', found the end"),
+    ("There is.", None, "ends where 'nothing' or 'a ...' should come"),
 ])
 def test_a_broken_sentence_raises_an_error_naming_the_word(sentence, word, message):
     with pytest.raises(SentenceError, match=message) as caught:

@@ -3,5 +3,32 @@
 Scenes are concepts (:mod:`.concepts`) read from observation strings, mappings or
 sentences (:mod:`.sentence`); representations (:mod:`.representations`) built from the
 ontology (:mod:`.ontology`) and formulas (:mod:`.formulas`) turn them into symbols; the
-Bayesian approach of equations 6.1-6.9 (:mod:`.bayes`) picks the solution.
+Bayesian approach of equations 6.1-6.8 (:mod:`.bayes`) scores the solutions and 6.9
+(:mod:`.learner`) picks one. :class:`SymbolicRecoverer` is the live robot's recoverer,
+:func:`run_batch` the experiments' fast path. docs/symbolic.md explains the choices.
 """
+
+from rs_behavior_recovery.symbolic.concepts import NOTHING, Concept, to_concepts
+from rs_behavior_recovery.symbolic.config import SymbolicConfig, load_symbolic_config
+from rs_behavior_recovery.symbolic.errors import (
+    FormulaError,
+    OntologyError,
+    RepresentationError,
+    SentenceError,
+    SymbolicError,
+)
+from rs_behavior_recovery.symbolic.experiments import SymbolicBatchLearner, run_batch
+from rs_behavior_recovery.symbolic.formulas import Formula, parse_formula
+from rs_behavior_recovery.symbolic.learner import SymbolicBatch
+from rs_behavior_recovery.symbolic.ontology import Facet, Ontology
+from rs_behavior_recovery.symbolic.recoverer import SymbolicRecoverer, create_symbolic
+from rs_behavior_recovery.symbolic.representations import RepresentationKind, load_representations
+from rs_behavior_recovery.symbolic.sentence import generate_sentence, parse_sentence
+
+__all__ = [
+    "NOTHING", "Concept", "Facet", "Formula", "FormulaError", "Ontology", "OntologyError",
+    "RepresentationError", "RepresentationKind", "SentenceError", "SymbolicBatch",
+    "SymbolicBatchLearner", "SymbolicConfig", "SymbolicError", "SymbolicRecoverer",
+    "create_symbolic", "generate_sentence", "load_representations", "load_symbolic_config",
+    "parse_formula", "parse_sentence", "run_batch", "to_concepts",
+]

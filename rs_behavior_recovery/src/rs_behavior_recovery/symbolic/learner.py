@@ -63,7 +63,7 @@ class SymbolicBatch:
         self.symbols_: list[tuple[int, str] | None] = [None]  # row -> (representation, symbol)
         self.rows_: dict[tuple[int, str], int] = {}
         self.scenes_: dict[tuple[str, ...], int] = {}
-        self.scene_rows_ = np.zeros((0, len(self.representations), 1), dtype=np.int64)
+        self._scene_rows = np.zeros((16, len(self.representations), 1), dtype=np.int64)
         shape = (n_runs, 16, n_actions)
         self.o_success_ = np.zeros(shape, dtype=np.int32)
         self.o_failure_ = np.zeros(shape, dtype=np.int32)
@@ -81,16 +81,24 @@ class SymbolicBatch:
             return self.scenes_[key]
         rows = [[self._row(i, symbol) for symbol in r.transform(concepts)]
                 for i, r in enumerate(self.representations)]
-        width = max(self.scene_rows_.shape[2], max(len(r) for r in rows))
-        if width > self.scene_rows_.shape[2]:
-            grow = ((0, 0), (0, 0), (0, width - self.scene_rows_.shape[2]))
-            self.scene_rows_ = np.pad(self.scene_rows_, grow, constant_values=PADDING)
-        padded = np.full((1, len(rows), width), PADDING, dtype=np.int64)
+        scene = len(self.scenes_)
+        width = max(len(r) for r in rows)
+        # Room for the new scene: capacity doubles, so registering is amortised O(1).
+        grow_scenes = self._scene_rows.shape[0] if scene == self._scene_rows.shape[0] else 0
+        grow_width = max(0, width - self._scene_rows.shape[2])
+        if grow_scenes or grow_width:
+            self._scene_rows = np.pad(self._scene_rows, ((0, grow_scenes), (0, 0),
+                                                         (0, grow_width)),
+                                      constant_values=PADDING)
         for i, r in enumerate(rows):
-            padded[0, i, :len(r)] = r
-        self.scene_rows_ = np.concatenate([self.scene_rows_, padded])
-        self.scenes_[key] = len(self.scenes_)
-        return self.scenes_[key]
+            self._scene_rows[scene, i, :len(r)] = r
+        self.scenes_[key] = scene
+        return scene
+
+    @property
+    def scene_rows_(self) -> np.ndarray:
+        """Symbol rows of every registered scene ``(n_scenes, n_rep, K)``, PADDING-filled."""
+        return self._scene_rows[:len(self.scenes_)]
 
     def symbols_of(self, scene: int, representation: int) -> list[str]:
         """The symbols ``r(O)`` of a registered scene."""

@@ -73,6 +73,8 @@ class _Parser:
     def parse(self) -> list[Concept]:
         self._expect("there")
         self._expect("is", "are")
+        if self._peek() is None:
+            self._fail(f"the sentence ends where '{NOTHING}' or 'a ...' should come", None)
         if self._peek() == NOTHING:
             self.i += 1
             self._expect_end()

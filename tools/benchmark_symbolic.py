@@ -1,0 +1,78 @@
+#!/usr/bin/python3
+"""Time one decision of the live symbolic recoverer (thesis chapter 6).
+
+Feeds the recoverer N stored experiences of random scenes of up to three concepts (the
+layout of thesis 3.6), then times ``choose`` on further random scenes given as concept
+mappings, the form the brain passes. Prints the median and the 95th percentile; the
+target is a median of at most 2 ms with the 8 default representations and 10,000
+experiences. Run from the workspace root, with the devel space sourced or
+``PYTHONPATH=rs_behavior_recovery/src:rs_util/src``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import sys
+import time
+
+import numpy as np
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+for package in ("rs_behavior_recovery", "rs_util"):
+    sys.path.insert(0, str(ROOT / package / "src"))
+
+from rs_behavior_recovery.recoverer import FailureContext  # noqa: E402
+from rs_behavior_recovery.solutions import SOLUTIONS  # noqa: E402
+from rs_behavior_recovery.symbolic.recoverer import SymbolicRecoverer  # noqa: E402
+
+OPTIONS = tuple(solution.value for solution in SOLUTIONS)
+TYPES = ("box", "ball", "person")
+COLOURS = ("red", "green", "blue", "yellow")
+POSITIONS = [(d, loc) for d in ("nearby", "distant") for loc in ("left", "middle", "right")]
+
+
+def random_scene(rng: np.random.Generator) -> list[dict]:
+    """Up to three concepts, one per type, at distinct positions."""
+    n = int(rng.integers(0, 4))
+    types = rng.choice(3, size=n, replace=False)
+    positions = rng.choice(len(POSITIONS), size=n, replace=False)
+    return [{"type": TYPES[t], "colour": COLOURS[rng.integers(4)],
+             "distance": POSITIONS[p][0], "location": POSITIONS[p][1]}
+            for t, p in zip(types, positions)]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--experiences", type=int, default=10_000)
+    parser.add_argument("--decisions", type=int, default=2_000)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args()
+
+    rng = np.random.default_rng(args.seed)
+    recoverer = SymbolicRecoverer(random_state=args.seed)
+    learn_times = []
+    for _ in range(args.experiences):
+        context = FailureContext("enter_room", OPTIONS, observation=random_scene(rng))
+        decision = recoverer.choose(context)
+        start = time.perf_counter()
+        recoverer.learn(context, decision, float(rng.random() < 0.5) / 10.0)
+        learn_times.append(time.perf_counter() - start)
+    contexts = [FailureContext("enter_room", OPTIONS, observation=random_scene(rng))
+                for _ in range(args.decisions)]
+    times = []
+    for context in contexts:
+        start = time.perf_counter()
+        recoverer.choose(context)
+        times.append(time.perf_counter() - start)
+    times_ms = np.array(times) * 1e3
+    print(f"representations: {len(recoverer.batch_.representations)}, stored experiences: "
+          f"{len(recoverer.experiences_)}, symbols: {len(recoverer.batch_.symbols_) - 1}, "
+          f"scenes: {len(recoverer.batch_.scenes_)}")
+    print(f"decision: median {np.median(times_ms):.3f} ms, 95th percentile "
+          f"{np.percentile(times_ms, 95):.3f} ms over {len(times)} decisions")
+    print(f"learning: median {np.median(learn_times) * 1e3:.3f} ms")
+
+
+if __name__ == "__main__":
+    main()
