@@ -4,6 +4,6 @@ exploration:
   scheme: egreedy      # naive | egreedy | ie; thesis 4.6 uses epsilon-greedy
   epsilon: 0.05        # egreedy: probability of a random choice
   n: 25                # naive: random training attempts per run
-  keep_learning: false # naive: learn after training too (default: exploit what training learned)
+  keep_learning: true # naive: update the means while exploiting (false: freeze after training)
   alpha: 0.05          # ie: upper bound of the 100(1 - alpha)% interval
   quantile: t          # ie: t (Student) or z (normal, 1.96)

@@ -72,7 +72,7 @@ def test_interval_estimation_uses_students_t_with_n_minus_one_degrees_of_freedom
 
 def test_naive_explores_exactly_n_attempts_then_stays_greedy():
     runs, n = 300, 25
-    chosen = play(Naive(n=n), runs=runs, attempts=120)
+    chosen = play(Naive(n=n, keep_learning=False), runs=runs, attempts=120)
     # During training every arm is drawn about equally often ...
     frequencies = np.bincount(chosen[:, :n].ravel(), minlength=4) / (runs * n)
     assert np.allclose(frequencies, 0.25, atol=0.02)
@@ -80,10 +80,20 @@ def test_naive_explores_exactly_n_attempts_then_stays_greedy():
     assert (chosen[:, n:] == chosen[:, [n]]).mean() > 0.99
 
 
-def test_naive_stops_learning_after_training_unless_told_to_keep_learning():
+def test_naive_never_explores_after_training_even_while_it_keeps_learning():
+    runs, n = 300, 25
+    chosen = play(Naive(n=n), runs=runs, attempts=120)
+    # A greedy arm only changes when its mean falls below another tried arm's: rare,
+    # and never towards an arm that was not tried in training.
+    changes = (np.diff(chosen[:, n:], axis=1) != 0).mean()
+    assert changes < 0.05
+
+
+def test_naive_keeps_learning_after_training_unless_told_to_freeze():
     attempts = np.array([0, 24, 25, 99])
-    assert Naive(n=25).learns(attempts).tolist() == [True, True, False, False]
-    assert Naive(n=25, keep_learning=True).learns(attempts).all()
+    assert Naive(n=25).learns(attempts).all()
+    assert Naive(n=25, keep_learning=False).learns(attempts).tolist() == [
+        True, True, False, False]
 
 
 def test_naive_scores_an_untried_arm_zero_when_exploiting():
@@ -152,7 +162,7 @@ def test_bad_hyperparameters_are_rejected():
 
 
 def test_naive_reasons_switch_from_random_to_greedy_exactly_at_attempt_n():
-    batch = GroundTruthBatch(Naive(n=7), n_runs=3, random_state=0)
+    batch = GroundTruthBatch(Naive(n=7, keep_learning=False), n_runs=3, random_state=0)
     states = np.zeros(3, dtype=int)
     reasons = []
     for _ in range(12):

@@ -13,7 +13,7 @@ RUNS = 400
 
 @pytest.fixture(scope="module")
 def final_means():
-    presets = ("naive25", "naive25,keep_learning=true", "naive100", "egreedy", "ie")
+    presets = ("naive25", "naive25,keep_learning=false", "naive100", "egreedy", "ie")
     specs = [CurveSpec("scenario1", Method("ground_truth", p), runs=RUNS, seed=11) for p in presets]
     specs += [CurveSpec("scenario3", Method("ground_truth", "egreedy"), runs=RUNS, seed=11)]
     curves = run_curves(specs, progress=False)
@@ -32,12 +32,15 @@ def test_epsilon_greedy_ends_above_09_but_below_one_in_scenario1(final_means):
     assert 0.9 <= final_means["scenario1", "egreedy"] <= 0.97
 
 
-def test_naive25_settles_on_what_25_random_attempts_taught_it(final_means):
-    # Exploiting 25 uniformly random attempts without learning further (SPEC 5) leaves
-    # the best solution untried in about one state in five: about 0.77, not the thesis's
-    # "> 0.8". Learning on while exploiting meets the thesis's claim.
-    assert 0.70 <= final_means["scenario1", "naive25"] <= 0.84
-    assert final_means["scenario1", "naive25,keep_learning=true"] >= 0.8
+def test_naive25_ends_above_08_but_below_naive100_in_scenario1(final_means):
+    assert 0.8 <= final_means["scenario1", "naive25"] < final_means["scenario1", "naive100"]
+
+
+def test_naive25_frozen_after_training_settles_on_what_25_random_attempts_taught_it(
+        final_means):
+    # Without learning after training, the best solution stays untried in about one
+    # state in five: about 0.77.
+    assert 0.70 <= final_means["scenario1", "naive25,keep_learning=false"] <= 0.84
 
 
 def test_epsilon_greedy_stays_low_in_scenario3_as_in_the_thesis(final_means):

@@ -68,14 +68,15 @@ FIG_4_1 = FigureSpec(
 
 NAIVE_LEARNING = FigureSpec(
     key="naive-learning",
-    title="Naive: exploiting training only vs. learning on while exploiting (scenario 1)",
+    title="Naive: learning on while exploiting vs. frozen after training (scenario 1)",
     scenarios=("scenario1",),
-    methods=_ground_truth("naive25", "naive25,keep_learning=true", "naive100",
-                          "naive100,keep_learning=true"),
+    methods=_ground_truth("naive25", "naive25,keep_learning=false", "naive100",
+                          "naive100,keep_learning=false"),
     reference="ground_truth/naive25",
-    note=("The default Naive scheme stops learning after its N random attempts (SPEC 5: "
-          "purely greedy on what training learned). `keep_learning=true` keeps updating the "
-          "means while exploiting (still without exploring)."),
+    note=("After its N random attempts the Naive scheme only exploits (SPEC 5); by default "
+          "it keeps updating the means of what it exploits. `keep_learning=false` freezes "
+          "them after training, the strictest reading of the thesis: with N = 25 that "
+          "leaves the best solution untried in about one state in five."),
 )
 
 FIGURES: tuple[FigureSpec, ...] = (FIG_4_1, NAIVE_LEARNING)

@@ -47,7 +47,7 @@ class ExplorationConfig:
     """epsilon-greedy: probability of a uniformly random choice."""
     n: int = 25
     """Naive: number of random training attempts per run (the thesis shows 25 and 100)."""
-    keep_learning: bool = False
+    keep_learning: bool = True
     """Naive: keep learning from rewards after training (default: exploit training only)."""
     alpha: float = 0.05
     """Interval Estimation: the bound of the 100(1 - alpha)% confidence interval."""

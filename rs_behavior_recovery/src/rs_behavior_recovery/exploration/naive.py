@@ -21,17 +21,19 @@ from rs_behavior_recovery.exploration.base import (
 class Naive(Exploration):
     """Uniformly random for the first ``n`` attempts of a run, then greedy.
 
-    Greedy scores an action by its mean reward, an action never tried scoring 0. The
-    thesis's exploitation phase is "after training" (4.2, 4.3.1), so by default the
-    rewards of attempts after the ``n`` training attempts are not learned from: the
-    robot exploits what training learned and can settle on a suboptimal solution, which
-    is the weakness the thesis finds (4.5). ``keep_learning=True`` keeps updating the
-    means while exploiting (still without exploring).
+    Greedy scores an action by its mean reward, an action never tried scoring 0. After
+    the ``n`` training attempts there is no exploration (SPEC 5), but by default the
+    means of the exploited actions keep being updated from their rewards, as every
+    learner here does ("all methods still use the original rewards for learning", 3.7):
+    a greedy choice that keeps failing loses its mean, which can let another one take
+    over, yet a run can still settle on a suboptimal solution (the weakness of 4.5).
+    ``keep_learning=False`` freezes the means after training, the strictest reading of
+    "exploit what training learned".
     """
 
     scheme = ExplorationScheme.NAIVE
 
-    def __init__(self, n: int = 25, keep_learning: bool = False) -> None:
+    def __init__(self, n: int = 25, keep_learning: bool = True) -> None:
         if n < 0:
             raise ValueError(f"n must be >= 0, got {n}")
         self.n = n
