@@ -11,12 +11,12 @@ physics:
 
 robot:
   urdf: rita.urdf             # relative to this folder
-  max_wheel_torque: 5.0       # N m per driven wheel: 125 N of drive, 2.6 m/s^2, no wheel slip
+  max_wheel_torque: 5.0       # N m per driven wheel: 125 N of drive, 3 m/s^2, no wheel slip
   lift_position: 0.0          # prismatic table-top joint, 0 = nominal height (0.75 m)
 
 camera:                       # the top RGBD camera, Kinect / Xtion-like
-  link: top_camera_link
-  frame_id: top_camera_rgb_optical_frame
+  link: top_camera_rgb_optical_frame   # the URDF link it renders from (an optical frame)
+  frame_id: top_camera_rgb_optical_frame  # the name in CameraInfo and the point cloud
   width: 640
   height: 480
   fx: 570.3                   # 58.6 deg horizontal, 45.6 deg vertical field of view
@@ -32,7 +32,7 @@ camera:                       # the top RGBD camera, Kinect / Xtion-like
   shadows: true
 
 lower_camera:
-  link: lower_camera_link
+  link: lower_camera_rgb_optical_frame
   frame_id: lower_camera_rgb_optical_frame
 
 laser:

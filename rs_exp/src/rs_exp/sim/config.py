@@ -38,7 +38,7 @@ class RobotConfig:
 
 @dataclass(frozen=True)
 class CameraConfig:
-    link: str = "top_camera_link"
+    link: str = "top_camera_rgb_optical_frame"
     frame_id: str = "top_camera_rgb_optical_frame"
     width: int = 640
     height: int = 480
@@ -118,7 +118,7 @@ class SimConfig:
     camera: CameraConfig = field(default_factory=CameraConfig)
     lower_camera: CameraConfig = field(
         default_factory=lambda: CameraConfig(
-            link="lower_camera_link", frame_id="lower_camera_rgb_optical_frame"
+            link="lower_camera_rgb_optical_frame", frame_id="lower_camera_rgb_optical_frame"
         )
     )
     laser: LaserConfig = field(default_factory=LaserConfig)

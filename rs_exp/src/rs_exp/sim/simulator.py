@@ -156,7 +156,7 @@ class Simulator:
         if camera not in self.cameras:
             raise KeyError(f"no camera {camera!r} (cameras: {', '.join(self.cameras)})")
         sensor = self.cameras[camera]
-        position, orientation = self.robot.link_pose(sensor.config.frame_id)
+        position, orientation = self.robot.link_pose(sensor.config.link)
         return sensor.render(self.client, position, orientation, self.time)
 
     def point_cloud(self, frame: RgbdFrame | None = None) -> PointCloud:
