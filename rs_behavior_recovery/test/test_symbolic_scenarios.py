@@ -9,7 +9,11 @@ import pytest
 
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_behavior_recovery.symbolic.concepts import Concept
-from rs_behavior_recovery.symbolic.config import SymbolicConfig, preset_config
+from rs_behavior_recovery.symbolic.config import (
+    SymbolicConfig,
+    load_symbolic_config,
+    preset_config,
+)
 from rs_behavior_recovery.symbolic.experiments import SymbolicBatchLearner, run_batch
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
 
@@ -56,8 +60,7 @@ def test_the_batch_learner_runs_in_the_experiment_runner(monkeypatch):
     methods = pytest.importorskip("rs_exp.methods")
 
     def make(method, n_runs, random_state, scenario_):
-        config = SymbolicConfig(**{k: tuple(v) if isinstance(v, list) else v
-                                   for k, v in preset_config(method.exploration).items()})
+        config = load_symbolic_config(preset_config(method.exploration))
         return SymbolicBatchLearner(SCENES, n_runs, config, random_state)
 
     monkeypatch.setattr(runner, "make_batch_learner", make)
