@@ -41,7 +41,8 @@ SIX = [(location, distance) for distance in Distance for location in Location]
 def jitter(rng, pose, yaw_noise=0.5):
     """The thesis's noise (3.8): +-0.25 m in x and y, +-0.5 rad in yaw."""
     return Pose2D(
-        pose.x + rng.uniform(-0.25, 0.25), pose.y + rng.uniform(-0.25, 0.25),
+        pose.x + rng.uniform(-0.25, 0.25),
+        pose.y + rng.uniform(-0.25, 0.25),
         pose.yaw + rng.uniform(-yaw_noise, yaw_noise),
     )
 
@@ -90,8 +91,11 @@ def test_every_object_of_a_full_scene_is_seen_where_its_pose_projects(entrance):
     with Simulator(FAST, seed=2) as sim:
         for _ in range(2):
             locations = [list(Location)[i] for i in rng.permutation(3)]
+            colours = [list(Colour)[i] for i in rng.permutation(4)[:3]]
             objects = []
-            for kind, location, colour in zip(("box", "ball", "person"), locations, Colour):
+            for kind, location, colour in zip(
+                ("box", "ball", "person"), locations, colours, strict=True
+            ):
                 distance = list(Distance)[rng.integers(2)]
                 pose = jitter(rng, LAYOUT.concept_position(location, distance, stand))
                 objects.append(SceneObject(kind, colour, pose.x, pose.y, pose.yaw))

@@ -28,9 +28,7 @@ def test_every_planned_situation_becomes_a_valid_scene():
     situations = build_situations()
     scenes = [scene_from_situation(s, LAYOUT, Entrance(s.index % 3)) for s in situations]
     assert len(scenes) == 2340
-    assert sum(len(scene.objects) for scene in scenes) == sum(
-        len(s.concepts) for s in situations
-    )
+    assert sum(len(scene.objects) for scene in scenes) == sum(len(s.concepts) for s in situations)
 
 
 @pytest.mark.parametrize("entrance", list(Entrance))

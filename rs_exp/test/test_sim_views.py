@@ -45,9 +45,10 @@ def test_in_the_colour_view_each_object_looks_nearest_to_its_own_of_the_four_col
     for colour, body in painted.items():
         seen = np.median(frame.rgb[frame.labels == body].astype(float) / 255.0, axis=0)
         # Compare chromaticity: shading scales the brightness, not the hue.
-        nearest = min(palette, key=lambda c: np.linalg.norm(
-            seen / seen.sum() - palette[c] / palette[c].sum()))
-        assert nearest == colour
+        gaps = {
+            c: np.linalg.norm(seen / seen.sum() - rgb / rgb.sum()) for c, rgb in palette.items()
+        }
+        assert min(gaps, key=gaps.get) == colour
 
 
 def test_a_concept_spec_with_an_unknown_name_is_rejected_naming_it():

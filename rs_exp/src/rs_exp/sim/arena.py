@@ -43,8 +43,11 @@ def _ground(client: int, arena: ArenaConfig, rgba: tuple[float, ...]) -> int:
     half = arena.floor_size / 2.0
     collision = pb.createCollisionShape(pb.GEOM_PLANE, physicsClientId=client)
     visual = pb.createVisualShape(
-        pb.GEOM_BOX, halfExtents=(half, half, 0.001), visualFramePosition=(0, 0, -0.001),
-        rgbaColor=rgba, physicsClientId=client,
+        pb.GEOM_BOX,
+        halfExtents=(half, half, 0.001),
+        visualFramePosition=(0, 0, -0.001),
+        rgbaColor=rgba,
+        physicsClientId=client,
     )
     body = pb.createMultiBody(0.0, collision, visual, physicsClientId=client)
     pb.changeDynamics(body, -1, lateralFriction=0.8, physicsClientId=client)
@@ -99,6 +102,10 @@ def _box(
         else -1
     )
     return pb.createMultiBody(
-        0.0, collision, visual, basePosition=position,
-        baseOrientation=pb.getQuaternionFromEuler((0.0, 0.0, yaw)), physicsClientId=client,
+        0.0,
+        collision,
+        visual,
+        basePosition=position,
+        baseOrientation=pb.getQuaternionFromEuler((0.0, 0.0, yaw)),
+        physicsClientId=client,
     )

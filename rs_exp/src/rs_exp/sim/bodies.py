@@ -78,6 +78,8 @@ def paint(client: int, body: int, rgb: tuple[float, float, float]) -> None:
     painted = set()
     for shape in pb.getVisualShapeData(body, physicsClientId=client):
         link, rgba = shape[1], shape[7]
-        if link not in painted and all(abs(c - w) < 1e-6 for c, w in zip(rgba, WHITE)):
+        if link not in painted and all(
+            abs(c - w) < 1e-6 for c, w in zip(rgba[:3], WHITE, strict=True)
+        ):
             pb.changeVisualShape(body, link, rgbaColor=(*rgb, 1.0), physicsClientId=client)
             painted.add(link)

@@ -100,9 +100,13 @@ class RgbdCamera:
         """Render from an optical frame at `position`, `orientation` (world)."""
         c = self.config
         _, _, rgba, buffer, labels = pb.getCameraImage(
-            c.width, c.height, viewMatrix=view_matrix(position, orientation),
-            projectionMatrix=self.projection, renderer=pb.ER_TINY_RENDERER,
-            lightDirection=c.light_direction, shadow=int(c.shadows),
+            c.width,
+            c.height,
+            viewMatrix=view_matrix(position, orientation),
+            projectionMatrix=self.projection,
+            renderer=pb.ER_TINY_RENDERER,
+            lightDirection=c.light_direction,
+            shadow=int(c.shadows),
             physicsClientId=client,
         )
         rgb = np.ascontiguousarray(np.reshape(rgba, (c.height, c.width, 4))[:, :, :3], np.uint8)

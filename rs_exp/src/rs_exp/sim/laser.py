@@ -46,6 +46,12 @@ class LaserScanner:
         ranges = c.range_min + fractions * (c.range_max - c.range_min)
         increment = (c.angle_max - c.angle_min) / max(c.beams - 1, 1)
         return LaserScan(
-            c.angle_min, c.angle_max, increment, c.range_min, c.range_max,
-            ranges.astype(np.float32), c.frame_id, stamp,
+            c.angle_min,
+            c.angle_max,
+            increment,
+            c.range_min,
+            c.range_max,
+            ranges.astype(np.float32),
+            c.frame_id,
+            stamp,
         )

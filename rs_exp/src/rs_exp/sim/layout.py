@@ -18,7 +18,7 @@ from .config import ArenaConfig, LayoutConfig
 from .types import Distance, Location, Pose2D
 
 
-class Entrance(int, enum.Enum):
+class Entrance(enum.IntEnum):
     """The three entrances, each in its own wall of the room (figure 3.3)."""
 
     WEST = 0

@@ -52,8 +52,15 @@ class Person(Obstacle):
         self._anchor = (spec.x, spec.y)
         self._goal = self._anchor
         self.constraint = pb.createConstraint(
-            body, -1, -1, -1, pb.JOINT_FIXED, (0, 0, 0), (0, 0, 0),
-            (spec.x, spec.y, self._height), childFrameOrientation=self._orientation,
+            body,
+            -1,
+            -1,
+            -1,
+            pb.JOINT_FIXED,
+            (0, 0, 0),
+            (0, 0, 0),
+            (spec.x, spec.y, self._height),
+            childFrameOrientation=self._orientation,
             physicsClientId=client,
         )
         pb.changeConstraint(
@@ -79,11 +86,15 @@ class Person(Obstacle):
             return
         gap = math.dist(self._anchor, self._goal)
         move = min(gap, self.config.step_aside_speed * dt) / gap
-        self._anchor = tuple(a + (g - a) * move for a, g in zip(self._anchor, self._goal))
+        self._anchor = tuple(
+            a + (g - a) * move for a, g in zip(self._anchor, self._goal, strict=True)
+        )
         pb.changeConstraint(
-            self.constraint, jointChildPivot=(*self._anchor, self._height),
+            self.constraint,
+            jointChildPivot=(*self._anchor, self._height),
             jointChildFrameOrientation=self._orientation,
-            maxForce=self.config.person_max_force, physicsClientId=self.client,
+            maxForce=self.config.person_max_force,
+            physicsClientId=self.client,
         )
 
 
@@ -95,14 +106,22 @@ def spawn_obstacle(
     paint(client, body, getattr(colours, spec.colour.value))
     if spec.type is ObjectType.BOX:
         pb.changeDynamics(
-            body, -1, mass=objects.box_mass, lateralFriction=objects.box_friction,
+            body,
+            -1,
+            mass=objects.box_mass,
+            lateralFriction=objects.box_friction,
             physicsClientId=client,
         )
     elif spec.type is ObjectType.BALL:
         pb.changeDynamics(
-            body, -1, mass=objects.ball_mass, lateralFriction=objects.ball_friction,
-            rollingFriction=objects.ball_rolling_friction, spinningFriction=0.001,
-            restitution=objects.ball_restitution, physicsClientId=client,
+            body,
+            -1,
+            mass=objects.ball_mass,
+            lateralFriction=objects.ball_friction,
+            rollingFriction=objects.ball_rolling_friction,
+            spinningFriction=0.001,
+            restitution=objects.ball_restitution,
+            physicsClientId=client,
         )
     else:
         pb.changeDynamics(body, -1, mass=objects.person_mass, physicsClientId=client)

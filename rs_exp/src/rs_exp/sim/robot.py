@@ -84,8 +84,12 @@ class Rita:
         }
         for name, velocity in targets.items():
             pb.setJointMotorControl2(
-                self.body, self._joints[name], pb.VELOCITY_CONTROL, targetVelocity=velocity,
-                force=self.config.max_wheel_torque, physicsClientId=self.client,
+                self.body,
+                self._joints[name],
+                pb.VELOCITY_CONTROL,
+                targetVelocity=velocity,
+                force=self.config.max_wheel_torque,
+                physicsClientId=self.client,
             )
 
     def set_lift(self, position: float, instantly: bool = False) -> None:
@@ -98,8 +102,13 @@ class Rita:
         if instantly:
             pb.resetJointState(self.body, joint, position, physicsClientId=self.client)
         pb.setJointMotorControl2(
-            self.body, joint, pb.POSITION_CONTROL, targetPosition=position, force=info[10],
-            maxVelocity=info[11], physicsClientId=self.client,
+            self.body,
+            joint,
+            pb.POSITION_CONTROL,
+            targetPosition=position,
+            force=info[10],
+            maxVelocity=info[11],
+            physicsClientId=self.client,
         )
 
     def lift_position(self) -> float:

@@ -77,8 +77,10 @@ class Simulator:
         pb.resetSimulation(physicsClientId=self.client)
         pb.setGravity(0.0, 0.0, -physics.gravity, physicsClientId=self.client)
         pb.setPhysicsEngineParameter(
-            fixedTimeStep=physics.timestep, numSolverIterations=physics.solver_iterations,
-            deterministicOverlappingPairs=1, physicsClientId=self.client,
+            fixedTimeStep=physics.timestep,
+            numSolverIterations=physics.solver_iterations,
+            deterministicOverlappingPairs=1,
+            physicsClientId=self.client,
         )
         self.body_names = build_world(self.client, scene.mode, self.layout)
         self.body_names[self.robot.spawn(self.client, scene.robot)] = "rita"

@@ -17,7 +17,7 @@ class UnknownNameError(ValueError):
     """A scene names an object type, colour or other enum value the simulator lacks."""
 
 
-class ObjectType(str, enum.Enum):
+class ObjectType(enum.StrEnum):
     """The three concepts that may block an entrance (thesis 3.6)."""
 
     BOX = "box"
@@ -28,7 +28,7 @@ class ObjectType(str, enum.Enum):
     """A person: steps aside when asked."""
 
 
-class Colour(str, enum.Enum):
+class Colour(enum.StrEnum):
     """The four colours of a concept (thesis 3.6.3)."""
 
     RED = "red"
@@ -41,7 +41,7 @@ class Colour(str, enum.Enum):
     """Red plus green."""
 
 
-class Location(str, enum.Enum):
+class Location(enum.StrEnum):
     """Lateral position of a concept as the robot looks at the entrance (figure 3.5)."""
 
     LEFT = "left"
@@ -52,7 +52,7 @@ class Location(str, enum.Enum):
     """To the robot's right (-y of its frame)."""
 
 
-class Distance(str, enum.Enum):
+class Distance(enum.StrEnum):
     """Distance of a concept from the robot (figure 3.5)."""
 
     NEARBY = "nearby"
@@ -61,7 +61,7 @@ class Distance(str, enum.Enum):
     """The row close to the entrance."""
 
 
-class ArenaMode(str, enum.Enum):
+class ArenaMode(enum.StrEnum):
     """Which world the simulator builds."""
 
     ARENA = "arena"
@@ -76,12 +76,10 @@ def parse_enum(kind: type[enum.Enum], value: object) -> enum.Enum:
     if isinstance(value, kind):
         return value
     try:
-        return kind(str(value).lower())
+        return kind(str(getattr(value, "value", value)).lower())
     except ValueError:
         known = ", ".join(member.value for member in kind)
-        raise UnknownNameError(
-            f"unknown {_kind_name(kind)} {value!r} (known: {known})"
-        ) from None
+        raise UnknownNameError(f"unknown {_kind_name(kind)} {value!r} (known: {known})") from None
 
 
 def _kind_name(kind: type[enum.Enum]) -> str:

@@ -56,7 +56,13 @@ def _render(client, eye, target, up, fov, size) -> np.ndarray:
         fov, width / height, 0.5, 60.0, physicsClientId=client
     )
     _, _, rgba, _, _ = pb.getCameraImage(
-        width, height, view, projection, renderer=pb.ER_TINY_RENDERER,
-        lightDirection=(0.4, -0.3, 1.0), shadow=0, physicsClientId=client,
+        width,
+        height,
+        view,
+        projection,
+        renderer=pb.ER_TINY_RENDERER,
+        lightDirection=(0.4, -0.3, 1.0),
+        shadow=0,
+        physicsClientId=client,
     )
     return np.reshape(rgba, (height, width, 4))[:, :, :3].astype(np.uint8)
