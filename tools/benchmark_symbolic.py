@@ -39,7 +39,7 @@ def random_scene(rng: np.random.Generator) -> list[dict]:
     positions = rng.choice(len(POSITIONS), size=n, replace=False)
     return [{"type": TYPES[t], "colour": COLOURS[rng.integers(4)],
              "distance": POSITIONS[p][0], "location": POSITIONS[p][1]}
-            for t, p in zip(types, positions)]
+            for t, p in zip(types, positions, strict=True)]
 
 
 def main() -> None:

@@ -2,7 +2,6 @@
 
 import pytest
 import yaml
-
 from rs_behavior_recovery.recoverer import FailureContext
 from rs_behavior_recovery.symbolic.config import SymbolicConfig, load_symbolic_config
 from rs_behavior_recovery.symbolic.errors import RepresentationError, SentenceError

@@ -6,7 +6,6 @@ custom 0.985 and scenario 3 0.54 for dynamic representations (final means).
 
 import numpy as np
 import pytest
-
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_behavior_recovery.symbolic.concepts import Concept
 from rs_behavior_recovery.symbolic.config import (
@@ -117,7 +116,7 @@ def test_a_formula_added_in_the_data_files_is_learned_and_decides(tmp_path):
     options = [s.value for s in SOLUTIONS]
     recoverer = SymbolicRecoverer(SymbolicConfig(**files, use=("original", "ball_left")),
                                   random_state=0)
-    for scene, solution in zip(observations[0], best[0]):
+    for scene, solution in zip(observations[0], best[0], strict=True):
         context = FailureContext("enter_room", options, observation=scene)
         decision = recoverer.choose(context)
         recoverer.learn(context, decision,

@@ -3,7 +3,6 @@
 import itertools
 
 import pytest
-
 from rs_behavior_recovery.symbolic.concepts import (
     NOTHING,
     Concept,
@@ -30,7 +29,7 @@ def all_scenes_of_up_to_three_concepts():
     for n in range(len(types) + 1):
         for chosen in itertools.combinations(types, n):
             for properties in itertools.product(configurations, repeat=n):
-                yield [Concept(t, **p) for t, p in zip(chosen, properties)]
+                yield [Concept(t, **p) for t, p in zip(chosen, properties, strict=True)]
 
 
 def test_the_vocabulary_comes_from_the_ontology_file():
@@ -79,7 +78,8 @@ def test_every_subset_of_properties_survives_the_round_trip():
     full = Concept("person", "green", "right", "distant")
     for mask in itertools.product([False, True], repeat=3):
         words = {f: (w if keep else None) for f, w, keep in
-                 zip(("colour", "location", "distance"), ("green", "right", "distant"), mask)}
+                 zip(("colour", "location", "distance"), ("green", "right", "distant"), mask,
+                     strict=True)}
         concept = full.replace(**words)
         assert parse_sentence(generate_sentence([concept], ONTOLOGY), ONTOLOGY) == [concept]
 

@@ -92,6 +92,6 @@ def score(o_success: np.ndarray, o_failure: np.ndarray, n_success: np.ndarray,
     totals ``(..., 1, A)`` (or broadcastable), ``present`` ``(..., K, 1)``; result ``(..., A)``.
     """
     p_so = symbol_posterior(o_success, o_failure, n_success, n_failure)
-    p_O = combine(p_so, present, axis=-2)
+    p_given_obs = combine(p_so, present, axis=-2)
     tried = np.squeeze(np.asarray(n_success + n_failure) > 0, axis=-2)
-    return np.where(tried, p_O, NEUTRAL)
+    return np.where(tried, p_given_obs, NEUTRAL)

@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import dataclasses
 import enum
-from typing import Any, Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
+from typing import Any
 
 from rs_behavior_recovery.symbolic.errors import OntologyError
 from rs_behavior_recovery.symbolic.ontology import Facet, Ontology

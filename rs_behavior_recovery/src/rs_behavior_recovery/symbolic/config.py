@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import dataclasses
 import os
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Mapping
 
 from rs_behavior_recovery.symbolic.errors import RepresentationError
 from rs_behavior_recovery.symbolic.formulas import load_formulas

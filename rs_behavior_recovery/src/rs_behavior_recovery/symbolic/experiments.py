@@ -8,7 +8,8 @@ behind the array interface of the experiment runner (``choose(states, situations
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 

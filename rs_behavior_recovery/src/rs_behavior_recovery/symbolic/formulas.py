@@ -20,8 +20,8 @@ from __future__ import annotations
 import dataclasses
 import os
 import re
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Mapping, Sequence
 
 import yaml
 
@@ -218,7 +218,7 @@ class _Parser:
             return Exists(variable, body) if token == "∃" else ForAll(variable, body)
         if token == "(":
             node = self._disjunction()
-            self._expect(")", "to close the '(' at position %d" % position)
+            self._expect(")", f"to close the '(' at position {position}")
             return node
         if not token[0].isalpha() or token in _KEYWORDS.values():
             raise FormulaError(f"expected a predicate, '(', '¬' or a quantifier, found "

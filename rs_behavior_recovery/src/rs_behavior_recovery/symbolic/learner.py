@@ -11,7 +11,8 @@ of the count arrays. The experiments run ``R = 1000``; the live robot is ``R = 1
 from __future__ import annotations
 
 import dataclasses
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import numpy as np
 
@@ -119,9 +120,9 @@ class SymbolicBatch:
         # 6.3-6.8 per symbol, then 6.2 over the symbols of each representation.
         p_so = bayes.symbol_posterior(self.o_success_[runs, rows], self.o_failure_[runs, rows],
                                       n_success, n_failure)
-        p_O = bayes.combine(p_so, (rows != PADDING)[..., None], axis=-2)
+        p_given_obs = bayes.combine(p_so, (rows != PADDING)[..., None], axis=-2)
         tried = (self.n_success_ + self.n_failure_ > 0)[:, None, :]
-        return np.where(tried, p_O, bayes.NEUTRAL), p_so, rows
+        return np.where(tried, p_given_obs, bayes.NEUTRAL), p_so, rows
 
     def choose(self, scenes: np.ndarray, available: np.ndarray | None = None) -> SymbolicChoice:
         """Equation 6.9: the solution of highest ``p(s|r(O))`` over all representations."""

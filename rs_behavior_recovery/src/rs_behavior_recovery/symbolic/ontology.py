@@ -12,8 +12,9 @@ import dataclasses
 import enum
 import os
 import re
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any
 
 import yaml
 

@@ -12,8 +12,9 @@ from __future__ import annotations
 import abc
 import enum
 import os
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import yaml
 

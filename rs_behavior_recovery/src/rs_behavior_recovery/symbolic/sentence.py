@@ -18,7 +18,7 @@ its preferred position: distance, colour before the noun, then distance, locatio
 
 from __future__ import annotations
 
-from typing import Sequence
+from collections.abc import Sequence
 
 from rs_behavior_recovery.symbolic.concepts import NOTHING, Concept
 from rs_behavior_recovery.symbolic.errors import SentenceError
