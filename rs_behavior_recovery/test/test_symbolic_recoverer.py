@@ -3,7 +3,11 @@
 import pytest
 import yaml
 from rs_behavior_recovery.recoverer import FailureContext
-from rs_behavior_recovery.symbolic.config import SymbolicConfig, load_symbolic_config
+from rs_behavior_recovery.symbolic.config import (
+    SymbolicConfig,
+    load_symbolic_config,
+    preset_config,
+)
 from rs_behavior_recovery.symbolic.errors import RepresentationError, SentenceError
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
 from rs_behavior_recovery.symbolic.recoverer import SymbolicRecoverer, create_symbolic
@@ -81,3 +85,16 @@ def test_the_config_file_holds_the_defaults_of_the_schema():
 def test_an_unknown_representation_name_is_refused():
     with pytest.raises(RepresentationError, match="unknown representations"):
         create_symbolic({"use": ["original", "colour_only"]})
+
+
+def test_an_exploration_step_says_so():
+    recoverer = SymbolicRecoverer(SymbolicConfig(epsilon=1.0), random_state=0)
+    assert recoverer.choose(context(PERSON)).explanation.endswith("to explore: a random choice.")
+
+
+def test_the_experiment_presets_name_plain_and_dynamic_settings():
+    assert preset_config("bayes") == {"use": ["original"]}
+    assert preset_config("dynamic, epsilon=0.05") == {"epsilon": 0.05}
+    assert load_symbolic_config(preset_config("bayes")).use == ("original",)
+    with pytest.raises(ValueError, match="unknown symbolic preset 'greedy'"):
+        preset_config("greedy")

@@ -12,7 +12,8 @@ from rs_behavior_recovery.symbolic.concepts import (
     to_concepts,
 )
 from rs_behavior_recovery.symbolic.errors import OntologyError, SentenceError
-from rs_behavior_recovery.symbolic.ontology import Facet, Ontology
+from rs_behavior_recovery.symbolic.formulas import parse_formula
+from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Facet, Ontology
 from rs_behavior_recovery.symbolic.sentence import generate_sentence, parse_sentence
 
 ONTOLOGY = Ontology.from_file()
@@ -117,3 +118,14 @@ def test_an_unknown_word_in_an_observation_string_is_named():
         concept_from_symbol("nearby-purple-left-ball", ONTOLOGY)
     with pytest.raises(OntologyError, match="'red' is a colour, not a location"):
         concept_from_mapping({"type": "ball", "location": "red"}, ONTOLOGY)
+
+
+def test_a_word_added_to_the_ontology_file_is_understood_without_code_changes(tmp_path):
+    text = (CONFIG_DIR / "ontology.yaml").read_text().replace("      Yellow:\n",
+                                                             "      Yellow:\n      Purple:\n")
+    path = tmp_path / "ontology.yaml"
+    path.write_text(text)
+    ontology = Ontology.from_file(path)
+    scene = parse_sentence("There is a purple ball nearby on the left.", ontology)
+    assert scene == [Concept("ball", "purple", "left", "nearby")]
+    assert parse_formula("exists x Purple(x)", ontology).holds(scene)
