@@ -125,12 +125,13 @@ class SymbolicBatch:
         return np.where(tried, p_given_obs, bayes.NEUTRAL), p_so, rows
 
     def choose(self, scenes: np.ndarray, available: np.ndarray | None = None) -> SymbolicChoice:
-        """Equation 6.9: the solution of highest ``p(s|r(O))`` over all representations."""
+        """Equations 6.1 and 6.9: the solution of highest ``p(s|r(O))`` over all representations."""
         scores, p_so, rows = self.scores(scenes)
         if available is None:
             available = np.ones((self.n_runs, self.n_actions), dtype=bool)
         available = np.broadcast_to(available, (self.n_runs, self.n_actions))
-        best = scores.max(axis=1)  # (R, A): the best representation for each solution
+        # 6.9: for each solution its best representation; 6.1 then picks the solution.
+        best = scores.max(axis=1)  # (R, A)
         action = greedy(best, available, self.rng_)
         explored = np.zeros(self.n_runs, dtype=bool)
         if self.epsilon > 0.0:
