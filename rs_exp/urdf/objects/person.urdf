@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
 <!-- A standing person, 1.74 m tall, facing +x: legs, feet, torso, arms, neck and head made of
-     primitives. Origin on the floor between the feet. Links whose visuals are white (the
+     primitives (the head and hands from sphere.obj, smoother than the renderer's spheres).
+     Origin on the floor between the feet. Links whose visuals are white (the
      clothes) take the concept's colour; skin and shoes keep theirs. -->
 <robot name="person">
   <material name="paint"><color rgba="1 1 1 1"/></material>
@@ -63,12 +64,12 @@
     </inertial>
     <visual>
       <origin xyz="0 0.29 0.78"/>
-      <geometry><sphere radius="0.05"/></geometry>
+      <geometry><mesh filename="sphere.obj" scale="0.05 0.05 0.05"/></geometry>
       <material name="skin"/>
     </visual>
     <visual>
       <origin xyz="0 -0.29 0.78"/>
-      <geometry><sphere radius="0.05"/></geometry>
+      <geometry><mesh filename="sphere.obj" scale="0.05 0.05 0.05"/></geometry>
       <material name="skin"/>
     </visual>
     <visual>
@@ -78,7 +79,7 @@
     </visual>
     <visual>
       <origin xyz="0 0 1.63"/>
-      <geometry><sphere radius="0.11"/></geometry>
+      <geometry><mesh filename="sphere.obj" scale="0.11 0.11 0.11"/></geometry>
       <material name="skin"/>
     </visual>
   </link>
