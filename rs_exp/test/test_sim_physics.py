@@ -99,3 +99,16 @@ def test_the_laser_sees_a_box_straight_ahead_at_its_distance():
     ahead = scan.ranges[len(scan.ranges) // 2]
     assert ahead == pytest.approx(2.0 - 0.24, abs=0.01)  # box face minus the laser's offset
     assert len(scan.ranges) == 683 and math.isinf(scan.ranges[0])
+
+
+def test_joint_states_report_the_wheels_turning_and_the_lift_position():
+    with Simulator() as sim:
+        sim.build(Scene(mode="empty"))
+        sim.drive(0.4, 0.0, duration=1.0)
+        states = sim.joint_states()
+        camera, _ = sim.link_pose("top_camera_rgb_optical_frame")
+    assert set(states) == {"left_wheel_joint", "right_wheel_joint", "lift_joint"}
+    wheel_turn = 0.4 * 1.0 / 0.08  # rad: distance over the wheel radius
+    assert states["left_wheel_joint"][0] == pytest.approx(wheel_turn, rel=0.1)
+    assert states["lift_joint"][0] == pytest.approx(0.0, abs=1e-3)
+    assert camera[2] == pytest.approx(1.19, abs=0.01)

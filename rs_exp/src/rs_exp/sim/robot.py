@@ -130,6 +130,16 @@ class Rita:
             Pose2D(distance * math.cos(turn / 2.0), distance * math.sin(turn / 2.0), turn)
         )
 
+    def joint_states(self) -> dict[str, tuple[float, float]]:
+        """Position and velocity of each moving joint (wheels and lift), by name."""
+        moving = (self.LEFT_WHEEL, self.RIGHT_WHEEL, self.LIFT)
+        return {
+            name: tuple(
+                pb.getJointState(self.body, self._joints[name], physicsClientId=self.client)[:2]
+            )
+            for name in moving
+        }
+
     def odometry(self) -> Pose2D:
         """The pose dead-reckoned from the wheels, starting at the last `reset` pose."""
         return self._odometry

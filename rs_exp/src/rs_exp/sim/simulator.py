@@ -134,6 +134,16 @@ class Simulator:
         self._require_scene()
         return self.robot.odometry()
 
+    def joint_states(self) -> dict[str, tuple[float, float]]:
+        """(position, velocity) of the wheel and lift joints, for sensor_msgs/JointState."""
+        self._require_scene()
+        return self.robot.joint_states()
+
+    def link_pose(self, link: str) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        """World position and quaternion (x, y, z, w) of one of RITA's URDF links."""
+        self._require_scene()
+        return self.robot.link_pose(link)
+
     # -- obstacles ----------------------------------------------------------------------
     def object_poses(self) -> dict[str, Pose2D]:
         """Ground truth pose of every obstacle, by name."""
