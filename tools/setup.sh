@@ -19,6 +19,7 @@ DEBIAN_PACKAGES=(
   libpcl-dev pybind11-dev libgtest-dev
   python3-venv python3-pip python3-numpy python3-scipy python3-sklearn python3-matplotlib
   python3-tqdm python3-yaml python3-pytest
+  python3-sqlalchemy python3-alembic python3-psycopg2 postgresql
 )
 
 log() { printf '[setup] %s\n' "$*"; }

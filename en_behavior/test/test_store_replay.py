@@ -1,0 +1,134 @@
+"""Restart without forgetting: a restarted learner replays the store and chooses as before.
+
+A brain learns for a while with a durable store, stops (a restart, a crash), and a new
+brain replays the store into a fresh learner and goes on. With randomness drawn from
+(seed, attempt) the restarted learner makes exactly the choices an uninterrupted one
+makes. The ground-truth recoverer at least gets back its learned table.
+"""
+
+import numpy as np
+import pytest
+from en_behavior.experience import Experience, InMemoryExperienceStore
+from en_behavior.storage import SqlExperienceStore, context_from_experience, replay
+from rs_behavior_recovery.ground_truth_recoverer import GroundTruthRecoverer
+from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
+
+SOLUTIONS = ("continue", "push", "ask", "alternative_route")
+STATES = {"none": "continue", "ball": "push", "box": "alternative_route", "person": "ask"}
+ATTEMPTS = 200
+
+
+class SeededBandit(Recoverer):
+    """epsilon-greedy per state; every random draw comes from (seed, attempt)."""
+
+    def __init__(self, epsilon=0.1, random_state=0):
+        self.epsilon = epsilon
+        self.random_state = random_state
+        self.count_: dict[tuple[str, str], int] = {}
+        self.total_: dict[tuple[str, str], float] = {}
+        self.attempts_ = 0
+
+    def choose(self, context):
+        rng = np.random.default_rng([self.random_state, self.attempts_])
+        options = list(context.options)
+        if rng.random() < self.epsilon:
+            return Decision(options[int(rng.integers(len(options)))], state=context.label)
+        means = [self.total_.get((context.label, o), 0.0) / self.count_.get((context.label, o), 1)
+                 for o in options]
+        untried = [o for o in options if (context.label, o) not in self.count_]
+        pool = untried or [o for o, m in zip(options, means, strict=True) if m == max(means)]
+        return Decision(pool[int(rng.integers(len(pool)))], state=context.label)
+
+    def learn(self, context, decision, reward):
+        key = (context.label, decision.solution)
+        self.count_[key] = self.count_.get(key, 0) + 1
+        self.total_[key] = self.total_.get(key, 0.0) + reward
+        self.attempts_ += 1
+
+
+def world(attempt, solution=None, seed=5):
+    """The failure state of ``attempt`` and the reward of ``solution`` in it (SPEC 2)."""
+    rng = np.random.default_rng([seed, attempt])
+    state = list(STATES)[int(rng.integers(len(STATES)))]
+    if solution is None:
+        return state
+    p = 0.9 if solution == STATES[state] else 0.5 if solution == "alternative_route" else 0.0
+    return state, (1.0 / (10.0 + rng.uniform(-2.5, 2.5)) if rng.random() < p else 0.0)
+
+
+def live(learner, store, attempts):
+    """The brain's loop: choose, act, learn, remember; returns the choices."""
+    choices = []
+    for attempt in attempts:
+        context = FailureContext(behaviour="enter_room", options=SOLUTIONS,
+                                 label=world(attempt), stamp=float(attempt))
+        decision = learner.choose(context)
+        _, reward = world(attempt, decision.solution)
+        learner.learn(context, decision, reward)
+        store.add(Experience(attempt=attempt, behaviour="enter_room", parameters={},
+                             observation="", state=context.label, solution=decision.solution,
+                             technique="continue", success=reward > 0, duration=10.0, d_o=10.0,
+                             d_a=0.0, reward=reward, stamp=float(attempt)))
+        choices.append(decision.solution)
+    return choices
+
+
+def restarted(make_learner, path, stop):
+    """Learn attempts 1..stop, restart from the store, learn stop+1..ATTEMPTS."""
+    with SqlExperienceStore(path, robot="amigo") as store:
+        before = live(make_learner(), store, range(1, stop + 1))
+    with SqlExperienceStore(path, robot="amigo") as store:  # a new brain process
+        learner = make_learner()
+        assert replay(store, learner) == stop
+        after = live(learner, store, range(stop + 1, ATTEMPTS + 1))
+        return before + after, learner, store.experiences()
+
+
+@pytest.mark.parametrize("stop", [1, 57, 150, 199])
+def test_a_restarted_learner_makes_exactly_the_choices_of_an_uninterrupted_one(tmp_path, stop):
+    uninterrupted = InMemoryExperienceStore()
+    expected = live(SeededBandit(random_state=3), uninterrupted, range(1, ATTEMPTS + 1))
+    choices, _, remembered = restarted(lambda: SeededBandit(random_state=3),
+                                       tmp_path / "experience.db", stop)
+    assert choices == expected
+    assert remembered == uninterrupted.experiences()
+    assert sum(c == STATES[world(n)] for n, c in enumerate(expected, 1)) > ATTEMPTS * 0.6
+
+
+def test_replay_gives_the_ground_truth_recoverer_back_its_learned_table(tmp_path):
+    uninterrupted = GroundTruthRecoverer(random_state=3)
+    store = InMemoryExperienceStore()
+    live(uninterrupted, store, range(1, 121))
+    with SqlExperienceStore(tmp_path / "experience.db") as durable:
+        for experience in store:
+            durable.add(experience)
+    with SqlExperienceStore(tmp_path / "experience.db") as reopened:
+        fresh = GroundTruthRecoverer(random_state=3)
+        replay(reopened, fresh)
+    assert sorted(fresh.statistics()) == sorted(uninterrupted.statistics())
+    assert fresh.batch_.attempts_.tolist() == uninterrupted.batch_.attempts_.tolist()
+
+
+def test_the_default_context_gives_back_label_observation_and_parameters():
+    experience = Experience(attempt=1, behaviour="enter_room", parameters={"entrance": 2},
+                            observation="nearby-red-middle-ball distant-blue-left-box",
+                            state="ball", solution="push", technique="halt_and_resume",
+                            success=True, duration=9.0, d_o=9.0, d_a=0.0, reward=1 / 9,
+                            stamp=4.0)
+    context = context_from_experience(experience)
+    assert (context.behaviour, context.label, context.stamp) == ("enter_room", "ball", 4.0)
+    assert context.observation == ("nearby-red-middle-ball", "distant-blue-left-box")
+    assert context.parameters == {"entrance": 2}
+    nothing = context_from_experience(Experience(**{**experience.__dict__,
+                                                    "observation": "nothing"}))
+    assert nothing.observation == ()
+
+
+def test_replay_of_one_behaviour_skips_the_others():
+    learner = SeededBandit()
+    experiences = [Experience(attempt=n, behaviour=b, parameters={}, observation="", state="s",
+                              solution="push", technique="continue", success=True,
+                              duration=1.0, d_o=1.0, d_a=0.0, reward=1.0, stamp=0.0)
+                   for n, b in enumerate(["enter_room", "grasp", "enter_room"], 1)]
+    assert replay(experiences, learner, behaviour="enter_room") == 2
+    assert learner.count_ == {("s", "push"): 2}
