@@ -105,3 +105,15 @@ def test_rendering_is_deterministic_for_a_seed():
     assert np.array_equal(frames[0].depth, same.depth, equal_nan=True)
     assert np.array_equal(frames[0].rgb, other.rgb)  # colour has no noise
     assert not np.array_equal(frames[0].depth, other.depth, equal_nan=True)
+
+
+def test_a_scene_built_with_a_seed_renders_the_same_whatever_came_before():
+    with Simulator(seed=1) as fresh:
+        fresh.build(box_ahead(2.0), seed=42)
+        first = fresh.render()
+    with Simulator(seed=2) as used:
+        used.build(box_ahead(3.0))
+        used.render()
+        used.build(box_ahead(2.0), seed=42)
+        again = used.render()
+    assert np.array_equal(first.depth, again.depth, equal_nan=True)

@@ -94,6 +94,10 @@ class RgbdCamera:
         self.projection = opengl_projection(config)
         self._rng = np.random.default_rng(seed)
 
+    def reseed(self, seed: int) -> None:
+        """Restart the depth noise from `seed`."""
+        self._rng = np.random.default_rng(seed)
+
     def render(
         self, client: int, position: Vec3, orientation: Quat, stamp: float = 0.0
     ) -> RgbdFrame:

@@ -70,9 +70,17 @@ class Simulator:
         self.close()
 
     # -- world --------------------------------------------------------------------------
-    def build(self, scene: Scene) -> None:
-        """Replace the world with `scene`: ground (and room), RITA and the obstacles."""
+    def build(self, scene: Scene, seed: int | None = None) -> None:
+        """Replace the world with `scene`: ground (and room), RITA and the obstacles.
+
+        With `seed`, the sensors' noise restarts from it, so that a scene's frames do not
+        depend on what was rendered before (one seed per dataset situation, for instance);
+        without, the noise streams of the simulator's own seed continue.
+        """
         self._require_connection()
+        if seed is not None:
+            for offset, camera in enumerate(self.cameras.values()):
+                camera.reseed(seed + offset)
         physics = self.config.physics
         pb.resetSimulation(physicsClientId=self.client)
         pb.setGravity(0.0, 0.0, -physics.gravity, physicsClientId=self.client)
