@@ -117,3 +117,16 @@ def test_a_scene_built_with_a_seed_renders_the_same_whatever_came_before():
         used.build(box_ahead(2.0), seed=42)
         again = used.render()
     assert np.array_equal(first.depth, again.depth, equal_nan=True)
+
+
+def test_moving_the_principal_point_shifts_the_image_by_as_many_pixels():
+    centroids = []
+    for cx, cy in [(319.5, 239.5), (289.5, 259.5)]:
+        config = load_config(overrides={"camera.cx": cx, "camera.cy": cy, "camera.shadows": False})
+        with Simulator(config) as sim:
+            sim.build(box_ahead(2.0))
+            frame = sim.render()
+            rows, columns = np.nonzero(frame.labels == sim.obstacles["box"].body)
+        centroids.append((columns.mean(), rows.mean()))
+    (u0, v0), (u1, v1) = centroids
+    assert (u1 - u0, v1 - v0) == pytest.approx((-30.0, 20.0), abs=0.5)
