@@ -54,18 +54,22 @@ def test_the_same_seed_gives_the_same_matrix_bit_for_bit():
                                                scenes=SCENES))
 
 
-def test_the_batch_learner_runs_in_the_experiment_runner(monkeypatch):
+def test_symbolic_dynamic_reaches_095_in_the_custom_scenario_through_the_runner():
     runner = pytest.importorskip("rs_exp.runner")
     methods = pytest.importorskip("rs_exp.methods")
-
-    def make(method, n_runs, random_state, scenario_):
-        config = load_symbolic_config(preset_config(method.exploration))
-        return SymbolicBatchLearner(SCENES, n_runs, config, random_state)
-
-    monkeypatch.setattr(runner, "make_batch_learner", make)
-    curve = runner.run_curve(runner.CurveSpec("custom", methods.Method("symbolic", "dynamic"),
+    curve = runner.run_curve(runner.CurveSpec("custom", methods.Method.parse("symbolic/dynamic"),
                                               runs=100), jobs=1, progress=False)
     assert curve.final_mean >= 0.95
+
+
+def test_the_registry_builds_the_symbolic_recoverer():
+    from rs_behavior_recovery import registry
+    from rs_behavior_recovery.recoverer import FailureContext
+
+    recoverer = registry.create("symbolic", {"use": ["original"]}, random_state=0)
+    context = FailureContext("enter_room", [s.value for s in SOLUTIONS],
+                             observation=["nearby-red-middle-ball"])
+    assert recoverer.choose(context).solution in context.options
 
 
 # -- a formula added through the data files only -------------------------------------------

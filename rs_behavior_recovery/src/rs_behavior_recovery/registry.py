@@ -19,6 +19,8 @@ class RecovererName(enum.Enum):
 
     GROUND_TRUTH = "ground_truth"
     """Learns per ground-truth failure label (chapter 4)."""
+    SYMBOLIC = "symbolic"
+    """Interprets the failure's concepts with naive Bayes over representations (chapter 6)."""
 
 
 Factory = Callable[[Mapping | None, int | None], Recoverer]
@@ -30,8 +32,15 @@ def _ground_truth(config: Mapping | None, random_state: int | None) -> Recoverer
     return create_ground_truth(config, random_state)
 
 
+def _symbolic(config: Mapping | None, random_state: int | None) -> Recoverer:
+    from rs_behavior_recovery.symbolic.recoverer import create_symbolic
+
+    return create_symbolic(config, random_state)
+
+
 FACTORIES: dict[RecovererName, Factory] = {
     RecovererName.GROUND_TRUTH: _ground_truth,
+    RecovererName.SYMBOLIC: _symbolic,
 }
 
 

@@ -79,7 +79,50 @@ NAIVE_LEARNING = FigureSpec(
           "leaves the best solution untried in about one state in five."),
 )
 
-FIGURES: tuple[FigureSpec, ...] = (FIG_4_1, NAIVE_LEARNING)
+def _methods(*names: str) -> tuple[Method, ...]:
+    return tuple(Method.parse(name) for name in names)
+
+
+FIG_6_1 = FigureSpec(
+    key="fig6.1",
+    title="Figure 6.1: the Bayesian approach over symbols against ground truth",
+    scenarios=("scenario1", "scenario2", "scenario3"),
+    methods=_methods("symbolic/bayes", "ground_truth/egreedy"),
+    reference="ground_truth/egreedy",
+    claims=(
+        Claim("scenario1", "symbolic/bayes", "≈ ground truth ε-greedy", 0.85, 1.0),
+        Claim("scenario2", "symbolic/bayes", "≈ ground truth ε-greedy", 0.8, 1.0),
+        Claim("scenario3", "symbolic/bayes", "above ground truth, near non-symbolic (≈ 0.535)",
+              0.45, 0.7),
+    ),
+    note=("Thesis 6.2.1: in scenarios 1 and 2 the Bayesian approach performs like ε-greedy "
+          "on ground truth; in scenario 3 it is better than ground truth, close to the "
+          "non-symbolic method. Symbols come from the ground truth of each situation. "
+          "Equations 6.4-6.8 as written give `alternative_route`, which succeeds with "
+          "p = 0.5 anywhere (SPEC 2), no evidence from any symbol: the clamp of 6.8 "
+          "scores it 0 like the solutions that always fail, so states whose best solution "
+          "it is (the box of scenario 1) are learned badly; see docs/symbolic.md."),
+)
+
+FIG_6_3 = FigureSpec(
+    key="fig6.3",
+    title="Figure 6.3: dynamic representations",
+    scenarios=("custom", "scenario3"),
+    methods=_methods("symbolic/dynamic", "symbolic/bayes", "ground_truth/egreedy"),
+    reference="symbolic/dynamic",
+    claims=(
+        Claim("custom", "symbolic/dynamic", "0.985 (table 8.1, with perception)", 0.95),
+        Claim("custom", "ground_truth/egreedy", "0.795 (table 8.1)", 0.7, 0.9),
+        Claim("scenario3", "symbolic/dynamic", "0.54 (table 8.1, with perception)", 0.5),
+    ),
+    note=("Thesis 6.3.4: the eight representations (original, four ontology "
+          "generalisations, the blocking-position formula and the two colour formulas), "
+          "selected per decision by equation 6.9, find that colour alone decides the "
+          "custom scenario and that only the blocking concept matters in scenario 3. "
+          "Symbols come from the ground truth of each situation."),
+)
+
+FIGURES: tuple[FigureSpec, ...] = (FIG_4_1, NAIVE_LEARNING, FIG_6_1, FIG_6_3)
 """Every figure ``reproduce`` knows, in report order."""
 
 

@@ -18,6 +18,7 @@ from rs_util.config import load_config
 
 from rs_exp.methods import Method
 from rs_exp.scenario import Scenario
+from rs_exp.situations import build_situations
 
 
 class BatchLearner(Protocol):
@@ -52,8 +53,19 @@ def _ground_truth(method: Method, n_runs: int, random_state, scenario: Scenario)
     return GroundTruthLearner(batch, scenario.n_states)
 
 
+def _symbolic(method: Method, n_runs: int, random_state, scenario: Scenario):
+    from rs_behavior_recovery.symbolic.config import load_symbolic_config
+    from rs_behavior_recovery.symbolic.experiments import SymbolicBatchLearner
+
+    # The symbolic recoverer reads each dataset situation's concepts, never its label.
+    scenes = [situation.concepts for situation in build_situations()]
+    return SymbolicBatchLearner(scenes, n_runs, load_symbolic_config(method.config()),
+                                random_state)
+
+
 FACTORIES: dict[RecovererName, Callable[..., BatchLearner]] = {
     RecovererName.GROUND_TRUTH: _ground_truth,
+    RecovererName.SYMBOLIC: _symbolic,
 }
 
 

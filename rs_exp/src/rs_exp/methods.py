@@ -1,8 +1,11 @@
 """Named methods of the experiments: a recoverer with an exploration preset.
 
-A method is written ``<recoverer>/<exploration>``, e.g. ``ground_truth/naive25``. The
-exploration presets are the settings of thesis 4.5, with optional overrides after
-commas: ``egreedy,epsilon=0.1``, ``ie,quantile=z``, ``naive25,keep_learning=true``.
+A method is written ``<recoverer>/<preset>``, e.g. ``ground_truth/naive25``. For the
+ground-truth recoverer the presets are the exploration settings of thesis 4.5, with
+optional overrides after commas: ``egreedy,epsilon=0.1``, ``ie,quantile=z``,
+``naive25,keep_learning=false``. For the symbolic recoverer they are its own presets
+(``symbolic/bayes``: the original representation alone, ``symbolic/dynamic``: the
+eight representations of 6.3.4), overridable the same way (``dynamic,epsilon=0.05``).
 """
 
 from __future__ import annotations
@@ -36,6 +39,10 @@ class Method:
 
     def config(self) -> dict[str, Any]:
         """The recoverer config mapping this method stands for."""
+        if self.recoverer == "symbolic":
+            from rs_behavior_recovery.symbolic.config import preset_config
+
+            return preset_config(self.exploration)
         return {"exploration": exploration_config(self.exploration)}
 
 
