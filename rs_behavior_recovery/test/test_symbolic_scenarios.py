@@ -8,12 +8,8 @@ import numpy as np
 import pytest
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_behavior_recovery.symbolic.concepts import Concept
-from rs_behavior_recovery.symbolic.config import (
-    SymbolicConfig,
-    load_symbolic_config,
-    preset_config,
-)
-from rs_behavior_recovery.symbolic.experiments import SymbolicBatchLearner, run_batch
+from rs_behavior_recovery.symbolic.config import SymbolicConfig
+from rs_behavior_recovery.symbolic.experiments import run_batch
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
 
 scenario = pytest.importorskip("rs_exp.scenario")
