@@ -159,3 +159,15 @@ def test_scene_object_names_must_be_unique():
     ball = SceneObject("ball", "red", 1.0, 0.0)
     with pytest.raises(ValueError, match="ball"):
         Scene((ball, ball))
+
+
+def test_overlapping_objects_are_reported_with_their_depth():
+    apart = (SceneObject("box", "red", 2.0, 0.0), SceneObject("ball", "blue", 2.0, 1.0))
+    into = (SceneObject("box", "red", 2.0, 0.0), SceneObject("ball", "blue", 2.0, 0.35))
+    with Simulator() as sim:
+        sim.build(Scene(apart, mode="empty"))
+        assert sim.overlaps() == []
+        sim.build(Scene(into, mode="empty"))
+        ((first, second, depth),) = sim.overlaps()
+    assert {first, second} == {"box", "ball"}
+    assert depth == pytest.approx(0.25 + 0.2 - 0.35, abs=0.01)

@@ -157,6 +157,25 @@ class Simulator:
         """Ground truth pose of every obstacle, by name."""
         return {name: obstacle.pose() for name, obstacle in self.obstacles.items()}
 
+    def overlaps(self) -> list[tuple[str, str, float]]:
+        """Pairs of bodies that interpenetrate now, with the depth in metres (> 0).
+
+        Noisy poses can put two concepts into each other (thesis 3.8's +-0.25 m on every
+        concept); physics would then push them apart on the first steps.
+        """
+        self._require_scene()
+        pb.performCollisionDetection(physicsClientId=self.client)
+        movable = {o.body: name for name, o in self.obstacles.items()}
+        movable[self.robot.body] = "rita"
+        found = []
+        for index, (a, first) in enumerate(movable.items()):
+            for b, second in list(movable.items())[index + 1 :]:
+                points = pb.getClosestPoints(a, b, 0.0, physicsClientId=self.client)
+                depth = -min((point[8] for point in points), default=0.0)
+                if depth > 1e-4:
+                    found.append((first, second, depth))
+        return found
+
     def step_aside(self, name: str = "person") -> None:
         """Ask person `name` to leave the robot's path: they walk to the side of it they are
         already on (their own left as seen by the robot when dead ahead)."""
