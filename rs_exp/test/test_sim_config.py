@@ -1,5 +1,6 @@
 """The simulator's configuration: one schema, the YAML file, dotted overrides."""
 
+import shutil
 import sys
 from pathlib import Path
 
@@ -7,7 +8,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without devel/setup.bash
 
-from rs_exp.sim import DATA_DIR, SimConfig, load_config  # noqa: E402
+from rs_exp.sim import DATA_DIR, Scene, SceneObject, SimConfig, Simulator, load_config  # noqa: E402
 
 
 def test_the_yaml_file_lists_exactly_the_defaults_of_the_schema():
@@ -37,3 +38,15 @@ def test_a_value_of_the_wrong_type_is_rejected(key, value):
 def test_the_data_folder_holds_the_robot_and_the_object_models():
     for name in ("rita.urdf", "objects/box.urdf", "objects/ball.urdf", "objects/person.urdf"):
         assert (DATA_DIR / name).is_file(), name
+
+
+def test_the_models_can_be_loaded_from_another_folder(tmp_path):
+    shutil.copytree(DATA_DIR, tmp_path / "share")
+    config = load_config(overrides={"data_dir": str(tmp_path / "share")})
+    assert config.data_path == tmp_path / "share"
+    with Simulator(config) as sim:
+        sim.build(Scene((SceneObject("ball", "red", 2.0, 0.0),), mode="empty"))
+        assert set(sim.object_poses()) == {"ball"}
+    missing = load_config(overrides={"data_dir": str(tmp_path / "nowhere")})
+    with Simulator(missing) as sim, pytest.raises(Exception, match="URDF"):
+        sim.build(Scene(mode="empty"))

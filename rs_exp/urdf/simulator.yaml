@@ -4,6 +4,8 @@
 # The typed schema with these defaults is rs_exp/src/rs_exp/sim/config.py; docs/simulator.md
 # says why each value was chosen.
 
+data_dir: ""                  # folder of rita.urdf and objects/; empty: this folder
+
 physics:
   timestep: 0.004166666666666667  # 1/240 s, pybullet's default step
   gravity: 9.81

@@ -16,7 +16,8 @@ from typing import Any
 import yaml
 
 DATA_DIR = Path(__file__).resolve().parents[3] / "urdf"
-"""The package's data folder: URDFs, object models and `simulator.yaml`."""
+"""The package's data folder in the source space: URDFs, object models, `simulator.yaml`.
+Elsewhere (an install space), set `data_dir` in the configuration."""
 
 RGB = tuple[float, float, float]
 RGBA = tuple[float, float, float, float]
@@ -113,6 +114,8 @@ class ColoursConfig:
 
 @dataclass(frozen=True)
 class SimConfig:
+    data_dir: str = ""
+    """Folder of the URDFs and object models; empty for `DATA_DIR`."""
     physics: PhysicsConfig = field(default_factory=PhysicsConfig)
     robot: RobotConfig = field(default_factory=RobotConfig)
     camera: CameraConfig = field(default_factory=CameraConfig)
@@ -126,6 +129,11 @@ class SimConfig:
     layout: LayoutConfig = field(default_factory=LayoutConfig)
     objects: ObjectsConfig = field(default_factory=ObjectsConfig)
     colours: ColoursConfig = field(default_factory=ColoursConfig)
+
+    @property
+    def data_path(self) -> Path:
+        """Where the URDFs and object models are."""
+        return Path(self.data_dir) if self.data_dir else DATA_DIR
 
 
 def load_config(

@@ -10,15 +10,18 @@ that constraint, so they still push away what stands in their way).
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pybullet as pb
 
 from .bodies import paint, place_on_floor, planar_pose, quat_from_yaw
-from .config import DATA_DIR, ColoursConfig, ObjectsConfig
+from .config import ColoursConfig, ObjectsConfig
 from .types import ObjectType, Pose2D, SceneObject
 
-MODELS = {t: DATA_DIR / "objects" / f"{t.value}.urdf" for t in ObjectType}
-"""The URDF of each object type."""
+
+def model_path(data_dir: Path, kind: ObjectType) -> Path:
+    """The URDF of an object type."""
+    return data_dir / "objects" / f"{kind.value}.urdf"
 
 
 class Obstacle:
@@ -99,10 +102,14 @@ class Person(Obstacle):
 
 
 def spawn_obstacle(
-    client: int, spec: SceneObject, objects: ObjectsConfig, colours: ColoursConfig
+    client: int,
+    spec: SceneObject,
+    objects: ObjectsConfig,
+    colours: ColoursConfig,
+    data_dir: Path,
 ) -> Obstacle:
     """Load `spec`'s model, paint it, give it its physical properties, set it on the floor."""
-    body = pb.loadURDF(str(MODELS[spec.type]), physicsClientId=client)
+    body = pb.loadURDF(str(model_path(data_dir, spec.type)), physicsClientId=client)
     paint(client, body, getattr(colours, spec.colour.value))
     if spec.type is ObjectType.BOX:
         pb.changeDynamics(

@@ -8,6 +8,7 @@ read from the URDF, which is the only place they are written down.
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pybullet as pb
 
@@ -21,7 +22,7 @@ from .bodies import (
     quat_from_yaw,
     reset_base_link_pose,
 )
-from .config import DATA_DIR, RobotConfig
+from .config import RobotConfig
 from .types import Pose2D
 
 
@@ -32,8 +33,9 @@ class Rita:
     RIGHT_WHEEL = "right_wheel_joint"
     LIFT = "lift_joint"
 
-    def __init__(self, config: RobotConfig) -> None:
+    def __init__(self, config: RobotConfig, data_dir: Path) -> None:
         self.config = config
+        self.data_dir = data_dir
         self.client = -1
         self.body = -1
         self.wheel_radius = 0.0
@@ -46,7 +48,7 @@ class Rita:
     def spawn(self, client: int, pose: Pose2D) -> int:
         """Load the URDF at `pose` (on the floor), stopped; returns the body id."""
         self.client = client
-        path = DATA_DIR / self.config.urdf
+        path = self.data_dir / self.config.urdf
         # Implicit cylinders: by default pybullet turns them into polygonal hulls, which
         # would make the wheels bump along.
         self.body = pb.loadURDF(

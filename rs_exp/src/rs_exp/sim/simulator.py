@@ -38,7 +38,7 @@ class Simulator:
         self.seed = seed
         self.layout = Layout(self.config.arena, self.config.layout)
         self.client = -1
-        self.robot = Rita(self.config.robot)
+        self.robot = Rita(self.config.robot, self.config.data_path)
         self.cameras = {
             "top": RgbdCamera(self.config.camera, seed),
             "lower": RgbdCamera(self.config.lower_camera, seed + 1),
@@ -92,8 +92,11 @@ class Simulator:
         )
         self.body_names = build_world(self.client, scene.mode, self.layout)
         self.body_names[self.robot.spawn(self.client, scene.robot)] = "rita"
+        config = self.config
         self.obstacles = {
-            spec.name: spawn_obstacle(self.client, spec, self.config.objects, self.config.colours)
+            spec.name: spawn_obstacle(
+                self.client, spec, config.objects, config.colours, config.data_path
+            )
             for spec in scene.objects
         }
         self.body_names.update({o.body: name for name, o in self.obstacles.items()})

@@ -88,7 +88,7 @@ def _kind_name(kind: type[enum.Enum]) -> str:
 
 @dataclass(frozen=True)
 class Pose2D:
-    """A planar pose in the world frame: metres and radians (yaw about +z)."""
+    """A planar pose: metres and radians (yaw about +z); in the world frame unless said."""
 
     x: float
     y: float
