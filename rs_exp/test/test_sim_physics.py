@@ -112,3 +112,13 @@ def test_joint_states_report_the_wheels_turning_and_the_lift_position():
     assert states["left_wheel_joint"][0] == pytest.approx(wheel_turn, rel=0.1)
     assert states["lift_joint"][0] == pytest.approx(0.0, abs=1e-3)
     assert camera[2] == pytest.approx(1.19, abs=0.01)
+
+
+def test_the_same_commands_give_the_same_trajectory_bit_for_bit():
+    poses = []
+    for _ in range(2):
+        with Simulator() as sim:
+            sim.build(Scene((SceneObject("ball", "red", 1.0, 0.1),), mode="empty"))
+            sim.drive(0.5, 0.2, duration=3.0)
+            poses.append((sim.robot_pose(), sim.object_poses()["ball"], sim.odometry()))
+    assert poses[0] == poses[1]
