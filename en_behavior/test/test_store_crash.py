@@ -1,4 +1,4 @@
-"""SIGKILL the writer at random moments: no committed attempt lost, none torn (tools/crash_test.py)."""
+"""SIGKILL the writer at random moments: nothing committed is lost or torn (crash_test.py)."""
 
 import csv
 import importlib.util

@@ -23,6 +23,11 @@ from en_behavior.storage.schema import feature_sets, feature_vectors, observatio
 VECTOR_DTYPE = np.dtype("<f4")
 """How vector values are stored: float32, little-endian."""
 
+# Values go as parameters: each statement is compiled once and cached.
+_INSERT_OBSERVATION = observations.insert()
+_INSERT_FEATURE_SET = feature_sets.insert()
+_INSERT_FEATURE_VECTOR = feature_vectors.insert()
+
 
 @dataclasses.dataclass(frozen=True)
 class FeatureSet:
@@ -96,21 +101,21 @@ def decode_vectors(blobs: Sequence[bytes], dimension: int) -> np.ndarray:
 def insert_observation(connection: sa.engine.Connection, observation: Observation,
                        robot: str, experience_id: int | None = None) -> int:
     """Write ``observation`` with its feature sets and vectors; returns its id."""
-    result = connection.execute(observations.insert().values(
-        robot=robot, experience_id=experience_id, stamp=float(observation.stamp),
-        label=observation.label))
+    result = connection.execute(_INSERT_OBSERVATION, {
+        "robot": robot, "experience_id": experience_id, "stamp": float(observation.stamp),
+        "label": observation.label})
     observation_id = int(result.inserted_primary_key[0])
     for position, feature_set in enumerate(observation.feature_sets):
-        result = connection.execute(feature_sets.insert().values(
-            observation_id=observation_id, position=position, kind=feature_set.kind,
-            dimension=feature_set.dimension))
+        result = connection.execute(_INSERT_FEATURE_SET, {
+            "observation_id": observation_id, "position": position, "kind": feature_set.kind,
+            "dimension": feature_set.dimension})
         set_id = int(result.inserted_primary_key[0])
         rows = [{"feature_set_id": set_id, "position": i, "label": label,
                  "vector": encode_vector(vector)}
                 for i, (vector, label) in enumerate(zip(feature_set.vectors,
                                                         feature_set.labels, strict=True))]
         if rows:
-            connection.execute(feature_vectors.insert(), rows)
+            connection.execute(_INSERT_FEATURE_VECTOR, rows)
     return observation_id
 
 

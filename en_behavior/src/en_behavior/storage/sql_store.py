@@ -36,6 +36,7 @@ from en_behavior.storage.statistics import SolutionStatistics, solution_statisti
 
 ROBOT_VARIABLE = "RS_ROBOT_NAME"
 MIGRATION_LOCK = 0x72735F657870  # "rs_exp": one PostgreSQL advisory lock for upgrades
+_INSERT_EXPERIENCE = experiences.insert()  # values as parameters: compiled once, cached
 
 
 def default_robot_name() -> str:
@@ -70,7 +71,7 @@ class SqlExperienceStore(ExperienceStore):
         row = to_row(experience, self.robot)
         with self._lock, self._engine.connect().execution_options(**WRITE) as connection:
             with connection.begin():
-                result = connection.execute(experiences.insert().values(row))
+                result = connection.execute(_INSERT_EXPERIENCE, row)
                 if observation is not None:
                     insert_observation(connection, observation, self.robot,
                                        int(result.inserted_primary_key[0]))
@@ -104,7 +105,7 @@ class SqlExperienceStore(ExperienceStore):
         if rows:
             with self._lock, self._engine.connect().execution_options(**WRITE) as connection:
                 with connection.begin():
-                    connection.execute(experiences.insert(), rows)
+                    connection.execute(_INSERT_EXPERIENCE, rows)
         return len(rows)
 
     def last_attempt(self, robot: str | None = None) -> int:
