@@ -111,6 +111,20 @@ def last_logged(log: Path) -> int:
     return int(tail[-1]) if tail else 0
 
 
+def stored_max(db: Path) -> int:
+    """The last attempt in the store (one more than logged: killed after a commit)."""
+    if not db.exists():
+        return 0
+    connection = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    try:
+        return int(connection.execute("SELECT max(attempt) FROM experiences").fetchone()[0]
+                   or 0)
+    except sqlite3.OperationalError:  # killed before the schema was created
+        return 0
+    finally:
+        connection.close()
+
+
 def crash(db: Path, log: Path, attempts: int, kills: int, seed: int) -> int:
     """Kill the writer ``kills`` times; returns how many SIGKILLs met a running writer."""
     rng = np.random.default_rng(seed)
@@ -138,7 +152,8 @@ def crash(db: Path, log: Path, attempts: int, kills: int, seed: int) -> int:
         after = last_logged(log)
         phase = ("missed: the writer had finished" if not running
                  else "while writing" if after > before else "while starting")
-        print(f"kill {kill + 1}/{kills} {phase}: after attempt {after}", flush=True)
+        print(f"kill {kill + 1}/{kills} {phase}: logged {after}, stored {stored_max(db)}",
+              flush=True)
     writer = start_writer(db, log, attempts)
     if writer.wait() != 0:
         raise SystemExit(f"the last writer failed with status {writer.returncode}")
