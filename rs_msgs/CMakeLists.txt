@@ -12,6 +12,7 @@ add_message_files(FILES
   RecoveryDecision.msg
   Experience.msg
   SolutionStatistics.msg
+  GroundTruth.msg
   BehaviourCommand.msg
   BehaviourStatus.msg
 )
