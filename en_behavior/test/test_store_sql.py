@@ -148,3 +148,24 @@ def test_open_store_gives_memory_sqlite_file_and_sqlite_memory_stores(db):
     in_memory = open_store("sqlite://")
     in_memory.add(make_experience(1))
     assert [e.attempt for e in in_memory] == [1]
+
+
+def test_stores_on_different_files_open_at_once_from_several_threads(tmp_path):
+    stores, errors = [], []
+
+    def open_one(k):
+        try:
+            store = SqlExperienceStore(tmp_path / f"robot{k}.db", robot=f"robot{k}")
+            store.add(make_experience(k))
+            stores.append(store)
+        except Exception as error:  # noqa: BLE001  (reported below)
+            errors.append(error)
+
+    threads = [threading.Thread(target=open_one, args=(k,)) for k in range(6)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert errors == []
+    assert sorted(store.last_attempt() for store in stores) == list(range(6))
+    assert all(store.revision == head_revision() for store in stores)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import functools
 import os
+import threading
 from collections.abc import Collection
 from pathlib import Path
 
@@ -26,6 +27,8 @@ MIGRATIONS_VARIABLE = "RS_EXPERIENCE_MIGRATIONS"
 VERSION_TABLE = "alembic_version"
 MARKER_TABLE = "experiences"
 """A database with a version table but without this one belongs to another program."""
+_UPGRADING = threading.Lock()
+"""Alembic's ``context`` and ``op`` are process-wide: one upgrade at a time per process."""
 
 
 def migrations_directory() -> Path:
@@ -43,15 +46,20 @@ def migrations_directory() -> Path:
                      + ", ".join(str(candidate) for candidate in candidates))
 
 
-@functools.lru_cache(maxsize=None)
 def _config(directory: Path) -> Config:
+    """A new Alembic config each time: it carries the connection of one upgrade."""
     config = Config()
     config.set_main_option("script_location", str(directory))
     return config
 
 
+@functools.lru_cache(maxsize=None)
+def _scripts(directory: Path) -> ScriptDirectory:
+    return ScriptDirectory.from_config(_config(directory))
+
+
 def script_directory() -> ScriptDirectory:
-    return ScriptDirectory.from_config(_config(migrations_directory()))
+    return _scripts(migrations_directory())
 
 
 def known_revisions() -> list[str]:
@@ -98,7 +106,5 @@ def upgrade(connection: sa.engine.Connection) -> None:
     """Bring the database to the newest revision, inside ``connection``'s transaction."""
     config = _config(migrations_directory())
     config.attributes["connection"] = connection
-    try:
+    with _UPGRADING:
         command.upgrade(config, "head")
-    finally:
-        config.attributes.pop("connection", None)

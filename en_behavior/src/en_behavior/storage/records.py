@@ -47,8 +47,7 @@ def to_row(experience: Experience, robot: str) -> dict[str, Any]:
     row["parameters"] = encode_parameters(experience.parameters)
     row["robot"] = robot
     row["success"] = bool(experience.success)
-    for name in ("attempt",):
-        row[name] = int(row[name])
+    row["attempt"] = int(experience.attempt)
     for name in ("duration", "d_o", "d_a", "reward", "stamp"):
         row[name] = float(row[name])
     return row
