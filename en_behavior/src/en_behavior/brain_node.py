@@ -26,12 +26,13 @@ from rs_behavior_recovery.recoverer import Recoverer
 from en_behavior.brain import Brain
 from en_behavior.clock import Clock
 from en_behavior.config import BrainConfig, ConfigError, flatten, load_config
-from en_behavior.experience import ExperienceStore, InMemoryExperienceStore
+from en_behavior.experience import ExperienceStore
 from en_behavior.failure_handling import FailureHandler
 from en_behavior.memory import Memory
 from en_behavior.ros_executor import TopicExecutor
 from en_behavior.ros_perception import PerceptionCache
 from en_behavior.ros_reporter import RosRecoveryReporter
+from en_behavior.storage import StoreError, open_store
 from en_behavior.task import build_task
 from rs_behavior_recovery import registry
 from rs_msgs.msg import SolutionStatistics
@@ -68,6 +69,14 @@ class StatisticsService:
                                      mean_reward=summary.mean_reward, statistics=statistics)
 
 
+def sleep(seconds: float) -> None:
+    """Sleep on ROS time; a jump back of simulated time (a restarted simulator) is survived."""
+    try:
+        rospy.sleep(seconds)
+    except rospy.ROSTimeMovedBackwardsException:
+        rospy.logwarn("%s: ROS time moved backwards; ticking on", rospy.get_name())
+
+
 def read_config() -> BrainConfig:
     """The private parameters as a validated config; every value is logged."""
     config = load_config(rospy.get_param("~", {}), where=rospy.get_name())
@@ -82,7 +91,8 @@ def main(argv: list[str] | None = None) -> None:
         config = read_config()
         recoverer = registry.create(config.recoverer, config.recoverer_overrides(),
                                     random_state=config.seed)
-    except (ConfigError, ValueError) as error:
+        store = open_store(config.experience_store)
+    except (ConfigError, ValueError, StoreError) as error:
         rospy.logfatal("%s: %s", rospy.get_name(), error)
         raise SystemExit(2) from error
     rospy.loginfo("%s: recoverer %s (%s)", rospy.get_name(), config.recoverer,
@@ -91,7 +101,9 @@ def main(argv: list[str] | None = None) -> None:
     # __init__ configures ...
     clock = RosClock()
     memory = Memory(clock, capacity=config.memory_capacity)
-    store = InMemoryExperienceStore()
+    close = getattr(store, "close", None)
+    if close is not None:
+        rospy.on_shutdown(close)
     reporter = RosRecoveryReporter()
     handler = FailureHandler(recoverer, store=store, listener=reporter,
                              max_attempts=config.task.max_attempts,
@@ -109,17 +121,25 @@ def main(argv: list[str] | None = None) -> None:
     service = StatisticsService(store, recoverer, brain.lock)
 
     # ... setup() creates the middleware ...
-    reporter.setup()
-    executor.setup()
-    perception.setup()
-    service.setup()
+    try:
+        reporter.setup()
+        executor.setup()
+        perception.setup()
+        service.setup()
+    except ValueError as error:  # e.g. a perception topic of an unknown message type
+        rospy.logfatal("%s: %s", rospy.get_name(), error)
+        raise SystemExit(2) from error
+    if rospy.get_time() == 0.0:
+        rospy.loginfo("%s: use_sim_time is set; waiting for /clock", rospy.get_name())
     while not rospy.is_shutdown() and rospy.get_time() == 0.0:
-        rospy.sleep(0.01)  # with use_sim_time, wait for the first /clock message
+        rospy.sleep(0.01)
 
     # ... and the loop ticks.
     try:
-        brain.run(sleep=rospy.sleep, should_stop=rospy.is_shutdown)
+        brain.run(sleep=sleep, should_stop=rospy.is_shutdown)
     except rospy.ROSInterruptException:
+        return
+    if rospy.is_shutdown():
         return
     summary = store.summary()
     rospy.loginfo("%s: done after %d attempts, %d resolved, mean reward %.4f",

@@ -89,6 +89,9 @@ class BrainConfig:
     """Seconds an observation may precede the failure and still describe it."""
     memory_capacity: int = 100
     """Observations kept per name."""
+    experience_store: str = "memory"
+    """Where experiences are kept: ``memory``, an SQLite path or a database URL
+    (``en_behavior.storage.open_store``)."""
 
     def __post_init__(self) -> None:
         if not self.rate > 0:

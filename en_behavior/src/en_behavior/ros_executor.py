@@ -33,6 +33,7 @@ class TopicExecutor(Executor):
         self._reports: dict[int, ExecutorStatus] = {}
         self._outbox: list[BehaviourCommand] = []
         self._publisher: rospy.Publisher | None = None
+        self._waiting = False
 
     def setup(self) -> None:
         """Create the publisher and the subscriber."""
@@ -60,10 +61,17 @@ class TopicExecutor(Executor):
 
     # -- body step -------------------------------------------------------------------------
     def flush(self) -> None:
-        """Publish the commands the behaviours queued in this tick, in order."""
+        """Publish the commands the behaviours queued, in order; while no executor listens
+        they are kept, so that a command is not lost to a connection still being made."""
+        assert self._publisher is not None, "setup() was not called"
+        if not self._publisher.get_num_connections():
+            if self._outbox and not self._waiting:
+                rospy.loginfo("waiting for an executor on %s", self._publisher.resolved_name)
+            self._waiting = bool(self._outbox)
+            return
+        self._waiting = False
         with self._lock:
             outbox, self._outbox = self._outbox, []
-        assert self._publisher is not None, "setup() was not called"
         for message in outbox:
             self._publisher.publish(message)
 
