@@ -4,6 +4,8 @@ Every scripted behaviour moves the fake clock by one second per tick, so each ex
 duration below can be counted in ticks.
 """
 
+import types
+
 import pytest
 from behaviour_doubles import (
     RecordingListener,
@@ -160,6 +162,15 @@ def test_the_recoverer_sees_the_options_label_parameters_and_observation():
         ("enter_room", "ball", {"entrance": 1})
     assert context.observation == ("nearby-red-middle-ball",)
     assert context.stamp == 2.0
+
+
+def test_without_a_label_in_the_failure_the_label_of_a_failure_event_in_memory_is_used():
+    world = World(["continue"])
+    world.original.label = None
+    report = types.SimpleNamespace(behaviour="enter_room", label="person")
+    world.recovering.memory.add("failure", report, stamp=2.0)
+    world.run()
+    assert world.recoverer.contexts[0].label == "person"
 
 
 def test_a_declaration_refuses_a_solution_named_continue():

@@ -11,7 +11,6 @@ report to the :class:`RecoveryListener` (the brain node publishes and speaks the
 from __future__ import annotations
 
 import dataclasses
-import logging
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -22,8 +21,6 @@ from en_behavior.behaviour import Behaviour, Failure
 from en_behavior.experience import Experience, ExperienceStore, InMemoryExperienceStore
 from en_behavior.memory import Memory
 from en_behavior.reward import TimingOrigin, recovery_reward
-
-LOG = logging.getLogger(__name__)
 
 
 @dataclasses.dataclass
@@ -196,7 +193,6 @@ class FailureHandler:
 
     def give_up(self, behaviour: Behaviour, failure: Failure, why: str) -> None:
         """Report that ``behaviour`` fails for good."""
-        LOG.info("%s gives up: %s (%s)", behaviour.name, failure.reason, why)
         self.listener.on_give_up(behaviour, failure, why)
 
     def _reported_label(

@@ -85,10 +85,5 @@ class Memory:
         observation = self.last(name, max_age)
         return observation is not None and bool(predicate(observation.value))
 
-    def names(self) -> list[str]:
-        """The names observed so far."""
-        with self._lock:
-            return sorted(self._observations)
-
     def _age(self, observation: Observation) -> float:
         return self.clock.now() - observation.stamp
