@@ -1,0 +1,27 @@
+# The non-symbolic recoverer (thesis chapter 5, appendix A): the defaults of
+# rs_behavior_recovery.non_symbolic.config.NonSymbolicConfig. The same keys work as ROS
+# parameters (dotted: exploration.epsilon), as the config mapping of
+# rs_behavior_recovery.registry.create("non_symbolic", config), and as recoverer options
+# of an experiment method (non_symbolic,selection=fixed,k=50/egreedy).
+exploration:
+  scheme: egreedy       # thesis 4.6: epsilon-greedy for the non-symbolic recoverer
+  epsilon: 0.05         # probability of a random choice
+  n: 25                 # naive only
+  keep_learning: true   # naive only
+  alpha: 0.05           # ie only
+  quantile: t           # ie only
+selection: dynamic      # dynamic (5.4, appendix A) | fixed (the k nearest) | all (k = N)
+k: 10                   # selection: fixed (figure 5.4 shows 10 and 50)
+window: 10              # appendix A's sliding window m
+min_experiences: 10     # dynamic selection starts with this many experiences
+threshold: 1.0          # appendix A step 6: stop when the normalised distance exceeds it
+criteria: both          # both (the lower cut-off wins) | dissimilarity | score
+features:               # thesis 5.1: 3 x 3 areas x (20 depth + 3 x 10 colour bins) = 450
+  grid: 3
+  depth_bins: 20
+  colour_bins: 10
+  depth_min: 0.0        # metres; bins 0.25 m wide over [0, 5); farther depths: last bin
+  depth_max: 5.0
+  empty_area: raise     # an area without finite depth: raise | zeros
+prefix: 128             # robot: nearest experiences ordered first (more only if needed)
+situation_features: ""  # experiments: .npy of one feature vector per situation (2340, 450)

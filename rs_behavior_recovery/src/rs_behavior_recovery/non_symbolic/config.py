@@ -1,0 +1,111 @@
+"""Settings of the non-symbolic recoverer (``config/non_symbolic.yaml`` holds the defaults).
+
+The same keys serve the YAML file, the ROS parameters of the brain node and the presets
+of an experiment method (``non_symbolic/k50``, ``non_symbolic/dynamic,epsilon=0.1``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import re
+from collections.abc import Mapping
+
+from rs_behavior_recovery.exploration import (
+    ExplorationConfig,
+    ExplorationScheme,
+    make_exploration,
+)
+from rs_behavior_recovery.non_symbolic.features import FeatureConfig
+from rs_behavior_recovery.non_symbolic.selection import (
+    Criteria,
+    ExperienceSelector,
+    SelectionMode,
+)
+
+
+@dataclasses.dataclass(frozen=True)
+class NonSymbolicConfig:
+    """Features, experience selection and exploration; the defaults are the thesis's."""
+
+    exploration: ExplorationConfig = dataclasses.field(default_factory=ExplorationConfig)
+    """Thesis 4.6: epsilon-greedy (0.05) for the non-symbolic recoverer."""
+    selection: SelectionMode = SelectionMode.DYNAMIC
+    """dynamic (5.4, appendix A), fixed (k nearest) or all (k = N)."""
+    k: int = 10
+    """Experiences used by ``selection: fixed`` (figure 5.4 shows 10 and 50)."""
+    window: int = 10
+    """Appendix A's sliding window m."""
+    min_experiences: int = 10
+    """Dynamic selection starts with this many experiences; before, all are used."""
+    threshold: float = 1.0
+    """Appendix A step 6: the walk ends when the normalised distance exceeds this."""
+    criteria: Criteria = Criteria.BOTH
+    """Cut-off criteria of 5.4 in use; both, the lower winning, is the thesis's."""
+    features: FeatureConfig = dataclasses.field(default_factory=FeatureConfig)
+    """The histogram layout of 5.1 (450 values)."""
+    prefix: int = 128
+    """Robot: how many nearest experiences are ordered first; more only when needed."""
+    situation_features: str = ""
+    """Experiments: a ``.npy`` file of one feature vector per dataset situation, (2340, 450)."""
+
+    def __post_init__(self) -> None:
+        self.selector()  # validates the selection values
+        make_exploration(self.exploration)
+        if self.prefix < 1:
+            raise ValueError(f"prefix must be >= 1, got {self.prefix}")
+
+    def selector(self) -> ExperienceSelector:
+        """The experience selection these settings describe."""
+        return ExperienceSelector(mode=self.selection, k=self.k, window=self.window,
+                                  min_experiences=self.min_experiences,
+                                  threshold=self.threshold, criteria=self.criteria)
+
+
+def load_non_symbolic_config(source: Mapping | str | os.PathLike | None = None
+                             ) -> NonSymbolicConfig:
+    """Defaults overridden by a mapping (nested or dotted keys) or a YAML file."""
+    from rs_util.config import load_config
+
+    return load_config(NonSymbolicConfig, source)
+
+
+PRESETS: dict[str, dict] = {
+    "dynamic": {"selection": SelectionMode.DYNAMIC.value},
+    "all": {"selection": SelectionMode.ALL.value},
+}
+"""Selection presets of figure 5.4: ``dynamic``, ``all`` (k = N) and ``k<N>`` (fixed)."""
+_FIXED = re.compile(r"k(\d+)$")
+_EXPLORATION_KEYS = {field.name for field in dataclasses.fields(ExplorationConfig)}
+
+
+def preset_config(preset: str) -> dict:
+    """The config mapping of a method preset, e.g. ``k50`` or ``dynamic,epsilon=0.1``.
+
+    The head is a selection preset (``dynamic``, ``all``, ``k10``, ``k50``) or an
+    exploration scheme (``egreedy``, ``ie``, ``naive<N>``: dynamic selection with it).
+    Overrides are ``key=value`` with the keys of :class:`NonSymbolicConfig`; the keys of
+    :class:`ExplorationConfig` (``epsilon``, ``scheme``, ...) may be written bare.
+    """
+    import yaml
+
+    head, *overrides = [part.strip() for part in preset.split(",")]
+    fixed, naive = _FIXED.match(head), re.match(r"naive(\d+)$", head)
+    if head in PRESETS:
+        config: dict = dict(PRESETS[head])
+    elif fixed:
+        config = {"selection": SelectionMode.FIXED.value, "k": int(fixed[1])}
+    elif naive:
+        config = {"exploration.scheme": ExplorationScheme.NAIVE.value,
+                  "exploration.n": int(naive[1])}
+    elif head in {scheme.value for scheme in ExplorationScheme}:
+        config = {"exploration.scheme": head}
+    else:
+        raise ValueError(f"unknown non-symbolic preset {head!r} (known: dynamic, all, "
+                         "k<N>, or an exploration scheme: egreedy, ie, naive<N>)")
+    for override in overrides:
+        key, sep, value = (part.strip() for part in override.partition("="))
+        if not sep:
+            raise ValueError(f"non-symbolic override {override!r} is not key=value")
+        config[f"exploration.{key}" if key in _EXPLORATION_KEYS else key] = yaml.safe_load(value)
+    return config

@@ -1,0 +1,108 @@
+"""The live robot's non-symbolic recoverer (thesis chapter 5).
+
+``FailureContext.observation`` is the failure's snapshot: a ``(colour, depth)`` pair, a
+mapping with ``colour`` and ``depth``, or a ready feature vector of 450 values (5.1).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from rs_behavior_recovery.exploration import Reason, make_exploration
+from rs_behavior_recovery.non_symbolic.config import NonSymbolicConfig, load_non_symbolic_config
+from rs_behavior_recovery.non_symbolic.features import as_feature_vector
+from rs_behavior_recovery.non_symbolic.learner import Choice, NonSymbolicLearner
+from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
+from rs_behavior_recovery.solutions import SOLUTIONS
+
+
+class NonSymbolicRecoverer(Recoverer):
+    """Chooses from the rewards of the most similar failures it remembers (5.2-5.4).
+
+    Option names map onto :data:`SOLUTIONS`; a name outside them gets a new action. The
+    features of the last chosen-for context are kept, so :meth:`learn` on the same
+    context does not describe the snapshot twice.
+    """
+
+    def __init__(self, config: NonSymbolicConfig | None = None, random_state: Any = None
+                 ) -> None:
+        self.config = config if config is not None else NonSymbolicConfig()
+        self.random_state = random_state
+        self.actions_: list[str] = [solution.value for solution in SOLUTIONS]
+        self.learner_ = NonSymbolicLearner(
+            self.config.selector(), make_exploration(self.config.exploration),
+            n_features=self.config.features.n_features, n_actions=len(self.actions_),
+            prefix=self.config.prefix, random_state=random_state)
+        self.last_choice_: Choice | None = None
+        self._last: tuple[FailureContext, np.ndarray] | None = None
+
+    # -- Recoverer -------------------------------------------------------------------------
+    def choose(self, context: FailureContext) -> Decision:
+        features = self._features(context)
+        choice = self.learner_.choose(features, self._available(context.options))
+        self.last_choice_ = choice
+        action = int(choice.selection.action[0])
+        k, n = int(choice.cutoffs.k[0]), self.learner_.memory_.n_
+        return Decision(solution=self.actions_[action], state=f"nearest {k} of {n}",
+                        explanation=self._explain(choice, action, k))
+
+    def learn(self, context: FailureContext, decision: Decision, reward: float) -> None:
+        action = self._action(decision.solution)
+        self.learner_.learn(self._features(context), action, float(reward))
+
+    def statistics(self) -> list[tuple[str, str, int, float, float]]:
+        """Per solution over all experience: ``("all", solution, count, mean, std)``."""
+        memory = self.learner_.memory_
+        rows = []
+        for a, name in enumerate(self.actions_):
+            rewards = memory.rewards[memory.actions == a]
+            if rewards.size:
+                std = float(rewards.std(ddof=1)) if rewards.size > 1 else 0.0
+                rows.append(("all", name, int(rewards.size), float(rewards.mean()), std))
+        return rows
+
+    # -- internals -------------------------------------------------------------------------
+    def _features(self, context: FailureContext) -> np.ndarray:
+        if self._last is not None and self._last[0] is context:
+            return self._last[1]
+        features = as_feature_vector(context.observation, self.config.features)
+        self._last = (context, features)
+        return features
+
+    def _action(self, name: str) -> int:
+        if name not in self.actions_:
+            self.actions_.append(name)
+            self.learner_.add_action()
+        return self.actions_.index(name)
+
+    def _available(self, options) -> np.ndarray:
+        if not options:
+            raise ValueError("the failing behaviour declares no options")
+        indices = [self._action(name) for name in options]
+        available = np.zeros(len(self.actions_), dtype=bool)
+        available[indices] = True
+        return available
+
+    def _explain(self, choice: Choice, action: int, k: int) -> str:
+        name = self.actions_[action].replace("_", " ")
+        reason = choice.selection.reason_of(0)
+        if reason is Reason.RANDOM:
+            return f"I will {name} to explore: a random choice."
+        if k == 0:
+            return f"I will {name}: I remember no failure like this one yet."
+        if reason is Reason.UNTRIED:
+            return (f"I will {name}, because I have not tried it in the {k} most similar "
+                    "failures I remember.")
+        n = int(choice.arms.count[0, action])
+        mean = float(choice.arms.mean[0, action])
+        return (f"I will {name}, because in the {k} most similar failures I remember it "
+                f"earned the best reward (mean {mean:.2f} over {n} tries).")
+
+
+def create_non_symbolic(config: Mapping | None = None, random_state: Any = None
+                        ) -> NonSymbolicRecoverer:
+    """A :class:`NonSymbolicRecoverer` from a (nested or dotted) config mapping."""
+    return NonSymbolicRecoverer(load_non_symbolic_config(config), random_state)

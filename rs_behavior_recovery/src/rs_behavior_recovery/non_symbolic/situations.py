@@ -1,0 +1,67 @@
+"""Dissimilarities between the dataset's failure situations, for the experiments (5.2).
+
+In the experiments every failure is one of the dataset's recorded situations (3.8), so
+its feature vector (5.1) is known in advance: a feature matrix with one row per
+situation, ``(n_situations, 450)``. Distances between situations are computed once per
+row, when a situation is first met as a failure, and shared by all runs of a process.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+
+import numpy as np
+
+from rs_behavior_recovery.non_symbolic.errors import SnapshotError
+from rs_behavior_recovery.non_symbolic.features import N_FEATURES
+
+
+class SituationDistances:
+    """Euclidean distances between the rows of a per-situation feature matrix."""
+
+    def __init__(self, features: np.ndarray, n_features: int = N_FEATURES) -> None:
+        features = np.asarray(features)
+        if features.ndim != 2 or features.shape[1] != n_features or \
+                features.dtype.kind not in "fiu":
+            raise SnapshotError(f"expected a feature matrix (n_situations, {n_features})",
+                                "features", features.shape, features.dtype)
+        if not np.isfinite(features).all():
+            raise SnapshotError("the feature matrix holds NaN or infinite values", "features",
+                                features.shape, features.dtype)
+        self.features = features.astype(np.float64)
+        self.sq_norm_ = np.einsum("ij,ij->i", self.features, self.features)
+        n = features.shape[0]
+        self.table_ = np.zeros((n, n))
+        self.known_ = np.zeros(n, dtype=bool)
+
+    @property
+    def n_situations(self) -> int:
+        return self.features.shape[0]
+
+    def rows(self, situations: np.ndarray) -> np.ndarray:
+        """Distances from each of ``situations`` to every situation, (len, n_situations)."""
+        situations = np.asarray(situations, dtype=np.int64)
+        missing = np.unique(situations[~self.known_[situations]])
+        if missing.size:
+            x = self.features[missing]
+            squared = self.sq_norm_[missing, None] - 2.0 * x @ self.features.T + self.sq_norm_
+            distance = np.sqrt(np.maximum(squared, 0.0))
+            distance[np.arange(missing.size), missing] = 0.0  # a situation is itself
+            self.table_[missing] = distance
+            self.known_[missing] = True
+        return self.table_[situations]
+
+
+@functools.lru_cache(maxsize=2)
+def load_situation_distances(path: str) -> SituationDistances:
+    """The distances of the feature matrix in the ``.npy`` file ``path`` (cached per process)."""
+    if not path:
+        raise FileNotFoundError(
+            "the non-symbolic recoverer needs one feature vector per dataset situation: "
+            "set 'situation_features' to a .npy file of shape (n_situations, 450), the "
+            "features of every recorded snapshot (features.snapshot_features)")
+    path = os.path.expanduser(path)
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"situation_features: no such file {path!r}")
+    return SituationDistances(np.load(path))
