@@ -21,6 +21,8 @@ class RecovererName(enum.Enum):
     """Learns per ground-truth failure label (chapter 4)."""
     SYMBOLIC = "symbolic"
     """Interprets the failure's concepts with naive Bayes over representations (chapter 6)."""
+    NON_SYMBOLIC = "non_symbolic"
+    """Uses the rewards of the most similar snapshots it remembers (chapter 5)."""
 
 
 Factory = Callable[[Mapping | None, int | None], Recoverer]
@@ -38,9 +40,16 @@ def _symbolic(config: Mapping | None, random_state: int | None) -> Recoverer:
     return create_symbolic(config, random_state)
 
 
+def _non_symbolic(config: Mapping | None, random_state: int | None) -> Recoverer:
+    from rs_behavior_recovery.non_symbolic.recoverer import create_non_symbolic
+
+    return create_non_symbolic(config, random_state)
+
+
 FACTORIES: dict[RecovererName, Factory] = {
     RecovererName.GROUND_TRUTH: _ground_truth,
     RecovererName.SYMBOLIC: _symbolic,
+    RecovererName.NON_SYMBOLIC: _non_symbolic,
 }
 
 

@@ -63,9 +63,18 @@ def _symbolic(method: Method, n_runs: int, random_state, scenario: Scenario):
                                 random_state)
 
 
+def _non_symbolic(method: Method, n_runs: int, random_state, scenario: Scenario):
+    from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config
+    from rs_behavior_recovery.non_symbolic.experiments import batch_learner
+
+    # It reads each dataset situation's feature vector (config key situation_features).
+    return batch_learner(load_non_symbolic_config(method.config()), n_runs, random_state)
+
+
 FACTORIES: dict[RecovererName, Callable[..., BatchLearner]] = {
     RecovererName.GROUND_TRUTH: _ground_truth,
     RecovererName.SYMBOLIC: _symbolic,
+    RecovererName.NON_SYMBOLIC: _non_symbolic,
 }
 
 

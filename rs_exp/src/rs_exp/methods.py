@@ -43,6 +43,10 @@ class Method:
             from rs_behavior_recovery.symbolic.config import preset_config
 
             return preset_config(self.exploration)
+        if self.recoverer == "non_symbolic":
+            from rs_behavior_recovery.non_symbolic.config import preset_config as non_symbolic
+
+            return non_symbolic(self.exploration)
         return {"exploration": exploration_config(self.exploration)}
 
 
