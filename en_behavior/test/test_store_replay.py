@@ -3,7 +3,7 @@
 A brain learns for a while with a durable store, stops (a restart, a crash), and a new
 brain replays the store into a fresh learner and goes on. With randomness drawn from
 (seed, attempt) the restarted learner makes exactly the choices an uninterrupted one
-makes. The ground-truth recoverer at least gets back its learned table.
+makes; so do the real recoverers, which draw each choice from (seed, attempt).
 """
 
 import numpy as np
@@ -60,13 +60,17 @@ def live(learner, store, attempts):
     """The brain's loop: choose, act, learn, remember; returns the choices."""
     choices = []
     for attempt in attempts:
-        context = FailureContext(behaviour="enter_room", options=SOLUTIONS,
-                                 label=world(attempt), stamp=float(attempt))
+        label = world(attempt)
+        # What the symbolic recoverer sees; the ground-truth one reads the label.
+        observation = "" if label == "none" else f"nearby-red-middle-{label}"
+        context = FailureContext(behaviour="enter_room", options=SOLUTIONS, label=label,
+                                 observation=tuple(observation.split()), stamp=float(attempt))
         decision = learner.choose(context)
         _, reward = world(attempt, decision.solution)
         learner.learn(context, decision, reward)
         store.add(Experience(attempt=attempt, behaviour="enter_room", parameters={},
-                             observation="", state=context.label, solution=decision.solution,
+                             observation=observation, state=context.label,
+                             solution=decision.solution,
                              technique="continue", success=reward > 0, duration=10.0, d_o=10.0,
                              d_a=0.0, reward=reward, stamp=float(attempt)))
         choices.append(decision.solution)
@@ -93,6 +97,24 @@ def test_a_restarted_learner_makes_exactly_the_choices_of_an_uninterrupted_one(t
     assert choices == expected
     assert remembered == uninterrupted.experiences()
     assert sum(c == STATES[world(n)] for n, c in enumerate(expected, 1)) > ATTEMPTS * 0.6
+
+
+@pytest.mark.parametrize("stop", [1, 57, 150])
+@pytest.mark.parametrize("name", ["ground_truth", "ground_truth_ie", "symbolic"])
+def test_a_restarted_recoverer_makes_exactly_the_choices_of_an_uninterrupted_one(
+        tmp_path, name, stop):
+    from rs_behavior_recovery import registry
+
+    def make():
+        if name == "ground_truth_ie":
+            return registry.create("ground_truth", {"exploration": {"scheme": "ie"}},
+                                   random_state=3)
+        return registry.create(name, random_state=3)
+
+    uninterrupted = InMemoryExperienceStore()
+    expected = live(make(), uninterrupted, range(1, ATTEMPTS + 1))
+    choices, _, _ = restarted(make, tmp_path / "experience.db", stop)
+    assert choices == expected
 
 
 def test_replay_gives_the_ground_truth_recoverer_back_its_learned_table(tmp_path):

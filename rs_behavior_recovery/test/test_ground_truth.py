@@ -6,7 +6,7 @@ import yaml
 from rs_behavior_recovery.exploration import EpsilonGreedy, IntervalEstimation, Naive
 from rs_behavior_recovery.ground_truth import GroundTruthBatch, GroundTruthConfig
 from rs_behavior_recovery.ground_truth_recoverer import GroundTruthRecoverer
-from rs_behavior_recovery.recoverer import FailureContext
+from rs_behavior_recovery.recoverer import FailureContext, choice_generator
 from rs_behavior_recovery.solutions import SOLUTIONS
 from rs_util.config import ConfigError, load_config, to_dict
 
@@ -31,12 +31,14 @@ def test_the_single_robot_wrapper_equals_the_batch_core_for_the_same_seed(scheme
     core = GroundTruthBatch(exploration[scheme], n_runs=1, random_state=5)
     order = np.random.default_rng(1).integers(0, 4, 150)
     rng_robot, rng_core = np.random.default_rng(2), np.random.default_rng(2)
-    for index in order:
-        # The robot numbers labels as it meets them; the core gets the same numbering.
+    for attempt, index in enumerate(order):
+        # The robot numbers labels as it meets them; the core gets the same numbering,
+        # and the random generator the robot draws each choice from.
         label = LABELS[index]
         context = FailureContext("enter_room", OPTIONS, label=label)
         decision = robot.choose(context)
         state = robot.states_[label]
+        core.rng_ = choice_generator(5, attempt)
         action = int(core.choose(np.array([state])).action[0])
         assert decision.solution == OPTIONS[action]
         reward = reward_of(label, decision.solution, rng_robot)

@@ -8,7 +8,12 @@ import numpy as np
 
 from rs_behavior_recovery.exploration import Reason, make_exploration
 from rs_behavior_recovery.ground_truth import GroundTruthBatch, GroundTruthConfig
-from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
+from rs_behavior_recovery.recoverer import (
+    Decision,
+    FailureContext,
+    Recoverer,
+    choice_generator,
+)
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 
 _VERBS = {
@@ -40,6 +45,7 @@ class GroundTruthRecoverer(Recoverer):
     def choose(self, context: FailureContext) -> Decision:
         state = self._state(context)
         available = self._available(context.options)
+        self.batch_.rng_ = choice_generator(self.random_state, int(self.batch_.attempts_[0]))
         selection = self.batch_.choose(np.array([state]), available[None, :])
         action = int(selection.action[0])
         solution = self.actions_[action]

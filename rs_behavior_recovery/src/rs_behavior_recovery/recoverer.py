@@ -10,7 +10,10 @@ from __future__ import annotations
 
 import abc
 import dataclasses
+import numbers
 from typing import Any, Mapping, Sequence
+
+import numpy as np
 
 
 @dataclasses.dataclass(frozen=True)
@@ -55,3 +58,18 @@ class Recoverer(abc.ABC):
     def statistics(self) -> list[tuple[str, str, int, float, float]]:
         """What was learned: ``(state, solution, count, mean_reward, std_reward)`` rows."""
         return []
+
+
+def choice_generator(random_state: Any, attempt: int) -> np.random.Generator:
+    """The random generator of a live recoverer's choice after ``attempt`` learned attempts.
+
+    With an integer seed, a choice's randomness depends on the seed and on how many
+    attempts were learned from, not on the draws made before: a brain restarted from its
+    stored experience (replayed through :meth:`Recoverer.learn`) makes exactly the choices
+    the uninterrupted brain makes. Without a seed every choice draws fresh entropy.
+    """
+    if isinstance(random_state, numbers.Integral):
+        return np.random.default_rng([int(random_state), int(attempt)])
+    if isinstance(random_state, np.random.Generator):
+        return random_state
+    return np.random.default_rng()

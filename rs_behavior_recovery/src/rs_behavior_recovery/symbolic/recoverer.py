@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
+from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer, choice_generator
 from rs_behavior_recovery.solutions import SOLUTIONS
 from rs_behavior_recovery.symbolic.concepts import to_concepts
 from rs_behavior_recovery.symbolic.config import SymbolicConfig, build, load_symbolic_config
@@ -47,6 +47,7 @@ class SymbolicRecoverer(Recoverer):
     # -- Recoverer -------------------------------------------------------------------------
     def choose(self, context: FailureContext) -> Decision:
         scene = self._scene(context)
+        self.batch_.rng_ = choice_generator(self.random_state, len(self.experiences_))
         choice = self.batch_.choose(np.array([scene]), self._available(context.options)[None])
         action = int(choice.action[0])
         representation = self.batch_.representations[int(choice.representation[0])]
