@@ -3,6 +3,8 @@
 #   - pytest for the ROS-free modules of each package,
 #   - the C++ unit tests and rostests registered with catkin (make run_tests),
 #   - the cross-package rostests in tests/, each launched with its own roscore by rostest.
+# The fleet tests of the experience store get a PostgreSQL server of their own
+# (tools/start_postgres.sh, loopback only).
 # Ends with one line "tests: N passed, N failed" and exits non-zero when anything failed.
 set -euo pipefail
 
@@ -21,6 +23,10 @@ mkdir -p "$RESULTS"
 # Plots are drawn without a screen.
 export MPLBACKEND=Agg
 status=0
+
+# A real PostgreSQL on loopback for the fleet tests of the experience store; stopped at exit.
+eval "$(bash tools/start_postgres.sh --export)"
+trap 'bash tools/start_postgres.sh stop >/dev/null 2>&1 || true' EXIT
 
 echo "== pytest"
 "$PYTHON" -m pytest -q -p no:cacheprovider --junitxml="$RESULTS/pytest.xml" || status=1
