@@ -11,5 +11,8 @@
   <depend>rs_msgs</depend>
   <depend>rs_util</depend>
   <depend>rs_behavior_recovery</depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-sqlalchemy</exec_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>python3-pytest</test_depend>
 </package>
