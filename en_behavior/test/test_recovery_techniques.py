@@ -145,6 +145,15 @@ def test_a_second_attempt_is_made_when_the_first_did_not_resolve_the_failure():
     assert world.recovering.state is BehaviourState.FINISHED
 
 
+def test_halt_and_resume_after_a_cancel_and_replace_starts_the_cancelled_behaviour_again():
+    world = World(["alternative_route", "push"], alternative_outcome="blocked too",
+                  max_attempts=2)
+    first, second = world.run()
+    assert (first.solution, first.success) == ("alternative_route", False)
+    assert (second.solution, second.success) == ("push", True)
+    assert world.original.log == ["start", "cancel", "start"]
+
+
 def test_a_solution_the_behaviour_does_not_declare_is_an_error_and_gives_up():
     world = World(["fly"])
     assert world.run() == []

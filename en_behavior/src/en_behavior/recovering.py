@@ -119,9 +119,13 @@ class Recovering(Behaviour):
     def _after_recovery(self) -> None:
         assert self.helper is not None
         if self.helper.state is BehaviourState.FINISHED:
-            # Halt and resume: the recovery behaviour did its job, the original goes on.
+            # Halt and resume: the recovery behaviour did its job, the original goes on
+            # (or starts again, if an earlier Cancel and replace had cancelled it).
             self.phase = Phase.ORIGINAL
-            self.original.resume()
+            if self.original.state is BehaviourState.HALTED:
+                self.original.resume()
+            else:
+                self.start_child(self.original)
         elif self.helper.state in (BehaviourState.FAILED, BehaviourState.CANCELLED):
             failure = self.helper.failure or Failure("recovery cancelled", self.now())
             self._close(resolved=False, ended_at=failure.stamp)
@@ -158,7 +162,7 @@ class Recovering(Behaviour):
             self.phase = Phase.ORIGINAL
             self.start_child(self.original)  # adopts it again after a Cancel and replace
         elif attempt.technique is Technique.HALT_AND_RESUME:
-            if self.original.state is not BehaviourState.HALTED:
+            if self.original.state in (BehaviourState.RUNNING, BehaviourState.FAILED):
                 self.original.halt()
             self.phase = Phase.RECOVERY
             self.helper = self.start_child(self.declaration.recoveries[solution](self.original))
