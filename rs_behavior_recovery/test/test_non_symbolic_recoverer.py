@@ -197,3 +197,35 @@ def test_the_registry_creates_it_from_a_config_mapping():
     assert recoverer.learner_.selector.mode is SelectionMode.FIXED
     with pytest.raises(ConfigError, match="selection"):
         registry.create("non_symbolic", {"selection": "nearest"})
+
+
+# -- saving and drawing the experience -------------------------------------------------------
+def test_saved_experience_loads_back_the_same(tmp_path):
+    features, state = two_states()
+    memory = ExperienceMemory(450, 4)
+    for i, x in enumerate(features):
+        memory.add(x, int(state[i]), 0.1 * i)
+    memory.save(tmp_path / "experience.npz")
+    loaded = ExperienceMemory.load(tmp_path / "experience.npz", n_actions=4)
+    assert loaded.n_ == 40 and loaded.n_actions == 4
+    assert np.allclose(loaded.features(), memory.features(), atol=1e-6)
+    assert np.array_equal(loaded.actions, memory.actions)
+    assert np.array_equal(loaded.rewards, memory.rewards)
+
+
+def test_the_dissimilarity_graph_of_figure_5_2_is_drawn_from_the_command_line(tmp_path, capsys):
+    from rs_behavior_recovery.non_symbolic import plot
+
+    features, state = two_states(80)
+    memory = ExperienceMemory(450, 4)
+    for i, x in enumerate(features):
+        memory.add(x, PUSH if state[i] == 0 else ASK, 0.1 if i % 3 else 0.0)
+    memory.save(tmp_path / "experience.npz")
+    out = tmp_path / "graph.png"
+    assert plot.main([str(tmp_path / "experience.npz"), "--query", "4", "--out", str(out)]) == 0
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    printed = capsys.readouterr().out
+    assert "of 79 experiences" in printed and "score cut-off" in printed
+    np.save(tmp_path / "query.npy", features[5])
+    cutoffs = plot.plot_dissimilarity(memory, features[5], tmp_path / "b.png")
+    assert int(cutoffs.k[0]) == min(int(cutoffs.dissimilarity[0]), int(cutoffs.score[0]))

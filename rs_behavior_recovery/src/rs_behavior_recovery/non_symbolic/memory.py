@@ -8,7 +8,8 @@ A query computes every Euclidean distance (the dissimilarity of 5.2), because ap
 compares windows with the mean over all experience. With N = 10,000 that pass dominates
 a decision, so it uses ``|x|^2 - 2 x.q + |q|^2`` in ``float32`` (one matrix-vector pass
 over rows stored relative to a fixed centre, which keeps the cancellation small), then
-recomputes the nearest candidates exactly in ``float64`` before ordering them.
+recomputes the nearest candidates from their differences (no cancellation, accumulated
+in ``float64``) before ordering them.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ class ExperienceMemory:
         self.n_actions = n_actions
         self.n_ = 0
         self.centre_: np.ndarray | None = None
+        self.max_sq_norm_ = 0.0
         self._rows = np.empty((capacity, n_features), dtype=np.float32)
         self._sq_norm = np.empty(capacity, dtype=np.float32)
         self._action = np.empty(capacity, dtype=np.int64)
@@ -48,6 +50,7 @@ class ExperienceMemory:
         row = (np.asarray(features, dtype=np.float64) - self.centre_).astype(np.float32)
         self._rows[self.n_] = row
         self._sq_norm[self.n_] = row @ row
+        self.max_sq_norm_ = max(self.max_sq_norm_, float(self._sq_norm[self.n_]))
         self._action[self.n_] = action
         self._reward[self.n_] = reward
         self.count_total_[action] += 1
@@ -116,6 +119,27 @@ class ExperienceMemory:
             self.reward_total_[None].copy())
         return index, experience
 
+    def save(self, path) -> None:
+        """Write the experience to an ``.npz`` file: ``features``, ``actions``, ``rewards``."""
+        np.savez_compressed(path, features=self.features(), actions=self.actions,
+                            rewards=self.rewards)
+
+    @classmethod
+    def load(cls, path, n_actions: int = 1) -> ExperienceMemory:
+        """The experience written by :meth:`save`."""
+        with np.load(path) as data:
+            return cls.from_arrays(data["features"], data["actions"], data["rewards"], n_actions)
+
+    @classmethod
+    def from_arrays(cls, features: np.ndarray, actions: np.ndarray, rewards: np.ndarray,
+                    n_actions: int = 1) -> ExperienceMemory:
+        """A memory holding the given experiences; at least ``n_actions`` actions."""
+        n_actions = max(n_actions, int(np.max(actions, initial=-1)) + 1)
+        memory = cls(np.shape(features)[1], n_actions, capacity=max(len(actions), 1))
+        for x, a, r in zip(features, actions, rewards, strict=True):
+            memory.add(x, int(a), float(r))
+        return memory
+
     # -- internals -----------------------------------------------------------------------
     def _relative(self, query: np.ndarray) -> np.ndarray:
         return (np.asarray(query, dtype=np.float64) - self.centre_).astype(np.float32)
@@ -128,7 +152,7 @@ class ExperienceMemory:
     def _margin(self, query: np.ndarray) -> float:
         """A bound on the float32 error of a squared distance, about 100 times too large."""
         q = self._relative(query)
-        return 1e-5 * (float(self._sq_norm[: self.n_].max(initial=0.0)) + float(q @ q) + 1e-3)
+        return 1e-5 * (self.max_sq_norm_ + float(q @ q) + 1e-3)
 
     def _grow(self) -> None:
         capacity = 2 * self._rows.shape[0]
