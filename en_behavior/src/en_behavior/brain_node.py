@@ -32,7 +32,7 @@ from en_behavior.memory import Memory
 from en_behavior.ros_executor import TopicExecutor
 from en_behavior.ros_perception import PerceptionCache
 from en_behavior.ros_reporter import RosRecoveryReporter
-from en_behavior.storage import StoreError, open_store
+from en_behavior.storage import StoreError, open_store, replay
 from en_behavior.task import build_task
 from rs_behavior_recovery import registry
 from rs_msgs.msg import SolutionStatistics
@@ -85,13 +85,23 @@ def read_config() -> BrainConfig:
     return config
 
 
+def remember(store, recoverer, handler: FailureHandler) -> None:
+    """Teach the recoverer what the store holds and number new attempts after it."""
+    replayed = replay(store, recoverer)
+    last_attempt = getattr(store, "last_attempt", None)
+    handler.attempts = last_attempt() if last_attempt is not None else replayed
+    if replayed:
+        rospy.loginfo("%s: learned from %d stored experiences; attempts go on from %d",
+                      rospy.get_name(), replayed, handler.attempts)
+
+
 def main(argv: list[str] | None = None) -> None:
     rospy.init_node("brain", argv=argv if argv is not None else sys.argv)
     try:
         config = read_config()
         recoverer = registry.create(config.recoverer, config.recoverer_overrides(),
                                     random_state=config.seed)
-        store = open_store(config.experience_store)
+        store = open_store(config.experience_store, robot=config.robot_name or None)
     except (ConfigError, ValueError, StoreError) as error:
         rospy.logfatal("%s: %s", rospy.get_name(), error)
         raise SystemExit(2) from error
@@ -111,6 +121,8 @@ def main(argv: list[str] | None = None) -> None:
                              failure_key=config.failure_key,
                              max_observation_age=config.max_observation_age,
                              timing_origin=config.timing_origin)
+    if config.replay_experience:
+        remember(store, recoverer, handler)
     executor = TopicExecutor()
     perception = PerceptionCache(config.perception_sources)
     done = (lambda: handler.attempts >= config.attempts) if config.attempts else (lambda: False)

@@ -92,6 +92,11 @@ class BrainConfig:
     experience_store: str = "memory"
     """Where experiences are kept: ``memory``, an SQLite path or a database URL
     (``en_behavior.storage.open_store``)."""
+    robot_name: str = ""
+    """Name of this robot in a shared store; empty: ``RS_ROBOT_NAME`` or the host name."""
+    replay_experience: bool = True
+    """At start, teach the recoverer every experience in the store (every robot's), so a
+    restarted brain goes on learning where it stopped (thesis 4.4)."""
 
     def __post_init__(self) -> None:
         if not self.rate > 0:
