@@ -1,0 +1,120 @@
+"""The ground truth of a sample as plain data: what the index lists and a bag records.
+
+A concept's pose is in the robot's ``base_link`` frame (as in ``rs_msgs/Concept``), exact:
+the pose it was rendered at, noise included. The robot's pose is in the world frame of the
+simulator; the camera's pose is its optical frame in ``base_link``, so that a concept's pose
+projects into the image without a transform tree.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from rs_behavior_recovery.symbolic import Concept as SymbolicConcept
+from rs_behavior_recovery.symbolic import Ontology, generate_sentence
+
+from rs_exp.concepts import NOTHING
+
+Vec3 = tuple[float, float, float]
+Quat = tuple[float, float, float, float]
+"""x, y, z, w."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Pose3D:
+    """A position and an orientation quaternion (x, y, z, w)."""
+
+    position: Vec3
+    orientation: Quat
+
+    def to_dict(self) -> dict[str, list[float]]:
+        return {"position": list(self.position), "orientation": list(self.orientation)}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> Pose3D:
+        return cls(tuple(map(float, data["position"])), tuple(map(float, data["orientation"])))
+
+
+@dataclasses.dataclass(frozen=True)
+class ConceptTruth:
+    """One concept of a sample: what it is, its planned position and its exact pose."""
+
+    type: str
+    colour: str
+    location: str
+    distance: str
+    pose: Pose3D
+    """In base_link; the model's origin, on the floor under its centre."""
+    pixels: int = 0
+    """Pixels of the colour image that show it (0: outside the view or hidden)."""
+
+    @property
+    def symbol(self) -> str:
+        """``distance-location-colour-type``, as `rs_exp.situations.Concept.symbol`."""
+        return f"{self.distance}-{self.location}-{self.colour}-{self.type}"
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"type": self.type, "colour": self.colour, "location": self.location,
+                "distance": self.distance, "pose": self.pose.to_dict(), "pixels": self.pixels}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> ConceptTruth:
+        return cls(str(data["type"]), str(data["colour"]), str(data["location"]),
+                   str(data["distance"]), Pose3D.from_dict(data["pose"]), int(data["pixels"]))
+
+
+@dataclasses.dataclass(frozen=True)
+class GroundTruth:
+    """Everything known about one sample that a recoverer must not see (thesis 3.8)."""
+
+    kind: str
+    """``failure`` or ``training`` (`rs_exp.dataset.plan.SampleKind`)."""
+    index: int
+    place: str
+    """``west``, ``south``, ``east`` or ``empty``."""
+    concepts: tuple[ConceptTruth, ...]
+    robot_pose: Pose3D
+    camera_pose: Pose3D
+    frame_id: str
+    """The camera's optical frame, the frame of the images."""
+    overlap: float = 0.0
+    """Deepest interpenetration of two concepts in metres (noisy poses, docs/simulator.md)."""
+
+    @property
+    def label(self) -> str:
+        """The sorted concept symbols, or ``nothing``: `rs_exp.situations.Situation.label`."""
+        return " ".join(sorted(concept.symbol for concept in self.concepts)) or NOTHING
+
+    @property
+    def sentence(self) -> str:
+        """What the robot is told, e.g. "There is a distant green ball on the left."."""
+        return sentence_of(self.concepts)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": self.kind, "index": self.index, "place": self.place,
+                "label": self.label, "sentence": self.sentence,
+                "concepts": [concept.to_dict() for concept in self.concepts],
+                "robot_pose": self.robot_pose.to_dict(),
+                "camera_pose": self.camera_pose.to_dict(), "frame_id": self.frame_id,
+                "overlap": self.overlap}
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> GroundTruth:
+        return cls(str(data["kind"]), int(data["index"]), str(data["place"]),
+                   tuple(ConceptTruth.from_dict(c) for c in data["concepts"]),
+                   Pose3D.from_dict(data["robot_pose"]), Pose3D.from_dict(data["camera_pose"]),
+                   str(data["frame_id"]), float(data["overlap"]))
+
+
+def sentence_of(concepts: Sequence[ConceptTruth]) -> str:
+    """The sentence of the symbolic recoverer's generator (thesis 3.6, 7.1)."""
+    symbolic = [SymbolicConcept(c.type, c.colour, c.location, c.distance) for c in concepts]
+    return generate_sentence(symbolic, _ontology())
+
+
+@functools.cache
+def _ontology() -> Ontology:
+    return Ontology.from_file()

@@ -1,0 +1,72 @@
+"""The dataset's plan: 2340 failure situations and 720 training samples (SPEC 8, 9)."""
+
+import collections
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without devel/setup.bash
+
+from rs_exp.dataset.plan import (  # noqa: E402
+    Place,
+    SampleKind,
+    bag_plans,
+    failure_samples,
+    spread,
+    training_samples,
+)
+from rs_exp.situations import ORIENTATION_NOISE, POSITION_NOISE, Layout  # noqa: E402
+
+
+def test_the_dataset_plans_2340_failures_and_720_training_samples():
+    failures, training = failure_samples(), training_samples()
+    assert len(failures) == 2340 and {s.kind for s in failures} == {SampleKind.FAILURE}
+    assert len(training) == 720 and {s.kind for s in training} == {SampleKind.TRAINING}
+
+
+def test_every_training_configuration_has_ten_samples_of_one_concept_in_the_empty_place():
+    training = training_samples()
+    assert all(len(s.situation.concepts) == 1 and s.place is Place.EMPTY for s in training)
+    counts = collections.Counter(s.situation.concepts[0].symbol for s in training)
+    assert len(counts) == 3 * 4 * 3 * 2 and set(counts.values()) == {10}
+
+
+def test_training_poses_carry_the_noise_of_spec_3_on_the_concept_and_the_robot():
+    layout = Layout()
+    for sample in training_samples():
+        concept, robot = sample.situation.concepts[0], sample.situation.robot
+        x, y = layout.nominal(concept.distance, concept.location)
+        assert max(abs(concept.pose.x - x), abs(concept.pose.y - y)) <= POSITION_NOISE
+        assert abs(robot.x) <= POSITION_NOISE and abs(robot.yaw) <= ORIENTATION_NOISE
+    yaws = [s.situation.robot.yaw for s in training_samples()]
+    assert max(yaws) - min(yaws) > 0.9  # the noise is really there
+
+
+def test_failures_rotate_over_the_three_entrances_and_all_stamps_and_seeds_are_unique():
+    samples = failure_samples() + training_samples()
+    assert collections.Counter(s.place for s in failure_samples()) == {
+        Place.WEST: 780, Place.SOUTH: 780, Place.EAST: 780}
+    assert len({s.stamp for s in samples}) == len({s.noise_seed for s in samples}) == 3060
+
+
+def test_the_plan_is_the_same_for_a_seed_and_another_for_another_seed():
+    assert training_samples(5) == training_samples(5)
+    assert training_samples(5) != training_samples(6)
+
+
+def test_bags_hold_a_blocking_configuration_each_and_the_training_samples_in_four():
+    plans = bag_plans(failure_samples(), training_samples())
+    assert [p.name for p in plans][:2] == ["failures_000.bag", "failures_001.bag"]
+    assert len(plans) == 13 + 4 and {len(p.samples) for p in plans} == {180}
+    for plan in plans[:13]:
+        assert len({s.situation.blocking and s.situation.blocking.symbol
+                    for s in plan.samples}) == 1
+
+
+@pytest.mark.parametrize("limit", [0, 1, 13, 100])
+def test_a_limited_plan_spreads_over_the_whole_plan(limit):
+    picked = spread(failure_samples(), limit)
+    assert len(picked) == limit
+    if limit >= 13:
+        assert len({s.situation.blocking and s.situation.blocking.symbol for s in picked}) == 13
