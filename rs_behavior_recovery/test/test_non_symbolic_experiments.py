@@ -14,6 +14,7 @@ from rs_behavior_recovery.non_symbolic import (
     NonSymbolicConfig,
     SituationDistances,
     SnapshotError,
+    feature_matrix,
     load_non_symbolic_config,
     load_situation_distances,
     run_batch,
@@ -61,7 +62,7 @@ def stand_in_snapshot(situation, height=24, width=36, focal=18.0, camera_height=
 @functools.cache
 def stand_in_features():
     """The stand-in feature matrix: one row per dataset situation, (2340, 450)."""
-    return np.stack([snapshot_features(*stand_in_snapshot(s)) for s in build_situations()])
+    return feature_matrix(stand_in_snapshot(s) for s in build_situations())
 
 
 def failures(scenario, runs, seed):
@@ -79,6 +80,14 @@ def test_the_stand_in_gives_one_450_vector_per_situation_that_tells_states_apart
     np.fill_diagonal(distance, np.inf)
     # The nearest other situation is almost always of the same state (chance: ~0.3).
     assert (label[distance.argmin(axis=1)] == label).mean() > 0.9
+
+
+def test_the_feature_matrix_holds_one_snapshots_features_per_row():
+    snapshots = [stand_in_snapshot(s) for s in build_situations()[:3]]
+    matrix = feature_matrix(snapshots)
+    assert matrix.shape == (3, 450)
+    assert np.array_equal(matrix[2], snapshot_features(*snapshots[2]))
+    assert feature_matrix([]).shape == (0, 450)
 
 
 def test_the_situation_distances_are_euclidean_and_zero_to_themselves():

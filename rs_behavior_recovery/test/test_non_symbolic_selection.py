@@ -55,7 +55,7 @@ def cut(experience, **kwargs):
 
 
 # -- hand-made sequences with a known cut-off ------------------------------------------------
-def test_the_score_criterion_cuts_when_the_window_has_moved_as_far_from_the_start_as_the_whole_set():
+def test_the_score_criterion_cuts_once_the_window_is_as_far_from_the_start_as_the_whole_set():
     # 12 successes of action 0 (state A), then 8 failures of action 0 (state B). The window
     # mean falls 1.0, ..., 0.6 (= the total mean: d_n = 1, not > 1), 0.5: i = 7, k = 17.
     e = sorted_experience(np.arange(20), [0] * 20, [1.0] * 12 + [0.0] * 8)

@@ -39,6 +39,7 @@ from rs_behavior_recovery.non_symbolic.selection import (
 )
 from rs_behavior_recovery.non_symbolic.situations import (
     SituationDistances,
+    feature_matrix,
     load_situation_distances,
 )
 
@@ -65,6 +66,7 @@ __all__ = [
     "as_feature_vector",
     "batch_learner",
     "create_non_symbolic",
+    "feature_matrix",
     "feature_slices",
     "load_non_symbolic_config",
     "load_situation_distances",

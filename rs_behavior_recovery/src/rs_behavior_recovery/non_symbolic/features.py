@@ -1,9 +1,10 @@
 """The low-level feature vector of a failure snapshot (thesis 5.1, SPEC 6).
 
 The colour image (``H x W x 3`` ``uint8`` RGB) and the depth image (``H x W`` float,
-metres) are split into a 3 x 3 grid of equal areas (figure 5.1; pixel row ``y`` belongs
-to area row ``3 y // H``, column ``x`` to area column ``3 x // W``, so with sizes not
-divisible by 3 the areas differ by at most one pixel row or column). Per area, in row-major order (top-left first):
+metres) are split into a 3 x 3 grid of equal areas (figure 5.1): pixel row ``y``
+belongs to area row ``3 y // H``, column ``x`` to area column ``3 x // W``, so with
+sizes not divisible by 3 the areas differ by at most one pixel row or column. Per
+area, in row-major order (top-left first):
 
 - a 20-bin depth histogram over ``[0, 5)`` m, bins 0.25 m wide; a finite depth of 5 m or
   more falls in the last bin ("5 m or farther", beyond the Kinect's range);

@@ -10,11 +10,28 @@ from __future__ import annotations
 
 import functools
 import os
+from collections.abc import Iterable
 
 import numpy as np
 
 from rs_behavior_recovery.non_symbolic.errors import SnapshotError
-from rs_behavior_recovery.non_symbolic.features import N_FEATURES
+from rs_behavior_recovery.non_symbolic.features import (
+    N_FEATURES,
+    FeatureConfig,
+    snapshot_features,
+)
+
+
+def feature_matrix(snapshots: Iterable[tuple[np.ndarray, np.ndarray]],
+                   config: FeatureConfig | None = None) -> np.ndarray:
+    """One feature vector per ``(colour, depth)`` snapshot, in order: ``(n, 450)``.
+
+    Feed it the dataset's snapshots in situation order and ``np.save`` the result as the
+    experiments' ``situation_features``.
+    """
+    config = config if config is not None else FeatureConfig()
+    rows = [snapshot_features(colour, depth, config) for colour, depth in snapshots]
+    return np.stack(rows) if rows else np.empty((0, config.n_features))
 
 
 class SituationDistances:
