@@ -1,0 +1,73 @@
+"""Render one planned sample with the simulator: the ROS-free core of the generator.
+
+The scene is built and rendered at once, without stepping physics, so that every pose is
+exactly the planned one (docs/simulator.md, "What the dataset generator builds on"); the
+noisy poses of two concepts may then intersect, which the ground truth records.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pybullet as pb
+
+from rs_exp.sim import ArenaMode, CameraInfo, Entrance, Simulator, load_config, scene_from_situation
+from rs_exp.sim.config import SimConfig
+
+from .plan import ENTRANCES, Place, PlannedSample
+from .truth import ConceptTruth, GroundTruth, Pose3D
+
+RENDER_OVERRIDES = {"camera.shadows": False}
+"""The dataset's changes to the simulator's defaults. Shadows double the render time and
+only darken the floor outside the room a little (docs/dataset.md)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class RenderedSample:
+    """The top camera's snapshot of a sample and its ground truth."""
+
+    planned: PlannedSample
+    rgb: np.ndarray
+    """H x W x 3 uint8."""
+    depth: np.ndarray
+    """H x W float32 metres, NaN without a return."""
+    info: CameraInfo
+    truth: GroundTruth
+
+
+def dataset_config(overrides: dict | None = None) -> SimConfig:
+    """The simulator settings of the dataset: the defaults with `RENDER_OVERRIDES`."""
+    return load_config(overrides={**RENDER_OVERRIDES, **(overrides or {})})
+
+
+def render_sample(sim: Simulator, planned: PlannedSample) -> RenderedSample:
+    """Build the sample's scene (its own noise seed) and take the top camera's frame."""
+    empty = planned.place is Place.EMPTY
+    entrance = Entrance.WEST if empty else Entrance(ENTRANCES.index(planned.place))
+    mode = ArenaMode.EMPTY if empty else ArenaMode.ARENA
+    scene = scene_from_situation(planned.situation, sim.layout, entrance, mode)
+    sim.build(scene, seed=planned.noise_seed)
+    frame = sim.render("top")
+
+    base = sim.link_pose("base_link")
+    to_base = pb.invertTransform(*base)
+    concepts = []
+    for concept, placed in zip(planned.situation.concepts, scene.objects, strict=True):
+        world = ((placed.x, placed.y, 0.0), pb.getQuaternionFromEuler((0.0, 0.0, placed.yaw)))
+        pose = _pose(*pb.multiplyTransforms(*to_base, *world))
+        pixels = int(np.count_nonzero(frame.labels == sim.obstacles[placed.name].body))
+        concepts.append(ConceptTruth(concept.type.value, concept.colour.value,
+                                     concept.location.value, concept.distance.value,
+                                     pose, pixels))
+    camera = _pose(*pb.multiplyTransforms(*to_base, frame.position, frame.orientation))
+    overlap = max((depth for a, b, depth in sim.overlaps() if "rita" not in (a, b)),
+                  default=0.0)
+    truth = GroundTruth(planned.kind.value, planned.index, planned.place.value,
+                        tuple(concepts), _pose(*base), camera, frame.info.frame_id,
+                        float(np.float32(overlap)))  # as the message stores it
+    return RenderedSample(planned, frame.rgb, frame.depth, frame.info, truth)
+
+
+def _pose(position, orientation) -> Pose3D:
+    return Pose3D(tuple(float(v) for v in position), tuple(float(v) for v in orientation))
