@@ -9,6 +9,8 @@ catkin_package(CATKIN_DEPENDS rospy std_msgs rs_msgs)
 set(NODES)
 # Experiment executables (ROS-free, run with rosrun or directly).
 list(APPEND NODES scripts/run_experiment scripts/reproduce)
+# The dataset generator: it renders with pybullet, so it runs with the build's Python.
+list(APPEND NODES scripts/generate_dataset)
 if(NODES)
   catkin_install_python(PROGRAMS ${NODES} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()

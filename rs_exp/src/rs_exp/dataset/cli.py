@@ -1,0 +1,89 @@
+"""``rosrun rs_exp generate_dataset``: render the dataset into bags, write its index and
+the generation metrics.
+
+    rosrun rs_exp generate_dataset --out data/dataset --jobs 2
+    rosrun rs_exp generate_dataset --out /tmp/small --limit 20      # a quick subset
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from tqdm import tqdm
+
+from rs_exp.results_io import update_metrics
+from rs_exp.situations import SITUATION_SEED
+
+from .generate import GenerationOptions, GenerationResult, generate, plan_bags
+from .plan import SAMPLES_PER_BAG, SampleKind
+
+
+def parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="generate_dataset", description=__doc__.split("\n\n")[0],
+        epilog="Writes OUT/failures_NNN.bag, OUT/training_NNN.bag and OUT/index.json "
+               "(docs/dataset.md), and the dataset.* rows of the metrics file.")
+    parser.add_argument("--out", type=Path, default=Path("data/dataset"),
+                        help="the dataset folder (default: %(default)s)")
+    parser.add_argument("--jobs", type=int, default=2,
+                        help="worker processes, one pybullet connection each (default: 2)")
+    parser.add_argument("--seed", type=int, default=SITUATION_SEED,
+                        help="seed of the situation plan, the training plan and the sensor "
+                             "noise (default: %(default)s, the thesis-section seed)")
+    parser.add_argument("--limit", type=int, default=None, metavar="N",
+                        help="at most N failure situations and N training samples, evenly "
+                             "spread over the plan (a quick subset)")
+    parser.add_argument("--per-bag", type=int, default=SAMPLES_PER_BAG, metavar="N",
+                        help="samples per bag file (default: %(default)s)")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                        help="a simulator setting, e.g. camera.shadows=true (YAML value)")
+    parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"),
+                        help="the name,value,unit CSV to update (default: %(default)s)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    if args.jobs < 1 or (args.limit is not None and args.limit < 0) or args.per_bag < 1:
+        print("generate_dataset: --jobs and --per-bag must be >= 1, --limit >= 0",
+              file=sys.stderr)
+        return 2
+    options = GenerationOptions(args.out, args.seed, args.jobs, args.limit, args.limit,
+                                args.per_bag, _settings(args.set))
+    total = sum(len(plan.samples) for plan in plan_bags(options))
+    with tqdm(total=total, unit="sample", disable=args.no_progress) as bar:
+        result = generate(options, bar.update)
+        bar.update(total - bar.n)
+    update_metrics(args.metrics, metrics(result))
+    print(f"{result.samples} samples in {len(result.index.bags)} bags, "
+          f"{result.size_bytes / 1e6:.1f} MB, {result.seconds:.1f} s "
+          f"({result.samples / result.seconds:.2f} frames/s) -> {args.out}")
+    return 0
+
+
+def metrics(result: GenerationResult) -> list[tuple[str, object, str]]:
+    """The ``dataset.*`` rows of the metrics file."""
+    kinds = [entry.kind for entry in result.index.entries]
+    return [
+        ("dataset.failure_situations", kinds.count(SampleKind.FAILURE), "samples"),
+        ("dataset.training_samples", kinds.count(SampleKind.TRAINING), "samples"),
+        ("dataset.size_bytes", result.size_bytes, "bytes"),
+        ("dataset.generation_s", f"{result.seconds:.1f}", "s"),
+        ("dataset.frames_per_s", f"{result.samples / result.seconds:.2f}", "frames/s"),
+    ]
+
+
+def _settings(pairs: Sequence[str]) -> dict:
+    import yaml
+
+    settings = {}
+    for pair in pairs:
+        key, separator, value = pair.partition("=")
+        if not separator:
+            raise SystemExit(f"generate_dataset: --set {pair!r} is not KEY=VALUE")
+        settings[key.strip()] = yaml.safe_load(value)
+    return settings

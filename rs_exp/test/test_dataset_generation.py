@@ -1,0 +1,76 @@
+"""The generator is deterministic for a seed, in any worker and order, and reports metrics."""
+
+import csv
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without devel/setup.bash
+
+from rs_exp.dataset import Dataset  # noqa: E402
+from rs_exp.dataset.cli import main  # noqa: E402
+from rs_exp.dataset.generate import GenerationOptions, generate  # noqa: E402
+from rs_exp.dataset.plan import failure_samples, training_samples  # noqa: E402
+from rs_exp.dataset.render import dataset_config, render_sample  # noqa: E402
+from rs_exp.sim import Simulator  # noqa: E402
+
+
+def files(folder):
+    return {path.name: path.read_bytes() for path in sorted(Path(folder).iterdir())}
+
+
+def test_the_same_seed_gives_the_same_bytes_in_one_process_and_in_two_workers(tmp_path):
+    small = {"failure_limit": 3, "training_limit": 2, "per_bag": 2}
+    generate(GenerationOptions(tmp_path / "one", jobs=1, **small))
+    generate(GenerationOptions(tmp_path / "two", jobs=2, **small))
+    one, two = files(tmp_path / "one"), files(tmp_path / "two")
+    assert list(one) == ["failures_000.bag", "failures_001.bag", "index.json",
+                         "training_000.bag"]
+    assert one == two
+
+
+def test_a_sample_renders_the_same_after_other_samples_as_in_a_fresh_simulator():
+    first, second = failure_samples()[700], training_samples()[300]
+    with Simulator(dataset_config()) as sim:
+        alone = render_sample(sim, first)
+    with Simulator(dataset_config()) as sim:
+        render_sample(sim, second)
+        render_sample(sim, failure_samples()[5])
+        after = render_sample(sim, first)
+    assert alone.rgb.tobytes() == after.rgb.tobytes()
+    assert alone.depth.tobytes() == after.depth.tobytes()
+    assert alone.truth == after.truth
+
+
+def test_another_seed_gives_other_images(tmp_path):
+    small = {"jobs": 1, "failure_limit": 1, "training_limit": 0}
+    generate(GenerationOptions(tmp_path / "a", seed=1, **small))
+    generate(GenerationOptions(tmp_path / "b", seed=2, **small))
+    with Dataset.open(tmp_path / "a") as a, Dataset.open(tmp_path / "b") as b:
+        assert not np.array_equal(a.sample(0).depth, b.sample(0).depth, equal_nan=True)
+
+
+def test_the_command_writes_the_dataset_and_replaces_only_its_own_metrics(tmp_path, capsys):
+    metrics = tmp_path / "metrics.csv"
+    metrics.write_text("name,value,unit\nother.metric,1,s\ndataset.size_bytes,0,bytes\n")
+    out = tmp_path / "dataset"
+    assert main(["--out", str(out), "--jobs", "1", "--limit", "2", "--no-progress",
+                 "--metrics", str(metrics)]) == 0
+    rows = {row["name"]: row for row in csv.DictReader(metrics.open())}
+    assert rows["other.metric"]["value"] == "1"
+    assert rows["dataset.failure_situations"]["value"] == "2"
+    assert rows["dataset.training_samples"]["value"] == "2"
+    size = sum(path.stat().st_size for path in out.iterdir())
+    assert int(rows["dataset.size_bytes"]["value"]) == size
+    assert float(rows["dataset.generation_s"]["value"]) > 0
+    assert rows["dataset.frames_per_s"]["unit"] == "frames/s"
+    assert "4 samples in 2 bags" in capsys.readouterr().out
+    with Dataset.open(out) as dataset:
+        assert len(dataset) == 4
+
+
+def test_the_command_rejects_impossible_options(tmp_path, capsys):
+    assert main(["--out", str(tmp_path), "--jobs", "0", "--metrics",
+                 str(tmp_path / "m.csv")]) == 2
+    assert "--jobs" in capsys.readouterr().err
