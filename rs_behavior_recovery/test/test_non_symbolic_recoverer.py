@@ -173,6 +173,27 @@ def test_the_recoverer_reads_snapshots_and_explains_its_choice():
     assert decision.state == "nearest 1 of 1" and decision.explanation.startswith("I will")
 
 
+def test_a_recoverer_restarted_from_its_experience_chooses_as_the_uninterrupted_one():
+    features, state = two_states(60, seed=4)
+    best = np.where(state == 0, PUSH, ASK)
+    rng = np.random.default_rng(0)
+    situations = rng.integers(0, 60, 120)
+    rewards = rng.random(120)
+    first, history = NonSymbolicRecoverer(random_state=9), []
+    for t, situation in enumerate(situations):
+        context = FailureContext("enter_room", OPTIONS, observation=features[situation])
+        decision = first.choose(context)
+        reward = float(OPTIONS.index(decision.solution) == best[situation]) * rewards[t]
+        first.learn(context, decision, reward)
+        history.append((context, decision, reward))
+    restarted = NonSymbolicRecoverer(random_state=9)
+    for context, decision, reward in history[:80]:
+        restarted.learn(context, decision, reward)
+    for context, decision, reward in history[80:]:
+        assert restarted.choose(context).solution == decision.solution
+        restarted.learn(context, decision, reward)
+
+
 def test_the_recoverer_only_chooses_among_the_declared_options():
     features, _ = two_states()
     recoverer = NonSymbolicRecoverer(random_state=0)

@@ -8,8 +8,8 @@ A query computes every Euclidean distance (the dissimilarity of 5.2), because ap
 compares windows with the mean over all experience. With N = 10,000 that pass dominates
 a decision, so it uses ``|x|^2 - 2 x.q + |q|^2`` in ``float32`` (one matrix-vector pass
 over rows stored relative to a fixed centre, which keeps the cancellation small), then
-recomputes the nearest candidates from their differences (no cancellation, accumulated
-in ``float64``) before ordering them.
+recomputes the nearest candidates from their differences (no cancellation) before
+ordering them.
 """
 
 from __future__ import annotations
@@ -145,7 +145,7 @@ class ExperienceMemory:
         return (np.asarray(query, dtype=np.float64) - self.centre_).astype(np.float32)
 
     def _exact(self, query: np.ndarray, index: np.ndarray) -> np.ndarray:
-        """Distances from differences (no cancellation), accumulated in float64."""
+        """Distances from differences (no cancellation), summed in float64."""
         difference = self._rows[index] - self._relative(query)
         return np.sqrt(np.einsum("ij,ij->i", difference, difference, dtype=np.float64))
 

@@ -15,7 +15,12 @@ from rs_behavior_recovery.exploration import Reason, make_exploration
 from rs_behavior_recovery.non_symbolic.config import NonSymbolicConfig, load_non_symbolic_config
 from rs_behavior_recovery.non_symbolic.features import as_feature_vector
 from rs_behavior_recovery.non_symbolic.learner import Choice, NonSymbolicLearner
-from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
+from rs_behavior_recovery.recoverer import (
+    Decision,
+    FailureContext,
+    Recoverer,
+    choice_generator,
+)
 from rs_behavior_recovery.solutions import SOLUTIONS
 
 
@@ -42,6 +47,9 @@ class NonSymbolicRecoverer(Recoverer):
     # -- Recoverer -------------------------------------------------------------------------
     def choose(self, context: FailureContext) -> Decision:
         features = self._features(context)
+        # Each choice draws from (seed, attempt), so a brain restarted from its stored
+        # experience chooses as the uninterrupted one.
+        self.learner_.rng_ = choice_generator(self.random_state, int(self.learner_.attempts_[0]))
         choice = self.learner_.choose(features, self._available(context.options))
         self.last_choice_ = choice
         action = int(choice.selection.action[0])
