@@ -16,6 +16,7 @@ DEBIAN_PACKAGES=(
   ros-message-generation ros-message-runtime
   ros-std-msgs libstd-msgs-dev python3-std-msgs
   libgeometry-msgs-dev python3-geometry-msgs libsensor-msgs-dev python3-sensor-msgs
+  python3-nav-msgs python3-tf2-ros
   libpcl-dev pybind11-dev libgtest-dev
   python3-venv python3-pip python3-numpy python3-scipy python3-sklearn python3-matplotlib
   python3-tqdm python3-yaml python3-pytest
