@@ -151,6 +151,13 @@ def test_a_state_with_fewer_than_a_window_of_experiences_is_mixed_with_its_neigh
     assert share[few].mean() < 0.6 < share[many].mean()
 
 
+def test_the_first_ten_decisions_use_all_experience():
+    f = failures("scenario1", 30, 6)
+    result = run_batch(stand_in_features(), f.situation, f.best, f.state, seed=6)
+    assert (result.k[:, :11] == np.arange(11)).all()
+    assert (result.k[:, 11:] >= 11).all()
+
+
 def test_fixed_k_presets_select_at_most_k_experiences():
     f = failures("scenario1", 10, 5)
     for preset, k in (("k10", 10), ("k50", 50)):
