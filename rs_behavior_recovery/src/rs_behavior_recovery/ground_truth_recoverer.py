@@ -12,6 +12,7 @@ from rs_behavior_recovery.recoverer import (
     Decision,
     FailureContext,
     Recoverer,
+    SolutionNames,
     choice_generator,
 )
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
@@ -39,12 +40,13 @@ class GroundTruthRecoverer(Recoverer):
         self.batch_ = GroundTruthBatch(make_exploration(self.config.exploration), n_runs=1,
                                        random_state=random_state)
         self.states_: dict[str, int] = {}
-        self.actions_: list[str] = [solution.value for solution in SOLUTIONS]
+        self.actions_ = SolutionNames([solution.value for solution in SOLUTIONS],
+                                      grow=lambda: self.batch_.add_action())
 
     # -- Recoverer -------------------------------------------------------------------------
     def choose(self, context: FailureContext) -> Decision:
         state = self._state(context)
-        available = self._available(context.options)
+        available = self.actions_.available(context.options)
         self.batch_.rng_ = choice_generator(self.random_state, int(self.batch_.attempts_[0]))
         selection = self.batch_.choose(np.array([state]), available[None, :])
         action = int(selection.action[0])
@@ -55,7 +57,7 @@ class GroundTruthRecoverer(Recoverer):
 
     def learn(self, context: FailureContext, decision: Decision, reward: float) -> None:
         state = self._state(context)
-        action = self._action(decision.solution)
+        action = self.actions_.index(decision.solution)
         self.batch_.learn(np.array([state]), np.array([action]), np.array([float(reward)]))
 
     def statistics(self) -> list[tuple[str, str, int, float, float]]:
@@ -70,19 +72,6 @@ class GroundTruthRecoverer(Recoverer):
             raise ValueError("the ground-truth recoverer needs FailureContext.label")
         return self.states_.setdefault(context.label, len(self.states_))
 
-    def _action(self, name: str) -> int:
-        if name not in self.actions_:
-            self.actions_.append(name)
-            self.batch_.add_action()
-        return self.actions_.index(name)
-
-    def _available(self, options) -> np.ndarray:
-        if not options:
-            raise ValueError("the failing behaviour declares no options")
-        indices = [self._action(name) for name in options]
-        available = np.zeros(len(self.actions_), dtype=bool)
-        available[indices] = True
-        return available
 
     def _explain(self, label: str, action: int, reason: Reason) -> str:
         table = self.batch_.table_

@@ -11,7 +11,7 @@ from __future__ import annotations
 import abc
 import dataclasses
 import numbers
-from typing import Any, Mapping, Sequence
+from typing import Any, Callable, Iterator, Mapping, Sequence
 
 import numpy as np
 
@@ -73,3 +73,43 @@ def choice_generator(random_state: Any, attempt: int) -> np.random.Generator:
     if isinstance(random_state, np.random.Generator):
         return random_state
     return np.random.default_rng()
+
+
+class SolutionNames:
+    """A live recoverer's solution names and the action indices of its learner.
+
+    The solutions of the thesis come first, in the order of ``SOLUTIONS``; a behaviour may
+    declare others, which get the next index while ``grow`` adds an action to the learner.
+    """
+
+    def __init__(self, names: Sequence[str], grow: Callable[[], Any]) -> None:
+        self._names = list(names)
+        self._grow = grow
+
+    def index(self, name: str) -> int:
+        """The action index of ``name``, new ones appended."""
+        if name not in self._names:
+            self._names.append(name)
+            self._grow()
+        return self._names.index(name)
+
+    def available(self, options: Sequence[str]) -> np.ndarray:
+        """A mask over the actions: which of them ``options`` declares."""
+        if not options:
+            raise ValueError("the failing behaviour declares no options")
+        indices = [self.index(name) for name in options]
+        mask = np.zeros(len(self._names), dtype=bool)
+        mask[indices] = True
+        return mask
+
+    def __getitem__(self, action: int) -> str:
+        return self._names[action]
+
+    def __len__(self) -> int:
+        return len(self._names)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._names)
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._names

@@ -19,6 +19,7 @@ from rs_behavior_recovery.recoverer import (
     Decision,
     FailureContext,
     Recoverer,
+    SolutionNames,
     choice_generator,
 )
 from rs_behavior_recovery.solutions import SOLUTIONS
@@ -36,7 +37,8 @@ class NonSymbolicRecoverer(Recoverer):
                  ) -> None:
         self.config = config if config is not None else NonSymbolicConfig()
         self.random_state = random_state
-        self.actions_: list[str] = [solution.value for solution in SOLUTIONS]
+        self.actions_ = SolutionNames([solution.value for solution in SOLUTIONS],
+                                      grow=lambda: self.learner_.add_action())
         self.learner_ = NonSymbolicLearner(
             self.config.selector(), make_exploration(self.config.exploration),
             n_features=self.config.features.n_features, n_actions=len(self.actions_),
@@ -50,7 +52,7 @@ class NonSymbolicRecoverer(Recoverer):
         # Each choice draws from (seed, attempt), so a brain restarted from its stored
         # experience chooses as the uninterrupted one.
         self.learner_.rng_ = choice_generator(self.random_state, int(self.learner_.attempts_[0]))
-        choice = self.learner_.choose(features, self._available(context.options))
+        choice = self.learner_.choose(features, self.actions_.available(context.options))
         self.last_choice_ = choice
         action = int(choice.selection.action[0])
         k, n = int(choice.cutoffs.k[0]), self.learner_.memory_.n_
@@ -58,7 +60,7 @@ class NonSymbolicRecoverer(Recoverer):
                         explanation=self._explain(choice, action, k))
 
     def learn(self, context: FailureContext, decision: Decision, reward: float) -> None:
-        action = self._action(decision.solution)
+        action = self.actions_.index(decision.solution)
         self.learner_.learn(self._features(context), action, float(reward))
 
     def statistics(self) -> list[tuple[str, str, int, float, float]]:
@@ -80,19 +82,6 @@ class NonSymbolicRecoverer(Recoverer):
         self._last = (context, features)
         return features
 
-    def _action(self, name: str) -> int:
-        if name not in self.actions_:
-            self.actions_.append(name)
-            self.learner_.add_action()
-        return self.actions_.index(name)
-
-    def _available(self, options) -> np.ndarray:
-        if not options:
-            raise ValueError("the failing behaviour declares no options")
-        indices = [self._action(name) for name in options]
-        available = np.zeros(len(self.actions_), dtype=bool)
-        available[indices] = True
-        return available
 
     def _explain(self, choice: Choice, action: int, k: int) -> str:
         name = self.actions_[action].replace("_", " ")

@@ -8,7 +8,13 @@ from typing import Any
 
 import numpy as np
 
-from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer, choice_generator
+from rs_behavior_recovery.recoverer import (
+    Decision,
+    FailureContext,
+    Recoverer,
+    SolutionNames,
+    choice_generator,
+)
 from rs_behavior_recovery.solutions import SOLUTIONS
 from rs_behavior_recovery.symbolic.concepts import to_concepts
 from rs_behavior_recovery.symbolic.config import SymbolicConfig, build, load_symbolic_config
@@ -41,14 +47,15 @@ class SymbolicRecoverer(Recoverer):
         self.ontology_, representations = build(self.config)
         self.batch_ = SymbolicBatch(representations, n_runs=1, epsilon=self.config.epsilon,
                                     random_state=random_state)
-        self.actions_: list[str] = [solution.value for solution in SOLUTIONS]
+        self.actions_ = SolutionNames([solution.value for solution in SOLUTIONS],
+                                      grow=lambda: self.batch_.add_action())
         self.experiences_: list[Experience] = []
 
     # -- Recoverer -------------------------------------------------------------------------
     def choose(self, context: FailureContext) -> Decision:
         scene = self._scene(context)
         self.batch_.rng_ = choice_generator(self.random_state, len(self.experiences_))
-        choice = self.batch_.choose(np.array([scene]), self._available(context.options)[None])
+        choice = self.batch_.choose(np.array([scene]), self.actions_.available(context.options)[None])
         action = int(choice.action[0])
         representation = self.batch_.representations[int(choice.representation[0])]
         row = int(choice.symbol[0])
@@ -63,7 +70,7 @@ class SymbolicRecoverer(Recoverer):
 
     def learn(self, context: FailureContext, decision: Decision, reward: float) -> None:
         scene = self._scene(context)
-        action = self._action(decision.solution)
+        action = self.actions_.index(decision.solution)
         self.batch_.learn(np.array([scene]), np.array([action]), np.array([float(reward)]))
         self.experiences_.append(Experience(scene, decision.solution, float(reward),
                                             context.stamp))
@@ -87,19 +94,6 @@ class SymbolicRecoverer(Recoverer):
     def _scene(self, context: FailureContext) -> int:
         return self.batch_.add_scene(to_concepts(context.observation, self.ontology_))
 
-    def _action(self, name: str) -> int:
-        if name not in self.actions_:
-            self.actions_.append(name)
-            self.batch_.add_action()
-        return self.actions_.index(name)
-
-    def _available(self, options) -> np.ndarray:
-        if not options:
-            raise ValueError("the failing behaviour declares no options")
-        indices = [self._action(name) for name in options]
-        available = np.zeros(len(self.actions_), dtype=bool)
-        available[indices] = True
-        return available
 
 
 def create_symbolic(config: Mapping | None = None, random_state: Any = None) -> SymbolicRecoverer:
