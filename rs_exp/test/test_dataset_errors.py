@@ -153,4 +153,4 @@ def test_a_generation_that_fails_leaves_no_half_bag_and_no_index(copy, tmp_path,
         assert not (out / "index.json").exists()  # the folder is no dataset any more
         assert not list(out.glob(".*.partial"))
         assert (out / BAG).exists()  # the first bag was complete
-    assert sorted(p.name for p in (tmp_path / "fresh").iterdir()) == [BAG]
+    assert sorted(p.name for p in (tmp_path / "fresh").iterdir()) == [".generation.json", BAG]

@@ -10,7 +10,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without 
 
 from rs_exp.dataset import Dataset  # noqa: E402
 from rs_exp.dataset.cli import main  # noqa: E402
-from rs_exp.dataset.generate import GenerationOptions, generate  # noqa: E402
+from rs_exp.dataset.generate import GenerationOptions, generate, plan_bags  # noqa: E402
 from rs_exp.dataset.plan import failure_samples, training_samples  # noqa: E402
 from rs_exp.dataset.render import dataset_config, render_sample  # noqa: E402
 from rs_exp.sim import Simulator  # noqa: E402
@@ -25,9 +25,33 @@ def test_the_same_seed_gives_the_same_bytes_in_one_process_and_in_two_workers(tm
     generate(GenerationOptions(tmp_path / "one", jobs=1, **small))
     generate(GenerationOptions(tmp_path / "two", jobs=2, **small))
     one, two = files(tmp_path / "one"), files(tmp_path / "two")
-    assert list(one) == ["failures_000.bag", "failures_001.bag", "index.json",
-                         "training_000.bag"]
+    assert list(one) == [".generation.json", "failures_000.bag", "failures_001.bag",
+                         "index.json", "training_000.bag"]
     assert one == two
+
+
+def test_resuming_keeps_whole_bags_and_renders_the_missing_and_the_cut_short_ones(
+        tmp_path, monkeypatch):
+    from rs_exp.dataset import render
+
+    small = {"jobs": 1, "failure_limit": 4, "training_limit": 2, "per_bag": 2}
+    out = tmp_path / "dataset"
+    generate(GenerationOptions(out, **small))
+    original = files(out)
+    (out / "failures_000.bag").unlink()
+    cut = out / "failures_001.bag"
+    cut.write_bytes(cut.read_bytes()[:1000])
+    rendered = []
+    real = render.render_sample
+    monkeypatch.setattr(render, "render_sample",
+                        lambda sim, planned: rendered.append(planned.index) or real(sim, planned))
+    generate(GenerationOptions(out, resume=True, **small))
+    failure_bags = plan_bags(GenerationOptions(out, **small))[:2]
+    assert rendered == [s.index for plan in failure_bags for s in plan.samples]  # no training
+    assert files(out) == original
+    rendered.clear()
+    generate(GenerationOptions(out, resume=True, seed=5, **small))  # other options: all anew
+    assert len(rendered) == 6
 
 
 def test_a_sample_renders_the_same_after_other_samples_as_in_a_fresh_simulator():

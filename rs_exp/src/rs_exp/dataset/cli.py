@@ -42,6 +42,9 @@ def parser() -> argparse.ArgumentParser:
                         help="a simulator setting, e.g. camera.shadows=true (YAML value)")
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"),
                         help="the name,value,unit CSV to update (default: %(default)s)")
+    parser.add_argument("--resume", action="store_true",
+                        help="keep the whole bags of an interrupted run with the same options "
+                             "in OUT and render only the others")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
 
@@ -53,7 +56,7 @@ def main(argv: Sequence[str] | None = None) -> int:
               file=sys.stderr)
         return 2
     options = GenerationOptions(args.out, args.seed, args.jobs, args.limit, args.limit,
-                                args.per_bag, _settings(args.set))
+                                args.per_bag, _settings(args.set), args.resume)
     total = sum(len(plan.samples) for plan in plan_bags(options))
     with tqdm(total=total, unit="sample", disable=args.no_progress) as bar:
         result = generate(options, bar.update)

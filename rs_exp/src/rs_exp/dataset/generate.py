@@ -4,13 +4,17 @@ Parallel over processes (``spawn``): each worker opens its own pybullet connecti
 renders whole bags, one after another, writing each atomically (`bag_writer`); the parent
 only shows progress, then writes ``index.json`` from what the workers return. Samples
 render the same whatever the worker or the order (their own noise seeds, no physics
-steps), so a dataset is the same, byte for byte, for the same seed and options.
+steps), so a dataset is the same, byte for byte, for the same seed and options; that is
+also why ``resume`` may keep the whole bags of an interrupted run with the same options
+(``.generation.json`` records them) and render only the rest.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import json
 import multiprocessing
+import os
 import queue
 import time
 from collections.abc import Callable, Sequence
@@ -19,11 +23,15 @@ from pathlib import Path
 from rs_exp.situations import SITUATION_SEED
 
 from . import encoding
+from .bag_reader import bag_entries, open_dataset_bag
 from .bag_writer import atomic_bag, partial_path, write_sample
+from .errors import DatasetError
 from .index import INDEX_NAME, BagEntry, DatasetIndex, IndexEntry, sort_entries
 from .messages import bag_messages
 from .plan import SAMPLES_PER_BAG, BagPlan, bag_plans, failure_samples, spread, training_samples
 
+GENERATION_NAME = ".generation.json"
+"""The options of the run that wrote a folder's bags, for ``--resume``."""
 Progress = Callable[[int], None]
 """Called with the number of samples just written."""
 
@@ -42,6 +50,8 @@ class GenerationOptions:
     per_bag: int = SAMPLES_PER_BAG
     overrides: dict = dataclasses.field(default_factory=dict)
     """Simulator settings on top of `rs_exp.dataset.render.RENDER_OVERRIDES`."""
+    resume: bool = False
+    """Keep the whole bags of an earlier run with the same options; render the others."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -49,7 +59,7 @@ class GenerationResult:
     index: DatasetIndex
     seconds: float
     size_bytes: int
-    """All bags and the index."""
+    """All files of the dataset: bags, index and the generation record."""
 
     @property
     def samples(self) -> int:
@@ -69,18 +79,63 @@ def generate(options: GenerationOptions, progress: Progress | None = None) -> Ge
     out.mkdir(parents=True, exist_ok=True)
     (out / INDEX_NAME).unlink(missing_ok=True)  # the folder is no dataset until it is whole
     plans = plan_bags(options)
-    if options.jobs <= 1:
+    record = generator_record(options)
+    kept = _kept_bags(out, plans, record) if options.resume else []
+    _remove_stale_bags(out, {bag.name for bag, _ in kept})  # bags of other options go first
+    _write_json(out / GENERATION_NAME, record)
+    if kept and progress is not None:
+        progress(sum(bag.samples for bag, _ in kept))
+    todo = [plan for plan in plans if plan.name not in {bag.name for bag, _ in kept}]
+    if not todo:
+        results = []
+    elif options.jobs <= 1:
         _start_worker(options.overrides, None)
-        results = [_write_bag(plan, out, progress) for plan in plans]
+        results = [_write_bag(plan, out, progress) for plan in todo]
     else:
-        results = _in_processes(plans, out, options, progress)
+        results = _in_processes(todo, out, options, progress)
     _remove_stale_bags(out, {plan.name for plan in plans})
+    results = sorted(kept + results, key=lambda result: result[0].name)
     bags = tuple(bag for bag, _ in results)
     entries = sort_entries([entry for _, rows in results for entry in rows])
     index = DatasetIndex(bags, entries, generator_record(options))
     index.write(out)
-    size = sum(bag.size for bag in bags) + (out / INDEX_NAME).stat().st_size
+    size = sum(bag.size for bag in bags) + sum(
+        (out / name).stat().st_size for name in (INDEX_NAME, GENERATION_NAME))
     return GenerationResult(index, time.perf_counter() - start, size)
+
+
+def _kept_bags(out: Path, plans: Sequence[BagPlan], record: dict) -> list[
+        tuple[BagEntry, list[IndexEntry]]]:
+    """The bags of an earlier run with the same record that hold what their plan says."""
+    try:
+        earlier = json.loads((out / GENERATION_NAME).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return []
+    if earlier != json.loads(json.dumps(record)):
+        return []
+    kept = []
+    for plan in plans:
+        path = out / plan.name
+        if not path.is_file():
+            continue
+        try:
+            bag = open_dataset_bag(path, len(plan.samples))
+        except DatasetError:
+            continue  # cut short or otherwise broken: render it again
+        with bag:
+            entries = bag_entries(bag, plan.name)
+        found = [(e.kind, e.index, e.stamp_ns, e.label) for e in entries]
+        planned = [(s.kind.value, s.index, round(s.stamp * 1e9), s.situation.label)
+                   for s in plan.samples]
+        if found == planned:
+            kept.append((BagEntry(plan.name, path.stat().st_size, len(entries)), entries))
+    return kept
+
+
+def _write_json(path: Path, data: dict) -> None:
+    temporary = path.with_name(f"{path.name}.partial")
+    temporary.write_text(json.dumps(data, sort_keys=True) + "\n", encoding="utf-8")
+    os.replace(temporary, path)
 
 
 def generator_record(options: GenerationOptions) -> dict:
@@ -155,8 +210,7 @@ def _in_processes(plans: Sequence[BagPlan], out: Path, options: GenerationOption
 
 
 def _remove_stale_bags(out: Path, names: set[str]) -> None:
-    """Dataset bags of an earlier run that this plan does not write, and partial bags left
-    by a worker that died (the ones of this run are renamed or removed by now)."""
+    """Dataset bags other than ``names``, and partial bags left by a worker that died."""
     for pattern in ("failures_*.bag", "training_*.bag"):
         for path in out.glob(pattern):
             if path.name not in names:

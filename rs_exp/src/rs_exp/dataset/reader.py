@@ -18,23 +18,22 @@ from __future__ import annotations
 
 import dataclasses
 import os
-import struct
 from collections import Counter
 from collections.abc import Iterator
 from pathlib import Path
 
 import numpy as np
-import rosbag
 import rospy
 from sensor_msgs.msg import CameraInfo
 
 from . import encoding
+from .bag_reader import open_dataset_bag
 from .cloud import OrganisedCloud, rebuild_cloud
-from .errors import CorruptBagError, DatasetError, ForeignBagError, IndexMismatchError
+from .errors import CorruptBagError, DatasetError, IndexMismatchError
 from .index import INDEX_NAME, DatasetIndex, IndexEntry
 from .messages import truth_from_msg
 from .plan import SampleKind
-from .topics import BAG_TYPES, BagTopic
+from .topics import BagTopic
 from .truth import GroundTruth
 
 
@@ -71,7 +70,7 @@ class Sample:
 class Dataset:
     """A generated dataset folder: ``index.json`` and its bags."""
 
-    def __init__(self, folder: Path, index: DatasetIndex, bags: dict[str, rosbag.Bag]) -> None:
+    def __init__(self, folder: Path, index: DatasetIndex, bags: dict) -> None:
         self.folder = folder
         self.index = index
         self._bags = bags
@@ -81,7 +80,7 @@ class Dataset:
         """Open ``folder``; `DatasetError` (naming the file) if it is not a whole dataset."""
         folder = Path(folder)
         index = DatasetIndex.read(folder)
-        bags: dict[str, rosbag.Bag] = {}
+        bags = {}
         try:
             per_bag = Counter(entry.bag for entry in index.entries)
             listed = {bag.name for bag in index.bags}
@@ -94,7 +93,7 @@ class Dataset:
                     raise IndexMismatchError(folder / INDEX_NAME,
                                              f"{entry.name} is listed with {entry.samples} "
                                              f"samples but {per_bag[entry.name]} entries")
-                bags[entry.name] = _open_bag(path, entry.size, entry.samples)
+                bags[entry.name] = open_dataset_bag(path, entry.samples, entry.size)
             dataset = cls(folder, index, bags)
             if verify:
                 dataset.verify()
@@ -180,38 +179,6 @@ class Dataset:
             raise IndexMismatchError(self.folder / entry.bag, f"no {', '.join(missing)} at "
                                      f"{_seconds(entry.stamp_ns)} s ({entry.kind} {entry.index})")
         return found
-
-
-def _open_bag(path: Path, size: int, samples: int) -> rosbag.Bag:
-    """A dataset bag open for reading, after checking its size, index and topics."""
-    if not path.is_file():
-        raise IndexMismatchError(path, "listed in the index but missing")
-    actual = path.stat().st_size
-    if actual != size:
-        raise IndexMismatchError(path, f"{actual} bytes, the index says {size} "
-                                 "(cut short or replaced)")
-    try:
-        bag = rosbag.Bag(os.fspath(path), "r")
-    except (rosbag.ROSBagException, struct.error, OSError, ValueError) as error:
-        raise CorruptBagError(path, f"not a readable bag ({type(error).__name__}: "
-                              f"{error})") from None
-    try:
-        topics = bag.get_type_and_topic_info().topics
-        problems = [f"{topic.value} ({kind}) missing" for topic, kind in BAG_TYPES.items()
-                    if topics.get(topic.value) is None or topics[topic.value].msg_type != kind]
-        if problems:
-            found = ", ".join(f"{name} ({info.msg_type})" for name, info in topics.items())
-            raise ForeignBagError(path, f"not a dataset bag: {'; '.join(problems)}; it has "
-                                  f"{found or 'no topics'}")
-        counts = {topic: topics[topic.value].message_count for topic in BAG_TYPES}
-        wrong = {t.value: n for t, n in counts.items() if n != samples}
-        if wrong:
-            raise IndexMismatchError(path, f"{samples} samples in the index but message counts "
-                                     f"{wrong}")
-        return bag
-    except BaseException:
-        bag.close()
-        raise
 
 
 def _seconds(stamp_ns: int) -> str:
