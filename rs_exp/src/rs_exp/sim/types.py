@@ -12,53 +12,17 @@ import enum
 import math
 from dataclasses import dataclass, field
 
+# The vocabulary is the situations' own; re-exported here for scene descriptions.
+from rs_exp.concepts import Colour, ConceptType, Distance, Location  # noqa: F401
+
 
 class UnknownNameError(ValueError):
     """A scene names an object type, colour or other enum value the simulator lacks."""
 
 
-class ObjectType(enum.StrEnum):
-    """The three concepts that may block an entrance (thesis 3.6)."""
-
-    BOX = "box"
-    """A heavy box: pushing does not move it (the best solution is another route)."""
-    BALL = "ball"
-    """A light ball: it rolls away when pushed."""
-    PERSON = "person"
-    """A person: steps aside when asked."""
-
-
-class Colour(enum.StrEnum):
-    """The four colours of a concept (thesis 3.6.3)."""
-
-    RED = "red"
-    """Pure red."""
-    GREEN = "green"
-    """Pure green."""
-    BLUE = "blue"
-    """Pure blue."""
-    YELLOW = "yellow"
-    """Red plus green."""
-
-
-class Location(enum.StrEnum):
-    """Lateral position of a concept as the robot looks at the entrance (figure 3.5)."""
-
-    LEFT = "left"
-    """To the robot's left (+y of its frame)."""
-    MIDDLE = "middle"
-    """On the line from the robot through the entrance."""
-    RIGHT = "right"
-    """To the robot's right (-y of its frame)."""
-
-
-class Distance(enum.StrEnum):
-    """Distance of a concept from the robot (figure 3.5)."""
-
-    NEARBY = "nearby"
-    """The row close to the robot; nearby-middle is the blocking position."""
-    DISTANT = "distant"
-    """The row close to the entrance."""
+ObjectType = ConceptType
+"""The three concepts that may block an entrance: a box is too heavy to push, a ball rolls
+away when pushed, a person steps aside when asked."""
 
 
 class ArenaMode(enum.StrEnum):
@@ -83,7 +47,7 @@ def parse_enum(kind: type[enum.Enum], value: object) -> enum.Enum:
 
 
 def _kind_name(kind: type[enum.Enum]) -> str:
-    return {"ObjectType": "object type"}.get(kind.__name__, kind.__name__.lower())
+    return {"ConceptType": "object type"}.get(kind.__name__, kind.__name__.lower())
 
 
 @dataclass(frozen=True)
