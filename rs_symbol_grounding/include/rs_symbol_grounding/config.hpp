@@ -1,0 +1,57 @@
+// Settings of the symbol perception core (thesis 7.4), with their defaults.
+//
+// The thesis names the methods (PCL region growing, MLESAC, 4-bin histograms, PCA) but
+// not their parameters; the defaults below are PCL's tutorial values where the thesis
+// cites the tutorial (7.4.1, footnote 2) and otherwise chosen for the simulated Kinect
+// (sigma = 0.0015 z^2, docs/simulator.md). docs/perception.md lists the reasons.
+#pragma once
+
+namespace rs_symbol_grounding {
+
+// Pinhole intrinsics of the depth-registered colour camera (CameraInfo K).
+struct Intrinsics {
+  double fx = 570.3;
+  double fy = 570.3;
+  double cx = 319.5;
+  double cy = 239.5;
+};
+
+// The cheap stage before region growing. It keeps the cloud organised, so that normals
+// come from integral images; stride 1 and the full depth range give the plain variant.
+struct FilterConfig {
+  int stride = 2;            // keep every stride-th row and column
+  double min_depth = 0.5;    // metres along the optical axis; the sensor's valid range
+  double max_depth = 4.5;
+};
+
+// PCL's RegionGrowing (7.4.1). Cluster sizes are in full-resolution pixels: the core
+// divides them by stride^2, so that a setting means the same surface at every stride.
+struct SegmentationConfig {
+  double smoothness_threshold_deg = 3.0;  // PCL tutorial: 3 degrees
+  double curvature_threshold = 1.0;       // PCL tutorial: 1.0
+  int neighbours = 30;                    // PCL tutorial: 30
+  int min_cluster_pixels = 400;
+  int max_cluster_pixels = 1000000;
+  double normal_max_depth_change = 0.02;  // integral-image normals: factor of depth
+  double normal_smoothing = 10.0;         // integral-image window, pixels at stride 1
+};
+
+// The model fits of 7.4.2 item 2 (MLESAC, seeded: PCL's fixed seed 12345).
+struct FeatureConfig {
+  double plane_threshold = 0.02;     // metres; about the sensor noise at 3.6 m
+  double cylinder_threshold = 0.02;
+  double sphere_threshold = 0.02;
+  double line_threshold = 0.02;
+  int max_iterations = 100;
+  int max_model_points = 400;        // a surface's points are subsampled evenly to this
+  double min_radius = 0.05;          // sphere and cylinder radius limits, metres
+  double max_radius = 1.0;
+};
+
+struct PerceptionConfig {
+  FilterConfig filter;
+  SegmentationConfig segmentation;
+  FeatureConfig features;
+};
+
+}  // namespace rs_symbol_grounding

@@ -1,0 +1,23 @@
+// The core's pipeline: images to cloud, surfaces and features (thesis 7.4, figure 7.1).
+#pragma once
+
+#include <vector>
+
+#include "rs_symbol_grounding/cloud.hpp"
+#include "rs_symbol_grounding/config.hpp"
+#include "rs_symbol_grounding/features.hpp"
+
+namespace rs_symbol_grounding {
+
+struct Surface {
+  std::vector<int> pixels;   // row * width + column in the full-resolution image
+  FeatureVector features;
+};
+
+// Filter, normals, region growing, then one feature vector per surface.
+std::vector<Surface> perceiveSurfaces(const ImageView<float>& depth,
+                                      const ImageView<std::uint8_t>& rgb,
+                                      const Intrinsics& intrinsics,
+                                      const PerceptionConfig& config);
+
+}  // namespace rs_symbol_grounding

@@ -1,0 +1,101 @@
+// The one pybind11 file: binds the core for rs_symbol_grounding.perception and nothing else.
+// numpy arrays become ImageViews here and feature arrays on the way back; std::invalid_argument
+// from the core reaches Python as ValueError (pybind11's standard translation).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "rs_symbol_grounding/perception.hpp"
+
+namespace py = pybind11;
+namespace sg = rs_symbol_grounding;
+using py::arg;
+
+namespace {
+
+using DepthArray = py::array_t<float, py::array::c_style>;
+using ColourArray = py::array_t<std::uint8_t, py::array::c_style>;
+
+sg::ImageView<float> depthView(const DepthArray& depth) {
+  const auto h = depth.ndim() > 0 ? depth.shape(0) : 0;
+  const auto w = depth.ndim() > 1 ? depth.shape(1) : 0;
+  const int channels = depth.ndim() == 2 ? 1 : (depth.ndim() == 3 ? depth.shape(2) : 0);
+  return {depth.data(), static_cast<int>(h), static_cast<int>(w), channels};
+}
+
+sg::ImageView<std::uint8_t> colourView(const ColourArray& rgb) {
+  const auto h = rgb.ndim() > 0 ? rgb.shape(0) : 0;
+  const auto w = rgb.ndim() > 1 ? rgb.shape(1) : 0;
+  const int channels = rgb.ndim() == 3 ? rgb.shape(2) : 1;
+  return {rgb.data(), static_cast<int>(h), static_cast<int>(w), channels};
+}
+
+py::tuple perceive(const DepthArray& depth, const ColourArray& rgb,
+                   const sg::Intrinsics& intrinsics, const sg::PerceptionConfig& config) {
+  std::vector<sg::Surface> surfaces;
+  {
+    py::gil_scoped_release release;
+    surfaces = sg::perceiveSurfaces(depthView(depth), colourView(rgb), intrinsics, config);
+  }
+  const auto n = static_cast<py::ssize_t>(surfaces.size());
+  py::array_t<float> features({n, static_cast<py::ssize_t>(sg::kFeatureCount)});
+  auto out = features.mutable_unchecked<2>();
+  py::list pixels;
+  for (py::ssize_t i = 0; i < n; ++i) {
+    for (int k = 0; k < sg::kFeatureCount; ++k) out(i, k) = surfaces[i].features[k];
+    pixels.append(py::array_t<int>(surfaces[i].pixels.size(), surfaces[i].pixels.data()));
+  }
+  return py::make_tuple(features, pixels);
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "Bindings of the rs_symbol_grounding_core library; use rs_symbol_grounding.perception.";
+  m.attr("_FEATURE_COUNT") = sg::kFeatureCount;
+
+  py::class_<sg::Intrinsics>(m, "_Intrinsics")
+      .def(py::init<>())
+      .def_readwrite("fx", &sg::Intrinsics::fx)
+      .def_readwrite("fy", &sg::Intrinsics::fy)
+      .def_readwrite("cx", &sg::Intrinsics::cx)
+      .def_readwrite("cy", &sg::Intrinsics::cy);
+
+  py::class_<sg::FilterConfig>(m, "_FilterConfig")
+      .def(py::init<>())
+      .def_readwrite("stride", &sg::FilterConfig::stride)
+      .def_readwrite("min_depth", &sg::FilterConfig::min_depth)
+      .def_readwrite("max_depth", &sg::FilterConfig::max_depth);
+
+  using Seg = sg::SegmentationConfig;
+  py::class_<Seg>(m, "_SegmentationConfig")
+      .def(py::init<>())
+      .def_readwrite("smoothness_threshold_deg", &Seg::smoothness_threshold_deg)
+      .def_readwrite("curvature_threshold", &Seg::curvature_threshold)
+      .def_readwrite("neighbours", &Seg::neighbours)
+      .def_readwrite("min_cluster_pixels", &Seg::min_cluster_pixels)
+      .def_readwrite("max_cluster_pixels", &Seg::max_cluster_pixels)
+      .def_readwrite("normal_max_depth_change", &Seg::normal_max_depth_change)
+      .def_readwrite("normal_smoothing", &Seg::normal_smoothing);
+
+  using Feat = sg::FeatureConfig;
+  py::class_<Feat>(m, "_FeatureConfig")
+      .def(py::init<>())
+      .def_readwrite("plane_threshold", &Feat::plane_threshold)
+      .def_readwrite("cylinder_threshold", &Feat::cylinder_threshold)
+      .def_readwrite("sphere_threshold", &Feat::sphere_threshold)
+      .def_readwrite("line_threshold", &Feat::line_threshold)
+      .def_readwrite("max_iterations", &Feat::max_iterations)
+      .def_readwrite("max_model_points", &Feat::max_model_points)
+      .def_readwrite("min_radius", &Feat::min_radius)
+      .def_readwrite("max_radius", &Feat::max_radius);
+
+  py::class_<sg::PerceptionConfig>(m, "_PerceptionConfig")
+      .def(py::init<>())
+      .def_readwrite("filter", &sg::PerceptionConfig::filter)
+      .def_readwrite("segmentation", &sg::PerceptionConfig::segmentation)
+      .def_readwrite("features", &sg::PerceptionConfig::features);
+
+  m.def("_perceive", &perceive, arg("depth"), arg("rgb"), arg("intrinsics"), arg("config"),
+        "Surfaces of one RGBD frame: (features float32 n x 28, [full-image pixel indices]).");
+}

@@ -1,0 +1,73 @@
+#include "rs_symbol_grounding/cloud.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace rs_symbol_grounding {
+
+namespace {
+
+std::string size(int height, int width) {
+  return std::to_string(height) + "x" + std::to_string(width);
+}
+
+void check(const ImageView<float>& depth, const ImageView<std::uint8_t>& rgb,
+           const Intrinsics& intrinsics, const FilterConfig& filter) {
+  if (depth.data == nullptr || depth.height <= 0 || depth.width <= 0)
+    throw std::invalid_argument("empty depth image");
+  if (depth.channels != 1)
+    throw std::invalid_argument("depth image must have 1 channel, not " +
+                                std::to_string(depth.channels));
+  if (rgb.data == nullptr || rgb.height <= 0 || rgb.width <= 0)
+    throw std::invalid_argument("empty colour image");
+  if (rgb.channels != 3)
+    throw std::invalid_argument("colour image must have 3 channels, not " +
+                                std::to_string(rgb.channels));
+  if (rgb.height != depth.height || rgb.width != depth.width)
+    throw std::invalid_argument("colour image is " + size(rgb.height, rgb.width) +
+                                " but depth image is " + size(depth.height, depth.width));
+  if (!(intrinsics.fx > 0.0) || !(intrinsics.fy > 0.0))
+    throw std::invalid_argument("focal lengths fx and fy must be positive");
+  if (filter.stride < 1) throw std::invalid_argument("filter stride must be at least 1");
+}
+
+}  // namespace
+
+Cloud::Ptr cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uint8_t>& rgb,
+                         const Intrinsics& intrinsics, const FilterConfig& filter) {
+  check(depth, rgb, intrinsics, filter);
+  const int s = filter.stride;
+  const int rows = (depth.height + s - 1) / s;
+  const int cols = (depth.width + s - 1) / s;
+  auto cloud = Cloud::Ptr(new Cloud(cols, rows));
+  cloud->is_dense = false;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::size_t valid = 0;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const int v = r * s, u = c * s;
+      const std::size_t pixel = static_cast<std::size_t>(v) * depth.width + u;
+      const float z = depth.data[pixel];
+      pcl::PointXYZRGB& p = cloud->at(c, r);
+      const std::uint8_t* colour = rgb.data + 3 * pixel;
+      p.r = colour[0];
+      p.g = colour[1];
+      p.b = colour[2];
+      // The pass-through depth limit of the pre-filter: outside it the point is NaN.
+      if (!std::isfinite(z) || z < filter.min_depth || z > filter.max_depth) {
+        p.x = p.y = p.z = nan;
+        continue;
+      }
+      p.x = static_cast<float>((u - intrinsics.cx) * z / intrinsics.fx);
+      p.y = static_cast<float>((v - intrinsics.cy) * z / intrinsics.fy);
+      p.z = z;
+      ++valid;
+    }
+  }
+  if (valid == 0) throw std::invalid_argument("depth image has no valid pixel in range");
+  return cloud;
+}
+
+}  // namespace rs_symbol_grounding
