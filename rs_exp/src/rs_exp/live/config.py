@@ -1,0 +1,199 @@
+"""The live demo's configuration: one typed schema with its defaults, dotted keys.
+
+The same dotted keys are used in `rs_exp/config/arena.yaml` and as the `rita_sim` node's
+private parameters (`~world/cruise_speed`, ...). `load_config` validates a nested dict and
+names the key of any value it rejects; `flatten` lists every value for the node's log.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+
+@dataclass(frozen=True)
+class DriveConfig:
+    """How the executor's behaviours drive RITA (m, s, rad)."""
+
+    control_period: float = 0.1
+    """Simulated seconds per control step: one laser scan, one (v, omega) command."""
+    cruise_speed: float = 0.6
+    turn_speed: float = 1.2
+    lookahead: float = 0.8
+    """Pure-pursuit distance along the path's current leg."""
+    inside: float = 1.0
+    """The goal of `enter_room`: this far inside the room, on the entrance's axis."""
+    start_back: tuple[float, float] = (0.3, 1.5)
+    """A random start is this much further back than the stand pose (uniform range)..."""
+    start_lateral: float = 1.0
+    """...and up to this far to either side of the entrance's axis..."""
+    start_yaw: float = 0.5
+    """...with up to this heading error (thesis 3.8's orientation noise)."""
+    corner_margin: float = 1.5
+    """`alternative_route` passes the room's corners this far out."""
+
+
+@dataclass(frozen=True)
+class DetectionConfig:
+    """When `enter_room` fails: something in the doorway corridor, or no progress."""
+
+    stop_distance: float = 0.9
+    """A laser return this close ahead (from the laser, in its x) inside the corridor..."""
+    corridor_half_width: float = 0.32
+    """...and within this of the robot's centre line (half the chassis plus 9 cm)..."""
+    patience: float = 1.5
+    """...for this long means the entrance is blocked (something may still move away)."""
+    stall_time: float = 4.0
+    """No more than `stall_progress` along the path in this long also fails."""
+    stall_progress: float = 0.05
+
+
+@dataclass(frozen=True)
+class RecoveryConfig:
+    """The recovery and alternative behaviours carried out in the physics."""
+
+    push_speed: float = 0.8
+    """A shove: a ball hit this fast rolls away faster than RITA follows it."""
+    push_distance: float = 1.2
+    """`push` drives forward this far; it succeeds when the robot got at least..."""
+    push_min_progress: float = 1.05
+    """...this far (a box or a person held on their feet stop it after the gap)."""
+    push_timeout: float = 5.0
+    push_settle: float = 1.0
+    """After pushing, the robot waits this long (a ball rolls on) before it reports."""
+    ask_sentence: str = "Excuse me, could you please step aside? I would like to enter the room."
+    ask_timeout: float = 5.0
+    """`ask` fails when the doorway corridor is not free this long after the sentence."""
+
+
+@dataclass(frozen=True)
+class EpisodeConfig:
+    """What the world builds for each attempt (thesis 3.6, SPEC 2 and 3)."""
+
+    scenario: str = "scenario1"
+    seed: int = 1
+    attempts: int = 100
+    """Failure situations drawn for the run (the brain's `~attempts` should match)."""
+    person_complies: float = 0.9
+    """Probability that a person asked to step aside does (SPEC 2: p of `ask`)."""
+    passer_by_leaves: float = 0.9
+    """"Nothing" (thesis 3.6.2, 1.): a passer-by blocks the door at the failure and walks
+    on by themselves with this probability (SPEC 2: p of `continue`)."""
+    other_entrance_blocked: float = 0.5
+    """Probability that each other entrance has a box at its blocking position (SPEC 2:
+    `alternative_route` succeeds with p = 0.5)."""
+
+
+@dataclass(frozen=True)
+class SensorRates:
+    """Publication rates in Hz of simulated time; 0 disables a periodic stream."""
+
+    clock: float = 100.0
+    odom: float = 20.0
+    joint_states: float = 10.0
+    scan: float = 10.0
+    camera: float = 0.0
+    """Rendering costs 0.1-0.25 s of wall time a frame; 0: only at each failure and on
+    `~render`. Simulated time stands still while a frame is rendered."""
+    camera_on_failure: bool = True
+
+
+@dataclass(frozen=True)
+class PacingConfig:
+    """How simulated time relates to wall time (SPEC: the run is repeatable)."""
+
+    idle_step: float = 0.05
+    """Simulated seconds per loop while no behaviour runs (the brain is deciding)..."""
+    idle_wall: float = 0.01
+    """...and the wall seconds each such step takes, so the brain's 10 Hz ticks see it."""
+    max_speed: float = 0.0
+    """Upper bound of simulated seconds per wall second while behaviours run; 0: none."""
+
+
+@dataclass(frozen=True)
+class LiveConfig:
+    drive: DriveConfig = field(default_factory=DriveConfig)
+    detection: DetectionConfig = field(default_factory=DetectionConfig)
+    recovery: RecoveryConfig = field(default_factory=RecoveryConfig)
+    episode: EpisodeConfig = field(default_factory=EpisodeConfig)
+    rates: SensorRates = field(default_factory=SensorRates)
+    pacing: PacingConfig = field(default_factory=PacingConfig)
+    frames_dir: str = ""
+    """Where `~save_frames` and the first `frames_at_failures` failures write PNGs."""
+    frames_at_failures: int = 0
+    record: str = ""
+    """A JSON-lines file of every attempt as the world saw it (empty: none)."""
+
+
+class ConfigError(ValueError):
+    """A configuration value was rejected; the message names its dotted key."""
+
+
+def load_config(values: dict[str, Any] | None = None) -> LiveConfig:
+    """A `LiveConfig` with `values` (nested dicts or dotted keys) over the defaults."""
+    nested: dict[str, Any] = {}
+    for key, value in (values or {}).items():
+        node = nested
+        parts = key.split(".")
+        for part in parts[:-1]:
+            node = node.setdefault(part, {})
+        if isinstance(value, dict) and isinstance(node.get(parts[-1]), dict):
+            node[parts[-1]].update(value)
+        else:
+            node[parts[-1]] = value
+    return _merge(LiveConfig(), nested, "")
+
+
+def flatten(config: Any, prefix: str = "") -> dict[str, Any]:
+    """Every value as `{dotted key: value}`, for the node's log."""
+    out: dict[str, Any] = {}
+    for item in dataclasses.fields(config):
+        value = getattr(config, item.name)
+        key = f"{prefix}{item.name}"
+        if dataclasses.is_dataclass(value):
+            out.update(flatten(value, key + "."))
+        else:
+            out[key] = value
+    return out
+
+
+def _merge(node: Any, values: dict[str, Any], prefix: str) -> Any:
+    names = {item.name: item for item in dataclasses.fields(node)}
+    changes = {}
+    for key, value in values.items():
+        dotted = prefix + key
+        if key not in names:
+            raise ConfigError(f"unknown configuration key {dotted!r}")
+        current = getattr(node, key)
+        if dataclasses.is_dataclass(current):
+            if not isinstance(value, dict):
+                raise ConfigError(f"{dotted!r} must be a mapping")
+            changes[key] = _merge(current, value, dotted + ".")
+        else:
+            changes[key] = _coerce(current, value, dotted)
+    return dataclasses.replace(node, **changes)
+
+
+def _coerce(current: Any, value: Any, dotted: str) -> Any:
+    """`value` as the type of the default `current`, finite where it is a number."""
+    if isinstance(current, bool):
+        if not isinstance(value, bool):
+            raise ConfigError(f"{dotted!r} must be true or false, not {value!r}")
+        return value
+    if isinstance(current, tuple):
+        if not isinstance(value, (list, tuple)) or len(value) != len(current):
+            raise ConfigError(f"{dotted!r} must be a list of {len(current)} numbers")
+        return tuple(_coerce(c, v, dotted) for c, v in zip(current, value, strict=True))
+    if isinstance(current, (int, float)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ConfigError(f"{dotted!r} must be a number, not {value!r}")
+        if isinstance(current, int) and not isinstance(value, int):
+            raise ConfigError(f"{dotted!r} must be an integer, not {value!r}")
+        if not math.isfinite(value) or value < 0:
+            raise ConfigError(f"{dotted!r} must be finite and not negative, not {value!r}")
+        return type(current)(value)
+    if not isinstance(value, str):
+        raise ConfigError(f"{dotted!r} must be a string, not {value!r}")
+    return value

@@ -1,0 +1,193 @@
+"""The live demo's world in the physics: detection, and what each recovery does.
+
+A scripted brain sends the commands the real one would (docs/architecture.md) straight
+into `ArenaWorld`; every situation is one of scenario 1's seeded draw.
+"""
+
+import math
+
+import pytest
+from rs_exp.live.config import load_config
+from rs_exp.live.world import ArenaWorld, FailureNotice, Report, Said
+
+SEED = 3
+
+
+def make_world(**overrides):
+    values = {"episode.seed": SEED, "episode.attempts": 40, **overrides}
+    return ArenaWorld(load_config(values)).setup()
+
+
+def first_attempt_with(world, label):
+    labels = [world.runs.labels[s] for s in world.runs.state[0]]
+    return labels.index(label)
+
+
+def run_until_ended(world, id, limit=90.0):
+    """Tick until instance `id` finishes or fails; its report and everything sent."""
+    began, seen = world.now, []
+    while world.now - began < limit:
+        world.tick()
+        for item in world.take_outbox():
+            seen.append(item)
+            if isinstance(item, Report) and item.id == id and item.state in ("finished", "failed"):
+                return item, seen
+    raise AssertionError(f"instance {id} did not end within {limit} s")
+
+
+def fail_at(world, label, entrance="2"):
+    """Start the episode of the first `label` situation; returns its failure report."""
+    world.next_attempt = first_attempt_with(world, label)
+    world.command(1, "enter_room", "start", {"entrance": entrance})
+    report, seen = run_until_ended(world, 1)
+    assert report.state == "failed"
+    return report, seen
+
+
+def recover(world, solution, entrance="2"):
+    """What the brain does for `solution` after the failure of instance 1."""
+    if solution == "continue":
+        world.command(1, "enter_room", "start", {"entrance": entrance})
+        return run_until_ended(world, 1)
+    if solution in ("push", "ask"):
+        world.command(1, "enter_room", "halt", {})
+        world.command(2, solution, "start", {"entrance": entrance})
+        report, seen = run_until_ended(world, 2)
+        if report.state == "failed":
+            return report, seen
+        world.command(1, "enter_room", "resume", {})
+        resumed, more = run_until_ended(world, 1)
+        return resumed, seen + more
+    world.command(1, "enter_room", "cancel", {})
+    world.command(2, "alternative_route", "start", {"entrance": entrance, "entrances": "1,2,3"})
+    return run_until_ended(world, 2, limit=120.0)
+
+
+@pytest.fixture
+def world():
+    w = make_world(**{"episode.other_entrance_blocked": 0.0})
+    yield w
+    w.close()
+
+
+def test_enter_room_stops_in_front_of_a_ball_and_fails_with_its_label(world):
+    report, seen = fail_at(world, "ball")
+    assert report.label == "ball" and report.reason == "the entrance is blocked"
+    notice = next(item for item in seen if isinstance(item, FailureNotice))
+    assert notice.best == "push" and notice.stamp == report.stamp
+    robot, ball = world.sim.robot_pose(), world.sim.object_poses()["ball"]
+    gap = math.dist((robot.x, robot.y), (ball.x, ball.y))
+    assert 0.9 < gap < 1.6, "stopped short of the ball, without touching it"
+
+
+def test_a_pushed_ball_rolls_away_and_the_resumed_enter_room_gets_in(world):
+    fail_at(world, "ball")
+    before = world.sim.object_poses()["ball"]
+    report, _ = recover(world, "push")
+    after = world.sim.object_poses()["ball"]
+    assert report.state == "finished" and report.behaviour == "enter_room"
+    assert math.dist((before.x, before.y), (after.x, after.y)) > 1.0
+    assert world.episode.success is True and world.episode.chosen == "push"
+
+
+def test_a_box_does_not_move_when_pushed(world):
+    fail_at(world, "box")
+    before = world.sim.object_poses()["box"]
+    report, _ = recover(world, "push")
+    after = world.sim.object_poses()["box"]
+    assert report.state == "failed" and report.behaviour == "push"
+    assert report.reason == "the obstacle did not move when pushed" and report.label == "box"
+    assert math.dist((before.x, before.y), (after.x, after.y)) < 0.05
+
+
+def test_a_person_asked_to_step_aside_does_and_the_way_is_free():
+    world = make_world(**{"episode.person_complies": 1.0})
+    fail_at(world, "person")
+    before = world.sim.object_poses()["person"]
+    report, seen = recover(world, "ask")
+    after = world.sim.object_poses()["person"]
+    said = [item.sentence for item in seen if isinstance(item, Said)]
+    assert said and "step aside" in said[0]
+    assert report.state == "finished" and report.behaviour == "enter_room"
+    assert math.dist((before.x, before.y), (after.x, after.y)) > 1.0
+
+
+def test_an_unwilling_person_and_a_box_do_not_give_way_when_asked():
+    world = make_world(**{"episode.person_complies": 0.0})
+    fail_at(world, "person")
+    report, _ = recover(world, "ask")
+    assert report.state == "failed" and report.reason == "nobody gave way"
+    fail_box = make_world()
+    fail_at(fail_box, "box")
+    assert recover(fail_box, "ask")[0].state == "failed"
+
+
+def test_only_a_request_to_make_way_moves_a_person():
+    world = make_world(**{"episode.person_complies": 1.0})
+    fail_at(world, "person")
+    assert world.hear("The entrance is blocked. I will ask, because I have not tried it.") == []
+    assert world.hear("Please make way.") == ["person"]
+
+
+def test_continue_gets_in_once_the_passer_by_has_walked_on():
+    world = make_world(**{"episode.passer_by_leaves": 1.0})
+    report, _ = fail_at(world, "nothing")
+    assert report.label == "nothing"
+    resumed, _ = recover(world, "continue")
+    assert resumed.state == "finished"
+
+
+def test_continue_fails_again_in_front_of_a_box(world):
+    fail_at(world, "box")
+    report, _ = recover(world, "continue")
+    assert report.state == "failed" and report.label == "box"
+
+
+def test_the_alternative_route_enters_by_another_free_entrance(world):
+    fail_at(world, "box")
+    report, _ = recover(world, "alternative_route")
+    assert report.state == "finished" and world.episode.target in ("west", "east")
+    inside = world.sim.robot_pose()
+    assert max(abs(inside.x), abs(inside.y)) < 3.0, "ends inside the room"
+
+
+def test_the_alternative_route_fails_when_the_other_entrance_is_blocked_too():
+    world = make_world(**{"episode.other_entrance_blocked": 1.0})
+    fail_at(world, "box")
+    report, _ = recover(world, "alternative_route")
+    assert report.state == "failed" and report.reason == "the other entrance is blocked too"
+
+
+def test_the_same_seed_gives_the_same_physics_whatever_the_idle_time():
+    poses = []
+    for idle_ticks in (0, 7):
+        world = make_world()
+        fail_at(world, "ball")
+        for _ in range(idle_ticks):  # the brain takes longer to decide: time passes...
+            world.tick()
+        recover(world, "push")
+        poses.append((world.sim.robot_pose(), world.sim.object_poses()))  # ...physics not
+        world.close()
+    assert poses[0] == poses[1]
+
+
+def test_bad_commands_are_refused_with_a_reason(world):
+    with pytest.raises(ValueError, match="unknown behaviour"):
+        world.command(5, "dance", "start", {})
+    with pytest.raises(ValueError, match="never started"):
+        world.command(6, "push", "resume", {})
+    with pytest.raises(ValueError, match="unknown entrance"):
+        world.command(7, "enter_room", "start", {"entrance": "north"})
+    with pytest.raises(ValueError, match="finite"):
+        world.drive_manual(math.nan, 0.0)
+
+
+def test_cmd_vel_drives_only_while_no_behaviour_does(world):
+    start = world.sim.robot_pose()
+    assert world.drive_manual(0.3, 0.0)
+    for _ in range(5):
+        world.tick()
+    moved = world.sim.robot_pose()
+    assert math.dist((start.x, start.y), (moved.x, moved.y)) > 0.05
+    world.command(1, "enter_room", "start", {"entrance": "2"})
+    assert not world.drive_manual(0.3, 0.0)
