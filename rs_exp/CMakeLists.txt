@@ -11,6 +11,8 @@ set(NODES)
 list(APPEND NODES scripts/run_experiment scripts/reproduce)
 # The dataset generator: it renders with pybullet, so it runs with the build's Python.
 list(APPEND NODES scripts/generate_dataset)
+# The live demo's simulator node and the frame saver (pybullet: the build's Python).
+list(APPEND NODES nodes/rita_sim nodes/save_frames)
 if(NODES)
   catkin_install_python(PROGRAMS ${NODES} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()

@@ -12,5 +12,12 @@
   <depend>rs_util</depend>
   <depend>rs_behavior_recovery</depend>
   <depend>en_behavior</depend>
+  <!-- The live demo's rita_sim node. -->
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
   <test_depend>rostest</test_depend>
 </package>

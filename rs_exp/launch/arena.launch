@@ -1,0 +1,33 @@
+<launch>
+  <!-- The live demo (docs/live_demo.md): RITA in the pybullet arena (headless) and the
+       brain learning which recovery solves each failure of the scenario.
+       roslaunch rs_exp arena.launch seed:=1 attempts:=100 -->
+  <arg name="recoverer" default="ground_truth"/>
+  <arg name="seed" default="1"/>
+  <arg name="attempts" default="100"/>
+  <arg name="scenario" default="scenario1"/>
+  <arg name="record" default=""/>
+  <arg name="frames_dir" default=""/>
+  <arg name="frames_at_failures" default="0"/>
+  <arg name="rate" default="10.0"/>
+  <arg name="output" default="screen"/>
+
+  <param name="use_sim_time" value="true"/>
+
+  <node name="rita_sim" pkg="rs_exp" type="rita_sim" required="true" output="$(arg output)">
+    <rosparam command="load" file="$(find rs_exp)/config/arena.yaml"/>
+    <param name="episode/scenario" value="$(arg scenario)"/>
+    <param name="episode/seed" value="$(arg seed)"/>
+    <param name="episode/attempts" value="$(arg attempts)"/>
+    <param name="record" value="$(arg record)"/>
+    <param name="frames_dir" value="$(arg frames_dir)"/>
+    <param name="frames_at_failures" value="$(arg frames_at_failures)"/>
+  </node>
+
+  <node name="brain" pkg="en_behavior" type="brain" required="true" output="$(arg output)">
+    <param name="recoverer" value="$(arg recoverer)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="attempts" value="$(arg attempts)"/>
+    <param name="rate" value="$(arg rate)"/>
+  </node>
+</launch>
