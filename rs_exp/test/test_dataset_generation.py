@@ -1,16 +1,26 @@
 """The generator is deterministic for a seed, in any worker and order, and reports metrics."""
 
 import csv
+import dataclasses
+import multiprocessing
+import os
+import signal
 import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without devel/setup.bash
 
 from rs_exp.dataset import Dataset  # noqa: E402
 from rs_exp.dataset.cli import main  # noqa: E402
-from rs_exp.dataset.generate import GenerationOptions, generate, plan_bags  # noqa: E402
+from rs_exp.dataset.generate import (  # noqa: E402
+    GenerationOptions,
+    WorkerDiedError,
+    generate,
+    plan_bags,
+)
 from rs_exp.dataset.plan import failure_samples, training_samples  # noqa: E402
 from rs_exp.dataset.render import dataset_config, render_sample  # noqa: E402
 from rs_exp.sim import Simulator  # noqa: E402
@@ -52,6 +62,24 @@ def test_resuming_keeps_whole_bags_and_renders_the_missing_and_the_cut_short_one
     rendered.clear()
     generate(GenerationOptions(out, resume=True, seed=5, **small))  # other options: all anew
     assert len(rendered) == 6
+
+
+def test_a_worker_that_dies_stops_the_run_with_a_hint_to_resume(tmp_path):
+    out = tmp_path / "dataset"
+    killed = []
+
+    def kill_a_worker(_):
+        if not killed:  # after the first sample: both workers are rendering
+            worker = multiprocessing.active_children()[0]
+            os.kill(worker.pid, signal.SIGKILL)
+            killed.append(worker.pid)
+
+    options = GenerationOptions(out, jobs=2, failure_limit=6, training_limit=0, per_bag=2)
+    with pytest.raises(WorkerDiedError, match="--resume"):
+        generate(options, kill_a_worker)
+    assert killed and not (out / "index.json").exists()
+    result = generate(dataclasses.replace(options, resume=True))
+    assert len(result.index.entries) == 6 and not list(out.glob(".*.partial"))
 
 
 def test_a_sample_renders_the_same_after_other_samples_as_in_a_fresh_simulator():

@@ -18,6 +18,8 @@ import os
 import queue
 import time
 from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 from rs_exp.situations import SITUATION_SEED
@@ -185,28 +187,33 @@ def _write_bag(plan: BagPlan, out: Path, progress: Progress | None = None) -> tu
     return BagEntry(plan.name, path.stat().st_size, len(entries)), entries
 
 
-def _write_bag_in_worker(task: tuple[BagPlan, Path]):
-    return _write_bag(*task)
+class WorkerDiedError(RuntimeError):
+    """A worker process ended without finishing its bag (killed, or the renderer crashed)."""
 
 
 def _in_processes(plans: Sequence[BagPlan], out: Path, options: GenerationOptions,
                   progress: Progress | None):
+    """Each bag in a worker; unlike multiprocessing.Pool, the executor notices a worker
+    that dies (its task would otherwise never end)."""
     context = multiprocessing.get_context("spawn")
     progress_queue = context.Queue()
-    with context.Pool(options.jobs, initializer=_start_worker,
-                      initargs=(options.overrides, progress_queue)) as pool:
-        pending = pool.map_async(_write_bag_in_worker, [(plan, out) for plan in plans],
-                                 chunksize=1)
-        while True:
+    with ProcessPoolExecutor(min(options.jobs, len(plans)), mp_context=context,
+                             initializer=_start_worker,
+                             initargs=(options.overrides, progress_queue)) as pool:
+        pending = [pool.submit(_write_bag, plan, out) for plan in plans]
+        while not all(future.done() for future in pending):
             try:
                 done = progress_queue.get(timeout=0.2)
             except queue.Empty:
-                if pending.ready():
-                    break
                 continue
             if progress is not None:
                 progress(done)
-        return pending.get()  # re-raises a worker's exception; all progress is in by now
+        try:
+            return [future.result() for future in pending]  # re-raises a worker's exception
+        except BrokenProcessPool:
+            raise WorkerDiedError(
+                f"a worker process died while writing the bags of {out}; the whole bags are "
+                "kept: run again with --resume to render the others") from None
 
 
 def _remove_stale_bags(out: Path, names: set[str]) -> None:
