@@ -22,8 +22,11 @@ recovery:
   push_distance: 1.2
   push_min_progress: 1.05
   push_timeout: 5.0
-  push_settle: 1.0
+  push_settle: 1.0         # after the shove: wait, then back off (when through)
+  push_back_off: 0.6
+  push_back_speed: 0.3
   ask_sentence: "Excuse me, could you please step aside? I would like to enter the room."
+  ask_speech_time: 3.0     # people react once the sentence has been said
   ask_timeout: 5.0
 episode:
   scenario: scenario1

@@ -191,3 +191,25 @@ def test_cmd_vel_drives_only_while_no_behaviour_does(world):
     assert math.dist((start.x, start.y), (moved.x, moved.y)) > 0.05
     world.command(1, "enter_room", "start", {"entrance": "2"})
     assert not world.drive_manual(0.3, 0.0)
+
+
+def time_to_recover(label, solution):
+    world = make_world(**{"episode.person_complies": 1.0, "episode.passer_by_leaves": 1.0,
+                          "episode.other_entrance_blocked": 0.0})
+    report, _ = fail_at(world, label)
+    end, _ = recover(world, solution)
+    world.close()
+    assert end.state == "finished", f"{solution} gets in past {label}"
+    return end.stamp - report.stamp
+
+
+@pytest.mark.parametrize("label, best, slower", [
+    ("nothing", "continue", ("push", "ask")),
+    ("ball", "push", ("alternative_route",)),
+    ("person", "ask", ("alternative_route",)),
+])
+def test_the_best_solution_is_the_quickest_way_in(label, best, slower):
+    # Thesis 3.8.1's durations: continue 7 s, push and ask 10 s, the alternative 15 s+.
+    quickest = time_to_recover(label, best)
+    for other in slower:
+        assert time_to_recover(label, other) > 1.2 * quickest

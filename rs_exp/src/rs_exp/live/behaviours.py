@@ -48,6 +48,7 @@ class Body(Protocol):
     def pose(self) -> Pose2D: ...
     def scan(self) -> LaserScan: ...
     def say(self, sentence: str) -> None: ...
+    def hear(self, sentence: str) -> list[str]: ...
 
 
 class LiveBehaviour:
@@ -154,7 +155,7 @@ class Push(LiveBehaviour):
 
     def start(self, body: Body) -> None:
         super().start(body)
-        self.origin, self.began, self.stopped = body.pose(), body.now, None
+        self.origin, self.began, self.stopped, self.backing = body.pose(), body.now, None, None
 
     def _travelled(self, body: Body) -> float:
         pose = body.pose()
@@ -162,35 +163,54 @@ class Push(LiveBehaviour):
                 + (pose.y - self.origin.y) * math.sin(self.origin.yaw))
 
     def command(self, body: Body) -> tuple[float, float]:
-        return (0.0, 0.0) if self.stopped is not None else (body.config.recovery.push_speed, 0.0)
+        recovery = body.config.recovery
+        if self.backing is not None:
+            return -recovery.push_back_speed, 0.0
+        return (0.0, 0.0) if self.stopped is not None else (recovery.push_speed, 0.0)
 
     def check(self, body: Body) -> Ending | None:
+        # Shove, settle, then (through) back off; a box or a person stop the shove short.
         recovery = body.config.recovery
-        if self.stopped is None and (self._travelled(body) >= recovery.push_distance
+        travelled = self._travelled(body)
+        if self.backing is not None:
+            if self.backing - travelled >= recovery.push_back_off - 1e-3:
+                return Ending(True)
+            if body.now - self.stopped > recovery.push_settle + recovery.push_timeout:
+                return Ending(True)  # something behind: it got through all the same
+            return None
+        if self.stopped is None and (travelled >= recovery.push_distance
                                      or body.now - self.began >= recovery.push_timeout):
             self.stopped = body.now
         if self.stopped is not None and body.now - self.stopped >= recovery.push_settle - 1e-9:
-            if self._travelled(body) >= recovery.push_min_progress:
-                return Ending(True)
-            return Ending(False, "the obstacle did not move when pushed")
+            if travelled < recovery.push_min_progress:
+                return Ending(False, "the obstacle did not move when pushed")
+            self.backing = travelled
         return None
 
 
 class Ask(LiveBehaviour):
-    """Halt and resume's recovery: ask to step aside, wait for the doorway to clear."""
+    """Halt and resume's recovery: ask to step aside, wait for the doorway to clear.
+
+    The sentence goes out on `say` at the start; the people hear it once it has been
+    spoken (`ask_speech_time`), as a listener would."""
 
     name = "ask"
 
     def start(self, body: Body) -> None:
         super().start(body)
-        self.began = body.now
+        self.began, self.heard = body.now, None
         body.say(body.config.recovery.ask_sentence)
 
     def check(self, body: Body) -> Ending | None:
         config = body.config
+        if self.heard is None:
+            if body.now - self.began < config.recovery.ask_speech_time - 1e-9:
+                return None  # still speaking
+            self.heard = body.now
+            body.hear(config.recovery.ask_sentence)
         ahead = corridor_distance(body.scan(), config.detection.corridor_half_width)
         if ahead >= config.detection.stop_distance + 0.5:
             return Ending(True)
-        if body.now - self.began >= config.recovery.ask_timeout - 1e-9:
+        if body.now - self.heard >= config.recovery.ask_timeout - 1e-9:
             return Ending(False, "nobody gave way")
         return None

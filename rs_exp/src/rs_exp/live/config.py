@@ -62,8 +62,15 @@ class RecoveryConfig:
     """...this far (a box or a person held on their feet stop it after the gap)."""
     push_timeout: float = 5.0
     push_settle: float = 1.0
-    """After pushing, the robot waits this long (a ball rolls on) before it reports."""
+    """After pushing, the robot waits this long (a ball rolls on)..."""
+    push_back_off: float = 0.6
+    """...and, when it got through, backs off this far to let the ball roll clear..."""
+    push_back_speed: float = 0.3
+    """...at this speed. Shoving is quick; the whole push takes about 10 s (thesis 3.8.1)."""
     ask_sentence: str = "Excuse me, could you please step aside? I would like to enter the room."
+    ask_speech_time: float = 3.0
+    """Saying the sentence takes this long; people react once it has been said (thesis
+    3.4: speech synthesis, about 15 words at 5 words a second)."""
     ask_timeout: float = 5.0
     """`ask` fails when the doorway corridor is not free this long after the sentence."""
 

@@ -244,7 +244,6 @@ class ArenaWorld:
 
     def say(self, sentence: str) -> None:
         self.outbox.append(Said(sentence, self.now))
-        self.hear(sentence)
 
     # -- episodes -----------------------------------------------------------------------
     def _create(self, id: int, name: str, parameters: dict[str, str]) -> _Instance:
