@@ -65,7 +65,10 @@ PYBIND11_MODULE(_core, m) {
       .def(py::init<>())
       .def_readwrite("stride", &sg::FilterConfig::stride)
       .def_readwrite("min_depth", &sg::FilterConfig::min_depth)
-      .def_readwrite("max_depth", &sg::FilterConfig::max_depth);
+      .def_readwrite("max_depth", &sg::FilterConfig::max_depth)
+      .def_readwrite("camera_height", &sg::FilterConfig::camera_height)
+      .def_readwrite("camera_pitch_deg", &sg::FilterConfig::camera_pitch_deg)
+      .def_readwrite("floor_tolerance", &sg::FilterConfig::floor_tolerance);
 
   using Seg = sg::SegmentationConfig;
   py::class_<Seg>(m, "_SegmentationConfig")

@@ -24,9 +24,10 @@ struct ImageView {
 
 // Back-projects every stride-th pixel: x = (u - cx) z / fx, y = (v - cy) z / fy in the
 // optical frame. Depth outside [min_depth, max_depth] or not finite gives a NaN point;
-// the cloud stays organised (height / stride rows). Throws std::invalid_argument for an
+// so is a point of the floor (FilterConfig); the cloud stays organised (height / stride
+// rows), and may hold no valid point at all. Throws std::invalid_argument for an
 // empty image, images of different sizes, a colour image without 3 channels, a
-// non-positive focal length or stride, and a depth image without one valid pixel.
+// non-positive focal length or stride, and a depth image without one finite pixel.
 Cloud::Ptr cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uint8_t>& rgb,
                          const Intrinsics& intrinsics, const FilterConfig& filter);
 

@@ -22,6 +22,12 @@ struct FilterConfig {
   int stride = 2;            // keep every stride-th row and column
   double min_depth = 0.5;    // metres along the optical axis; the sensor's valid range
   double max_depth = 4.5;
+  // Floor removal: points less than floor_tolerance above the floor plane are dropped.
+  // The plane is known from the camera mount (docs/simulator.md: the top camera 1.19 m
+  // above the floor, pitched 10 degrees down); camera_height <= 0 keeps the floor.
+  double camera_height = 1.19;
+  double camera_pitch_deg = 10.0;
+  double floor_tolerance = 0.03;
 };
 
 // PCL's RegionGrowing (7.4.1). Cluster sizes are in full-resolution pixels: the core

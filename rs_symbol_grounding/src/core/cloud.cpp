@@ -1,5 +1,6 @@
 #include "rs_symbol_grounding/cloud.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -31,6 +32,9 @@ void check(const ImageView<float>& depth, const ImageView<std::uint8_t>& rgb,
   if (!(intrinsics.fx > 0.0) || !(intrinsics.fy > 0.0))
     throw std::invalid_argument("focal lengths fx and fy must be positive");
   if (filter.stride < 1) throw std::invalid_argument("filter stride must be at least 1");
+  const std::size_t pixels = static_cast<std::size_t>(depth.height) * depth.width;
+  if (std::none_of(depth.data, depth.data + pixels, [](float z) { return std::isfinite(z); }))
+    throw std::invalid_argument("depth image has no valid (finite) pixel");
 }
 
 }  // namespace
@@ -44,7 +48,11 @@ Cloud::Ptr cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uin
   auto cloud = Cloud::Ptr(new Cloud(cols, rows));
   cloud->is_dense = false;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  std::size_t valid = 0;
+  // The floor in the optical frame (y down, z forward): a point is at height
+  // camera_height - (y cos(pitch) + z sin(pitch)) above it.
+  const double pitch = filter.camera_pitch_deg * M_PI / 180.0;
+  const double down_y = std::cos(pitch), down_z = std::sin(pitch);
+  const bool remove_floor = filter.camera_height > 0.0;
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
       const int v = r * s, u = c * s;
@@ -63,10 +71,13 @@ Cloud::Ptr cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uin
       p.x = static_cast<float>((u - intrinsics.cx) * z / intrinsics.fx);
       p.y = static_cast<float>((v - intrinsics.cy) * z / intrinsics.fy);
       p.z = z;
-      ++valid;
+      if (remove_floor &&
+          filter.camera_height - (p.y * down_y + p.z * down_z) < filter.floor_tolerance) {
+        p.x = p.y = p.z = nan;
+        continue;
+      }
     }
   }
-  if (valid == 0) throw std::invalid_argument("depth image has no valid pixel in range");
   return cloud;
 }
 

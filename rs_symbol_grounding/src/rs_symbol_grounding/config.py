@@ -1,0 +1,156 @@
+"""The typed settings of symbol perception, one schema with dotted keys (STYLE, KISS-ICP).
+
+The defaults of the PCL stages live in the core (``config.hpp``) and are read from it here,
+so C++ and Python cannot disagree; the template defaults live in this file. A YAML file
+(``config/perception.yaml`` lists every key with its reason) names only what it changes.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+from collections.abc import Mapping
+from typing import Any
+
+from . import _core
+
+_FILTER = _core._FilterConfig()
+_SEGMENTATION = _core._SegmentationConfig()
+_FEATURES = _core._FeatureConfig()
+
+
+@dataclasses.dataclass(frozen=True)
+class FilterConfig:
+    """The cheap pre-filter before region growing: organised stride and depth limits."""
+
+    stride: int = _FILTER.stride
+    min_depth: float = _FILTER.min_depth
+    max_depth: float = _FILTER.max_depth
+    camera_height: float = _FILTER.camera_height
+    """Floor removal: the camera's height above the floor; 0 keeps the floor."""
+    camera_pitch_deg: float = _FILTER.camera_pitch_deg
+    floor_tolerance: float = _FILTER.floor_tolerance
+
+
+@dataclasses.dataclass(frozen=True)
+class SegmentationConfig:
+    """Integral-image normals and PCL region growing (thesis 7.4.1)."""
+
+    smoothness_threshold_deg: float = _SEGMENTATION.smoothness_threshold_deg
+    curvature_threshold: float = _SEGMENTATION.curvature_threshold
+    neighbours: int = _SEGMENTATION.neighbours
+    min_cluster_pixels: int = _SEGMENTATION.min_cluster_pixels
+    max_cluster_pixels: int = _SEGMENTATION.max_cluster_pixels
+    normal_max_depth_change: float = _SEGMENTATION.normal_max_depth_change
+    normal_smoothing: float = _SEGMENTATION.normal_smoothing
+
+
+@dataclasses.dataclass(frozen=True)
+class FeatureConfig:
+    """MLESAC model fits of the 28 features (thesis 7.4.2 item 2)."""
+
+    plane_threshold: float = _FEATURES.plane_threshold
+    cylinder_threshold: float = _FEATURES.cylinder_threshold
+    sphere_threshold: float = _FEATURES.sphere_threshold
+    line_threshold: float = _FEATURES.line_threshold
+    max_iterations: int = _FEATURES.max_iterations
+    max_model_points: int = _FEATURES.max_model_points
+    min_radius: float = _FEATURES.min_radius
+    max_radius: float = _FEATURES.max_radius
+
+
+@dataclasses.dataclass(frozen=True)
+class TemplateConfig:
+    """Template creation and classification (thesis 7.5, 7.6)."""
+
+    bandwidth: float = 0.05
+    """KDE bandwidth of eq. 7.1, on features scaled to [0, 1] by their training range."""
+    match_sigma: float = 3.0
+    """A surface farther than this many standard deviations from every prototype is
+    background (7.6)."""
+    presence_sigma: float = 2.0
+    """A concept is present with at least mean - presence_sigma * std matches (7.6)."""
+    neighbours: int = 3
+    """k of the property kNN (7.6.1)."""
+    instance_radius: float = 0.6
+    """Matched surfaces of one concept type whose centroids are closer than this (metres)
+    are one instance: a scene may hold two boxes."""
+    random_state: int = 0
+
+
+@dataclasses.dataclass(frozen=True)
+class PerceptionConfig:
+    """Every setting of symbol perception."""
+
+    filter: FilterConfig = FilterConfig()
+    segmentation: SegmentationConfig = SegmentationConfig()
+    features: FeatureConfig = FeatureConfig()
+    templates: TemplateConfig = TemplateConfig()
+
+    def plain(self) -> PerceptionConfig:
+        """The same settings without the pre-filter: region growing on the full cloud."""
+        return dataclasses.replace(self, filter=dataclasses.replace(
+            self.filter, stride=1, min_depth=0.0, max_depth=float("inf"), camera_height=0.0))
+
+
+class ConfigError(ValueError):
+    """A configuration key that does not exist or a value of the wrong type."""
+
+
+def load_config(path: str | os.PathLike | None = None,
+                overrides: Mapping[str, Any] | None = None) -> PerceptionConfig:
+    """The defaults, changed by a YAML file and then by ``{"filter.stride": 1}``-style
+    overrides. Unknown keys and wrongly typed values raise `ConfigError` naming the key."""
+    values: dict[str, Any] = {}
+    if path is not None:
+        import yaml
+
+        with open(path, encoding="utf-8") as stream:
+            values.update(_flatten(yaml.safe_load(stream) or {}))
+    values.update(overrides or {})
+    sections = {f.name: {} for f in dataclasses.fields(PerceptionConfig)}
+    for key, value in values.items():
+        section, _, name = key.partition(".")
+        if section not in sections:
+            raise ConfigError(f"unknown configuration key {key!r}")
+        sections[section][name] = value
+    config = PerceptionConfig()
+    built = {}
+    for section, changes in sections.items():
+        current = getattr(config, section)
+        fields = {f.name: f for f in dataclasses.fields(current)}
+        for name, value in changes.items():
+            if name not in fields:
+                raise ConfigError(f"unknown configuration key {section}.{name!r}")
+            changes[name] = _typed(f"{section}.{name}", value, type(getattr(current, name)))
+        built[section] = dataclasses.replace(current, **changes)
+    return PerceptionConfig(**built)
+
+
+def to_core(config: PerceptionConfig) -> _core._PerceptionConfig:
+    """The core's config struct of the PCL stages."""
+    core = _core._PerceptionConfig()
+    for section in ("filter", "segmentation", "features"):
+        target = getattr(core, section)
+        for name, value in dataclasses.asdict(getattr(config, section)).items():
+            setattr(target, name, value)
+        setattr(core, section, target)  # pybind11 returns copies of nested structs
+    return core
+
+
+def _flatten(tree: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    flat: dict[str, Any] = {}
+    for key, value in tree.items():
+        if isinstance(value, Mapping):
+            flat.update(_flatten(value, f"{prefix}{key}."))
+        else:
+            flat[f"{prefix}{key}"] = value
+    return flat
+
+
+def _typed(key: str, value: Any, kind: type) -> Any:
+    if kind is float and isinstance(value, int | float) and not isinstance(value, bool):
+        return float(value)
+    if kind is int and isinstance(value, int) and not isinstance(value, bool):
+        return value
+    raise ConfigError(f"{key} must be {kind.__name__}, not {value!r}")

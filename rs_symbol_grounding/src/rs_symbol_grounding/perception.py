@@ -1,0 +1,111 @@
+"""Surfaces and their 28 features from one RGBD frame (thesis 7.4): the typed face of the core.
+
+```python
+surfaces = segment(depth, rgb, Intrinsics.from_camera_info(info))
+features = extract_features(depth, rgb, intrinsics)        # (n_surfaces, 28) float32
+```
+Bad input raises `ValueError` naming the problem: an empty image, images of different
+sizes, a depth image that is not float32 H x W, a colour image that is not uint8 H x W x 3,
+and a depth image without one valid pixel.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+
+import numpy as np
+
+from . import _core
+from .config import PerceptionConfig, to_core
+
+FEATURE_NAMES: tuple[str, ...] = (
+    "normal_x", "normal_y", "normal_z", "curvature",                       # 7.4.2 item 1
+    "plane_ratio", "cylinder_ratio", "sphere_ratio", "line_ratio",         # item 2
+    *(f"{channel}_bin{b}" for channel in "rgb" for b in range(4)),         # item 3
+    "centroid_x", "centroid_y", "centroid_z",                              # item 4
+    "surface_size", "cubic_size", "width", "height", "depth",
+)
+"""The 28 features in the core's order (``features.hpp``; docs/perception.md)."""
+assert len(FEATURE_NAMES) == _core._FEATURE_COUNT
+
+
+@dataclasses.dataclass(frozen=True)
+class Intrinsics:
+    """Pinhole intrinsics of the depth-registered colour camera."""
+
+    fx: float
+    fy: float
+    cx: float
+    cy: float
+
+    @classmethod
+    def from_camera_info(cls, info) -> Intrinsics:
+        """From anything with a row-major 3 x 3 ``K`` (sensor_msgs/CameraInfo, rs_exp.sim)."""
+        k = list(info.K)
+        return cls(fx=float(k[0]), fy=float(k[4]), cx=float(k[2]), cy=float(k[5]))
+
+    @classmethod
+    def coerce(cls, value) -> Intrinsics:
+        """An `Intrinsics`, a CameraInfo, or a sequence (fx, fy, cx, cy)."""
+        if isinstance(value, Intrinsics):
+            return value
+        if hasattr(value, "K"):
+            return cls.from_camera_info(value)
+        fx, fy, cx, cy = (float(v) for v in value)
+        return cls(fx, fy, cx, cy)
+
+
+@dataclasses.dataclass(frozen=True)
+class Surface:
+    """One region of the segmentation."""
+
+    pixels: np.ndarray
+    """Flat indices (row * width + column) of its pixels in the full-resolution image."""
+    features: np.ndarray
+    """The 28 features (float32), in `FEATURE_NAMES` order."""
+
+
+def segment(depth: np.ndarray, rgb: np.ndarray, intrinsics: Intrinsics | Sequence[float],
+            config: PerceptionConfig | None = None) -> list[Surface]:
+    """Filter, region growing and the features of each surface (7.4.1, 7.4.2)."""
+    features, pixels = _run(depth, rgb, intrinsics, config)
+    return [Surface(p, f) for p, f in zip(pixels, features, strict=True)]
+
+
+def extract_features(depth: np.ndarray, rgb: np.ndarray,
+                     intrinsics: Intrinsics | Sequence[float],
+                     config: PerceptionConfig | None = None) -> np.ndarray:
+    """The (n_surfaces, 28) feature matrix of one frame: what the templates see."""
+    return _run(depth, rgb, intrinsics, config)[0]
+
+
+def _run(depth, rgb, intrinsics, config):
+    depth, rgb = _checked(depth, rgb)
+    k = Intrinsics.coerce(intrinsics)
+    core_intrinsics = _core._Intrinsics()
+    core_intrinsics.fx, core_intrinsics.fy = k.fx, k.fy
+    core_intrinsics.cx, core_intrinsics.cy = k.cx, k.cy
+    return _core._perceive(depth=depth, rgb=rgb, intrinsics=core_intrinsics,
+                           config=to_core(config or PerceptionConfig()))
+
+
+def _checked(depth, rgb) -> tuple[np.ndarray, np.ndarray]:
+    depth = np.asarray(depth)
+    rgb = np.asarray(rgb)
+    if depth.size == 0:
+        raise ValueError("empty depth image")
+    if rgb.size == 0:
+        raise ValueError("empty colour image")
+    if depth.ndim != 2:
+        raise ValueError(f"depth image must be H x W, not of shape {depth.shape}")
+    if depth.dtype != np.float32:
+        raise ValueError(f"depth image must be float32 metres, not {depth.dtype}")
+    if rgb.ndim != 3 or rgb.shape[2] != 3:
+        raise ValueError(f"colour image must be H x W x 3, not of shape {rgb.shape}")
+    if rgb.dtype != np.uint8:
+        raise ValueError(f"colour image must be uint8, not {rgb.dtype}")
+    if rgb.shape[:2] != depth.shape:
+        raise ValueError(f"colour image is {rgb.shape[0]}x{rgb.shape[1]} but depth image is "
+                         f"{depth.shape[0]}x{depth.shape[1]}")
+    return np.ascontiguousarray(depth), np.ascontiguousarray(rgb)

@@ -1,0 +1,153 @@
+"""Symbol perception end to end (figure 7.1): training, `perceive`, and evaluation.
+
+Samples are tuples ``(rgb, depth, intrinsics, ground_truth)``: intrinsics an `Intrinsics`,
+a CameraInfo or (fx, fy, cx, cy); ground truth anything `concepts_of` reads (rs_exp's
+`GroundTruth`, or a list of concepts). So the same functions run on frames rendered by
+the simulator and on `rs_exp.dataset.Dataset` samples:
+
+```python
+perception = train((s.rgb, s.depth, s.info, s.ground_truth) for s in dataset.iter_training())
+result = evaluate(perception, ((s.rgb, s.depth, s.info, s.ground_truth)
+                               for s in dataset.iter_failures()))
+perception.perceive(rgb, depth, info)   # [PerceivedConcept(type, colour, location, distance)]
+```
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+from collections.abc import Iterable
+from typing import Any
+
+import numpy as np
+
+from .config import PerceptionConfig, load_config
+from .perception import FEATURE_NAMES, Surface, segment
+from .symbols import PerceivedConcept, concepts_of
+from .templates import PROPERTIES, ConceptTemplates
+
+Sample = tuple[np.ndarray, np.ndarray, Any, Any]
+"""(rgb H x W x 3 uint8, depth H x W float32 metres, intrinsics, ground truth)."""
+
+
+class SymbolPerception:
+    """Segmentation and features (the PCL core) with learned concept templates."""
+
+    def __init__(self, templates: ConceptTemplates, config: PerceptionConfig | None = None):
+        self.templates = templates
+        self.config = config or PerceptionConfig()
+
+    def surfaces(self, rgb: np.ndarray, depth: np.ndarray, intrinsics) -> list[Surface]:
+        """The frame's surfaces; none for a frame without a single depth return."""
+        return frame_surfaces(rgb, depth, intrinsics, self.config)
+
+    def perceive(self, rgb: np.ndarray, depth: np.ndarray, intrinsics) -> list[PerceivedConcept]:
+        """The concepts in one frame with their colour, location and distance (7.6)."""
+        surfaces = self.surfaces(rgb, depth, intrinsics)
+        return self.classify([s.features for s in surfaces])
+
+    def classify(self, features) -> list[PerceivedConcept]:
+        """The concepts of one frame's feature vectors (a list or an n x 28 matrix)."""
+        matrix = np.asarray(features, dtype=float).reshape(-1, len(FEATURE_NAMES))
+        return sorted(PerceivedConcept(d.type, *(d.properties[p] for p in PROPERTIES))
+                      for d in self.templates.classify(matrix))
+
+    def save(self, path: str | os.PathLike) -> None:
+        """The templates; the perception config is not saved (give the same one to load)."""
+        self.templates.save(path)
+
+    @classmethod
+    def load(cls, path: str | os.PathLike, config: PerceptionConfig | None = None):
+        return cls(ConceptTemplates.load(path), config)
+
+
+def frame_surfaces(rgb, depth, intrinsics, config: PerceptionConfig) -> list[Surface]:
+    """`segment`, except that a frame that sees nothing (no finite depth: the camera looked
+    past the concept in the empty place) has no surfaces rather than being an error."""
+    if not np.isfinite(np.asarray(depth)).any():
+        return []
+    return segment(depth, rgb, intrinsics, config)
+
+
+def train(samples: Iterable[Sample], config: PerceptionConfig | None = None,
+          templates: ConceptTemplates | None = None) -> SymbolPerception:
+    """Templates from training samples of one concept each (7.1, 7.5); a sample whose frame
+    shows no surface is skipped, as is one whose ground truth is not a single concept."""
+    config = config or load_config()
+    observations, concepts, properties = [], [], []
+    for rgb, depth, intrinsics, truth in samples:
+        truth_concepts = concepts_of(truth)
+        if len(truth_concepts) != 1:
+            continue
+        features = training_features(rgb, depth, intrinsics, config)
+        observations.append(features)
+        concepts.append(truth_concepts[0].type)
+        properties.append(truth_concepts[0].properties())
+    t = config.templates
+    templates = templates or ConceptTemplates(
+        bandwidth=t.bandwidth, match_sigma=t.match_sigma, presence_sigma=t.presence_sigma,
+        n_neighbors=t.neighbours, instance_radius=t.instance_radius,
+        random_state=t.random_state)
+    return SymbolPerception(templates.fit(observations, concepts, properties), config)
+
+
+def training_features(rgb, depth, intrinsics, config: PerceptionConfig) -> np.ndarray:
+    """The (n, 28) features of one frame."""
+    surfaces = frame_surfaces(rgb, depth, intrinsics, config)
+    return np.array([s.features for s in surfaces], dtype=float).reshape(-1, len(FEATURE_NAMES))
+
+
+@dataclasses.dataclass
+class Evaluation:
+    """Exact-match rate of the symbol sets (7.7) and the confusion counts behind it."""
+
+    samples: int = 0
+    exact: int = 0
+    concept_confusion: dict[str, np.ndarray] = dataclasses.field(default_factory=dict)
+    """Per concept type a 2 x 2 matrix: rows truth absent / present, columns predicted."""
+    property_confusion: dict[str, dict[tuple[str, str], int]] = dataclasses.field(
+        default_factory=dict)
+    """Per property counts of (true value, predicted value) over the pairs of a true and a
+    predicted concept of the same type."""
+
+    @property
+    def exact_match(self) -> float:
+        return self.exact / self.samples if self.samples else float("nan")
+
+    def add(self, truth: list[PerceivedConcept], predicted: list[PerceivedConcept]) -> bool:
+        self.samples += 1
+        hit = sorted(truth) == sorted(predicted)
+        self.exact += hit
+        for kind in {c.type for c in truth} | {c.type for c in predicted} | set(
+                self.concept_confusion):
+            matrix = self.concept_confusion.setdefault(kind, np.zeros((2, 2), dtype=int))
+            matrix[int(any(c.type == kind for c in truth)),
+                   int(any(c.type == kind for c in predicted))] += 1
+        for t, p in _pairs(truth, predicted):
+            for name in PROPERTIES:
+                counts = self.property_confusion.setdefault(name, {})
+                key = (getattr(t, name), getattr(p, name))
+                counts[key] = counts.get(key, 0) + 1
+        return hit
+
+
+def evaluate(perception: SymbolPerception, samples: Iterable[Sample]) -> Evaluation:
+    """Perceive every sample and compare its symbol set with the ground truth (7.7)."""
+    result = Evaluation(concept_confusion={
+        c: np.zeros((2, 2), dtype=int) for c in perception.templates.classes_})
+    for rgb, depth, intrinsics, truth in samples:
+        result.add(concepts_of(truth), perception.perceive(rgb, depth, intrinsics))
+    return result
+
+
+def _pairs(truth, predicted):
+    """Same-type pairs, each truth with the unused prediction agreeing on most properties."""
+    unused = list(predicted)
+    for t in truth:
+        same = [p for p in unused if p.type == t.type]
+        if not same:
+            continue
+        best = max(same, key=lambda p: sum(getattr(p, n) == getattr(t, n) for n in PROPERTIES))
+        unused.remove(best)
+        yield t, best

@@ -1,0 +1,98 @@
+"""Training and failure samples from rs_exp, for tests, tuning and the benchmark.
+
+`dataset_samples` reads the recorded dataset (`rs_exp.dataset.Dataset`); `rendered_samples`
+renders the same planned samples with the simulator when the dataset is not there, and
+keeps them in a cache folder (one .npz per sample), so that a second run costs no
+rendering. Both yield the ``(rgb, depth, intrinsics, ground_truth)`` tuples of `pipeline`.
+rs_exp is imported only here, and only when called: the rest of the package needs none
+of it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+
+from .perception import Intrinsics
+from .symbols import PerceivedConcept, concepts_of
+
+DEFAULT_CACHE = Path(os.environ.get("RS_SYMBOL_GROUNDING_CACHE", "/tmp/rs_symbol_grounding_cache"))
+
+
+def training_plan(per_configuration: int | None = None):
+    """The dataset's 720 planned training samples, or the first `per_configuration` of each
+    of the 72 configurations (type x colour x location x distance)."""
+    from rs_exp.dataset.plan import TRAINING_REPETITIONS, training_samples
+
+    plan = training_samples()
+    if per_configuration is None:
+        return plan
+    return tuple(p for i, p in enumerate(plan) if i % TRAINING_REPETITIONS < per_configuration)
+
+
+def failure_plan(limit: int | None = None):
+    """The 2340 planned failure situations, or `limit` of them spread evenly."""
+    from rs_exp.dataset.plan import failure_samples, spread
+
+    return spread(failure_samples(), limit)
+
+
+def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple]:
+    """Render each planned sample (dataset settings), or read it from the cache."""
+    sim = None
+    try:
+        for planned in plan:
+            name = f"{planned.kind.value}_{planned.index:04d}.npz"
+            path = None if cache is None else Path(cache) / name
+            if path is not None and path.exists():
+                yield _read(path)
+                continue
+            if sim is None:
+                from rs_exp.dataset.render import dataset_config
+                from rs_exp.sim import Simulator
+
+                sim = Simulator(dataset_config(), seed=0).setup()
+            from rs_exp.dataset.render import render_sample
+
+            s = render_sample(sim, planned)
+            sample = (s.rgb, s.depth, Intrinsics.from_camera_info(s.info), concepts_of(s.truth))
+            if path is not None:
+                _write(path, sample)
+            yield sample
+    finally:
+        if sim is not None:
+            sim.close()
+
+
+def dataset_samples(folder: str | os.PathLike, kind: str, limit: int | None = None):
+    """``kind`` ("failure" or "training") samples of a recorded dataset, `limit` of them
+    spread evenly over it."""
+    from rs_exp.dataset import Dataset
+
+    with Dataset.open(folder) as dataset:
+        positions = dataset.failures() if kind == "failure" else dataset.training()
+        if limit is not None and limit < len(positions):
+            picks = np.unique(np.round(np.linspace(0, len(positions) - 1, limit)).astype(int))
+            positions = [positions[i] for i in picks]
+        for position in positions:
+            s = dataset.sample(position)
+            yield s.rgb, s.depth, Intrinsics.from_camera_info(s.info), concepts_of(s.ground_truth)
+
+
+def _write(path: Path, sample) -> None:
+    rgb, depth, k, truth = sample
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_suffix(".partial.npz")
+    np.savez_compressed(partial, rgb=rgb, depth=depth, k=[k.fx, k.fy, k.cx, k.cy],
+                        truth=np.array(json.dumps([c.__dict__ for c in truth])))
+    partial.replace(path)  # atomic: a cached file is always whole
+
+
+def _read(path: Path):
+    with np.load(path, allow_pickle=False) as data:
+        truth = [PerceivedConcept(**c) for c in json.loads(str(data["truth"]))]
+        return data["rgb"], data["depth"], Intrinsics(*map(float, data["k"])), truth

@@ -1,0 +1,208 @@
+"""Concept templates: creation (thesis 7.5) and classification (7.6, 7.6.1).
+
+```python
+templates = ConceptTemplates(random_state=0).fit(observations, concepts, properties)
+detections = templates.classify(features)      # one frame's (n_surfaces, 28) matrix
+templates.save("templates.npz"); ConceptTemplates.load("templates.npz")
+```
+An observation is the feature matrix of one training frame, all of whose surfaces show
+its one concept (7.1: a single concept in the empty place).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+from sklearn.cluster import KMeans
+from sklearn.neighbors import KNeighborsClassifier
+
+from .perception import FEATURE_NAMES
+from .weights import overlap_weights
+
+PROPERTIES: tuple[str, ...] = ("colour", "location", "distance")
+"""The properties of every concept of the ontology (figure 6.2), classified in 7.6.1."""
+CENTROID = slice(FEATURE_NAMES.index("centroid_x"), FEATURE_NAMES.index("centroid_z") + 1)
+
+
+@dataclasses.dataclass(frozen=True)
+class Detection:
+    """One concept found in a frame: its type, properties and the surfaces that show it."""
+
+    type: str
+    properties: Mapping[str, str]
+    surfaces: tuple[int, ...]
+
+    @property
+    def symbol(self) -> str:
+        """``distance-location-colour-type``, the ground truth's symbol."""
+        p = self.properties
+        return f"{p.get('distance')}-{p.get('location')}-{p.get('colour')}-{self.type}"
+
+
+class ConceptTemplates:
+    """Prototype templates of concepts and kNN classifiers of their properties."""
+
+    def __init__(self, bandwidth: float = 0.05, match_sigma: float = 3.0,
+                 presence_sigma: float = 2.0, n_neighbors: int = 3,
+                 instance_radius: float = 0.6, random_state: int | None = 0) -> None:
+        self.bandwidth = bandwidth
+        self.match_sigma = match_sigma
+        self.presence_sigma = presence_sigma
+        self.n_neighbors = n_neighbors
+        self.instance_radius = instance_radius
+        self.random_state = random_state
+
+    # -- 7.5: template creation ------------------------------------------------------------
+    def fit(self, observations: Sequence[np.ndarray], concepts: Sequence[str],
+            properties: Sequence[Mapping[str, str]] | None = None) -> ConceptTemplates:
+        """Learn from training observations; observations without surfaces are skipped."""
+        observations, concepts, properties = _validated(observations, concepts, properties)
+        X = np.concatenate(observations)
+        y = np.concatenate([[c] * len(o) for o, c in zip(observations, concepts, strict=True)])
+        self.classes_ = tuple(sorted(set(concepts)))
+        # 7.5.2: standardise, then weight by eq. 7.1 per class (7.5.1).
+        self.mean_ = X.mean(axis=0)
+        self.scale_ = np.where(X.std(axis=0) > 0, X.std(axis=0), 1.0)
+        Z = (X - self.mean_) / self.scale_
+        self.weights_ = overlap_weights(Z, y, self.classes_, self.bandwidth)
+        # 7.5.3: k-means prototypes, k from the mean number of vectors per observation.
+        self.prototypes_, self.prototype_sigma_ = [], []
+        for i, c in enumerate(self.classes_):
+            counts = [len(o) for o, k in zip(observations, concepts, strict=True) if k == c]
+            Zc = Z[y == c] * self.weights_[i]
+            k = int(min(len(Zc), max(1, round(float(np.mean(counts))))))
+            kmeans = KMeans(n_clusters=k, max_iter=300, tol=1e-4, n_init=10,
+                            random_state=self.random_state).fit(Zc)
+            distances = np.linalg.norm(Zc - kmeans.cluster_centers_[kmeans.labels_], axis=1)
+            self.prototypes_.append(kmeans.cluster_centers_)
+            self.prototype_sigma_.append(_sigmas(distances, kmeans.labels_, k))
+        # 7.6: the number of matching vectors a present concept shows, from training itself.
+        self.count_mean_, self.count_std_ = np.zeros(len(self.classes_)), np.zeros(len(
+            self.classes_))
+        for i, c in enumerate(self.classes_):
+            matches = [int(np.sum(self._match(o) == i))
+                       for o, k in zip(observations, concepts, strict=True) if k == c]
+            self.count_mean_[i], self.count_std_[i] = np.mean(matches), np.std(matches)
+        # 7.6.1: the property kNN of each concept, on its own training surfaces only.
+        self.property_names_ = tuple(sorted({k for p in properties for k in p}))
+        self.property_data_ = {}
+        for i, c in enumerate(self.classes_):
+            rows = y == c
+            for name in self.property_names_:
+                values = np.concatenate([[p[name]] * len(o) for o, p, k in zip(
+                    observations, properties, concepts, strict=True) if k == c])
+                weights = overlap_weights(Z[rows], values, sorted(set(values)),
+                                          self.bandwidth).mean(axis=0)
+                self.property_data_[(c, name)] = (weights, Z[rows] * weights, values)
+        self._build_neighbours()
+        return self
+
+    # -- 7.6: classification ---------------------------------------------------------------
+    def classify(self, features: np.ndarray) -> list[Detection]:
+        """The concepts present in one frame, each with its properties (7.6, 7.6.1)."""
+        self._check_fitted()
+        features = np.asarray(features, dtype=float).reshape(-1, len(FEATURE_NAMES))
+        match = self._match(features)
+        Z = (features - self.mean_) / self.scale_
+        detections = []
+        for i, c in enumerate(self.classes_):
+            needed = max(1.0, self.count_mean_[i] - self.presence_sigma * self.count_std_[i])
+            for group in _instances(features[:, CENTROID], np.flatnonzero(match == i),
+                                    self.instance_radius):
+                if len(group) < needed - 1e-9:
+                    continue
+                props = {name: self._vote(c, name, Z[group]) for name in self.property_names_}
+                detections.append(Detection(c, props, tuple(int(g) for g in group)))
+        return detections
+
+    def surface_classes(self, features: np.ndarray) -> list[str | None]:
+        """The concept each surface matches, None for background (figure 7.4 (c))."""
+        self._check_fitted()
+        match = self._match(np.asarray(features, dtype=float).reshape(-1, len(FEATURE_NAMES)))
+        return [self.classes_[m] if m >= 0 else None for m in match]
+
+    def _match(self, features: np.ndarray) -> np.ndarray:
+        """Per surface the class of the closest prototype in standard deviations, or -1
+        when even that is farther than match_sigma (background, 7.3 and 7.6)."""
+        if len(features) == 0:
+            return np.zeros(0, dtype=int)
+        Z = (features - self.mean_) / self.scale_
+        scores = np.full((len(Z), len(self.classes_)), np.inf)
+        for i in range(len(self.classes_)):
+            Zc = Z * self.weights_[i]
+            d = np.linalg.norm(Zc[:, None, :] - self.prototypes_[i][None], axis=2)
+            scores[:, i] = (d / self.prototype_sigma_[i][None]).min(axis=1)
+        best = scores.argmin(axis=1)
+        ok = scores[np.arange(len(Z)), best] <= self.match_sigma
+        return np.where(ok, best, -1)
+
+    def _vote(self, concept: str, name: str, Z: np.ndarray) -> str:
+        weights, _, _ = self.property_data_[(concept, name)]
+        knn = self._neighbours[(concept, name)]
+        proba = knn.predict_proba(Z * weights).sum(axis=0)
+        return str(knn.classes_[int(np.argmax(proba))])
+
+    def _build_neighbours(self) -> None:
+        self._neighbours = {}
+        for key, (_, X, values) in self.property_data_.items():
+            k = min(self.n_neighbors, len(X))
+            self._neighbours[key] = KNeighborsClassifier(n_neighbors=k).fit(X, values)
+
+    def _check_fitted(self) -> None:
+        if not hasattr(self, "classes_"):
+            raise RuntimeError("ConceptTemplates is not fitted: call fit() or load() first")
+
+    # -- persistence -----------------------------------------------------------------------
+    def save(self, path) -> None:
+        """An .npz file of the learned state with a versioned JSON header."""
+        from .template_io import save_templates
+
+        save_templates(self, path)
+
+    @classmethod
+    def load(cls, path) -> ConceptTemplates:
+        from .template_io import load_templates
+
+        return load_templates(cls, path)
+
+
+def _sigmas(distances: np.ndarray, labels: np.ndarray, k: int) -> np.ndarray:
+    """Per prototype the standard deviation of its vectors about it: the root mean square
+    of their distances (7.5.3). A prototype of one vector borrows the class's mean."""
+    sigma = np.array([np.sqrt(np.mean(distances[labels == j] ** 2)) if np.any(labels == j)
+                      else 0.0 for j in range(k)])
+    fallback = np.sqrt(np.mean(distances ** 2)) if distances.size else 1.0
+    sigma[sigma <= 1e-9] = fallback if fallback > 1e-9 else 1.0
+    return sigma
+
+
+def _instances(centroids: np.ndarray, rows: np.ndarray, radius: float) -> list[np.ndarray]:
+    """Single-linkage groups of surfaces whose centroids are within radius of each other."""
+    groups: list[list[int]] = []
+    for r in rows:
+        near = [g for g in groups
+                if np.min(np.linalg.norm(centroids[g] - centroids[r], axis=1)) <= radius]
+        merged = [r] + [m for g in near for m in g]
+        groups = [g for g in groups if g not in near] + [merged]
+    return [np.array(sorted(g)) for g in groups]
+
+
+def _validated(observations, concepts, properties):
+    if len(observations) != len(concepts):
+        raise ValueError(f"{len(observations)} observations but {len(concepts)} concepts")
+    if properties is None:
+        properties = [{} for _ in concepts]
+    if len(properties) != len(concepts):
+        raise ValueError(f"{len(properties)} property sets but {len(concepts)} concepts")
+    kept = [(np.asarray(o, dtype=float).reshape(-1, len(FEATURE_NAMES)), str(c), dict(p))
+            for o, c, p in zip(observations, concepts, properties, strict=True) if len(o)]
+    if not kept:
+        raise ValueError("no training observation has a surface")
+    if any(not np.all(np.isfinite(o)) for o, _, _ in kept):
+        raise ValueError("training features must be finite")
+    names = {frozenset(p) for _, _, p in kept}
+    if len(names) > 1:
+        raise ValueError("every observation must name the same properties")
+    return [k[0] for k in kept], [k[1] for k in kept], [k[2] for k in kept]
