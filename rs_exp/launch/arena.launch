@@ -11,6 +11,8 @@
   <arg name="frames_at_failures" default="0"/>
   <arg name="rate" default="10.0"/>
   <arg name="output" default="screen"/>
+  <!-- Test nodes that must listen to world/truth before simulated time starts. -->
+  <arg name="truth_subscribers" default="0"/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -22,6 +24,7 @@
     <param name="record" value="$(arg record)"/>
     <param name="frames_dir" value="$(arg frames_dir)"/>
     <param name="frames_at_failures" value="$(arg frames_at_failures)"/>
+    <param name="truth_subscribers" value="$(arg truth_subscribers)"/>
   </node>
 
   <node name="brain" pkg="en_behavior" type="brain" required="true" output="$(arg output)">

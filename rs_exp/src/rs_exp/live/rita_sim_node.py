@@ -138,15 +138,15 @@ class RitaSimNode:
         kind = raw._connection_header.get("type", "?")
         sender = raw._connection_header.get("callerid", "?")
         if kind != "geometry_msgs/Twist":
-            rospy.logerr("rita_sim: cmd_vel must be geometry_msgs/Twist; ignored a %s from %s",
-                         kind, sender)
+            rospy.logerr_throttle(5.0, "rita_sim: cmd_vel must be geometry_msgs/Twist; "
+                                  f"ignored a {kind} from {sender}")
             return
         try:
             linear, angular = messages.twist_values(Twist().deserialize(raw._buff))
             if not self.world.drive_manual(linear, angular):
                 rospy.logwarn_throttle(5.0, "rita_sim: cmd_vel ignored while a behaviour drives")
         except Exception as error:  # a broken message must not stop the simulator
-            rospy.logerr("rita_sim: ignored a cmd_vel from %s: %s", sender, error)
+            rospy.logerr_throttle(2.0, f"rita_sim: ignored a cmd_vel from {sender}: {error}")
 
     def _heard(self, message: String) -> None:
         if message._connection_header.get("callerid") == rospy.get_name():
