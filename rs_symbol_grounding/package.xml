@@ -2,10 +2,22 @@
 <package format="2">
   <name>rs_symbol_grounding</name>
   <version>0.1.0</version>
-  <description>Symbol perception: a PCL core that segments point clouds into surfaces and learns concept templates.</description>
+  <description>Symbol perception (thesis chapter 7): a PCL core that segments RGBD frames into surfaces with 28 features each, its pybind11 module, and concept templates learned with scikit-learn.</description>
   <maintainer email="dev@rs-stack.invalid">rs_stack developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <build_depend>libpcl-all-dev</build_depend>
+  <build_depend>pybind11-dev</build_depend>
   <depend>rs_util</depend>
+  <exec_depend>libpcl-all</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-sklearn</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>python3-pytest</test_depend>
   <test_depend>rostest</test_depend>
+  <!-- The simulator tests and the benchmark also use rs_exp (rendered samples, the
+       dataset reader). It is not declared: rs_exp's nodes may come to depend on this
+       package, and a declared dependency back would be a cycle. Those tests skip
+       without it (docs/perception.md). -->
 </package>

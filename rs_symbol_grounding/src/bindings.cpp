@@ -99,6 +99,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("segmentation", &sg::PerceptionConfig::segmentation)
       .def_readwrite("features", &sg::PerceptionConfig::features);
 
+  m.def("_set_pcl_messages", &sg::setPclMessages, arg("on"),
+        "PCL's console messages on or off (off: MLESAC's degenerate samples are expected).");
   m.def("_perceive", &perceive, arg("depth"), arg("rgb"), arg("intrinsics"), arg("config"),
         "Surfaces of one RGBD frame: (features float32 n x 28, [full-image pixel indices]).");
 }

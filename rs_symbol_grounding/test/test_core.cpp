@@ -63,6 +63,7 @@ float boxDepth(double x, double y, const double lo[3], const double hi[3]) {
 sg::PerceptionConfig config() {
   sg::PerceptionConfig c;
   c.filter.stride = 1;
+  c.filter.camera_height = 0.0;  // these scenes have no floor to remove
   c.segmentation.min_cluster_pixels = 100;
   return c;
 }

@@ -33,7 +33,7 @@ struct FilterConfig {
 // PCL's RegionGrowing (7.4.1). Cluster sizes are in full-resolution pixels: the core
 // divides them by stride^2, so that a setting means the same surface at every stride.
 struct SegmentationConfig {
-  double smoothness_threshold_deg = 3.0;  // PCL tutorial: 3 degrees
+  double smoothness_threshold_deg = 15.0; // PCL tutorial: 3; the ball is drawn in facets
   double curvature_threshold = 1.0;       // PCL tutorial: 1.0
   int neighbours = 30;                    // PCL tutorial: 30
   int min_cluster_pixels = 400;
@@ -48,8 +48,8 @@ struct FeatureConfig {
   double cylinder_threshold = 0.02;
   double sphere_threshold = 0.02;
   double line_threshold = 0.02;
-  int max_iterations = 100;
-  int max_model_points = 400;        // a surface's points are subsampled evenly to this
+  int max_iterations = 50;
+  int max_model_points = 200;        // a surface's points are subsampled evenly to this
   double min_radius = 0.05;          // sphere and cylinder radius limits, metres
   double max_radius = 1.0;
 };

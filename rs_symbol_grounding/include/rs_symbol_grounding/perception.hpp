@@ -21,3 +21,11 @@ std::vector<Surface> perceiveSurfaces(const ImageView<float>& depth,
                                       const PerceptionConfig& config);
 
 }  // namespace rs_symbol_grounding
+
+namespace rs_symbol_grounding {
+
+// PCL's console messages on (true) or off. MLESAC reports every degenerate sample of a
+// small or flat surface ("Sample points too similar or collinear"), which is expected here.
+void setPclMessages(bool on);
+
+}  // namespace rs_symbol_grounding

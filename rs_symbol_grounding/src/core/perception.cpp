@@ -1,5 +1,7 @@
 #include "rs_symbol_grounding/perception.hpp"
 
+#include <pcl/console/print.h>
+
 #include "rs_symbol_grounding/segmentation.hpp"
 
 namespace rs_symbol_grounding {
@@ -29,6 +31,14 @@ std::vector<Surface> perceiveSurfaces(const ImageView<float>& depth,
     surfaces.push_back(std::move(surface));
   }
   return surfaces;
+}
+
+}  // namespace rs_symbol_grounding
+
+namespace rs_symbol_grounding {
+
+void setPclMessages(bool on) {
+  pcl::console::setVerbosityLevel(on ? pcl::console::L_WARN : pcl::console::L_ALWAYS);
 }
 
 }  // namespace rs_symbol_grounding

@@ -65,7 +65,7 @@ class TemplateConfig:
 
     bandwidth: float = 0.05
     """KDE bandwidth of eq. 7.1, on features scaled to [0, 1] by their training range."""
-    match_sigma: float = 3.0
+    match_sigma: float = 2.0
     """A surface farther than this many standard deviations from every prototype is
     background (7.6)."""
     presence_sigma: float = 2.0

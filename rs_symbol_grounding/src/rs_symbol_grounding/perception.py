@@ -12,6 +12,7 @@ and a depth image without one valid pixel.
 from __future__ import annotations
 
 import dataclasses
+import os
 from collections.abc import Sequence
 
 import numpy as np
@@ -28,6 +29,10 @@ FEATURE_NAMES: tuple[str, ...] = (
 )
 """The 28 features in the core's order (``features.hpp``; docs/perception.md)."""
 assert len(FEATURE_NAMES) == _core._FEATURE_COUNT
+
+# MLESAC reports each degenerate sample of a small surface on the console; that is expected
+# here, so PCL's messages are off unless RS_SYMBOL_GROUNDING_PCL_MESSAGES=1.
+_core._set_pcl_messages(on=os.environ.get("RS_SYMBOL_GROUNDING_PCL_MESSAGES") == "1")
 
 
 @dataclasses.dataclass(frozen=True)

@@ -23,7 +23,10 @@ from .weights import overlap_weights
 
 PROPERTIES: tuple[str, ...] = ("colour", "location", "distance")
 """The properties of every concept of the ontology (figure 6.2), classified in 7.6.1."""
-CENTROID = slice(FEATURE_NAMES.index("centroid_x"), FEATURE_NAMES.index("centroid_z") + 1)
+GROUND_PLANE = [FEATURE_NAMES.index("centroid_x"), FEATURE_NAMES.index("centroid_z")]
+"""Centroid coordinates across the optical axis and along it: the parts of one concept
+(a person's legs, torso and head) lie above each other, so instances are told apart by
+these two alone."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -44,7 +47,7 @@ class Detection:
 class ConceptTemplates:
     """Prototype templates of concepts and kNN classifiers of their properties."""
 
-    def __init__(self, bandwidth: float = 0.05, match_sigma: float = 3.0,
+    def __init__(self, bandwidth: float = 0.05, match_sigma: float = 2.0,
                  presence_sigma: float = 2.0, n_neighbors: int = 3,
                  instance_radius: float = 0.6, random_state: int | None = 0) -> None:
         self.bandwidth = bandwidth
@@ -109,7 +112,7 @@ class ConceptTemplates:
         detections = []
         for i, c in enumerate(self.classes_):
             needed = max(1.0, self.count_mean_[i] - self.presence_sigma * self.count_std_[i])
-            for group in _instances(features[:, CENTROID], np.flatnonzero(match == i),
+            for group in _instances(features[:, GROUND_PLANE], np.flatnonzero(match == i),
                                     self.instance_radius):
                 if len(group) < needed - 1e-9:
                     continue
@@ -179,7 +182,8 @@ def _sigmas(distances: np.ndarray, labels: np.ndarray, k: int) -> np.ndarray:
 
 
 def _instances(centroids: np.ndarray, rows: np.ndarray, radius: float) -> list[np.ndarray]:
-    """Single-linkage groups of surfaces whose centroids are within radius of each other."""
+    """Single-linkage groups of surfaces whose centroids (across and along the optical
+    axis) are within radius of each other."""
     groups: list[list[int]] = []
     for r in rows:
         near = [g for g in groups

@@ -1,0 +1,103 @@
+"""Benchmark: ms per frame and exact match, pre-filtered pipeline against plain region growing.
+
+Both variants train their own templates on the same training samples and perceive the same
+failure frames; a frame's time runs from the images to the symbols (cloud, normals, region
+growing, features, template classification), on one core. Samples come from the recorded
+dataset when ``--dataset`` names one (default ``data/dataset`` if its index exists), else
+from the simulator (`samples.rendered_samples`, cached under /tmp).
+
+    rosrun rs_symbol_grounding benchmark_perception [--failures 117] [--training 2]
+    .venv/bin/python tools/benchmark_perception.py ...        # the same, without rosrun
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .config import PerceptionConfig, load_config
+from .pipeline import Evaluation, train
+from .samples import dataset_samples, failure_plan, rendered_samples, training_plan
+
+
+@dataclasses.dataclass
+class VariantResult:
+    name: str
+    ms_per_frame: list[float]
+    evaluation: Evaluation
+
+    @property
+    def median_ms(self) -> float:
+        return float(np.median(self.ms_per_frame))
+
+
+def run_variant(name: str, config: PerceptionConfig, training: list, failures: list):
+    perception = train(training, config)
+    evaluation = Evaluation(concept_confusion={
+        c: np.zeros((2, 2), dtype=int) for c in perception.templates.classes_})
+    times = []
+    for rgb, depth, intrinsics, truth in failures:
+        start = time.perf_counter()
+        predicted = perception.perceive(rgb, depth, intrinsics)
+        times.append(1000.0 * (time.perf_counter() - start))
+        evaluation.add(truth, predicted)
+    return VariantResult(name, times, evaluation)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--dataset", type=Path, default=None)
+    parser.add_argument("--training", type=int, default=2,
+                        help="training samples per configuration (of 10; 72 configurations)")
+    parser.add_argument("--failures", type=int, default=117,
+                        help="failure situations, spread evenly over the 2340")
+    parser.add_argument("--config", type=Path, default=None, help="perception YAML")
+    parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
+    parser.add_argument("--all-cores", action="store_true", help="do not pin to one core")
+    args = parser.parse_args(argv)
+    if not args.all_cores:
+        os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
+    dataset = args.dataset or (Path("data/dataset") if Path("data/dataset/index.json").exists()
+                               else None)
+    if dataset is not None:
+        training = list(dataset_samples(dataset, "training", args.training * 72))
+        failures = list(dataset_samples(dataset, "failure", args.failures))
+        source = f"dataset {dataset}"
+    else:
+        training = list(rendered_samples(training_plan(args.training)))
+        failures = list(rendered_samples(failure_plan(args.failures)))
+        source = "simulator renders"
+    print(f"{source}: {len(training)} training samples, {len(failures)} failure frames")
+    config = load_config(args.config)
+    results = [run_variant("filtered", config, training, failures),
+               run_variant("plain", config.plain(), training, failures)]
+    for r in results:
+        print(f"{r.name:9s} median {r.median_ms:7.1f} ms/frame  exact match "
+              f"{r.evaluation.exact_match:.3f} ({r.evaluation.exact}/{r.evaluation.samples})")
+    speedup = results[1].median_ms / results[0].median_ms
+    print(f"speedup vs plain region growing: {speedup:.2f}")
+    filtered, plain = results
+    _write_metrics(args.metrics, [
+        ("perception.ms_per_frame_filtered", f"{filtered.median_ms:.1f}", "ms"),
+        ("perception.ms_per_frame_plain", f"{plain.median_ms:.1f}", "ms"),
+        ("perception.speedup_vs_plain_region_growing", f"{speedup:.2f}", "x"),
+        ("perception.exact_match_filtered", f"{filtered.evaluation.exact_match:.3f}", "rate"),
+        ("perception.exact_match_plain", f"{plain.evaluation.exact_match:.3f}", "rate"),
+        ("perception.evaluated_frames", len(failures), "frames"),
+        ("perception.training_samples", len(training), "samples"),
+    ])
+    return 0
+
+
+def _write_metrics(path: Path, rows) -> None:
+    try:
+        from rs_exp.results_io import update_metrics
+    except ImportError:  # rs_exp absent: print only
+        return
+    path.parent.mkdir(parents=True, exist_ok=True)
+    update_metrics(path, rows)

@@ -1,0 +1,71 @@
+"""Training and evaluation end to end on frames rendered by the simulator (rs_exp.sim).
+
+72 training renders (one per configuration) and 13 failure situations (one per blocking
+configuration), cached under /tmp between runs: about 20 s of rendering the first time.
+"""
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pybullet")
+samples = pytest.importorskip("rs_symbol_grounding.samples")
+
+from rs_symbol_grounding.config import load_config  # noqa: E402
+from rs_symbol_grounding.pipeline import SymbolPerception, evaluate, train  # noqa: E402
+from rs_symbol_grounding.symbols import PerceivedConcept, concepts_of, label_of  # noqa: E402
+
+
+@pytest.fixture(scope="session")
+def training():
+    return list(samples.rendered_samples(samples.training_plan(1)))
+
+
+@pytest.fixture(scope="session")
+def failures():
+    return list(samples.rendered_samples(samples.failure_plan(13)))
+
+
+@pytest.fixture(scope="session")
+def perception(training):
+    return train(training, load_config())
+
+
+def test_training_learns_a_template_for_every_concept_type(perception):
+    assert perception.templates.classes_ == ("ball", "box", "person")
+
+
+def test_perceive_names_concepts_with_their_properties(perception, training):
+    seen = [s for s in training if np.isfinite(s[1]).sum() > 5000]
+    found = [perception.perceive(rgb, depth, k) for rgb, depth, k, _ in seen]
+    assert all(isinstance(c, PerceivedConcept) for concepts in found for c in concepts)
+    right = sum(truth[0].type in {c.type for c in concepts}
+                for concepts, (_, _, _, truth) in zip(found, seen, strict=True))
+    assert right / len(seen) > 0.6  # its own training frames: most types are found again
+
+
+def test_evaluation_counts_exact_matches_and_confusions(perception, failures):
+    result = evaluate(perception, failures)
+    assert result.samples == len(failures) == 13
+    assert 0.0 <= result.exact_match <= 1.0
+    assert sum(m.sum() for m in result.concept_confusion.values()) == 13 * 3
+    for counts in result.property_confusion.values():
+        assert all(v > 0 for v in counts.values())
+
+
+def test_saved_perception_loads_and_perceives_the_same(perception, failures, tmp_path):
+    perception.save(tmp_path / "templates.npz")
+    loaded = SymbolPerception.load(tmp_path / "templates.npz", perception.config)
+    for rgb, depth, k, _ in failures[:4]:
+        assert loaded.perceive(rgb, depth, k) == perception.perceive(rgb, depth, k)
+
+
+def test_a_frame_without_depth_returns_no_concepts(perception):
+    depth = np.full((480, 640), np.nan, np.float32)
+    assert perception.perceive(np.zeros((480, 640, 3), np.uint8), depth,
+                               (570.3, 570.3, 319.5, 239.5)) == []
+
+
+def test_ground_truth_reads_from_dicts_and_labels_as_the_dataset():
+    truth = [{"type": "ball", "colour": "red", "location": "left", "distance": "nearby"}]
+    assert label_of(concepts_of(truth)) == "nearby-left-red-ball"
+    assert label_of([]) == "nothing"
