@@ -28,9 +28,9 @@ def save_templates(templates, path: str | os.PathLike) -> None:
         arrays[f"prototypes/{c}"] = templates.prototypes_[i]
         arrays[f"sigma/{c}"] = templates.prototype_sigma_[i]
         for name in templates.property_names_:
-            weights, X, values = templates.property_data_[(c, name)]
+            weights, x, values = templates.property_data_[(c, name)]
             arrays[f"property/{c}/{name}/weights"] = weights
-            arrays[f"property/{c}/{name}/X"] = X
+            arrays[f"property/{c}/{name}/x"] = x
             arrays[f"property/{c}/{name}/values"] = np.asarray(values, dtype=str)
     with open(path, "wb") as stream:
         np.savez_compressed(stream, **arrays)
@@ -51,7 +51,7 @@ def load_templates(cls, path: str | os.PathLike):
         templates.prototypes_ = [data[f"prototypes/{c}"] for c in templates.classes_]
         templates.prototype_sigma_ = [data[f"sigma/{c}"] for c in templates.classes_]
         templates.property_data_ = {
-            (c, n): (data[f"property/{c}/{n}/weights"], data[f"property/{c}/{n}/X"],
+            (c, n): (data[f"property/{c}/{n}/weights"], data[f"property/{c}/{n}/x"],
                      data[f"property/{c}/{n}/values"])
             for c in templates.classes_ for n in templates.property_names_}
     templates._build_neighbours()

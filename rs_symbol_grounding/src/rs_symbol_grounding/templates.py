@@ -62,23 +62,23 @@ class ConceptTemplates:
             properties: Sequence[Mapping[str, str]] | None = None) -> ConceptTemplates:
         """Learn from training observations; observations without surfaces are skipped."""
         observations, concepts, properties = _validated(observations, concepts, properties)
-        X = np.concatenate(observations)
+        x = np.concatenate(observations)
         y = np.concatenate([[c] * len(o) for o, c in zip(observations, concepts, strict=True)])
         self.classes_ = tuple(sorted(set(concepts)))
         # 7.5.2: standardise, then weight by eq. 7.1 per class (7.5.1).
-        self.mean_ = X.mean(axis=0)
-        self.scale_ = np.where(X.std(axis=0) > 0, X.std(axis=0), 1.0)
-        Z = (X - self.mean_) / self.scale_
-        self.weights_ = overlap_weights(Z, y, self.classes_, self.bandwidth)
+        self.mean_ = x.mean(axis=0)
+        self.scale_ = np.where(x.std(axis=0) > 0, x.std(axis=0), 1.0)
+        z = (x - self.mean_) / self.scale_
+        self.weights_ = overlap_weights(z, y, self.classes_, self.bandwidth)
         # 7.5.3: k-means prototypes, k from the mean number of vectors per observation.
         self.prototypes_, self.prototype_sigma_ = [], []
         for i, c in enumerate(self.classes_):
             counts = [len(o) for o, k in zip(observations, concepts, strict=True) if k == c]
-            Zc = Z[y == c] * self.weights_[i]
-            k = int(min(len(Zc), max(1, round(float(np.mean(counts))))))
+            zc = z[y == c] * self.weights_[i]
+            k = int(min(len(zc), max(1, round(float(np.mean(counts))))))
             kmeans = KMeans(n_clusters=k, max_iter=300, tol=1e-4, n_init=10,
-                            random_state=self.random_state).fit(Zc)
-            distances = np.linalg.norm(Zc - kmeans.cluster_centers_[kmeans.labels_], axis=1)
+                            random_state=self.random_state).fit(zc)
+            distances = np.linalg.norm(zc - kmeans.cluster_centers_[kmeans.labels_], axis=1)
             self.prototypes_.append(kmeans.cluster_centers_)
             self.prototype_sigma_.append(_sigmas(distances, kmeans.labels_, k))
         # 7.6: the number of matching vectors a present concept shows, from training itself.
@@ -91,14 +91,14 @@ class ConceptTemplates:
         # 7.6.1: the property kNN of each concept, on its own training surfaces only.
         self.property_names_ = tuple(sorted({k for p in properties for k in p}))
         self.property_data_ = {}
-        for i, c in enumerate(self.classes_):
+        for c in self.classes_:
             rows = y == c
             for name in self.property_names_:
                 values = np.concatenate([[p[name]] * len(o) for o, p, k in zip(
                     observations, properties, concepts, strict=True) if k == c])
-                weights = overlap_weights(Z[rows], values, sorted(set(values)),
+                weights = overlap_weights(z[rows], values, sorted(set(values)),
                                           self.bandwidth).mean(axis=0)
-                self.property_data_[(c, name)] = (weights, Z[rows] * weights, values)
+                self.property_data_[(c, name)] = (weights, z[rows] * weights, values)
         self._build_neighbours()
         return self
 
@@ -108,7 +108,7 @@ class ConceptTemplates:
         self._check_fitted()
         features = np.asarray(features, dtype=float).reshape(-1, len(FEATURE_NAMES))
         match = self._match(features)
-        Z = (features - self.mean_) / self.scale_
+        z = (features - self.mean_) / self.scale_
         detections = []
         for i, c in enumerate(self.classes_):
             needed = max(1.0, self.count_mean_[i] - self.presence_sigma * self.count_std_[i])
@@ -116,7 +116,7 @@ class ConceptTemplates:
                                     self.instance_radius):
                 if len(group) < needed - 1e-9:
                     continue
-                props = {name: self._vote(c, name, Z[group]) for name in self.property_names_}
+                props = {name: self._vote(c, name, z[group]) for name in self.property_names_}
                 detections.append(Detection(c, props, tuple(int(g) for g in group)))
         return detections
 
@@ -131,27 +131,27 @@ class ConceptTemplates:
         when even that is farther than match_sigma (background, 7.3 and 7.6)."""
         if len(features) == 0:
             return np.zeros(0, dtype=int)
-        Z = (features - self.mean_) / self.scale_
-        scores = np.full((len(Z), len(self.classes_)), np.inf)
+        z = (features - self.mean_) / self.scale_
+        scores = np.full((len(z), len(self.classes_)), np.inf)
         for i in range(len(self.classes_)):
-            Zc = Z * self.weights_[i]
-            d = np.linalg.norm(Zc[:, None, :] - self.prototypes_[i][None], axis=2)
+            zc = z * self.weights_[i]
+            d = np.linalg.norm(zc[:, None, :] - self.prototypes_[i][None], axis=2)
             scores[:, i] = (d / self.prototype_sigma_[i][None]).min(axis=1)
         best = scores.argmin(axis=1)
-        ok = scores[np.arange(len(Z)), best] <= self.match_sigma
+        ok = scores[np.arange(len(z)), best] <= self.match_sigma
         return np.where(ok, best, -1)
 
-    def _vote(self, concept: str, name: str, Z: np.ndarray) -> str:
+    def _vote(self, concept: str, name: str, z: np.ndarray) -> str:
         weights, _, _ = self.property_data_[(concept, name)]
         knn = self._neighbours[(concept, name)]
-        proba = knn.predict_proba(Z * weights).sum(axis=0)
+        proba = knn.predict_proba(z * weights).sum(axis=0)
         return str(knn.classes_[int(np.argmax(proba))])
 
     def _build_neighbours(self) -> None:
         self._neighbours = {}
-        for key, (_, X, values) in self.property_data_.items():
-            k = min(self.n_neighbors, len(X))
-            self._neighbours[key] = KNeighborsClassifier(n_neighbors=k).fit(X, values)
+        for key, (_, x, values) in self.property_data_.items():
+            k = min(self.n_neighbors, len(x))
+            self._neighbours[key] = KNeighborsClassifier(n_neighbors=k).fit(x, values)
 
     def _check_fitted(self) -> None:
         if not hasattr(self, "classes_"):

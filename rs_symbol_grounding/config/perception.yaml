@@ -1,0 +1,34 @@
+# Symbol perception settings (rs_symbol_grounding.config.load_config), the defaults of
+# config.hpp (PCL stages) and config.py (templates); a test keeps this file equal to them.
+# A file of one's own names only what it changes. docs/perception.md gives the reasons.
+filter:                        # the cheap stage before region growing (organised cloud)
+  stride: 2                    # every 2nd row and column: a quarter of the points
+  min_depth: 0.5               # metres along the optical axis: the sensor's range
+  max_depth: 4.5
+  camera_height: 1.19          # floor removal: the top camera above the floor (0: keep it)
+  camera_pitch_deg: 10.0       # the top camera's downward pitch
+  floor_tolerance: 0.03        # points this close above the floor plane are floor
+segmentation:                  # integral-image normals and PCL RegionGrowing (7.4.1)
+  smoothness_threshold_deg: 15.0   # PCL's tutorial: 3; the simulator draws the ball in facets
+  curvature_threshold: 1.0     # PCL's tutorial
+  neighbours: 30               # PCL's tutorial
+  min_cluster_pixels: 400      # full-resolution pixels (divided by stride^2)
+  max_cluster_pixels: 1000000
+  normal_max_depth_change: 0.02
+  normal_smoothing: 10.0       # window in full-resolution pixels (divided by stride)
+features:                      # MLESAC inlier ratios (7.4.2 item 2), PCL's fixed seed
+  plane_threshold: 0.02        # metres: the depth noise at about 3.6 m
+  cylinder_threshold: 0.02
+  sphere_threshold: 0.02
+  line_threshold: 0.02
+  max_iterations: 50
+  max_model_points: 200        # a surface's points, subsampled evenly, that the fits see
+  min_radius: 0.05             # sphere and cylinder radius limits, metres
+  max_radius: 1.0
+templates:                     # 7.5 and 7.6
+  bandwidth: 0.05              # KDE of eq. 7.1, in units of the feature's training range
+  match_sigma: 2.0             # farther from every prototype (in its sigmas): background
+  presence_sigma: 2.0          # present with >= mean - 2 sigma matching surfaces (7.6)
+  neighbours: 3                # k of the property kNN (7.6.1)
+  instance_radius: 0.6         # metres between surfaces of one instance (ground plane)
+  random_state: 0

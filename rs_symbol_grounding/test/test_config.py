@@ -1,0 +1,42 @@
+"""The configuration schema: YAML, dotted overrides and the core's defaults agree."""
+
+from pathlib import Path
+
+import pytest
+
+from rs_symbol_grounding.config import ConfigError, PerceptionConfig, load_config, to_core
+
+YAML = Path(__file__).resolve().parents[1] / "config" / "perception.yaml"
+
+
+def test_the_yaml_file_lists_exactly_the_defaults():
+    assert load_config(YAML) == PerceptionConfig()
+
+
+def test_overrides_use_dotted_keys_and_win_over_the_file():
+    config = load_config(YAML, {"filter.stride": 1, "templates.match_sigma": 3})
+    assert config.filter.stride == 1
+    assert config.templates.match_sigma == 3.0
+
+
+@pytest.mark.parametrize("overrides, message", [
+    ({"filter.strides": 2}, "filter.'strides'"),
+    ({"nothing.stride": 2}, "nothing.stride"),
+    ({"filter.stride": "two"}, "filter.stride must be int"),
+    ({"features.max_iterations": 1.5}, "features.max_iterations must be int"),
+])
+def test_unknown_keys_and_wrong_types_are_rejected_by_name(overrides, message):
+    with pytest.raises(ConfigError, match=message):
+        load_config(overrides=overrides)
+
+
+def test_the_plain_variant_turns_the_pre_filter_off():
+    plain = PerceptionConfig().plain()
+    assert plain.filter.stride == 1 and plain.filter.camera_height == 0.0
+    assert plain.segmentation == PerceptionConfig().segmentation
+
+
+def test_the_core_receives_every_setting():
+    core = to_core(load_config(overrides={"filter.stride": 3, "features.max_radius": 0.7}))
+    assert core.filter.stride == 3
+    assert core.features.max_radius == pytest.approx(0.7)
