@@ -213,3 +213,11 @@ def test_the_best_solution_is_the_quickest_way_in(label, best, slower):
     quickest = time_to_recover(label, best)
     for other in slower:
         assert time_to_recover(label, other) > 1.2 * quickest
+
+
+def test_the_sensor_frames_sit_where_the_urdf_puts_them(world):
+    frames = world.sensor_frames(("laser_link", "top_camera_rgb_optical_frame"))
+    (x, y, z), _ = frames["laser_link"]
+    assert x == pytest.approx(0.24, abs=0.03) and y == pytest.approx(0, abs=1e-3)
+    assert z == pytest.approx(0.28, abs=0.03)
+    assert frames["top_camera_rgb_optical_frame"][0][2] == pytest.approx(1.19, abs=0.03)
