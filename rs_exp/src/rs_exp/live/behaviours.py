@@ -149,7 +149,10 @@ class AlternativeRoute(_Guarded):
 
 
 class Push(LiveBehaviour):
-    """Halt and resume's recovery: drive into the obstacle (a ball rolls away)."""
+    """Halt and resume's recovery: shove the obstacle (a ball rolls away), then back off.
+
+    Shoving is quick, so that a ball rolls on faster than RITA follows; backing off lets
+    it roll clear before `enter_room` resumes. A box or a held person stop the shove."""
 
     name = "push"
 
