@@ -3,8 +3,8 @@
 # A file of one's own names only what it changes. docs/perception.md gives the reasons.
 filter:                        # the cheap stage before region growing (organised cloud)
   stride: 2                    # every 2nd row and column: a quarter of the points
-  min_depth: 0.5               # metres along the optical axis: the sensor's range
-  max_depth: 4.5
+  min_depth: 0.5               # metres along the optical axis: the sensor's near limit
+  max_depth: 3.5               # concepts' front surfaces end by 3.3 m; the wall is at 3.6 m
   camera_height: 1.19          # floor removal: the top camera above the floor (0: keep it)
   camera_pitch_deg: 10.0       # the top camera's downward pitch
   floor_tolerance: 0.03        # points this close above the floor plane are floor

@@ -20,8 +20,8 @@ struct Intrinsics {
 // come from integral images; stride 1 and the full depth range give the plain variant.
 struct FilterConfig {
   int stride = 2;            // keep every stride-th row and column
-  double min_depth = 0.5;    // metres along the optical axis; the sensor's valid range
-  double max_depth = 4.5;
+  double min_depth = 0.5;    // metres along the optical axis; the sensor's near limit
+  double max_depth = 3.5;    // the entrance wall stands 3.6 m ahead: cut it and the room
   // Floor removal: points less than floor_tolerance above the floor plane are dropped.
   // The plane is known from the camera mount (docs/simulator.md: the top camera 1.19 m
   // above the floor, pitched 10 degrees down); camera_height <= 0 keeps the floor.
