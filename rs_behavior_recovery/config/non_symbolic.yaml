@@ -22,6 +22,6 @@ features:               # thesis 5.1: 3 x 3 areas x (20 depth + 3 x 10 colour bi
   colour_bins: 10
   depth_min: 0.0        # metres; bins 0.25 m wide over [0, 5); farther depths: last bin
   depth_max: 5.0
-  empty_area: raise     # an area without finite depth: raise | zeros
+  empty_area: zeros     # an area without finite depth: zeros (no reading) | raise
 prefix: 128             # robot: nearest experiences ordered first (more only if needed)
 situation_features: ""  # experiments: .npy of one feature vector per situation (2340, 450)

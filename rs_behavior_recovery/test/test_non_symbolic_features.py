@@ -92,14 +92,30 @@ def test_float64_depth_gives_the_same_vector_as_float32():
 
 
 # -- bad input -------------------------------------------------------------------------------
-def test_an_area_without_finite_depth_raises_unless_described_as_empty():
+def test_an_area_without_finite_depth_is_empty_unless_told_to_raise():
     colour, depth = snapshot()
     depth[32:, 42:] = np.nan                                   # all of area 8
-    with pytest.raises(SnapshotError, match=r"areas \[8\]") as error:
-        snapshot_features(colour, depth)
-    assert error.value.image == "depth" and error.value.shape == (H, W)
-    h = histograms(snapshot_features(colour, depth, FeatureConfig(empty_area=EmptyArea.ZEROS)))
+    h = histograms(snapshot_features(colour, depth))
     assert h[8, "depth"].sum() == 0.0 and h[7, "depth"].sum() == pytest.approx(1.0)
+    with pytest.raises(SnapshotError, match=r"areas \[8\]") as error:
+        snapshot_features(colour, depth, FeatureConfig(empty_area=EmptyArea.RAISE))
+    assert error.value.image == "depth" and error.value.shape == (H, W)
+
+
+@pytest.mark.parametrize("invalid", [np.nan, np.inf])
+def test_a_depth_image_without_one_finite_pixel_raises(invalid):
+    colour, depth = snapshot()
+    depth[:] = invalid
+    with pytest.raises(SnapshotError, match="no finite depth pixel"):
+        snapshot_features(colour, depth)
+
+
+def test_a_snapshot_error_survives_pickling_with_its_message():
+    import pickle
+
+    error = SnapshotError("bad", "depth", (2, 3), "float32")
+    copy = pickle.loads(pickle.dumps(error))
+    assert str(copy) == str(error) and copy.image == "depth"
 
 
 def test_a_negative_depth_raises():

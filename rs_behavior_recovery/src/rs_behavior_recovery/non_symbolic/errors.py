@@ -19,6 +19,11 @@ class SnapshotError(NonSymbolicError):
                  dtype: object = None) -> None:
         received = f" (received shape {shape}, dtype {dtype})" if shape is not None else ""
         super().__init__(f"{image}: {message}{received}")
+        self.message = message
         self.image = image
         self.shape = shape
         self.dtype = dtype
+
+    def __reduce__(self):
+        # Crosses process boundaries whole (the experiments compute features in workers).
+        return type(self), (self.message, self.image, self.shape, self.dtype)

@@ -16,10 +16,11 @@ Each histogram is normalised to sum to 1 over the area's pixels, so every value 
 ``[50 a, 50 a + 50)``, its depth bins first, then R, G, B (:func:`feature_slices`).
 
 Depth pixels that are NaN or infinite carry no reading (ROS depth images mark missing
-returns with NaN) and are left out of their area's depth histogram. A negative finite
-depth is not a measurement and raises :class:`SnapshotError`, as does an area without a
-single valid depth pixel (by default: ``empty_area=zeros`` gives an all-zero histogram
-instead, for a robot that must decide anyway), a wrong dtype, shape or channel count.
+returns with NaN) and are left out of their area's depth histogram. An area without a
+single valid depth pixel (an open doorway beyond the sensor's range) gets an all-zero
+depth histogram: "no reading here" is a feature of its own (``empty_area=raise`` refuses
+such snapshots instead). A depth image without one valid pixel (a dead sensor), a negative
+finite depth, a wrong dtype, shape or channel count raise :class:`SnapshotError`.
 """
 
 from __future__ import annotations
@@ -36,10 +37,10 @@ from rs_behavior_recovery.non_symbolic.errors import SnapshotError
 class EmptyArea(enum.Enum):
     """What an area without one valid depth pixel becomes."""
 
-    RAISE = "raise"
-    """Raise :class:`SnapshotError`: the snapshot cannot be described (default)."""
     ZEROS = "zeros"
-    """An all-zero depth histogram: "no reading here" is a feature of its own."""
+    """An all-zero depth histogram: "no reading here" is a feature of its own (default)."""
+    RAISE = "raise"
+    """Raise :class:`SnapshotError`: the snapshot cannot be described."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -54,7 +55,7 @@ class FeatureConfig:
     """Lower edge of the first depth bin, metres."""
     depth_max: float = 5.0
     """Upper edge of the last depth bin, metres; farther finite depths join the last bin."""
-    empty_area: EmptyArea = EmptyArea.RAISE
+    empty_area: EmptyArea = EmptyArea.ZEROS
 
     def __post_init__(self) -> None:
         if self.grid < 1 or self.depth_bins < 1 or not 1 <= self.colour_bins <= 256:
@@ -101,6 +102,9 @@ def snapshot_features(colour: np.ndarray, depth: np.ndarray,
                                minlength=n_areas * config.depth_bins)
     depth_counts = depth_counts.reshape(n_areas, config.depth_bins).astype(np.float64)
     per_area = depth_counts.sum(axis=1)
+    if not per_area.any():
+        raise SnapshotError("the depth image has no finite depth pixel (is the sensor "
+                            "working?)", "depth", depth.shape, depth.dtype)
     if (per_area == 0).any() and config.empty_area is EmptyArea.RAISE:
         empty = [int(a) for a in np.flatnonzero(per_area == 0)]
         raise SnapshotError(f"areas {empty} (row-major, 0 = top-left) have no finite depth "
