@@ -1,7 +1,7 @@
 """Training and evaluation end to end on frames rendered by the simulator (rs_exp.sim).
 
-72 training renders (one per configuration) and 13 failure situations (one per blocking
-configuration), cached under /tmp between runs: about 20 s of rendering the first time.
+72 training renders (one per configuration) and 13 failure situations spread over the
+2340, cached under /tmp between runs: about 20 s of rendering the first time.
 """
 
 import numpy as np
@@ -51,6 +51,7 @@ def test_evaluation_counts_exact_matches_and_confusions(perception, failures):
     assert sum(m.sum() for m in result.concept_confusion.values()) == 13 * 3
     for counts in result.property_confusion.values():
         assert all(v > 0 for v in counts.values())
+    assert all(0.0 <= a <= 1.0 for a in result.property_accuracy().values())
 
 
 def test_saved_perception_loads_and_perceives_the_same(perception, failures, tmp_path):

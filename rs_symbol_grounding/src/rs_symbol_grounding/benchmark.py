@@ -79,6 +79,8 @@ def main(argv: list[str] | None = None) -> int:
     for r in results:
         print(f"{r.name:9s} median {r.median_ms:7.1f} ms/frame  exact match "
               f"{r.evaluation.exact_match:.3f} ({r.evaluation.exact}/{r.evaluation.samples})")
+        accuracy = ", ".join(f"{k} {v:.2f}" for k, v in r.evaluation.property_accuracy().items())
+        print(f"          properties of same-type pairs: {accuracy}")
     speedup = results[1].median_ms / results[0].median_ms
     print(f"speedup vs plain region growing: {speedup:.2f}")
     filtered, plain = results

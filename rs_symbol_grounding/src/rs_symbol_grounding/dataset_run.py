@@ -22,6 +22,7 @@ from .samples import dataset_samples
 def evaluation_dict(result: Evaluation) -> dict:
     return {
         "samples": result.samples, "exact": result.exact, "exact_match": result.exact_match,
+        "property_accuracy": result.property_accuracy(),
         "concept_confusion": {k: {"rows_truth_absent_present": v.tolist()}
                               for k, v in sorted(result.concept_confusion.items())},
         "property_confusion": {name: [{"truth": t, "predicted": p, "count": n}
@@ -49,6 +50,8 @@ def main(argv: list[str] | None = None) -> int:
     (args.out / "evaluation.json").write_text(json.dumps(evaluation_dict(result), indent=1))
     print(f"trained in {trained - start:.0f} s; exact match {result.exact_match:.3f} "
           f"({result.exact}/{result.samples}) in {time.perf_counter() - trained:.0f} s")
+    print("  properties of same-type pairs: " + ", ".join(
+        f"{k} {v:.2f}" for k, v in result.property_accuracy().items()))
     for kind, m in sorted(result.concept_confusion.items()):
         print(f"  {kind:7s} absent->[{m[0, 0]} {m[0, 1]}] present->[{m[1, 0]} {m[1, 1]}]")
     try:

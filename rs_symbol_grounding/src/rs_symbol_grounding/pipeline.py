@@ -115,6 +115,11 @@ class Evaluation:
     def exact_match(self) -> float:
         return self.exact / self.samples if self.samples else float("nan")
 
+    def property_accuracy(self) -> dict[str, float]:
+        """Per property the share of same-type (truth, prediction) pairs that agree."""
+        return {name: sum(n for (t, p), n in counts.items() if t == p) / sum(counts.values())
+                for name, counts in sorted(self.property_confusion.items())}
+
     def add(self, truth: list[PerceivedConcept], predicted: list[PerceivedConcept]) -> bool:
         self.samples += 1
         hit = sorted(truth) == sorted(predicted)
