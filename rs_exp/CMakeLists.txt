@@ -10,7 +10,7 @@ set(NODES)
 # Experiment executables (ROS-free, run with rosrun or directly).
 list(APPEND NODES scripts/run_experiment scripts/reproduce)
 # The dataset generator: it renders with pybullet, so it runs with the build's Python.
-list(APPEND NODES scripts/generate_dataset)
+list(APPEND NODES scripts/generate_dataset scripts/situation_features)
 # The live demo's simulator node and the frame saver (pybullet: the build's Python).
 list(APPEND NODES nodes/rita_sim nodes/save_frames)
 if(NODES)

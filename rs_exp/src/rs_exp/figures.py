@@ -42,6 +42,11 @@ class FigureSpec:
     note: str = ""
     """Markdown shown under the figure in the report."""
 
+    @property
+    def needs_dataset(self) -> bool:
+        """Does a curve compare recorded sensor data (the RGBD dataset's features)?"""
+        return any(method.recoverer == "non_symbolic" for method in self.methods)
+
 
 def _ground_truth(*presets: str) -> tuple[Method, ...]:
     return tuple(Method("ground_truth", preset) for preset in presets)
@@ -83,11 +88,43 @@ def _methods(*names: str) -> tuple[Method, ...]:
     return tuple(Method.parse(name) for name in names)
 
 
+FIG_5_3 = FigureSpec(
+    key="fig5.3",
+    title="Figure 5.3: non-symbolic recovery against ground truth",
+    scenarios=("scenario1", "scenario2", "scenario3"),
+    methods=_methods("non_symbolic/dynamic", "ground_truth/egreedy"),
+    reference="ground_truth/egreedy",
+    claims=(
+        Claim("scenario1", "non_symbolic/dynamic", "below ground truth (clearly)", 0.0, 0.93),
+        Claim("scenario3", "non_symbolic/dynamic", "0.535 (table 8.1), above ground truth",
+              0.385, 1.0),
+    ),
+    note=("Thesis 5.5: the non-symbolic recoverer, comparing the 450-value RGBD histograms "
+          "of the recorded snapshots with dynamic k (appendix A) and ε-greedy, learns "
+          "slower than ground truth where states are few (scenario 1) and better where "
+          "the ground-truth states are too many to learn (scenario 3). Features: "
+          "`rosrun rs_exp situation_features` over the dataset."),
+)
+
+FIG_5_4 = FigureSpec(
+    key="fig5.4",
+    title="Figure 5.4: experience selection, incremental failure states",
+    scenarios=("incremental",),
+    methods=_methods("non_symbolic/dynamic", "non_symbolic/k10", "non_symbolic/k50",
+                     "non_symbolic/kN"),
+    reference="non_symbolic/dynamic",
+    claims=(Claim("incremental", "non_symbolic/dynamic", "≈ 0.9, best of all", 0.7),),
+    note=("Thesis 5.5.1: a new failure state every 70 attempts; dynamic k should beat every "
+          "fixed k. SPEC 6 names the known limit of appendix A as written: k never drops "
+          "below the window m, so a state with fewer than m experiences of its own is mixed "
+          "with its neighbours; see docs/non_symbolic.md."),
+)
+
 FIG_6_1 = FigureSpec(
     key="fig6.1",
     title="Figure 6.1: the Bayesian approach over symbols against ground truth",
     scenarios=("scenario1", "scenario2", "scenario3"),
-    methods=_methods("symbolic/bayes", "ground_truth/egreedy"),
+    methods=_methods("symbolic/bayes", "non_symbolic/dynamic", "ground_truth/egreedy"),
     reference="ground_truth/egreedy",
     claims=(
         Claim("scenario1", "symbolic/bayes", "≈ ground truth ε-greedy", 0.85, 1.0),
@@ -108,11 +145,13 @@ FIG_6_3 = FigureSpec(
     key="fig6.3",
     title="Figure 6.3: dynamic representations",
     scenarios=("custom", "scenario3"),
-    methods=_methods("symbolic/dynamic", "symbolic/bayes", "ground_truth/egreedy"),
+    methods=_methods("symbolic/dynamic", "symbolic/bayes", "non_symbolic/dynamic",
+                     "ground_truth/egreedy"),
     reference="symbolic/dynamic",
     claims=(
         Claim("custom", "symbolic/dynamic", "0.985 (table 8.1, with perception)", 0.95),
         Claim("custom", "ground_truth/egreedy", "0.795 (table 8.1)", 0.7, 0.9),
+        Claim("custom", "non_symbolic/dynamic", "0.74 (table 8.1)", 0.6, 0.9),
         Claim("scenario3", "symbolic/dynamic", "0.54 (table 8.1, with perception)", 0.5),
     ),
     note=("Thesis 6.3.4: the eight representations (original, four ontology "
@@ -122,7 +161,7 @@ FIG_6_3 = FigureSpec(
           "Symbols come from the ground truth of each situation."),
 )
 
-FIGURES: tuple[FigureSpec, ...] = (FIG_4_1, NAIVE_LEARNING, FIG_6_1, FIG_6_3)
+FIGURES: tuple[FigureSpec, ...] = (FIG_4_1, NAIVE_LEARNING, FIG_5_3, FIG_5_4, FIG_6_1, FIG_6_3)
 """Every figure ``reproduce`` knows, in report order."""
 
 

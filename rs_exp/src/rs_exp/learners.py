@@ -17,6 +17,7 @@ from rs_behavior_recovery.registry import RecovererName
 from rs_util.config import load_config
 
 from rs_exp.methods import Method
+from rs_exp import workspace
 from rs_exp.scenario import Scenario
 from rs_exp.situations import build_situations
 
@@ -67,8 +68,12 @@ def _non_symbolic(method: Method, n_runs: int, random_state, scenario: Scenario)
     from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config
     from rs_behavior_recovery.non_symbolic.experiments import batch_learner
 
-    # It reads each dataset situation's feature vector (config key situation_features).
-    return batch_learner(load_non_symbolic_config(method.config()), n_runs, random_state)
+    # It compares the feature vectors of the dataset's situations (config key
+    # situation_features; by default the main job's data/features/situation_features.npy).
+    config = method.config()
+    if not config.get("situation_features"):
+        config["situation_features"] = str(workspace.situation_features_path())
+    return batch_learner(load_non_symbolic_config(config), n_runs, random_state)
 
 
 FACTORIES: dict[RecovererName, Callable[..., BatchLearner]] = {

@@ -11,6 +11,10 @@ finishes well within 3 minutes) and writes into the results folder (default
 - ``summary.csv``: ``figure,scenario,method,final_mean,auc,runs,attempts``;
 - ``metrics.csv``: ``name,value,unit`` (state counts, wall times);
 - ``REPORT.md``: the figures with each number beside the thesis's.
+
+Figures that compare recorded sensor data need the RGBD dataset (``data/dataset``) and the
+features of its snapshots: the full run generates both when they are missing (several
+minutes, once); ``--quick`` uses them if they are there and skips those figures if not.
 """
 
 from __future__ import annotations
@@ -23,6 +27,7 @@ from pathlib import Path
 
 from rs_util.stats import welch_t_test
 
+from rs_exp import situation_features, workspace
 from rs_exp.curve import Curve
 from rs_exp.figures import FIGURES, FigureSpec, figure
 from rs_exp.plotting import save_figure
@@ -89,6 +94,25 @@ def _write_welch(spec: FigureSpec, curves: list[Curve], path: Path) -> None:
                                  f"{test.p_value:.3g}"])
 
 
+def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[str, object, str]]:
+    """The RGBD dataset (generated when missing) and its situation features (thesis 3.8)."""
+    from rs_exp.dataset.cli import main as generate_dataset
+
+    folder = workspace.dataset_dir()
+    if not (folder / "index.json").is_file():
+        print(f"dataset: generating {folder} (docs/dataset.md)", flush=True)
+        argv = ["--out", str(folder), "--metrics", str(out / "metrics.csv"), "--resume"]
+        argv += ["--jobs", str(jobs)] if jobs else []
+        argv += [] if progress else ["--no-progress"]
+        if generate_dataset(argv) != 0:
+            raise SystemExit("reproduce: the dataset could not be generated")
+    start = time.perf_counter()
+    path = situation_features.ensure(folder, jobs=jobs, progress=progress)
+    print(f"features: {path}", flush=True)
+    return [("features.situations", len(situation_features.np.load(path, mmap_mode="r")),
+             "situations"), ("features.wall_s", f"{time.perf_counter() - start:.2f}", "s")]
+
+
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(
         prog="reproduce", description=__doc__.split("\n\n")[0],
@@ -116,8 +140,15 @@ def main(argv: list[str] | None = None) -> int:
     runs = args.runs or (QUICK_RUNS if args.quick else FULL_RUNS)
     total = time.perf_counter()
     metrics: list[tuple[str, object, str]] = []
+    have_dataset = (workspace.dataset_dir() / "index.json").is_file()
+    if any(figure(key).needs_dataset for key in args.figures) and (have_dataset or not args.quick):
+        metrics += prepare_dataset(out, args.jobs, progress=not args.no_progress)
+        have_dataset = True
     for key in args.figures:
         spec = figure(key)
+        if spec.needs_dataset and not have_dataset:
+            print(f"{spec.key}: skipped in quick mode: no dataset yet (the full run makes it)")
+            continue
         print(f"{spec.key}: {len(spec.scenarios) * len(spec.methods)} curves x {runs} runs",
               flush=True)
         curves, wall = reproduce_figure(spec, out, runs, args.seed, args.jobs,

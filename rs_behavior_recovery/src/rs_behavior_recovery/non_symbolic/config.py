@@ -73,8 +73,10 @@ def load_non_symbolic_config(source: Mapping | str | os.PathLike | None = None
 PRESETS: dict[str, dict] = {
     "dynamic": {"selection": SelectionMode.DYNAMIC.value},
     "all": {"selection": SelectionMode.ALL.value},
+    "kN": {"selection": SelectionMode.ALL.value},
 }
-"""Selection presets of figure 5.4: ``dynamic``, ``all`` (k = N) and ``k<N>`` (fixed)."""
+"""Selection presets of figure 5.4: ``dynamic``, ``all`` or ``kN`` (k = N, every
+experience) and ``k<number>`` (fixed)."""
 _FIXED = re.compile(r"k(\d+)$")
 _EXPLORATION_KEYS = {field.name for field in dataclasses.fields(ExplorationConfig)}
 

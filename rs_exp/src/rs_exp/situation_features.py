@@ -1,0 +1,90 @@
+"""The non-symbolic features of every recorded failure situation (thesis 5.1, SPEC 6).
+
+``rosrun rs_exp situation_features`` reads each failure snapshot of the dataset (colour and
+depth of the top camera) and writes its 450-value feature vector, in situation order, to
+``data/features/situation_features.npy``: what the non-symbolic recoverer's experiments
+compare. The features are computed by the recoverer's own ``snapshot_features``, the code
+the robot runs on its live camera images.
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from rs_exp import workspace
+
+_dataset = None
+
+
+def _open(folder: str) -> None:
+    global _dataset
+    from rs_exp.dataset import Dataset
+
+    _dataset = Dataset.open(folder, verify=False)
+
+
+def _features(position: int) -> tuple[int, np.ndarray]:
+    from rs_behavior_recovery.non_symbolic.features import snapshot_features
+
+    sample = _dataset.sample(position)
+    return sample.entry.index, snapshot_features(sample.rgb, sample.depth)
+
+
+def build(dataset_dir: Path, jobs: int | None = None, progress: bool = True) -> np.ndarray:
+    """``(n_failures, 450)`` float32: row ``i`` is the snapshot of situation ``i``."""
+    from rs_exp.dataset import Dataset
+
+    positions = Dataset.open(dataset_dir, verify=False).failures()
+    rows: dict[int, np.ndarray] = {}
+    jobs = jobs or multiprocessing.cpu_count()
+    context = multiprocessing.get_context("spawn")
+    with context.Pool(jobs, initializer=_open, initargs=(str(dataset_dir),)) as pool:
+        results = pool.imap_unordered(_features, positions, chunksize=16)
+        for index, vector in tqdm(results, total=len(positions), desc="features",
+                                  unit="snapshot", disable=not progress):
+            rows[index] = vector
+    if sorted(rows) != list(range(len(rows))):
+        raise ValueError(f"{dataset_dir}: failure situations are not numbered 0..{len(rows) - 1}")
+    return np.stack([rows[i] for i in range(len(rows))]).astype(np.float32)
+
+
+def ensure(dataset_dir: Path | None = None, out: Path | None = None, jobs: int | None = None,
+           progress: bool = True) -> Path:
+    """The feature file, built unless it is newer than the dataset's index."""
+    dataset_dir = dataset_dir or workspace.dataset_dir()
+    out = out or workspace.situation_features_path()
+    index = dataset_dir / "index.json"
+    if out.is_file() and index.is_file() and out.stat().st_mtime >= index.stat().st_mtime:
+        return out
+    features = build(dataset_dir, jobs, progress)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    partial = out.with_name(out.name + ".partial.npy")
+    np.save(partial, features)
+    partial.replace(out)  # never a half-written feature file
+    return out
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="situation_features", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--dataset", type=Path, default=None,
+                        help="dataset folder (default: <workspace>/data/dataset)")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="feature file (default: <workspace>/data/features/situation_features.npy)")
+    parser.add_argument("--jobs", type=int, default=None, help="worker processes (default: all cores)")
+    args = parser.parse_args(argv)
+    start = time.perf_counter()
+    path = ensure(args.dataset, args.out, args.jobs)
+    print(f"{path}: {np.load(path, mmap_mode='r').shape} in {time.perf_counter() - start:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,39 @@
+"""Where the main job keeps what it generates: ``data/`` and ``results/`` of the workspace.
+
+Both folders are ignored by git. Everything the experiments derive from the dataset (the
+non-symbolic features of every situation, the perceived symbols) is cached under
+``data/`` beside the dataset it came from, so that a second run of the main job reuses it.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+
+def workspace_root() -> Path:
+    """The catkin source space holding this package (``RS_WORKSPACE`` overrides it)."""
+    if os.environ.get("RS_WORKSPACE"):
+        return Path(os.environ["RS_WORKSPACE"])
+    root = Path(__file__).resolve().parents[3]
+    return root if (root / "rs_exp").is_dir() else Path.cwd()
+
+
+def data_dir() -> Path:
+    """``<workspace>/data``: the dataset and what is derived from it."""
+    return workspace_root() / "data"
+
+
+def dataset_dir() -> Path:
+    """The RGBD failure dataset of ``rosrun rs_exp generate_dataset``."""
+    return data_dir() / "dataset"
+
+
+def situation_features_path() -> Path:
+    """The non-symbolic feature vector of every failure situation, ``(2340, 450)`` .npy."""
+    return data_dir() / "features" / "situation_features.npy"
+
+
+def results_dir() -> Path:
+    """``<workspace>/results``: figures, tables and the report."""
+    return workspace_root() / "results"
