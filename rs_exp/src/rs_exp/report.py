@@ -27,9 +27,9 @@ NOTES = """\
   configuration 60 situations without distractors and 60 distractor scenes (uniform
   draws from all valid distractor sets) recorded twice; it gives the state count in the
   metrics table, against the thesis's 741 (= 13 x 57, which is what 60 such draws yield).
-- Naive(N) picks uniformly at random for a run's first N attempts, then exploits what
-  training learned without learning further (SPEC 5); the figure *naive-learning* shows
-  the variant that keeps learning while exploiting.
+- Naive(N) picks uniformly at random for a run's first N attempts, then only exploits
+  (SPEC 5), updating the means of what it exploits; the figure *naive-learning* shows the
+  variant whose means freeze after training.
 - All runs are seeded: `SeedSequence(seed)` is split into blocks of 250 runs, so the same
   seed gives the same curves whatever the number of processes.
 """
@@ -73,6 +73,29 @@ def _figure_section(spec: FigureSpec, summary: list[dict], out: Path) -> list[st
     return lines + [""]
 
 
+GALLERIES: tuple[tuple[str, str, str], ...] = (
+    ("Live demo in the simulator", "live_demo/frames/attempt_00[12]_*.png",
+     "The first failures of the live demo run (`python -m rs_exp.live.measure`): the robot's "
+     "colour view, a top view and a side view, as thesis figure 7.4 (a), (b), (d). The "
+     "`demo.*` metrics above are that run's."),
+    ("Symbol perception", "perception/*.png",
+     "Segments coloured and labelled on the depth image with the perceived sentence "
+     "beneath, as thesis figure 7.4 (c)."),
+)
+"""Pictures the report shows when the main job made them: (title, glob in out, text)."""
+
+
+def _gallery(out: Path) -> list[str]:
+    lines: list[str] = []
+    for title, pattern, text in GALLERIES:
+        pictures = sorted(out.glob(pattern))
+        if pictures:
+            lines += [f"## {title}", "", text, ""]
+            lines += [f"![{p.stem}]({p.relative_to(out).as_posix()})" for p in pictures]
+            lines.append("")
+    return lines
+
+
 def render_report(out: str | os.PathLike) -> str:
     """The Markdown report of everything in the results folder ``out``."""
     out = Path(out)
@@ -87,6 +110,7 @@ def render_report(out: str | os.PathLike) -> str:
         lines.append("")
     for spec in FIGURES:
         lines += _figure_section(spec, summary, out)
+    lines += _gallery(out)
     lines.append(NOTES)
     return "\n".join(lines)
 

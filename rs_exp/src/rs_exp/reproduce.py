@@ -130,6 +130,9 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
                         metavar="KEY", help="figures to run (default: all: "
                         f"{', '.join(f.key for f in FIGURES)})")
     parser.add_argument("--no-progress", action="store_true", help="no progress bars")
+    parser.add_argument("--demo", action=argparse.BooleanOptionalAction, default=None,
+                        help="run the live demo in the simulator (100 attempts, twice with "
+                             "one seed; default: on, off with --quick)")
     return parser.parse_args(argv)
 
 
@@ -158,6 +161,13 @@ def main(argv: list[str] | None = None) -> int:
             print(f"  {curve.scenario:<12} {curve.method:<40} final {curve.final_mean:.3f}"
                   f"  auc {curve.auc:.3f}")
         print(f"  wall time {wall:.1f} s", flush=True)
+    if args.demo if args.demo is not None else not args.quick:
+        from rs_exp.live.measure import main as measure_demo
+
+        print("demo: 100 attempts of scenario 1 in the simulator, twice", flush=True)
+        if measure_demo(["--metrics", str(out / "metrics.csv"),
+                         "--out", str(out / "live_demo")]) != 0:
+            print("demo: failed; see its log above", flush=True)
     for name in sorted({s for key in args.figures for s in figure(key).scenarios}):
         metrics.append((f"{name}.n_states", load_scenario(name).n_states, "states"))
     metrics += [("reproduce.runs_per_curve", runs, "runs"), ("reproduce.seed", args.seed, ""),
