@@ -5,6 +5,9 @@ find_package(catkin REQUIRED COMPONENTS rospy std_msgs rs_msgs)
 catkin_python_setup()
 catkin_package(CATKIN_DEPENDS rospy std_msgs rs_msgs)
 
-catkin_install_python(PROGRAMS nodes/brain DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS nodes/brain scripts/experience
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The experience store finds its Alembic migrations beside the package.
+install(DIRECTORY migrations DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)

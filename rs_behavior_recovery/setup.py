@@ -1,4 +1,7 @@
-from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
+from setuptools import setup
 
-setup(**generate_distutils_setup(packages=["rs_behavior_recovery"], package_dir={"": "src"}))
+PACKAGES = ["rs_behavior_recovery", "rs_behavior_recovery.exploration",
+            "rs_behavior_recovery.non_symbolic", "rs_behavior_recovery.symbolic"]
+
+setup(**generate_distutils_setup(packages=PACKAGES, package_dir={"": "src"}))
