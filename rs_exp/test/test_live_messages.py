@@ -53,3 +53,23 @@ def test_a_twist_with_nan_is_refused():
     assert messages.twist_values(Twist(Vector3(0.2, 0, 0), Vector3(0, 0, 0.5))) == (0.2, 0.5)
     with pytest.raises(ValueError, match="not finite"):
         messages.twist_values(Twist(Vector3(math.nan, 0, 0), Vector3()))
+
+
+def test_the_ground_truth_symbols_read_back_as_the_observation_strings_of_the_scene():
+    from en_behavior.ros_perception import symbols
+    from rs_exp.situations import build_situations
+
+    situation = next(s for s in build_situations() if len(s.concepts) == 2)
+    message = messages.symbolic_representation(situation.concepts, 12.5)
+    assert message.header.stamp.to_sec() == 12.5
+    assert message.sentence.startswith("There is ") and " and " in message.sentence
+    # SPEC 7's observation strings: distance-colour-location-type.
+    expected = [f"{c.distance}-{c.colour}-{c.location}-{c.type}" for c in situation.concepts]
+    assert sorted(symbols(message)) == sorted(expected)
+
+
+def test_an_empty_scene_reads_as_nothing():
+    from en_behavior.ros_perception import symbols
+
+    message = messages.symbolic_representation((), 1.0)
+    assert message.sentence == "There is nothing." and symbols(message) == ("nothing",)

@@ -106,3 +106,23 @@ def twist_values(message) -> tuple[float, float]:
     if not all(math.isfinite(v) for v in values):
         raise ValueError(f"cmd_vel has a value that is not finite: {values}")
     return float(linear.x), float(angular.z)
+
+
+def symbolic_representation(concepts, seconds: float, frame_id: str = "base_link"):
+    """The ground-truth symbols of a scene as ``rs_msgs/SymbolicRepresentation`` (SPEC 7):
+    one concept per object with its colour, location and distance, and the sentence."""
+    from rs_msgs.msg import Concept, ConceptProperty, SymbolicRepresentation
+
+    from rs_exp.dataset.truth import sentence_of
+
+    message = SymbolicRepresentation(sentence=sentence_of(concepts))
+    message.header.stamp = stamp(seconds)
+    message.header.frame_id = frame_id
+    for concept in concepts:
+        words = {"colour": concept.colour, "location": concept.location,
+                 "distance": concept.distance}
+        message.concepts.append(Concept(
+            type=str(concept.type), confidence=1.0,
+            properties=[ConceptProperty(kind, str(value)) for kind, value in words.items()]))
+        message.concepts[-1].pose.orientation.w = 1.0
+    return message

@@ -27,7 +27,14 @@ from std_msgs.msg import String
 from std_srvs.srv import Trigger, TriggerResponse
 
 from rs_exp.sim import load_config as load_sim_config
-from rs_msgs.msg import BehaviourCommand, BehaviourStatus, Experience, FailureEvent, KeyValue
+from rs_msgs.msg import (
+    BehaviourCommand,
+    BehaviourStatus,
+    Experience,
+    FailureEvent,
+    KeyValue,
+    SymbolicRepresentation,
+)
 
 from . import messages
 from .config import ConfigError, LiveConfig, flatten, load_config
@@ -81,6 +88,8 @@ class RitaSimNode:
         self.failure = p("failure", FailureEvent, queue_size=100)
         self.truth = p("world/truth", String, queue_size=1000)
         self.label = p("ground_truth/label", String, queue_size=10, latch=True)
+        # What the symbolic recoverer sees until symbol perception runs: the scene's truth.
+        self.symbols = p("symbols", SymbolicRepresentation, queue_size=10)
         self.say = p("say", String, queue_size=100)
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
@@ -216,6 +225,8 @@ class RitaSimNode:
             "stamp": notice.stamp, "attempt": notice.attempt, "label": notice.label,
             "best": notice.best, "situation": episode.situation, "entrance": episode.entrance})))
         self.label.publish(String(data=notice.label))
+        self.symbols.publish(messages.symbolic_representation(
+            self.world.situations[episode.situation].concepts, notice.stamp))
         event = FailureEvent(behaviour_id=notice.id, behaviour=notice.behaviour,
                              reason=notice.reason, label=notice.label,
                              parameters=[KeyValue(k, v) for k, v in notice.parameters.items()])
