@@ -43,9 +43,15 @@ class FigureSpec:
     """Markdown shown under the figure in the report."""
 
     @property
+    def needs_perception(self) -> bool:
+        """Does a curve use perceived symbols (trained and evaluated on the dataset)?"""
+        return any(method.perceives for method in self.methods)
+
+    @property
     def needs_dataset(self) -> bool:
         """Does a curve compare recorded sensor data (the RGBD dataset's features)?"""
-        return any(method.recoverer == "non_symbolic" for method in self.methods)
+        return any(method.recoverer == "non_symbolic" or method.perceives
+                   for method in self.methods)
 
 
 def _ground_truth(*presets: str) -> tuple[Method, ...]:
@@ -124,7 +130,8 @@ FIG_6_1 = FigureSpec(
     key="fig6.1",
     title="Figure 6.1: the Bayesian approach over symbols against ground truth",
     scenarios=("scenario1", "scenario2", "scenario3"),
-    methods=_methods("symbolic/bayes", "non_symbolic/dynamic", "ground_truth/egreedy"),
+    methods=_methods("symbolic/bayes", "symbolic/bayes+sp", "non_symbolic/dynamic",
+                     "ground_truth/egreedy"),
     reference="ground_truth/egreedy",
     claims=(
         Claim("scenario1", "symbolic/bayes", "≈ ground truth ε-greedy", 0.85, 1.0),
@@ -145,11 +152,13 @@ FIG_6_3 = FigureSpec(
     key="fig6.3",
     title="Figure 6.3: dynamic representations",
     scenarios=("custom", "scenario3"),
-    methods=_methods("symbolic/dynamic", "symbolic/bayes", "non_symbolic/dynamic",
-                     "ground_truth/egreedy"),
+    methods=_methods("symbolic/dynamic", "symbolic/dynamic+sp", "symbolic/bayes",
+                     "non_symbolic/dynamic", "ground_truth/egreedy"),
     reference="symbolic/dynamic",
     claims=(
         Claim("custom", "symbolic/dynamic", "0.985 (table 8.1, with perception)", 0.95),
+        Claim("custom", "symbolic/dynamic+sp", "0.985 (table 8.1)", 0.95),
+        Claim("scenario3", "symbolic/dynamic+sp", "0.54 (table 8.1)", 0.5),
         Claim("custom", "ground_truth/egreedy", "0.795 (table 8.1)", 0.7, 0.9),
         Claim("custom", "non_symbolic/dynamic", "0.74 (table 8.1)", 0.6, 0.9),
         Claim("scenario3", "symbolic/dynamic", "0.54 (table 8.1, with perception)", 0.5),

@@ -7,6 +7,7 @@ themselves). A recoverer joins the experiments with one factory in :data:`FACTOR
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from typing import Protocol
 
@@ -58,8 +59,12 @@ def _symbolic(method: Method, n_runs: int, random_state, scenario: Scenario):
     from rs_behavior_recovery.symbolic.config import load_symbolic_config
     from rs_behavior_recovery.symbolic.experiments import SymbolicBatchLearner
 
-    # The symbolic recoverer reads each dataset situation's concepts, never its label.
-    scenes = [situation.concepts for situation in build_situations()]
+    # The symbolic recoverer reads each dataset situation's concepts, never its label:
+    # the ground truth's, or with +sp what symbol perception found in its images.
+    if method.perceives:
+        scenes = json.loads(workspace.perceived_path().read_text(encoding="utf-8"))
+    else:
+        scenes = [situation.concepts for situation in build_situations()]
     return SymbolicBatchLearner(scenes, n_runs, load_symbolic_config(method.config()),
                                 random_state)
 

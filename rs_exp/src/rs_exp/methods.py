@@ -18,6 +18,9 @@ import yaml
 from rs_behavior_recovery.exploration import ExplorationScheme
 
 NAIVE_PRESET = re.compile(r"naive(\d+)$")
+PERCEIVED = "+sp"
+"""Suffix of a symbolic preset whose symbols come from symbol perception (chapter 7), not
+from the ground truth: ``symbolic/dynamic+sp``."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -26,6 +29,11 @@ class Method:
 
     recoverer: str = "ground_truth"
     exploration: str = "egreedy"
+
+    @property
+    def perceives(self) -> bool:
+        """Are the symbols perceived from the recorded images (``+sp``)?"""
+        return self.recoverer == "symbolic" and PERCEIVED in self.exploration
 
     @property
     def name(self) -> str:
@@ -42,7 +50,7 @@ class Method:
         if self.recoverer == "symbolic":
             from rs_behavior_recovery.symbolic.config import preset_config
 
-            return preset_config(self.exploration)
+            return preset_config(self.exploration.replace(PERCEIVED, ""))
         if self.recoverer == "non_symbolic":
             from rs_behavior_recovery.non_symbolic.config import preset_config as non_symbolic
 

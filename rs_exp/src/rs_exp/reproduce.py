@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
 import sys
 import time
 from pathlib import Path
@@ -113,6 +114,21 @@ def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[s
              "situations"), ("features.wall_s", f"{time.perf_counter() - start:.2f}", "s")]
 
 
+def prepare_perception(out: Path) -> None:
+    """Symbol perception trained on the dataset's training samples and evaluated on its
+    failures (thesis 7.7), unless done since the dataset was made."""
+    from rs_symbol_grounding.dataset_run import main as run_perception
+
+    index, perceived = workspace.dataset_dir() / "index.json", workspace.perceived_path()
+    if perceived.is_file() and perceived.stat().st_mtime >= index.stat().st_mtime:
+        return
+    print("perception: training on 720 samples, evaluating on 2340 failures", flush=True)
+    argv = ["--dataset", str(workspace.dataset_dir()), "--out", str(perceived.parent),
+            "--metrics", str(out / "metrics.csv")]
+    if run_perception(argv) != 0:
+        raise SystemExit("reproduce: symbol perception could not be trained")
+
+
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(
         prog="reproduce", description=__doc__.split("\n\n")[0],
@@ -147,11 +163,18 @@ def main(argv: list[str] | None = None) -> int:
     if any(figure(key).needs_dataset for key in args.figures) and (have_dataset or not args.quick):
         metrics += prepare_dataset(out, args.jobs, progress=not args.no_progress)
         have_dataset = True
+    if have_dataset and any(figure(key).needs_perception for key in args.figures) and (
+            workspace.perceived_path().is_file() or not args.quick):
+        prepare_perception(out)
     for key in args.figures:
         spec = figure(key)
         if spec.needs_dataset and not have_dataset:
             print(f"{spec.key}: skipped in quick mode: no dataset yet (the full run makes it)")
             continue
+        if spec.needs_perception and not workspace.perceived_path().is_file():
+            spec = dataclasses.replace(spec, methods=tuple(
+                m for m in spec.methods if not m.perceives))
+            print(f"{spec.key}: without symbol perception in quick mode (the full run trains it)")
         print(f"{spec.key}: {len(spec.scenarios) * len(spec.methods)} curves x {runs} runs",
               flush=True)
         curves, wall = reproduce_figure(spec, out, runs, args.seed, args.jobs,

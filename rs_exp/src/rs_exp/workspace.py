@@ -34,6 +34,16 @@ def situation_features_path() -> Path:
     return data_dir() / "features" / "situation_features.npy"
 
 
+def perception_dir() -> Path:
+    """Symbol perception trained on the dataset: ``templates.npz``, ``evaluation.json``."""
+    return data_dir() / "perception"
+
+
+def perceived_path() -> Path:
+    """The concepts symbol perception found in every failure situation (JSON, in order)."""
+    return perception_dir() / "perceived.json"
+
+
 def results_dir() -> Path:
     """``<workspace>/results``: figures, tables and the report."""
     return workspace_root() / "results"

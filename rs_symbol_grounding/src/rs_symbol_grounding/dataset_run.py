@@ -3,13 +3,16 @@
     python -m rs_symbol_grounding.dataset_run --dataset data/dataset --out results/perception
 
 writes ``templates.npz`` (what the symbol_perception node loads), ``evaluation.json``
-(exact match, the confusion matrices per concept and property) and the metrics rows
-``perception.dataset_exact_match`` and ``perception.dataset_failures``.
+(exact match, the confusion matrices per concept and property), ``perceived.json`` (the
+concepts perceived in each failure situation, in situation order: the symbols of the
+experiments with symbol perception) and the metrics rows ``perception.dataset_exact_match``,
+``perception.dataset_failures`` and ``perception.evaluation_s``.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import time
 from pathlib import Path
@@ -48,6 +51,8 @@ def main(argv: list[str] | None = None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     perception.save(args.out / "templates.npz")
     (args.out / "evaluation.json").write_text(json.dumps(evaluation_dict(result), indent=1))
+    (args.out / "perceived.json").write_text(json.dumps(
+        [[dataclasses.asdict(c) for c in scene] for scene in result.perceived]))
     print(f"trained in {trained - start:.0f} s; exact match {result.exact_match:.3f} "
           f"({result.exact}/{result.samples}) in {time.perf_counter() - trained:.0f} s")
     print("  properties of same-type pairs: " + ", ".join(
@@ -60,7 +65,9 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     update_metrics(args.metrics, [
         ("perception.dataset_exact_match", f"{result.exact_match:.3f}", "rate"),
-        ("perception.dataset_failures", result.samples, "frames")])
+        ("perception.dataset_failures", result.samples, "frames"),
+        ("perception.training_s", f"{trained - start:.1f}", "s"),
+        ("perception.evaluation_s", f"{time.perf_counter() - trained:.1f}", "s")])
     return 0
 
 

@@ -110,6 +110,9 @@ class Evaluation:
         default_factory=dict)
     """Per property counts of (true value, predicted value) over the pairs of a true and a
     predicted concept of the same type."""
+    perceived: list[list[PerceivedConcept]] = dataclasses.field(default_factory=list)
+    """What was perceived in each sample, in order: the symbols the experiments with
+    symbol perception use."""
 
     @property
     def exact_match(self) -> float:
@@ -122,6 +125,7 @@ class Evaluation:
 
     def add(self, truth: list[PerceivedConcept], predicted: list[PerceivedConcept]) -> bool:
         self.samples += 1
+        self.perceived.append(list(predicted))
         hit = sorted(truth) == sorted(predicted)
         self.exact += hit
         for kind in {c.type for c in truth} | {c.type for c in predicted} | set(

@@ -1,0 +1,38 @@
+"""The main job's contract: figures as data, the results files and their columns."""
+
+import csv
+
+from rs_exp import reproduce
+from rs_exp.figures import FIGURES, figure
+from rs_exp.methods import Method
+
+
+def test_a_perceiving_method_is_the_symbolic_preset_with_perceived_symbols():
+    method = Method.parse("symbolic/dynamic+sp")
+    assert method.perceives and not Method.parse("symbolic/dynamic").perceives
+    assert method.config() == Method.parse("symbolic/dynamic").config()
+    assert method.name == "symbolic/dynamic+sp"
+
+
+def test_the_figures_that_compare_recordings_say_so():
+    assert not figure("fig4.1").needs_dataset
+    assert figure("fig5.4").needs_dataset and not figure("fig5.4").needs_perception
+    assert figure("fig6.3").needs_perception and figure("fig6.3").needs_dataset
+    assert len({spec.key for spec in FIGURES}) == len(FIGURES)
+
+
+def test_reproduce_writes_the_summary_metrics_and_report_of_a_figure(tmp_path):
+    assert reproduce.main(["--out", str(tmp_path), "--figures", "fig4.1", "--runs", "20",
+                           "--no-progress", "--no-demo"]) == 0
+    with open(tmp_path / "summary.csv", newline="") as stream:
+        rows = list(csv.DictReader(stream))
+    assert list(rows[0]) == ["figure", "scenario", "method", "final_mean", "auc", "runs",
+                             "attempts"]
+    assert {(r["scenario"], r["method"]) for r in rows} == {
+        (s, f"ground_truth/{m}") for s in ("scenario1", "scenario2", "scenario3")
+        for m in ("naive25", "naive100", "egreedy", "ie")}
+    with open(tmp_path / "metrics.csv", newline="") as stream:
+        metrics = {r["name"]: r for r in csv.DictReader(stream)}
+    assert metrics["scenario1.n_states"]["value"] == "4"
+    report = (tmp_path / "REPORT.md").read_text()
+    assert "![fig4.1](fig4.1.png)" in report and (tmp_path / "fig4.1.png").stat().st_size > 0
