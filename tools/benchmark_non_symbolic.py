@@ -65,6 +65,8 @@ def main() -> None:
     parser.add_argument("--decisions", type=int, default=1_000)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--metrics", type=pathlib.Path, default=None,
+                        help="a name,value,unit CSV to set this benchmark's row in")
     args = parser.parse_args()
 
     rng = np.random.default_rng(args.seed)
@@ -104,6 +106,11 @@ def main() -> None:
         snapshot_features(colour, depth)
         times.append(time.perf_counter() - start)
     print(f"features of one 640 x 480 snapshot: median {np.median(times) * 1e3:.2f} ms")
+
+    if args.metrics is not None:
+        from rs_exp.results_io import update_metrics
+
+        update_metrics(args.metrics, [("non_symbolic.decision_ms", f"{np.median(medians):.3f}", "ms")])
 
 
 if __name__ == "__main__":

@@ -47,6 +47,8 @@ def main() -> None:
     parser.add_argument("--experiences", type=int, default=10_000)
     parser.add_argument("--decisions", type=int, default=2_000)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--metrics", type=pathlib.Path, default=None,
+                        help="a name,value,unit CSV to set this benchmark's row in")
     args = parser.parse_args()
 
     rng = np.random.default_rng(args.seed)
@@ -72,6 +74,11 @@ def main() -> None:
     print(f"decision: median {np.median(times_ms):.3f} ms, 95th percentile "
           f"{np.percentile(times_ms, 95):.3f} ms over {len(times)} decisions")
     print(f"learning: median {np.median(learn_times) * 1e3:.3f} ms")
+
+    if args.metrics is not None:
+        from rs_exp.results_io import update_metrics
+
+        update_metrics(args.metrics, [("symbolic.decision_ms", f"{np.median(times_ms):.3f}", "ms")])
 
 
 if __name__ == "__main__":

@@ -2,6 +2,8 @@
 # Sets the workspace up (tools/setup.sh) and runs the main job: the reproduction of the
 # thesis experiments, written to results/ (REPORT.md, summary.csv, metrics.csv, figures).
 # Arguments go to `rosrun rs_exp reproduce`, e.g. --quick for a first look with fewer runs.
+# A full run then measures the benchmarks (each the median of repeated runs) and the crash
+# test of the experience store into results/metrics.csv, and refreshes the report.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -13,4 +15,17 @@ set +u
 source devel/setup.bash
 set -u
 export MPLBACKEND=Agg
-exec rosrun rs_exp reproduce --out "$ROOT/results" "$@"
+RESULTS="$ROOT/results"
+rosrun rs_exp reproduce --out "$RESULTS" "$@"
+case " $* " in *" --quick "*) exit 0 ;; esac
+
+PYTHON="$ROOT/.venv/bin/python"
+METRICS="$RESULTS/metrics.csv"
+echo "benchmarks -> $METRICS"
+"$PYTHON" tools/benchmark_fig41.py --out "$RESULTS"
+"$PYTHON" tools/benchmark_non_symbolic.py --metrics "$METRICS"
+"$PYTHON" tools/benchmark_symbolic.py --metrics "$METRICS"
+"$PYTHON" tools/benchmark_store.py --metrics "$METRICS"
+"$PYTHON" tools/crash_test.py --metrics "$METRICS"
+"$PYTHON" tools/benchmark_perception.py --dataset "$ROOT/data/dataset" --metrics "$METRICS"
+"$PYTHON" -c "import sys; from rs_exp.report import write_report; print('report:', write_report(sys.argv[1]))" "$RESULTS"
