@@ -1,0 +1,272 @@
+"""Replaying the dataset into the brain: the ROS-free part of the ``dataset_world`` node.
+
+The world raises the failures of a scenario (``rs_exp.scenario``) one attempt after the
+other. For each attempt it replays the recorded failure situation from the dataset bags
+(camera images, camera info, ground truth, restamped to the current simulated time) and
+its ground-truth symbols (``rs_msgs/SymbolicRepresentation``), so the brain's memory fills
+from topics; then it carries out the behaviours the brain commands and decides their
+outcome and duration with ``rs_exp.reward.RewardModel`` (SPEC 2):
+
+* ``start enter_room`` approaches the entrance for ``approach`` s, perceives half-way and
+  fails with the ground-truth label of the attempt's state;
+* the first command after a failure tells which solution the brain carries out:
+  ``start enter_room`` again is Continue, ``start push|ask`` (after ``halt enter_room``)
+  Halt and resume, ``start alternative_route`` (after ``cancel enter_room``) Cancel and
+  replace; it succeeds and lasts as the reward model draws, counted from that command.
+
+These are the semantics of ``tests/brain/scripted_world``, here on plain data: a
+``WorldOutput`` receives what the world reports, and the node turns it into messages.
+
+A small dataset need not hold the situation the scenario draws: an attempt then replays
+a situation of the same scenario state from the dataset (``PlannedAttempt.shown``), drawn
+with its own generator, so the failure state and the best solution stay the scenario's.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import heapq
+import itertools
+from collections.abc import Callable, Sequence
+from typing import Protocol
+
+import numpy as np
+from rs_behavior_recovery.solutions import SOLUTIONS, Solution
+
+from rs_exp.reward import RewardModel
+from rs_exp.scenario import Scenario
+
+FAILURE_REASON = "the entrance is blocked"
+REASONS = {
+    Solution.CONTINUE: "the entrance is still blocked",
+    Solution.PUSH: "the obstacle did not move when pushed",
+    Solution.ASK: "nobody gave way",
+    Solution.ALTERNATIVE_ROUTE: "the other entrance is blocked too",
+}
+"""Why an attempt with each solution failed."""
+
+
+class ReplayWorldError(RuntimeError):
+    """The dataset cannot replay the scenario (a state without any of its situations)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class PlannedAttempt:
+    """One failure of the run."""
+
+    number: int
+    """1, 2, ..."""
+    situation: int
+    """The situation index the scenario drew."""
+    shown: int
+    """The situation index replayed: ``situation`` if the dataset holds it, else one of the
+    same state."""
+    position: int
+    """Its position in the dataset (``Dataset.sample(position)``)."""
+    label: str
+    """The scenario's state label (scenario 1: nothing, ball, box, person)."""
+    best: Solution
+
+
+def plan_attempts(scenario: Scenario, entries: Sequence, seed: int,
+                  attempts: int) -> list[PlannedAttempt]:
+    """The ``attempts`` failures of one run of ``scenario`` on a dataset with ``entries``
+    (its index entries: ``kind``, ``index``). The draw is ``draw_runs(1, default_rng(seed))``,
+    as in the scripted world; substitutes come from ``default_rng([seed, 2])``."""
+    runs = scenario.draw_runs(1, np.random.default_rng(seed), attempts=attempts)
+    labels = {s.index: scenario.label_of(s) for s in scenario.pool}
+    held = {e.index: position for position, e in enumerate(entries)
+            if e.kind == "failure" and e.index in labels}
+    by_state: dict[str, list[int]] = {}
+    for index in sorted(held):
+        by_state.setdefault(labels[index], []).append(index)
+    rng = np.random.default_rng([seed, 2])
+    plan = []
+    for t in range(attempts):
+        situation = int(runs.situation[0, t])
+        label = runs.labels[int(runs.state[0, t])]
+        shown = situation
+        if situation not in held:
+            choices = by_state.get(label)
+            if not choices:
+                raise ReplayWorldError(
+                    f"the dataset holds no failure situation of state '{label}' of "
+                    f"{scenario.name} (it has {sorted(by_state) or 'none'}); generate more "
+                    "situations (generate_dataset --limit)")
+            shown = choices[int(rng.integers(len(choices)))]
+        plan.append(PlannedAttempt(t + 1, situation, shown, held[shown], label,
+                                   SOLUTIONS[int(runs.best[0, t])]))
+    return plan
+
+
+@dataclasses.dataclass(frozen=True)
+class Command:
+    """A ``rs_msgs/BehaviourCommand`` as plain data."""
+
+    id: int
+    behaviour: str
+    command: str
+    parameters: tuple[tuple[str, str], ...] = ()
+
+
+class WorldOutput(Protocol):
+    """What the world reports; the node publishes it, tests record it."""
+
+    def perceive(self, attempt: PlannedAttempt, stamp: float) -> None:
+        """The robot sees the attempt's situation (dataset replay and symbols)."""
+
+    def failure(self, command: Command, attempt: PlannedAttempt, stamp: float) -> None:
+        """``enter_room`` failed in the attempt's state (failure event and truth)."""
+
+    def status(self, command: Command, state: str, stamp: float, reason: str = "",
+               label: str = "") -> None:
+        """A behaviour reached ``state``."""
+
+
+@dataclasses.dataclass
+class _Pending:
+    """A failure waiting for the brain's recovery."""
+
+    attempt: PlannedAttempt
+    enter_id: int
+    chosen: Solution | None = None
+    started: float = 0.0
+    duration: float = 0.0
+    success: bool = False
+
+
+class ReplayWorld:
+    """The world's behaviours on a simulated clock that only ``advance`` moves."""
+
+    def __init__(self, plan: Sequence[PlannedAttempt], output: WorldOutput,
+                 rewards: RewardModel, rng: np.random.Generator, approach: float = 2.0,
+                 start: float = 1.0) -> None:
+        self.plan = list(plan)
+        self.output = output
+        self.rewards = rewards
+        self.rng = rng
+        self.approach = approach
+        self.now = start
+        self.next_attempt = 0
+        self.pending: _Pending | None = None
+        self._events: list = []
+        self._order = itertools.count()
+
+    @property
+    def done(self) -> bool:
+        """Every planned attempt has failed and been resolved."""
+        return self.next_attempt >= len(self.plan) and self.pending is None and not self._events
+
+    def advance(self, seconds: float, commands: Sequence[Command] = ()) -> list[Command]:
+        """Move the clock on, carry out the ``commands`` received meanwhile, then what falls
+        due, in order; the commands this world cannot carry out are returned."""
+        self.now += seconds
+        rejected = [command for command in commands if not self.command(command)]
+        while self._events and self._events[0][0] <= self.now:
+            due, _, action = heapq.heappop(self._events)
+            action(due)
+        return rejected
+
+    def at(self, due: float, action: Callable[[float], None]) -> None:
+        heapq.heappush(self._events, (due, next(self._order), action))
+
+    # -- the behaviours --------------------------------------------------------------------
+    def command(self, command: Command) -> bool:
+        """Carry out ``command``; False if this world has no such behaviour or command."""
+        name, kind, pending = command.behaviour, command.command, self.pending
+        if name == "enter_room" and kind == "start":
+            if pending is not None and pending.enter_id == command.id:
+                self._choose(Solution.CONTINUE, command)
+            else:
+                self._enter(command)
+        elif name in ("push", "ask", "alternative_route") and kind == "start":
+            if pending is None or pending.chosen is not None:
+                self.output.status(command, "failed", self.now, "nothing to recover from")
+            else:
+                self._choose(Solution(name), command)
+        elif name == "enter_room" and kind == "resume" and pending is not None:
+            if pending.chosen is not None and pending.success:
+                self.at(max(self.now, pending.started + pending.duration),
+                        lambda due: self._resolve(command, due, "finished"))
+        elif kind not in ("halt", "cancel"):  # known once the next behaviour starts
+            return False
+        return True
+
+    def _enter(self, command: Command) -> None:
+        self.pending = None
+        if self.next_attempt >= len(self.plan):
+            self.at(self.now + self.approach,
+                    lambda due: self.output.status(command, "finished", due))
+            return
+        attempt = self.plan[self.next_attempt]
+        self.next_attempt += 1
+        self.at(self.now + self.approach / 2, lambda due: self.output.perceive(attempt, due))
+        self.at(self.now + self.approach, lambda due: self._fail(command, attempt, due))
+
+    def _fail(self, command: Command, attempt: PlannedAttempt, stamp: float) -> None:
+        self.pending = _Pending(attempt, command.id)
+        self.output.failure(command, attempt, stamp)
+        self.output.status(command, "failed", stamp, FAILURE_REASON, attempt.label)
+
+    def _choose(self, solution: Solution, command: Command) -> None:
+        pending = self.pending
+        chosen, best = SOLUTIONS.index(solution), SOLUTIONS.index(pending.attempt.best)
+        success, duration = self.rewards.sample(np.array([chosen]), np.array([best]), self.rng)
+        pending.chosen, pending.started = solution, self.now
+        pending.success, pending.duration = bool(success[0]), float(duration[0])
+        if solution in (Solution.PUSH, Solution.ASK) and pending.success:
+            # The recovery behaviour takes half the time; the resumed enter_room the rest.
+            self.at(self.now + pending.duration / 2,
+                    lambda due: self.output.status(command, "finished", due))
+        elif pending.success:
+            self.at(self.now + pending.duration,
+                    lambda due: self._resolve(command, due, "finished"))
+        else:
+            self.at(self.now + pending.duration,
+                    lambda due: self._resolve(command, due, "failed", REASONS[solution]))
+
+    def _resolve(self, command: Command, stamp: float, state: str, reason: str = "") -> None:
+        label = "" if state == "finished" or self.pending is None else self.pending.attempt.label
+        self.output.status(command, state, stamp, reason, label)
+        self.pending = None
+
+
+def perception_messages(dataset, attempt: PlannedAttempt, seconds: float) -> dict[str, object]:
+    """What the robot perceives in ``attempt`` at simulated time ``seconds``: the symbols
+    (``symbols``, from the ground-truth concepts) and the recorded sample's replay topics
+    (``rs_exp.dataset.replay``), every message stamped ``seconds``. Topic names are
+    relative; the symbols come first."""
+    import genpy
+
+    from rs_exp.dataset.replay import replay_messages
+    from rs_exp.live.messages import symbolic_representation
+
+    sample = dataset.sample(attempt.position)
+    messages: dict[str, object] = {
+        "symbols": symbolic_representation(sample.ground_truth.concepts, seconds)}
+    for topic, message in replay_messages(sample, genpy.Time.from_sec(seconds)).items():
+        messages[topic.value] = message
+    return messages
+
+
+def truth_record(attempt: PlannedAttempt, stamp: float, truth=None) -> dict:
+    """What the brain should have chosen, for test nodes (``world/truth``, JSON), with what
+    the replayed sample shows (its ``GroundTruth``): the sentence and every word that names
+    something of its concepts (type, colour, location, distance and what each of them *is
+    a* in the symbolic recoverer's ontology)."""
+    concepts = truth.concepts if truth is not None else ()
+    ontology = _ontology()
+    return {"stamp": stamp, "attempt": attempt.number, "label": attempt.label,
+            "best": attempt.best.value, "situation": attempt.situation,
+            "shown": attempt.shown, "sentence": truth.sentence if truth is not None else "",
+            "words": sorted({ancestor for c in concepts
+                             for word in (c.type, c.colour, c.location, c.distance)
+                             for ancestor in ontology.ancestors(str(word))})}
+
+
+@functools.cache
+def _ontology():
+    from rs_behavior_recovery.symbolic.ontology import Ontology
+
+    return Ontology.from_file()
