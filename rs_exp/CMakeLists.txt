@@ -13,6 +13,8 @@ list(APPEND NODES scripts/run_experiment scripts/reproduce)
 list(APPEND NODES scripts/generate_dataset scripts/situation_features)
 # The live demo's simulator node and the frame saver (pybullet: the build's Python).
 list(APPEND NODES nodes/rita_sim nodes/save_frames)
+# The dataset world: scenario failures replayed from the dataset bags (docs/dataset.md).
+list(APPEND NODES nodes/dataset_world)
 if(NODES)
   catkin_install_python(PROGRAMS ${NODES} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
