@@ -33,7 +33,7 @@ from rs_exp.curve import Curve
 from rs_exp.figures import FIGURES, FigureSpec, figure
 from rs_exp.plotting import save_figure
 from rs_exp.report import write_report
-from rs_exp.results_io import SUMMARY_COLUMNS, merge_rows, update_metrics
+from rs_exp.results_io import SUMMARY_COLUMNS, merge_rows, read_rows, update_metrics
 from rs_exp.runner import CurveSpec, run_curves
 from rs_exp.scenario import load_scenario
 
@@ -99,19 +99,22 @@ def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[s
     """The RGBD dataset (generated when missing) and its situation features (thesis 3.8)."""
     from rs_exp.dataset.cli import main as generate_dataset
 
-    folder = workspace.dataset_dir()
+    folder, generation = workspace.dataset_dir(), workspace.dataset_metrics_path()
     if not (folder / "index.json").is_file():
         print(f"dataset: generating {folder} (docs/dataset.md)", flush=True)
-        argv = ["--out", str(folder), "--metrics", str(out / "metrics.csv"), "--resume"]
+        argv = ["--out", str(folder), "--metrics", str(generation), "--resume"]
         argv += ["--jobs", str(jobs)] if jobs else []
         argv += [] if progress else ["--no-progress"]
         if generate_dataset(argv) != 0:
             raise SystemExit("reproduce: the dataset could not be generated")
+    # The generation run's measurements (size, time, frames per second) go with the dataset.
+    measured = [(r["name"], r["value"], r["unit"]) for r in read_rows(generation)]
     start = time.perf_counter()
     path = situation_features.ensure(folder, jobs=jobs, progress=progress)
     print(f"features: {path}", flush=True)
-    return [("features.situations", len(situation_features.np.load(path, mmap_mode="r")),
-             "situations"), ("features.wall_s", f"{time.perf_counter() - start:.2f}", "s")]
+    return measured + [
+        ("features.situations", len(situation_features.np.load(path, mmap_mode="r")),
+         "situations"), ("features.wall_s", f"{time.perf_counter() - start:.2f}", "s")]
 
 
 def prepare_perception(out: Path) -> None:

@@ -29,6 +29,11 @@ def dataset_dir() -> Path:
     return data_dir() / "dataset"
 
 
+def dataset_metrics_path() -> Path:
+    """The ``dataset.*`` metrics of the generation run that made the dataset."""
+    return data_dir() / "dataset_metrics.csv"
+
+
 def situation_features_path() -> Path:
     """The non-symbolic feature vector of every failure situation, ``(2340, 450)`` .npy."""
     return data_dir() / "features" / "situation_features.npy"
