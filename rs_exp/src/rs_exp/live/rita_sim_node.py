@@ -69,7 +69,7 @@ class RitaSimNode:
         self.schedules = {name: _Schedule(getattr(rates, name))
                           for name in ("clock", "odom", "joint_states", "scan", "camera")}
         self.record = Path(config.record) if config.record else None
-        self._recorded = 0
+        self._recorded: set[int] = set()  # attempt numbers already in the record
 
     # -- middleware ---------------------------------------------------------------------
     def setup(self) -> None:
@@ -279,14 +279,18 @@ class RitaSimNode:
 
     # -- the record ---------------------------------------------------------------------
     def _write_episodes(self, final: bool = False) -> None:
+        """Record every episode whose outcome is known, the current one as soon as it has
+        one (a measurement may stop the launch right after the brain's last attempt)."""
         if not self.record:
             return
-        episodes = self.world.finished_episodes
-        if final and self.world.episode is not None:
-            episodes = [*episodes, self.world.episode]
-        for episode in episodes[self._recorded:]:
-            self._append({"kind": "attempt", **episode.as_dict()})
-        self._recorded = len(episodes)
+        episodes = list(self.world.finished_episodes)
+        current = self.world.episode
+        if current is not None and (final or current.success is not None):
+            episodes.append(current)
+        for episode in episodes:
+            if episode.attempt not in self._recorded:
+                self._append({"kind": "attempt", **episode.as_dict()})
+                self._recorded.add(episode.attempt)
 
     def _append(self, record: dict[str, Any]) -> None:
         with self.lock, open(self.record, "a", encoding="utf-8") as stream:
