@@ -117,19 +117,20 @@ def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[s
          "situations"), ("features.wall_s", f"{time.perf_counter() - start:.2f}", "s")]
 
 
-def prepare_perception(out: Path) -> None:
+def prepare_perception() -> list[tuple[str, object, str]]:
     """Symbol perception trained on the dataset's training samples and evaluated on its
-    failures (thesis 7.7), unless done since the dataset was made."""
+    failures (thesis 7.7), unless done since the dataset was made; its measurements."""
     from rs_symbol_grounding.dataset_run import main as run_perception
 
     index, perceived = workspace.dataset_dir() / "index.json", workspace.perceived_path()
-    if perceived.is_file() and perceived.stat().st_mtime >= index.stat().st_mtime:
-        return
-    print("perception: training on 720 samples, evaluating on 2340 failures", flush=True)
-    argv = ["--dataset", str(workspace.dataset_dir()), "--out", str(perceived.parent),
-            "--metrics", str(out / "metrics.csv")]
-    if run_perception(argv) != 0:
-        raise SystemExit("reproduce: symbol perception could not be trained")
+    measured = perceived.parent / "metrics.csv"
+    if not (perceived.is_file() and perceived.stat().st_mtime >= index.stat().st_mtime):
+        print("perception: training on 720 samples, evaluating on 2340 failures", flush=True)
+        argv = ["--dataset", str(workspace.dataset_dir()), "--out", str(perceived.parent),
+                "--metrics", str(measured)]
+        if run_perception(argv) != 0:
+            raise SystemExit("reproduce: symbol perception could not be trained")
+    return [(r["name"], r["value"], r["unit"]) for r in read_rows(measured)]
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
@@ -168,7 +169,7 @@ def main(argv: list[str] | None = None) -> int:
         have_dataset = True
     if have_dataset and any(figure(key).needs_perception for key in args.figures) and (
             workspace.perceived_path().is_file() or not args.quick):
-        prepare_perception(out)
+        metrics += prepare_perception()
     for key in args.figures:
         spec = figure(key)
         if spec.needs_dataset and not have_dataset:
