@@ -109,6 +109,8 @@ def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[s
             raise SystemExit("reproduce: the dataset could not be generated")
     # The generation run's measurements (size, time, frames per second) go with the dataset.
     measured = [(r["name"], r["value"], r["unit"]) for r in read_rows(generation)]
+    if situation_features.is_current(folder):
+        return measured
     start = time.perf_counter()
     path = situation_features.ensure(folder, jobs=jobs, progress=progress)
     print(f"features: {path}", flush=True)

@@ -56,13 +56,20 @@ def build(dataset_dir: Path, jobs: int | None = None, progress: bool = True) -> 
     return np.stack([rows[i] for i in range(len(rows))]).astype(np.float32)
 
 
+def is_current(dataset_dir: Path | None = None, out: Path | None = None) -> bool:
+    """Is the feature file newer than the dataset's index?"""
+    dataset_dir = dataset_dir or workspace.dataset_dir()
+    out = out or workspace.situation_features_path()
+    index = dataset_dir / "index.json"
+    return out.is_file() and index.is_file() and out.stat().st_mtime >= index.stat().st_mtime
+
+
 def ensure(dataset_dir: Path | None = None, out: Path | None = None, jobs: int | None = None,
            progress: bool = True) -> Path:
     """The feature file, built unless it is newer than the dataset's index."""
     dataset_dir = dataset_dir or workspace.dataset_dir()
     out = out or workspace.situation_features_path()
-    index = dataset_dir / "index.json"
-    if out.is_file() and index.is_file() and out.stat().st_mtime >= index.stat().st_mtime:
+    if is_current(dataset_dir, out):
         return out
     features = build(dataset_dir, jobs, progress)
     out.parent.mkdir(parents=True, exist_ok=True)
