@@ -50,8 +50,7 @@ class FigureSpec:
     @property
     def needs_dataset(self) -> bool:
         """Does a curve compare recorded sensor data (the RGBD dataset's features)?"""
-        return any(method.recoverer == "non_symbolic" or method.perceives
-                   for method in self.methods)
+        return any(method.needs_dataset for method in self.methods)
 
 
 def _ground_truth(*presets: str) -> tuple[Method, ...]:

@@ -36,6 +36,11 @@ class Method:
         return self.recoverer == "symbolic" and PERCEIVED in self.exploration
 
     @property
+    def needs_dataset(self) -> bool:
+        """Does it compare recorded sensor data (features or perceived symbols)?"""
+        return self.recoverer == "non_symbolic" or self.perceives
+
+    @property
     def name(self) -> str:
         return f"{self.recoverer}/{self.exploration}"
 

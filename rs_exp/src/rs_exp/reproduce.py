@@ -174,13 +174,17 @@ def main(argv: list[str] | None = None) -> int:
         metrics += prepare_perception()
     for key in args.figures:
         spec = figure(key)
-        if spec.needs_dataset and not have_dataset:
-            print(f"{spec.key}: skipped in quick mode: no dataset yet (the full run makes it)")
-            continue
-        if spec.needs_perception and not workspace.perceived_path().is_file():
+        perceived = workspace.perceived_path().is_file()
+        missing = [m for m in spec.methods
+                   if (m.needs_dataset and not have_dataset) or (m.perceives and not perceived)]
+        if missing:
+            # Quick mode before any full run: the curves that need recorded data wait for it.
             spec = dataclasses.replace(spec, methods=tuple(
-                m for m in spec.methods if not m.perceives))
-            print(f"{spec.key}: without symbol perception in quick mode (the full run trains it)")
+                m for m in spec.methods if m not in missing))
+            print(f"{spec.key}: without {', '.join(m.name for m in missing)} in quick mode "
+                  "(the full run makes the dataset they need)")
+            if not spec.methods:
+                continue
         print(f"{spec.key}: {len(spec.scenarios) * len(spec.methods)} curves x {runs} runs",
               flush=True)
         curves, wall = reproduce_figure(spec, out, runs, args.seed, args.jobs,
