@@ -14,8 +14,9 @@ outcome and duration with ``rs_exp.reward.RewardModel`` (SPEC 2):
   Halt and resume, ``start alternative_route`` (after ``cancel enter_room``) Cancel and
   replace; it succeeds and lasts as the reward model draws, counted from that command.
 
-These are the semantics of ``tests/brain/scripted_world``, here on plain data: a
-``WorldOutput`` receives what the world reports, and the node turns it into messages.
+The brain's own rostests use the same world without a dataset (the planned situations
+are told as ground-truth symbols only). A ``WorldOutput`` receives what the world
+reports, and the node (``rs_exp/nodes/dataset_world``) turns it into messages.
 
 A small dataset need not hold the situation the scenario draws: an attempt then replays
 a situation of the same scenario state from the dataset (``PlannedAttempt.shown``), drawn
@@ -69,15 +70,19 @@ class PlannedAttempt:
     best: Solution
 
 
-def plan_attempts(scenario: Scenario, entries: Sequence, seed: int,
+def plan_attempts(scenario: Scenario, entries: Sequence | None, seed: int,
                   attempts: int) -> list[PlannedAttempt]:
     """The ``attempts`` failures of one run of ``scenario`` on a dataset with ``entries``
-    (its index entries: ``kind``, ``index``). The draw is ``draw_runs(1, default_rng(seed))``,
-    as in the scripted world; substitutes come from ``default_rng([seed, 2])``."""
+    (its index entries: ``kind``, ``index``; ``None``: no recordings, every situation is
+    shown as planned). The draw is ``draw_runs(1, default_rng(seed))``; substitutes for
+    situations a small dataset lacks come from ``default_rng([seed, 2])``."""
     runs = scenario.draw_runs(1, np.random.default_rng(seed), attempts=attempts)
     labels = {s.index: scenario.label_of(s) for s in scenario.pool}
-    held = {e.index: position for position, e in enumerate(entries)
-            if e.kind == "failure" and e.index in labels}
+    if entries is None:
+        held = {index: index for index in labels}
+    else:
+        held = {e.index: position for position, e in enumerate(entries)
+                if e.kind == "failure" and e.index in labels}
     by_state: dict[str, list[int]] = {}
     for index in sorted(held):
         by_state.setdefault(labels[index], []).append(index)
@@ -236,12 +241,16 @@ def perception_messages(dataset, attempt: PlannedAttempt, seconds: float) -> dic
     """What the robot perceives in ``attempt`` at simulated time ``seconds``: the symbols
     (``symbols``, from the ground-truth concepts) and the recorded sample's replay topics
     (``rs_exp.dataset.replay``), every message stamped ``seconds``. Topic names are
-    relative; the symbols come first."""
+    relative; the symbols come first. Without a dataset, the symbols of the planned
+    situation alone."""
     import genpy
 
     from rs_exp.dataset.replay import replay_messages
     from rs_exp.live.messages import symbolic_representation
 
+    if dataset is None:
+        concepts = _situations()[attempt.shown].concepts
+        return {"symbols": symbolic_representation(concepts, seconds)}
     sample = dataset.sample(attempt.position)
     messages: dict[str, object] = {
         "symbols": symbolic_representation(sample.ground_truth.concepts, seconds)}
@@ -263,6 +272,13 @@ def truth_record(attempt: PlannedAttempt, stamp: float, truth=None) -> dict:
             "words": sorted({ancestor for c in concepts
                              for word in (c.type, c.colour, c.location, c.distance)
                              for ancestor in ontology.ancestors(str(word))})}
+
+
+@functools.cache
+def _situations():
+    from rs_exp.situations import build_situations
+
+    return build_situations()
 
 
 @functools.cache
