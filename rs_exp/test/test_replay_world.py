@@ -46,6 +46,18 @@ def test_with_every_situation_the_plan_is_the_scenarios_draw(scenario):
     assert [SOLUTIONS.index(a.best) for a in plan] == runs.best[0].tolist()
 
 
+def test_without_a_dataset_the_situations_are_told_as_their_ground_truth_symbols(scenario):
+    from en_behavior.ros_perception import symbols
+    from rs_exp.situations import build_situations
+
+    plan = plan_attempts(scenario, None, seed=3, attempts=30)
+    with_recordings = plan_attempts(scenario, entries_of(range(2340)), seed=3, attempts=30)
+    assert plan == with_recordings
+    told = perception_messages(None, plan[0], 4.0)
+    concepts = build_situations()[plan[0].shown].concepts
+    assert list(told) == ["symbols"] and len(symbols(told["symbols"])) == max(len(concepts), 1)
+
+
 def test_a_small_dataset_replays_a_situation_of_the_same_state(scenario):
     labels = {s.index: scenario.label_of(s) for s in scenario.pool}
     one_each = {}
