@@ -9,6 +9,12 @@
   <build_depend>libpcl-all-dev</build_depend>
   <build_depend>pybind11-dev</build_depend>
   <depend>rs_util</depend>
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>message_filters</exec_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>rs_msgs</exec_depend>
+  <exec_depend>rs_behavior_recovery</exec_depend>
   <exec_depend>libpcl-all</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-sklearn</exec_depend>

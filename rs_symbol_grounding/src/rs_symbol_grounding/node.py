@@ -1,0 +1,309 @@
+"""The ``symbol_perception`` node: camera frames in, the symbolic representation out (7.6).
+
+    rosrun rs_symbol_grounding symbol_perception _templates:=data/perception/templates.npz
+
+Subscribes to a registered colour and depth image with the colour camera's info
+(``camera/rgb/image_raw``, ``camera/depth/image_raw``, ``camera/rgb/camera_info``; ``~input:
+images``) or to an organised cloud (``camera/depth/points`` with the camera info; ``~input:
+cloud``), and publishes ``symbols`` (``rs_msgs/SymbolicRepresentation``), what the brain's
+memory takes. Remap the topics as usual.
+
+Perception takes 50-100 ms a frame, slower than a camera streams, so the callbacks only
+put the newest frame into a one-slot mailbox and a worker perceives whatever is newest when
+it is free: frames in between are dropped (``dropped``), and a frame older than
+``~max_age`` seconds when the worker takes it is dropped as stale. Properties are read in
+``~reference_frame`` (tf from the camera's optical frame at the frame's stamp): ``base_link``
+by default; ``entrance`` in the simulator and on replay, where left, middle and right mean
+what they mean in the ground truth.
+
+A frame perception cannot read (wrong encoding or fields, mismatched sizes, no valid
+depth, no transform) is logged as an error naming the problem; the node goes on with the
+next frame. Parameters (``NodeConfig``) are logged at start.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import threading
+import time
+from typing import Any
+
+import numpy as np
+
+from .messages import Frame, FrameError, frame_from_cloud, frame_from_images, representation_msg
+from .pipeline import SymbolPerception
+
+
+class InputKind(enum.Enum):
+    """What the node subscribes to."""
+
+    IMAGES = "images"
+    """A colour image, a depth image and the camera info, synchronised by their stamps."""
+    CLOUD = "cloud"
+    """An organised XYZRGB cloud in the optical frame, and the newest camera info."""
+
+
+@dataclasses.dataclass(frozen=True)
+class NodeConfig:
+    """The node's private parameters."""
+
+    templates: str = "data/perception/templates.npz"
+    """The templates file `rs_symbol_grounding.dataset_run` writes."""
+    config: str = ""
+    """A perception settings file (config/perception.yaml's keys); empty: the defaults."""
+    input: InputKind = InputKind.IMAGES
+    reference_frame: str = "base_link"
+    """The frame properties are judged in (x forward, y left, z up); empty: the camera's
+    nominal mounting, without tf."""
+    tf_timeout: float = 0.2
+    """Seconds to wait for the transform at a frame's stamp."""
+    sync_slop: float = 0.02
+    """Seconds the stamps of colour, depth and info may differ (``~input: images``)."""
+    max_age: float = 1.0
+    """A frame older than this (seconds of ROS time) when the worker takes it is stale."""
+
+
+class LatestFrame:
+    """A one-slot mailbox: `put` replaces what is waiting, `take` waits for something."""
+
+    def __init__(self) -> None:
+        self._ready = threading.Condition()
+        self._item: Any = None
+        self._closed = False
+        self.dropped = 0
+        """Items replaced before anyone took them."""
+
+    def put(self, item: Any) -> None:
+        with self._ready:
+            if self._item is not None:
+                self.dropped += 1
+            self._item = item
+            self._ready.notify()
+
+    def take(self, timeout: float | None = None) -> Any:
+        """The waiting item (the slot is then empty), or None after `timeout` or `close`."""
+        with self._ready:
+            if self._item is None and not self._closed:
+                self._ready.wait(timeout)
+            item, self._item = self._item, None
+            return item
+
+    def close(self) -> None:
+        with self._ready:
+            self._closed = True
+            self._ready.notify_all()
+
+
+@dataclasses.dataclass
+class Counters:
+    """What became of the frames the node received."""
+
+    received: int = 0
+    published: int = 0
+    stale: int = 0
+    errors: int = 0
+
+
+def transform_matrix(transform: Any) -> np.ndarray:
+    """A geometry_msgs/Transform as a 4 x 4 homogeneous matrix."""
+    q = transform.rotation
+    x, y, z, w = q.x, q.y, q.z, q.w
+    norm = x * x + y * y + z * z + w * w
+    if not np.isfinite(norm) or norm < 1e-12:
+        raise FrameError(f"transform has an invalid rotation ({x}, {y}, {z}, {w})")
+    s = 2.0 / norm
+    matrix = np.eye(4)
+    matrix[:3, :3] = [
+        [1 - s * (y * y + z * z), s * (x * y - z * w), s * (x * z + y * w)],
+        [s * (x * y + z * w), 1 - s * (x * x + z * z), s * (y * z - x * w)],
+        [s * (x * z - y * w), s * (y * z + x * w), 1 - s * (x * x + y * y)]]
+    t = transform.translation
+    matrix[:3, 3] = (t.x, t.y, t.z)
+    return matrix
+
+
+class SymbolPerceptionNode:
+    """`SymbolPerception` on a camera's topics (py_trees' shape: configure, `setup`, run)."""
+
+    def __init__(self, config: NodeConfig, perception: SymbolPerception, sentence) -> None:
+        self.config = config
+        self.perception = perception
+        self.sentence = sentence
+        """Concepts -> the sentence they read as."""
+        self.mailbox = LatestFrame()
+        self.counters = Counters()
+        self._info = None
+        self._info_lock = threading.Lock()
+
+    # -- middleware --------------------------------------------------------------------------
+    def setup(self) -> None:
+        import message_filters
+        import rospy
+        import tf2_ros
+        from sensor_msgs.msg import CameraInfo, Image, PointCloud2
+
+        from rs_msgs.msg import SymbolicRepresentation
+
+        self.publisher = rospy.Publisher("symbols", SymbolicRepresentation, queue_size=10)
+        if self.config.reference_frame:
+            self.tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(30.0))
+            self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
+        if self.config.input is InputKind.IMAGES:
+            topics = [message_filters.Subscriber("camera/rgb/image_raw", Image, queue_size=2),
+                      message_filters.Subscriber("camera/depth/image_raw", Image, queue_size=2),
+                      message_filters.Subscriber("camera/rgb/camera_info", CameraInfo,
+                                                 queue_size=2)]
+            self.sync = message_filters.ApproximateTimeSynchronizer(
+                topics, queue_size=5, slop=self.config.sync_slop)
+            self.sync.registerCallback(self._on_images)
+        else:
+            rospy.Subscriber("camera/rgb/camera_info", CameraInfo, self._on_info, queue_size=1)
+            rospy.Subscriber("camera/depth/points", PointCloud2, self._on_cloud, queue_size=1,
+                             buff_size=2 ** 24)
+        self.worker = threading.Thread(target=self._work, name="symbol_perception", daemon=True)
+        self.worker.start()
+        rospy.on_shutdown(self.mailbox.close)
+
+    # -- callbacks: only cache (no perception here) -------------------------------------------
+    def _on_images(self, rgb: Any, depth: Any, info: Any) -> None:
+        self.counters.received += 1
+        self.mailbox.put(("images", rgb, depth, info))
+
+    def _on_info(self, info: Any) -> None:
+        with self._info_lock:
+            self._info = info
+
+    def _on_cloud(self, cloud: Any) -> None:
+        self.counters.received += 1
+        with self._info_lock:
+            info = self._info
+        self.mailbox.put(("cloud", cloud, info))
+
+    # -- the worker ---------------------------------------------------------------------------
+    def _work(self) -> None:
+        import rospy
+
+        while not rospy.is_shutdown():
+            item = self.mailbox.take(timeout=0.5)
+            if item is None:
+                continue
+            try:
+                self.process(item)
+            except (FrameError, ValueError, RuntimeError) as error:
+                self.counters.errors += 1
+                rospy.logerr("%s: frame dropped: %s", rospy.get_name(), error)
+            except Exception as error:  # the node must survive whatever a frame holds
+                self.counters.errors += 1
+                rospy.logerr("%s: frame dropped: unexpected %s: %s", rospy.get_name(),
+                             type(error).__name__, error)
+
+    def process(self, item: tuple) -> bool:
+        """Perceive one mailbox item and publish its symbols; False if it was stale."""
+        import rospy
+
+        frame = self.frame(item)
+        age = (rospy.Time.now() - frame.header.stamp).to_sec()
+        if age > self.config.max_age:
+            self.counters.stale += 1
+            rospy.logwarn_throttle(5.0, "%s: dropped a stale frame (%.2f s old, ~max_age %.2f)",
+                                   rospy.get_name(), age, self.config.max_age)
+            return False
+        camera_pose = self.camera_pose(frame)
+        started = time.perf_counter()
+        concepts = self.perception.perceive(frame.rgb, frame.depth, frame.intrinsics,
+                                            camera_pose=camera_pose)
+        header = type(frame.header)(stamp=frame.header.stamp,
+                                    frame_id=self.config.reference_frame or frame.header.frame_id)
+        self.publisher.publish(representation_msg(concepts, header, self.sentence(concepts)))
+        self.counters.published += 1
+        rospy.logdebug("%s: %d concepts in %.0f ms", rospy.get_name(), len(concepts),
+                       1e3 * (time.perf_counter() - started))
+        return True
+
+    def frame(self, item: tuple) -> Frame:
+        if item[0] == "images":
+            _, rgb, depth, info = item
+            return frame_from_images(rgb, depth, info)
+        _, cloud, info = item
+        if info is None:
+            raise FrameError("no camera info received yet on camera/rgb/camera_info: the "
+                             "cloud's intrinsics are unknown")
+        return frame_from_cloud(cloud, info)
+
+    def camera_pose(self, frame: Frame) -> np.ndarray | None:
+        """The optical frame in the reference frame at the frame's stamp (tf), or None."""
+        if not self.config.reference_frame:
+            return None
+        import rospy
+        import tf2_ros
+
+        source = frame.header.frame_id
+        if not source:
+            raise FrameError("frame has no header.frame_id: cannot look up its pose in "
+                             f"'{self.config.reference_frame}'")
+        try:
+            stamped = self.tf_buffer.lookup_transform(
+                self.config.reference_frame, source, frame.header.stamp,
+                rospy.Duration(self.config.tf_timeout))
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
+                tf2_ros.ExtrapolationException) as error:
+            raise FrameError(f"no transform from '{source}' to "
+                             f"'{self.config.reference_frame}' at "
+                             f"{frame.header.stamp.to_sec():.3f}: {error}") from None
+        return transform_matrix(stamped.transform)
+
+
+def sentence_writer():
+    """Concepts -> ``There is a red ball nearby on the left.``, by the symbolic
+    recoverer's ontology and grammar."""
+    from rs_behavior_recovery.symbolic.concepts import Concept
+    from rs_behavior_recovery.symbolic.ontology import Ontology
+    from rs_behavior_recovery.symbolic.sentence import generate_sentence
+
+    ontology = Ontology.from_file()
+
+    def write(concepts) -> str:
+        return generate_sentence([Concept(c.type, c.colour, c.location, c.distance)
+                                  for c in concepts], ontology)
+    return write
+
+
+def read_config() -> NodeConfig:
+    import rospy
+    from rs_util.config import load_config, to_dict
+
+    config = load_config(NodeConfig, rospy.get_param("~", {}), where=rospy.get_name())
+    for key, value in to_dict(config).items():
+        rospy.loginfo("%s: %s = %r", rospy.get_name(), key, value)
+    return config
+
+
+def main(argv: list[str] | None = None) -> None:
+    import sys
+    from pathlib import Path
+
+    import rospy
+
+    from .config import load_config as load_perception_config
+
+    rospy.init_node("symbol_perception", argv=argv if argv is not None else sys.argv)
+    config = read_config()
+    templates = Path(config.templates)
+    if not templates.is_file():
+        rospy.logfatal("%s: no templates at %s (~templates): train them with "
+                       "`python -m rs_symbol_grounding.dataset_run`", rospy.get_name(),
+                       templates.resolve())
+        raise SystemExit(1)
+    perception = SymbolPerception.load(templates, load_perception_config(config.config or None))
+    node = SymbolPerceptionNode(config, perception, sentence_writer())
+    node.setup()
+    rospy.loginfo("%s: templates of %s from %s; publishing %s", rospy.get_name(),
+                  ", ".join(perception.templates.classes_), templates,
+                  node.publisher.resolved_name)
+    rospy.spin()
+    node.mailbox.close()
+    c = node.counters
+    rospy.loginfo("%s: %d frames received, %d published, %d dropped for newer, %d stale, "
+                  "%d errors", rospy.get_name(), c.received, c.published, node.mailbox.dropped,
+                  c.stale, c.errors)
