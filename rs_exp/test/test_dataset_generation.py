@@ -126,3 +126,26 @@ def test_the_command_rejects_impossible_options(tmp_path, capsys):
     assert main(["--out", str(tmp_path), "--jobs", "0", "--metrics",
                  str(tmp_path / "m.csv")]) == 2
     assert "--jobs" in capsys.readouterr().err
+
+
+def test_the_index_records_the_pose_noise_and_a_facing_robot_renders_only_failures(tmp_path):
+    out = tmp_path / "facing"
+    assert main(["--out", str(out), "--jobs", "1", "--limit", "2", "--training-limit", "0",
+                 "--noise", "robot_yaw=0", "--no-progress",
+                 "--metrics", str(tmp_path / "m.csv")]) == 0
+    with Dataset.open(out) as dataset:
+        assert dataset.index.generator["pose_noise"] == {
+            "robot_position": 0.25, "robot_yaw": 0.0, "concept_position": 0.25,
+            "concept_yaw": 0.5}
+        assert [entry.kind for entry in dataset.entries] == ["failure", "failure"]
+        for entry in dataset.entries:
+            z, w = entry.truth.robot_pose.orientation[2:]
+            stand = {"west": 0.0, "south": np.pi / 2, "east": np.pi}[entry.truth.place]
+            assert abs(np.angle(np.exp(1j * (2 * np.arctan2(z, w) - stand)))) < 1e-5
+
+
+@pytest.mark.parametrize("noise", ["robot_heading=0", "robot_yaw=-1", "robot_yaw=much"])
+def test_the_command_refuses_unknown_or_impossible_pose_noise(tmp_path, capsys, noise):
+    assert main(["--out", str(tmp_path / "d"), "--noise", noise,
+                 "--metrics", str(tmp_path / "m.csv")]) == 2
+    assert "pose noise" in capsys.readouterr().err and not (tmp_path / "d").exists()

@@ -16,7 +16,7 @@ from rs_exp.dataset.plan import (  # noqa: E402
     spread,
     training_samples,
 )
-from rs_exp.situations import ORIENTATION_NOISE, POSITION_NOISE, Layout  # noqa: E402
+from rs_exp.situations import ORIENTATION_NOISE, POSITION_NOISE, Layout, PoseNoise  # noqa: E402
 
 
 def test_the_dataset_plans_2340_failures_and_720_training_samples():
@@ -70,3 +70,14 @@ def test_a_limited_plan_spreads_over_the_whole_plan(limit):
     assert len(picked) == limit
     if limit >= 13:
         assert len({s.situation.blocking and s.situation.blocking.symbol for s in picked}) == 13
+
+
+def test_pose_noise_changes_the_poses_only_and_keeps_stamps_and_sensor_seeds():
+    facing = failure_samples(noise=PoseNoise(robot_yaw=0.0))
+    for a, b in zip(failure_samples(), facing, strict=True):
+        assert (a.place, a.stamp, a.noise_seed) == (b.place, b.stamp, b.noise_seed)
+        assert a.situation.concepts == b.situation.concepts and b.situation.robot.yaw == 0.0
+    still = training_samples(noise=PoseNoise(robot_position=0.0))
+    assert {(s.situation.robot.x, s.situation.robot.y) for s in still} == {(0.0, 0.0)}
+    assert [s.situation.concepts for s in still] == [
+        s.situation.concepts for s in training_samples()]

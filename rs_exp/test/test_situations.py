@@ -3,8 +3,9 @@
 from collections import Counter
 
 import numpy as np
+import pytest
 from rs_exp.concepts import BLOCKING_POSITION, NOTHING
-from rs_exp.situations import Layout, build_situations
+from rs_exp.situations import Layout, PoseNoise, build_situations
 
 
 def test_there_are_2340_situations_780_of_them_without_distractors():
@@ -65,3 +66,36 @@ def test_the_full_scenes_number_about_what_the_thesis_counts():
     # The thesis counts 741 states in scenario 3; 60 uniform draws of distractor sets per
     # configuration give 13 x (1 + about 56).
     assert 700 <= len({s.label for s in build_situations()}) <= 780
+
+
+def test_the_default_pose_noise_is_the_thesis_on_the_robot_and_the_concepts():
+    assert PoseNoise().to_dict() == {"robot_position": 0.25, "robot_yaw": 0.5,
+                                     "concept_position": 0.25, "concept_yaw": 0.5}
+    assert build_situations(noise=PoseNoise()) == build_situations()
+
+
+def test_a_robot_without_heading_noise_sees_the_same_scenes_from_the_same_positions():
+    noisy, facing = build_situations(), build_situations(noise=PoseNoise(robot_yaw=0))
+    assert {abs(s.robot.yaw) for s in facing} == {0.0}
+    for a, b in zip(noisy, facing, strict=True):
+        assert a.label == b.label and a.concepts == b.concepts
+        assert (a.robot.x, a.robot.y) == (b.robot.x, b.robot.y)
+
+
+def test_each_width_scales_only_its_own_poses():
+    base = build_situations()
+    still = build_situations(noise=PoseNoise(concept_position=0, concept_yaw=0))
+    layout = Layout()
+    for a, b in zip(base[::5], still[::5], strict=True):
+        assert a.robot == b.robot
+        for concept in b.concepts:
+            assert (concept.pose.x, concept.pose.y) == layout.nominal(concept.distance,
+                                                                      concept.location)
+            assert concept.pose.yaw == 0.0
+
+
+@pytest.mark.parametrize("settings", [{"robot_yaw": -0.1}, {"robot_yaw": float("inf")},
+                                      {"robot_heading": 0.0}, {"concept_yaw": "0.5"}])
+def test_impossible_pose_noise_is_refused_with_its_name(settings):
+    with pytest.raises(ValueError, match="pose noise"):
+        PoseNoise.from_settings(settings)

@@ -78,6 +78,60 @@ class Pose2D:
 
 
 @dataclasses.dataclass(frozen=True)
+class PoseNoise:
+    """Half widths of the uniform noise on the poses of a situation (thesis 3.8, SPEC 3).
+
+    The defaults are the thesis's, on the concepts and on the robot alike. Every pose draws
+    its noise whatever the widths (a width of 0 draws and scales by 0), so the plan of one
+    seed keeps every other pose when one width changes: ``robot_yaw=0`` gives the same
+    scenes, seen by a robot that faces the entrance.
+    """
+
+    robot_position: float = POSITION_NOISE
+    """Metres, per axis, on the robot's position."""
+    robot_yaw: float = ORIENTATION_NOISE
+    """Radians, on the robot's heading."""
+    concept_position: float = POSITION_NOISE
+    """Metres, per axis, on each concept's position."""
+    concept_yaw: float = ORIENTATION_NOISE
+    """Radians, on each concept's orientation."""
+
+    def __post_init__(self) -> None:
+        for field in dataclasses.fields(self):
+            value = getattr(self, field.name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or \
+                    not 0.0 <= value < float("inf"):
+                raise ValueError(f"pose noise {field.name} must be a finite width >= 0, "
+                                 f"got {value!r}")
+            object.__setattr__(self, field.name, float(value))
+
+    @classmethod
+    def from_settings(cls, settings: dict[str, float]) -> PoseNoise:
+        """The defaults with ``settings`` (field name -> width) changed."""
+        known = {field.name for field in dataclasses.fields(cls)}
+        unknown = sorted(set(settings) - known)
+        if unknown:
+            raise ValueError(f"unknown pose noise {', '.join(unknown)} (known: "
+                             f"{', '.join(sorted(known))})")
+        return cls(**settings)
+
+    def to_dict(self) -> dict[str, float]:
+        return dataclasses.asdict(self)
+
+    def robot(self, rng: np.random.Generator) -> Pose2D:
+        """The robot's noisy pose about its nominal one (the origin)."""
+        return _noisy(0.0, 0.0, self.robot_position, self.robot_yaw, rng)
+
+    def concept(self, x: float, y: float, rng: np.random.Generator) -> Pose2D:
+        """A concept's noisy pose about its nominal position ``(x, y)``."""
+        return _noisy(x, y, self.concept_position, self.concept_yaw, rng)
+
+
+THESIS_NOISE = PoseNoise()
+"""The pose noise of thesis 3.8 and SPEC 3: 0.25 m and 0.5 rad, robot and concepts."""
+
+
+@dataclasses.dataclass(frozen=True)
 class Concept:
     """One observable concept of a situation, with its exact (noisy) pose."""
 
@@ -126,9 +180,12 @@ def configurations() -> list[tuple[ConceptType, Colour] | None]:
 
 
 @functools.lru_cache(maxsize=4)
-def build_situations(seed: int = SITUATION_SEED,
-                     layout: Layout = Layout()) -> tuple[Situation, ...]:
-    """The 2340 situations: per configuration 60 without, then 120 with distractors."""
+def build_situations(seed: int = SITUATION_SEED, layout: Layout = Layout(),
+                     noise: PoseNoise = THESIS_NOISE) -> tuple[Situation, ...]:
+    """The 2340 situations: per configuration 60 without, then 120 with distractors.
+
+    ``noise`` changes only the poses: the scenes, their order and labels are the same.
+    """
     rng = np.random.default_rng(seed)
     situations: list[Situation] = []
     for configuration in configurations():
@@ -139,9 +196,9 @@ def build_situations(seed: int = SITUATION_SEED,
             scenes += [blocking + list(choices[pick])] * RECORDINGS_PER_DISTRACTOR_SCENE
         for placed in scenes:
             # Every recording has its own noise on the concepts' and the robot's poses.
-            concepts = tuple(_concept(kind, colour, position, layout, rng)
+            concepts = tuple(_concept(kind, colour, position, layout, noise, rng)
                              for kind, colour, position in placed)
-            situations.append(Situation(len(situations), concepts, _noisy(0.0, 0.0, rng)))
+            situations.append(Situation(len(situations), concepts, noise.robot(rng)))
     return tuple(situations)
 
 
@@ -166,12 +223,15 @@ def distractor_sets(blocking: ConceptType | None) -> tuple[tuple[Placement, ...]
     return tuple(sets)
 
 
-def _concept(kind, colour, position, layout: Layout, rng: np.random.Generator) -> Concept:
+def _concept(kind, colour, position, layout: Layout, noise: PoseNoise,
+             rng: np.random.Generator) -> Concept:
     distance, location = position
-    return Concept(kind, colour, location, distance, _noisy(*layout.nominal(distance, location),
-                                                           rng))
+    return Concept(kind, colour, location, distance,
+                   noise.concept(*layout.nominal(distance, location), rng))
 
 
-def _noisy(x: float, y: float, rng: np.random.Generator) -> Pose2D:
-    dx, dy = rng.uniform(-POSITION_NOISE, POSITION_NOISE, size=2)
-    return Pose2D(x + dx, y + dy, float(rng.uniform(-ORIENTATION_NOISE, ORIENTATION_NOISE)))
+def _noisy(x: float, y: float, position: float, yaw: float,
+           rng: np.random.Generator) -> Pose2D:
+    """Uniform noise: two draws for the position, then one for the orientation."""
+    dx, dy = rng.uniform(-position, position, size=2)
+    return Pose2D(x + dx, y + dy, float(rng.uniform(-yaw, yaw)))

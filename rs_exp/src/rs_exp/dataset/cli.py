@@ -3,6 +3,8 @@ the generation metrics.
 
     rosrun rs_exp generate_dataset --out data/dataset --jobs 2
     rosrun rs_exp generate_dataset --out /tmp/small --limit 20      # a quick subset
+    rosrun rs_exp generate_dataset --out data/dataset_facing --noise robot_yaw=0 \
+        --training-limit 0                     # the robot faces the entrance; failures only
 """
 
 from __future__ import annotations
@@ -15,7 +17,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from rs_exp.results_io import update_metrics
-from rs_exp.situations import SITUATION_SEED
+from rs_exp.situations import SITUATION_SEED, PoseNoise
 
 from .generate import GenerationOptions, GenerationResult, generate, plan_bags
 from .plan import SAMPLES_PER_BAG, SampleKind
@@ -36,6 +38,12 @@ def parser() -> argparse.ArgumentParser:
     parser.add_argument("--limit", type=int, default=None, metavar="N",
                         help="at most N failure situations and N training samples, evenly "
                              "spread over the plan (a quick subset)")
+    parser.add_argument("--training-limit", type=int, default=None, metavar="N",
+                        help="at most N training samples (default: --limit; 0: failures only)")
+    parser.add_argument("--noise", action="append", default=[], metavar="KEY=VALUE",
+                        help="a half width of the uniform pose noise: robot_position, "
+                             "concept_position (m), robot_yaw, concept_yaw (rad); default "
+                             "0.25 m and 0.5 rad (thesis 3.8), e.g. robot_yaw=0")
     parser.add_argument("--per-bag", type=int, default=SAMPLES_PER_BAG, metavar="N",
                         help="samples per bag file (default: %(default)s)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
@@ -51,12 +59,19 @@ def parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    if args.jobs < 1 or (args.limit is not None and args.limit < 0) or args.per_bag < 1:
-        print("generate_dataset: --jobs and --per-bag must be >= 1, --limit >= 0",
-              file=sys.stderr)
+    training_limit = args.limit if args.training_limit is None else args.training_limit
+    if args.jobs < 1 or args.per_bag < 1 or any(
+            limit is not None and limit < 0 for limit in (args.limit, training_limit)):
+        print("generate_dataset: --jobs and --per-bag must be >= 1, --limit and "
+              "--training-limit >= 0", file=sys.stderr)
         return 2
-    options = GenerationOptions(args.out, args.seed, args.jobs, args.limit, args.limit,
-                                args.per_bag, _settings(args.set), args.resume)
+    try:
+        noise = PoseNoise.from_settings(_settings(args.noise, "--noise"))
+    except (TypeError, ValueError) as error:
+        print(f"generate_dataset: --noise: {error}", file=sys.stderr)
+        return 2
+    options = GenerationOptions(args.out, args.seed, args.jobs, args.limit, training_limit,
+                                args.per_bag, _settings(args.set), args.resume, noise)
     total = sum(len(plan.samples) for plan in plan_bags(options))
     with tqdm(total=total, unit="sample", disable=args.no_progress) as bar:
         result = generate(options, bar.update)
@@ -80,13 +95,13 @@ def metrics(result: GenerationResult) -> list[tuple[str, object, str]]:
     ]
 
 
-def _settings(pairs: Sequence[str]) -> dict:
+def _settings(pairs: Sequence[str], option: str = "--set") -> dict:
     import yaml
 
     settings = {}
     for pair in pairs:
         key, separator, value = pair.partition("=")
         if not separator:
-            raise SystemExit(f"generate_dataset: --set {pair!r} is not KEY=VALUE")
+            raise SystemExit(f"generate_dataset: {option} {pair!r} is not KEY=VALUE")
         settings[key.strip()] = yaml.safe_load(value)
     return settings

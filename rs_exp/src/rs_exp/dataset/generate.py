@@ -22,7 +22,7 @@ from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
-from rs_exp.situations import SITUATION_SEED
+from rs_exp.situations import SITUATION_SEED, THESIS_NOISE, PoseNoise
 
 from . import encoding
 from .bag_reader import bag_entries, open_dataset_bag
@@ -54,6 +54,8 @@ class GenerationOptions:
     """Simulator settings on top of `rs_exp.dataset.render.RENDER_OVERRIDES`."""
     resume: bool = False
     """Keep the whole bags of an earlier run with the same options; render the others."""
+    noise: PoseNoise = THESIS_NOISE
+    """The pose noise of the situations and training samples (the thesis's by default)."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -69,8 +71,9 @@ class GenerationResult:
 
 
 def plan_bags(options: GenerationOptions) -> tuple[BagPlan, ...]:
-    failures = spread(failure_samples(options.seed), options.failure_limit)
-    training = spread(training_samples(options.seed), options.training_limit)
+    failures = spread(failure_samples(options.seed, options.noise), options.failure_limit)
+    training = spread(training_samples(options.seed, noise=options.noise),
+                      options.training_limit)
     return bag_plans(failures, training, options.per_bag)
 
 
@@ -146,6 +149,7 @@ def generator_record(options: GenerationOptions) -> dict:
 
     return {"seed": options.seed, "failure_limit": options.failure_limit,
             "training_limit": options.training_limit, "per_bag": options.per_bag,
+            "pose_noise": options.noise.to_dict(),
             "simulator_overrides": {**RENDER_OVERRIDES, **options.overrides},
             "rgb_format": encoding.RGB_FORMAT, "depth_format": encoding.DEPTH_FORMAT}
 

@@ -9,6 +9,9 @@ Two kinds of samples (SPEC 8, 9):
   3 types x 4 colours x 3 locations x 2 distances x 10, with the same pose noise as the
   situations (SPEC 3: +-0.25 m, +-0.5 rad, on the concept and on the robot).
 
+The pose noise is a `PoseNoise` (the thesis's by default); with other widths every sample
+keeps its scene, stamp and sensor-noise seed, and only the poses scale.
+
 Every sample has its own time stamp (one second apart, failures from 1 s, training from
 10001 s), so that a bag reads like a recording and a sample is found by its stamp, and its
 own sensor-noise seed, so that it renders the same in any order and any worker.
@@ -26,12 +29,11 @@ import numpy as np
 
 from rs_exp.concepts import Colour, ConceptType, Distance, Location
 from rs_exp.situations import (
-    ORIENTATION_NOISE,
-    POSITION_NOISE,
     SITUATION_SEED,
+    THESIS_NOISE,
     Concept,
     Layout,
-    Pose2D,
+    PoseNoise,
     Situation,
     build_situations,
 )
@@ -99,7 +101,8 @@ class BagPlan:
     samples: tuple[PlannedSample, ...]
 
 
-def failure_samples(seed: int = SITUATION_SEED) -> tuple[PlannedSample, ...]:
+def failure_samples(seed: int = SITUATION_SEED,
+                    noise: PoseNoise = THESIS_NOISE) -> tuple[PlannedSample, ...]:
     """The 2340 failure situations, situation ``i`` at entrance ``i mod 3``."""
     return tuple(
         PlannedSample(
@@ -109,12 +112,12 @@ def failure_samples(seed: int = SITUATION_SEED) -> tuple[PlannedSample, ...]:
             FAILURE_STAMP_START + situation.index * STAMP_PERIOD,
             _noise_seed(seed, SampleKind.FAILURE, situation.index),
         )
-        for situation in build_situations(seed)
+        for situation in build_situations(seed, noise=noise)
     )
 
 
-def training_samples(seed: int = SITUATION_SEED, layout: Layout | None = None) -> tuple[
-        PlannedSample, ...]:
+def training_samples(seed: int = SITUATION_SEED, layout: Layout | None = None,
+                     noise: PoseNoise = THESIS_NOISE) -> tuple[PlannedSample, ...]:
     """The 720 training samples: one concept each, in the order type, colour, location,
     distance, repetition; noisy poses drawn from a generator of their own."""
     layout = layout or Layout()
@@ -123,8 +126,8 @@ def training_samples(seed: int = SITUATION_SEED, layout: Layout | None = None) -
     grid = itertools.product(ConceptType, Colour, Location, Distance, range(TRAINING_REPETITIONS))
     for number, (kind, colour, location, distance, _) in enumerate(grid):
         x, y = layout.nominal(distance, location)
-        concept = Concept(kind, colour, location, distance, _noisy(x, y, rng))
-        situation = Situation(number, (concept,), _noisy(0.0, 0.0, rng))
+        concept = Concept(kind, colour, location, distance, noise.concept(x, y, rng))
+        situation = Situation(number, (concept,), noise.robot(rng))
         samples.append(PlannedSample(
             SampleKind.TRAINING, situation, Place.EMPTY,
             TRAINING_STAMP_START + number * STAMP_PERIOD,
@@ -160,8 +163,3 @@ def _noise_seed(seed: int, kind: SampleKind, index: int) -> int:
     code = list(SampleKind).index(kind)
     return int(np.random.SeedSequence([seed, code, index]).generate_state(1)[0])
 
-
-def _noisy(x: float, y: float, rng: np.random.Generator) -> Pose2D:
-    """Uniform noise on a position and the orientation, as in `rs_exp.situations`."""
-    dx, dy = rng.uniform(-POSITION_NOISE, POSITION_NOISE, size=2)
-    return Pose2D(x + dx, y + dy, float(rng.uniform(-ORIENTATION_NOISE, ORIENTATION_NOISE)))
