@@ -7,13 +7,8 @@ geometry of figure 3.5 (`Layout`), sensor data (`RgbdFrame`, `CameraInfo`, `Poin
 configuration (`SimConfig`, `load_config`). See docs/simulator.md.
 """
 
-from .camera import CameraInfo, RgbdFrame, metric_depth
-from .cloud import POINT_XYZRGB, PointCloud, point_cloud
 from .config import DATA_DIR, SimConfig, load_config
-from .laser import LaserScan
 from .layout import Entrance, Layout
-from .simulator import Simulator
-from .situation_scene import scene_from_situation
 from .types import (
     ArenaMode,
     Colour,
@@ -25,6 +20,26 @@ from .types import (
     SceneObject,
     UnknownNameError,
 )
+
+# What needs pybullet is imported on first use, so that the geometry, the scene vocabulary
+# and the configuration serve processes without it (test nodes on the system Python).
+_LAZY = {
+    "CameraInfo": ".camera", "RgbdFrame": ".camera", "metric_depth": ".camera",
+    "POINT_XYZRGB": ".cloud", "PointCloud": ".cloud", "point_cloud": ".cloud",
+    "LaserScan": ".laser", "Simulator": ".simulator",
+    "scene_from_situation": ".situation_scene",
+}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        value = getattr(importlib.import_module(_LAZY[name], __name__), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 __all__ = [
     "DATA_DIR",
