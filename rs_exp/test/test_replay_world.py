@@ -231,13 +231,46 @@ def test_the_perception_is_the_recorded_sample_and_its_symbols_at_one_stamp(data
     attempt = PlannedAttempt(1, entry.index, entry.index, position, "box",
                              Solution.ALTERNATIVE_ROUTE)
     messages = perception_messages(dataset, attempt, 123.5)
-    assert list(messages) == ["symbols", *(topic.value for topic in ReplayTopic)]
-    assert {m.header.stamp.to_sec() for m in messages.values()} == {123.5}
+    assert list(messages) == ["symbols", "/tf", *(topic.value for topic in ReplayTopic)]
+    assert {m.header.stamp.to_sec() for t, m in messages.items() if t != "/tf"} == {123.5}
+    assert {t.header.stamp.to_sec() for t in messages["/tf"].transforms} == {123.5}
+    assert "symbols" not in perception_messages(dataset, attempt, 1.0, truth_symbols=False)
     symbols = messages["symbols"]
     assert symbols.sentence == entry.sentence == messages["ground_truth"].sentence
     assert sorted(c.type for c in symbols.concepts) == sorted(c.type for c in
                                                               entry.truth.concepts)
     assert bytes(messages["camera/rgb/image_raw"].data) == dataset.sample(position).rgb.tobytes()
+
+
+def test_the_replayed_tf_tree_puts_the_camera_where_the_ground_truth_saw_it(dataset):
+    """base_link's concepts (ground truth) are where the entrance frame says they are: the
+    planned slot of each concept, within the placement noise, in the entrance's frame."""
+    from rs_exp.dataset.frames import sample_transforms
+    from rs_exp.sim import Layout
+    from rs_exp.sim.config import SimConfig
+
+    config = SimConfig()
+    layout = Layout(config.arena, config.layout)
+    checked = 0
+    for entry in dataset.entries:
+        tree = {t.child_frame_id: t for t in sample_transforms(entry.truth, 0).transforms}
+        assert tree["base_link"].header.frame_id == tree["entrance"].header.frame_id == "odom"
+        assert tree[entry.truth.frame_id].header.frame_id == "base_link"
+        world_robot, world_entrance = (_matrix(tree[f].transform) for f in ("base_link",
+                                                                             "entrance"))
+        for concept in entry.truth.concepts:
+            in_robot = np.array([*concept.pose.position, 1.0])
+            x, y = (np.linalg.inv(world_entrance) @ world_robot @ in_robot)[:2]
+            slot = layout.concept_offset(concept.location, concept.distance)
+            assert abs(x - slot.x) <= 0.26 and abs(y - slot.y) <= 0.26
+            checked += 1
+    assert checked >= 2
+
+
+def _matrix(transform):
+    from rs_symbol_grounding.node import transform_matrix
+
+    return transform_matrix(transform)
 
 
 def test_the_truth_names_the_best_solution_and_the_words_of_the_scene(dataset):

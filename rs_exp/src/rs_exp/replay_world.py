@@ -237,14 +237,18 @@ class ReplayWorld:
         self.pending = None
 
 
-def perception_messages(dataset, attempt: PlannedAttempt, seconds: float) -> dict[str, object]:
+def perception_messages(dataset, attempt: PlannedAttempt, seconds: float,
+                        truth_symbols: bool = True) -> dict[str, object]:
     """What the robot perceives in ``attempt`` at simulated time ``seconds``: the symbols
-    (``symbols``, from the ground-truth concepts) and the recorded sample's replay topics
-    (``rs_exp.dataset.replay``), every message stamped ``seconds``. Topic names are
-    relative; the symbols come first. Without a dataset, the symbols of the planned
+    (``symbols``, from the ground-truth concepts; left out without ``truth_symbols``, when
+    symbol perception reads them from the images), the tf tree of the sample
+    (``/tf``: ``rs_exp.dataset.frames``) and the recorded sample's replay topics
+    (``rs_exp.dataset.replay``), every message stamped ``seconds``, in this order. Topic
+    names other than ``/tf`` are relative. Without a dataset, the symbols of the planned
     situation alone."""
     import genpy
 
+    from rs_exp.dataset.frames import sample_transforms
     from rs_exp.dataset.replay import replay_messages
     from rs_exp.live.messages import symbolic_representation
 
@@ -252,9 +256,12 @@ def perception_messages(dataset, attempt: PlannedAttempt, seconds: float) -> dic
         concepts = _situations()[attempt.shown].concepts
         return {"symbols": symbolic_representation(concepts, seconds)}
     sample = dataset.sample(attempt.position)
-    messages: dict[str, object] = {
-        "symbols": symbolic_representation(sample.ground_truth.concepts, seconds)}
-    for topic, message in replay_messages(sample, genpy.Time.from_sec(seconds)).items():
+    messages: dict[str, object] = {}
+    if truth_symbols:
+        messages["symbols"] = symbolic_representation(sample.ground_truth.concepts, seconds)
+    stamp = genpy.Time.from_sec(seconds)
+    messages["/tf"] = sample_transforms(sample.ground_truth, stamp)
+    for topic, message in replay_messages(sample, stamp).items():
         messages[topic.value] = message
     return messages
 
