@@ -62,6 +62,9 @@ class NodeConfig:
     """Seconds the stamps of colour, depth and info may differ (``~input: images``)."""
     max_age: float = 1.0
     """A frame older than this (seconds of ROS time) when the worker takes it is stale."""
+    wait_for_templates: float = 0.0
+    """Launched beside training: wait up to this many wall seconds for a templates file
+    written after the node started; 0: the file must be there."""
 
 
 class LatestFrame:
@@ -269,6 +272,17 @@ def sentence_writer():
     return write
 
 
+def wait_for_new_file(path, timeout: float) -> None:
+    """Until ``path`` is a file written after now - 1 s, or ``timeout`` wall seconds."""
+    import rospy
+
+    started, deadline = time.time(), time.monotonic() + timeout
+    while not rospy.is_shutdown() and time.monotonic() < deadline:
+        if path.is_file() and path.stat().st_mtime >= started - 1.0:
+            return
+        time.sleep(0.2)
+
+
 def read_config() -> NodeConfig:
     import rospy
     from rs_util.config import load_config, to_dict
@@ -290,6 +304,8 @@ def main(argv: list[str] | None = None) -> None:
     rospy.init_node("symbol_perception", argv=argv if argv is not None else sys.argv)
     config = read_config()
     templates = Path(config.templates)
+    if config.wait_for_templates > 0:
+        wait_for_new_file(templates, config.wait_for_templates)
     if not templates.is_file():
         rospy.logfatal("%s: no templates at %s (~templates): train them with "
                        "`python -m rs_symbol_grounding.dataset_run`", rospy.get_name(),
