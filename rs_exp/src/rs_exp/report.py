@@ -79,8 +79,11 @@ GALLERIES: tuple[tuple[str, str, str], ...] = (
      "colour view, a top view and a side view, as thesis figure 7.4 (a), (b), (d). The "
      "`demo.*` metrics above are that run's."),
     ("Symbol perception", "perception/*.png",
-     "Segments coloured and labelled on the depth image with the perceived sentence "
-     "beneath, as thesis figure 7.4 (c)."),
+     "Failure situations spread over the dataset: the surfaces of region growing coloured "
+     "by the concept they match (orange ball, blue box, green person; pale: matched but "
+     "not enough for a concept, grey: background) on the depth image, each perceived "
+     "concept labelled, the perceived sentence beneath with the true one, as thesis "
+     "figure 7.4 (c); and the confusion matrices of the evaluation on all failures (7.7)."),
 )
 """Pictures the report shows when the main job made them: (title, glob in out, text)."""
 

@@ -119,10 +119,12 @@ def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[s
          "situations"), ("features.wall_s", f"{time.perf_counter() - start:.2f}", "s")]
 
 
-def prepare_perception() -> list[tuple[str, object, str]]:
+def prepare_perception(out: Path) -> list[tuple[str, object, str]]:
     """Symbol perception trained on the dataset's training samples and evaluated on its
-    failures (thesis 7.7), unless done since the dataset was made; its measurements."""
+    failures (thesis 7.7), unless done since the dataset was made; the pictures of figure
+    7.4 (c) and the confusion matrices into ``out``/perception; its measurements."""
     from rs_symbol_grounding.dataset_run import main as run_perception
+    from rs_symbol_grounding.figures import main as draw_perception
 
     index, perceived = workspace.dataset_dir() / "index.json", workspace.perceived_path()
     measured = perceived.parent / "metrics.csv"
@@ -132,6 +134,12 @@ def prepare_perception() -> list[tuple[str, object, str]]:
                 "--metrics", str(measured)]
         if run_perception(argv) != 0:
             raise SystemExit("reproduce: symbol perception could not be trained")
+    pictures = out / "perception"
+    for stale in pictures.glob("*.png"):
+        stale.unlink()  # the examples of earlier templates
+    draw_perception(["--dataset", str(workspace.dataset_dir()), "--templates",
+                     str(perceived.parent / "templates.npz"), "--evaluation",
+                     str(perceived.parent / "evaluation.json"), "--out", str(pictures)])
     return [(r["name"], r["value"], r["unit"]) for r in read_rows(measured)]
 
 
@@ -171,7 +179,7 @@ def main(argv: list[str] | None = None) -> int:
         have_dataset = True
     if have_dataset and any(figure(key).needs_perception for key in args.figures) and (
             workspace.perceived_path().is_file() or not args.quick):
-        metrics += prepare_perception()
+        metrics += prepare_perception(out)
     for key in args.figures:
         spec = figure(key)
         perceived = workspace.perceived_path().is_file()

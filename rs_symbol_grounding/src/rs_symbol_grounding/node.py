@@ -33,6 +33,7 @@ import numpy as np
 
 from .messages import Frame, FrameError, frame_from_cloud, frame_from_images, representation_msg
 from .pipeline import SymbolPerception
+from .sentence import sentence_of
 
 
 class InputKind(enum.Enum):
@@ -257,21 +258,6 @@ class SymbolPerceptionNode:
         return transform_matrix(stamped.transform)
 
 
-def sentence_writer():
-    """Concepts -> ``There is a red ball nearby on the left.``, by the symbolic
-    recoverer's ontology and grammar."""
-    from rs_behavior_recovery.symbolic.concepts import Concept
-    from rs_behavior_recovery.symbolic.ontology import Ontology
-    from rs_behavior_recovery.symbolic.sentence import generate_sentence
-
-    ontology = Ontology.from_file()
-
-    def write(concepts) -> str:
-        return generate_sentence([Concept(c.type, c.colour, c.location, c.distance)
-                                  for c in concepts], ontology)
-    return write
-
-
 def wait_for_new_file(path, timeout: float) -> None:
     """Until ``path`` is a file written after now - 1 s, or ``timeout`` wall seconds."""
     import rospy
@@ -312,7 +298,7 @@ def main(argv: list[str] | None = None) -> None:
                        templates.resolve())
         raise SystemExit(1)
     perception = SymbolPerception.load(templates, load_perception_config(config.config or None))
-    node = SymbolPerceptionNode(config, perception, sentence_writer())
+    node = SymbolPerceptionNode(config, perception, sentence_of)
     node.setup()
     rospy.loginfo("%s: templates of %s from %s; publishing %s", rospy.get_name(),
                   ", ".join(perception.templates.classes_), templates,
