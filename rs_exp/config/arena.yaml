@@ -49,6 +49,8 @@ pacing:
 frames_dir: ""
 frames_at_failures: 0
 record: ""
+truth_symbols: true        # false: symbol_perception reads the symbols from the camera...
+perception_timeout: 5.0    # ...and the failure waits this many wall s for its answer
 # Overrides of the simulator's own settings (rs_exp/urdf/simulator.yaml), e.g.:
 sim:
   camera:

@@ -1,7 +1,10 @@
 <launch>
   <!-- The live demo (docs/live_demo.md): RITA in the pybullet arena (headless) and the
        brain learning which recovery solves each failure of the scenario.
-       roslaunch rs_exp arena.launch seed:=1 attempts:=100 -->
+       roslaunch rs_exp arena.launch seed:=1 attempts:=100
+       With perception:=true the symbols come from symbol_perception on the top camera
+       (templates of the main job) instead of the scene's ground truth:
+       roslaunch rs_exp arena.launch recoverer:=symbolic perception:=true -->
   <arg name="recoverer" default="ground_truth"/>
   <arg name="seed" default="1"/>
   <arg name="attempts" default="100"/>
@@ -11,6 +14,8 @@
   <arg name="frames_at_failures" default="0"/>
   <arg name="rate" default="10.0"/>
   <arg name="output" default="screen"/>
+  <arg name="perception" default="false"/>
+  <arg name="templates" default="$(find rs_exp)/../data/perception/templates.npz"/>
   <!-- Test nodes that must listen to world/truth before simulated time starts. -->
   <arg name="truth_subscribers" default="0"/>
 
@@ -25,6 +30,14 @@
     <param name="frames_dir" value="$(arg frames_dir)"/>
     <param name="frames_at_failures" value="$(arg frames_at_failures)"/>
     <param name="truth_subscribers" value="$(arg truth_subscribers)"/>
+    <param name="truth_symbols" value="true" unless="$(arg perception)"/>
+    <param name="truth_symbols" value="false" if="$(arg perception)"/>
+  </node>
+
+  <node if="$(arg perception)" name="symbol_perception" pkg="rs_symbol_grounding"
+        type="symbol_perception" required="true" output="$(arg output)">
+    <param name="templates" value="$(arg templates)"/>
+    <param name="reference_frame" value="entrance"/>
   </node>
 
   <node name="brain" pkg="en_behavior" type="brain" required="true" output="$(arg output)">

@@ -132,6 +132,13 @@ class LiveConfig:
     frames_at_failures: int = 0
     record: str = ""
     """A JSON-lines file of every attempt as the world saw it (empty: none)."""
+    truth_symbols: bool = True
+    """Publish the scene's ground-truth symbols on `symbols` at each failure; false: the
+    `symbol_perception` node reads them from the camera frame rendered at the failure,
+    and the failure is told once it has answered."""
+    perception_timeout: float = 5.0
+    """Without ground-truth symbols: wall seconds simulated time stands still for
+    perception's answer to the failure's frame."""
 
 
 class ConfigError(ValueError):

@@ -26,6 +26,7 @@ from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud
 from std_msgs.msg import String
 from std_srvs.srv import Trigger, TriggerResponse
 
+from rs_exp.sim import Entrance
 from rs_exp.sim import load_config as load_sim_config
 from rs_msgs.msg import (
     BehaviourCommand,
@@ -91,6 +92,10 @@ class RitaSimNode:
         # What the symbolic recoverer sees until symbol perception runs: the scene's truth.
         self.symbols = p("symbols", SymbolicRepresentation, queue_size=10)
         self.say = p("say", String, queue_size=100)
+        self._answered, self._asked = threading.Event(), None
+        self._pose_stamp: float | None = None
+        if not self.config.truth_symbols:
+            rospy.Subscriber("symbols", SymbolicRepresentation, self._perceived, queue_size=10)
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         self.commands = rospy.Subscriber("behaviour/command", BehaviourCommand,
@@ -225,24 +230,60 @@ class RitaSimNode:
             "stamp": notice.stamp, "attempt": notice.attempt, "label": notice.label,
             "best": notice.best, "situation": episode.situation, "entrance": episode.entrance})))
         self.label.publish(String(data=notice.label))
-        self.symbols.publish(messages.symbolic_representation(
-            self.world.situations[episode.situation].concepts, notice.stamp))
+        if self.config.truth_symbols:
+            self.symbols.publish(messages.symbolic_representation(
+                self.world.situations[episode.situation].concepts, notice.stamp))
+        else:
+            self._perceive_failure(notice)
         event = FailureEvent(behaviour_id=notice.id, behaviour=notice.behaviour,
                              reason=notice.reason, label=notice.label,
                              parameters=[KeyValue(k, v) for k, v in notice.parameters.items()])
         event.header.stamp = messages.stamp(notice.stamp)
         self.failure.publish(event)
-        if self.config.rates.camera_on_failure:
+        if self.config.rates.camera_on_failure and self.config.truth_symbols:
             self._publish_camera()
         if self.config.frames_dir and notice.attempt <= self.config.frames_at_failures:
             self.world.sim.save_frames(self.config.frames_dir, f"attempt_{notice.attempt:03d}")
+
+    def _perceive_failure(self, notice: FailureNotice) -> None:
+        """The failure's camera frame to symbol perception; simulated time stands still
+        (the loop waits here) until its symbols come, so the brain decides on them."""
+        self._asked = messages.stamp(self.world.now)
+        self._answered.clear()
+        self._publish_pose()  # tf at the frame's stamp: time stands still until the answer
+        self._publish_camera()
+        if not self._answered.wait(self.config.perception_timeout):
+            rospy.logwarn("rita_sim: no symbols for the frame of attempt %d within %.1f s "
+                          "(is symbol_perception running?)", notice.attempt,
+                          self.config.perception_timeout)
+
+    def _perceived(self, message: SymbolicRepresentation) -> None:  # subscriber thread
+        if self._asked is not None and message.header.stamp >= self._asked:
+            self._answered.set()
+
+    def _publish_pose(self) -> None:
+        """tf now, once per stamp: ``odom -> base_link`` and ``odom -> entrance``, the stand
+        frame of the entrance the robot tries to enter, which the ground truth's locations
+        are in (rs_exp.dataset.frames)."""
+        now = self.world.now
+        if now == self._pose_stamp:
+            return
+        self._pose_stamp = now
+        transforms = [messages.odom_transform(self.world.sim.odometry(), now)]
+        episode = self.world.episode
+        if episode is not None:
+            stand = self.world.layout.stand_pose(Entrance[episode.entrance.upper()])
+            q = messages.yaw_quaternion(stand.yaw)
+            transforms.append(messages.transform("odom", "entrance", (stand.x, stand.y, 0.0),
+                                                 (q.x, q.y, q.z, q.w), now))
+        self.tf.sendTransform(transforms)
 
     def _publish_sensors(self) -> None:
         world, now = self.world, self.world.now
         if self.schedules["odom"].due(now):
             pose, (v, omega) = world.sim.odometry(), world.velocity()
             self.odom.publish(messages.odometry(pose, v, omega, now))
-            self.tf.sendTransform(messages.odom_transform(pose, now))
+            self._publish_pose()
         if self.schedules["joint_states"].due(now):
             self.joints.publish(messages.joint_state(world.sim.joint_states(), now))
         if self.schedules["scan"].due(now) and self.scan.get_num_connections():
