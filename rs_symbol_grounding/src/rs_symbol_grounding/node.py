@@ -58,7 +58,7 @@ class NodeConfig:
     """The frame properties are judged in (x forward, y left, z up); empty: the camera's
     nominal mounting, without tf."""
     tf_timeout: float = 0.2
-    """Seconds to wait for the transform at a frame's stamp."""
+    """Wall seconds to wait for the transform at a frame's stamp."""
     sync_slop: float = 0.02
     """Seconds the stamps of colour, depth and info may differ (``~input: images``)."""
     max_age: float = 1.0
@@ -246,10 +246,15 @@ class SymbolPerceptionNode:
         if not source:
             raise FrameError("frame has no header.frame_id: cannot look up its pose in "
                              f"'{self.config.reference_frame}'")
+        # Wait in wall time: a simulator or a replay may hold the clock still while it
+        # waits for perception, and tf's own timeout counts ROS time.
+        target, stamp = self.config.reference_frame, frame.header.stamp
+        deadline = time.monotonic() + self.config.tf_timeout
+        while not self.tf_buffer.can_transform(target, source, stamp) and (
+                time.monotonic() < deadline and not rospy.is_shutdown()):
+            time.sleep(0.005)
         try:
-            stamped = self.tf_buffer.lookup_transform(
-                self.config.reference_frame, source, frame.header.stamp,
-                rospy.Duration(self.config.tf_timeout))
+            stamped = self.tf_buffer.lookup_transform(target, source, stamp)
         except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
                 tf2_ros.ExtrapolationException) as error:
             raise FrameError(f"no transform from '{source}' to "
