@@ -38,7 +38,7 @@ def test_a_bad_value_is_refused_with_the_key_named(source, complaint):
 
 
 def test_every_value_is_listed_for_the_log_under_its_dotted_key():
-    keys = dict(flatten(load_config({"exploration": {"epsilon": 0.1}})))
+    keys = flatten(load_config({"exploration": {"epsilon": 0.1}}))
     assert keys["exploration.epsilon"] == 0.1
     assert keys["task.max_attempts"] == 1
     assert keys["timing_origin"] == "failure"

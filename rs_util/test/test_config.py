@@ -4,7 +4,7 @@ import dataclasses
 import enum
 
 import pytest
-from rs_util.config import ConfigError, load_config, to_dict
+from rs_util.config import ConfigError, flatten, load_config, merge, to_dict
 
 
 class Mode(enum.Enum):
@@ -49,3 +49,53 @@ def test_unknown_keys_and_wrong_types_are_errors():
 
 def test_to_dict_gives_plain_values():
     assert to_dict(Outer()) == {"inner": {"rate": 0.5, "mode": "fast"}, "count": 3}
+
+
+@dataclasses.dataclass(frozen=True)
+class Camera:
+    link: str = "top"
+    size: tuple[int, int] = (640, 480)
+
+
+@dataclasses.dataclass(frozen=True)
+class Robot:
+    top: Camera = dataclasses.field(default_factory=Camera)
+    lower: Camera = dataclasses.field(default_factory=lambda: Camera(link="lower"))
+    speeds: tuple[float, ...] = (0.5,)
+
+
+def test_a_section_keeps_the_defaults_of_its_parent_not_of_its_class():
+    robot = load_config(Robot, {"lower.size": [320, 240]})
+    assert robot.lower == Camera(link="lower", size=(320, 240))
+
+
+def test_merge_applies_sources_in_turn_onto_an_instance():
+    robot = merge(merge(Robot(), {"top": {"link": "head"}}), {"speeds": [0.2, 0.4]})
+    assert (robot.top.link, robot.speeds) == ("head", (0.2, 0.4))
+
+
+def test_tuples_are_checked_for_length_and_type():
+    with pytest.raises(ConfigError, match="lower.size.*2 values"):
+        load_config(Robot, {"lower.size": [1, 2, 3]})
+    with pytest.raises(ConfigError, match="top.size.*integer"):
+        load_config(Robot, {"top.size": [1.5, 2]})
+    with pytest.raises(ConfigError, match="speeds.*list"):
+        load_config(Robot, {"speeds": 0.5})
+
+
+def test_a_check_can_refuse_a_value_by_its_key():
+    def positive(key, value):
+        if isinstance(value, tuple) and min(value) <= 0:
+            raise ValueError("must be positive")
+
+    with pytest.raises(ConfigError, match="'speeds' must be positive"):
+        load_config(Robot, {"speeds": [0.1, -1.0]}, check=positive)
+
+
+def test_nan_is_not_a_number_for_a_setting():
+    with pytest.raises(ConfigError, match="inner.rate"):
+        load_config(Outer, {"inner.rate": float("nan")})
+
+
+def test_flatten_lists_every_setting_by_its_dotted_key():
+    assert flatten(Outer()) == {"inner.rate": 0.5, "inner.mode": "fast", "count": 3}

@@ -80,7 +80,7 @@ def sleep(seconds: float) -> None:
 def read_config() -> BrainConfig:
     """The private parameters as a validated config; every value is logged."""
     config = load_config(rospy.get_param("~", {}), where=rospy.get_name())
-    for key, value in flatten(config):
+    for key, value in flatten(config).items():
         rospy.loginfo("%s: %s = %r", rospy.get_name(), key, value)
     return config
 

@@ -11,10 +11,10 @@ alternative_route (Cancel and replace) besides Continue (thesis 3.6.1, 4.1).
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Iterator, Mapping
+from collections.abc import Mapping
 from typing import Any
 
-from rs_util.config import ConfigError, to_dict
+from rs_util.config import ConfigError, flatten
 from rs_util.config import load_config as _load
 
 from en_behavior.reward import TimingOrigin
@@ -141,19 +141,6 @@ def load_config(source: Mapping[str, Any] | str | None = None, where: str = "") 
     Raises ``rs_util.config.ConfigError`` naming the offending key.
     """
     return _load(BrainConfig, source, where=where)
-
-
-def flatten(config: BrainConfig) -> Iterator[tuple[str, Any]]:
-    """``(dotted key, value)`` of every setting, for logging what was read."""
-
-    def walk(prefix: str, value: Any) -> Iterator[tuple[str, Any]]:
-        if isinstance(value, dict) and value:
-            for key, inner in value.items():
-                yield from walk(f"{prefix}.{key}" if prefix else key, inner)
-        else:
-            yield prefix, value
-
-    yield from walk("", to_dict(config))
 
 
 def _require_list(key: str, value: Any, kinds: tuple[type, ...], allow_empty: bool = True) -> None:

@@ -276,10 +276,10 @@ def wait_for_new_file(path, timeout: float) -> None:
 
 def read_config() -> NodeConfig:
     import rospy
-    from rs_util.config import load_config, to_dict
+    from rs_util.config import flatten, load_config
 
     config = load_config(NodeConfig, rospy.get_param("~", {}), where=rospy.get_name())
-    for key, value in to_dict(config).items():
+    for key, value in flatten(config).items():
         rospy.loginfo("%s: %s = %r", rospy.get_name(), key, value)
     return config
 

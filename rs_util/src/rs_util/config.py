@@ -5,6 +5,12 @@ ROS parameter dictionary or a plain mapping only overrides what it names. Keys m
 nested (``{"exploration": {"epsilon": 0.1}}``) or dotted (``{"exploration.epsilon": 0.1}``),
 so the same names serve YAML files and ROS parameters. Unknown keys and values of the
 wrong type raise :class:`ConfigError` naming the offending key.
+
+`load_config` starts from a schema's defaults, `merge` from any config instance: a
+section's defaults are the parent's (``SimConfig().lower_camera`` has its own link
+names), and several sources apply one after the other. Values are checked against the
+field's type hint: ``bool``, ``int``, ``float`` (not NaN), ``str``, enums by value, fixed or
+variable-length ``tuple[...]`` from YAML lists; ``check(key, value)`` may refuse more.
 """
 
 from __future__ import annotations
@@ -13,12 +19,14 @@ import dataclasses
 import enum
 import os
 import typing
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import Any, TypeVar
 
 import yaml
 
 T = TypeVar("T")
+Check = Callable[[str, Any], None]
+"""``check(dotted_key, value)`` raises ValueError("must be ...") to refuse a value."""
 
 
 class ConfigError(ValueError):
@@ -26,12 +34,19 @@ class ConfigError(ValueError):
 
 
 def load_config(schema: type[T], source: Mapping[str, Any] | str | os.PathLike | None = None,
-                where: str = "") -> T:
+                where: str = "", check: Check | None = None) -> T:
     """Build a ``schema`` dataclass from defaults overridden by ``source``.
 
     ``source`` is a mapping, the path of a YAML file, or ``None`` for the defaults.
     ``where`` names the origin in error messages (a file name, a ROS namespace).
     """
+    return merge(schema(), source, where, check)
+
+
+def merge(config: T, source: Mapping[str, Any] | str | os.PathLike | None,
+          where: str = "", check: Check | None = None) -> T:
+    """A copy of the dataclass instance ``config`` with ``source`` applied (see
+    `load_config`); nested sections start from ``config``'s own."""
     if isinstance(source, (str, os.PathLike)):
         where = where or os.fspath(source)
         with open(source, encoding="utf-8") as stream:
@@ -40,7 +55,7 @@ def load_config(schema: type[T], source: Mapping[str, Any] | str | os.PathLike |
         source = {}
     if not isinstance(source, Mapping):
         raise ConfigError(f"{where or 'config'}: expected a mapping, got {type(source).__name__}")
-    return _build(schema, _nest(source, where), prefix="", where=where)
+    return _apply(config, _nest(source, where), prefix="", where=where, check=check)
 
 
 def to_dict(config: Any) -> dict[str, Any]:
@@ -53,6 +68,22 @@ def to_dict(config: Any) -> dict[str, Any]:
         elif isinstance(value, enum.Enum):
             value = value.value
         out[field.name] = value
+    return out
+
+
+def flatten(config: Any) -> dict[str, Any]:
+    """Every setting of a config dataclass as ``{dotted key: value}`` (enums as their
+    values), in field order: what a node logs of what it read."""
+    out: dict[str, Any] = {}
+
+    def walk(prefix: str, value: Any) -> None:
+        if isinstance(value, dict) and value:
+            for key, inner in value.items():
+                walk(f"{prefix}.{key}" if prefix else key, inner)
+        else:
+            out[prefix] = value
+
+    walk("", to_dict(config))
     return out
 
 
@@ -73,31 +104,39 @@ def _nest(source: Mapping[str, Any], where: str) -> dict[str, Any]:
     return nested
 
 
-def _build(schema: type[T], values: Mapping[str, Any], prefix: str, where: str) -> T:
-    hints = typing.get_type_hints(schema)
-    names = {field.name for field in dataclasses.fields(schema)}
+def _apply(config: T, values: Mapping[str, Any], prefix: str, where: str,
+           check: Check | None) -> T:
+    hints = typing.get_type_hints(type(config))
+    names = [field.name for field in dataclasses.fields(config)]
     for key in values:
         if key not in names:
-            raise ConfigError(f"{where or 'config'}: unknown key '{prefix}{key}'")
-    kwargs = {}
-    for field in dataclasses.fields(schema):
-        if field.name not in values:
+            raise ConfigError(f"{where or 'config'}: unknown key '{prefix}{key}' (known: "
+                              f"{', '.join(names)})")
+    changes = {}
+    for name, value in values.items():
+        key, current = prefix + name, getattr(config, name)
+        if dataclasses.is_dataclass(current):
+            if not isinstance(value, Mapping):
+                raise ConfigError(f"{where or 'config'}: '{key}' must be a mapping")
+            changes[name] = _apply(current, value, key + ".", where, check)
             continue
-        kwargs[field.name] = _convert(hints[field.name], values[field.name],
-                                      prefix + field.name, where)
+        changes[name] = _convert(hints[name], value, key, where)
+        if check is not None:
+            try:
+                check(key, changes[name])
+            except ValueError as error:
+                raise ConfigError(f"{where or 'config'}: '{key}' {error}") from None
     try:
-        return schema(**kwargs)
+        return dataclasses.replace(config, **changes)
     except (TypeError, ValueError) as error:
-        raise ConfigError(f"{where or 'config'}: {prefix.rstrip('.') or schema.__name__}: "
-                          f"{error}") from error
+        raise ConfigError(f"{where or 'config'}: {prefix.rstrip('.') or type(config).__name__}"
+                          f": {error}") from error
 
 
 def _convert(kind: Any, value: Any, key: str, where: str) -> Any:
     origin = where or "config"
-    if dataclasses.is_dataclass(kind):
-        if not isinstance(value, Mapping):
-            raise ConfigError(f"{origin}: '{key}' must be a mapping")
-        return _build(kind, value, key + ".", where)
+    if typing.get_origin(kind) is tuple:
+        return _tuple(typing.get_args(kind), value, key, where)
     if isinstance(kind, type) and issubclass(kind, enum.Enum):
         try:
             return kind(value)
@@ -114,7 +153,7 @@ def _convert(kind: Any, value: Any, key: str, where: str) -> Any:
             raise ConfigError(f"{origin}: '{key}' must be an integer, got {value!r}")
         return value
     if kind is float:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or value != value:
             raise ConfigError(f"{origin}: '{key}' must be a number, got {value!r}")
         return float(value)
     if kind is str:
@@ -122,3 +161,14 @@ def _convert(kind: Any, value: Any, key: str, where: str) -> Any:
             raise ConfigError(f"{origin}: '{key}' must be a string, got {value!r}")
         return value
     return value
+
+
+def _tuple(items: tuple, value: Any, key: str, where: str) -> tuple:
+    if isinstance(value, (str, bytes, Mapping)) or not isinstance(value, (list, tuple)):
+        raise ConfigError(f"{where or 'config'}: '{key}' must be a list, got {value!r}")
+    if len(items) == 2 and items[1] is Ellipsis:
+        items = (items[0],) * len(value)
+    if len(value) != len(items):
+        raise ConfigError(f"{where or 'config'}: '{key}' must be a list of {len(items)} "
+                          f"values, got {len(value)}")
+    return tuple(_convert(kind, v, key, where) for kind, v in zip(items, value, strict=True))

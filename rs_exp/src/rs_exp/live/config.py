@@ -7,10 +7,11 @@ names the key of any value it rejects; `flatten` lists every value for the node'
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass, field
 from typing import Any
+
+from rs_util.config import ConfigError, flatten, merge
 
 
 @dataclass(frozen=True)
@@ -141,73 +142,16 @@ class LiveConfig:
     perception's answer to the failure's frame."""
 
 
-class ConfigError(ValueError):
-    """A configuration value was rejected; the message names its dotted key."""
-
-
 def load_config(values: dict[str, Any] | None = None) -> LiveConfig:
-    """A `LiveConfig` with `values` (nested dicts or dotted keys) over the defaults."""
-    nested: dict[str, Any] = {}
-    for key, value in (values or {}).items():
-        node = nested
-        parts = key.split(".")
-        for part in parts[:-1]:
-            node = node.setdefault(part, {})
-        if isinstance(value, dict) and isinstance(node.get(parts[-1]), dict):
-            node[parts[-1]].update(value)
-        else:
-            node[parts[-1]] = value
-    return _merge(LiveConfig(), nested, "")
+    """A `LiveConfig` with `values` (nested dicts or dotted keys) over the defaults; an
+    unknown key, a value of the wrong type or a negative or infinite number is a
+    `ConfigError` naming its dotted key."""
+    return merge(LiveConfig(), values, where="rita_sim", check=_finite_and_not_negative)
 
 
-def flatten(config: Any, prefix: str = "") -> dict[str, Any]:
-    """Every value as `{dotted key: value}`, for the node's log."""
-    out: dict[str, Any] = {}
-    for item in dataclasses.fields(config):
-        value = getattr(config, item.name)
-        key = f"{prefix}{item.name}"
-        if dataclasses.is_dataclass(value):
-            out.update(flatten(value, key + "."))
-        else:
-            out[key] = value
-    return out
-
-
-def _merge(node: Any, values: dict[str, Any], prefix: str) -> Any:
-    names = {item.name: item for item in dataclasses.fields(node)}
-    changes = {}
-    for key, value in values.items():
-        dotted = prefix + key
-        if key not in names:
-            raise ConfigError(f"unknown configuration key {dotted!r}")
-        current = getattr(node, key)
-        if dataclasses.is_dataclass(current):
-            if not isinstance(value, dict):
-                raise ConfigError(f"{dotted!r} must be a mapping")
-            changes[key] = _merge(current, value, dotted + ".")
-        else:
-            changes[key] = _coerce(current, value, dotted)
-    return dataclasses.replace(node, **changes)
-
-
-def _coerce(current: Any, value: Any, dotted: str) -> Any:
-    """`value` as the type of the default `current`, finite where it is a number."""
-    if isinstance(current, bool):
-        if not isinstance(value, bool):
-            raise ConfigError(f"{dotted!r} must be true or false, not {value!r}")
-        return value
-    if isinstance(current, tuple):
-        if not isinstance(value, (list, tuple)) or len(value) != len(current):
-            raise ConfigError(f"{dotted!r} must be a list of {len(current)} numbers")
-        return tuple(_coerce(c, v, dotted) for c, v in zip(current, value, strict=True))
-    if isinstance(current, (int, float)):
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise ConfigError(f"{dotted!r} must be a number, not {value!r}")
-        if isinstance(current, int) and not isinstance(value, int):
-            raise ConfigError(f"{dotted!r} must be an integer, not {value!r}")
-        if not math.isfinite(value) or value < 0:
-            raise ConfigError(f"{dotted!r} must be finite and not negative, not {value!r}")
-        return type(current)(value)
-    if not isinstance(value, str):
-        raise ConfigError(f"{dotted!r} must be a string, not {value!r}")
-    return value
+def _finite_and_not_negative(key: str, value: Any) -> None:
+    """Every number of the demo is a rate, a time, a length or a probability."""
+    for number in value if isinstance(value, tuple) else (value,):
+        if isinstance(number, (int, float)) and not isinstance(number, bool) and (
+                not math.isfinite(number) or number < 0):
+            raise ValueError(f"must be finite and not negative, not {value!r}")

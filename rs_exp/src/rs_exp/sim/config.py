@@ -7,13 +7,11 @@ dotted keys (`{"camera.fx": 525.0}`) over the defaults and rejects unknown keys.
 
 from __future__ import annotations
 
-import dataclasses
-import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
+from rs_util.config import merge
 
 DATA_DIR = Path(__file__).resolve().parents[3] / "urdf"
 """The package's data folder in the source space: URDFs, object models, `simulator.yaml`.
@@ -139,52 +137,6 @@ class SimConfig:
 def load_config(
     path: str | Path | None = None, overrides: dict[str, Any] | None = None
 ) -> SimConfig:
-    """The defaults, updated by the YAML file at `path`, then by dotted-key `overrides`."""
-    config = SimConfig()
-    if path is not None:
-        with open(path, encoding="utf-8") as stream:
-            config = _merge(config, yaml.safe_load(stream) or {}, "")
-    for key, value in (overrides or {}).items():
-        nested: Any = value
-        for part in reversed(key.split(".")):
-            nested = {part: nested}
-        config = _merge(config, nested, "")
-    return config
-
-
-def _merge(node: Any, values: dict[str, Any], prefix: str) -> Any:
-    """A copy of dataclass `node` with `values` (a nested dict) applied and type-checked."""
-    if not isinstance(values, dict):
-        raise ValueError(f"config section {prefix or '<root>'!r} must be a mapping")
-    hints = typing.get_type_hints(type(node))
-    names = {f.name for f in dataclasses.fields(node)}
-    changes = {}
-    for key, value in values.items():
-        dotted = f"{prefix}{key}"
-        if key not in names:
-            raise ValueError(f"unknown config key {dotted!r} (known: {', '.join(sorted(names))})")
-        current = getattr(node, key)
-        if dataclasses.is_dataclass(current):
-            changes[key] = _merge(current, value, dotted + ".")
-        else:
-            changes[key] = _coerce(hints[key], value, dotted)
-    return dataclasses.replace(node, **changes)
-
-
-def _coerce(hint: Any, value: Any, dotted: str) -> Any:
-    origin = typing.get_origin(hint)
-    try:
-        if origin is tuple:
-            items = typing.get_args(hint)
-            if len(value) != len(items):
-                raise ValueError(f"expected {len(items)} values")
-            return tuple(_coerce(item, v, dotted) for item, v in zip(items, value, strict=True))
-        if hint is bool:
-            if not isinstance(value, bool):
-                raise ValueError("expected true or false")
-            return value
-        if hint is int and isinstance(value, float) and not value.is_integer():
-            raise ValueError("expected an integer")
-        return hint(value)
-    except (TypeError, ValueError) as error:
-        raise ValueError(f"config key {dotted!r}: bad value {value!r} ({error})") from None
+    """The defaults, updated by the YAML file at `path`, then by dotted-key `overrides`;
+    an unknown key or a value of the wrong type is a `ConfigError` (a ValueError) naming it."""
+    return merge(merge(SimConfig(), path), overrides, where="overrides")
