@@ -74,10 +74,11 @@ def _non_symbolic(method: Method, n_runs: int, random_state, scenario: Scenario)
     from rs_behavior_recovery.non_symbolic.experiments import batch_learner
 
     # It compares the feature vectors of the dataset's situations (config key
-    # situation_features; by default the main job's data/features/situation_features.npy).
+    # situation_features; by default the main job's data/features/situation_features.npy,
+    # or that of the dataset variant the method names, e.g. dataset=facing).
     config = method.config()
     if not config.get("situation_features"):
-        config["situation_features"] = str(workspace.situation_features_path())
+        config["situation_features"] = str(workspace.situation_features_path(method.dataset))
     return batch_learner(load_non_symbolic_config(config), n_runs, random_state)
 
 

@@ -6,6 +6,8 @@ optional overrides after commas: ``egreedy,epsilon=0.1``, ``ie,quantile=z``,
 ``naive25,keep_learning=false``. For the symbolic recoverer they are its own presets
 (``symbolic/bayes``: the original representation alone, ``symbolic/dynamic``: the
 eight representations of 6.3.4), overridable the same way (``dynamic,epsilon=0.05``).
+A non-symbolic method compares the recordings of the dataset, or with ``dataset=<name>``
+those of a variant of it (``non_symbolic/dynamic,dataset=facing``: ``data/dataset_facing``).
 """
 
 from __future__ import annotations
@@ -21,6 +23,8 @@ NAIVE_PRESET = re.compile(r"naive(\d+)$")
 PERCEIVED = "+sp"
 """Suffix of a symbolic preset whose symbols come from symbol perception (chapter 7), not
 from the ground truth: ``symbolic/dynamic+sp``."""
+DATASET_KEY = "dataset"
+"""Override naming the dataset variant a non-symbolic method compares."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -41,6 +45,18 @@ class Method:
         return self.recoverer == "non_symbolic" or self.perceives
 
     @property
+    def dataset(self) -> str | None:
+        """The dataset variant whose features a non-symbolic method compares (None: the
+        thesis's dataset, ``data/dataset``)."""
+        if self.recoverer != "non_symbolic":
+            return None
+        for override in self.exploration.split(",")[1:]:
+            key, _, value = (part.strip() for part in override.partition("="))
+            if key == DATASET_KEY:
+                return value or None
+        return None
+
+    @property
     def name(self) -> str:
         return f"{self.recoverer}/{self.exploration}"
 
@@ -59,7 +75,9 @@ class Method:
         if self.recoverer == "non_symbolic":
             from rs_behavior_recovery.non_symbolic.config import preset_config as non_symbolic
 
-            return non_symbolic(self.exploration)
+            preset = ",".join(part for part in self.exploration.split(",")
+                              if part.partition("=")[0].strip() != DATASET_KEY)
+            return non_symbolic(preset)
         return {"exploration": exploration_config(self.exploration)}
 
 

@@ -4,7 +4,8 @@
 depth of the top camera) and writes its 450-value feature vector, in situation order, to
 ``data/features/situation_features.npy``: what the non-symbolic recoverer's experiments
 compare. The features are computed by the recoverer's own ``snapshot_features``, the code
-the robot runs on its live camera images.
+the robot runs on its live camera images. ``--variant facing`` does the same for the dataset
+variant ``data/dataset_facing``, into ``situation_features_facing.npy``.
 """
 
 from __future__ import annotations
@@ -56,19 +57,21 @@ def build(dataset_dir: Path, jobs: int | None = None, progress: bool = True) -> 
     return np.stack([rows[i] for i in range(len(rows))]).astype(np.float32)
 
 
-def is_current(dataset_dir: Path | None = None, out: Path | None = None) -> bool:
-    """Is the feature file newer than the dataset's index?"""
-    dataset_dir = dataset_dir or workspace.dataset_dir()
-    out = out or workspace.situation_features_path()
+def is_current(dataset_dir: Path | None = None, out: Path | None = None,
+               variant: str | None = None) -> bool:
+    """Is the feature file newer than the dataset's index? (Defaults: the workspace's
+    dataset, or its ``variant``, and its feature file.)"""
+    dataset_dir = dataset_dir or workspace.dataset_dir(variant)
+    out = out or workspace.situation_features_path(variant)
     index = dataset_dir / "index.json"
     return out.is_file() and index.is_file() and out.stat().st_mtime >= index.stat().st_mtime
 
 
 def ensure(dataset_dir: Path | None = None, out: Path | None = None, jobs: int | None = None,
-           progress: bool = True) -> Path:
+           progress: bool = True, variant: str | None = None) -> Path:
     """The feature file, built unless it is newer than the dataset's index."""
-    dataset_dir = dataset_dir or workspace.dataset_dir()
-    out = out or workspace.situation_features_path()
+    dataset_dir = dataset_dir or workspace.dataset_dir(variant)
+    out = out or workspace.situation_features_path(variant)
     if is_current(dataset_dir, out):
         return out
     features = build(dataset_dir, jobs, progress)
@@ -85,10 +88,13 @@ def main(argv: Sequence[str] | None = None) -> int:
                         help="dataset folder (default: <workspace>/data/dataset)")
     parser.add_argument("--out", type=Path, default=None,
                         help="feature file (default: <workspace>/data/features/situation_features.npy)")
+    parser.add_argument("--variant", default=None,
+                        help="a dataset variant, e.g. facing: data/dataset_<variant> into "
+                             "situation_features_<variant>.npy (unless --dataset, --out)")
     parser.add_argument("--jobs", type=int, default=None, help="worker processes (default: all cores)")
     args = parser.parse_args(argv)
     start = time.perf_counter()
-    path = ensure(args.dataset, args.out, args.jobs)
+    path = ensure(args.dataset, args.out, args.jobs, variant=args.variant)
     print(f"{path}: {np.load(path, mmap_mode='r').shape} in {time.perf_counter() - start:.1f} s")
     return 0
 

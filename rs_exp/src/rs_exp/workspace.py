@@ -24,9 +24,13 @@ def data_dir() -> Path:
     return workspace_root() / "data"
 
 
-def dataset_dir() -> Path:
-    """The RGBD failure dataset of ``rosrun rs_exp generate_dataset``."""
-    return data_dir() / "dataset"
+def dataset_dir(variant: str | None = None) -> Path:
+    """The RGBD failure dataset of ``rosrun rs_exp generate_dataset``.
+
+    A ``variant`` is a dataset generated with other settings beside the thesis's, in
+    ``data/dataset_<variant>`` (``facing``: the robot without heading noise, docs/dataset.md).
+    """
+    return data_dir() / ("dataset" + _suffix(variant))
 
 
 def dataset_metrics_path() -> Path:
@@ -34,9 +38,10 @@ def dataset_metrics_path() -> Path:
     return data_dir() / "dataset_metrics.csv"
 
 
-def situation_features_path() -> Path:
-    """The non-symbolic feature vector of every failure situation, ``(2340, 450)`` .npy."""
-    return data_dir() / "features" / "situation_features.npy"
+def situation_features_path(variant: str | None = None) -> Path:
+    """The non-symbolic feature vector of every failure situation, ``(2340, 450)`` .npy
+    (of the dataset ``variant``, if given: ``situation_features_<variant>.npy``)."""
+    return data_dir() / "features" / f"situation_features{_suffix(variant)}.npy"
 
 
 def perception_dir() -> Path:
@@ -52,3 +57,11 @@ def perceived_path() -> Path:
 def results_dir() -> Path:
     """``<workspace>/results``: figures, tables and the report."""
     return workspace_root() / "results"
+
+
+def _suffix(variant: str | None) -> str:
+    if not variant:
+        return ""
+    if not variant.replace("_", "").isalnum():
+        raise ValueError(f"a dataset variant is a plain name like 'facing', got {variant!r}")
+    return f"_{variant}"

@@ -3,8 +3,7 @@ the generation metrics.
 
     rosrun rs_exp generate_dataset --out data/dataset --jobs 2
     rosrun rs_exp generate_dataset --out /tmp/small --limit 20      # a quick subset
-    rosrun rs_exp generate_dataset --out data/dataset_facing --noise robot_yaw=0 \
-        --training-limit 0                     # the robot faces the entrance; failures only
+    rosrun rs_exp generate_dataset --variant facing   # data/dataset_facing (VARIANTS)
 """
 
 from __future__ import annotations
@@ -22,14 +21,25 @@ from rs_exp.situations import SITUATION_SEED, PoseNoise
 from .generate import GenerationOptions, GenerationResult, generate, plan_bags
 from .plan import SAMPLES_PER_BAG, SampleKind
 
+VARIANTS: dict[str, tuple[str, ...]] = {
+    "facing": ("--noise", "robot_yaw=0", "--training-limit", "0"),
+}
+"""Datasets beside the thesis's, by name: the options that make them, before the command
+line's (which may override them). ``facing``: the robot without heading noise, looking
+straight at the entrance; failures only (docs/non_symbolic.md)."""
+
 
 def parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="generate_dataset", description=__doc__.split("\n\n")[0],
         epilog="Writes OUT/failures_NNN.bag, OUT/training_NNN.bag and OUT/index.json "
                "(docs/dataset.md), and the dataset.* rows of the metrics file.")
-    parser.add_argument("--out", type=Path, default=Path("data/dataset"),
-                        help="the dataset folder (default: %(default)s)")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="the dataset folder (default: data/dataset, or "
+                             "data/dataset_<variant>)")
+    parser.add_argument("--variant", choices=sorted(VARIANTS), default=None,
+                        help="a dataset variant: its options first, its folder by default, "
+                             "its metrics as dataset_<variant>.*")
     parser.add_argument("--jobs", type=int, default=2,
                         help="worker processes, one pybullet connection each (default: 2)")
     parser.add_argument("--seed", type=int, default=SITUATION_SEED,
@@ -58,7 +68,12 @@ def parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
     args = parser().parse_args(argv)
+    if args.variant is not None:
+        args = parser().parse_args([*VARIANTS[args.variant], *argv])
+    out = args.out or Path("data/" + ("dataset" if args.variant is None else
+                                      f"dataset_{args.variant}"))
     training_limit = args.limit if args.training_limit is None else args.training_limit
     if args.jobs < 1 or args.per_bag < 1 or any(
             limit is not None and limit < 0 for limit in (args.limit, training_limit)):
@@ -70,28 +85,29 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (TypeError, ValueError) as error:
         print(f"generate_dataset: --noise: {error}", file=sys.stderr)
         return 2
-    options = GenerationOptions(args.out, args.seed, args.jobs, args.limit, training_limit,
+    options = GenerationOptions(out, args.seed, args.jobs, args.limit, training_limit,
                                 args.per_bag, _settings(args.set), args.resume, noise)
     total = sum(len(plan.samples) for plan in plan_bags(options))
     with tqdm(total=total, unit="sample", disable=args.no_progress) as bar:
         result = generate(options, bar.update)
         bar.update(total - bar.n)
-    update_metrics(args.metrics, metrics(result))
+    prefix = "dataset" if args.variant is None else f"dataset_{args.variant}"
+    update_metrics(args.metrics, metrics(result, prefix))
     print(f"{result.samples} samples in {len(result.index.bags)} bags, "
           f"{result.size_bytes / 1e6:.1f} MB, {result.seconds:.1f} s "
-          f"({result.samples / result.seconds:.2f} frames/s) -> {args.out}")
+          f"({result.samples / result.seconds:.2f} frames/s) -> {out}")
     return 0
 
 
-def metrics(result: GenerationResult) -> list[tuple[str, object, str]]:
-    """The ``dataset.*`` rows of the metrics file."""
+def metrics(result: GenerationResult, prefix: str = "dataset") -> list[tuple[str, object, str]]:
+    """The ``dataset.*`` rows of the metrics file (``<prefix>.*``)."""
     kinds = [entry.kind for entry in result.index.entries]
     return [
-        ("dataset.failure_situations", kinds.count(SampleKind.FAILURE), "samples"),
-        ("dataset.training_samples", kinds.count(SampleKind.TRAINING), "samples"),
-        ("dataset.size_bytes", result.size_bytes, "bytes"),
-        ("dataset.generation_s", f"{result.seconds:.1f}", "s"),
-        ("dataset.frames_per_s", f"{result.samples / result.seconds:.2f}", "frames/s"),
+        (f"{prefix}.failure_situations", kinds.count(SampleKind.FAILURE), "samples"),
+        (f"{prefix}.training_samples", kinds.count(SampleKind.TRAINING), "samples"),
+        (f"{prefix}.size_bytes", result.size_bytes, "bytes"),
+        (f"{prefix}.generation_s", f"{result.seconds:.1f}", "s"),
+        (f"{prefix}.frames_per_s", f"{result.samples / result.seconds:.2f}", "frames/s"),
     ]
 
 

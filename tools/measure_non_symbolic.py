@@ -1,0 +1,145 @@
+#!/usr/bin/python3
+"""Measure how well the non-symbolic recoverer's features separate the dataset's states.
+
+For a situation-feature matrix (default: the main job's
+``data/features/situation_features.npy``; ``--dataset facing`` for
+``data/features/situation_features_facing.npy``) it prints:
+
+- **1-NN**: the share of a scenario's situations whose nearest other situation (Euclidean,
+  5.2) has the same ground-truth state (scenario 1: the blocking type; scenario 2: type and
+  colour; scenario 3: the blocking type among all 2340, distractors included);
+- **own share**: over ``--runs`` runs of the incremental scenario with dynamic k, the share
+  of the selected experiences that belong to the failure's own state, by how many
+  experiences of its own the state has stored (< 10, 10-40, 40+), and how often decisions
+  whose selection is more than 90% the state's own pick the best solution;
+- with ``--curves``, figures 5.3 (scenarios 1 and 3) and 5.4 at ``--runs`` runs through the
+  experiment runner, with the seeds ``reproduce`` uses: final means and Welch's p of
+  dynamic k against each fixed k, and of non-symbolic against ground truth.
+
+Run from the workspace root with the devel space sourced::
+
+    .venv/bin/python tools/measure_non_symbolic.py --dataset facing --curves --jobs 1
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+import numpy as np
+from rs_behavior_recovery.non_symbolic.experiments import run_batch
+from rs_behavior_recovery.non_symbolic.situations import SituationDistances
+from rs_exp.methods import Method
+from rs_exp.runner import CurveSpec, run_curves
+from rs_exp.scenario import load_scenario
+from rs_util.stats import welch_t_test
+
+from rs_exp import workspace
+
+OWN_BUCKETS = ((0, 10), (10, 40), (40, None))
+"""Own experiences stored: [0, 10), [10, 40), 40 or more."""
+
+
+def nearest_same_state(distances: SituationDistances, scenario_name: str,
+                       label=None) -> float:
+    """Share of the scenario's situations whose nearest other one has the same state."""
+    scenario = load_scenario(scenario_name)
+    pool = np.array([s.index for s in scenario.pool])
+    label = label or scenario.label_of
+    labels = np.array([label(s) for s in scenario.pool])
+    table = distances.rows(pool)[:, pool]
+    np.fill_diagonal(table, np.inf)
+    return float((labels[table.argmin(axis=1)] == labels).mean())
+
+
+def own_share(distances: SituationDistances, runs: int, seed: int, preset: str) -> dict:
+    """The own share of dynamic k's selections in the incremental scenario, by bucket."""
+    from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
+
+    scenario = load_scenario("incremental")
+    failures = scenario.draw_runs(runs, np.random.default_rng(seed))
+    config = load_non_symbolic_config(preset_config(preset))
+    result = run_batch(distances, failures.situation, failures.best, failures.state, config,
+                       seed)
+    share, stored = result.own_share, result.own_stored
+    out = {}
+    for low, high in OWN_BUCKETS:
+        inside = (stored >= low) & (stored < (high if high is not None else np.inf))
+        inside &= np.isfinite(share)
+        name = f"{low}-{high}" if high is not None else f"{low}+"
+        out[name] = (float(share[inside].mean()), int(inside.sum()))
+    pure = np.isfinite(share) & (share > 0.9) & (stored >= 1)
+    out["best_when_own>0.9"] = (float(result.performance[pure].mean()), int(pure.sum()))
+    out["median_k_late"] = float(np.median(result.k[:, -70:]))
+    return out
+
+
+def curves(features: str, runs: int, seed: int, jobs: int, extra: str = "") -> None:
+    """Figures 5.3 (scenarios 1, 3) and 5.4 through the runner; final means and Welch."""
+    suffix = f",situation_features={features}{extra}"
+    dynamic = Method("non_symbolic", "dynamic" + suffix)
+    fixed = [Method("non_symbolic", f"{k}{suffix}") for k in ("k10", "k50", "kN")]
+    truth = Method("ground_truth", "egreedy")
+    specs = [CurveSpec("incremental", m, runs=runs, seed=seed) for m in [dynamic, *fixed]]
+    specs += [CurveSpec(s, m, runs=runs, seed=seed)
+              for s in ("scenario1", "scenario3") for m in (dynamic, truth)]
+    done = run_curves(specs, jobs=jobs, progress=False)
+    by_key = {(c.scenario, spec.method): c for c, spec in zip(done, specs, strict=True)}
+    reference = by_key["incremental", dynamic]
+    print(f"fig5.4 incremental: dynamic final {reference.final_mean:.3f} "
+          f"(auc {reference.auc:.3f})")
+    for method in fixed:
+        curve = by_key["incremental", method]
+        test = welch_t_test(reference.final_means, curve.final_means)
+        print(f"  {method.exploration.split(',')[0]:<4} final {curve.final_mean:.3f} "
+              f"(auc {curve.auc:.3f}); dynamic - it {test.mean_a - test.mean_b:+.3f}, "
+              f"Welch t {test.statistic:.2f}, p {test.p_value:.3g}")
+    for scenario in ("scenario1", "scenario3"):
+        ours, gt = by_key[scenario, dynamic], by_key[scenario, truth]
+        test = welch_t_test(ours.final_means, gt.final_means)
+        print(f"fig5.3 {scenario}: non-symbolic {ours.final_mean:.3f}, ground truth "
+              f"{gt.final_mean:.3f}, Welch t {test.statistic:.2f}, p {test.p_value:.3g}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--features", default=None, help="a (2340, 450) .npy feature matrix")
+    parser.add_argument("--dataset", default=None,
+                        help="a dataset variant of the workspace, e.g. facing (its features)")
+    parser.add_argument("--runs", type=int, default=1000)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--preset", default="dynamic",
+                        help="non-symbolic preset of the own-share measurement")
+    parser.add_argument("--extra", default="",
+                        help="overrides appended to every non-symbolic curve, e.g. ,window=16")
+    parser.add_argument("--curves", action="store_true", help="also run figures 5.3 and 5.4")
+    args = parser.parse_args(argv)
+    features = args.features or str(workspace.situation_features_path(args.dataset))
+    distances = SituationDistances(np.load(features))
+    print(f"features {features}: {distances.features.shape}")
+    print("1-NN same state: "
+          f"scenario1 (type) {nearest_same_state(distances, 'scenario1'):.3f}, "
+          f"scenario2 (type, colour) {nearest_same_state(distances, 'scenario2'):.3f}, "
+          "all 2340 (blocking type) "
+          f"{nearest_same_state(distances, 'scenario3', _blocking_type):.3f}")
+    shares = own_share(distances, min(args.runs, 250), args.seed,
+                       args.preset + args.extra)
+    print("own share of dynamic k's selection (incremental), by own experiences stored: " +
+          ", ".join(f"{name}: {shares[name][0]:.3f} ({shares[name][1]} decisions)"
+                    for name in shares if name[0].isdigit()))
+    best, n = shares["best_when_own>0.9"]
+    print(f"decisions with > 90% own experiences pick the best {best:.3f} ({n} decisions); "
+          f"median k over the last 70 attempts {shares['median_k_late']:.0f}")
+    if args.curves:
+        curves(features, args.runs, args.seed, args.jobs, args.extra)
+    return 0
+
+
+def _blocking_type(situation) -> str:
+    blocking = situation.blocking
+    return "nothing" if blocking is None else blocking.type.value
+
+
+if __name__ == "__main__":
+    sys.exit(main())
