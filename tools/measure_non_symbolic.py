@@ -12,19 +12,30 @@ For a situation-feature matrix (default: the main job's
   of the selected experiences that belong to the failure's own state, by how many
   experiences of its own the state has stored (< 10, 10-40, 40+), and how often decisions
   whose selection is more than 90% the state's own pick the best solution;
+- **fig 5.4 in brief**: dynamic k, k = 10, 50, N over the same 250 incremental runs
+  (``run_batch``), final means and the own share of their late selections;
 - with ``--curves``, figures 5.3 (scenarios 1 and 3) and 5.4 at ``--runs`` runs through the
   experiment runner, with the seeds ``reproduce`` uses: final means and Welch's p of
   dynamic k against each fixed k, and of non-symbolic against ground truth.
 
+Two diagnostics: ``--ideal SIGMA`` replaces the features by ideal ones (the one-hot of the
+blocking type plus Gaussian noise of SIGMA per value: every state one tight cluster), which
+bounds what appendix A and the exploration can do whatever the sensor; ``--entrance west``
+(south, east) redraws every failure of the brief figure 5.4 among the situations of its
+state recorded at that entrance only, as if the dataset had one entrance.
+
 Run from the workspace root with the devel space sourced::
 
     .venv/bin/python tools/measure_non_symbolic.py --dataset facing --curves --jobs 1
+    .venv/bin/python tools/measure_non_symbolic.py --ideal 0.01
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+import tempfile
+from pathlib import Path
 
 import numpy as np
 from rs_behavior_recovery.non_symbolic.experiments import run_batch
@@ -74,6 +85,53 @@ def own_share(distances: SituationDistances, runs: int, seed: int, preset: str) 
     return out
 
 
+BRIEF_PRESETS = ("dynamic", "k10", "k50", "kN")
+ENTRANCES = ("west", "south", "east")
+"""Situation ``i`` is recorded at entrance ``i mod 3`` (rs_exp.dataset.plan)."""
+
+
+def brief_figure_5_4(distances: SituationDistances, runs: int, seed: int,
+                     entrance: str | None = None, extra: str = "") -> None:
+    """Dynamic k against the fixed k over the same incremental runs (run_batch)."""
+    from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
+
+    scenario = load_scenario("incremental")
+    failures = scenario.draw_runs(runs, np.random.default_rng(seed))
+    situation = failures.situation
+    if entrance is not None:
+        situation = situation.copy()
+        rng = np.random.default_rng([seed, 1])
+        states = np.array([scenario.labels.index(scenario.label_of(s)) for s in scenario.pool])
+        index = np.array([s.index for s in scenario.pool])
+        here = index % len(ENTRANCES) == ENTRANCES.index(entrance)
+        for state in range(scenario.n_states):
+            chosen = failures.state == state
+            situation[chosen] = rng.choice(index[here & (states == state)], chosen.sum())
+    results = {}
+    for preset in BRIEF_PRESETS:
+        config = load_non_symbolic_config(preset_config(preset + extra))
+        results[preset] = run_batch(distances, situation, failures.best, failures.state,
+                                    config, seed)
+    where = f" at the {entrance} entrance only" if entrance else ""
+    print(f"fig5.4 in brief ({runs} runs{where}): " + ", ".join(
+        f"{preset} {r.performance[:, -20:].mean():.3f} (own share late "
+        f"{np.nanmean(r.own_share[:, -70:]):.2f}, median k {np.median(r.k[:, -70:]):.0f})"
+        for preset, r in results.items()))
+
+
+def ideal_features(sigma: float, seed: int) -> np.ndarray:
+    """One-hot of the blocking type (nothing, ball, box, person) plus noise: (2340, 450)."""
+    from rs_exp.situations import build_situations
+
+    rng = np.random.default_rng(seed)
+    situations = build_situations()
+    features = rng.normal(0.0, sigma, (len(situations), 450))
+    kinds = ["nothing", "ball", "box", "person"]
+    for situation in situations:
+        features[situation.index, kinds.index(_blocking_type(situation))] += 1.0
+    return features
+
+
 def curves(features: str, runs: int, seed: int, jobs: int, extra: str = "") -> None:
     """Figures 5.3 (scenarios 1, 3) and 5.4 through the runner; final means and Welch."""
     suffix = f",situation_features={features}{extra}"
@@ -114,8 +172,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--extra", default="",
                         help="overrides appended to every non-symbolic curve, e.g. ,window=16")
     parser.add_argument("--curves", action="store_true", help="also run figures 5.3 and 5.4")
+    parser.add_argument("--ideal", type=float, default=None, metavar="SIGMA",
+                        help="ideal features instead: blocking type one-hot + N(0, SIGMA)")
+    parser.add_argument("--entrance", choices=ENTRANCES, default=None,
+                        help="brief figure 5.4 with the failures of one entrance only")
     args = parser.parse_args(argv)
-    features = args.features or str(workspace.situation_features_path(args.dataset))
+    if args.ideal is not None:
+        features = str(Path(tempfile.gettempdir()) / f"ideal_features_{args.ideal:g}.npy")
+        np.save(features, ideal_features(args.ideal, args.seed))
+    else:
+        features = args.features or str(workspace.situation_features_path(args.dataset))
     distances = SituationDistances(np.load(features))
     print(f"features {features}: {distances.features.shape}")
     print("1-NN same state: "
@@ -131,6 +197,7 @@ def main(argv: list[str] | None = None) -> int:
     best, n = shares["best_when_own>0.9"]
     print(f"decisions with > 90% own experiences pick the best {best:.3f} ({n} decisions); "
           f"median k over the last 70 attempts {shares['median_k_late']:.0f}")
+    brief_figure_5_4(distances, min(args.runs, 250), args.seed, args.entrance, args.extra)
     if args.curves:
         curves(features, args.runs, args.seed, args.jobs, args.extra)
     return 0
