@@ -3,11 +3,12 @@
 # A file of one's own names only what it changes. docs/perception.md gives the reasons.
 filter:                        # the cheap stage before region growing (organised cloud)
   stride: 2                    # every 2nd row and column: a quarter of the points
-  min_depth: 0.5               # metres along the optical axis: the sensor's near limit
-  max_depth: 3.5               # concepts' front surfaces end by 3.3 m; the wall is at 3.6 m
-  camera_height: 1.19          # floor removal: the top camera above the floor (0: keep it)
-  camera_pitch_deg: 10.0       # the top camera's downward pitch
-  floor_tolerance: 0.03        # points this close above the floor plane are floor
+  min_depth: 0.5               # metres along the optical axis: the sensor's range
+  max_depth: 4.5
+  max_forward: 3.5             # metres ahead in the reference frame: the wall is at 3.6 m
+  camera_height: 1.19          # the nominal mounting (reference frame without a pose):
+  camera_pitch_deg: 10.0       #   height above the floor and downward pitch
+  floor_tolerance: 0.03        # points this close above the reference floor (0: keep it)
 segmentation:                  # integral-image normals and PCL RegionGrowing (7.4.1)
   smoothness_threshold_deg: 15.0   # PCL's tutorial: 3; the simulator draws the ball in facets
   curvature_threshold: 1.0     # PCL's tutorial
@@ -31,4 +32,6 @@ templates:                     # 7.5 and 7.6
   presence_sigma: 2.0          # present with >= mean - 2 sigma matching surfaces (7.6)
   neighbours: 3                # k of the property kNN (7.6.1)
   instance_radius: 0.6         # metres between surfaces of one instance (ground plane)
+  max_instances: 1             # per concept type, the most surfaces first (SPEC 3; 0: any)
+  overlap_radius: 0.0          # metres: near a larger instance of another type, a part of it
   random_state: 0

@@ -30,12 +30,34 @@ sg::ImageView<std::uint8_t> colourView(const ColourArray& rgb) {
   return {rgb.data(), static_cast<int>(h), static_cast<int>(w), channels};
 }
 
+using PoseArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+sg::CameraPose cameraPose(const PoseArray& matrix) {
+  if (matrix.ndim() != 2 || matrix.shape(0) != 4 || matrix.shape(1) != 4)
+    throw std::invalid_argument("camera_pose must be a 4 x 4 transform");
+  sg::CameraPose pose;
+  const auto m = matrix.unchecked<2>();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) pose.matrix[r][c] = m(r, c);
+  return pose;
+}
+
+PoseArray poseArray(const sg::CameraPose& pose) {
+  PoseArray matrix({4, 4});
+  auto m = matrix.mutable_unchecked<2>();
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) m(r, c) = pose.matrix[r][c];
+  return matrix;
+}
+
 py::tuple perceive(const DepthArray& depth, const ColourArray& rgb,
-                   const sg::Intrinsics& intrinsics, const sg::PerceptionConfig& config) {
+                   const sg::Intrinsics& intrinsics, const sg::PerceptionConfig& config,
+                   const PoseArray& camera_pose) {
+  const sg::CameraPose pose = cameraPose(camera_pose);
   std::vector<sg::Surface> surfaces;
   {
     py::gil_scoped_release release;
-    surfaces = sg::perceiveSurfaces(depthView(depth), colourView(rgb), intrinsics, config);
+    surfaces = sg::perceiveSurfaces(depthView(depth), colourView(rgb), intrinsics, config, pose);
   }
   const auto n = static_cast<py::ssize_t>(surfaces.size());
   py::array_t<float> features({n, static_cast<py::ssize_t>(sg::kFeatureCount)});
@@ -66,6 +88,7 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("stride", &sg::FilterConfig::stride)
       .def_readwrite("min_depth", &sg::FilterConfig::min_depth)
       .def_readwrite("max_depth", &sg::FilterConfig::max_depth)
+      .def_readwrite("max_forward", &sg::FilterConfig::max_forward)
       .def_readwrite("camera_height", &sg::FilterConfig::camera_height)
       .def_readwrite("camera_pitch_deg", &sg::FilterConfig::camera_pitch_deg)
       .def_readwrite("floor_tolerance", &sg::FilterConfig::floor_tolerance);
@@ -101,6 +124,11 @@ PYBIND11_MODULE(_core, m) {
 
   m.def("_set_pcl_messages", &sg::setPclMessages, arg("on"),
         "PCL's console messages on or off (off: MLESAC's degenerate samples are expected).");
+  m.def("_nominal_camera_pose",
+        [](const sg::FilterConfig& filter) { return poseArray(sg::nominalCameraPose(filter)); },
+        arg("filter"), "The optical frame's 4 x 4 pose in the floor frame of the mounting.");
   m.def("_perceive", &perceive, arg("depth"), arg("rgb"), arg("intrinsics"), arg("config"),
-        "Surfaces of one RGBD frame: (features float32 n x 28, [full-image pixel indices]).");
+        arg("camera_pose"),
+        "Surfaces of one RGBD frame: (features float32 n x 28, [full-image pixel indices]),\n"
+        "centroids in the reference frame of camera_pose (the optical frame in it, 4 x 4).");
 }

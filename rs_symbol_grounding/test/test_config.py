@@ -32,7 +32,8 @@ def test_unknown_keys_and_wrong_types_are_rejected_by_name(overrides, message):
 
 def test_the_plain_variant_turns_the_pre_filter_off():
     plain = PerceptionConfig().plain()
-    assert plain.filter.stride == 1 and plain.filter.camera_height == 0.0
+    assert plain.filter.stride == 1 and plain.filter.floor_tolerance == 0.0
+    assert plain.filter.max_forward == float("inf")
     assert plain.segmentation == PerceptionConfig().segmentation
 
 

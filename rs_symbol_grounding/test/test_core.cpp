@@ -63,13 +63,13 @@ float boxDepth(double x, double y, const double lo[3], const double hi[3]) {
 sg::PerceptionConfig config() {
   sg::PerceptionConfig c;
   c.filter.stride = 1;
-  c.filter.camera_height = 0.0;  // these scenes have no floor to remove
+  c.filter.floor_tolerance = 0.0;  // these scenes have no floor to remove
   c.segmentation.min_cluster_pixels = 100;
   return c;
 }
 
 std::vector<sg::Surface> perceive(const Frame& f, const sg::PerceptionConfig& c = config()) {
-  return sg::perceiveSurfaces(f.depthView(), f.rgbView(), intrinsics(), c);
+  return sg::perceiveSurfaces(f.depthView(), f.rgbView(), intrinsics(), c, sg::CameraPose{});
 }
 
 }  // namespace
@@ -147,13 +147,16 @@ TEST(Input, BadImagesThrowInvalidArgument) {
   EXPECT_THROW(perceive(nan_frame), std::invalid_argument);  // all NaN
   const Frame frame = rayCast([](double, double) { return 2.0f; });
   const sg::ImageView<float> empty{nullptr, 0, 0, 1};
-  EXPECT_THROW(sg::perceiveSurfaces(empty, frame.rgbView(), intrinsics(), config()),
+  EXPECT_THROW(sg::perceiveSurfaces(empty, frame.rgbView(), intrinsics(), config(),
+                                     sg::CameraPose{}),
                std::invalid_argument);
   const sg::ImageView<std::uint8_t> smaller{frame.rgb.data(), kHeight / 2, kWidth, 3};
-  EXPECT_THROW(sg::perceiveSurfaces(frame.depthView(), smaller, intrinsics(), config()),
+  EXPECT_THROW(sg::perceiveSurfaces(frame.depthView(), smaller, intrinsics(), config(),
+                                     sg::CameraPose{}),
                std::invalid_argument);
   const sg::ImageView<std::uint8_t> grey{frame.rgb.data(), kHeight, kWidth, 1};
-  EXPECT_THROW(sg::perceiveSurfaces(frame.depthView(), grey, intrinsics(), config()),
+  EXPECT_THROW(sg::perceiveSurfaces(frame.depthView(), grey, intrinsics(), config(),
+                                     sg::CameraPose{}),
                std::invalid_argument);
 }
 

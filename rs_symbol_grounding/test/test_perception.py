@@ -2,14 +2,20 @@
 
 import numpy as np
 import pytest
-from rs_symbol_grounding.perception import FEATURE_NAMES, Intrinsics, extract_features, segment
+from rs_symbol_grounding.perception import (
+    FEATURE_NAMES,
+    Intrinsics,
+    extract_features,
+    nominal_camera_pose,
+    segment,
+)
 
 from rs_symbol_grounding import _core
 from rs_symbol_grounding.config import load_config
 
 K = Intrinsics(fx=285.0, fy=285.0, cx=159.5, cy=119.5)
 H, W = 240, 320
-CONFIG = load_config(overrides={"filter.stride": 1, "filter.camera_height": 0.0,
+CONFIG = load_config(overrides={"filter.stride": 1, "filter.floor_tolerance": 0.0,
                                 "segmentation.min_cluster_pixels": 100})
 
 
@@ -37,13 +43,66 @@ def grey(value=200):
     return np.full((H, W, 3), value, np.uint8)
 
 
+OPTICAL = np.eye(4)
+"""A camera pose that makes the optical frame the reference frame."""
+
+
+def turned(yaw):
+    """The nominal mounting on a robot turned by `yaw` (radians, to the left)."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    turn = np.array([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    return turn @ nominal_camera_pose()
+
+
 def test_a_plane_is_one_surface_that_the_plane_model_explains():
-    surfaces = segment(plane_depth(), grey(), K, CONFIG)
+    surfaces = segment(plane_depth(), grey(), K, CONFIG, camera_pose=OPTICAL)
     assert len(surfaces) == 1
     features = dict(zip(FEATURE_NAMES, surfaces[0].features, strict=True))
     assert features["plane_ratio"] > 0.95
     assert features["normal_z"] == pytest.approx(-1.0, abs=1e-3)
     assert features["centroid_z"] == pytest.approx(2.0, abs=1e-3)
+
+
+def test_without_a_camera_pose_centroids_are_in_the_frame_of_the_nominal_mounting():
+    # 2 m along the optical axis of a camera 1.19 m up, pitched 10 degrees down.
+    (surface,) = segment(plane_depth(), grey(), K, CONFIG)
+    x, y, z = surface.features[20:23]
+    pitch = np.radians(10.0)
+    assert x == pytest.approx(2.0 * np.cos(pitch), abs=1e-2)
+    assert y == pytest.approx(0.0, abs=1e-2)
+    assert z == pytest.approx(1.19 - 2.0 * np.sin(pitch), abs=1e-2)
+
+
+def test_a_sphere_seen_with_the_robot_turned_has_the_same_centroid_in_the_reference_frame():
+    centre = np.array([2.2, 0.4, 0.8, 1.0])  # reference frame: ahead, a little left, low
+    centroids, in_image = [], []
+    for yaw in (0.0, 0.3, -0.25):
+        pose = turned(yaw)
+        in_camera = np.linalg.inv(pose) @ centre
+        depth = sphere_depth(centre=tuple(in_camera[:3]), radius=0.25)
+        (surface,) = segment(depth, grey(), K, CONFIG, camera_pose=pose)
+        (optical,) = segment(depth, grey(), K, CONFIG, camera_pose=OPTICAL)
+        centroids.append(surface.features[20:23])
+        in_image.append(optical.features[20])
+    # The camera turns about a vertical axis through itself and sees the same cap, which
+    # moves across the image by more than half a metre; in the reference frame it stays
+    # put up to the pixel grid.
+    assert np.ptp(in_image) > 0.5
+    assert np.ptp(centroids, axis=0) == pytest.approx(np.zeros(3), abs=0.04)
+    assert centroids[0][1] > 0.3  # on the left, whatever the image column
+
+
+def test_points_beyond_the_forward_limit_of_the_reference_frame_are_dropped():
+    far = load_config(overrides={"filter.stride": 1, "filter.floor_tolerance": 0.0,
+                                 "segmentation.min_cluster_pixels": 100,
+                                 "filter.max_forward": 1.5})
+    assert segment(plane_depth(2.0), grey(), K, far) == []
+    assert len(segment(plane_depth(1.2), grey(), K, far)) == 1
+
+
+def test_a_camera_pose_that_is_not_a_4_by_4_transform_is_refused():
+    with pytest.raises(ValueError, match="camera_pose"):
+        segment(plane_depth(), grey(), K, CONFIG, camera_pose=np.eye(3))
 
 
 def test_a_sphere_is_explained_best_by_the_sphere_model():
@@ -57,7 +116,7 @@ def test_a_sphere_is_explained_best_by_the_sphere_model():
 def test_surface_pixels_index_the_full_image_at_any_stride():
     depth = plane_depth()
     for stride in (1, 2, 3):
-        config = load_config(overrides={"filter.stride": stride, "filter.camera_height": 0.0,
+        config = load_config(overrides={"filter.stride": stride, "filter.floor_tolerance": 0.0,
                                         "segmentation.min_cluster_pixels": 100})
         (surface,) = segment(depth, grey(), K, config)
         assert np.isfinite(depth.ravel()[surface.pixels]).all()
@@ -87,6 +146,8 @@ def test_the_floor_is_removed_by_the_pre_filter():
     assert len(segment(depth, grey(), K, CONFIG)) >= 1
     floor_removed = load_config(overrides={"filter.stride": 1})
     assert segment(depth, grey(), K, floor_removed) == []
+    # Turned, the camera sees the same floor: the reference frame's floor is z = 0.
+    assert segment(depth, grey(), K, floor_removed, camera_pose=turned(0.4)) == []
 
 
 @pytest.mark.parametrize("depth, rgb, message", [
@@ -107,7 +168,7 @@ def test_the_core_itself_raises_value_error_for_mismatched_images():
     config = _core._PerceptionConfig()
     with pytest.raises(ValueError, match="colour image is 120x320 but depth image is 240x320"):
         _core._perceive(depth=plane_depth(), rgb=np.zeros((H // 2, W, 3), np.uint8),
-                        intrinsics=_core._Intrinsics(), config=config)
+                        intrinsics=_core._Intrinsics(), config=config, camera_pose=np.eye(4))
 
 
 def test_intrinsics_come_from_a_camera_info():

@@ -37,10 +37,11 @@ def test_training_learns_a_template_for_every_concept_type(perception):
 
 def test_perceive_names_concepts_with_their_properties(perception, training):
     seen = [s for s in training if np.isfinite(s[1]).sum() > 5000]
-    found = [perception.perceive(rgb, depth, k) for rgb, depth, k, _ in seen]
+    found = [perception.perceive(rgb, depth, k, camera_pose=pose)
+             for rgb, depth, k, _, pose in seen]
     assert all(isinstance(c, PerceivedConcept) for concepts in found for c in concepts)
     right = sum(truth[0].type in {c.type for c in concepts}
-                for concepts, (_, _, _, truth) in zip(found, seen, strict=True))
+                for concepts, (_, _, _, truth, _) in zip(found, seen, strict=True))
     assert right / len(seen) > 0.6  # its own training frames: most types are found again
 
 
@@ -57,8 +58,9 @@ def test_evaluation_counts_exact_matches_and_confusions(perception, failures):
 def test_saved_perception_loads_and_perceives_the_same(perception, failures, tmp_path):
     perception.save(tmp_path / "templates.npz")
     loaded = SymbolPerception.load(tmp_path / "templates.npz", perception.config)
-    for rgb, depth, k, _ in failures[:4]:
-        assert loaded.perceive(rgb, depth, k) == perception.perceive(rgb, depth, k)
+    for rgb, depth, k, _, pose in failures[:4]:
+        assert (loaded.perceive(rgb, depth, k, camera_pose=pose)
+                == perception.perceive(rgb, depth, k, camera_pose=pose))
 
 
 def test_a_frame_without_depth_returns_no_concepts(perception):

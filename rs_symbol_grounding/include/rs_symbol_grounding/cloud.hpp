@@ -24,11 +24,13 @@ struct ImageView {
 
 // Back-projects every stride-th pixel: x = (u - cx) z / fx, y = (v - cy) z / fy in the
 // optical frame. Depth outside [min_depth, max_depth] or not finite gives a NaN point;
-// so is a point of the floor (FilterConfig); the cloud stays organised (height / stride
-// rows), and may hold no valid point at all. Throws std::invalid_argument for an
+// so does a point farther than max_forward ahead of the reference frame of camera_pose,
+// or on its floor (FilterConfig). The cloud stays in the optical frame and organised
+// (height / stride rows), and may hold no valid point at all. Throws std::invalid_argument for an
 // empty image, images of different sizes, a colour image without 3 channels, a
 // non-positive focal length or stride, and a depth image without one finite pixel.
 Cloud::Ptr cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uint8_t>& rgb,
-                         const Intrinsics& intrinsics, const FilterConfig& filter);
+                         const Intrinsics& intrinsics, const FilterConfig& filter,
+                         const CameraPose& camera_pose);
 
 }  // namespace rs_symbol_grounding

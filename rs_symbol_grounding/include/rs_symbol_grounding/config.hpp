@@ -18,15 +18,21 @@ struct Intrinsics {
 
 // The cheap stage before region growing. It keeps the cloud organised, so that normals
 // come from integral images; stride 1 and the full depth range give the plain variant.
+// The forward limit and the floor are judged in the reference frame of the camera pose
+// (x forward, y left, z up, on the floor); without a pose that frame is the camera's
+// nominal mounting below.
 struct FilterConfig {
   int stride = 2;            // keep every stride-th row and column
-  double min_depth = 0.5;    // metres along the optical axis; the sensor's near limit
-  double max_depth = 3.5;    // the entrance wall stands 3.6 m ahead: cut it and the room
-  // Floor removal: points less than floor_tolerance above the floor plane are dropped.
-  // The plane is known from the camera mount (docs/simulator.md: the top camera 1.19 m
-  // above the floor, pitched 10 degrees down); camera_height <= 0 keeps the floor.
+  double min_depth = 0.5;    // metres along the optical axis: the sensor's range
+  double max_depth = 4.5;
+  double max_forward = 3.5;  // metres ahead in the reference frame: the entrance wall
+                             // stands at 3.6 m, concepts end before it
+  // The nominal mounting (docs/simulator.md: the top camera 1.19 m above the floor,
+  // pitched 10 degrees down), the reference frame when the caller gives no pose.
   double camera_height = 1.19;
   double camera_pitch_deg = 10.0;
+  // Floor removal: points less than floor_tolerance above the reference frame's floor
+  // (z = 0) are dropped; floor_tolerance <= 0 keeps the floor.
   double floor_tolerance = 0.03;
 };
 
@@ -53,6 +59,15 @@ struct FeatureConfig {
   double min_radius = 0.05;          // sphere and cylinder radius limits, metres
   double max_radius = 1.0;
 };
+
+// A rigid transform: the camera's optical frame (x right, y down, z forward) in the
+// reference frame, row-major 4 x 4.
+struct CameraPose {
+  double matrix[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+};
+
+// The optical frame in the frame on the floor under the camera of the nominal mounting.
+CameraPose nominalCameraPose(const FilterConfig& filter);
 
 struct PerceptionConfig {
   FilterConfig filter;

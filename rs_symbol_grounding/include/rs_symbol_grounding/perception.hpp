@@ -14,11 +14,14 @@ struct Surface {
   FeatureVector features;
 };
 
-// Filter, normals, region growing, then one feature vector per surface.
+// Filter, normals, region growing, then one feature vector per surface, its centroid in
+// the reference frame of camera_pose (the other features do not depend on the frame, or
+// stay in the optical frame: the normal, facing the camera).
 std::vector<Surface> perceiveSurfaces(const ImageView<float>& depth,
                                       const ImageView<std::uint8_t>& rgb,
                                       const Intrinsics& intrinsics,
-                                      const PerceptionConfig& config);
+                                      const PerceptionConfig& config,
+                                      const CameraPose& camera_pose);
 
 }  // namespace rs_symbol_grounding
 

@@ -39,8 +39,21 @@ void check(const ImageView<float>& depth, const ImageView<std::uint8_t>& rgb,
 
 }  // namespace
 
+CameraPose nominalCameraPose(const FilterConfig& filter) {
+  // Optical axes in the floor frame (x forward, y left, z up), the camera pitched down:
+  // x_optical = -y, y_optical = (-sin p, 0, -cos p), z_optical = (cos p, 0, -sin p).
+  const double p = filter.camera_pitch_deg * M_PI / 180.0;
+  const double c = std::cos(p), s = std::sin(p);
+  CameraPose pose;
+  const double m[4][4] = {{0, -s, c, 0}, {-1, 0, 0, 0}, {0, -c, -s, filter.camera_height},
+                          {0, 0, 0, 1}};
+  std::copy(&m[0][0], &m[0][0] + 16, &pose.matrix[0][0]);
+  return pose;
+}
+
 Cloud::Ptr cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uint8_t>& rgb,
-                         const Intrinsics& intrinsics, const FilterConfig& filter) {
+                         const Intrinsics& intrinsics, const FilterConfig& filter,
+                         const CameraPose& camera_pose) {
   check(depth, rgb, intrinsics, filter);
   const int s = filter.stride;
   const int rows = (depth.height + s - 1) / s;
@@ -48,11 +61,9 @@ Cloud::Ptr cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uin
   auto cloud = Cloud::Ptr(new Cloud(cols, rows));
   cloud->is_dense = false;
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  // The floor in the optical frame (y down, z forward): a point is at height
-  // camera_height - (y cos(pitch) + z sin(pitch)) above it.
-  const double pitch = filter.camera_pitch_deg * M_PI / 180.0;
-  const double down_y = std::cos(pitch), down_z = std::sin(pitch);
-  const bool remove_floor = filter.camera_height > 0.0;
+  // A point's forward distance and height in the reference frame: rows 0 and 2 of the pose.
+  const auto& m = camera_pose.matrix;
+  const bool remove_floor = filter.floor_tolerance > 0.0;
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
       const int v = r * s, u = c * s;
@@ -71,8 +82,9 @@ Cloud::Ptr cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uin
       p.x = static_cast<float>((u - intrinsics.cx) * z / intrinsics.fx);
       p.y = static_cast<float>((v - intrinsics.cy) * z / intrinsics.fy);
       p.z = z;
-      if (remove_floor &&
-          filter.camera_height - (p.y * down_y + p.z * down_z) < filter.floor_tolerance) {
+      const double forward = m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z + m[0][3];
+      const double height = m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z + m[2][3];
+      if (forward > filter.max_forward || (remove_floor && height < filter.floor_tolerance)) {
         p.x = p.y = p.z = nan;
         continue;
       }

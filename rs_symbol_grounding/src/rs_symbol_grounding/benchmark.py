@@ -41,9 +41,9 @@ def run_variant(name: str, config: PerceptionConfig, training: list, failures: l
     evaluation = Evaluation(concept_confusion={
         c: np.zeros((2, 2), dtype=int) for c in perception.templates.classes_})
     times = []
-    for rgb, depth, intrinsics, truth in failures:
+    for rgb, depth, intrinsics, truth, camera_pose in failures:
         start = time.perf_counter()
-        predicted = perception.perceive(rgb, depth, intrinsics)
+        predicted = perception.perceive(rgb, depth, intrinsics, camera_pose=camera_pose)
         times.append(1000.0 * (time.perf_counter() - start))
         evaluation.add(truth, predicted)
     return VariantResult(name, times, evaluation)

@@ -26,10 +26,14 @@ class FilterConfig:
     stride: int = _FILTER.stride
     min_depth: float = _FILTER.min_depth
     max_depth: float = _FILTER.max_depth
+    max_forward: float = _FILTER.max_forward
+    """Points farther ahead than this in the reference frame are dropped (metres)."""
     camera_height: float = _FILTER.camera_height
-    """Floor removal: the camera's height above the floor; 0 keeps the floor."""
+    """The nominal mounting (the reference frame without a camera pose): height."""
     camera_pitch_deg: float = _FILTER.camera_pitch_deg
+    """The nominal mounting: downward pitch."""
     floor_tolerance: float = _FILTER.floor_tolerance
+    """Floor removal: points this close above the reference frame's floor; 0 keeps it."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -74,7 +78,13 @@ class TemplateConfig:
     """k of the property kNN (7.6.1)."""
     instance_radius: float = 0.6
     """Matched surfaces of one concept type whose centroids are closer than this (metres)
-    are one instance: a scene may hold two boxes."""
+    are one instance."""
+    max_instances: int = 1
+    """Instances of one concept type a frame may hold, those with the most surfaces (0: no
+    limit): SPEC 3 puts at most one concept of a type in a scene."""
+    overlap_radius: float = 0.0
+    """An instance this close (metres) to one of another type with more surfaces is taken
+    for parts of that one (0: off)."""
     random_state: int = 0
 
 
@@ -90,7 +100,8 @@ class PerceptionConfig:
     def plain(self) -> PerceptionConfig:
         """The same settings without the pre-filter: region growing on the full cloud."""
         return dataclasses.replace(self, filter=dataclasses.replace(
-            self.filter, stride=1, min_depth=0.0, max_depth=float("inf"), camera_height=0.0))
+            self.filter, stride=1, min_depth=0.0, max_depth=float("inf"),
+            max_forward=float("inf"), floor_tolerance=0.0))
 
 
 class ConfigError(ValueError):

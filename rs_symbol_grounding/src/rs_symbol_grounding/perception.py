@@ -1,9 +1,15 @@
 """Surfaces and their 28 features from one RGBD frame (thesis 7.4): the typed face of the core.
 
 ```python
-surfaces = segment(depth, rgb, Intrinsics.from_camera_info(info))
+surfaces = segment(depth, rgb, Intrinsics.from_camera_info(info), camera_pose=T)
 features = extract_features(depth, rgb, intrinsics)        # (n_surfaces, 28) float32
 ```
+The centroid features are in a reference frame (x forward, y left, z up, on the floor):
+``camera_pose`` is the 4 x 4 pose of the camera's optical frame in it (from tf on the
+robot). Without one, the reference is the camera's nominal mounting: the floor under the
+camera, ``filter.camera_height`` below it, pitched ``filter.camera_pitch_deg`` down, so
+that the frame is the robot's own. The other features do not depend on the frame (sizes)
+or stay in the optical frame (the normal: how the surface faces the camera).
 Bad input raises `ValueError` naming the problem: an empty image, images of different
 sizes, a depth image that is not float32 H x W, a colour image that is not uint8 H x W x 3,
 and a depth image without one valid pixel.
@@ -72,27 +78,46 @@ class Surface:
 
 
 def segment(depth: np.ndarray, rgb: np.ndarray, intrinsics: Intrinsics | Sequence[float],
-            config: PerceptionConfig | None = None) -> list[Surface]:
-    """Filter, region growing and the features of each surface (7.4.1, 7.4.2)."""
-    features, pixels = _run(depth, rgb, intrinsics, config)
+            config: PerceptionConfig | None = None,
+            camera_pose: np.ndarray | None = None) -> list[Surface]:
+    """Filter, region growing and the features of each surface (7.4.1, 7.4.2), centroids
+    in the reference frame of `camera_pose` (the nominal mounting when None)."""
+    features, pixels = _run(depth, rgb, intrinsics, config, camera_pose)
     return [Surface(p, f) for p, f in zip(pixels, features, strict=True)]
 
 
 def extract_features(depth: np.ndarray, rgb: np.ndarray,
                      intrinsics: Intrinsics | Sequence[float],
-                     config: PerceptionConfig | None = None) -> np.ndarray:
+                     config: PerceptionConfig | None = None,
+                     camera_pose: np.ndarray | None = None) -> np.ndarray:
     """The (n_surfaces, 28) feature matrix of one frame: what the templates see."""
-    return _run(depth, rgb, intrinsics, config)[0]
+    return _run(depth, rgb, intrinsics, config, camera_pose)[0]
 
 
-def _run(depth, rgb, intrinsics, config):
+def nominal_camera_pose(config: PerceptionConfig | None = None) -> np.ndarray:
+    """The optical frame (x right, y down, z forward) in the frame on the floor under the
+    camera (x forward, y left, z up): the camera's mounting of ``config.filter``."""
+    return _core._nominal_camera_pose(filter=to_core(config or PerceptionConfig()).filter)
+
+
+def _run(depth, rgb, intrinsics, config, camera_pose=None):
     depth, rgb = _checked(depth, rgb)
+    config = config or PerceptionConfig()
+    pose = nominal_camera_pose(config) if camera_pose is None else _checked_pose(camera_pose)
     k = Intrinsics.coerce(intrinsics)
     core_intrinsics = _core._Intrinsics()
     core_intrinsics.fx, core_intrinsics.fy = k.fx, k.fy
     core_intrinsics.cx, core_intrinsics.cy = k.cx, k.cy
     return _core._perceive(depth=depth, rgb=rgb, intrinsics=core_intrinsics,
-                           config=to_core(config or PerceptionConfig()))
+                           config=to_core(config), camera_pose=pose)
+
+
+def _checked_pose(camera_pose) -> np.ndarray:
+    pose = np.asarray(camera_pose, dtype=float)
+    if pose.shape != (4, 4) or not np.all(np.isfinite(pose)):
+        raise ValueError(f"camera_pose must be a finite 4 x 4 transform, not of shape "
+                         f"{pose.shape}")
+    return pose
 
 
 def _checked(depth, rgb) -> tuple[np.ndarray, np.ndarray]:

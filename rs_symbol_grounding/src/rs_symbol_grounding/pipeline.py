@@ -1,15 +1,17 @@
 """Symbol perception end to end (figure 7.1): training, `perceive`, and evaluation.
 
-Samples are tuples ``(rgb, depth, intrinsics, ground_truth)``: intrinsics an `Intrinsics`,
-a CameraInfo or (fx, fy, cx, cy); ground truth anything `concepts_of` reads (rs_exp's
-`GroundTruth`, or a list of concepts). So the same functions run on frames rendered by
-the simulator and on `rs_exp.dataset.Dataset` samples:
+Samples are tuples ``(rgb, depth, intrinsics, ground_truth, camera_pose)``: intrinsics an
+`Intrinsics`, a CameraInfo or (fx, fy, cx, cy); ground truth anything `concepts_of` reads
+(rs_exp's `GroundTruth`, or a list of concepts); camera_pose the 4 x 4 pose of the optical
+frame in the frame the labels are positions in (None, or a 4-tuple without it: the
+camera's nominal mounting). So the same functions run on frames rendered by the simulator
+and on `rs_exp.dataset.Dataset` samples (`samples.dataset_samples`):
 
 ```python
-perception = train((s.rgb, s.depth, s.info, s.ground_truth) for s in dataset.iter_training())
-result = evaluate(perception, ((s.rgb, s.depth, s.info, s.ground_truth)
-                               for s in dataset.iter_failures()))
-perception.perceive(rgb, depth, info)   # [PerceivedConcept(type, colour, location, distance)]
+perception = train(dataset_samples("data/dataset", "training"))
+result = evaluate(perception, dataset_samples("data/dataset", "failure"))
+perception.perceive(rgb, depth, info, camera_pose=T)   # [PerceivedConcept(type, colour,
+                                                       #   location, distance)]
 ```
 """
 
@@ -27,8 +29,9 @@ from .perception import FEATURE_NAMES, Surface, segment
 from .symbols import PerceivedConcept, concepts_of
 from .templates import PROPERTIES, ConceptTemplates
 
-Sample = tuple[np.ndarray, np.ndarray, Any, Any]
-"""(rgb H x W x 3 uint8, depth H x W float32 metres, intrinsics, ground truth)."""
+Sample = tuple[np.ndarray, np.ndarray, Any, Any, np.ndarray | None]
+"""(rgb H x W x 3 uint8, depth H x W float32 metres, intrinsics, ground truth, camera pose
+4 x 4 or None); a 4-tuple has no camera pose."""
 
 
 class SymbolPerception:
@@ -38,13 +41,18 @@ class SymbolPerception:
         self.templates = templates
         self.config = config or PerceptionConfig()
 
-    def surfaces(self, rgb: np.ndarray, depth: np.ndarray, intrinsics) -> list[Surface]:
-        """The frame's surfaces; none for a frame without a single depth return."""
-        return frame_surfaces(rgb, depth, intrinsics, self.config)
+    def surfaces(self, rgb: np.ndarray, depth: np.ndarray, intrinsics,
+                 camera_pose: np.ndarray | None = None) -> list[Surface]:
+        """The frame's surfaces, centroids in the reference frame of `camera_pose` (the
+        optical frame's 4 x 4 pose in it; None: the nominal mounting); none for a frame
+        without a single depth return."""
+        return frame_surfaces(rgb, depth, intrinsics, self.config, camera_pose)
 
-    def perceive(self, rgb: np.ndarray, depth: np.ndarray, intrinsics) -> list[PerceivedConcept]:
-        """The concepts in one frame with their colour, location and distance (7.6)."""
-        surfaces = self.surfaces(rgb, depth, intrinsics)
+    def perceive(self, rgb: np.ndarray, depth: np.ndarray, intrinsics,
+                 camera_pose: np.ndarray | None = None) -> list[PerceivedConcept]:
+        """The concepts in one frame with their colour, location and distance (7.6);
+        location and distance are judged in the reference frame of `camera_pose`."""
+        surfaces = self.surfaces(rgb, depth, intrinsics, camera_pose)
         return self.classify([s.features for s in surfaces])
 
     def classify(self, features) -> list[PerceivedConcept]:
@@ -62,12 +70,13 @@ class SymbolPerception:
         return cls(ConceptTemplates.load(path), config)
 
 
-def frame_surfaces(rgb, depth, intrinsics, config: PerceptionConfig) -> list[Surface]:
+def frame_surfaces(rgb, depth, intrinsics, config: PerceptionConfig,
+                   camera_pose: np.ndarray | None = None) -> list[Surface]:
     """`segment`, except that a frame that sees nothing (no finite depth: the camera looked
     past the concept in the empty place) has no surfaces rather than being an error."""
     if not np.isfinite(np.asarray(depth)).any():
         return []
-    return segment(depth, rgb, intrinsics, config)
+    return segment(depth, rgb, intrinsics, config, camera_pose)
 
 
 def train(samples: Iterable[Sample], config: PerceptionConfig | None = None,
@@ -76,11 +85,11 @@ def train(samples: Iterable[Sample], config: PerceptionConfig | None = None,
     shows no surface is skipped, as is one whose ground truth is not a single concept."""
     config = config or load_config()
     observations, concepts, properties = [], [], []
-    for rgb, depth, intrinsics, truth in samples:
+    for rgb, depth, intrinsics, truth, camera_pose in map(_with_pose, samples):
         truth_concepts = concepts_of(truth)
         if len(truth_concepts) != 1:
             continue
-        features = training_features(rgb, depth, intrinsics, config)
+        features = training_features(rgb, depth, intrinsics, config, camera_pose)
         observations.append(features)
         concepts.append(truth_concepts[0].type)
         properties.append(truth_concepts[0].properties())
@@ -88,13 +97,15 @@ def train(samples: Iterable[Sample], config: PerceptionConfig | None = None,
     templates = templates or ConceptTemplates(
         bandwidth=t.bandwidth, match_sigma=t.match_sigma, presence_sigma=t.presence_sigma,
         n_neighbors=t.neighbours, instance_radius=t.instance_radius,
+        max_instances=t.max_instances, overlap_radius=t.overlap_radius,
         random_state=t.random_state)
     return SymbolPerception(templates.fit(observations, concepts, properties), config)
 
 
-def training_features(rgb, depth, intrinsics, config: PerceptionConfig) -> np.ndarray:
+def training_features(rgb, depth, intrinsics, config: PerceptionConfig,
+                      camera_pose: np.ndarray | None = None) -> np.ndarray:
     """The (n, 28) features of one frame."""
-    surfaces = frame_surfaces(rgb, depth, intrinsics, config)
+    surfaces = frame_surfaces(rgb, depth, intrinsics, config, camera_pose)
     return np.array([s.features for s in surfaces], dtype=float).reshape(-1, len(FEATURE_NAMES))
 
 
@@ -145,9 +156,14 @@ def evaluate(perception: SymbolPerception, samples: Iterable[Sample]) -> Evaluat
     """Perceive every sample and compare its symbol set with the ground truth (7.7)."""
     result = Evaluation(concept_confusion={
         c: np.zeros((2, 2), dtype=int) for c in perception.templates.classes_})
-    for rgb, depth, intrinsics, truth in samples:
-        result.add(concepts_of(truth), perception.perceive(rgb, depth, intrinsics))
+    for rgb, depth, intrinsics, truth, camera_pose in map(_with_pose, samples):
+        result.add(concepts_of(truth), perception.perceive(rgb, depth, intrinsics, camera_pose))
     return result
+
+
+def _with_pose(sample) -> tuple:
+    """A sample as a 5-tuple: a 4-tuple has no camera pose (the nominal mounting)."""
+    return tuple(sample) if len(sample) == 5 else (*sample, None)
 
 
 def _pairs(truth, predicted):

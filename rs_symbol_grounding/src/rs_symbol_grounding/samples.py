@@ -3,7 +3,14 @@
 `dataset_samples` reads the recorded dataset (`rs_exp.dataset.Dataset`); `rendered_samples`
 renders the same planned samples with the simulator when the dataset is not there, and
 keeps them in a cache folder (one .npz per sample), so that a second run costs no
-rendering. Both yield the ``(rgb, depth, intrinsics, ground_truth)`` tuples of `pipeline`.
+rendering. Both yield the ``(rgb, depth, intrinsics, ground_truth, camera_pose)`` samples
+of `pipeline`. The camera pose is the camera's optical frame in the sample's reference
+frame, the frame its labels are positions in: for a failure the stand frame of its
+entrance (`rs_exp.sim.Layout.stand_pose`), for a training sample the empty place's origin.
+A robot knows that pose from its localisation (tf); here it comes from the ground truth:
+
+    camera_pose = inv(stand) . robot_pose . camera_pose_in_base_link
+
 rs_exp is imported only here, and only when called: the rest of the package needs none
 of it.
 """
@@ -48,8 +55,9 @@ def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple
         for planned in plan:
             name = f"{planned.kind.value}_{planned.index:04d}.npz"
             path = None if cache is None else Path(cache) / name
-            if path is not None and path.exists():
-                yield _read(path)
+            cached = _read(path) if path is not None and path.exists() else None
+            if cached is not None:
+                yield cached
                 continue
             if sim is None:
                 from rs_exp.dataset.render import dataset_config
@@ -59,7 +67,8 @@ def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple
             from rs_exp.dataset.render import render_sample
 
             s = render_sample(sim, planned)
-            sample = (s.rgb, s.depth, Intrinsics.from_camera_info(s.info), concepts_of(s.truth))
+            sample = (s.rgb, s.depth, Intrinsics.from_camera_info(s.info), concepts_of(s.truth),
+                      reference_camera_pose(s.truth))
             if path is not None:
                 _write(path, sample)
             yield sample
@@ -80,19 +89,58 @@ def dataset_samples(folder: str | os.PathLike, kind: str, limit: int | None = No
             positions = [positions[i] for i in picks]
         for position in positions:
             s = dataset.sample(position)
-            yield s.rgb, s.depth, Intrinsics.from_camera_info(s.info), concepts_of(s.ground_truth)
+            yield (s.rgb, s.depth, Intrinsics.from_camera_info(s.info),
+                   concepts_of(s.ground_truth), reference_camera_pose(s.ground_truth))
+
+
+def reference_camera_pose(truth) -> np.ndarray:
+    """The 4 x 4 pose of a sample's optical frame in its reference frame (x forward, y left,
+    z up, on the floor): the stand frame of the failure's entrance, or the empty place's
+    origin for a training sample (``place`` "empty")."""
+    from rs_exp.dataset.plan import ENTRANCES, Place
+    from rs_exp.sim import Entrance, Layout, Pose2D
+    from rs_exp.sim.config import SimConfig
+
+    place = Place(truth.place)
+    if place is Place.EMPTY:
+        stand = Pose2D(0.0, 0.0, 0.0)
+    else:
+        config = SimConfig()
+        stand = Layout(config.arena, config.layout).stand_pose(Entrance(ENTRANCES.index(place)))
+    c, s = np.cos(stand.yaw), np.sin(stand.yaw)
+    world_stand = np.array([[c, -s, 0.0, stand.x], [s, c, 0.0, stand.y], [0.0, 0.0, 1.0, 0.0],
+                            [0.0, 0.0, 0.0, 1.0]])
+    return np.linalg.inv(world_stand) @ pose_matrix(truth.robot_pose) @ pose_matrix(
+        truth.camera_pose)
+
+
+def pose_matrix(pose) -> np.ndarray:
+    """The 4 x 4 homogeneous transform of a pose with ``position`` and a unit quaternion
+    ``orientation`` (x, y, z, w)."""
+    x, y, z, w = pose.orientation
+    matrix = np.eye(4)
+    matrix[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                      [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
+    matrix[:3, 3] = pose.position
+    return matrix
 
 
 def _write(path: Path, sample) -> None:
-    rgb, depth, k, truth = sample
+    rgb, depth, k, truth, camera_pose = sample
     path.parent.mkdir(parents=True, exist_ok=True)
     partial = path.with_suffix(".partial.npz")
     np.savez_compressed(partial, rgb=rgb, depth=depth, k=[k.fx, k.fy, k.cx, k.cy],
-                        truth=np.array(json.dumps([c.__dict__ for c in truth])))
+                        truth=np.array(json.dumps([c.__dict__ for c in truth])),
+                        camera_pose=camera_pose)
     partial.replace(path)  # atomic: a cached file is always whole
 
 
 def _read(path: Path):
+    """A cached sample, or None for a file of an older layout (without the camera pose)."""
     with np.load(path, allow_pickle=False) as data:
+        if "camera_pose" not in data:
+            return None
         truth = [PerceivedConcept(**c) for c in json.loads(str(data["truth"]))]
-        return data["rgb"], data["depth"], Intrinsics(*map(float, data["k"])), truth
+        return (data["rgb"], data["depth"], Intrinsics(*map(float, data["k"])), truth,
+                data["camera_pose"])

@@ -23,10 +23,10 @@ from .weights import overlap_weights
 
 PROPERTIES: tuple[str, ...] = ("colour", "location", "distance")
 """The properties of every concept of the ontology (figure 6.2), classified in 7.6.1."""
-GROUND_PLANE = [FEATURE_NAMES.index("centroid_x"), FEATURE_NAMES.index("centroid_z")]
-"""Centroid coordinates across the optical axis and along it: the parts of one concept
-(a person's legs, torso and head) lie above each other, so instances are told apart by
-these two alone."""
+GROUND_PLANE = [FEATURE_NAMES.index("centroid_x"), FEATURE_NAMES.index("centroid_y")]
+"""Centroid coordinates on the floor of the reference frame (x forward, y left): the parts
+of one concept (a person's legs, torso and head) lie above each other, so instances are
+told apart by these two alone."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -49,12 +49,15 @@ class ConceptTemplates:
 
     def __init__(self, bandwidth: float = 0.05, match_sigma: float = 2.0,
                  presence_sigma: float = 2.0, n_neighbors: int = 3,
-                 instance_radius: float = 0.6, random_state: int | None = 0) -> None:
+                 instance_radius: float = 0.6, max_instances: int = 1,
+                 overlap_radius: float = 0.0, random_state: int | None = 0) -> None:
         self.bandwidth = bandwidth
         self.match_sigma = match_sigma
         self.presence_sigma = presence_sigma
         self.n_neighbors = n_neighbors
         self.instance_radius = instance_radius
+        self.max_instances = max_instances
+        self.overlap_radius = overlap_radius
         self.random_state = random_state
 
     # -- 7.5: template creation ------------------------------------------------------------
@@ -109,16 +112,30 @@ class ConceptTemplates:
         features = np.asarray(features, dtype=float).reshape(-1, len(FEATURE_NAMES))
         match = self._match(features)
         z = (features - self.mean_) / self.scale_
-        detections = []
+        ground = features[:, GROUND_PLANE]
+        candidates = []
         for i, c in enumerate(self.classes_):
             needed = max(1.0, self.count_mean_[i] - self.presence_sigma * self.count_std_[i])
-            for group in _instances(features[:, GROUND_PLANE], np.flatnonzero(match == i),
-                                    self.instance_radius):
-                if len(group) < needed - 1e-9:
-                    continue
-                props = {name: self._vote(c, name, z[group]) for name in self.property_names_}
-                detections.append(Detection(c, props, tuple(int(g) for g in group)))
-        return detections
+            candidates += [(c, g) for g in _instances(ground, np.flatnonzero(match == i),
+                                                     self.instance_radius)
+                           if len(g) >= needed - 1e-9]
+        # Instances with more matching surfaces first: at most max_instances of a type, and
+        # none within overlap_radius of a larger instance of another type (its surfaces
+        # are parts of that concept that resemble another type's).
+        candidates.sort(key=lambda cg: len(cg[1]), reverse=True)
+        kept: list[tuple[str, np.ndarray]] = []
+        for c, group in candidates:
+            if self.max_instances and sum(k == c for k, _ in kept) >= self.max_instances:
+                continue
+            if any(k != c and _gap(ground[g], ground[group]) <= self.overlap_radius
+                   for k, g in kept):
+                continue
+            kept.append((c, group))
+        detections = []
+        for c, group in kept:
+            props = {name: self._vote(c, name, z[group]) for name in self.property_names_}
+            detections.append(Detection(c, props, tuple(int(g) for g in group)))
+        return sorted(detections, key=lambda d: (d.type, d.surfaces))
 
     def surface_classes(self, features: np.ndarray) -> list[str | None]:
         """The concept each surface matches, None for background (figure 7.4 (c))."""
@@ -179,6 +196,11 @@ def _sigmas(distances: np.ndarray, labels: np.ndarray, k: int) -> np.ndarray:
     fallback = np.sqrt(np.mean(distances ** 2)) if distances.size else 1.0
     sigma[sigma <= 1e-9] = fallback if fallback > 1e-9 else 1.0
     return sigma
+
+
+def _gap(a: np.ndarray, b: np.ndarray) -> float:
+    """The smallest distance between a point of `a` and a point of `b`."""
+    return float(np.min(np.linalg.norm(a[:, None, :] - b[None, :, :], axis=2)))
 
 
 def _instances(centroids: np.ndarray, rows: np.ndarray, radius: float) -> list[np.ndarray]:
