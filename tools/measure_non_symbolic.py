@@ -52,15 +52,17 @@ OWN_BUCKETS = ((0, 10), (10, 40), (40, None))
 
 
 def nearest_same_state(distances: SituationDistances, scenario_name: str,
-                       label=None) -> float:
-    """Share of the scenario's situations whose nearest other one has the same state."""
+                       label=None, n: int = 1) -> float:
+    """Share of the ``n`` nearest other situations that have the same state, over the
+    scenario's situations (``n = 1``: the 1-NN rate)."""
     scenario = load_scenario(scenario_name)
     pool = np.array([s.index for s in scenario.pool])
     label = label or scenario.label_of
     labels = np.array([label(s) for s in scenario.pool])
     table = distances.rows(pool)[:, pool]
     np.fill_diagonal(table, np.inf)
-    return float((labels[table.argmin(axis=1)] == labels).mean())
+    nearest = np.argsort(table, axis=1, kind="stable")[:, :n]
+    return float((labels[nearest] == labels[:, None]).mean())
 
 
 def own_share(distances: SituationDistances, runs: int, seed: int, preset: str) -> dict:
@@ -188,7 +190,8 @@ def main(argv: list[str] | None = None) -> int:
           f"scenario1 (type) {nearest_same_state(distances, 'scenario1'):.3f}, "
           f"scenario2 (type, colour) {nearest_same_state(distances, 'scenario2'):.3f}, "
           "all 2340 (blocking type) "
-          f"{nearest_same_state(distances, 'scenario3', _blocking_type):.3f}")
+          f"{nearest_same_state(distances, 'scenario3', _blocking_type):.3f}; "
+          f"of the 20 nearest, scenario 1: {nearest_same_state(distances, 'scenario1', n=20):.3f}")
     shares = own_share(distances, min(args.runs, 250), args.seed,
                        args.preset + args.extra)
     print("own share of dynamic k's selection (incremental), by own experiences stored: " +
