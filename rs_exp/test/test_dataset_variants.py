@@ -55,3 +55,17 @@ def test_the_facing_variant_is_the_dataset_without_the_robot_s_heading_noise(tmp
         assert [entry.kind for entry in dataset.entries] == ["failure"]
     rows = {row["name"] for row in csv.DictReader(metrics.open())}
     assert "dataset_facing.failure_situations" in rows and "dataset.size_bytes" not in rows
+
+
+def test_the_variant_figures_name_their_dataset_and_stay_out_of_the_default_run():
+    from rs_exp.figures import FIGURES, VARIANT_FIGURES, figure
+
+    assert [spec.key for spec in VARIANT_FIGURES] == ["fig5.3-facing", "fig5.4-facing"]
+    for spec in VARIANT_FIGURES:
+        assert spec not in FIGURES and figure(spec.key) is spec
+        assert spec.dataset_variants == ("facing",) and spec.needs_dataset
+        assert {claim.method for claim in spec.claims} <= {m.name for m in spec.methods}
+        assert spec.reference in {m.name for m in spec.methods}
+        for method in spec.methods:
+            method.config()  # every preset parses
+    assert all(spec.dataset_variants == () for spec in FIGURES)

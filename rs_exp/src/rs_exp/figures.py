@@ -52,6 +52,11 @@ class FigureSpec:
         """Does a curve compare recorded sensor data (the RGBD dataset's features)?"""
         return any(method.needs_dataset for method in self.methods)
 
+    @property
+    def dataset_variants(self) -> tuple[str, ...]:
+        """The dataset variants whose features a curve compares (``dataset=<name>``)."""
+        return tuple(sorted({m.dataset for m in self.methods if m.dataset is not None}))
+
 
 def _ground_truth(*presets: str) -> tuple[Method, ...]:
     return tuple(Method("ground_truth", preset) for preset in presets)
@@ -172,10 +177,50 @@ FIG_6_3 = FigureSpec(
 FIGURES: tuple[FigureSpec, ...] = (FIG_4_1, NAIVE_LEARNING, FIG_5_3, FIG_5_4, FIG_6_1, FIG_6_3)
 """Every figure ``reproduce`` knows, in report order."""
 
+_FACING = "dataset=facing"
+FIG_5_3_FACING = FigureSpec(
+    key="fig5.3-facing",
+    title="Figure 5.3, the robot facing the entrance",
+    scenarios=("scenario1", "scenario3"),
+    methods=_methods(f"non_symbolic/dynamic,{_FACING}", "ground_truth/egreedy"),
+    reference="ground_truth/egreedy",
+    claims=(
+        Claim("scenario1", f"non_symbolic/dynamic,{_FACING}", "below ground truth (clearly)",
+              0.0, 0.93),
+        Claim("scenario3", f"non_symbolic/dynamic,{_FACING}",
+              "0.535 (table 8.1), above ground truth", 0.385, 1.0),
+    ),
+    note=("Figure 5.3 on `data/dataset_facing` (`generate_dataset --variant facing`): the "
+          "same scenes as the dataset, the robot at the same positions but facing the "
+          "entrance (no heading noise), which the thesis's \"the robot looks at the "
+          "entrance\" (3.8) may also mean. It tests whether the heading noise is what keeps "
+          "the histograms from telling the states apart; see docs/non_symbolic.md."),
+)
+
+FIG_5_4_FACING = FigureSpec(
+    key="fig5.4-facing",
+    title="Figure 5.4, the robot facing the entrance",
+    scenarios=("incremental",),
+    methods=_methods(*(f"non_symbolic/{k},{_FACING}" for k in ("dynamic", "k10", "k50", "kN"))),
+    reference=f"non_symbolic/dynamic,{_FACING}",
+    claims=(Claim("incremental", f"non_symbolic/dynamic,{_FACING}", "≈ 0.9, best of all",
+                  0.7),),
+    note=("Figure 5.4 on `data/dataset_facing`. Without heading noise the nearest snapshot "
+          "finds the blocking type far more often than on the dataset, but the three "
+          "entrances and the walls' depth histograms still separate the states less than "
+          "appendix A needs: dynamic k gains little and stays level with k = 10 "
+          "(docs/non_symbolic.md, measured)."),
+)
+
+VARIANT_FIGURES: tuple[FigureSpec, ...] = (FIG_5_3_FACING, FIG_5_4_FACING)
+"""Figures on dataset variants (``FigureSpec.dataset_variants``), not in :data:`FIGURES`:
+the variant's dataset and features must be made first."""
+
 
 def figure(key: str) -> FigureSpec:
-    """The figure called ``key``."""
-    for spec in FIGURES:
+    """The figure called ``key`` (of :data:`FIGURES` or :data:`VARIANT_FIGURES`)."""
+    known = FIGURES + VARIANT_FIGURES
+    for spec in known:
         if spec.key == key:
             return spec
-    raise ValueError(f"unknown figure {key!r} (known: {', '.join(f.key for f in FIGURES)})")
+    raise ValueError(f"unknown figure {key!r} (known: {', '.join(f.key for f in known)})")
