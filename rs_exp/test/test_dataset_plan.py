@@ -81,3 +81,14 @@ def test_pose_noise_changes_the_poses_only_and_keeps_stamps_and_sensor_seeds():
     assert {(s.situation.robot.x, s.situation.robot.y) for s in still} == {(0.0, 0.0)}
     assert [s.situation.concepts for s in still] == [
         s.situation.concepts for s in training_samples()]
+
+
+def test_failures_may_all_be_recorded_at_one_entrance_with_nothing_else_changed():
+    west = failure_samples(entrances=("west",))
+    assert {s.place for s in west} == {Place.WEST}
+    for a, b in zip(failure_samples(), west, strict=True):
+        assert (a.situation, a.stamp, a.noise_seed) == (b.situation, b.stamp, b.noise_seed)
+    with pytest.raises(ValueError, match="entrances"):
+        failure_samples(entrances=("empty",))
+    with pytest.raises(ValueError, match="entrances"):
+        failure_samples(entrances=())

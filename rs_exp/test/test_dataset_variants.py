@@ -47,11 +47,13 @@ def test_the_learner_of_a_variant_compares_the_variant_s_features(monkeypatch, t
 def test_the_facing_variant_is_the_dataset_without_the_robot_s_heading_noise(tmp_path):
     out, metrics = tmp_path / "facing", tmp_path / "metrics.csv"
     assert VARIANTS["facing"] == ("--noise", "robot_yaw=0", "--training-limit", "0")
+    assert VARIANTS["facing_west"] == VARIANTS["facing"] + ("--entrances", "west")
     assert main(["--variant", "facing", "--out", str(out), "--limit", "1", "--jobs", "1",
                  "--no-progress", "--metrics", str(metrics)]) == 0
     with Dataset.open(out) as dataset:
         assert dataset.index.generator["pose_noise"]["robot_yaw"] == 0.0
         assert dataset.index.generator["pose_noise"]["concept_yaw"] == 0.5
+        assert dataset.index.generator["entrances"] == ["west", "south", "east"]
         assert [entry.kind for entry in dataset.entries] == ["failure"]
     rows = {row["name"] for row in csv.DictReader(metrics.open())}
     assert "dataset_facing.failure_situations" in rows and "dataset.size_bytes" not in rows

@@ -19,14 +19,16 @@ from rs_exp.results_io import update_metrics
 from rs_exp.situations import SITUATION_SEED, PoseNoise
 
 from .generate import GenerationOptions, GenerationResult, generate, plan_bags
-from .plan import SAMPLES_PER_BAG, SampleKind
+from .plan import ENTRANCES, SAMPLES_PER_BAG, SampleKind
 
 VARIANTS: dict[str, tuple[str, ...]] = {
     "facing": ("--noise", "robot_yaw=0", "--training-limit", "0"),
+    "facing_west": ("--noise", "robot_yaw=0", "--training-limit", "0", "--entrances", "west"),
 }
 """Datasets beside the thesis's, by name: the options that make them, before the command
 line's (which may override them). ``facing``: the robot without heading noise, looking
-straight at the entrance; failures only (docs/non_symbolic.md)."""
+straight at the entrance; ``facing_west``: the same, every failure at the west entrance;
+failures only (docs/non_symbolic.md)."""
 
 
 def parser() -> argparse.ArgumentParser:
@@ -54,6 +56,10 @@ def parser() -> argparse.ArgumentParser:
                         help="a half width of the uniform pose noise: robot_position, "
                              "concept_position (m), robot_yaw, concept_yaw (rad); default "
                              "0.25 m and 0.5 rad (thesis 3.8), e.g. robot_yaw=0")
+    parser.add_argument("--entrances", nargs="+", choices=[p.value for p in ENTRANCES],
+                        default=[p.value for p in ENTRANCES], metavar="PLACE",
+                        help="entrances the failures rotate over, situation i at the "
+                             "(i mod n)-th (default: west south east)")
     parser.add_argument("--per-bag", type=int, default=SAMPLES_PER_BAG, metavar="N",
                         help="samples per bag file (default: %(default)s)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
@@ -86,7 +92,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"generate_dataset: --noise: {error}", file=sys.stderr)
         return 2
     options = GenerationOptions(out, args.seed, args.jobs, args.limit, training_limit,
-                                args.per_bag, _settings(args.set), args.resume, noise)
+                                args.per_bag, _settings(args.set), args.resume, noise,
+                                tuple(args.entrances))
     total = sum(len(plan.samples) for plan in plan_bags(options))
     with tqdm(total=total, unit="sample", disable=args.no_progress) as bar:
         result = generate(options, bar.update)

@@ -30,7 +30,15 @@ from .bag_writer import atomic_bag, partial_path, write_sample
 from .errors import DatasetError
 from .index import INDEX_NAME, BagEntry, DatasetIndex, IndexEntry, sort_entries
 from .messages import bag_messages
-from .plan import SAMPLES_PER_BAG, BagPlan, bag_plans, failure_samples, spread, training_samples
+from .plan import (
+    ENTRANCES,
+    SAMPLES_PER_BAG,
+    BagPlan,
+    bag_plans,
+    failure_samples,
+    spread,
+    training_samples,
+)
 
 GENERATION_NAME = ".generation.json"
 """The options of the run that wrote a folder's bags, for ``--resume``."""
@@ -56,6 +64,8 @@ class GenerationOptions:
     """Keep the whole bags of an earlier run with the same options; render the others."""
     noise: PoseNoise = THESIS_NOISE
     """The pose noise of the situations and training samples (the thesis's by default)."""
+    entrances: tuple[str, ...] = tuple(place.value for place in ENTRANCES)
+    """The entrances the failures rotate over (all three by default)."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -71,7 +81,8 @@ class GenerationResult:
 
 
 def plan_bags(options: GenerationOptions) -> tuple[BagPlan, ...]:
-    failures = spread(failure_samples(options.seed, options.noise), options.failure_limit)
+    failures = spread(failure_samples(options.seed, options.noise, options.entrances),
+                      options.failure_limit)
     training = spread(training_samples(options.seed, noise=options.noise),
                       options.training_limit)
     return bag_plans(failures, training, options.per_bag)
@@ -149,7 +160,7 @@ def generator_record(options: GenerationOptions) -> dict:
 
     return {"seed": options.seed, "failure_limit": options.failure_limit,
             "training_limit": options.training_limit, "per_bag": options.per_bag,
-            "pose_noise": options.noise.to_dict(),
+            "pose_noise": options.noise.to_dict(), "entrances": list(options.entrances),
             "simulator_overrides": {**RENDER_OVERRIDES, **options.overrides},
             "rgb_format": encoding.RGB_FORMAT, "depth_format": encoding.DEPTH_FORMAT}
 

@@ -101,14 +101,18 @@ class BagPlan:
     samples: tuple[PlannedSample, ...]
 
 
-def failure_samples(seed: int = SITUATION_SEED,
-                    noise: PoseNoise = THESIS_NOISE) -> tuple[PlannedSample, ...]:
-    """The 2340 failure situations, situation ``i`` at entrance ``i mod 3``."""
+def failure_samples(seed: int = SITUATION_SEED, noise: PoseNoise = THESIS_NOISE,
+                    entrances: Sequence[Place] = ENTRANCES) -> tuple[PlannedSample, ...]:
+    """The 2340 failure situations, situation ``i`` at entrance ``i mod 3`` (or at
+    ``entrances[i mod len(entrances)]``)."""
+    entrances = tuple(Place(place) for place in entrances)
+    if not entrances or Place.EMPTY in entrances:
+        raise ValueError(f"failures need one or more entrances of {[p.value for p in ENTRANCES]}")
     return tuple(
         PlannedSample(
             SampleKind.FAILURE,
             situation,
-            ENTRANCES[situation.index % len(ENTRANCES)],
+            entrances[situation.index % len(entrances)],
             FAILURE_STAMP_START + situation.index * STAMP_PERIOD,
             _noise_seed(seed, SampleKind.FAILURE, situation.index),
         )
