@@ -30,7 +30,7 @@ from rs_util.stats import welch_t_test
 
 from rs_exp import situation_features, workspace
 from rs_exp.curve import Curve
-from rs_exp.figures import FIGURES, FigureSpec, figure
+from rs_exp.figures import FIGURES, VARIANT_FIGURES, FigureSpec, figure
 from rs_exp.plotting import save_figure
 from rs_exp.report import write_report
 from rs_exp.results_io import SUMMARY_COLUMNS, merge_rows, read_rows, update_metrics
@@ -119,6 +119,25 @@ def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[s
          "situations"), ("features.wall_s", f"{time.perf_counter() - start:.2f}", "s")]
 
 
+def prepare_variant(name: str, jobs: int | None, progress: bool) -> list[tuple[str, object, str]]:
+    """A dataset variant (``generate_dataset --variant name``) and its situation features,
+    for the figures of :data:`rs_exp.figures.VARIANT_FIGURES` when they are asked for."""
+    from rs_exp.dataset.cli import main as generate_dataset
+
+    folder = workspace.dataset_dir(name)
+    metrics = folder.parent / f"{folder.name}_metrics.csv"
+    if not (folder / "index.json").is_file():
+        print(f"dataset: generating the variant {name} into {folder}", flush=True)
+        argv = ["--variant", name, "--out", str(folder), "--metrics", str(metrics), "--resume"]
+        argv += ["--jobs", str(jobs)] if jobs else []
+        argv += [] if progress else ["--no-progress"]
+        if generate_dataset(argv) != 0:
+            raise SystemExit(f"reproduce: the dataset variant {name} could not be generated")
+    print(f"features: {situation_features.ensure(variant=name, jobs=jobs, progress=progress)}",
+          flush=True)
+    return [(r["name"], r["value"], r["unit"]) for r in read_rows(metrics)]
+
+
 def prepare_perception(out: Path) -> list[tuple[str, object, str]]:
     """Symbol perception trained on the dataset's training samples and evaluated on its
     failures (thesis 7.7), unless done since the dataset was made; the pictures of figure
@@ -158,7 +177,8 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
                         help="worker processes (default: all cores); results do not depend on it")
     parser.add_argument("--figures", nargs="+", default=[f.key for f in FIGURES],
                         metavar="KEY", help="figures to run (default: all: "
-                        f"{', '.join(f.key for f in FIGURES)})")
+                        f"{', '.join(f.key for f in FIGURES)}; also on dataset variants: "
+                        f"{', '.join(f.key for f in VARIANT_FIGURES)})")
     parser.add_argument("--no-progress", action="store_true", help="no progress bars")
     parser.add_argument("--demo", action=argparse.BooleanOptionalAction, default=None,
                         help="run the live demo in the simulator (100 attempts, twice with "
@@ -180,6 +200,8 @@ def main(argv: list[str] | None = None) -> int:
     if have_dataset and any(figure(key).needs_perception for key in args.figures) and (
             workspace.perceived_path().is_file() or not args.quick):
         metrics += prepare_perception(out)
+    for name in sorted({v for key in args.figures for v in figure(key).dataset_variants}):
+        metrics += prepare_variant(name, args.jobs, progress=not args.no_progress)
     for key in args.figures:
         spec = figure(key)
         perceived = workspace.perceived_path().is_file()
