@@ -13,7 +13,7 @@ segmentation:                  # integral-image normals and PCL RegionGrowing (7
   smoothness_threshold_deg: 15.0   # PCL's tutorial: 3; the simulator draws the ball in facets
   curvature_threshold: 1.0     # PCL's tutorial
   neighbours: 30               # PCL's tutorial
-  min_cluster_pixels: 400      # full-resolution pixels (divided by stride^2)
+  min_cluster_pixels: 200      # full-resolution pixels (divided by stride^2)
   max_cluster_pixels: 1000000
   normal_max_depth_change: 0.02
   normal_smoothing: 10.0       # window in full-resolution pixels (divided by stride)
@@ -27,11 +27,11 @@ features:                      # MLESAC inlier ratios (7.4.2 item 2), PCL's fixe
   min_radius: 0.05             # sphere and cylinder radius limits, metres
   max_radius: 1.0
 templates:                     # 7.5 and 7.6
-  bandwidth: 0.05              # KDE of eq. 7.1, in units of the feature's training range
-  match_sigma: 2.0             # farther from every prototype (in its sigmas): background
+  bandwidth: 0.2               # KDE of eq. 7.1, in units of the feature's training range
+  match_sigma: 2.5             # farther from every prototype (in its sigmas): background
   presence_sigma: 2.0          # present with >= mean - 2 sigma matching surfaces (7.6)
   neighbours: 3                # k of the property kNN (7.6.1)
   instance_radius: 0.6         # metres between surfaces of one instance (ground plane)
   max_instances: 1             # per concept type, the most surfaces first (SPEC 3; 0: any)
-  overlap_radius: 0.0          # metres: near a larger instance of another type, a part of it
+  vote_radius: 0.2             # metres: a surface takes the class of most matched ones there
   random_state: 0

@@ -116,6 +116,26 @@ TEST(Segmentation, TwoSeparatedBoxesGiveAtLeastTwoRegions) {
   EXPECT_TRUE(left && right);
 }
 
+TEST(ReferenceFrame, CentroidsAreInTheFrameOfTheCameraPoseAndTheForwardLimitCutsInIt) {
+  const Frame frame = rayCast([](double x, double y) {
+    return std::abs(x) < 0.4 && std::abs(y) < 0.3 ? 2.0f : kNaN;
+  });
+  sg::FilterConfig mount;
+  mount.camera_height = 1.0;
+  mount.camera_pitch_deg = 0.0;  // level: 2 m along the optical axis is 2 m ahead
+  const sg::CameraPose pose = sg::nominalCameraPose(mount);
+  const auto surfaces = sg::perceiveSurfaces(frame.depthView(), frame.rgbView(), intrinsics(),
+                                             config(), pose);
+  ASSERT_EQ(surfaces.size(), 1u);
+  EXPECT_NEAR(surfaces[0].features[20], 2.0f, 1e-3f);  // x forward
+  EXPECT_NEAR(surfaces[0].features[21], 0.0f, 1e-2f);  // y left
+  EXPECT_NEAR(surfaces[0].features[22], 1.0f, 1e-2f);  // z up: the camera's height
+  sg::PerceptionConfig near = config();
+  near.filter.max_forward = 1.5;
+  EXPECT_TRUE(sg::perceiveSurfaces(frame.depthView(), frame.rgbView(), intrinsics(), near, pose)
+                  .empty());
+}
+
 TEST(Features, EachColourHistogramSumsToOne) {
   Frame frame = rayCast([](double x, double y) {
     return std::abs(x) < 0.4 && std::abs(y) < 0.3 ? 2.0f : kNaN;

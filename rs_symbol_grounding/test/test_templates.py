@@ -107,3 +107,25 @@ def test_the_same_random_state_gives_the_same_templates():
     b = ConceptTemplates(random_state=3).fit(*training_set())
     for pa, pb in zip(a.prototypes_, b.prototypes_, strict=True):
         assert np.array_equal(pa, pb)
+
+
+def test_a_surface_among_the_parts_of_another_concept_is_taken_for_a_part_of_it():
+    templates = ConceptTemplates(random_state=0).fit(*training_set())
+    rng = np.random.default_rng(7)
+    person = observation("person", "red", rng)
+    ball_like_part = observation("ball", "red", rng)
+    ball_like_part[:, 20:23] = person[0, 20:23]  # it stands where the person stands
+    frame = np.concatenate([person, ball_like_part])
+    assert [d.type for d in templates.classify(frame)] == ["person"]
+    templates.vote_radius = 0.0  # without the vote the part is a ball of its own
+    assert [d.type for d in templates.classify(frame)] == ["ball", "person"]
+
+
+def test_a_frame_holds_at_most_max_instances_of_a_type():
+    templates = ConceptTemplates(instance_radius=0.001, random_state=0).fit(*training_set())
+    rng = np.random.default_rng(8)
+    near, far = observation("ball", "red", rng), observation("ball", "blue", rng)
+    far[:, 20:23] = near[0, 20:23] + 0.01  # another ball, beyond the instance radius
+    assert len(templates.classify(np.concatenate([near, far]))) == 1  # SPEC 3: one a type
+    templates.max_instances = 0
+    assert len(templates.classify(np.concatenate([near, far]))) == 2

@@ -42,7 +42,7 @@ struct SegmentationConfig {
   double smoothness_threshold_deg = 15.0; // PCL tutorial: 3; the ball is drawn in facets
   double curvature_threshold = 1.0;       // PCL tutorial: 1.0
   int neighbours = 30;                    // PCL tutorial: 30
-  int min_cluster_pixels = 400;
+  int min_cluster_pixels = 200;           // occluded concepts show small pieces
   int max_cluster_pixels = 1000000;
   double normal_max_depth_change = 0.02;  // integral-image normals: factor of depth
   double normal_smoothing = 10.0;         // integral-image window, pixels at stride 1

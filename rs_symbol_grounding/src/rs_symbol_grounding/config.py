@@ -67,9 +67,9 @@ class FeatureConfig:
 class TemplateConfig:
     """Template creation and classification (thesis 7.5, 7.6)."""
 
-    bandwidth: float = 0.05
+    bandwidth: float = 0.2
     """KDE bandwidth of eq. 7.1, on features scaled to [0, 1] by their training range."""
-    match_sigma: float = 2.0
+    match_sigma: float = 2.5
     """A surface farther than this many standard deviations from every prototype is
     background (7.6)."""
     presence_sigma: float = 2.0
@@ -82,9 +82,9 @@ class TemplateConfig:
     max_instances: int = 1
     """Instances of one concept type a frame may hold, those with the most surfaces (0: no
     limit): SPEC 3 puts at most one concept of a type in a scene."""
-    overlap_radius: float = 0.0
-    """An instance this close (metres) to one of another type with more surfaces is taken
-    for parts of that one (0: off)."""
+    vote_radius: float = 0.2
+    """A matched surface takes the class most matched surfaces within this (metres, on the
+    ground plane) have: the parts of one concept stand together (0: off)."""
     random_state: int = 0
 
 

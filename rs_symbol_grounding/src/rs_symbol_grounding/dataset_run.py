@@ -1,6 +1,10 @@
 """Train on a recorded dataset's training samples and evaluate on its failures (thesis 7.7).
 
-    python -m rs_symbol_grounding.dataset_run --dataset data/dataset --out results/perception
+    python -m rs_symbol_grounding.dataset_run --dataset data/dataset --out data/perception
+
+Each sample's camera pose in its reference frame (`samples.reference_camera_pose`) goes
+with it; the failures are perceived by ``--jobs`` processes (default: all cores), added
+back in situation order, so the result does not depend on their number.
 
 writes ``templates.npz`` (what the symbol_perception node loads), ``evaluation.json``
 (exact match, the confusion matrices per concept and property), ``perceived.json`` (the
@@ -14,12 +18,17 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import multiprocessing
+import os
 import time
 from pathlib import Path
 
+import numpy as np
+
 from .config import load_config
-from .pipeline import Evaluation, evaluate, train
+from .pipeline import Evaluation, SymbolPerception, evaluate, train
 from .samples import dataset_samples
+from .symbols import concepts_of
 
 
 def evaluation_dict(result: Evaluation) -> dict:
@@ -34,6 +43,27 @@ def evaluation_dict(result: Evaluation) -> dict:
     }
 
 
+def evaluate_in_parallel(perception: SymbolPerception, folder: Path, limit: int | None,
+                         pool) -> Evaluation:
+    """`evaluate` on the dataset's failures, split over the processes of `pool` (each reads
+    its own every n-th sample); the samples are added back in situation order."""
+    if pool is None:
+        return evaluate(perception, dataset_samples(folder, "failure", limit))
+    jobs = pool._processes
+    parts = pool.starmap(_perceive_part, [(perception, folder, limit, (i, jobs))
+                                          for i in range(jobs)])
+    result = Evaluation(concept_confusion={
+        c: np.zeros((2, 2), dtype=int) for c in perception.templates.classes_})
+    for i in range(sum(len(p) for p in parts)):
+        result.add(*parts[i % jobs][i // jobs])
+    return result
+
+
+def _perceive_part(perception, folder, limit, part):
+    return [(concepts_of(truth), perception.perceive(rgb, depth, k, camera_pose=pose))
+            for rgb, depth, k, truth, pose in dataset_samples(folder, "failure", limit, part)]
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--dataset", type=Path, default=Path("data/dataset"))
@@ -42,12 +72,24 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--training-limit", type=int, default=None)
     parser.add_argument("--failure-limit", type=int, default=None)
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
+    parser.add_argument("--jobs", type=int, default=None,
+                        help="processes that perceive the failures (default: all cores); "
+                             "the result does not depend on it")
     args = parser.parse_args(argv)
     config = load_config(args.config)
-    start = time.perf_counter()
-    perception = train(dataset_samples(args.dataset, "training", args.training_limit), config)
-    trained = time.perf_counter()
-    result = evaluate(perception, dataset_samples(args.dataset, "failure", args.failure_limit))
+    jobs = args.jobs or len(os.sched_getaffinity(0))
+    # The workers are forked before training starts threads (scikit-learn's, rosbag's):
+    # a fork copies the locks those hold, not the threads that would release them.
+    pool = multiprocessing.get_context("fork").Pool(jobs) if jobs > 1 else None
+    try:
+        start = time.perf_counter()
+        perception = train(dataset_samples(args.dataset, "training", args.training_limit),
+                           config)
+        trained = time.perf_counter()
+        result = evaluate_in_parallel(perception, args.dataset, args.failure_limit, pool)
+    finally:
+        if pool is not None:
+            pool.close()
     args.out.mkdir(parents=True, exist_ok=True)
     perception.save(args.out / "templates.npz")
     (args.out / "evaluation.json").write_text(json.dumps(evaluation_dict(result), indent=1))

@@ -97,7 +97,7 @@ def train(samples: Iterable[Sample], config: PerceptionConfig | None = None,
     templates = templates or ConceptTemplates(
         bandwidth=t.bandwidth, match_sigma=t.match_sigma, presence_sigma=t.presence_sigma,
         n_neighbors=t.neighbours, instance_radius=t.instance_radius,
-        max_instances=t.max_instances, overlap_radius=t.overlap_radius,
+        max_instances=t.max_instances, vote_radius=t.vote_radius,
         random_state=t.random_state)
     return SymbolPerception(templates.fit(observations, concepts, properties), config)
 

@@ -77,16 +77,18 @@ def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple
             sim.close()
 
 
-def dataset_samples(folder: str | os.PathLike, kind: str, limit: int | None = None):
+def dataset_samples(folder: str | os.PathLike, kind: str, limit: int | None = None,
+                    part: tuple[int, int] = (0, 1)):
     """``kind`` ("failure" or "training") samples of a recorded dataset, `limit` of them
-    spread evenly over it."""
+    spread evenly over it; ``part`` (i, n): only every n-th of those from the i-th on."""
     from rs_exp.dataset import Dataset
 
-    with Dataset.open(folder) as dataset:
+    with Dataset.open(folder, verify=part == (0, 1)) as dataset:
         positions = dataset.failures() if kind == "failure" else dataset.training()
         if limit is not None and limit < len(positions):
             picks = np.unique(np.round(np.linspace(0, len(positions) - 1, limit)).astype(int))
             positions = [positions[i] for i in picks]
+        positions = positions[part[0]::part[1]]
         for position in positions:
             s = dataset.sample(position)
             yield (s.rgb, s.depth, Intrinsics.from_camera_info(s.info),

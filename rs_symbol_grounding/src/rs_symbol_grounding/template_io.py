@@ -17,7 +17,7 @@ def save_templates(templates, path: str | os.PathLike) -> None:
         "format": FORMAT,
         "params": {k: getattr(templates, k) for k in (
             "bandwidth", "match_sigma", "presence_sigma", "n_neighbors", "instance_radius",
-            "max_instances", "overlap_radius", "random_state")},
+            "max_instances", "vote_radius", "random_state")},
         "classes": list(templates.classes_),
         "properties": list(templates.property_names_),
     }

@@ -47,17 +47,17 @@ class Detection:
 class ConceptTemplates:
     """Prototype templates of concepts and kNN classifiers of their properties."""
 
-    def __init__(self, bandwidth: float = 0.05, match_sigma: float = 2.0,
+    def __init__(self, bandwidth: float = 0.2, match_sigma: float = 2.5,
                  presence_sigma: float = 2.0, n_neighbors: int = 3,
                  instance_radius: float = 0.6, max_instances: int = 1,
-                 overlap_radius: float = 0.0, random_state: int | None = 0) -> None:
+                 vote_radius: float = 0.2, random_state: int | None = 0) -> None:
         self.bandwidth = bandwidth
         self.match_sigma = match_sigma
         self.presence_sigma = presence_sigma
         self.n_neighbors = n_neighbors
         self.instance_radius = instance_radius
         self.max_instances = max_instances
-        self.overlap_radius = overlap_radius
+        self.vote_radius = vote_radius
         self.random_state = random_state
 
     # -- 7.5: template creation ------------------------------------------------------------
@@ -110,27 +110,23 @@ class ConceptTemplates:
         """The concepts present in one frame, each with its properties (7.6, 7.6.1)."""
         self._check_fitted()
         features = np.asarray(features, dtype=float).reshape(-1, len(FEATURE_NAMES))
-        match = self._match(features)
+        match, score = self._match(features, scores=True)
         z = (features - self.mean_) / self.scale_
         ground = features[:, GROUND_PLANE]
+        match = _local_majority(match, ground, self.vote_radius)
         candidates = []
         for i, c in enumerate(self.classes_):
             needed = max(1.0, self.count_mean_[i] - self.presence_sigma * self.count_std_[i])
             candidates += [(c, g) for g in _instances(ground, np.flatnonzero(match == i),
                                                      self.instance_radius)
                            if len(g) >= needed - 1e-9]
-        # Instances with more matching surfaces first: at most max_instances of a type, and
-        # none within overlap_radius of a larger instance of another type (its surfaces
-        # are parts of that concept that resemble another type's).
-        candidates.sort(key=lambda cg: len(cg[1]), reverse=True)
+        # Instances with more matching surfaces first (of as many, the closer match), at
+        # most max_instances of a type.
+        candidates.sort(key=lambda cg: (-len(cg[1]), float(np.mean(score[cg[1]]))))
         kept: list[tuple[str, np.ndarray]] = []
         for c, group in candidates:
-            if self.max_instances and sum(k == c for k, _ in kept) >= self.max_instances:
-                continue
-            if any(k != c and _gap(ground[g], ground[group]) <= self.overlap_radius
-                   for k, g in kept):
-                continue
-            kept.append((c, group))
+            if not self.max_instances or sum(k == c for k, _ in kept) < self.max_instances:
+                kept.append((c, group))
         detections = []
         for c, group in kept:
             props = {name: self._vote(c, name, z[group]) for name in self.property_names_}
@@ -143,20 +139,23 @@ class ConceptTemplates:
         match = self._match(np.asarray(features, dtype=float).reshape(-1, len(FEATURE_NAMES)))
         return [self.classes_[m] if m >= 0 else None for m in match]
 
-    def _match(self, features: np.ndarray) -> np.ndarray:
+    def _match(self, features: np.ndarray, scores: bool = False):
         """Per surface the class of the closest prototype in standard deviations, or -1
-        when even that is farther than match_sigma (background, 7.3 and 7.6)."""
+        when even that is farther than match_sigma (background, 7.3 and 7.6); with
+        `scores`, also that distance."""
         if len(features) == 0:
-            return np.zeros(0, dtype=int)
+            empty = np.zeros(0, dtype=int)
+            return (empty, np.zeros(0)) if scores else empty
         z = (features - self.mean_) / self.scale_
-        scores = np.full((len(z), len(self.classes_)), np.inf)
+        distances = np.full((len(z), len(self.classes_)), np.inf)
         for i in range(len(self.classes_)):
             zc = z * self.weights_[i]
             d = np.linalg.norm(zc[:, None, :] - self.prototypes_[i][None], axis=2)
-            scores[:, i] = (d / self.prototype_sigma_[i][None]).min(axis=1)
-        best = scores.argmin(axis=1)
-        ok = scores[np.arange(len(z)), best] <= self.match_sigma
-        return np.where(ok, best, -1)
+            distances[:, i] = (d / self.prototype_sigma_[i][None]).min(axis=1)
+        best = distances.argmin(axis=1)
+        closest = distances[np.arange(len(z)), best]
+        match = np.where(closest <= self.match_sigma, best, -1)
+        return (match, closest) if scores else match
 
     def _vote(self, concept: str, name: str, z: np.ndarray) -> str:
         weights, _, _ = self.property_data_[(concept, name)]
@@ -198,9 +197,21 @@ def _sigmas(distances: np.ndarray, labels: np.ndarray, k: int) -> np.ndarray:
     return sigma
 
 
-def _gap(a: np.ndarray, b: np.ndarray) -> float:
-    """The smallest distance between a point of `a` and a point of `b`."""
-    return float(np.min(np.linalg.norm(a[:, None, :] - b[None, :, :], axis=2)))
+def _local_majority(match: np.ndarray, ground: np.ndarray, radius: float) -> np.ndarray:
+    """Each matched surface takes the class most of the matched surfaces within `radius`
+    (on the ground plane) have, itself included; a tie keeps its own. Parts of one concept
+    stand together: a person's torso that resembles a box among its legs and arms is the
+    person's."""
+    if radius <= 0 or len(match) == 0:
+        return match
+    matched = np.flatnonzero(match >= 0)
+    out = match.copy()
+    for j in matched:
+        near = matched[np.linalg.norm(ground[matched] - ground[j], axis=1) <= radius]
+        counts = np.bincount(match[near])
+        if counts.max() > counts[match[j]]:
+            out[j] = int(np.argmax(counts))
+    return out
 
 
 def _instances(centroids: np.ndarray, rows: np.ndarray, radius: float) -> list[np.ndarray]:

@@ -4,12 +4,13 @@
 
 with p a Gaussian kernel density estimate (scikit-learn's KernelDensity, 7.5.1). Each
 feature is first scaled to [0, 1] by its range over all training vectors, so that one
-bandwidth (in units of that range, default 0.05) suits every feature, and the densities
-are renormalised to integrate to 1 on [0, 1]. The integral of a product of two densities
-is not bounded by 1 (two equal narrow densities give about 1 / (2 sqrt(pi) bandwidth)),
-so it is divided by its Cauchy-Schwarz bound sqrt(int p^2 int q^2): the overlap is 1 for
-equal densities and 0 for disjoint ones, and the weight stays in [0, 1]. A feature that
-is constant over the training set carries no information and weighs 0.
+bandwidth (in units of that range: `templates.bandwidth`, default 0.2) suits every
+feature, and the densities are renormalised to integrate to 1 on [0, 1]. The integral
+of a product of two densities is not bounded by 1 (two equal narrow densities give about
+1 / (2 sqrt(pi) bandwidth)), so it is divided by its Cauchy-Schwarz bound
+sqrt(int p^2 int q^2): the overlap is 1 for equal densities and 0 for disjoint ones, and
+the weight stays in [0, 1]. A feature that is constant over the training set carries no
+information and weighs 0.
 """
 
 from __future__ import annotations
