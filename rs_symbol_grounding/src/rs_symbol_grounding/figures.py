@@ -23,6 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .perception import FEATURE_NAMES  # noqa: E402
 from .pipeline import SymbolPerception  # noqa: E402
 from .sentence import sentence_of  # noqa: E402
 from .symbols import PerceivedConcept  # noqa: E402
@@ -41,7 +42,7 @@ def draw_segments(perception: SymbolPerception, rgb: np.ndarray, depth: np.ndarr
     """Figure 7.4 (c) for one frame: colour image, and the segments on the depth image
     labelled with the concepts perceived, the sentences beneath."""
     surfaces = perception.surfaces(rgb, depth, intrinsics, camera_pose)
-    features = np.array([s.features for s in surfaces]).reshape(len(surfaces), -1)
+    features = np.array([s.features for s in surfaces]).reshape(-1, len(FEATURE_NAMES))
     classes = perception.templates.surface_classes(features) if surfaces else []
     detections = perception.templates.classify(features) if surfaces else []
     height, width = depth.shape
