@@ -6,8 +6,6 @@ import threading
 import numpy as np
 import pytest
 from geometry_msgs.msg import Transform
-from sensor_msgs.msg import CameraInfo, Image, PointCloud2, PointField
-
 from rs_symbol_grounding.messages import (
     FrameError,
     frame_from_cloud,
@@ -16,6 +14,7 @@ from rs_symbol_grounding.messages import (
 )
 from rs_symbol_grounding.node import LatestFrame, transform_matrix
 from rs_symbol_grounding.symbols import PerceivedConcept
+from sensor_msgs.msg import CameraInfo, Image, PointCloud2, PointField
 
 H, W = 6, 8
 

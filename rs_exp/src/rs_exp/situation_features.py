@@ -83,15 +83,18 @@ def ensure(dataset_dir: Path | None = None, out: Path | None = None, jobs: int |
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="situation_features", description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(prog="situation_features",
+                                     description=__doc__.split("\n\n")[0])
     parser.add_argument("--dataset", type=Path, default=None,
                         help="dataset folder (default: <workspace>/data/dataset)")
     parser.add_argument("--out", type=Path, default=None,
-                        help="feature file (default: <workspace>/data/features/situation_features.npy)")
+                        help="feature file (default: "
+                             "<workspace>/data/features/situation_features.npy)")
     parser.add_argument("--variant", default=None,
                         help="a dataset variant, e.g. facing: data/dataset_<variant> into "
                              "situation_features_<variant>.npy (unless --dataset, --out)")
-    parser.add_argument("--jobs", type=int, default=None, help="worker processes (default: all cores)")
+    parser.add_argument("--jobs", type=int, default=None,
+                        help="worker processes (default: all cores)")
     args = parser.parse_args(argv)
     start = time.perf_counter()
     path = ensure(args.dataset, args.out, args.jobs, variant=args.variant)

@@ -85,11 +85,11 @@ def main(argv: list[str] | None = None) -> int:
     print(f"speedup vs plain region growing: {speedup:.2f}")
     filtered, plain = results
     _write_metrics(args.metrics, [
-        ("perception.ms_per_frame_filtered", f"{filtered.median_ms:.1f}", "ms"),
+        ("perception.ms_per_frame", f"{filtered.median_ms:.1f}", "ms"),
         ("perception.ms_per_frame_plain", f"{plain.median_ms:.1f}", "ms"),
         ("perception.speedup_vs_plain_region_growing", f"{speedup:.2f}", "x"),
-        ("perception.exact_match_filtered", f"{filtered.evaluation.exact_match:.3f}", "rate"),
-        ("perception.exact_match_plain", f"{plain.evaluation.exact_match:.3f}", "rate"),
+        ("perception.benchmark_exact_match", f"{filtered.evaluation.exact_match:.3f}", "rate"),
+        ("perception.benchmark_exact_match_plain", f"{plain.evaluation.exact_match:.3f}", "rate"),
         ("perception.evaluated_frames", len(failures), "frames"),
         ("perception.training_samples", len(training), "samples"),
     ])

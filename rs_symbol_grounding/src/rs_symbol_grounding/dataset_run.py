@@ -9,7 +9,7 @@ back in situation order, so the result does not depend on their number.
 writes ``templates.npz`` (what the symbol_perception node loads), ``evaluation.json``
 (exact match, the confusion matrices per concept and property), ``perceived.json`` (the
 concepts perceived in each failure situation, in situation order: the symbols of the
-experiments with symbol perception) and the metrics rows ``perception.dataset_exact_match``,
+experiments with symbol perception) and the metrics rows ``perception.exact_match``,
 ``perception.dataset_failures`` and ``perception.evaluation_s``.
 """
 
@@ -106,7 +106,7 @@ def main(argv: list[str] | None = None) -> int:
     except ImportError:
         return 0
     update_metrics(args.metrics, [
-        ("perception.dataset_exact_match", f"{result.exact_match:.3f}", "rate"),
+        ("perception.exact_match", f"{result.exact_match:.3f}", "rate"),
         ("perception.dataset_failures", result.samples, "frames"),
         ("perception.training_s", f"{trained - start:.1f}", "s"),
         ("perception.evaluation_s", f"{time.perf_counter() - trained:.1f}", "s")])

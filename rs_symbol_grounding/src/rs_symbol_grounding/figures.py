@@ -91,10 +91,10 @@ def draw_confusion(evaluation: dict) -> plt.Figure:
     properties = evaluation["property_confusion"]
     panels = len(concepts) + len(properties)
     figure, axes = plt.subplots(1, panels, figsize=(3.2 * panels, 3.6))
-    for axis, (kind, data) in zip(axes, sorted(concepts.items())):
+    for axis, (kind, data) in zip(axes, sorted(concepts.items()), strict=False):
         _matrix(axis, np.array(data["rows_truth_absent_present"]), ["absent", "present"],
                 ["absent", "present"], kind)
-    for axis, (name, rows) in zip(axes[len(concepts):], sorted(properties.items())):
+    for axis, (name, rows) in zip(axes[len(concepts):], sorted(properties.items()), strict=True):
         values = sorted({r["truth"] for r in rows} | {r["predicted"] for r in rows})
         counts = np.zeros((len(values), len(values)), dtype=int)
         for r in rows:

@@ -13,6 +13,8 @@ from typing import Any
 
 from rs_util.config import ConfigError, flatten, merge
 
+__all__ = ["ConfigError", "LiveConfig", "flatten", "load_config"]
+
 
 @dataclass(frozen=True)
 class DriveConfig:
