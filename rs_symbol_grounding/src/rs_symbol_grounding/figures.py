@@ -65,10 +65,10 @@ def draw_segments(perception: SymbolPerception, rgb: np.ndarray, depth: np.ndarr
         pixels = np.concatenate([surfaces[i].pixels for i in detection.surfaces])
         rows, cols = np.divmod(pixels, width)
         p = detection.properties
+        where = (float(np.median(cols)), float(np.percentile(rows, 25)))  # inside the concept
         right.annotate(f"{p.get('colour')} {detection.type}\n{p.get('distance')}, "
-                       f"{p.get('location')}", (float(np.median(cols)), float(rows.min())),
-                       xytext=(0, 4), textcoords="offset points", ha="center", va="bottom",
-                       fontsize=8, bbox=dict(boxstyle="round", fc="white", alpha=0.8))
+                       f"{p.get('location')}", where, ha="center", va="center", fontsize=8,
+                       bbox=dict(boxstyle="round", fc="white", alpha=0.8))
     for axis in (left, right):
         axis.set_xticks([])
         axis.set_yticks([])
