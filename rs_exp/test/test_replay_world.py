@@ -268,7 +268,7 @@ def test_the_replayed_tf_tree_puts_the_camera_where_the_ground_truth_saw_it(data
 
 
 def _matrix(transform):
-    from rs_symbol_grounding.node import transform_matrix
+    from rs_symbol_grounding.messages import transform_matrix
 
     return transform_matrix(transform)
 

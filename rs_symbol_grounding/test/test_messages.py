@@ -11,8 +11,9 @@ from rs_symbol_grounding.messages import (
     frame_from_cloud,
     frame_from_images,
     representation_msg,
+    transform_matrix,
 )
-from rs_symbol_grounding.node import LatestFrame, transform_matrix
+from rs_symbol_grounding.node import LatestFrame
 from rs_symbol_grounding.symbols import PerceivedConcept
 from sensor_msgs.msg import CameraInfo, Image, PointCloud2, PointField
 

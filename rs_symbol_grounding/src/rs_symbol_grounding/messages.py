@@ -166,6 +166,29 @@ def representation_msg(concepts: Iterable[PerceivedConcept], header: Any, senten
     return message
 
 
+def transform_matrix(transform: Any) -> np.ndarray:
+    """A geometry_msgs/Transform as a 4 x 4 homogeneous matrix."""
+    t, q = transform.translation, transform.rotation
+    return homogeneous((t.x, t.y, t.z), (q.x, q.y, q.z, q.w))
+
+
+def homogeneous(translation, quaternion) -> np.ndarray:
+    """The 4 x 4 transform of a translation (x, y, z) and a quaternion (x, y, z, w),
+    normalised; a zero or non-finite quaternion is a `FrameError`."""
+    x, y, z, w = (float(v) for v in quaternion)
+    norm = x * x + y * y + z * z + w * w
+    if not np.isfinite(norm) or norm < 1e-12:
+        raise FrameError(f"transform has an invalid rotation ({x}, {y}, {z}, {w})")
+    s = 2.0 / norm
+    matrix = np.eye(4)
+    matrix[:3, :3] = [
+        [1 - s * (y * y + z * z), s * (x * y - z * w), s * (x * z + y * w)],
+        [s * (x * y + z * w), 1 - s * (x * x + z * z), s * (y * z - x * w)],
+        [s * (x * z - y * w), s * (y * z + x * w), 1 - s * (x * x + y * y)]]
+    matrix[:3, 3] = [float(v) for v in translation]
+    return matrix
+
+
 def _pixels(msg: Any, what: str, channels: int, dtype) -> np.ndarray:
     height, width, step = int(msg.height), int(msg.width), int(msg.step)
     if height * width == 0:

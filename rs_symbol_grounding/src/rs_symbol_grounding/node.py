@@ -31,7 +31,14 @@ from typing import Any
 
 import numpy as np
 
-from .messages import Frame, FrameError, frame_from_cloud, frame_from_images, representation_msg
+from .messages import (
+    Frame,
+    FrameError,
+    frame_from_cloud,
+    frame_from_images,
+    representation_msg,
+    transform_matrix,
+)
 from .pipeline import SymbolPerception
 from .sentence import sentence_of
 
@@ -107,24 +114,6 @@ class Counters:
     published: int = 0
     stale: int = 0
     errors: int = 0
-
-
-def transform_matrix(transform: Any) -> np.ndarray:
-    """A geometry_msgs/Transform as a 4 x 4 homogeneous matrix."""
-    q = transform.rotation
-    x, y, z, w = q.x, q.y, q.z, q.w
-    norm = x * x + y * y + z * z + w * w
-    if not np.isfinite(norm) or norm < 1e-12:
-        raise FrameError(f"transform has an invalid rotation ({x}, {y}, {z}, {w})")
-    s = 2.0 / norm
-    matrix = np.eye(4)
-    matrix[:3, :3] = [
-        [1 - s * (y * y + z * z), s * (x * y - z * w), s * (x * z + y * w)],
-        [s * (x * y + z * w), 1 - s * (x * x + z * z), s * (y * z - x * w)],
-        [s * (x * z - y * w), s * (y * z + x * w), 1 - s * (x * x + y * y)]]
-    t = transform.translation
-    matrix[:3, 3] = (t.x, t.y, t.z)
-    return matrix
 
 
 class SymbolPerceptionNode:

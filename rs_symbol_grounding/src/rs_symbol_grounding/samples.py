@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .messages import homogeneous
 from .perception import Intrinsics
 from .symbols import PerceivedConcept, concepts_of
 
@@ -98,34 +99,20 @@ def dataset_samples(folder: str | os.PathLike, kind: str, limit: int | None = No
 def reference_camera_pose(truth) -> np.ndarray:
     """The 4 x 4 pose of a sample's optical frame in its reference frame (x forward, y left,
     z up, on the floor): the stand frame of the failure's entrance, or the empty place's
-    origin for a training sample (``place`` "empty")."""
-    from rs_exp.dataset.plan import ENTRANCES, Place
-    from rs_exp.sim import Entrance, Layout, Pose2D
-    from rs_exp.sim.config import SimConfig
+    origin for a training sample (``place`` "empty"; `rs_exp.dataset.frames.place_frame`)."""
+    from rs_exp.dataset.frames import place_frame
 
-    place = Place(truth.place)
-    if place is Place.EMPTY:
-        stand = Pose2D(0.0, 0.0, 0.0)
-    else:
-        config = SimConfig()
-        stand = Layout(config.arena, config.layout).stand_pose(Entrance(ENTRANCES.index(place)))
-    c, s = np.cos(stand.yaw), np.sin(stand.yaw)
-    world_stand = np.array([[c, -s, 0.0, stand.x], [s, c, 0.0, stand.y], [0.0, 0.0, 1.0, 0.0],
-                            [0.0, 0.0, 0.0, 1.0]])
+    stand = place_frame(truth.place)
+    world_stand = homogeneous((stand.x, stand.y, 0.0),
+                              (0.0, 0.0, np.sin(stand.yaw / 2.0), np.cos(stand.yaw / 2.0)))
     return np.linalg.inv(world_stand) @ pose_matrix(truth.robot_pose) @ pose_matrix(
         truth.camera_pose)
 
 
 def pose_matrix(pose) -> np.ndarray:
-    """The 4 x 4 homogeneous transform of a pose with ``position`` and a unit quaternion
+    """The 4 x 4 homogeneous transform of a pose with ``position`` and a quaternion
     ``orientation`` (x, y, z, w)."""
-    x, y, z, w = pose.orientation
-    matrix = np.eye(4)
-    matrix[:3, :3] = [[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                      [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                      [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]
-    matrix[:3, 3] = pose.position
-    return matrix
+    return homogeneous(pose.position, pose.orientation)
 
 
 def _write(path: Path, sample) -> None:
