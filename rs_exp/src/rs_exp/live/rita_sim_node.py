@@ -26,6 +26,7 @@ from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud
 from std_msgs.msg import String
 from std_srvs.srv import Trigger, TriggerResponse
 
+from rs_exp.perception_answer import PerceptionAnswer
 from rs_exp.sim import Entrance
 from rs_exp.sim import load_config as load_sim_config
 from rs_msgs.msg import (
@@ -92,10 +93,11 @@ class RitaSimNode:
         # What the symbolic recoverer sees until symbol perception runs: the scene's truth.
         self.symbols = p("symbols", SymbolicRepresentation, queue_size=10)
         self.say = p("say", String, queue_size=100)
-        self._answered, self._asked = threading.Event(), None
+        self.answer = PerceptionAnswer()
         self._pose_stamp: float | None = None
         if not self.config.truth_symbols:
-            rospy.Subscriber("symbols", SymbolicRepresentation, self._perceived, queue_size=10)
+            rospy.Subscriber("symbols", SymbolicRepresentation, self.answer.received,
+                             queue_size=10)
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         self.commands = rospy.Subscriber("behaviour/command", BehaviourCommand,
@@ -248,18 +250,13 @@ class RitaSimNode:
     def _perceive_failure(self, notice: FailureNotice) -> None:
         """The failure's camera frame to symbol perception; simulated time stands still
         (the loop waits here) until its symbols come, so the brain decides on them."""
-        self._asked = messages.stamp(self.world.now)
-        self._answered.clear()
+        self.answer.expect(messages.stamp(self.world.now))
         self._publish_pose()  # tf at the frame's stamp: time stands still until the answer
         self._publish_camera()
-        if not self._answered.wait(self.config.perception_timeout):
+        if not self.answer.wait(self.config.perception_timeout):
             rospy.logwarn("rita_sim: no symbols for the frame of attempt %d within %.1f s "
                           "(is symbol_perception running?)", notice.attempt,
                           self.config.perception_timeout)
-
-    def _perceived(self, message: SymbolicRepresentation) -> None:  # subscriber thread
-        if self._asked is not None and message.header.stamp >= self._asked:
-            self._answered.set()
 
     def _publish_pose(self) -> None:
         """tf now, once per stamp: ``odom -> base_link`` and ``odom -> entrance``, the stand
