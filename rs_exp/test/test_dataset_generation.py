@@ -14,16 +14,17 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without devel/setup.bash
 
 from rs_exp.dataset import Dataset  # noqa: E402
-from rs_exp.dataset.cli import main  # noqa: E402
+from rs_exp.dataset.cli import is_current, main  # noqa: E402
 from rs_exp.dataset.generate import (  # noqa: E402
     GenerationOptions,
     WorkerDiedError,
     generate,
     plan_bags,
 )
-from rs_exp.dataset.plan import failure_samples, training_samples  # noqa: E402
-from rs_exp.dataset.render import dataset_config, render_sample  # noqa: E402
+from rs_exp.dataset.plan import Visibility, failure_samples, training_samples  # noqa: E402
+from rs_exp.dataset.render import dataset_config, render_sample, render_visible  # noqa: E402
 from rs_exp.sim import Simulator  # noqa: E402
+from rs_exp.situations import redraw_poses  # noqa: E402
 
 
 def files(folder):
@@ -53,15 +54,16 @@ def test_resuming_keeps_whole_bags_and_renders_the_missing_and_the_cut_short_one
     cut.write_bytes(cut.read_bytes()[:1000])
     rendered = []
     real = render.render_sample
-    monkeypatch.setattr(render, "render_sample",
-                        lambda sim, planned: rendered.append(planned.index) or real(sim, planned))
+    monkeypatch.setattr(render, "render_sample", lambda sim, planned, *redraws: (
+        rendered.append((planned.kind, planned.index)) or real(sim, planned, *redraws)))
     generate(GenerationOptions(out, resume=True, **small))
     failure_bags = plan_bags(GenerationOptions(out, **small))[:2]
-    assert rendered == [s.index for plan in failure_bags for s in plan.samples]  # no training
+    planned = [(s.kind, s.index) for plan in failure_bags for s in plan.samples]  # no training
+    assert list(dict.fromkeys(rendered)) == planned
     assert files(out) == original
     rendered.clear()
     generate(GenerationOptions(out, resume=True, seed=5, **small))  # other options: all anew
-    assert len(rendered) == 6
+    assert len(set(rendered)) == 6
 
 
 def test_a_worker_that_dies_stops_the_run_with_a_hint_to_resume(tmp_path):
@@ -149,3 +151,61 @@ def test_the_command_refuses_unknown_or_impossible_pose_noise(tmp_path, capsys, 
     assert main(["--out", str(tmp_path / "d"), "--noise", noise,
                  "--metrics", str(tmp_path / "m.csv")]) == 2
     assert "pose noise" in capsys.readouterr().err and not (tmp_path / "d").exists()
+
+
+HIDDEN = 97
+"""A failure whose planned poses turn its nearby ball on the left out of the camera's view."""
+
+
+def test_a_concept_out_of_view_is_drawn_again_until_every_concept_shows():
+    planned = failure_samples()[HIDDEN]
+    with Simulator(dataset_config()) as sim:
+        first = render_sample(sim, planned)
+        shown = render_visible(sim, planned)
+        again = render_visible(sim, planned)
+        kept = render_visible(sim, planned, visibility=Visibility(min_pixels=0))
+    assert min(c.pixels for c in first.truth.concepts) < Visibility().min_pixels
+    assert shown.truth.redraws >= 1
+    assert min(c.pixels for c in shown.truth.concepts) >= Visibility().min_pixels
+    assert shown.truth.label == first.truth.label and shown.truth.index == HIDDEN
+    assert shown.truth.robot_pose != first.truth.robot_pose  # the noise, not the scene
+    assert again.truth == shown.truth and again.rgb.tobytes() == shown.rgb.tobytes()
+    assert kept.truth == first.truth and kept.truth.redraws == 0
+
+
+def test_when_no_draw_shows_every_concept_the_draw_that_shows_them_best_is_kept():
+    planned = failure_samples()[HIDDEN]
+    impossible = Visibility(min_pixels=10**7, max_redraws=3)
+    with Simulator(dataset_config()) as sim:
+        kept = render_visible(sim, planned, visibility=impossible)
+        rng = np.random.default_rng([planned.noise_seed, 1])
+        draws = [planned] + [dataclasses.replace(planned, situation=redraw_poses(
+            planned.situation, rng)) for _ in range(3)]
+        least = [min(c.pixels for c in render_sample(sim, d).truth.concepts) for d in draws]
+    assert kept.truth.redraws == int(np.argmax(least))
+    assert min(c.pixels for c in kept.truth.concepts) == max(least)
+
+
+def test_the_index_records_the_redraws_and_a_dataset_is_current_for_its_own_options(tmp_path):
+    out = tmp_path / "dataset"
+    argv = ["--out", str(out), "--limit", "3", "--training-limit", "0", "--per-bag", "3"]
+    assert not is_current(argv)
+    assert main([*argv, "--jobs", "1", "--no-progress", "--metrics",
+                 str(tmp_path / "m.csv")]) == 0
+    assert is_current(argv)
+    assert not is_current([*argv, "--min-visible-pixels", "100"])
+    with Dataset.open(out) as dataset:
+        assert dataset.index.generator["visibility"] == Visibility().to_dict()
+        for entry, position in zip(dataset.entries, range(len(dataset)), strict=True):
+            assert dataset.sample(position).ground_truth.redraws == entry.truth.redraws
+            assert all(c.pixels >= Visibility().min_pixels for c in entry.truth.concepts)
+    rows = {row["name"]: row["value"] for row in csv.DictReader((tmp_path / "m.csv").open())}
+    assert rows["dataset.concepts_below_min_pixels"] == "0"
+    assert int(rows["dataset.redraws"]) >= int(rows["dataset.redrawn_samples"]) >= 0
+
+
+@pytest.mark.parametrize("option", [["--min-visible-pixels", "-1"], ["--max-redraws", "-2"]])
+def test_the_command_refuses_a_negative_visibility_rule(tmp_path, capsys, option):
+    assert main(["--out", str(tmp_path / "d"), *option,
+                 "--metrics", str(tmp_path / "m.csv")]) == 2
+    assert "visibility" in capsys.readouterr().err and not (tmp_path / "d").exists()

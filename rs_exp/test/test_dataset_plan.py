@@ -16,7 +16,13 @@ from rs_exp.dataset.plan import (  # noqa: E402
     spread,
     training_samples,
 )
-from rs_exp.situations import ORIENTATION_NOISE, POSITION_NOISE, Layout, PoseNoise  # noqa: E402
+from rs_exp.situations import (  # noqa: E402
+    ORIENTATION_NOISE,
+    POSITION_NOISE,
+    Layout,
+    PoseNoise,
+    redraw_poses,
+)
 
 
 def test_the_dataset_plans_2340_failures_and_720_training_samples():
@@ -92,3 +98,22 @@ def test_failures_may_all_be_recorded_at_one_entrance_with_nothing_else_changed(
         failure_samples(entrances=("empty",))
     with pytest.raises(ValueError, match="entrances"):
         failure_samples(entrances=())
+
+
+def test_redrawn_poses_keep_the_scene_and_stay_within_the_noise_of_the_nominal_ones():
+    import numpy as np
+
+    layout, rng = Layout(), np.random.default_rng(3)
+    for planned in failure_samples()[1000:1060] + training_samples()[::60]:
+        before = planned.situation
+        after = redraw_poses(before, rng)
+        assert (after.index, after.label) == (before.index, before.label)
+        assert after.robot != before.robot
+        assert max(abs(after.robot.x), abs(after.robot.y)) <= POSITION_NOISE
+        assert abs(after.robot.yaw) <= ORIENTATION_NOISE
+        for concept in after.concepts:
+            x, y = layout.nominal(concept.distance, concept.location)
+            assert max(abs(concept.pose.x - x), abs(concept.pose.y - y)) <= POSITION_NOISE
+            assert abs(concept.pose.yaw) <= ORIENTATION_NOISE
+    still = redraw_poses(failure_samples()[1000].situation, rng, noise=PoseNoise(robot_yaw=0))
+    assert still.robot.yaw == 0.0

@@ -22,6 +22,8 @@ CENTRE_HEIGHT = {"box": 0.25, "ball": 0.2, "person": 1.16}
 """Height of each model's centre (of the person's torso) above its origin on the floor."""
 FRONT = {"box": 0.36, "ball": 0.2, "person": 0.14}
 """How far a model's visible surface may be nearer than its centre (the box's half diagonal)."""
+HALF_WIDTH = {"box": 0.36, "ball": 0.2, "person": 0.35}
+"""How far beside its centre a model may show (the box's half diagonal, a person's arm)."""
 
 
 @pytest.fixture(scope="module")
@@ -84,9 +86,13 @@ def test_every_ground_truth_concept_projects_onto_itself_in_the_depth_image(data
             inside = w > 0 and 2 <= u < 638 and 2 <= v < 478
             if concept.pixels == 0 and single:  # nothing hides it: out of view
                 assert not inside, f"{concept.symbol} unseen but projects into the image"
-            if concept.pixels < 500:  # out of view (the robot's heading noise), or hidden
+            if concept.pixels < 500:  # hidden in part
                 continue
-            assert inside, f"{concept.symbol} seen on {concept.pixels} pixels projects outside"
+            margin = intrinsics[0, 0] * HALF_WIDTH[concept.type] / w if w > 0 else 0.0
+            assert -margin <= u < 640 + margin, (
+                f"{concept.symbol} seen on {concept.pixels} pixels projects {u} px across")
+            if not inside:  # at the edge of the view: part of it shows
+                continue
             window = sample.depth[v - 2:v + 3, u - 2:u + 3]
             depth = float(np.nanmedian(window))
             # Its own surface, or (with other concepts) something in front of it.

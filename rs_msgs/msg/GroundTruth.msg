@@ -11,3 +11,4 @@ uint32[] pixels                  # per concept: the pixels of the image it cover
 geometry_msgs/Pose robot_pose    # base_link in the world frame, noise included
 geometry_msgs/Pose camera_pose   # the camera's optical frame (header.frame_id) in base_link
 float32 overlap                  # deepest interpenetration of two concepts in metres (0: none)
+uint32 redraws                   # times the pose noise was drawn again until every concept showed

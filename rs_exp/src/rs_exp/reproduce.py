@@ -96,11 +96,13 @@ def _write_welch(spec: FigureSpec, curves: list[Curve], path: Path) -> None:
 
 
 def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[str, object, str]]:
-    """The RGBD dataset (generated when missing) and its situation features (thesis 3.8)."""
+    """The RGBD dataset (generated when missing, or made with other options than today's)
+    and its situation features (thesis 3.8)."""
+    from rs_exp.dataset.cli import is_current
     from rs_exp.dataset.cli import main as generate_dataset
 
     folder, generation = workspace.dataset_dir(), workspace.dataset_metrics_path()
-    if not (folder / "index.json").is_file():
+    if not is_current(["--out", str(folder)]):
         print(f"dataset: generating {folder} (docs/dataset.md)", flush=True)
         argv = ["--out", str(folder), "--metrics", str(generation), "--resume"]
         argv += ["--jobs", str(jobs)] if jobs else []
@@ -122,11 +124,12 @@ def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[s
 def prepare_variant(name: str, jobs: int | None, progress: bool) -> list[tuple[str, object, str]]:
     """A dataset variant (``generate_dataset --variant name``) and its situation features,
     for the figures of :data:`rs_exp.figures.VARIANT_FIGURES` when they are asked for."""
+    from rs_exp.dataset.cli import is_current
     from rs_exp.dataset.cli import main as generate_dataset
 
     folder = workspace.dataset_dir(name)
     metrics = folder.parent / f"{folder.name}_metrics.csv"
-    if not (folder / "index.json").is_file():
+    if not is_current(["--variant", name, "--out", str(folder)]):
         print(f"dataset: generating the variant {name} into {folder}", flush=True)
         argv = ["--variant", name, "--out", str(folder), "--metrics", str(metrics), "--resume"]
         argv += ["--jobs", str(jobs)] if jobs else []

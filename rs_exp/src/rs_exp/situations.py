@@ -202,6 +202,16 @@ def build_situations(seed: int = SITUATION_SEED, layout: Layout = Layout(),
     return tuple(situations)
 
 
+def redraw_poses(situation: Situation, rng: np.random.Generator, layout: Layout = Layout(),
+                 noise: PoseNoise = THESIS_NOISE) -> Situation:
+    """The same scene with the pose noise drawn again: each concept about its nominal
+    position, the robot about the origin, in the order of `build_situations`."""
+    concepts = tuple(
+        dataclasses.replace(c, pose=noise.concept(*layout.nominal(c.distance, c.location), rng))
+        for c in situation.concepts)
+    return dataclasses.replace(situation, concepts=concepts, robot=noise.robot(rng))
+
+
 Placement = tuple[ConceptType, Colour, tuple[Distance, Location]]
 
 

@@ -9,6 +9,7 @@ the generation metrics.
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -18,8 +19,10 @@ from tqdm import tqdm
 from rs_exp.results_io import update_metrics
 from rs_exp.situations import SITUATION_SEED, PoseNoise
 
-from .generate import GenerationOptions, GenerationResult, generate, plan_bags
-from .plan import ENTRANCES, SAMPLES_PER_BAG, SampleKind
+from .errors import DatasetError
+from .generate import GenerationOptions, GenerationResult, generate, generator_record, plan_bags
+from .index import DatasetIndex
+from .plan import ENTRANCES, SAMPLES_PER_BAG, SampleKind, Visibility
 
 VARIANTS: dict[str, tuple[str, ...]] = {
     "facing": ("--noise", "robot_yaw=0", "--training-limit", "0"),
@@ -60,6 +63,13 @@ def parser() -> argparse.ArgumentParser:
                         default=[p.value for p in ENTRANCES], metavar="PLACE",
                         help="entrances the failures rotate over, situation i at the "
                              "(i mod n)-th (default: west south east)")
+    parser.add_argument("--min-visible-pixels", type=int, default=Visibility.min_pixels,
+                        metavar="N",
+                        help="pixels each concept of a sample must cover, else its pose noise "
+                             "is drawn again (default: %(default)s; 0: keep every first draw)")
+    parser.add_argument("--max-redraws", type=int, default=Visibility.max_redraws, metavar="N",
+                        help="draws of a sample's pose noise after the first (default: "
+                             "%(default)s); then the draw that shows its concepts best is kept")
     parser.add_argument("--per-bag", type=int, default=SAMPLES_PER_BAG, metavar="N",
                         help="samples per bag file (default: %(default)s)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
@@ -73,8 +83,9 @@ def parser() -> argparse.ArgumentParser:
     return parser
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    argv = list(sys.argv[1:] if argv is None else argv)
+def options_of(argv: Sequence[str]) -> tuple[GenerationOptions, argparse.Namespace]:
+    """The generation options of a command line (`UsageError` if it has bad values)."""
+    argv = list(argv)
     args = parser().parse_args(argv)
     if args.variant is not None:
         args = parser().parse_args([*VARIANTS[args.variant], *argv])
@@ -83,17 +94,45 @@ def main(argv: Sequence[str] | None = None) -> int:
     training_limit = args.limit if args.training_limit is None else args.training_limit
     if args.jobs < 1 or args.per_bag < 1 or any(
             limit is not None and limit < 0 for limit in (args.limit, training_limit)):
-        print("generate_dataset: --jobs and --per-bag must be >= 1, --limit and "
-              "--training-limit >= 0", file=sys.stderr)
-        return 2
+        raise UsageError("--jobs and --per-bag must be >= 1, --limit and --training-limit "
+                         ">= 0")
     try:
         noise = PoseNoise.from_settings(_settings(args.noise, "--noise"))
     except (TypeError, ValueError) as error:
-        print(f"generate_dataset: --noise: {error}", file=sys.stderr)
-        return 2
+        raise UsageError(f"--noise: {error}") from None
+    try:
+        visibility = Visibility(args.min_visible_pixels, args.max_redraws)
+    except ValueError as error:
+        raise UsageError(f"--min-visible-pixels / --max-redraws: {error}") from None
     options = GenerationOptions(out, args.seed, args.jobs, args.limit, training_limit,
                                 args.per_bag, _settings(args.set), args.resume, noise,
-                                tuple(args.entrances))
+                                tuple(args.entrances), visibility)
+    return options, args
+
+
+class UsageError(ValueError):
+    """A command line option with a bad value."""
+
+
+def is_current(argv: Sequence[str] = ()) -> bool:
+    """Whether the folder of the command line holds a whole dataset made with its options
+    (``index.json`` records them), so that it need not be generated again."""
+    options, _ = options_of(argv)
+    try:
+        index = DatasetIndex.read(options.out)
+    except DatasetError:
+        return False
+    return json.loads(json.dumps(dict(index.generator))) == json.loads(
+        json.dumps(generator_record(options)))
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    try:
+        options, args = options_of(sys.argv[1:] if argv is None else argv)
+    except UsageError as error:
+        print(f"generate_dataset: {error}", file=sys.stderr)
+        return 2
+    out = options.out
     total = sum(len(plan.samples) for plan in plan_bags(options))
     with tqdm(total=total, unit="sample", disable=args.no_progress) as bar:
         result = generate(options, bar.update)
@@ -108,13 +147,19 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def metrics(result: GenerationResult, prefix: str = "dataset") -> list[tuple[str, object, str]]:
     """The ``dataset.*`` rows of the metrics file (``<prefix>.*``)."""
-    kinds = [entry.kind for entry in result.index.entries]
+    entries = result.index.entries
+    kinds = [entry.kind for entry in entries]
+    least = int(result.index.generator.get("visibility", {}).get("min_pixels", 0))
     return [
         (f"{prefix}.failure_situations", kinds.count(SampleKind.FAILURE), "samples"),
         (f"{prefix}.training_samples", kinds.count(SampleKind.TRAINING), "samples"),
         (f"{prefix}.size_bytes", result.size_bytes, "bytes"),
         (f"{prefix}.generation_s", f"{result.seconds:.1f}", "s"),
         (f"{prefix}.frames_per_s", f"{result.samples / result.seconds:.2f}", "frames/s"),
+        (f"{prefix}.redrawn_samples", sum(e.truth.redraws > 0 for e in entries), "samples"),
+        (f"{prefix}.redraws", sum(e.truth.redraws for e in entries), "draws"),
+        (f"{prefix}.concepts_below_min_pixels",
+         sum(c.pixels < least for e in entries for c in e.truth.concepts), "concepts"),
     ]
 
 

@@ -31,9 +31,11 @@ from .errors import DatasetError
 from .index import INDEX_NAME, BagEntry, DatasetIndex, IndexEntry, sort_entries
 from .messages import bag_messages
 from .plan import (
+    DEFAULT_VISIBILITY,
     ENTRANCES,
     SAMPLES_PER_BAG,
     BagPlan,
+    Visibility,
     bag_plans,
     failure_samples,
     spread,
@@ -66,6 +68,8 @@ class GenerationOptions:
     """The pose noise of the situations and training samples (the thesis's by default)."""
     entrances: tuple[str, ...] = tuple(place.value for place in ENTRANCES)
     """The entrances the failures rotate over (all three by default)."""
+    visibility: Visibility = DEFAULT_VISIBILITY
+    """When a sample shows its concepts; otherwise its pose noise is drawn again."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -105,7 +109,7 @@ def generate(options: GenerationOptions, progress: Progress | None = None) -> Ge
     if not todo:
         results = []
     elif options.jobs <= 1:
-        _start_worker(options.overrides, None)
+        _start_worker(options.overrides, None, options.noise, options.visibility)
         results = [_write_bag(plan, out, progress) for plan in todo]
     else:
         results = _in_processes(todo, out, options, progress)
@@ -161,6 +165,7 @@ def generator_record(options: GenerationOptions) -> dict:
     return {"seed": options.seed, "failure_limit": options.failure_limit,
             "training_limit": options.training_limit, "per_bag": options.per_bag,
             "pose_noise": options.noise.to_dict(), "entrances": list(options.entrances),
+            "visibility": options.visibility.to_dict(),
             "simulator_overrides": {**RENDER_OVERRIDES, **options.overrides},
             "rgb_format": encoding.RGB_FORMAT, "depth_format": encoding.DEPTH_FORMAT}
 
@@ -168,11 +173,14 @@ def generator_record(options: GenerationOptions) -> dict:
 # -- workers ----------------------------------------------------------------------------
 _simulator = None
 _progress_queue = None
+_redraw = (THESIS_NOISE, DEFAULT_VISIBILITY)
+"""The pose noise and the visibility rule of the worker's samples."""
 
 
-def _start_worker(overrides: dict, progress_queue) -> None:
+def _start_worker(overrides: dict, progress_queue, noise: PoseNoise = THESIS_NOISE,
+                  visibility: Visibility = DEFAULT_VISIBILITY) -> None:
     """Once per worker process: one simulator, one pybullet connection."""
-    global _simulator, _progress_queue
+    global _simulator, _progress_queue, _redraw
     from rs_exp.sim import Simulator
 
     from .render import dataset_config
@@ -180,18 +188,19 @@ def _start_worker(overrides: dict, progress_queue) -> None:
     if _simulator is None:
         _simulator = Simulator(dataset_config(overrides)).setup()
     _progress_queue = progress_queue
+    _redraw = (noise, visibility)
 
 
 def _write_bag(plan: BagPlan, out: Path, progress: Progress | None = None) -> tuple[
         BagEntry, list[IndexEntry]]:
     """Render the samples of one bag and write it; its entry and its samples' entries."""
-    from .render import render_sample
+    from .render import render_visible
 
     path = out / plan.name
     entries = []
     with atomic_bag(path) as bag:
         for planned in plan.samples:
-            rendered = render_sample(_simulator, planned)
+            rendered = render_visible(_simulator, planned, *_redraw)
             write_sample(bag, bag_messages(rendered.rgb, rendered.depth, rendered.info,
                                            rendered.truth, planned.stamp), planned.stamp)
             entries.append(IndexEntry(plan.name, round(planned.stamp * 1e9), rendered.truth))
@@ -214,7 +223,8 @@ def _in_processes(plans: Sequence[BagPlan], out: Path, options: GenerationOption
     progress_queue = context.Queue()
     with ProcessPoolExecutor(min(options.jobs, len(plans)), mp_context=context,
                              initializer=_start_worker,
-                             initargs=(options.overrides, progress_queue)) as pool:
+                             initargs=(options.overrides, progress_queue, options.noise,
+                                       options.visibility)) as pool:
         pending = [pool.submit(_write_bag, plan, out) for plan in plans]
         while not all(future.done() for future in pending):
             try:

@@ -78,7 +78,8 @@ def truth_msg(truth: GroundTruth, head: Header) -> GroundTruthMsg:
                           label=truth.label, sentence=truth.sentence, concepts=concepts,
                           pixels=[c.pixels for c in truth.concepts],
                           robot_pose=_pose_msg(truth.robot_pose),
-                          camera_pose=_pose_msg(truth.camera_pose), overlap=truth.overlap)
+                          camera_pose=_pose_msg(truth.camera_pose), overlap=truth.overlap,
+                          redraws=truth.redraws)
 
 
 def truth_from_msg(msg: GroundTruthMsg) -> GroundTruth:
@@ -91,7 +92,7 @@ def truth_from_msg(msg: GroundTruthMsg) -> GroundTruth:
                                      pose=_pose(concept.pose), pixels=int(pixels)))
     return GroundTruth(msg.kind, int(msg.index), msg.place, tuple(concepts),
                        _pose(msg.robot_pose), _pose(msg.camera_pose), msg.header.frame_id,
-                       float(msg.overlap))
+                       float(msg.overlap), int(getattr(msg, "redraws", 0)))
 
 
 def _pose_msg(pose: Pose3D) -> Pose:

@@ -10,7 +10,9 @@ Two kinds of samples (SPEC 8, 9):
   situations (SPEC 3: +-0.25 m, +-0.5 rad, on the concept and on the robot).
 
 The pose noise is a `PoseNoise` (the thesis's by default); with other widths every sample
-keeps its scene, stamp and sensor-noise seed, and only the poses scale.
+keeps its scene, stamp and sensor-noise seed, and only the poses scale. `Visibility` says
+when a rendered sample shows its concepts; the renderer draws the noise of one that does
+not again (`rs_exp.dataset.render.render_visible`).
 
 Every sample has its own time stamp (one second apart, failures from 1 s, training from
 10001 s), so that a bag reads like a recording and a sample is found by its stamp, and its
@@ -73,6 +75,39 @@ class Place(enum.StrEnum):
 
 ENTRANCES = (Place.WEST, Place.SOUTH, Place.EAST)
 """In the order of `rs_exp.sim.Entrance`."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Visibility:
+    """When a rendered sample shows the concepts its ground truth lists."""
+
+    min_pixels: int = 400
+    """Pixels each concept must cover: about a sixth of a ball at the distant position
+    (2,000-3,000 pixels in view), a 20 x 20 patch. 0 keeps every first draw."""
+    max_redraws: int = 100
+    """Draws of the pose noise after the first; then the draw whose least visible concept
+    shows most is kept."""
+
+    def __post_init__(self) -> None:
+        for field in dataclasses.fields(self):
+            value = getattr(self, field.name)
+            if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+                raise ValueError(f"visibility {field.name} must be an integer >= 0, "
+                                 f"got {value!r}")
+
+    def to_dict(self) -> dict[str, int]:
+        return dataclasses.asdict(self)
+
+    def least_shown(self, truth) -> int:
+        """Pixels of the concept of ``truth`` (a `GroundTruth`) that shows least; no
+        concepts: no limit."""
+        return min((c.pixels for c in truth.concepts), default=np.iinfo(np.int64).max)
+
+    def shows(self, truth) -> bool:
+        return self.least_shown(truth) >= self.min_pixels
+
+
+DEFAULT_VISIBILITY = Visibility()
 
 
 @dataclasses.dataclass(frozen=True)

@@ -82,6 +82,9 @@ class GroundTruth:
     """The camera's optical frame, the frame of the images."""
     overlap: float = 0.0
     """Deepest interpenetration of two concepts in metres (noisy poses, docs/simulator.md)."""
+    redraws: int = 0
+    """Times the pose noise was drawn again before every concept showed
+    (`rs_exp.dataset.render.Visibility`); 0: the plan's first draw."""
 
     @property
     def label(self) -> str:
@@ -99,14 +102,14 @@ class GroundTruth:
                 "concepts": [concept.to_dict() for concept in self.concepts],
                 "robot_pose": self.robot_pose.to_dict(),
                 "camera_pose": self.camera_pose.to_dict(), "frame_id": self.frame_id,
-                "overlap": self.overlap}
+                "overlap": self.overlap, "redraws": self.redraws}
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> GroundTruth:
         return cls(str(data["kind"]), int(data["index"]), str(data["place"]),
                    tuple(ConceptTruth.from_dict(c) for c in data["concepts"]),
                    Pose3D.from_dict(data["robot_pose"]), Pose3D.from_dict(data["camera_pose"]),
-                   str(data["frame_id"]), float(data["overlap"]))
+                   str(data["frame_id"]), float(data["overlap"]), int(data.get("redraws", 0)))
 
 
 def sentence_of(concepts: Sequence[ConceptTruth]) -> str:
