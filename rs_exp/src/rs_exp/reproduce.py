@@ -141,7 +141,7 @@ def prepare_variant(name: str, jobs: int | None, progress: bool) -> list[tuple[s
     return [(r["name"], r["value"], r["unit"]) for r in read_rows(metrics)]
 
 
-def prepare_perception(out: Path) -> list[tuple[str, object, str]]:
+def prepare_perception(out: Path, progress: bool = True) -> list[tuple[str, object, str]]:
     """Symbol perception trained on the dataset's training samples and evaluated on its
     failures (thesis 7.7), unless done since the dataset was made; the pictures of figure
     7.4 (c) and the confusion matrices into ``out``/perception; its measurements."""
@@ -153,7 +153,7 @@ def prepare_perception(out: Path) -> list[tuple[str, object, str]]:
     if not (perceived.is_file() and perceived.stat().st_mtime >= index.stat().st_mtime):
         print("perception: training on 720 samples, evaluating on 2340 failures", flush=True)
         argv = ["--dataset", str(workspace.dataset_dir()), "--out", str(perceived.parent),
-                "--metrics", str(measured)]
+                "--metrics", str(measured)] + ([] if progress else ["--no-progress"])
         if run_perception(argv) != 0:
             raise SystemExit("reproduce: symbol perception could not be trained")
     pictures = out / "perception"
@@ -202,7 +202,7 @@ def main(argv: list[str] | None = None) -> int:
         have_dataset = True
     if have_dataset and any(figure(key).needs_perception for key in args.figures) and (
             workspace.perceived_path().is_file() or not args.quick):
-        metrics += prepare_perception(out)
+        metrics += prepare_perception(out, progress=not args.no_progress)
     for name in sorted({v for key in args.figures for v in figure(key).dataset_variants}):
         metrics += prepare_variant(name, args.jobs, progress=not args.no_progress)
     for key in args.figures:

@@ -43,15 +43,43 @@ def evaluation_dict(result: Evaluation) -> dict:
     }
 
 
+_perceived = None
+"""In a worker: the shared count of the failures its pool has perceived."""
+
+
+def _count_into(counter) -> None:
+    global _perceived
+    _perceived = counter
+
+
+def perceiving_pool(jobs: int):
+    """A pool of ``jobs`` forked workers and the shared count of what they perceived."""
+    context = multiprocessing.get_context("fork")
+    counter = context.Value("l", 0)
+    return context.Pool(jobs, initializer=_count_into, initargs=(counter,)), counter
+
+
 def evaluate_in_parallel(perception: SymbolPerception, folder: Path, limit: int | None,
-                         pool) -> Evaluation:
+                         pool, counter=None, progress: bool = False) -> Evaluation:
     """`evaluate` on the dataset's failures, split over the processes of `pool` (each reads
-    its own every n-th sample); the samples are added back in situation order."""
-    if pool is None:
-        return evaluate(perception, dataset_samples(folder, "failure", limit))
-    jobs = pool._processes
-    parts = pool.starmap(_perceive_part, [(perception, folder, limit, (i, jobs))
-                                          for i in range(jobs)])
+    its own every n-th sample); the samples are added back in situation order. With
+    ``progress`` a bar counts the frames (``counter`` from `perceiving_pool`)."""
+    from tqdm import tqdm
+
+    with tqdm(total=_failures(folder, limit), unit="frame", desc="perception",
+              disable=not progress) as bar:
+        if pool is None:
+            samples = dataset_samples(folder, "failure", limit)
+            return evaluate(perception, _counted(samples, bar))
+        jobs = pool._processes
+        pending = pool.starmap_async(_perceive_part, [(perception, folder, limit, (i, jobs))
+                                                      for i in range(jobs)])
+        while not pending.ready():
+            pending.wait(0.5)
+            if counter is not None:
+                bar.update(counter.value - bar.n)
+        parts = pending.get()
+        bar.update(bar.total - bar.n)
     result = Evaluation(concept_confusion={
         c: np.zeros((2, 2), dtype=int) for c in perception.templates.classes_})
     for i in range(sum(len(p) for p in parts)):
@@ -60,8 +88,27 @@ def evaluate_in_parallel(perception: SymbolPerception, folder: Path, limit: int 
 
 
 def _perceive_part(perception, folder, limit, part):
-    return [(concepts_of(truth), perception.perceive(rgb, depth, k, camera_pose=pose))
-            for rgb, depth, k, truth, pose in dataset_samples(folder, "failure", limit, part)]
+    perceived = []
+    for rgb, depth, k, truth, pose in dataset_samples(folder, "failure", limit, part):
+        perceived.append((concepts_of(truth), perception.perceive(rgb, depth, k,
+                                                                  camera_pose=pose)))
+        if _perceived is not None:
+            with _perceived.get_lock():
+                _perceived.value += 1
+    return perceived
+
+
+def _counted(samples, bar):
+    for sample in samples:
+        yield sample
+        bar.update(1)
+
+
+def _failures(folder: Path, limit: int | None) -> int:
+    from rs_exp.dataset import DatasetIndex
+
+    count = sum(entry.kind == "failure" for entry in DatasetIndex.read(folder).entries)
+    return count if limit is None else min(limit, count)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -72,6 +119,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--training-limit", type=int, default=None)
     parser.add_argument("--failure-limit", type=int, default=None)
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--jobs", type=int, default=None,
                         help="processes that perceive the failures (default: all cores); "
                              "the result does not depend on it")
@@ -80,13 +128,14 @@ def main(argv: list[str] | None = None) -> int:
     jobs = args.jobs or len(os.sched_getaffinity(0))
     # The workers are forked before training starts threads (scikit-learn's, rosbag's):
     # a fork copies the locks those hold, not the threads that would release them.
-    pool = multiprocessing.get_context("fork").Pool(jobs) if jobs > 1 else None
+    pool, counter = perceiving_pool(jobs) if jobs > 1 else (None, None)
     try:
         start = time.perf_counter()
         perception = train(dataset_samples(args.dataset, "training", args.training_limit),
                            config)
         trained = time.perf_counter()
-        result = evaluate_in_parallel(perception, args.dataset, args.failure_limit, pool)
+        result = evaluate_in_parallel(perception, args.dataset, args.failure_limit, pool,
+                                      counter, progress=not args.no_progress)
     finally:
         if pool is not None:
             pool.close()
