@@ -36,3 +36,20 @@ def test_reproduce_writes_the_summary_metrics_and_report_of_a_figure(tmp_path):
     assert metrics["scenario1.n_states"]["value"] == "4"
     report = (tmp_path / "REPORT.md").read_text()
     assert "![fig4.1](fig4.1.png)" in report and (tmp_path / "fig4.1.png").stat().st_size > 0
+
+
+def test_the_report_checks_each_measurement_against_its_target(tmp_path):
+    from rs_exp.report import render_report
+    from rs_exp.results_io import update_metrics
+
+    update_metrics(tmp_path / "metrics.csv", [
+        ("perception.exact_match", "0.832", "rate"), ("perception.ms_per_frame", "120.5", "ms"),
+        ("perception.benchmark_exact_match", "0.82", "rate"),
+        ("perception.benchmark_exact_match_plain", "0.17", "rate")])
+    targets = render_report(tmp_path).split("## Measurements against their targets")[1]
+    assert "| perception.exact_match | 0.832 | thesis 7.7: 0.71 | yes |" in targets
+    assert "| perception.ms_per_frame | 120.500 | one 640 x 480 frame, one core: at most " \
+           "100 ms | **no** |" in targets
+    assert "| perception.benchmark_exact_match | 0.820 | at least the plain pipeline's | " \
+           "yes |" in targets
+    assert "non_symbolic.decision_ms" not in targets  # not measured: not listed

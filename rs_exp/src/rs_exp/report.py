@@ -35,6 +35,40 @@ NOTES = """\
 """
 
 
+TARGETS: tuple[tuple[str, str, float, float], ...] = (
+    ("perception.exact_match", "thesis 7.7: 0.71", 0.71, float("inf")),
+    ("perception.ms_per_frame", "one 640 x 480 frame, one core: at most 100 ms", 0.0, 100.0),
+    ("perception.speedup_vs_plain_region_growing", "at least 3", 3.0, float("inf")),
+    ("perception.benchmark_exact_match", "at least the plain pipeline's",
+     float("nan"), float("inf")),
+    ("perception.training_s+perception.evaluation_s", "3060 frames: at most 600 s", 0.0, 600.0),
+    ("non_symbolic.decision_ms", "10,000 experiences: at most 2 ms", 0.0, 2.0),
+    ("fig5.3.wall_s+fig5.4.wall_s", "at most 180 s on 2 cores", 0.0, 180.0),
+    ("symbolic.decision_ms", "at most 2 ms", 0.0, 2.0),
+)
+"""Measurements with a target: (metric, target, lowest, highest). ``a+b`` is the sum of two
+metrics; a NaN lowest is the value of the metric named with the suffix ``_plain``."""
+
+
+def _targets(metrics: list[dict]) -> list[str]:
+    values = {m["name"]: m["value"] for m in metrics}
+    lines = []
+    for name, text, low, high in TARGETS:
+        if any(part not in values for part in name.split("+")):
+            continue
+        value = sum(float(values[part]) for part in name.split("+"))
+        if low != low:  # NaN: against its plain variant
+            if f"{name}_plain" not in values:
+                continue
+            low = float(values[f"{name}_plain"])
+        met = "yes" if low <= value <= high else "**no**"
+        lines.append(f"| {name.replace('+', ' + ')} | {_fmt(str(value))} | {text} | {met} |")
+    if not lines:
+        return []
+    return ["## Measurements against their targets", "", "| metric | value | target | met |",
+            "|---|---|---|---|", *lines, ""]
+
+
 def _fmt(value: str, digits: int = 3) -> str:
     try:
         return f"{float(value):.{digits}f}"
@@ -111,6 +145,7 @@ def render_report(out: str | os.PathLike) -> str:
         lines += ["## Metrics", "", "| name | value | unit |", "|---|---|---|"]
         lines += [f"| {m['name']} | {m['value']} | {m['unit']} |" for m in metrics]
         lines.append("")
+        lines += _targets(metrics)
     for spec in FIGURES:
         lines += _figure_section(spec, summary, out)
     lines += _gallery(out)
