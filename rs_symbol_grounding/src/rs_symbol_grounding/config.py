@@ -2,7 +2,8 @@
 
 The defaults of the PCL stages live in the core (``config.hpp``) and are read from it here,
 so C++ and Python cannot disagree; the template defaults live in this file. A YAML file
-(``config/perception.yaml`` lists every key with its reason) names only what it changes.
+(``config/perception.yaml`` lists every key with its reason) names only what it changes;
+`rs_util.config` reads it, as every other component's settings.
 """
 
 from __future__ import annotations
@@ -12,7 +13,12 @@ import os
 from collections.abc import Mapping
 from typing import Any
 
+from rs_util.config import ConfigError, merge
+
 from . import _core
+
+__all__ = ["ConfigError", "FeatureConfig", "FilterConfig", "PerceptionConfig",
+           "SegmentationConfig", "TemplateConfig", "load_config", "to_core"]
 
 _FILTER = _core._FilterConfig()
 _SEGMENTATION = _core._SegmentationConfig()
@@ -104,38 +110,13 @@ class PerceptionConfig:
             max_forward=float("inf"), floor_tolerance=0.0))
 
 
-class ConfigError(ValueError):
-    """A configuration key that does not exist or a value of the wrong type."""
-
-
 def load_config(path: str | os.PathLike | None = None,
                 overrides: Mapping[str, Any] | None = None) -> PerceptionConfig:
     """The defaults, changed by a YAML file and then by ``{"filter.stride": 1}``-style
-    overrides. Unknown keys and wrongly typed values raise `ConfigError` naming the key."""
-    values: dict[str, Any] = {}
-    if path is not None:
-        import yaml
-
-        with open(path, encoding="utf-8") as stream:
-            values.update(_flatten(yaml.safe_load(stream) or {}))
-    values.update(overrides or {})
-    sections = {f.name: {} for f in dataclasses.fields(PerceptionConfig)}
-    for key, value in values.items():
-        section, _, name = key.partition(".")
-        if section not in sections:
-            raise ConfigError(f"unknown configuration key {key!r}")
-        sections[section][name] = value
-    config = PerceptionConfig()
-    built = {}
-    for section, changes in sections.items():
-        current = getattr(config, section)
-        fields = {f.name: f for f in dataclasses.fields(current)}
-        for name, value in changes.items():
-            if name not in fields:
-                raise ConfigError(f"unknown configuration key {section}.{name!r}")
-            changes[name] = _typed(f"{section}.{name}", value, type(getattr(current, name)))
-        built[section] = dataclasses.replace(current, **changes)
-    return PerceptionConfig(**built)
+    overrides (`rs_util.config.merge`). Unknown keys and wrongly typed values raise
+    `ConfigError` naming the key."""
+    config = merge(PerceptionConfig(), path)
+    return merge(config, overrides or {}, where="overrides")
 
 
 def to_core(config: PerceptionConfig) -> _core._PerceptionConfig:
@@ -147,21 +128,3 @@ def to_core(config: PerceptionConfig) -> _core._PerceptionConfig:
             setattr(target, name, value)
         setattr(core, section, target)  # pybind11 returns copies of nested structs
     return core
-
-
-def _flatten(tree: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
-    flat: dict[str, Any] = {}
-    for key, value in tree.items():
-        if isinstance(value, Mapping):
-            flat.update(_flatten(value, f"{prefix}{key}."))
-        else:
-            flat[f"{prefix}{key}"] = value
-    return flat
-
-
-def _typed(key: str, value: Any, kind: type) -> Any:
-    if kind is float and isinstance(value, int | float) and not isinstance(value, bool):
-        return float(value)
-    if kind is int and isinstance(value, int) and not isinstance(value, bool):
-        return value
-    raise ConfigError(f"{key} must be {kind.__name__}, not {value!r}")
