@@ -27,10 +27,13 @@ from .plan import ENTRANCES, SAMPLES_PER_BAG, SampleKind, Visibility
 VARIANTS: dict[str, tuple[str, ...]] = {
     "facing": ("--noise", "robot_yaw=0", "--training-limit", "0"),
     "facing_west": ("--noise", "robot_yaw=0", "--training-limit", "0", "--entrances", "west"),
+    "still_west": ("--noise", "robot_yaw=0", "--noise", "robot_position=0", "--training-limit",
+                   "0", "--entrances", "west"),
 }
 """Datasets beside the thesis's, by name: the options that make them, before the command
 line's (which may override them). ``facing``: the robot without heading noise, looking
 straight at the entrance; ``facing_west``: the same, every failure at the west entrance;
+``still_west``: that robot without position noise as well, only the concepts' noise left;
 failures only (docs/non_symbolic.md)."""
 
 
