@@ -110,7 +110,8 @@ def main() -> None:
     if args.metrics is not None:
         from rs_exp.results_io import update_metrics
 
-        update_metrics(args.metrics, [("non_symbolic.decision_ms", f"{np.median(medians):.3f}", "ms")])
+        update_metrics(args.metrics,
+                       [("non_symbolic.decision_ms", f"{np.median(medians):.3f}", "ms")])
 
 
 if __name__ == "__main__":

@@ -28,6 +28,7 @@ for _package in ("en_behavior", "rs_behavior_recovery", "rs_util", "rs_exp"):
         sys.path.append(str(ROOT / _package / "src"))
 
 import numpy as np  # noqa: E402
+
 from en_behavior.experience import Experience  # noqa: E402
 from en_behavior.storage import FeatureSet, Observation, SqlExperienceStore  # noqa: E402
 

@@ -38,14 +38,14 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+
 from rs_behavior_recovery.non_symbolic.experiments import run_batch
 from rs_behavior_recovery.non_symbolic.situations import SituationDistances
+from rs_exp import workspace
 from rs_exp.methods import Method
 from rs_exp.runner import CurveSpec, run_curves
 from rs_exp.scenario import load_scenario
 from rs_util.stats import welch_t_test
-
-from rs_exp import workspace
 
 OWN_BUCKETS = ((0, 10), (10, 40), (40, None))
 """Own experiences stored: [0, 10), [10, 40), 40 or more."""

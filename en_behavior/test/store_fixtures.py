@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+
 from en_behavior.experience import Experience
 from en_behavior.storage import FeatureSet, Observation
 

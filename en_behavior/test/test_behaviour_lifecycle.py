@@ -2,6 +2,7 @@
 
 import pytest
 from behaviour_doubles import Scripted, set_up, tick_until_ended
+
 from en_behavior.behaviour import Behaviour
 from en_behavior.clock import FakeClock
 from en_behavior.state import BehaviourState

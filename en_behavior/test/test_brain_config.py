@@ -1,9 +1,9 @@
 """The brain's typed configuration and its validation."""
 
 import pytest
-from en_behavior.reward import TimingOrigin
 
 from en_behavior.config import ConfigError, flatten, load_config
+from en_behavior.reward import TimingOrigin
 
 
 def test_the_defaults_are_the_thesis_experiment():

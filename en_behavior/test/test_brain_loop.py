@@ -2,6 +2,7 @@
 
 import pytest
 from behaviour_doubles import Scripted
+
 from en_behavior.brain import Brain
 from en_behavior.clock import FakeClock
 from en_behavior.memory import Memory

@@ -1,8 +1,9 @@
 """Experiences of thesis 4.4 behind the ExperienceStore interface."""
 
 import pytest
-from en_behavior.experience import Experience, ExperienceStore, InMemoryExperienceStore
 from test_recovery_techniques import World
+
+from en_behavior.experience import Experience, ExperienceStore, InMemoryExperienceStore
 
 
 def make_experience(attempt, behaviour="enter_room", success=True, reward=0.1):

@@ -3,6 +3,7 @@
 import threading
 
 import pytest
+
 from en_behavior.clock import FakeClock
 from en_behavior.memory import Memory
 

@@ -14,6 +14,7 @@ from behaviour_doubles import (
     set_up,
     tick_until_ended,
 )
+
 from en_behavior.behaviour import Behaviour
 from en_behavior.clock import FakeClock
 from en_behavior.failure_handling import FailureHandler

@@ -1,6 +1,7 @@
 """Remote behaviours: life-cycle commands out, executor reports in."""
 
 from behaviour_doubles import set_up
+
 from en_behavior.clock import FakeClock
 from en_behavior.remote import Executor, ExecutorStatus, RemoteBehaviour
 from en_behavior.state import BehaviourState, Command

@@ -1,6 +1,7 @@
 """The reward of thesis 4.2."""
 
 import pytest
+
 from en_behavior.reward import recovery_reward
 from rs_behavior_recovery.solutions import Technique
 

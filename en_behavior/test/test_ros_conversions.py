@@ -1,13 +1,13 @@
 """The brain node's message conversions, offline (no ROS master needed)."""
 
 import rospy
+from rs_msgs.msg import Concept, ConceptProperty, FailureEvent, KeyValue, SymbolicRepresentation
+
 from en_behavior.clock import FakeClock
+from en_behavior.config import PerceptionSource
 from en_behavior.memory import Memory
 from en_behavior.ros_perception import PerceptionCache, failure_report, symbols
 from en_behavior.ros_reporter import sentence
-
-from en_behavior.config import PerceptionSource
-from rs_msgs.msg import Concept, ConceptProperty, FailureEvent, KeyValue, SymbolicRepresentation
 
 SYMBOLS = PerceptionSource("symbols", "rs_msgs/SymbolicRepresentation", "symbols")
 

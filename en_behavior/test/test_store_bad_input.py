@@ -4,6 +4,8 @@ import os
 import sqlite3
 
 import pytest
+from store_fixtures import make_experience
+
 from en_behavior.storage import (
     CorruptStoreError,
     ForeignDatabaseError,
@@ -11,7 +13,6 @@ from en_behavior.storage import (
     SqlExperienceStore,
     StoreError,
 )
-from store_fixtures import make_experience
 
 
 def snapshot(folder):

@@ -5,10 +5,11 @@ import sys
 from pathlib import Path
 
 import pytest
+from store_fixtures import make_experience
+
 from en_behavior.storage import SqlExperienceStore
 from en_behavior.storage.cli import main
 from en_behavior.storage.csv_io import read_csv, write_csv
-from store_fixtures import make_experience
 
 SCRIPT = Path(__file__).resolve().parents[1] / "scripts" / "experience"
 

@@ -11,11 +11,12 @@ import uuid
 
 import pytest
 import sqlalchemy as sa
-from en_behavior.storage import ForeignDatabaseError, SqlExperienceStore, replay
-from en_behavior.storage.migrations import head_revision
 from sqlalchemy.engine import make_url
 from store_fixtures import make_experience, make_observation
 from test_store_replay import STATES, SeededBandit, live, world
+
+from en_behavior.storage import ForeignDatabaseError, SqlExperienceStore, replay
+from en_behavior.storage.migrations import head_revision
 
 URL = os.environ.get("RS_EXPERIENCE_PG_URL")
 pytestmark = pytest.mark.skipif(

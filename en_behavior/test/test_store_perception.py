@@ -2,8 +2,9 @@
 
 import numpy as np
 import pytest
-from en_behavior.storage import FeatureSet, Observation, SqlExperienceStore
 from store_fixtures import make_experience, make_observation
+
+from en_behavior.storage import FeatureSet, Observation, SqlExperienceStore
 
 
 @pytest.fixture

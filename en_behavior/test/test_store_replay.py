@@ -8,6 +8,7 @@ makes; so do the real recoverers, which draw each choice from (seed, attempt).
 
 import numpy as np
 import pytest
+
 from en_behavior.experience import Experience, InMemoryExperienceStore
 from en_behavior.storage import SqlExperienceStore, context_from_experience, replay
 from rs_behavior_recovery.ground_truth_recoverer import GroundTruthRecoverer

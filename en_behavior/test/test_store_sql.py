@@ -7,6 +7,8 @@ import pytest
 import sqlalchemy as sa
 from alembic.autogenerate import compare_metadata
 from alembic.runtime.migration import MigrationContext
+from store_fixtures import make_experience
+
 from en_behavior.experience import ExperienceStore, InMemoryExperienceStore
 from en_behavior.storage import (
     Backend,
@@ -17,7 +19,6 @@ from en_behavior.storage import (
 )
 from en_behavior.storage.migrations import head_revision, known_revisions
 from en_behavior.storage.schema import metadata
-from store_fixtures import make_experience
 
 
 @pytest.fixture

@@ -2,13 +2,13 @@
 
 import numpy as np
 from behaviour_doubles import RecordingListener, ScriptedRecoverer, set_up
+from test_remote_behaviour import InProcessExecutor
+
 from en_behavior.clock import FakeClock
+from en_behavior.config import TaskConfig
 from en_behavior.failure_handling import FailureHandler
 from en_behavior.state import BehaviourState, Command
 from en_behavior.task import build_task
-from test_remote_behaviour import InProcessExecutor
-
-from en_behavior.config import TaskConfig
 
 
 def test_episodes_run_until_the_attempt_budget_is_spent_and_alternatives_get_the_entrances():

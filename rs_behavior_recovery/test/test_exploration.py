@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+
 from rs_behavior_recovery.action_values import ActionValueTable, ArmStatistics
 from rs_behavior_recovery.exploration import (
     EpsilonGreedy,

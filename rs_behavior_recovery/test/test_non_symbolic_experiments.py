@@ -10,6 +10,7 @@ import functools
 
 import numpy as np
 import pytest
+
 from rs_behavior_recovery.non_symbolic import (
     NonSymbolicConfig,
     SituationDistances,

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+
 from rs_behavior_recovery.non_symbolic.errors import SnapshotError
 from rs_behavior_recovery.non_symbolic.features import (
     N_FEATURES,

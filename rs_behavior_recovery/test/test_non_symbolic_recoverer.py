@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+
+from rs_behavior_recovery import registry
 from rs_behavior_recovery.exploration import EpsilonGreedy, Reason
 from rs_behavior_recovery.non_symbolic import (
     ExperienceMemory,
@@ -17,8 +19,6 @@ from rs_behavior_recovery.non_symbolic import (
 from rs_behavior_recovery.recoverer import FailureContext
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_util.config import ConfigError
-
-from rs_behavior_recovery import registry
 
 OPTIONS = tuple(solution.value for solution in SOLUTIONS)
 PUSH, ASK = SOLUTIONS.index(Solution.PUSH), SOLUTIONS.index(Solution.ASK)

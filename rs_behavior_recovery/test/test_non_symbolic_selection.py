@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+
 from rs_behavior_recovery.non_symbolic.selection import (
     Criteria,
     ExperienceSelector,

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+
 from rs_behavior_recovery.symbolic import bayes
 
 # One solution tried 6 times: 4 successes, 2 failures, so p(s) = 2/3 and p(u) = 1/3 (6.6,

@@ -1,6 +1,7 @@
 """Formulas in first-order logic: parsing, evaluation and errors (thesis 6.3.2)."""
 
 import pytest
+
 from rs_behavior_recovery.symbolic.errors import FormulaError
 from rs_behavior_recovery.symbolic.formulas import (
     And,

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+
 from rs_behavior_recovery.symbolic.concepts import Concept
 from rs_behavior_recovery.symbolic.learner import SymbolicBatch
 from rs_behavior_recovery.symbolic.ontology import Facet, Ontology

@@ -2,6 +2,7 @@
 
 import pytest
 import yaml
+
 from rs_behavior_recovery.recoverer import FailureContext
 from rs_behavior_recovery.symbolic.config import (
     SymbolicConfig,

@@ -1,6 +1,7 @@
 """The eight representations of thesis 6.3.4 and the ontology generalisations of 6.3.1."""
 
 import pytest
+
 from rs_behavior_recovery.symbolic.errors import OntologyError, RepresentationError
 from rs_behavior_recovery.symbolic.ontology import Ontology
 from rs_behavior_recovery.symbolic.representations import (

@@ -6,6 +6,7 @@ custom 0.985 and scenario 3 0.54 for dynamic representations (final means).
 
 import numpy as np
 import pytest
+
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_behavior_recovery.symbolic.concepts import Concept
 from rs_behavior_recovery.symbolic.config import SymbolicConfig

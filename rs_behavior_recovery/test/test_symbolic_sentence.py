@@ -3,6 +3,7 @@
 import itertools
 
 import pytest
+
 from rs_behavior_recovery.symbolic.concepts import (
     NOTHING,
     Concept,

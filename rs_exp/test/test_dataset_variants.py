@@ -4,13 +4,13 @@ import csv
 
 import numpy as np
 import pytest
+
+from rs_exp import workspace
 from rs_exp.dataset import Dataset
 from rs_exp.dataset.cli import VARIANTS, main
 from rs_exp.learners import make_batch_learner
 from rs_exp.methods import Method
 from rs_exp.scenario import load_scenario
-
-from rs_exp import workspace
 
 
 def test_a_variant_lives_beside_the_dataset_and_its_features_beside_theirs(monkeypatch, tmp_path):

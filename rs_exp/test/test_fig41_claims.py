@@ -5,6 +5,7 @@ below leave at least two of them on the safe side of each bound.
 """
 
 import pytest
+
 from rs_exp.methods import Method
 from rs_exp.runner import CurveSpec, run_curves
 

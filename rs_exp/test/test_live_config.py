@@ -4,6 +4,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+
 from rs_exp.live.config import ConfigError, LiveConfig, flatten, load_config
 
 ARENA_YAML = Path(__file__).resolve().parents[1] / "config" / "arena.yaml"

@@ -6,6 +6,7 @@ import struct
 import numpy as np
 import pytest
 from geometry_msgs.msg import Twist, Vector3
+
 from rs_exp.live import messages
 from rs_exp.sim import Pose2D
 from rs_exp.sim.camera import CameraInfo

@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+
 from rs_exp.live.motion import PathFollower, corridor_distance
 from rs_exp.live.routes import detour_path, enter_path
 from rs_exp.sim import Entrance, LaserScan, Layout, Pose2D

@@ -7,6 +7,7 @@ into `ArenaWorld`; every situation is one of scenario 1's seeded draw.
 import math
 
 import pytest
+
 from rs_exp.live.config import load_config
 from rs_exp.live.world import ArenaWorld, FailureNotice, Report, Said
 

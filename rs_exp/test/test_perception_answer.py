@@ -4,6 +4,7 @@ import threading
 from types import SimpleNamespace
 
 import genpy
+
 from rs_exp.perception_answer import PerceptionAnswer
 
 

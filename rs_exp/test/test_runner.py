@@ -3,10 +3,10 @@
 import csv
 
 import numpy as np
-from rs_exp.methods import Method, exploration_config
-from rs_exp.runner import BLOCK_RUNS, CurveSpec, run_curve, run_curves
 
 from rs_exp import experiment
+from rs_exp.methods import Method, exploration_config
+from rs_exp.runner import BLOCK_RUNS, CurveSpec, run_curve, run_curves
 
 
 def test_the_same_seed_gives_the_same_curve_bit_for_bit():

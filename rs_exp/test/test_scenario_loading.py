@@ -2,6 +2,7 @@
 
 import pytest
 import yaml
+
 from rs_exp.scenario import (
     SCENARIO_DIR,
     BestRule,

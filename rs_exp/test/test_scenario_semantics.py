@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_exp.scenario import load_scenario
 

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+
 from rs_behavior_recovery.non_symbolic.features import snapshot_features
 from rs_exp import situation_features
 from rs_exp.dataset import Dataset

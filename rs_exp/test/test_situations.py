@@ -4,6 +4,7 @@ from collections import Counter
 
 import numpy as np
 import pytest
+
 from rs_exp.concepts import BLOCKING_POSITION, NOTHING
 from rs_exp.situations import Layout, PoseNoise, build_situations
 

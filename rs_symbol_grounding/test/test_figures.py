@@ -1,6 +1,7 @@
 """The pictures of an evaluation: one panel per concept and property, counts as given."""
 
 import numpy as np
+
 from rs_symbol_grounding.figures import draw_confusion, example_positions
 
 

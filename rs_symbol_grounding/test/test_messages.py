@@ -6,6 +6,8 @@ import threading
 import numpy as np
 import pytest
 from geometry_msgs.msg import Transform
+from sensor_msgs.msg import CameraInfo, Image, PointCloud2, PointField
+
 from rs_symbol_grounding.messages import (
     FrameError,
     frame_from_cloud,
@@ -15,7 +17,6 @@ from rs_symbol_grounding.messages import (
 )
 from rs_symbol_grounding.node import LatestFrame
 from rs_symbol_grounding.symbols import PerceivedConcept
-from sensor_msgs.msg import CameraInfo, Image, PointCloud2, PointField
 
 H, W = 6, 8
 

@@ -2,6 +2,9 @@
 
 import numpy as np
 import pytest
+
+from rs_symbol_grounding import _core
+from rs_symbol_grounding.config import load_config
 from rs_symbol_grounding.perception import (
     FEATURE_NAMES,
     Intrinsics,
@@ -9,9 +12,6 @@ from rs_symbol_grounding.perception import (
     nominal_camera_pose,
     segment,
 )
-
-from rs_symbol_grounding import _core
-from rs_symbol_grounding.config import load_config
 
 K = Intrinsics(fx=285.0, fy=285.0, cx=159.5, cy=119.5)
 H, W = 240, 320

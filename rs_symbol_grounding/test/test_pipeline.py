@@ -10,10 +10,9 @@ import pytest
 pytest.importorskip("pybullet")
 samples = pytest.importorskip("rs_symbol_grounding.samples")
 
+from rs_symbol_grounding.config import load_config  # noqa: E402
 from rs_symbol_grounding.pipeline import SymbolPerception, evaluate, train  # noqa: E402
 from rs_symbol_grounding.symbols import PerceivedConcept, concepts_of, label_of  # noqa: E402
-
-from rs_symbol_grounding.config import load_config  # noqa: E402
 
 
 @pytest.fixture(scope="session")

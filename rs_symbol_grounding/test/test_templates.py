@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+
 from rs_symbol_grounding.template_io import FORMAT
 from rs_symbol_grounding.templates import ConceptTemplates
 from rs_symbol_grounding.weights import overlap_weights

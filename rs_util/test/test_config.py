@@ -4,6 +4,7 @@ import dataclasses
 import enum
 
 import pytest
+
 from rs_util.config import ConfigError, flatten, load_config, merge, to_dict
 
 

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+
 from rs_util.stats import mean_ci, welch_t_test
 
 

@@ -21,7 +21,8 @@ import threading
 
 import numpy as np
 import rospy
-from rs_behavior_recovery.recoverer import Recoverer
+from rs_msgs.msg import SolutionStatistics
+from rs_msgs.srv import GetStatistics, GetStatisticsResponse
 
 from en_behavior.brain import Brain
 from en_behavior.clock import Clock
@@ -35,8 +36,7 @@ from en_behavior.ros_reporter import RosRecoveryReporter
 from en_behavior.storage import StoreError, open_store, replay
 from en_behavior.task import build_task
 from rs_behavior_recovery import registry
-from rs_msgs.msg import SolutionStatistics
-from rs_msgs.srv import GetStatistics, GetStatisticsResponse
+from rs_behavior_recovery.recoverer import Recoverer
 
 
 class RosClock(Clock):

@@ -14,10 +14,9 @@ import dataclasses
 from collections.abc import Mapping
 from typing import Any
 
+from en_behavior.reward import TimingOrigin
 from rs_util.config import ConfigError, flatten
 from rs_util.config import load_config as _load
-
-from en_behavior.reward import TimingOrigin
 
 
 @dataclasses.dataclass(frozen=True)

@@ -14,13 +14,12 @@ import dataclasses
 from collections.abc import Callable, Sequence
 from typing import Any
 
-from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
-from rs_behavior_recovery.solutions import Technique
-
 from en_behavior.behaviour import Behaviour, Failure
 from en_behavior.experience import Experience, ExperienceStore, InMemoryExperienceStore
 from en_behavior.memory import Memory
 from en_behavior.reward import TimingOrigin, recovery_reward
+from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
+from rs_behavior_recovery.solutions import Technique
 
 
 @dataclasses.dataclass

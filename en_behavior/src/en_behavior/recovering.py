@@ -22,11 +22,10 @@ import dataclasses
 import enum
 from collections.abc import Callable, Mapping
 
-from rs_behavior_recovery.solutions import Solution, Technique
-
 from en_behavior.behaviour import Behaviour, Failure
 from en_behavior.failure_handling import Attempt, FailureHandler
 from en_behavior.state import BehaviourState
+from rs_behavior_recovery.solutions import Solution, Technique
 
 BehaviourFactory = Callable[[Behaviour], Behaviour]
 """Makes a recovery or alternative behaviour for the given failing behaviour."""

@@ -13,10 +13,10 @@ from __future__ import annotations
 import threading
 
 import rospy
+from rs_msgs.msg import BehaviourCommand, BehaviourStatus, KeyValue
 
 from en_behavior.remote import Executor, ExecutorStatus, RemoteBehaviour
 from en_behavior.state import BehaviourState, Command
-from rs_msgs.msg import BehaviourCommand, BehaviourStatus, KeyValue
 
 STATES = {state.value: state for state in BehaviourState}
 

@@ -16,11 +16,11 @@ from typing import Any
 
 import roslib.message
 import rospy
-from rs_behavior_recovery.symbolic.concepts import Concept
-from rs_behavior_recovery.symbolic.concepts import symbols as observation_strings
 
 from en_behavior.config import PerceptionSource
 from en_behavior.memory import Memory
+from rs_behavior_recovery.symbolic.concepts import Concept
+from rs_behavior_recovery.symbolic.concepts import symbols as observation_strings
 
 PROPERTY_KINDS = ("colour", "location", "distance")
 """The ``rs_msgs/ConceptProperty`` kinds an observation string is made of."""

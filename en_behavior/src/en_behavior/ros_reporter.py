@@ -8,13 +8,13 @@ and logs every attempt.
 from __future__ import annotations
 
 import rospy
+from rs_msgs.msg import Experience as ExperienceMsg
+from rs_msgs.msg import KeyValue, RecoveryDecision
 from std_msgs.msg import String
 
 from en_behavior.behaviour import Behaviour, Failure
 from en_behavior.experience import Experience
 from en_behavior.failure_handling import Attempt, RecoveryListener
-from rs_msgs.msg import Experience as ExperienceMsg
-from rs_msgs.msg import KeyValue, RecoveryDecision
 
 
 def sentence(text: str) -> str:

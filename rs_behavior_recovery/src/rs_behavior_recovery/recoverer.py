@@ -11,7 +11,8 @@ from __future__ import annotations
 import abc
 import dataclasses
 import numbers
-from typing import Any, Callable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from typing import Any
 
 import numpy as np
 

@@ -7,6 +7,7 @@ import dataclasses
 import os
 
 import numpy as np
+
 from rs_util.stats import MeanInterval, mean_ci
 
 FINAL_ATTEMPTS = 20

@@ -12,15 +12,15 @@ from collections.abc import Callable
 from typing import Protocol
 
 import numpy as np
+
 from rs_behavior_recovery.exploration import make_exploration
 from rs_behavior_recovery.ground_truth import GroundTruthBatch, GroundTruthConfig
 from rs_behavior_recovery.registry import RecovererName
-from rs_util.config import load_config
-
-from rs_exp.methods import Method
 from rs_exp import workspace
+from rs_exp.methods import Method
 from rs_exp.scenario import Scenario
 from rs_exp.situations import build_situations
+from rs_util.config import load_config
 
 
 class BatchLearner(Protocol):

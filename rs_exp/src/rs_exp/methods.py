@@ -17,6 +17,7 @@ import re
 from typing import Any
 
 import yaml
+
 from rs_behavior_recovery.exploration import ExplorationScheme
 
 NAIVE_PRESET = re.compile(r"naive(\d+)$")

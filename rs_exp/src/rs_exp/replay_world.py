@@ -33,8 +33,8 @@ from collections.abc import Callable, Sequence
 from typing import Protocol
 
 import numpy as np
-from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 
+from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_exp.reward import RewardModel
 from rs_exp.scenario import Scenario
 

@@ -26,8 +26,6 @@ import sys
 import time
 from pathlib import Path
 
-from rs_util.stats import welch_t_test
-
 from rs_exp import situation_features, workspace
 from rs_exp.curve import Curve
 from rs_exp.figures import FIGURES, VARIANT_FIGURES, FigureSpec, figure
@@ -36,6 +34,7 @@ from rs_exp.report import write_report
 from rs_exp.results_io import SUMMARY_COLUMNS, merge_rows, read_rows, update_metrics
 from rs_exp.runner import CurveSpec, run_curves
 from rs_exp.scenario import load_scenario
+from rs_util.stats import welch_t_test
 
 FULL_RUNS = 1000
 QUICK_RUNS = 100

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 
 DEFAULT_PATH = Path(__file__).resolve().parents[2] / "config" / "rewards.yaml"

@@ -25,8 +25,8 @@ from typing import Any
 
 import numpy as np
 import yaml
-from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 
+from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_exp.concepts import NOTHING, Colour, ConceptType
 from rs_exp.situations import Situation, build_situations
 

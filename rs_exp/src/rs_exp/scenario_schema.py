@@ -7,7 +7,6 @@ from pathlib import Path
 from typing import Any
 
 from rs_behavior_recovery.solutions import Solution
-
 from rs_exp.concepts import NOTHING, Colour, ConceptType
 from rs_exp.scenario import (
     BestRule,

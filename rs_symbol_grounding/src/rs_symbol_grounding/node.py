@@ -134,9 +134,8 @@ class SymbolPerceptionNode:
         import message_filters
         import rospy
         import tf2_ros
-        from sensor_msgs.msg import CameraInfo, Image, PointCloud2
-
         from rs_msgs.msg import SymbolicRepresentation
+        from sensor_msgs.msg import CameraInfo, Image, PointCloud2
 
         self.publisher = rospy.Publisher("symbols", SymbolicRepresentation, queue_size=10)
         if self.config.reference_frame:
@@ -265,6 +264,7 @@ def wait_for_new_file(path, timeout: float) -> None:
 
 def read_config() -> NodeConfig:
     import rospy
+
     from rs_util.config import flatten, load_config
 
     config = load_config(NodeConfig, rospy.get_param("~", {}), where=rospy.get_name())

@@ -53,7 +53,7 @@ def _config(directory: Path) -> Config:
     return config
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _scripts(directory: Path) -> ScriptDirectory:
     return ScriptDirectory.from_config(_config(directory))
 

@@ -11,9 +11,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable
 
-from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
-
 from en_behavior.experience import Experience, ExperienceStore
+from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
 
 ContextOf = Callable[[Experience], FailureContext]
 """Rebuilds the context a recoverer saw from the experience it left."""

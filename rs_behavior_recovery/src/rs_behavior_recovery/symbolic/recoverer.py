@@ -55,7 +55,8 @@ class SymbolicRecoverer(Recoverer):
     def choose(self, context: FailureContext) -> Decision:
         scene = self._scene(context)
         self.batch_.rng_ = choice_generator(self.random_state, len(self.experiences_))
-        choice = self.batch_.choose(np.array([scene]), self.actions_.available(context.options)[None])
+        available = self.actions_.available(context.options)[None]
+        choice = self.batch_.choose(np.array([scene]), available)
         action = int(choice.action[0])
         representation = self.batch_.representations[int(choice.representation[0])]
         row = int(choice.symbol[0])

@@ -11,12 +11,11 @@ from collections.abc import Mapping
 import numpy as np
 import rospy
 from geometry_msgs.msg import Point, Pose, Quaternion
+from rs_msgs.msg import Concept, ConceptProperty
+from rs_msgs.msg import GroundTruth as GroundTruthMsg
 from sensor_msgs.msg import CameraInfo as CameraInfoMsg
 from sensor_msgs.msg import CompressedImage, Image
 from std_msgs.msg import Header
-
-from rs_msgs.msg import Concept, ConceptProperty
-from rs_msgs.msg import GroundTruth as GroundTruthMsg
 
 from . import encoding
 from .topics import BagTopic

@@ -14,9 +14,8 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import rospy
-from sensor_msgs.msg import CameraInfo, Image
-
 from rs_msgs.msg import GroundTruth
+from sensor_msgs.msg import CameraInfo, Image
 
 from .reader import Dataset
 from .replay import replay_messages

@@ -15,7 +15,6 @@ from typing import Any
 
 from rs_behavior_recovery.symbolic import Concept as SymbolicConcept
 from rs_behavior_recovery.symbolic import Ontology, generate_sentence
-
 from rs_exp.concepts import NOTHING
 
 Vec3 = tuple[float, float, float]

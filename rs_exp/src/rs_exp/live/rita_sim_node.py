@@ -22,13 +22,6 @@ import tf2_ros
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
-from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud2
-from std_msgs.msg import String
-from std_srvs.srv import Trigger, TriggerResponse
-
-from rs_exp.perception_answer import PerceptionAnswer
-from rs_exp.sim import Entrance
-from rs_exp.sim import load_config as load_sim_config
 from rs_msgs.msg import (
     BehaviourCommand,
     BehaviourStatus,
@@ -37,6 +30,13 @@ from rs_msgs.msg import (
     KeyValue,
     SymbolicRepresentation,
 )
+from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud2
+from std_msgs.msg import String
+from std_srvs.srv import Trigger, TriggerResponse
+
+from rs_exp.perception_answer import PerceptionAnswer
+from rs_exp.sim import Entrance
+from rs_exp.sim import load_config as load_sim_config
 
 from . import messages
 from .config import ConfigError, LiveConfig, flatten, load_config
