@@ -123,6 +123,15 @@ def test_bad_clouds_are_refused_naming_the_problem(scene):
         frame_from_cloud(cloud_msg(xyz, rgb, height=1), info())
 
 
+def test_a_bad_cloud_is_named_before_a_missing_camera_info(scene):
+    rgb, depth = scene
+    xyz = np.stack([depth, depth, depth], axis=-1)
+    with pytest.raises(FrameError, match="empty"):
+        frame_from_cloud(cloud_msg(xyz[:0], rgb[:0]), None)
+    with pytest.raises(FrameError, match="no camera info received yet"):
+        frame_from_cloud(cloud_msg(xyz, rgb), None)
+
+
 def test_a_representation_message_carries_concepts_stamp_and_sentence():
     from std_msgs.msg import Header
 

@@ -58,10 +58,10 @@ def frame_from_images(rgb_msg: Any, depth_msg: Any, info_msg: Any) -> Frame:
     return Frame(rgb, depth, intrinsics, depth_msg.header)
 
 
-def frame_from_cloud(cloud_msg: Any, info_msg: Any) -> Frame:
+def frame_from_cloud(cloud_msg: Any, info_msg: Any | None) -> Frame:
     """A frame of an organised XYZRGB cloud in the optical frame and the camera's info:
-    depth is the cloud's z, colour its packed rgb field."""
-    intrinsics = intrinsics_of(info_msg)
+    depth is the cloud's z, colour its packed rgb field. The cloud is checked first, so
+    that a bad cloud is named as such even before any camera info (None) has come."""
     height, width = int(cloud_msg.height), int(cloud_msg.width)
     if height * width == 0:
         raise FrameError("point cloud is empty (0 points)")
@@ -99,6 +99,10 @@ def frame_from_cloud(cloud_msg: Any, info_msg: Any) -> Frame:
                          "or infinite)")
     packed = channel(colour, "u4")
     rgb = np.stack([(packed >> 16) & 255, (packed >> 8) & 255, packed & 255], axis=-1)
+    if info_msg is None:
+        raise FrameError("no camera info received yet on camera/rgb/camera_info: the "
+                         "cloud's intrinsics are unknown")
+    intrinsics = intrinsics_of(info_msg)
     _check_info_size(info_msg, z.shape)
     return Frame(rgb.astype(np.uint8), z, intrinsics, cloud_msg.header)
 

@@ -218,9 +218,6 @@ class SymbolPerceptionNode:
             _, rgb, depth, info = item
             return frame_from_images(rgb, depth, info)
         _, cloud, info = item
-        if info is None:
-            raise FrameError("no camera info received yet on camera/rgb/camera_info: the "
-                             "cloud's intrinsics are unknown")
         return frame_from_cloud(cloud, info)
 
     def camera_pose(self, frame: Frame) -> np.ndarray | None:
