@@ -22,7 +22,12 @@ from rs_exp.dataset.generate import (  # noqa: E402
     plan_bags,
 )
 from rs_exp.dataset.plan import Visibility, failure_samples, training_samples  # noqa: E402
-from rs_exp.dataset.render import dataset_config, render_sample, render_visible  # noqa: E402
+from rs_exp.dataset.render import (  # noqa: E402
+    REDRAW_STREAM,
+    dataset_config,
+    render_sample,
+    render_visible,
+)
 from rs_exp.sim import Simulator  # noqa: E402
 from rs_exp.situations import redraw_poses  # noqa: E402
 
@@ -178,7 +183,7 @@ def test_when_no_draw_shows_every_concept_the_draw_that_shows_them_best_is_kept(
     impossible = Visibility(min_pixels=10**7, max_redraws=3)
     with Simulator(dataset_config()) as sim:
         kept = render_visible(sim, planned, visibility=impossible)
-        rng = np.random.default_rng([planned.noise_seed, 1])
+        rng = np.random.default_rng([planned.noise_seed, REDRAW_STREAM])
         draws = [planned] + [dataclasses.replace(planned, situation=redraw_poses(
             planned.situation, rng)) for _ in range(3)]
         least = [min(c.pixels for c in render_sample(sim, d).truth.concepts) for d in draws]
@@ -201,7 +206,9 @@ def test_the_index_records_the_redraws_and_a_dataset_is_current_for_its_own_opti
             assert all(c.pixels >= Visibility().min_pixels for c in entry.truth.concepts)
     rows = {row["name"]: row["value"] for row in csv.DictReader((tmp_path / "m.csv").open())}
     assert rows["dataset.concepts_below_min_pixels"] == "0"
-    assert int(rows["dataset.redraws"]) >= int(rows["dataset.redrawn_samples"]) >= 0
+    redrawn = sum(entry.truth.redraws > 0 for entry in Dataset.open(out).entries)
+    assert int(rows["dataset.redrawn_samples"]) == redrawn >= 1  # situation 1170 is redrawn
+    assert int(rows["dataset.redraws"]) >= redrawn
 
 
 @pytest.mark.parametrize("option", [["--min-visible-pixels", "-1"], ["--max-redraws", "-2"]])

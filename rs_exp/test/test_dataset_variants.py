@@ -1,13 +1,14 @@
 """Dataset variants: made by name, kept beside the dataset, compared by name."""
 
 import csv
+import dataclasses
 
 import numpy as np
 import pytest
 
 from rs_exp import workspace
 from rs_exp.dataset import Dataset
-from rs_exp.dataset.cli import VARIANTS, main
+from rs_exp.dataset.cli import main, options_of
 from rs_exp.learners import make_batch_learner
 from rs_exp.methods import Method
 from rs_exp.scenario import load_scenario
@@ -18,7 +19,7 @@ def test_a_variant_lives_beside_the_dataset_and_its_features_beside_theirs(monke
     assert workspace.dataset_dir() == tmp_path / "data" / "dataset"
     assert workspace.dataset_dir("facing") == tmp_path / "data" / "dataset_facing"
     assert workspace.situation_features_path("facing").name == "situation_features_facing.npy"
-    assert workspace.situation_features_path(None) == workspace.situation_features_path()
+    assert workspace.situation_features_path(None).name == "situation_features.npy"
     with pytest.raises(ValueError, match="plain name"):
         workspace.dataset_dir("../elsewhere")
 
@@ -46,8 +47,16 @@ def test_the_learner_of_a_variant_compares_the_variant_s_features(monkeypatch, t
 
 def test_the_facing_variant_is_the_dataset_without_the_robot_s_heading_noise(tmp_path):
     out, metrics = tmp_path / "facing", tmp_path / "metrics.csv"
-    assert VARIANTS["facing"] == ("--noise", "robot_yaw=0", "--training-limit", "0")
-    assert VARIANTS["facing_west"] == VARIANTS["facing"] + ("--entrances", "west")
+    def options(*argv):
+        return dataclasses.replace(options_of(["--out", str(out), *argv])[0], out=None)
+
+    assert options("--variant", "facing") == options("--noise", "robot_yaw=0",
+                                                     "--training-limit", "0")
+    assert options("--variant", "facing_west") == options(
+        "--noise", "robot_yaw=0", "--training-limit", "0", "--entrances", "west")
+    assert options("--variant", "still_west") == options(
+        "--noise", "robot_yaw=0", "--noise", "robot_position=0", "--training-limit", "0",
+        "--entrances", "west")
     assert main(["--variant", "facing", "--out", str(out), "--limit", "1", "--jobs", "1",
                  "--no-progress", "--metrics", str(metrics)]) == 0
     with Dataset.open(out) as dataset:

@@ -206,9 +206,8 @@ def redraw_poses(situation: Situation, rng: np.random.Generator, layout: Layout 
                  noise: PoseNoise = THESIS_NOISE) -> Situation:
     """The same scene with the pose noise drawn again: each concept about its nominal
     position, the robot about the origin, in the order of `build_situations`."""
-    concepts = tuple(
-        dataclasses.replace(c, pose=noise.concept(*layout.nominal(c.distance, c.location), rng))
-        for c in situation.concepts)
+    concepts = tuple(_concept(c.type, c.colour, (c.distance, c.location), layout, noise, rng)
+                     for c in situation.concepts)
     return dataclasses.replace(situation, concepts=concepts, robot=noise.robot(rng))
 
 

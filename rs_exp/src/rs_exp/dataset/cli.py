@@ -9,7 +9,6 @@ the generation metrics.
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -19,9 +18,8 @@ from tqdm import tqdm
 from rs_exp.results_io import update_metrics
 from rs_exp.situations import SITUATION_SEED, PoseNoise
 
-from .errors import DatasetError
-from .generate import GenerationOptions, GenerationResult, generate, generator_record, plan_bags
-from .index import DatasetIndex
+from .generate import GenerationOptions, GenerationResult, generate, plan_bags
+from .generate import is_current as generate_is_current
 from .plan import ENTRANCES, SAMPLES_PER_BAG, SampleKind, Visibility
 
 VARIANTS: dict[str, tuple[str, ...]] = {
@@ -119,14 +117,8 @@ class UsageError(ValueError):
 
 def is_current(argv: Sequence[str] = ()) -> bool:
     """Whether the folder of the command line holds a whole dataset made with its options
-    (``index.json`` records them), so that it need not be generated again."""
-    options, _ = options_of(argv)
-    try:
-        index = DatasetIndex.read(options.out)
-    except DatasetError:
-        return False
-    return json.loads(json.dumps(dict(index.generator))) == json.loads(
-        json.dumps(generator_record(options)))
+    (`rs_exp.dataset.generate.is_current`)."""
+    return generate_is_current(options_of(argv)[0])
 
 
 def main(argv: Sequence[str] | None = None) -> int:

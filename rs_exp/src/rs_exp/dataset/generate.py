@@ -17,7 +17,7 @@ import multiprocessing
 import os
 import queue
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
@@ -109,8 +109,9 @@ def generate(options: GenerationOptions, progress: Progress | None = None) -> Ge
     if not todo:
         results = []
     elif options.jobs <= 1:
-        _start_worker(options.overrides, None, options.noise, options.visibility)
-        results = [_write_bag(plan, out, progress) for plan in todo]
+        _start_worker(options.overrides, None)
+        results = [_write_bag(plan, out, options.noise, options.visibility, progress)
+                   for plan in todo]
     else:
         results = _in_processes(todo, out, options, progress)
     _remove_stale_bags(out, {plan.name for plan in plans})
@@ -131,7 +132,7 @@ def _kept_bags(out: Path, plans: Sequence[BagPlan], record: dict) -> list[
         earlier = json.loads((out / GENERATION_NAME).read_text(encoding="utf-8"))
     except (OSError, ValueError):
         return []
-    if earlier != json.loads(json.dumps(record)):
+    if not same_record(earlier, record):
         return []
     kept = []
     for plan in plans:
@@ -150,6 +151,20 @@ def _kept_bags(out: Path, plans: Sequence[BagPlan], record: dict) -> list[
         if found == planned:
             kept.append((BagEntry(plan.name, path.stat().st_size, len(entries)), entries))
     return kept
+
+
+def same_record(stored: Mapping, record: dict) -> bool:
+    """Whether a stored generator record (``.generation.json``, the index's) is ``record``."""
+    return json.loads(json.dumps(dict(stored))) == json.loads(json.dumps(record))
+
+
+def is_current(options: GenerationOptions) -> bool:
+    """Whether ``options.out`` holds a whole dataset made with ``options`` (its index
+    records them), so that it need not be generated again."""
+    try:
+        return same_record(DatasetIndex.read_generator(options.out), generator_record(options))
+    except DatasetError:
+        return False
 
 
 def _write_json(path: Path, data: dict) -> None:
@@ -173,14 +188,11 @@ def generator_record(options: GenerationOptions) -> dict:
 # -- workers ----------------------------------------------------------------------------
 _simulator = None
 _progress_queue = None
-_redraw = (THESIS_NOISE, DEFAULT_VISIBILITY)
-"""The pose noise and the visibility rule of the worker's samples."""
 
 
-def _start_worker(overrides: dict, progress_queue, noise: PoseNoise = THESIS_NOISE,
-                  visibility: Visibility = DEFAULT_VISIBILITY) -> None:
+def _start_worker(overrides: dict, progress_queue) -> None:
     """Once per worker process: one simulator, one pybullet connection."""
-    global _simulator, _progress_queue, _redraw
+    global _simulator, _progress_queue
     from rs_exp.sim import Simulator
 
     from .render import dataset_config
@@ -188,19 +200,19 @@ def _start_worker(overrides: dict, progress_queue, noise: PoseNoise = THESIS_NOI
     if _simulator is None:
         _simulator = Simulator(dataset_config(overrides)).setup()
     _progress_queue = progress_queue
-    _redraw = (noise, visibility)
 
 
-def _write_bag(plan: BagPlan, out: Path, progress: Progress | None = None) -> tuple[
-        BagEntry, list[IndexEntry]]:
-    """Render the samples of one bag and write it; its entry and its samples' entries."""
+def _write_bag(plan: BagPlan, out: Path, noise: PoseNoise, visibility: Visibility,
+               progress: Progress | None = None) -> tuple[BagEntry, list[IndexEntry]]:
+    """Render the samples of one bag (drawn with ``noise``, redrawn by ``visibility``) and
+    write it; its entry and its samples' entries."""
     from .render import render_visible
 
     path = out / plan.name
     entries = []
     with atomic_bag(path) as bag:
         for planned in plan.samples:
-            rendered = render_visible(_simulator, planned, *_redraw)
+            rendered = render_visible(_simulator, planned, noise, visibility)
             write_sample(bag, bag_messages(rendered.rgb, rendered.depth, rendered.info,
                                            rendered.truth, planned.stamp), planned.stamp)
             entries.append(IndexEntry(plan.name, round(planned.stamp * 1e9), rendered.truth))
@@ -223,9 +235,9 @@ def _in_processes(plans: Sequence[BagPlan], out: Path, options: GenerationOption
     progress_queue = context.Queue()
     with ProcessPoolExecutor(min(options.jobs, len(plans)), mp_context=context,
                              initializer=_start_worker,
-                             initargs=(options.overrides, progress_queue, options.noise,
-                                       options.visibility)) as pool:
-        pending = [pool.submit(_write_bag, plan, out) for plan in plans]
+                             initargs=(options.overrides, progress_queue)) as pool:
+        pending = [pool.submit(_write_bag, plan, out, options.noise, options.visibility)
+                   for plan in plans]
         while not all(future.done() for future in pending):
             try:
                 done = progress_queue.get(timeout=0.2)

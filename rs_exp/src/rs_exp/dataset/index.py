@@ -97,17 +97,7 @@ class DatasetIndex:
     @classmethod
     def read(cls, folder: str | os.PathLike) -> DatasetIndex:
         """Read ``folder/index.json``; `DatasetError` naming the file if it is not one."""
-        path = Path(folder) / INDEX_NAME
-        if not path.is_file():
-            raise DatasetError(path, "no dataset index here (generate_dataset writes it)")
-        try:
-            with open(path, encoding="utf-8") as stream:
-                data = json.load(stream)
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
-            raise DatasetError(path, f"unreadable index ({error})") from None
-        if not isinstance(data, dict) or data.get("format") != FORMAT:
-            found = data.get("format") if isinstance(data, dict) else type(data).__name__
-            raise DatasetError(path, f"index format {found!r}, expected {FORMAT!r}")
+        path, data = _load(folder)
         try:
             bags = tuple(BagEntry(str(b["name"]), int(b["size"]), int(b["samples"]))
                          for b in data["bags"])
@@ -115,6 +105,26 @@ class DatasetIndex:
         except (KeyError, TypeError, ValueError) as error:
             raise DatasetError(path, f"malformed index entry ({error!r})") from None
         return cls(bags, entries, data.get("generator", {}))
+
+    @staticmethod
+    def read_generator(folder: str | os.PathLike) -> Mapping[str, Any]:
+        """Only the generator record of ``folder/index.json`` (no sample is built)."""
+        return _load(folder)[1].get("generator", {})
+
+
+def _load(folder: str | os.PathLike) -> tuple[Path, dict[str, Any]]:
+    path = Path(folder) / INDEX_NAME
+    if not path.is_file():
+        raise DatasetError(path, "no dataset index here (generate_dataset writes it)")
+    try:
+        with open(path, encoding="utf-8") as stream:
+            data = json.load(stream)
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise DatasetError(path, f"unreadable index ({error})") from None
+    if not isinstance(data, dict) or data.get("format") != FORMAT:
+        found = data.get("format") if isinstance(data, dict) else type(data).__name__
+        raise DatasetError(path, f"index format {found!r}, expected {FORMAT!r}")
+    return path, data
 
 
 def sort_entries(entries: Sequence[IndexEntry]) -> tuple[IndexEntry, ...]:

@@ -56,17 +56,17 @@ def render_visible(sim: Simulator, planned: PlannedSample, noise: PoseNoise = TH
     """`render_sample`, with the pose noise drawn again (from the sample's own seed, so the
     same in any worker) until every concept covers ``visibility.min_pixels``; ``noise`` is
     the plan's. The scene, the stamp and the sensor noise stay the sample's."""
-    rendered = best = render_sample(sim, planned)
+    best = render_sample(sim, planned)
     rng = np.random.default_rng([planned.noise_seed, REDRAW_STREAM])
     for redraw in range(1, visibility.max_redraws + 1):
-        if visibility.shows(rendered.truth):
-            return rendered
+        if visibility.shows(best.truth):
+            break
         situation = redraw_poses(planned.situation, rng, noise=noise)
         rendered = render_sample(sim, dataclasses.replace(planned, situation=situation),
                                  redraw)
         if visibility.least_shown(rendered.truth) > visibility.least_shown(best.truth):
             best = rendered
-    return rendered if visibility.shows(rendered.truth) else best
+    return best
 
 
 def render_sample(sim: Simulator, planned: PlannedSample, redraws: int = 0) -> RenderedSample:
