@@ -7,6 +7,7 @@ times end up in one report, in the order of :data:`rs_exp.figures.FIGURES`.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 from pathlib import Path
 
@@ -35,34 +36,44 @@ NOTES = """\
 """
 
 
-TARGETS: tuple[tuple[str, str, float, float], ...] = (
-    ("perception.exact_match", "thesis 7.7: 0.71", 0.71, float("inf")),
-    ("perception.ms_per_frame", "one 640 x 480 frame, one core: at most 100 ms", 0.0, 100.0),
-    ("perception.speedup_vs_plain_region_growing", "at least 3", 3.0, float("inf")),
-    ("perception.benchmark_exact_match", "at least the plain pipeline's",
-     float("nan"), float("inf")),
-    ("perception.training_s+perception.evaluation_s", "3060 frames: at most 600 s", 0.0, 600.0),
-    ("non_symbolic.decision_ms", "10,000 experiences: at most 2 ms", 0.0, 2.0),
-    ("fig5.3.wall_s+fig5.4.wall_s", "at most 180 s on 2 cores", 0.0, 180.0),
-    ("symbolic.decision_ms", "at most 2 ms", 0.0, 2.0),
+@dataclasses.dataclass(frozen=True)
+class Target:
+    """A measurement with a target: the sum of ``metrics`` within [low, high]; with a
+    ``baseline`` metric, ``low`` is that metric's value."""
+
+    metrics: tuple[str, ...]
+    text: str
+    low: float = 0.0
+    high: float = float("inf")
+    baseline: str | None = None
+
+
+TARGETS: tuple[Target, ...] = (
+    Target(("perception.exact_match",), "thesis 7.7: 0.71", low=0.71),
+    Target(("perception.ms_per_frame",), "one 640 x 480 frame, one core: at most 100 ms",
+           high=100.0),
+    Target(("perception.speedup_vs_plain_region_growing",), "at least 3", low=3.0),
+    Target(("perception.benchmark_exact_match",), "at least the plain pipeline's",
+           baseline="perception.benchmark_exact_match_plain"),
+    Target(("perception.training_s", "perception.evaluation_s"), "3060 frames: at most 600 s",
+           high=600.0),
+    Target(("non_symbolic.decision_ms",), "10,000 experiences: at most 2 ms", high=2.0),
+    Target(("fig5.3.wall_s", "fig5.4.wall_s"), "at most 180 s on 2 cores", high=180.0),
+    Target(("symbolic.decision_ms",), "at most 2 ms", high=2.0),
 )
-"""Measurements with a target: (metric, target, lowest, highest). ``a+b`` is the sum of two
-metrics; a NaN lowest is the value of the metric named with the suffix ``_plain``."""
 
 
 def _targets(metrics: list[dict]) -> list[str]:
     values = {m["name"]: m["value"] for m in metrics}
     lines = []
-    for name, text, low, high in TARGETS:
-        if any(part not in values for part in name.split("+")):
+    for target in TARGETS:
+        needed = (*target.metrics, *filter(None, [target.baseline]))
+        if any(name not in values for name in needed):
             continue
-        value = sum(float(values[part]) for part in name.split("+"))
-        if low != low:  # NaN: against its plain variant
-            if f"{name}_plain" not in values:
-                continue
-            low = float(values[f"{name}_plain"])
-        met = "yes" if low <= value <= high else "**no**"
-        lines.append(f"| {name.replace('+', ' + ')} | {_fmt(str(value))} | {text} | {met} |")
+        value = sum(float(values[name]) for name in target.metrics)
+        low = float(values[target.baseline]) if target.baseline else target.low
+        met = "yes" if low <= value <= target.high else "**no**"
+        lines.append(f"| {' + '.join(target.metrics)} | {value:.3f} | {target.text} | {met} |")
     if not lines:
         return []
     return ["## Measurements against their targets", "", "| metric | value | target | met |",
