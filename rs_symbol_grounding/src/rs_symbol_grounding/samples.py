@@ -50,11 +50,15 @@ def failure_plan(limit: int | None = None):
 
 
 def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple]:
-    """Render each planned sample (dataset settings), or read it from the cache."""
+    """Render each planned sample as the dataset generator does (its settings and its
+    visibility rule, `rs_exp.dataset.render.render_visible`), or read it from the cache."""
+    from rs_exp.dataset.plan import DEFAULT_VISIBILITY
+
     sim = None
     try:
         for planned in plan:
-            name = f"{planned.kind.value}_{planned.index:04d}.npz"
+            name = (f"{planned.kind.value}_{planned.index:04d}_"
+                    f"visible{DEFAULT_VISIBILITY.min_pixels}.npz")
             path = None if cache is None else Path(cache) / name
             cached = _read(path) if path is not None and path.exists() else None
             if cached is not None:
@@ -65,9 +69,9 @@ def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple
                 from rs_exp.sim import Simulator
 
                 sim = Simulator(dataset_config(), seed=0).setup()
-            from rs_exp.dataset.render import render_sample
+            from rs_exp.dataset.render import render_visible
 
-            s = render_sample(sim, planned)
+            s = render_visible(sim, planned)
             sample = (s.rgb, s.depth, Intrinsics.from_camera_info(s.info), concepts_of(s.truth),
                       reference_camera_pose(s.truth))
             if path is not None:
