@@ -38,8 +38,7 @@ class VariantResult:
 
 def run_variant(name: str, config: PerceptionConfig, training: list, failures: list):
     perception = train(training, config)
-    evaluation = Evaluation(concept_confusion={
-        c: np.zeros((2, 2), dtype=int) for c in perception.templates.classes_})
+    evaluation = Evaluation.for_classes(perception.templates.classes_)
     times = []
     for rgb, depth, intrinsics, truth, camera_pose in failures:
         start = time.perf_counter()

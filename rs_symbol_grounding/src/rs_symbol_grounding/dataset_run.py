@@ -23,8 +23,6 @@ import os
 import time
 from pathlib import Path
 
-import numpy as np
-
 from .config import load_config
 from .pipeline import Evaluation, SymbolPerception, evaluate, train
 from .samples import dataset_samples
@@ -43,59 +41,39 @@ def evaluation_dict(result: Evaluation) -> dict:
     }
 
 
-_perceived = None
-"""In a worker: the shared count of the failures its pool has perceived."""
-
-
-def _count_into(counter) -> None:
-    global _perceived
-    _perceived = counter
-
-
-def perceiving_pool(jobs: int):
-    """A pool of ``jobs`` forked workers and the shared count of what they perceived."""
-    context = multiprocessing.get_context("fork")
-    counter = context.Value("l", 0)
-    return context.Pool(jobs, initializer=_count_into, initargs=(counter,)), counter
+PARTS_PER_JOB = 4
+"""The failures are split into this many parts per process, so that progress shows as the
+parts finish."""
 
 
 def evaluate_in_parallel(perception: SymbolPerception, folder: Path, limit: int | None,
-                         pool, counter=None, progress: bool = False) -> Evaluation:
-    """`evaluate` on the dataset's failures, split over the processes of `pool` (each reads
-    its own every n-th sample); the samples are added back in situation order. With
-    ``progress`` a bar counts the frames (``counter`` from `perceiving_pool`)."""
+                         pool, jobs: int, total: int, progress: bool = False) -> Evaluation:
+    """`evaluate` on the ``total`` failures of the dataset, split into parts over the
+    ``jobs`` processes of `pool` (each part reads its own every n-th sample); the samples
+    are added back in situation order."""
     from tqdm import tqdm
 
-    with tqdm(total=_failures(folder, limit), unit="frame", desc="perception",
-              disable=not progress) as bar:
+    with tqdm(total=total, unit="frame", desc="perception", disable=not progress) as bar:
         if pool is None:
             samples = dataset_samples(folder, "failure", limit)
             return evaluate(perception, _counted(samples, bar))
-        jobs = pool._processes
-        pending = pool.starmap_async(_perceive_part, [(perception, folder, limit, (i, jobs))
-                                                      for i in range(jobs)])
-        while not pending.ready():
-            pending.wait(0.5)
-            if counter is not None:
-                bar.update(counter.value - bar.n)
-        parts = pending.get()
-        bar.update(bar.total - bar.n)
-    result = Evaluation(concept_confusion={
-        c: np.zeros((2, 2), dtype=int) for c in perception.templates.classes_})
+        n = max(1, min(total, jobs * PARTS_PER_JOB))
+        parts: list[list] = [[] for _ in range(n)]
+        tasks = [(perception, folder, limit, (i, n)) for i in range(n)]
+        for i, perceived in pool.imap_unordered(_perceive_part, tasks):
+            parts[i] = perceived
+            bar.update(len(perceived))
+    result = Evaluation.for_classes(perception.templates.classes_)
     for i in range(sum(len(p) for p in parts)):
-        result.add(*parts[i % jobs][i // jobs])
+        result.add(*parts[i % n][i // n])
     return result
 
 
-def _perceive_part(perception, folder, limit, part):
-    perceived = []
-    for rgb, depth, k, truth, pose in dataset_samples(folder, "failure", limit, part):
-        perceived.append((concepts_of(truth), perception.perceive(rgb, depth, k,
-                                                                  camera_pose=pose)))
-        if _perceived is not None:
-            with _perceived.get_lock():
-                _perceived.value += 1
-    return perceived
+def _perceive_part(task) -> tuple[int, list]:
+    perception, folder, limit, part = task
+    return part[0], [(concepts_of(truth), perception.perceive(rgb, depth, k, camera_pose=pose))
+                     for rgb, depth, k, truth, pose in
+                     dataset_samples(folder, "failure", limit, part)]
 
 
 def _counted(samples, bar):
@@ -125,17 +103,18 @@ def main(argv: list[str] | None = None) -> int:
                              "the result does not depend on it")
     args = parser.parse_args(argv)
     config = load_config(args.config)
-    jobs = args.jobs or len(os.sched_getaffinity(0))
+    total = _failures(args.dataset, args.failure_limit)
+    jobs = max(1, min(args.jobs or len(os.sched_getaffinity(0)), total))
     # The workers are forked before training starts threads (scikit-learn's, rosbag's):
     # a fork copies the locks those hold, not the threads that would release them.
-    pool, counter = perceiving_pool(jobs) if jobs > 1 else (None, None)
+    pool = multiprocessing.get_context("fork").Pool(jobs) if jobs > 1 else None
     try:
         start = time.perf_counter()
         perception = train(dataset_samples(args.dataset, "training", args.training_limit),
                            config)
         trained = time.perf_counter()
         result = evaluate_in_parallel(perception, args.dataset, args.failure_limit, pool,
-                                      counter, progress=not args.no_progress)
+                                      jobs, total, progress=not args.no_progress)
     finally:
         if pool is not None:
             pool.close()

@@ -102,14 +102,15 @@ def nominal_camera_pose(config: PerceptionConfig | None = None) -> np.ndarray:
 
 def _run(depth, rgb, intrinsics, config, camera_pose=None):
     depth, rgb = _checked(depth, rgb)
-    config = config or PerceptionConfig()
-    pose = nominal_camera_pose(config) if camera_pose is None else _checked_pose(camera_pose)
+    core = to_core(config or PerceptionConfig())
+    pose = (_core._nominal_camera_pose(filter=core.filter) if camera_pose is None
+            else _checked_pose(camera_pose))
     k = Intrinsics.coerce(intrinsics)
     core_intrinsics = _core._Intrinsics()
     core_intrinsics.fx, core_intrinsics.fy = k.fx, k.fy
     core_intrinsics.cx, core_intrinsics.cy = k.cx, k.cy
     return _core._perceive(depth=depth, rgb=rgb, intrinsics=core_intrinsics,
-                           config=to_core(config), camera_pose=pose)
+                           config=core, camera_pose=pose)
 
 
 def _checked_pose(camera_pose) -> np.ndarray:

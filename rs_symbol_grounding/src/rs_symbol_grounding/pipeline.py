@@ -125,6 +125,11 @@ class Evaluation:
     """What was perceived in each sample, in order: the symbols the experiments with
     symbol perception use."""
 
+    @classmethod
+    def for_classes(cls, classes) -> Evaluation:
+        """An empty evaluation with a confusion matrix for each concept class."""
+        return cls(concept_confusion={c: np.zeros((2, 2), dtype=int) for c in classes})
+
     @property
     def exact_match(self) -> float:
         return self.exact / self.samples if self.samples else float("nan")
@@ -154,8 +159,7 @@ class Evaluation:
 
 def evaluate(perception: SymbolPerception, samples: Iterable[Sample]) -> Evaluation:
     """Perceive every sample and compare its symbol set with the ground truth (7.7)."""
-    result = Evaluation(concept_confusion={
-        c: np.zeros((2, 2), dtype=int) for c in perception.templates.classes_})
+    result = Evaluation.for_classes(perception.templates.classes_)
     for rgb, depth, intrinsics, truth, camera_pose in map(_with_pose, samples):
         result.add(concepts_of(truth), perception.perceive(rgb, depth, intrinsics, camera_pose))
     return result
