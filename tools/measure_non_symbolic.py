@@ -39,9 +39,14 @@ from pathlib import Path
 
 import numpy as np
 
+from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
 from rs_behavior_recovery.non_symbolic.experiments import run_batch
+from rs_behavior_recovery.non_symbolic.features import N_FEATURES
 from rs_behavior_recovery.non_symbolic.situations import SituationDistances
 from rs_exp import workspace
+from rs_exp.concepts import NOTHING, ConceptType
+from rs_exp.dataset import DatasetIndex
+from rs_exp.dataset.plan import ENTRANCES
 from rs_exp.methods import Method
 from rs_exp.runner import CurveSpec, run_curves
 from rs_exp.scenario import load_scenario
@@ -65,15 +70,30 @@ def nearest_same_state(distances: SituationDistances, scenario_name: str,
     return float((labels[nearest] == labels[:, None]).mean())
 
 
-def own_share(distances: SituationDistances, runs: int, seed: int, preset: str) -> dict:
-    """The own share of dynamic k's selections in the incremental scenario, by bucket."""
-    from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
-
+def incremental_runs(distances: SituationDistances, runs: int, seed: int, presets,
+                     places=None, entrance: str | None = None) -> dict:
+    """``run_batch`` of each preset over the same incremental runs; with ``entrance``, every
+    failure redrawn among its state's situations recorded there (``places``: the entrance
+    of each situation, from the dataset's index)."""
     scenario = load_scenario("incremental")
     failures = scenario.draw_runs(runs, np.random.default_rng(seed))
-    config = load_non_symbolic_config(preset_config(preset))
-    result = run_batch(distances, failures.situation, failures.best, failures.state, config,
-                       seed)
+    situation = failures.situation
+    if entrance is not None:
+        situation = situation.copy()
+        rng = np.random.default_rng([seed, 1])
+        states = np.array([scenario.labels.index(scenario.label_of(s)) for s in scenario.pool])
+        index = np.array([s.index for s in scenario.pool])
+        here = np.array([places[i] == entrance for i in index])
+        for state in range(scenario.n_states):
+            chosen = failures.state == state
+            situation[chosen] = rng.choice(index[here & (states == state)], chosen.sum())
+    return {preset: run_batch(distances, situation, failures.best, failures.state,
+                              load_non_symbolic_config(preset_config(preset)), seed)
+            for preset in presets}
+
+
+def own_share(result, late: int) -> dict:
+    """The own share of a batch's selections, by how many own experiences were stored."""
     share, stored = result.own_share, result.own_stored
     out = {}
     for low, high in OWN_BUCKETS:
@@ -83,41 +103,19 @@ def own_share(distances: SituationDistances, runs: int, seed: int, preset: str) 
         out[name] = (float(share[inside].mean()), int(inside.sum()))
     pure = np.isfinite(share) & (share > 0.9) & (stored >= 1)
     out["best_when_own>0.9"] = (float(result.performance[pure].mean()), int(pure.sum()))
-    out["median_k_late"] = float(np.median(result.k[:, -70:]))
+    out["median_k_late"] = float(np.median(result.k[:, -late:]))
     return out
 
 
 BRIEF_PRESETS = ("dynamic", "k10", "k50", "kN")
-ENTRANCES = ("west", "south", "east")
-"""Situation ``i`` is recorded at entrance ``i mod 3`` (rs_exp.dataset.plan)."""
 
 
-def brief_figure_5_4(distances: SituationDistances, runs: int, seed: int,
-                     entrance: str | None = None, extra: str = "") -> None:
-    """Dynamic k against the fixed k over the same incremental runs (run_batch)."""
-    from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
-
-    scenario = load_scenario("incremental")
-    failures = scenario.draw_runs(runs, np.random.default_rng(seed))
-    situation = failures.situation
-    if entrance is not None:
-        situation = situation.copy()
-        rng = np.random.default_rng([seed, 1])
-        states = np.array([scenario.labels.index(scenario.label_of(s)) for s in scenario.pool])
-        index = np.array([s.index for s in scenario.pool])
-        here = index % len(ENTRANCES) == ENTRANCES.index(entrance)
-        for state in range(scenario.n_states):
-            chosen = failures.state == state
-            situation[chosen] = rng.choice(index[here & (states == state)], chosen.sum())
-    results = {}
-    for preset in BRIEF_PRESETS:
-        config = load_non_symbolic_config(preset_config(preset + extra))
-        results[preset] = run_batch(distances, situation, failures.best, failures.state,
-                                    config, seed)
+def brief_figure_5_4(results: dict, runs: int, late: int, entrance: str | None) -> None:
+    """Dynamic k against the fixed k over the same incremental runs."""
     where = f" at the {entrance} entrance only" if entrance else ""
     print(f"fig5.4 in brief ({runs} runs{where}): " + ", ".join(
         f"{preset} {r.performance[:, -20:].mean():.3f} (own share late "
-        f"{np.nanmean(r.own_share[:, -70:]):.2f}, median k {np.median(r.k[:, -70:]):.0f})"
+        f"{np.nanmean(r.own_share[:, -late:]):.2f}, median k {np.median(r.k[:, -late:]):.0f})"
         for preset, r in results.items()))
 
 
@@ -127,10 +125,11 @@ def ideal_features(sigma: float, seed: int) -> np.ndarray:
 
     rng = np.random.default_rng(seed)
     situations = build_situations()
-    features = rng.normal(0.0, sigma, (len(situations), 450))
-    kinds = ["nothing", "ball", "box", "person"]
+    features = rng.normal(0.0, sigma, (len(situations), N_FEATURES))
+    kinds = [NOTHING, *(kind.value for kind in ConceptType)]
+    label = load_scenario("scenario1").label_of
     for situation in situations:
-        features[situation.index, kinds.index(_blocking_type(situation))] += 1.0
+        features[situation.index, kinds.index(label(situation))] += 1.0
     return features
 
 
@@ -176,11 +175,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--curves", action="store_true", help="also run figures 5.3 and 5.4")
     parser.add_argument("--ideal", type=float, default=None, metavar="SIGMA",
                         help="ideal features instead: blocking type one-hot + N(0, SIGMA)")
-    parser.add_argument("--entrance", choices=ENTRANCES, default=None,
+    parser.add_argument("--entrance", choices=[p.value for p in ENTRANCES], default=None,
                         help="brief figure 5.4 with the failures of one entrance only")
     args = parser.parse_args(argv)
     if args.ideal is not None:
-        features = str(Path(tempfile.gettempdir()) / f"ideal_features_{args.ideal:g}.npy")
+        features = str(Path(tempfile.gettempdir()) /
+                       f"ideal_features_{args.ideal:g}_seed{args.seed}.npy")
         np.save(features, ideal_features(args.ideal, args.seed))
     else:
         features = args.features or str(workspace.situation_features_path(args.dataset))
@@ -190,25 +190,30 @@ def main(argv: list[str] | None = None) -> int:
           f"scenario1 (type) {nearest_same_state(distances, 'scenario1'):.3f}, "
           f"scenario2 (type, colour) {nearest_same_state(distances, 'scenario2'):.3f}, "
           "all 2340 (blocking type) "
-          f"{nearest_same_state(distances, 'scenario3', _blocking_type):.3f}; "
+          f"{nearest_same_state(distances, 'scenario3', load_scenario('scenario1').label_of):.3f}; "
           f"of the 20 nearest, scenario 1: {nearest_same_state(distances, 'scenario1', n=20):.3f}")
-    shares = own_share(distances, min(args.runs, 250), args.seed,
-                       args.preset + args.extra)
+    runs, late = min(args.runs, 250), load_scenario("incremental").introduce_every
+    places = None
+    if args.entrance is not None:
+        entries = DatasetIndex.read(workspace.dataset_dir(args.dataset)).entries
+        places = {e.index: e.truth.place for e in entries if e.kind == "failure"}
+    presets = [p + args.extra for p in BRIEF_PRESETS]
+    results = dict(zip(BRIEF_PRESETS, incremental_runs(
+        distances, runs, args.seed, presets, places, args.entrance).values(), strict=True))
+    shared = args.preset == "dynamic" and args.entrance is None
+    reference = results["dynamic"] if shared else next(iter(incremental_runs(
+        distances, runs, args.seed, [args.preset + args.extra]).values()))
+    shares = own_share(reference, late)
     print("own share of dynamic k's selection (incremental), by own experiences stored: " +
           ", ".join(f"{name}: {shares[name][0]:.3f} ({shares[name][1]} decisions)"
                     for name in shares if name[0].isdigit()))
     best, n = shares["best_when_own>0.9"]
     print(f"decisions with > 90% own experiences pick the best {best:.3f} ({n} decisions); "
-          f"median k over the last 70 attempts {shares['median_k_late']:.0f}")
-    brief_figure_5_4(distances, min(args.runs, 250), args.seed, args.entrance, args.extra)
+          f"median k over the last {late} attempts {shares['median_k_late']:.0f}")
+    brief_figure_5_4(results, runs, late, args.entrance)
     if args.curves:
         curves(features, args.runs, args.seed, args.jobs, args.extra)
     return 0
-
-
-def _blocking_type(situation) -> str:
-    blocking = situation.blocking
-    return "nothing" if blocking is None else blocking.type.value
 
 
 if __name__ == "__main__":
