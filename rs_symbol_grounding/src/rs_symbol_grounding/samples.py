@@ -104,11 +104,9 @@ def reference_camera_pose(truth) -> np.ndarray:
     """The 4 x 4 pose of a sample's optical frame in its reference frame (x forward, y left,
     z up, on the floor): the stand frame of the failure's entrance, or the empty place's
     origin for a training sample (``place`` "empty"; `rs_exp.dataset.frames.place_frame`)."""
-    from rs_exp.dataset.frames import place_frame
+    from rs_exp.dataset.frames import entrance_pose
 
-    stand = place_frame(truth.place)
-    world_stand = homogeneous((stand.x, stand.y, 0.0),
-                              (0.0, 0.0, np.sin(stand.yaw / 2.0), np.cos(stand.yaw / 2.0)))
+    world_stand = pose_matrix(entrance_pose(truth.place))
     return np.linalg.inv(world_stand) @ pose_matrix(truth.robot_pose) @ pose_matrix(
         truth.camera_pose)
 

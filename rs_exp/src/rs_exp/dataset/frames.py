@@ -12,6 +12,7 @@ so that symbol perception looks up what it would look up on the robot.
 from __future__ import annotations
 
 import functools
+import math
 
 from geometry_msgs.msg import TransformStamped
 from tf2_msgs.msg import TFMessage
@@ -35,13 +36,17 @@ def place_frame(place: str, layout: Layout | None = None) -> Pose2D:
     return (layout or _layout()).stand_pose(Entrance(ENTRANCES.index(Place(place))))
 
 
+def entrance_pose(place: str, layout: Layout | None = None) -> Pose3D:
+    """`place_frame` as the pose of the ``entrance`` frame in ``odom``: on the floor, turned
+    about z."""
+    stand = place_frame(place, layout)
+    return Pose3D((stand.x, stand.y, 0.0),
+                  (0.0, 0.0, math.sin(stand.yaw / 2.0), math.cos(stand.yaw / 2.0)))
+
+
 def sample_transforms(truth: GroundTruth, stamp) -> TFMessage:
     """The three transforms of a sample at ``stamp`` (a genpy/rospy Time)."""
-    import math
-
-    stand = place_frame(truth.place)
-    entrance = Pose3D((stand.x, stand.y, 0.0),
-                      (0.0, 0.0, math.sin(stand.yaw / 2.0), math.cos(stand.yaw / 2.0)))
+    entrance = entrance_pose(truth.place)
     return TFMessage(transforms=[
         _stamped(WORLD_FRAME, ROBOT_FRAME, truth.robot_pose, stamp),
         _stamped(ROBOT_FRAME, truth.frame_id, truth.camera_pose, stamp),

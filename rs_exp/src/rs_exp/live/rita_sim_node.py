@@ -34,8 +34,8 @@ from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud
 from std_msgs.msg import String
 from std_srvs.srv import Trigger, TriggerResponse
 
+from rs_exp.dataset.frames import ENTRANCE_FRAME, WORLD_FRAME, entrance_pose
 from rs_exp.perception_answer import PerceptionAnswer
-from rs_exp.sim import Entrance
 from rs_exp.sim import load_config as load_sim_config
 
 from . import messages
@@ -269,10 +269,9 @@ class RitaSimNode:
         transforms = [messages.odom_transform(self.world.sim.odometry(), now)]
         episode = self.world.episode
         if episode is not None:
-            stand = self.world.layout.stand_pose(Entrance[episode.entrance.upper()])
-            q = messages.yaw_quaternion(stand.yaw)
-            transforms.append(messages.transform("odom", "entrance", (stand.x, stand.y, 0.0),
-                                                 (q.x, q.y, q.z, q.w), now))
+            entrance = entrance_pose(episode.entrance, self.world.layout)
+            transforms.append(messages.transform(WORLD_FRAME, ENTRANCE_FRAME,
+                                                 entrance.position, entrance.orientation, now))
         self.tf.sendTransform(transforms)
 
     def _publish_sensors(self) -> None:
