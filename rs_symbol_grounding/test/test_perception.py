@@ -148,6 +148,10 @@ def test_the_floor_is_removed_by_the_pre_filter():
     assert segment(depth, grey(), K, floor_removed) == []
     # Turned, the camera sees the same floor: the reference frame's floor is z = 0.
     assert segment(depth, grey(), K, floor_removed, camera_pose=turned(0.4)) == []
+    # Mounted 0.5 m higher, the same plane is 0.5 m above the reference frame's floor.
+    raised = turned(0.4)
+    raised[2, 3] += 0.5
+    assert len(segment(depth, grey(), K, floor_removed, camera_pose=raised)) >= 1
 
 
 @pytest.mark.parametrize("depth, rgb, message", [

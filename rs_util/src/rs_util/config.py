@@ -164,7 +164,7 @@ def _convert(kind: Any, value: Any, key: str, where: str) -> Any:
 
 
 def _tuple(items: tuple, value: Any, key: str, where: str) -> tuple:
-    if isinstance(value, (str, bytes, Mapping)) or not isinstance(value, (list, tuple)):
+    if not isinstance(value, (list, tuple)):
         raise ConfigError(f"{where or 'config'}: '{key}' must be a list, got {value!r}")
     if len(items) == 2 and items[1] is Ellipsis:
         items = (items[0],) * len(value)
