@@ -51,11 +51,7 @@ class Method:
         thesis's dataset, ``data/dataset``)."""
         if self.recoverer != "non_symbolic":
             return None
-        for override in self.exploration.split(",")[1:]:
-            key, _, value = (part.strip() for part in override.partition("="))
-            if key == DATASET_KEY:
-                return value or None
-        return None
+        return _split_dataset(self.exploration)[1]
 
     @property
     def name(self) -> str:
@@ -76,10 +72,21 @@ class Method:
         if self.recoverer == "non_symbolic":
             from rs_behavior_recovery.non_symbolic.config import preset_config as non_symbolic
 
-            preset = ",".join(part for part in self.exploration.split(",")
-                              if part.partition("=")[0].strip() != DATASET_KEY)
-            return non_symbolic(preset)
+            return non_symbolic(_split_dataset(self.exploration)[0])
         return {"exploration": exploration_config(self.exploration)}
+
+
+def _split_dataset(exploration: str) -> tuple[str, str | None]:
+    """A non-symbolic preset without its ``dataset=`` override, and that override's value
+    (None when absent or empty)."""
+    kept, dataset = [], None
+    for index, part in enumerate(exploration.split(",")):
+        key, _, value = (piece.strip() for piece in part.partition("="))
+        if index > 0 and key == DATASET_KEY:
+            dataset = value or None
+        else:
+            kept.append(part)
+    return ",".join(kept), dataset
 
 
 def exploration_config(preset: str) -> dict[str, Any]:

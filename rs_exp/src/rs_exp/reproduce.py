@@ -137,7 +137,9 @@ def prepare_variant(name: str, jobs: int | None, progress: bool) -> list[tuple[s
             raise SystemExit(f"reproduce: the dataset variant {name} could not be generated")
     print(f"features: {situation_features.ensure(variant=name, jobs=jobs, progress=progress)}",
           flush=True)
-    return [(r["name"], r["value"], r["unit"]) for r in read_rows(metrics)]
+    prefix = f"{folder.name}."  # the variant's own rows (generate_dataset names them so)
+    return [(r["name"], r["value"], r["unit"]) for r in read_rows(metrics)
+            if r["name"].startswith(prefix)]
 
 
 def prepare_perception(out: Path, progress: bool = True) -> list[tuple[str, object, str]]:
