@@ -1,7 +1,11 @@
 from catkin_pkg.python_setup import generate_distutils_setup
 from setuptools import setup
 
-PACKAGES = ["rs_behavior_recovery", "rs_behavior_recovery.exploration",
-            "rs_behavior_recovery.non_symbolic", "rs_behavior_recovery.symbolic"]
+PACKAGES = [
+    "rs_behavior_recovery",
+    "rs_behavior_recovery.exploration",
+    "rs_behavior_recovery.non_symbolic",
+    "rs_behavior_recovery.symbolic",
+]
 
 setup(**generate_distutils_setup(packages=PACKAGES, package_dir={"": "src"}))

@@ -1,5 +1,8 @@
 from catkin_pkg.python_setup import generate_distutils_setup
 from setuptools import setup
 
-setup(**generate_distutils_setup(packages=["rs_exp", "rs_exp.dataset", "rs_exp.live", "rs_exp.sim"],
-                                 package_dir={"": "src"}))
+setup(
+    **generate_distutils_setup(
+        packages=["rs_exp", "rs_exp.dataset", "rs_exp.live", "rs_exp.sim"], package_dir={"": "src"}
+    )
+)

@@ -32,8 +32,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--repeats", type=int, default=3, help="timed repetitions (default 3)")
     parser.add_argument("--runs", type=int, default=FULL_RUNS, help="runs per curve")
     parser.add_argument("--jobs", type=int, default=None, help="worker processes (default: all)")
-    parser.add_argument("--out", type=Path, default=None,
-                        help="results folder holding metrics.csv (default: <workspace>/results)")
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="results folder holding metrics.csv (default: <workspace>/results)",
+    )
     args = parser.parse_args(argv)
 
     specs = figure_specs(FIG_4_1, args.runs, seed=0)
@@ -46,11 +50,18 @@ def main(argv: list[str] | None = None) -> int:
     median = statistics.median(walls)
     cores = args.jobs or available_cores()
     verdict = "within" if median <= TARGET_S else "ABOVE"
-    print(f"figure 4.1, {len(specs)} curves x {args.runs} runs x 200 attempts on {cores} "
-          f"process(es): median {median:.2f} s ({verdict} the {TARGET_S:.0f} s target)")
+    print(
+        f"figure 4.1, {len(specs)} curves x {args.runs} runs x 200 attempts on {cores} "
+        f"process(es): median {median:.2f} s ({verdict} the {TARGET_S:.0f} s target)"
+    )
     out = args.out or default_results_dir()
-    update_metrics(out / "metrics.csv", [("benchmark.fig41_wall_s", f"{median:.2f}", "s"),
-                                         ("benchmark.fig41_processes", cores, "processes")])
+    update_metrics(
+        out / "metrics.csv",
+        [
+            ("benchmark.fig41_wall_s", f"{median:.2f}", "s"),
+            ("benchmark.fig41_processes", cores, "processes"),
+        ],
+    )
     if (out / "summary.csv").is_file():
         write_report(out)  # the report's metrics table includes the benchmark
     return 0

@@ -39,20 +39,19 @@ def state_scenes(n_states: int, rng: np.random.Generator) -> list[tuple[np.ndarr
     for _ in range(n_states):
         colour = np.full((HEIGHT, WIDTH, 3), 200, dtype=np.uint8)
         depth = np.full((HEIGHT, WIDTH), 4.5, dtype=np.float32)
-        depth[HEIGHT // 2:] = np.linspace(4.0, 1.0, HEIGHT - HEIGHT // 2)[:, None]
+        depth[HEIGHT // 2 :] = np.linspace(4.0, 1.0, HEIGHT - HEIGHT // 2)[:, None]
         for _ in range(int(rng.integers(1, 4))):
             r, c = rng.integers(0, HEIGHT - 12), rng.integers(0, WIDTH - 12)
             h, w = rng.integers(8, 24), rng.integers(8, 24)
-            colour[r:r + h, c:c + w] = rng.integers(0, 256, 3)
-            depth[r:r + h, c:c + w] = rng.uniform(1.0, 4.0)
+            colour[r : r + h, c : c + w] = rng.integers(0, 256, 3)
+            depth[r : r + h, c : c + w] = rng.uniform(1.0, 4.0)
         scenes.append((colour, depth))
     return scenes
 
 
 def snapshot(scene, rng: np.random.Generator) -> np.ndarray:
     """Features of a shifted, noisy snapshot of ``scene``."""
-    colour, depth = (np.roll(image, tuple(rng.integers(-3, 4, 2)), axis=(0, 1))
-                     for image in scene)
+    colour, depth = (np.roll(image, tuple(rng.integers(-3, 4, 2)), axis=(0, 1)) for image in scene)
     colour = np.clip(colour + rng.integers(-20, 21, colour.shape), 0, 255).astype(np.uint8)
     depth = (depth + rng.normal(0.0, 0.02, depth.shape)).astype(np.float32)
     return snapshot_features(colour, np.maximum(depth, 0.0))
@@ -65,8 +64,12 @@ def main() -> None:
     parser.add_argument("--decisions", type=int, default=1_000)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--metrics", type=pathlib.Path, default=None,
-                        help="a name,value,unit CSV to set this benchmark's row in")
+    parser.add_argument(
+        "--metrics",
+        type=pathlib.Path,
+        default=None,
+        help="a name,value,unit CSV to set this benchmark's row in",
+    )
     args = parser.parse_args()
 
     rng = np.random.default_rng(args.seed)
@@ -81,9 +84,12 @@ def main() -> None:
 
     medians = []
     for repeat in range(args.repeats):
-        contexts = [FailureContext("enter_room", OPTIONS,
-                                   observation=snapshot(scenes[rng.integers(args.states)], rng))
-                    for _ in range(args.decisions)]
+        contexts = [
+            FailureContext(
+                "enter_room", OPTIONS, observation=snapshot(scenes[rng.integers(args.states)], rng)
+            )
+            for _ in range(args.decisions)
+        ]
         times, ks = [], []
         for context in contexts:
             start = time.perf_counter()
@@ -92,11 +98,15 @@ def main() -> None:
             ks.append(int(recoverer.last_choice_.cutoffs.k[0]))
         times_ms = np.array(times) * 1e3
         medians.append(float(np.median(times_ms)))
-        print(f"repeat {repeat + 1}: median {medians[-1]:.3f} ms, 95th percentile "
-              f"{np.percentile(times_ms, 95):.3f} ms over {args.decisions} decisions "
-              f"(median k {int(np.median(ks))})")
-    print(f"decision with {recoverer.learner_.memory_.n_} experiences: median "
-          f"{np.median(medians):.3f} ms (median of {args.repeats} repeats; target 2 ms)")
+        print(
+            f"repeat {repeat + 1}: median {medians[-1]:.3f} ms, 95th percentile "
+            f"{np.percentile(times_ms, 95):.3f} ms over {args.decisions} decisions "
+            f"(median k {int(np.median(ks))})"
+        )
+    print(
+        f"decision with {recoverer.learner_.memory_.n_} experiences: median "
+        f"{np.median(medians):.3f} ms (median of {args.repeats} repeats; target 2 ms)"
+    )
 
     colour = rng.integers(0, 256, (480, 640, 3), dtype=np.uint8)
     depth = rng.uniform(0.5, 6.0, (480, 640)).astype(np.float32)
@@ -110,8 +120,9 @@ def main() -> None:
     if args.metrics is not None:
         from rs_exp.results_io import update_metrics
 
-        update_metrics(args.metrics,
-                       [("non_symbolic.decision_ms", f"{np.median(medians):.3f}", "ms")])
+        update_metrics(
+            args.metrics, [("non_symbolic.decision_ms", f"{np.median(medians):.3f}", "ms")]
+        )
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
 Python (``.venv/bin/python tools/benchmark_perception.py``, after ``source devel/setup.bash``)
 or as ``rosrun rs_symbol_grounding benchmark_perception``: /usr/bin/python3 and the pyenv
 python3 on PATH do not see pybullet."""
+
 import sys
 
 from rs_symbol_grounding.benchmark import main

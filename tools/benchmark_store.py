@@ -36,16 +36,31 @@ TARGET_MS = 1.0
 
 
 def experience(attempt: int) -> Experience:
-    return Experience(attempt=attempt, behaviour="enter_room",
-                      parameters={"entrance": 1, "speed": 0.5},
-                      observation="nearby-red-middle-ball distant-blue-left-box", state="ball",
-                      solution="push", technique="halt_and_resume", success=True,
-                      duration=10.3, d_o=10.3, d_a=0.0, reward=1 / 10.3, stamp=attempt * 1.5)
+    return Experience(
+        attempt=attempt,
+        behaviour="enter_room",
+        parameters={"entrance": 1, "speed": 0.5},
+        observation="nearby-red-middle-ball distant-blue-left-box",
+        state="ball",
+        solution="push",
+        technique="halt_and_resume",
+        success=True,
+        duration=10.3,
+        d_o=10.3,
+        d_a=0.0,
+        reward=1 / 10.3,
+        stamp=attempt * 1.5,
+    )
 
 
 def observation(rng: np.random.Generator) -> Observation:
-    return Observation(stamp=1.0, feature_sets=(FeatureSet("surface", rng.random((3, 28))),
-                                                FeatureSet("histogram", rng.random((1, 450)))))
+    return Observation(
+        stamp=1.0,
+        feature_sets=(
+            FeatureSet("surface", rng.random((3, 28))),
+            FeatureSet("histogram", rng.random((1, 450))),
+        ),
+    )
 
 
 def time_writes(folder: Path, writes: int, with_observation: bool) -> list[float]:
@@ -70,9 +85,12 @@ def measure(folder: Path, writes: int, repeats: int, with_observation: bool) -> 
     for repeat in range(repeats):
         times = time_writes(folder, writes, with_observation)
         medians.append(statistics.median(times))
-        print(f"{what}, run {repeat + 1}/{repeats}: median {medians[-1]:.3f} ms, "
-              f"p95 {np.percentile(times, 95):.3f} ms, max {max(times):.2f} ms over "
-              f"{writes} writes", flush=True)
+        print(
+            f"{what}, run {repeat + 1}/{repeats}: median {medians[-1]:.3f} ms, "
+            f"p95 {np.percentile(times, 95):.3f} ms, max {max(times):.2f} ms over "
+            f"{writes} writes",
+            flush=True,
+        )
     return statistics.median(medians)
 
 
@@ -80,23 +98,38 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--writes", type=int, default=2000, help="writes per run (2000)")
     parser.add_argument("--repeats", type=int, default=3, help="timed runs (default 3)")
-    parser.add_argument("--dir", type=Path, default=None,
-                        help="where the database files go (default: the temporary folder)")
-    parser.add_argument("--metrics", type=Path, default=ROOT / "results" / "metrics.csv",
-                        help="metrics CSV to update (default results/metrics.csv)")
+    parser.add_argument(
+        "--dir",
+        type=Path,
+        default=None,
+        help="where the database files go (default: the temporary folder)",
+    )
+    parser.add_argument(
+        "--metrics",
+        type=Path,
+        default=ROOT / "results" / "metrics.csv",
+        help="metrics CSV to update (default results/metrics.csv)",
+    )
     args = parser.parse_args(argv)
 
     with tempfile.TemporaryDirectory(prefix="rs_store_bench_", dir=args.dir) as folder:
         plain = measure(Path(folder), args.writes, args.repeats, with_observation=False)
         full = measure(Path(folder), args.writes, args.repeats, with_observation=True)
     verdict = "within" if plain <= TARGET_MS else "ABOVE"
-    print(f"experience.write_ms = {plain:.3f} ms median per attempt on SQLite "
-          f"({verdict} the {TARGET_MS:g} ms target)")
+    print(
+        f"experience.write_ms = {plain:.3f} ms median per attempt on SQLite "
+        f"({verdict} the {TARGET_MS:g} ms target)"
+    )
     print(f"experience.write_with_observation_ms = {full:.3f} ms")
     from rs_exp.results_io import update_metrics
 
-    update_metrics(args.metrics, [("experience.write_ms", f"{plain:.3f}", "ms"),
-                                  ("experience.write_with_observation_ms", f"{full:.3f}", "ms")])
+    update_metrics(
+        args.metrics,
+        [
+            ("experience.write_ms", f"{plain:.3f}", "ms"),
+            ("experience.write_with_observation_ms", f"{full:.3f}", "ms"),
+        ],
+    )
     return 0
 
 

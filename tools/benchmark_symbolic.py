@@ -37,9 +37,15 @@ def random_scene(rng: np.random.Generator) -> list[dict]:
     n = int(rng.integers(0, 4))
     types = rng.choice(3, size=n, replace=False)
     positions = rng.choice(len(POSITIONS), size=n, replace=False)
-    return [{"type": TYPES[t], "colour": COLOURS[rng.integers(4)],
-             "distance": POSITIONS[p][0], "location": POSITIONS[p][1]}
-            for t, p in zip(types, positions, strict=True)]
+    return [
+        {
+            "type": TYPES[t],
+            "colour": COLOURS[rng.integers(4)],
+            "distance": POSITIONS[p][0],
+            "location": POSITIONS[p][1],
+        }
+        for t, p in zip(types, positions, strict=True)
+    ]
 
 
 def main() -> None:
@@ -47,8 +53,12 @@ def main() -> None:
     parser.add_argument("--experiences", type=int, default=10_000)
     parser.add_argument("--decisions", type=int, default=2_000)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--metrics", type=pathlib.Path, default=None,
-                        help="a name,value,unit CSV to set this benchmark's row in")
+    parser.add_argument(
+        "--metrics",
+        type=pathlib.Path,
+        default=None,
+        help="a name,value,unit CSV to set this benchmark's row in",
+    )
     args = parser.parse_args()
 
     rng = np.random.default_rng(args.seed)
@@ -60,19 +70,25 @@ def main() -> None:
         start = time.perf_counter()
         recoverer.learn(context, decision, float(rng.random() < 0.5) / 10.0)
         learn_times.append(time.perf_counter() - start)
-    contexts = [FailureContext("enter_room", OPTIONS, observation=random_scene(rng))
-                for _ in range(args.decisions)]
+    contexts = [
+        FailureContext("enter_room", OPTIONS, observation=random_scene(rng))
+        for _ in range(args.decisions)
+    ]
     times = []
     for context in contexts:
         start = time.perf_counter()
         recoverer.choose(context)
         times.append(time.perf_counter() - start)
     times_ms = np.array(times) * 1e3
-    print(f"representations: {len(recoverer.batch_.representations)}, stored experiences: "
-          f"{len(recoverer.experiences_)}, symbols: {len(recoverer.batch_.symbols_) - 1}, "
-          f"scenes: {len(recoverer.batch_.scenes_)}")
-    print(f"decision: median {np.median(times_ms):.3f} ms, 95th percentile "
-          f"{np.percentile(times_ms, 95):.3f} ms over {len(times)} decisions")
+    print(
+        f"representations: {len(recoverer.batch_.representations)}, stored experiences: "
+        f"{len(recoverer.experiences_)}, symbols: {len(recoverer.batch_.symbols_) - 1}, "
+        f"scenes: {len(recoverer.batch_.scenes_)}"
+    )
+    print(
+        f"decision: median {np.median(times_ms):.3f} ms, 95th percentile "
+        f"{np.percentile(times_ms, 95):.3f} ms over {len(times)} decisions"
+    )
     print(f"learning: median {np.median(learn_times) * 1e3:.3f} ms")
 
     if args.metrics is not None:

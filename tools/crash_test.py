@@ -54,12 +54,21 @@ def expected_experience(attempt: int):
     solution = SOLUTIONS[int(rng.integers(len(SOLUTIONS)))]
     success = bool(rng.random() < 0.7)
     d_o, d_a = float(rng.uniform(5, 15)), float(rng.uniform(0, 5))
-    return Experience(attempt=attempt, behaviour="enter_room",
-                      parameters={"entrance": int(attempt % 3), "speed": 0.5},
-                      observation=f"nearby-red-middle-ball distant-blue-left-box #{attempt}",
-                      state=f"state-{attempt % 13}", solution=solution, technique="continue",
-                      success=success, duration=d_o + d_a, d_o=d_o, d_a=d_a,
-                      reward=1.0 / (d_o + d_a) if success else 0.0, stamp=attempt * 1.5)
+    return Experience(
+        attempt=attempt,
+        behaviour="enter_room",
+        parameters={"entrance": int(attempt % 3), "speed": 0.5},
+        observation=f"nearby-red-middle-ball distant-blue-left-box #{attempt}",
+        state=f"state-{attempt % 13}",
+        solution=solution,
+        technique="continue",
+        success=success,
+        duration=d_o + d_a,
+        d_o=d_o,
+        d_a=d_a,
+        reward=1.0 / (d_o + d_a) if success else 0.0,
+        stamp=attempt * 1.5,
+    )
 
 
 def expected_observation(attempt: int):
@@ -67,11 +76,18 @@ def expected_observation(attempt: int):
 
     rng = np.random.default_rng([11, attempt])
     surfaces = int(attempt % 4) + 1
-    return Observation(stamp=attempt * 1.5, label=f"scene-{attempt}", feature_sets=(
-        FeatureSet("surface", rng.random((surfaces, 28)),
-                   tuple(f"segment-{i}" for i in range(surfaces))),
-        FeatureSet("histogram", rng.random((1, 450))),
-    ))
+    return Observation(
+        stamp=attempt * 1.5,
+        label=f"scene-{attempt}",
+        feature_sets=(
+            FeatureSet(
+                "surface",
+                rng.random((surfaces, 28)),
+                tuple(f"segment-{i}" for i in range(surfaces)),
+            ),
+            FeatureSet("histogram", rng.random((1, 450))),
+        ),
+    )
 
 
 def write(db: Path, log: Path, attempts: int) -> int:
@@ -96,8 +112,9 @@ def logged(log: Path) -> list[int]:
 
 
 def start_writer(db: Path, log: Path, attempts: int) -> subprocess.Popen:
-    return subprocess.Popen([sys.executable, __file__, "--write", str(db), str(log),
-                             "--attempts", str(attempts)])
+    return subprocess.Popen(
+        [sys.executable, __file__, "--write", str(db), str(log), "--attempts", str(attempts)]
+    )
 
 
 def last_logged(log: Path) -> int:
@@ -117,8 +134,7 @@ def stored_max(db: Path) -> int:
         return 0
     connection = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
     try:
-        return int(connection.execute("SELECT max(attempt) FROM experiences").fetchone()[0]
-                   or 0)
+        return int(connection.execute("SELECT max(attempt) FROM experiences").fetchone()[0] or 0)
     except sqlite3.OperationalError:  # killed before the schema was created
         return 0
     finally:
@@ -128,16 +144,16 @@ def stored_max(db: Path) -> int:
 def crash(db: Path, log: Path, attempts: int, kills: int, seed: int) -> int:
     """Kill the writer ``kills`` times; returns how many SIGKILLs met a running writer."""
     rng = np.random.default_rng(seed)
-    targets = np.sort(rng.choice(np.arange(1, int(attempts * 0.95)), size=kills,
-                                 replace=False))
+    targets = np.sort(rng.choice(np.arange(1, int(attempts * 0.95)), size=kills, replace=False))
     delivered = 0
     for kill, target in enumerate(targets):
         before = last_logged(log)
         writer = start_writer(db, log, attempts)
         if kill % STARTUP_KILL_EVERY == 0:  # while importing, opening or migrating
             deadline = time.monotonic() + rng.uniform(0.0, 1.0)
-            while (writer.poll() is None and time.monotonic() < deadline
-                   and last_logged(log) == before):
+            while (
+                writer.poll() is None and time.monotonic() < deadline and last_logged(log) == before
+            ):
                 time.sleep(0.0005)
         else:
             # once it writes (past the target, or past where it began if that is further)
@@ -150,10 +166,16 @@ def crash(db: Path, log: Path, attempts: int, kills: int, seed: int) -> int:
             delivered += 1
         writer.wait()
         after = last_logged(log)
-        phase = ("missed: the writer had finished" if not running
-                 else "while writing" if after > before else "while starting")
-        print(f"kill {kill + 1}/{kills} {phase}: logged {after}, stored {stored_max(db)}",
-              flush=True)
+        phase = (
+            "missed: the writer had finished"
+            if not running
+            else "while writing"
+            if after > before
+            else "while starting"
+        )
+        print(
+            f"kill {kill + 1}/{kills} {phase}: logged {after}, stored {stored_max(db)}", flush=True
+        )
     writer = start_writer(db, log, attempts)
     if writer.wait() != 0:
         raise SystemExit(f"the last writer failed with status {writer.returncode}")
@@ -167,8 +189,10 @@ def check(db: Path, log: Path, attempts: int) -> dict[str, object]:
     committed = set(logged(log))
     connection = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
     integrity = [row[0] for row in connection.execute("PRAGMA integrity_check")]
-    counts = {table: connection.execute(f"SELECT count(*) FROM {table}").fetchone()[0]
-              for table in ("experiences", "observations", "feature_sets", "feature_vectors")}
+    counts = {
+        table: connection.execute(f"SELECT count(*) FROM {table}").fetchone()[0]
+        for table in ("experiences", "observations", "feature_sets", "feature_vectors")
+    }
     connection.close()
     with SqlExperienceStore(db, robot=ROBOT) as store:
         records = store.records(robot=ROBOT)
@@ -182,8 +206,15 @@ def check(db: Path, log: Path, attempts: int) -> dict[str, object]:
         taken_for.setdefault(attempt_of.get(item.experience_id), []).append(item.observation)
     torn += [n for n in stored if taken_for.get(n) != [expected_observation(n)]]
     vectors = sum(n % 4 + 1 + 1 for n in stored)  # surfaces + one histogram
-    orphans = (counts["observations"] - len(stored) + counts["feature_sets"] - 2 * len(stored)
-               + counts["feature_vectors"] - vectors + len(taken_for.get(None, [])))
+    orphans = (
+        counts["observations"]
+        - len(stored)
+        + counts["feature_sets"]
+        - 2 * len(stored)
+        + counts["feature_vectors"]
+        - vectors
+        + len(taken_for.get(None, []))
+    )
     return {
         "lost": sorted(committed - set(stored)),
         "missing": sorted(set(range(1, attempts + 1)) - set(stored)),
@@ -200,12 +231,21 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--kills", type=int, default=20, help="SIGKILLs (default 20)")
     parser.add_argument("--attempts", type=int, default=1000, help="attempts (default 1000)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the kill moments")
-    parser.add_argument("--metrics", type=Path, default=ROOT / "results" / "metrics.csv",
-                        help="metrics CSV to update (default results/metrics.csv)")
-    parser.add_argument("--db", type=Path, default=None,
-                        help="database file to use (default: a fresh temporary one)")
-    parser.add_argument("--write", nargs=2, metavar=("DB", "LOG"), type=Path,
-                        help=argparse.SUPPRESS)  # the writer process
+    parser.add_argument(
+        "--metrics",
+        type=Path,
+        default=ROOT / "results" / "metrics.csv",
+        help="metrics CSV to update (default results/metrics.csv)",
+    )
+    parser.add_argument(
+        "--db",
+        type=Path,
+        default=None,
+        help="database file to use (default: a fresh temporary one)",
+    )
+    parser.add_argument(
+        "--write", nargs=2, metavar=("DB", "LOG"), type=Path, help=argparse.SUPPRESS
+    )  # the writer process
     args = parser.parse_args(argv)
     if args.write:
         return write(args.write[0], args.write[1], args.attempts)
@@ -217,19 +257,31 @@ def main(argv: list[str] | None = None) -> int:
         kills = crash(db, log, args.attempts, args.kills, args.seed)
         result = check(db, log, args.attempts)
         wall = time.perf_counter() - start
-    ok = (not result["lost"] and not result["missing"] and not result["duplicated"]
-          and not result["out_of_order"] and not result["torn"] and not result["orphans"]
-          and result["integrity"] == ["ok"])
-    print(f"experience.crash_kills = {kills} SIGKILLs during {args.attempts} attempts "
-          f"({wall:.1f} s)")
+    ok = (
+        not result["lost"]
+        and not result["missing"]
+        and not result["duplicated"]
+        and not result["out_of_order"]
+        and not result["torn"]
+        and not result["orphans"]
+        and result["integrity"] == ["ok"]
+    )
+    print(
+        f"experience.crash_kills = {kills} SIGKILLs during {args.attempts} attempts ({wall:.1f} s)"
+    )
     print(f"experience.lost_attempts = {len(result['lost'])}")
     for name, value in result.items():
         print(f"  {name}: {value if value else 'none' if name != 'integrity' else value}")
     print("crash test:", "PASSED" if ok else "FAILED")
     from rs_exp.results_io import update_metrics
 
-    update_metrics(args.metrics, [("experience.crash_kills", kills, "kills"),
-                                  ("experience.lost_attempts", len(result["lost"]), "attempts")])
+    update_metrics(
+        args.metrics,
+        [
+            ("experience.crash_kills", kills, "kills"),
+            ("experience.lost_attempts", len(result["lost"]), "attempts"),
+        ],
+    )
     return 0 if ok else 1
 
 

@@ -56,8 +56,9 @@ OWN_BUCKETS = ((0, 10), (10, 40), (40, None))
 """Own experiences stored: [0, 10), [10, 40), 40 or more."""
 
 
-def nearest_same_state(distances: SituationDistances, scenario_name: str,
-                       label=None, n: int = 1) -> float:
+def nearest_same_state(
+    distances: SituationDistances, scenario_name: str, label=None, n: int = 1
+) -> float:
     """Share of the ``n`` nearest other situations that have the same state, over the
     scenario's situations (``n = 1``: the 1-NN rate)."""
     scenario = load_scenario(scenario_name)
@@ -70,8 +71,14 @@ def nearest_same_state(distances: SituationDistances, scenario_name: str,
     return float((labels[nearest] == labels[:, None]).mean())
 
 
-def incremental_runs(distances: SituationDistances, runs: int, seed: int, presets,
-                     places=None, entrance: str | None = None) -> dict:
+def incremental_runs(
+    distances: SituationDistances,
+    runs: int,
+    seed: int,
+    presets,
+    places=None,
+    entrance: str | None = None,
+) -> dict:
     """``run_batch`` of each preset over the same incremental runs; with ``entrance``, every
     failure redrawn among its state's situations recorded there (``places``: the entrance
     of each situation, from the dataset's index)."""
@@ -87,9 +94,17 @@ def incremental_runs(distances: SituationDistances, runs: int, seed: int, preset
         for state in range(scenario.n_states):
             chosen = failures.state == state
             situation[chosen] = rng.choice(index[here & (states == state)], chosen.sum())
-    return {preset: run_batch(distances, situation, failures.best, failures.state,
-                              load_non_symbolic_config(preset_config(preset)), seed)
-            for preset in presets}
+    return {
+        preset: run_batch(
+            distances,
+            situation,
+            failures.best,
+            failures.state,
+            load_non_symbolic_config(preset_config(preset)),
+            seed,
+        )
+        for preset in presets
+    }
 
 
 def own_share(result, late: int) -> dict:
@@ -113,10 +128,14 @@ BRIEF_PRESETS = ("dynamic", "k10", "k50", "kN")
 def brief_figure_5_4(results: dict, runs: int, late: int, entrance: str | None) -> None:
     """Dynamic k against the fixed k over the same incremental runs."""
     where = f" at the {entrance} entrance only" if entrance else ""
-    print(f"fig5.4 in brief ({runs} runs{where}): " + ", ".join(
-        f"{preset} {r.performance[:, -20:].mean():.3f} (own share late "
-        f"{np.nanmean(r.own_share[:, -late:]):.2f}, median k {np.median(r.k[:, -late:]):.0f})"
-        for preset, r in results.items()))
+    print(
+        f"fig5.4 in brief ({runs} runs{where}): "
+        + ", ".join(
+            f"{preset} {r.performance[:, -20:].mean():.3f} (own share late "
+            f"{np.nanmean(r.own_share[:, -late:]):.2f}, median k {np.median(r.k[:, -late:]):.0f})"
+            for preset, r in results.items()
+        )
+    )
 
 
 def ideal_features(sigma: float, seed: int) -> np.ndarray:
@@ -140,76 +159,118 @@ def curves(features: str, runs: int, seed: int, jobs: int, extra: str = "") -> N
     fixed = [Method("non_symbolic", f"{k}{suffix}") for k in ("k10", "k50", "kN")]
     truth = Method("ground_truth", "egreedy")
     specs = [CurveSpec("incremental", m, runs=runs, seed=seed) for m in [dynamic, *fixed]]
-    specs += [CurveSpec(s, m, runs=runs, seed=seed)
-              for s in ("scenario1", "scenario3") for m in (dynamic, truth)]
+    specs += [
+        CurveSpec(s, m, runs=runs, seed=seed)
+        for s in ("scenario1", "scenario3")
+        for m in (dynamic, truth)
+    ]
     done = run_curves(specs, jobs=jobs, progress=False)
     by_key = {(c.scenario, spec.method): c for c, spec in zip(done, specs, strict=True)}
     reference = by_key["incremental", dynamic]
-    print(f"fig5.4 incremental: dynamic final {reference.final_mean:.3f} "
-          f"(auc {reference.auc:.3f})")
+    print(f"fig5.4 incremental: dynamic final {reference.final_mean:.3f} (auc {reference.auc:.3f})")
     for method in fixed:
         curve = by_key["incremental", method]
         test = welch_t_test(reference.final_means, curve.final_means)
-        print(f"  {method.exploration.split(',')[0]:<4} final {curve.final_mean:.3f} "
-              f"(auc {curve.auc:.3f}); dynamic - it {test.mean_a - test.mean_b:+.3f}, "
-              f"Welch t {test.statistic:.2f}, p {test.p_value:.3g}")
+        print(
+            f"  {method.exploration.split(',')[0]:<4} final {curve.final_mean:.3f} "
+            f"(auc {curve.auc:.3f}); dynamic - it {test.mean_a - test.mean_b:+.3f}, "
+            f"Welch t {test.statistic:.2f}, p {test.p_value:.3g}"
+        )
     for scenario in ("scenario1", "scenario3"):
         ours, gt = by_key[scenario, dynamic], by_key[scenario, truth]
         test = welch_t_test(ours.final_means, gt.final_means)
-        print(f"fig5.3 {scenario}: non-symbolic {ours.final_mean:.3f}, ground truth "
-              f"{gt.final_mean:.3f}, Welch t {test.statistic:.2f}, p {test.p_value:.3g}")
+        print(
+            f"fig5.3 {scenario}: non-symbolic {ours.final_mean:.3f}, ground truth "
+            f"{gt.final_mean:.3f}, Welch t {test.statistic:.2f}, p {test.p_value:.3g}"
+        )
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--features", default=None, help="a (2340, 450) .npy feature matrix")
-    parser.add_argument("--dataset", default=None,
-                        help="a dataset variant of the workspace, e.g. facing (its features)")
+    parser.add_argument(
+        "--dataset",
+        default=None,
+        help="a dataset variant of the workspace, e.g. facing (its features)",
+    )
     parser.add_argument("--runs", type=int, default=1000)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--jobs", type=int, default=1)
-    parser.add_argument("--preset", default="dynamic",
-                        help="non-symbolic preset of the own-share measurement")
-    parser.add_argument("--extra", default="",
-                        help="overrides appended to every non-symbolic curve, e.g. ,window=16")
+    parser.add_argument(
+        "--preset", default="dynamic", help="non-symbolic preset of the own-share measurement"
+    )
+    parser.add_argument(
+        "--extra",
+        default="",
+        help="overrides appended to every non-symbolic curve, e.g. ,window=16",
+    )
     parser.add_argument("--curves", action="store_true", help="also run figures 5.3 and 5.4")
-    parser.add_argument("--ideal", type=float, default=None, metavar="SIGMA",
-                        help="ideal features instead: blocking type one-hot + N(0, SIGMA)")
-    parser.add_argument("--entrance", choices=[p.value for p in ENTRANCES], default=None,
-                        help="brief figure 5.4 with the failures of one entrance only")
+    parser.add_argument(
+        "--ideal",
+        type=float,
+        default=None,
+        metavar="SIGMA",
+        help="ideal features instead: blocking type one-hot + N(0, SIGMA)",
+    )
+    parser.add_argument(
+        "--entrance",
+        choices=[p.value for p in ENTRANCES],
+        default=None,
+        help="brief figure 5.4 with the failures of one entrance only",
+    )
     args = parser.parse_args(argv)
     if args.ideal is not None:
-        features = str(Path(tempfile.gettempdir()) /
-                       f"ideal_features_{args.ideal:g}_seed{args.seed}.npy")
+        features = str(
+            Path(tempfile.gettempdir()) / f"ideal_features_{args.ideal:g}_seed{args.seed}.npy"
+        )
         np.save(features, ideal_features(args.ideal, args.seed))
     else:
         features = args.features or str(workspace.situation_features_path(args.dataset))
     distances = SituationDistances(np.load(features))
     print(f"features {features}: {distances.features.shape}")
-    print("1-NN same state: "
-          f"scenario1 (type) {nearest_same_state(distances, 'scenario1'):.3f}, "
-          f"scenario2 (type, colour) {nearest_same_state(distances, 'scenario2'):.3f}, "
-          "all 2340 (blocking type) "
-          f"{nearest_same_state(distances, 'scenario3', load_scenario('scenario1').label_of):.3f}; "
-          f"of the 20 nearest, scenario 1: {nearest_same_state(distances, 'scenario1', n=20):.3f}")
+    print(
+        "1-NN same state: "
+        f"scenario1 (type) {nearest_same_state(distances, 'scenario1'):.3f}, "
+        f"scenario2 (type, colour) {nearest_same_state(distances, 'scenario2'):.3f}, "
+        "all 2340 (blocking type) "
+        f"{nearest_same_state(distances, 'scenario3', load_scenario('scenario1').label_of):.3f}; "
+        f"of the 20 nearest, scenario 1: {nearest_same_state(distances, 'scenario1', n=20):.3f}"
+    )
     runs, late = min(args.runs, 250), load_scenario("incremental").introduce_every
     places = None
     if args.entrance is not None:
         entries = DatasetIndex.read(workspace.dataset_dir(args.dataset)).entries
         places = {e.index: e.truth.place for e in entries if e.kind == "failure"}
     presets = [p + args.extra for p in BRIEF_PRESETS]
-    results = dict(zip(BRIEF_PRESETS, incremental_runs(
-        distances, runs, args.seed, presets, places, args.entrance).values(), strict=True))
+    results = dict(
+        zip(
+            BRIEF_PRESETS,
+            incremental_runs(distances, runs, args.seed, presets, places, args.entrance).values(),
+            strict=True,
+        )
+    )
     shared = args.preset == "dynamic" and args.entrance is None
-    reference = results["dynamic"] if shared else next(iter(incremental_runs(
-        distances, runs, args.seed, [args.preset + args.extra]).values()))
+    reference = (
+        results["dynamic"]
+        if shared
+        else next(
+            iter(incremental_runs(distances, runs, args.seed, [args.preset + args.extra]).values())
+        )
+    )
     shares = own_share(reference, late)
-    print("own share of dynamic k's selection (incremental), by own experiences stored: " +
-          ", ".join(f"{name}: {shares[name][0]:.3f} ({shares[name][1]} decisions)"
-                    for name in shares if name[0].isdigit()))
+    print(
+        "own share of dynamic k's selection (incremental), by own experiences stored: "
+        + ", ".join(
+            f"{name}: {shares[name][0]:.3f} ({shares[name][1]} decisions)"
+            for name in shares
+            if name[0].isdigit()
+        )
+    )
     best, n = shares["best_when_own>0.9"]
-    print(f"decisions with > 90% own experiences pick the best {best:.3f} ({n} decisions); "
-          f"median k over the last {late} attempts {shares['median_k_late']:.0f}")
+    print(
+        f"decisions with > 90% own experiences pick the best {best:.3f} ({n} decisions); "
+        f"median k over the last {late} attempts {shares['median_k_late']:.0f}"
+    )
     brief_figure_5_4(results, runs, late, args.entrance)
     if args.curves:
         curves(features, args.runs, args.seed, args.jobs, args.extra)

@@ -9,8 +9,10 @@ from alembic import context
 
 connection = context.config.attributes.get("connection")
 if connection is None:
-    raise RuntimeError("the experience store migrations run from en_behavior.storage "
-                       "(open_store upgrades a database when it opens it)")
+    raise RuntimeError(
+        "the experience store migrations run from en_behavior.storage "
+        "(open_store upgrades a database when it opens it)"
+    )
 
 context.configure(connection=connection, render_as_batch=True)
 with context.begin_transaction():

@@ -15,8 +15,15 @@ class Scripted(Behaviour):
     """Ends after ``ticks`` ticks with the next outcome of ``outcomes``
     (``"finish"`` or a failure reason); time moves ``step`` seconds per tick."""
 
-    def __init__(self, name: str, outcomes: Sequence[str] = ("finish",), ticks: int = 1,
-                 clock: FakeClock | None = None, step: float = 0.0, label: str | None = None):
+    def __init__(
+        self,
+        name: str,
+        outcomes: Sequence[str] = ("finish",),
+        ticks: int = 1,
+        clock: FakeClock | None = None,
+        step: float = 0.0,
+        label: str | None = None,
+    ):
         super().__init__(name)
         self.outcomes = list(outcomes)
         self.ticks = ticks

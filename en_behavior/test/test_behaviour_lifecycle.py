@@ -48,7 +48,10 @@ def test_parallel_sub_behaviours_are_ticked_in_the_same_tick():
     parent.start()
     parent.tick()
     assert [child.state for child in children] == [
-        BehaviourState.RUNNING, BehaviourState.RUNNING, BehaviourState.FINISHED]
+        BehaviourState.RUNNING,
+        BehaviourState.RUNNING,
+        BehaviourState.FINISHED,
+    ]
     assert tick_until_ended(parent) == 2  # the slowest child needs three ticks in all
     assert parent.state is BehaviourState.FINISHED
 

@@ -10,8 +10,10 @@ def test_the_defaults_are_the_thesis_experiment():
     config = load_config()
     assert (config.recoverer, config.rate, config.attempts) == ("ground_truth", 10.0, 0)
     assert config.task.behaviour == "enter_room"
-    assert (config.task.recoveries, config.task.alternatives) == (["push", "ask"],
-                                                                  ["alternative_route"])
+    assert (config.task.recoveries, config.task.alternatives) == (
+        ["push", "ask"],
+        ["alternative_route"],
+    )
     assert [s.topic for s in config.perception_sources] == ["failure", "symbols"]
     assert config.timing_origin is TimingOrigin.FAILURE
 
@@ -22,16 +24,19 @@ def test_nested_and_dotted_keys_override_the_defaults_as_ros_parameters_do():
     assert config.recoverer_overrides() == {"exploration": {"scheme": "naive"}}
 
 
-@pytest.mark.parametrize("source, complaint", [
-    ({"rate": 0}, "rate must be positive"),
-    ({"attempts": -3}, "attempts"),
-    ({"rat": 10}, "unknown key 'rat'"),
-    ({"task": {"entrances": []}}, "task.entrances must not be empty"),
-    ({"task": {"recoveries": "push"}}, "task.recoveries must be a list"),
-    ({"timing_origin": "lunch"}, "expected one of failure, start"),
-    ({"perception": [{"topic": "symbols"}]}, "perception\\[0\\]"),
-    ({"perception": [{"topic": "s", "type": "Symbols", "key": "s"}]}, "not package/Message"),
-])
+@pytest.mark.parametrize(
+    "source, complaint",
+    [
+        ({"rate": 0}, "rate must be positive"),
+        ({"attempts": -3}, "attempts"),
+        ({"rat": 10}, "unknown key 'rat'"),
+        ({"task": {"entrances": []}}, "task.entrances must not be empty"),
+        ({"task": {"recoveries": "push"}}, "task.recoveries must be a list"),
+        ({"timing_origin": "lunch"}, "expected one of failure, start"),
+        ({"perception": [{"topic": "symbols"}]}, "perception\\[0\\]"),
+        ({"perception": [{"topic": "s", "type": "Symbols", "key": "s"}]}, "not package/Message"),
+    ],
+)
 def test_a_bad_value_is_refused_with_the_key_named(source, complaint):
     with pytest.raises(ConfigError, match=complaint):
         load_config(source)

@@ -13,8 +13,12 @@ def test_each_tick_integrates_sensors_then_ticks_behaviours_then_moves_the_body(
     order = []
     root = Scripted("root", ticks=1000)
     root.update = lambda: order.append("behaviours")
-    brain = Brain(root, Memory(FakeClock()), sensors=[lambda memory: order.append("sensors")],
-                  body=[lambda: order.append("body")])
+    brain = Brain(
+        root,
+        Memory(FakeClock()),
+        sensors=[lambda memory: order.append("sensors")],
+        body=[lambda: order.append("body")],
+    )
     brain.start()
     brain.tick()
     brain.tick()

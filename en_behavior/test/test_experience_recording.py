@@ -7,10 +7,21 @@ from en_behavior.experience import Experience, ExperienceStore, InMemoryExperien
 
 
 def make_experience(attempt, behaviour="enter_room", success=True, reward=0.1):
-    return Experience(attempt=attempt, behaviour=behaviour, parameters={"entrance": 1},
-                      observation="nothing", state="none", solution="continue",
-                      technique="continue", success=success, duration=10.0, d_o=10.0,
-                      d_a=0.0, reward=reward, stamp=float(attempt))
+    return Experience(
+        attempt=attempt,
+        behaviour=behaviour,
+        parameters={"entrance": 1},
+        observation="nothing",
+        state="none",
+        solution="continue",
+        technique="continue",
+        success=success,
+        duration=10.0,
+        d_o=10.0,
+        d_a=0.0,
+        reward=reward,
+        stamp=float(attempt),
+    )
 
 
 def test_every_attempt_is_recorded_with_what_thesis_4_4_names():
@@ -21,8 +32,11 @@ def test_every_attempt_is_recorded_with_what_thesis_4_4_names():
     assert experience.behaviour == "enter_room"
     assert experience.parameters == {"entrance": 1}
     assert experience.observation == "nearby-red-middle-ball"
-    assert (experience.state, experience.solution, experience.technique) == \
-        ("ball", "push", "halt_and_resume")
+    assert (experience.state, experience.solution, experience.technique) == (
+        "ball",
+        "push",
+        "halt_and_resume",
+    )
     assert (experience.success, experience.stamp) == (True, 2.0)
     assert experience.reward == pytest.approx(1 / experience.duration)
 

@@ -26,26 +26,44 @@ from en_behavior.state import BehaviourState
 class World:
     """A fake clock, a failure-prone enter_room, and its declared solutions."""
 
-    def __init__(self, solutions, enter_room_outcomes=("entrance blocked", "finish"),
-                 recovery_outcome="finish", alternative_outcome="finish", recoverer=True,
-                 max_attempts=1, timing_origin=TimingOrigin.FAILURE):
+    def __init__(
+        self,
+        solutions,
+        enter_room_outcomes=("entrance blocked", "finish"),
+        recovery_outcome="finish",
+        alternative_outcome="finish",
+        recoverer=True,
+        max_attempts=1,
+        timing_origin=TimingOrigin.FAILURE,
+    ):
         self.clock = FakeClock()
         self.recoverer = ScriptedRecoverer(solutions) if recoverer else None
         self.listener = RecordingListener()
-        self.handler = FailureHandler(self.recoverer, listener=self.listener,
-                                      max_attempts=max_attempts, timing_origin=timing_origin)
-        self.original = Scripted("enter_room", enter_room_outcomes, ticks=2, clock=self.clock,
-                                 step=1.0, label="ball")
+        self.handler = FailureHandler(
+            self.recoverer,
+            listener=self.listener,
+            max_attempts=max_attempts,
+            timing_origin=timing_origin,
+        )
+        self.original = Scripted(
+            "enter_room", enter_room_outcomes, ticks=2, clock=self.clock, step=1.0, label="ball"
+        )
         self.original.parameters = {"entrance": 1}
         self.helpers = []
         self.declaration = RecoveryDeclaration(
-            recoveries={"push": lambda failed: self._helper("push", recovery_outcome, 3),
-                        "ask": lambda failed: self._helper("ask", recovery_outcome, 3)},
-            alternatives={"alternative_route":
-                          lambda failed: self._helper("alternative_route", alternative_outcome, 4)},
+            recoveries={
+                "push": lambda failed: self._helper("push", recovery_outcome, 3),
+                "ask": lambda failed: self._helper("ask", recovery_outcome, 3),
+            },
+            alternatives={
+                "alternative_route": lambda failed: self._helper(
+                    "alternative_route", alternative_outcome, 4
+                )
+            },
         )
-        self.recovering = set_up(Recovering(self.original, self.declaration, self.handler),
-                                 self.clock)
+        self.recovering = set_up(
+            Recovering(self.original, self.declaration, self.handler), self.clock
+        )
 
     def _helper(self, name, outcome, ticks):
         helper = Scripted(name, [outcome], ticks=ticks, clock=self.clock, step=1.0)
@@ -137,8 +155,7 @@ def test_a_failing_recovery_behaviour_leaves_the_failure_unresolved():
 
 
 def test_a_second_attempt_is_made_when_the_first_did_not_resolve_the_failure():
-    world = World(["push", "alternative_route"], recovery_outcome="ball too heavy",
-                  max_attempts=2)
+    world = World(["push", "alternative_route"], recovery_outcome="ball too heavy", max_attempts=2)
     first, second = world.run()
     assert (first.solution, first.success) == ("push", False)
     assert (second.solution, second.success) == ("alternative_route", True)
@@ -147,8 +164,7 @@ def test_a_second_attempt_is_made_when_the_first_did_not_resolve_the_failure():
 
 
 def test_halt_and_resume_after_a_cancel_and_replace_starts_the_cancelled_behaviour_again():
-    world = World(["alternative_route", "push"], alternative_outcome="blocked too",
-                  max_attempts=2)
+    world = World(["alternative_route", "push"], alternative_outcome="blocked too", max_attempts=2)
     first, second = world.run()
     assert (first.solution, first.success) == ("alternative_route", False)
     assert (second.solution, second.success) == ("push", True)
@@ -168,8 +184,11 @@ def test_the_recoverer_sees_the_options_label_parameters_and_observation():
     world.run()
     (context,) = world.recoverer.contexts
     assert tuple(context.options) == ("continue", "push", "ask", "alternative_route")
-    assert (context.behaviour, context.label, dict(context.parameters)) == \
-        ("enter_room", "ball", {"entrance": 1})
+    assert (context.behaviour, context.label, dict(context.parameters)) == (
+        "enter_room",
+        "ball",
+        {"entrance": 1},
+    )
     assert context.observation == ("nearby-red-middle-ball",)
     assert context.stamp == 2.0
 

@@ -21,8 +21,9 @@ class InProcessExecutor(Executor):
         return self.reports.get(id)
 
     def report(self, behaviour, state, stamp, reason="", label=""):
-        self.reports[behaviour.id] = ExecutorStatus(behaviour.id, behaviour.name, state, stamp,
-                                                    reason, label)
+        self.reports[behaviour.id] = ExecutorStatus(
+            behaviour.id, behaviour.name, state, stamp, reason, label
+        )
 
 
 def test_the_life_cycle_of_a_remote_behaviour_becomes_commands():
@@ -32,8 +33,12 @@ def test_the_life_cycle_of_a_remote_behaviour_becomes_commands():
     push.halt()
     push.resume()
     push.cancel()
-    assert executor.commands == [(Command.START, "push"), (Command.HALT, "push"),
-                                 (Command.RESUME, "push"), (Command.CANCEL, "push")]
+    assert executor.commands == [
+        (Command.START, "push"),
+        (Command.HALT, "push"),
+        (Command.RESUME, "push"),
+        (Command.CANCEL, "push"),
+    ]
 
 
 def test_a_remote_behaviour_ends_when_the_executor_reports_it_at_the_reported_time():
@@ -47,8 +52,11 @@ def test_a_remote_behaviour_ends_when_the_executor_reports_it_at_the_reported_ti
     clock.advance(5.0)
     enter.tick()
     assert enter.state is BehaviourState.FAILED
-    assert (enter.failure.reason, enter.failure.label, enter.failure.stamp) == \
-        ("the entrance is blocked", "ball", 4.5)
+    assert (enter.failure.reason, enter.failure.label, enter.failure.stamp) == (
+        "the entrance is blocked",
+        "ball",
+        4.5,
+    )
 
 
 def test_a_stale_failure_does_not_end_the_restarted_behaviour():

@@ -12,8 +12,9 @@ def test_continue_and_halt_and_resume_earn_the_inverse_of_d_o(technique):
 
 
 def test_cancel_and_replace_earns_the_inverse_of_d_o_plus_d_a():
-    assert recovery_reward(Technique.CANCEL_AND_REPLACE, True, d_o=0.5, d_a=14.5) == \
-        pytest.approx(1 / 15.0)
+    assert recovery_reward(Technique.CANCEL_AND_REPLACE, True, d_o=0.5, d_a=14.5) == pytest.approx(
+        1 / 15.0
+    )
 
 
 @pytest.mark.parametrize("technique", list(Technique))

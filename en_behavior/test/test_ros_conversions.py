@@ -1,21 +1,26 @@
 """The brain node's message conversions, offline (no ROS master needed)."""
 
 import rospy
-from rs_msgs.msg import Concept, ConceptProperty, FailureEvent, KeyValue, SymbolicRepresentation
 
 from en_behavior.clock import FakeClock
 from en_behavior.config import PerceptionSource
 from en_behavior.memory import Memory
 from en_behavior.ros_perception import PerceptionCache, failure_report, symbols
 from en_behavior.ros_reporter import sentence
+from rs_msgs.msg import Concept, ConceptProperty, FailureEvent, KeyValue, SymbolicRepresentation
 
 SYMBOLS = PerceptionSource("symbols", "rs_msgs/SymbolicRepresentation", "symbols")
 
 
 def red_ball():
-    return Concept(type="ball", properties=[ConceptProperty("colour", "red"),
-                                            ConceptProperty("location", "middle"),
-                                            ConceptProperty("distance", "nearby")])
+    return Concept(
+        type="ball",
+        properties=[
+            ConceptProperty("colour", "red"),
+            ConceptProperty("location", "middle"),
+            ConceptProperty("distance", "nearby"),
+        ],
+    )
 
 
 def test_a_symbolic_representation_becomes_observation_strings():
@@ -27,11 +32,19 @@ def test_a_representation_without_concepts_is_the_symbol_nothing():
 
 
 def test_a_failure_event_keeps_behaviour_reason_label_and_parameters():
-    event = FailureEvent(behaviour_id=4, behaviour="enter_room", reason="blocked", label="ball",
-                         parameters=[KeyValue("entrance", "2")])
+    event = FailureEvent(
+        behaviour_id=4,
+        behaviour="enter_room",
+        reason="blocked",
+        label="ball",
+        parameters=[KeyValue("entrance", "2")],
+    )
     report = failure_report(event)
-    assert (report.behaviour, report.label, report.parameters) == ("enter_room", "ball",
-                                                                   {"entrance": "2"})
+    assert (report.behaviour, report.label, report.parameters) == (
+        "enter_room",
+        "ball",
+        {"entrance": "2"},
+    )
 
 
 def test_perception_reaches_the_memory_only_at_sensor_integration_with_its_stamp():

@@ -17,8 +17,9 @@ from en_behavior.storage import (
 
 def snapshot(folder):
     """Every file of ``folder`` with its bytes and modification time."""
-    return {path.name: (path.read_bytes(), path.stat().st_mtime_ns)
-            for path in sorted(folder.iterdir())}
+    return {
+        path.name: (path.read_bytes(), path.stat().st_mtime_ns) for path in sorted(folder.iterdir())
+    }
 
 
 def refuses(path, error):
@@ -59,7 +60,7 @@ def test_a_database_with_damaged_pages_is_refused_as_corrupt(folder):
     data = bytearray(path.read_bytes())
     page = 4096
     assert len(data) > 4 * page
-    data[page:3 * page] = os.urandom(2 * page)  # the pages after the schema page
+    data[page : 3 * page] = os.urandom(2 * page)  # the pages after the schema page
     path.write_bytes(bytes(data))
     message = refuses(path, CorruptStoreError)
     assert "damaged" in message
@@ -100,8 +101,10 @@ def test_a_database_of_a_newer_schema_is_refused_and_named(folder):
 
 
 def test_all_refusals_are_store_errors():
-    assert all(issubclass(error, StoreError)
-               for error in (CorruptStoreError, ForeignDatabaseError, NewerSchemaError))
+    assert all(
+        issubclass(error, StoreError)
+        for error in (CorruptStoreError, ForeignDatabaseError, NewerSchemaError)
+    )
 
 
 def test_an_empty_file_becomes_a_new_store(folder):

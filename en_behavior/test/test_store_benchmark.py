@@ -11,9 +11,23 @@ TOOL = Path(__file__).resolve().parents[2] / "tools" / "benchmark_store.py"
 def test_the_benchmark_prints_medians_and_sets_its_metrics_only(tmp_path):
     metrics = tmp_path / "metrics.csv"
     metrics.write_text("name,value,unit\nfig4.1.wall_s,3.50,s\n")
-    run = subprocess.run([sys.executable, str(TOOL), "--writes", "50", "--repeats", "2",
-                          "--dir", str(tmp_path), "--metrics", str(metrics)],
-                         capture_output=True, text=True, timeout=120)
+    run = subprocess.run(
+        [
+            sys.executable,
+            str(TOOL),
+            "--writes",
+            "50",
+            "--repeats",
+            "2",
+            "--dir",
+            str(tmp_path),
+            "--metrics",
+            str(metrics),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert run.returncode == 0, run.stderr
     assert run.stdout.count("median") >= 4 and "experience.write_ms = " in run.stdout
     with metrics.open() as stream:

@@ -21,8 +21,7 @@ def db(tmp_path):
         store.add(make_experience(1, state="ball", solution="push", reward=0.25))
         store.add(make_experience(2, state="ball", solution="push", success=False))
         store.add(make_experience(3, state="box", solution="alternative_route", reward=0.1))
-        store.add(make_experience(4, state="box", behaviour="grasp", solution="ask",
-                                  success=False))
+        store.add(make_experience(4, state="box", behaviour="grasp", solution="ask", success=False))
     return path
 
 
@@ -96,7 +95,11 @@ def test_a_foreign_file_is_an_error_message(tmp_path, capsys):
 
 
 def test_the_script_runs_the_cli(db):
-    run = subprocess.run([sys.executable, str(SCRIPT), "--db", str(db), "stats"],
-                         capture_output=True, text=True, timeout=60)
+    run = subprocess.run(
+        [sys.executable, str(SCRIPT), "--db", str(db), "stats"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert run.returncode == 0, run.stderr
     assert "4 attempts by 1 robot(s)" in run.stdout

@@ -23,9 +23,23 @@ def crash_test():
 def test_three_kills_in_100_attempts_lose_nothing_and_tear_nothing(tmp_path):
     metrics = tmp_path / "metrics.csv"
     metrics.write_text("name,value,unit\nother.metric,1,s\nexperience.crash_kills,99,kills\n")
-    run = subprocess.run([sys.executable, str(TOOL), "--kills", "3", "--attempts", "100",
-                          "--seed", "1", "--metrics", str(metrics)],
-                         capture_output=True, text=True, timeout=120)
+    run = subprocess.run(
+        [
+            sys.executable,
+            str(TOOL),
+            "--kills",
+            "3",
+            "--attempts",
+            "100",
+            "--seed",
+            "1",
+            "--metrics",
+            str(metrics),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert run.returncode == 0, run.stdout + run.stderr
     assert "crash test: PASSED" in run.stdout
     with metrics.open() as stream:
@@ -52,8 +66,9 @@ def test_the_check_finds_a_torn_attempt_and_orphaned_children(crash_test, tmp_pa
     db, log = written(crash_test, tmp_path, 10)
     connection = sqlite3.connect(db)
     connection.execute("UPDATE experiences SET reward = -1 WHERE attempt = 4")
-    connection.execute("DELETE FROM feature_vectors WHERE id = (SELECT max(id) FROM "
-                       "feature_vectors)")
+    connection.execute(
+        "DELETE FROM feature_vectors WHERE id = (SELECT max(id) FROM feature_vectors)"
+    )
     connection.commit()
     connection.close()
     result = crash_test.check(db, log, 10)

@@ -20,8 +20,10 @@ from en_behavior.storage.migrations import head_revision
 
 URL = os.environ.get("RS_EXPERIENCE_PG_URL")
 pytestmark = pytest.mark.skipif(
-    not URL, reason="RS_EXPERIENCE_PG_URL is not set: run tools/start_postgres.sh first "
-                    "(eval \"$(tools/start_postgres.sh --export)\")")
+    not URL,
+    reason="RS_EXPERIENCE_PG_URL is not set: run tools/start_postgres.sh first "
+    '(eval "$(tools/start_postgres.sh --export)")',
+)
 
 
 @pytest.fixture
@@ -38,8 +40,10 @@ def database():
 
 
 def test_what_robot_a_writes_robot_b_reads_and_learns_from(database):
-    with SqlExperienceStore(database, robot="amigo") as a, \
-            SqlExperienceStore(database, robot="sergey") as b:
+    with (
+        SqlExperienceStore(database, robot="amigo") as a,
+        SqlExperienceStore(database, robot="sergey") as b,
+    ):
         teacher = SeededBandit(epsilon=0.3, random_state=1)
         live(teacher, a, range(1, 301))
         shared = b.experiences()
@@ -72,7 +76,8 @@ def test_robots_writing_at_once_lose_nothing_and_see_everything(database):
         assert [e.attempt for e in store.experiences(robot=store.robot)] == list(range(1, 31))
     observations = stores[0].observations(robot="robot2")
     assert [o.observation for o in observations] == [
-        make_observation(seed=n, surfaces=2) for n in range(1, 31)]
+        make_observation(seed=n, surfaces=2) for n in range(1, 31)
+    ]
     for store in stores:
         store.close()
 
@@ -94,8 +99,9 @@ def test_robots_opening_a_new_database_at_once_migrate_it_once(database):
     assert errors == [] and len(stores) == 4
     engine = sa.create_engine(database, future=True)
     with engine.connect() as connection:
-        assert connection.execute(sa.text("SELECT version_num FROM alembic_version")
-                                  ).scalars().all() == [head_revision()]
+        assert connection.execute(
+            sa.text("SELECT version_num FROM alembic_version")
+        ).scalars().all() == [head_revision()]
     engine.dispose()
     for store in stores:
         store.close()
@@ -108,4 +114,3 @@ def test_a_database_of_another_program_is_refused(database):
     engine.dispose()
     with pytest.raises(ForeignDatabaseError, match="invoices"):
         SqlExperienceStore(database)
-

@@ -20,8 +20,11 @@ def test_an_observation_comes_back_with_its_feature_sets_and_vectors(store):
     assert (stored.id, stored.robot, stored.experience_id) == (identifier, "r1", None)
     assert stored.observation == observation
     surfaces, histogram = stored.observation.feature_sets
-    assert (surfaces.kind, surfaces.vectors.shape, surfaces.labels[3]) == \
-        ("surface", (4, 28), "segment-3")
+    assert (surfaces.kind, surfaces.vectors.shape, surfaces.labels[3]) == (
+        "surface",
+        (4, 28),
+        "segment-3",
+    )
     assert histogram.vectors.shape == (1, 450) and histogram.labels == ("",)
 
 
@@ -59,4 +62,5 @@ def test_observations_are_read_back_in_bulk_and_in_order(store):
         store.add_observation(make_observation(seed=seed, surfaces=seed % 5 + 1))
     back = store.observations()
     assert [o.observation for o in back] == [
-        make_observation(seed=seed, surfaces=seed % 5 + 1) for seed in range(30)]
+        make_observation(seed=seed, surfaces=seed % 5 + 1) for seed in range(30)
+    ]

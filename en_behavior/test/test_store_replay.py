@@ -34,8 +34,10 @@ class SeededBandit(Recoverer):
         options = list(context.options)
         if rng.random() < self.epsilon:
             return Decision(options[int(rng.integers(len(options)))], state=context.label)
-        means = [self.total_.get((context.label, o), 0.0) / self.count_.get((context.label, o), 1)
-                 for o in options]
+        means = [
+            self.total_.get((context.label, o), 0.0) / self.count_.get((context.label, o), 1)
+            for o in options
+        ]
         untried = [o for o in options if (context.label, o) not in self.count_]
         pool = untried or [o for o, m in zip(options, means, strict=True) if m == max(means)]
         return Decision(pool[int(rng.integers(len(pool)))], state=context.label)
@@ -64,16 +66,33 @@ def live(learner, store, attempts):
         label = world(attempt)
         # What the symbolic recoverer sees; the ground-truth one reads the label.
         observation = "" if label == "none" else f"nearby-red-middle-{label}"
-        context = FailureContext(behaviour="enter_room", options=SOLUTIONS, label=label,
-                                 observation=tuple(observation.split()), stamp=float(attempt))
+        context = FailureContext(
+            behaviour="enter_room",
+            options=SOLUTIONS,
+            label=label,
+            observation=tuple(observation.split()),
+            stamp=float(attempt),
+        )
         decision = learner.choose(context)
         _, reward = world(attempt, decision.solution)
         learner.learn(context, decision, reward)
-        store.add(Experience(attempt=attempt, behaviour="enter_room", parameters={},
-                             observation=observation, state=context.label,
-                             solution=decision.solution,
-                             technique="continue", success=reward > 0, duration=10.0, d_o=10.0,
-                             d_a=0.0, reward=reward, stamp=float(attempt)))
+        store.add(
+            Experience(
+                attempt=attempt,
+                behaviour="enter_room",
+                parameters={},
+                observation=observation,
+                state=context.label,
+                solution=decision.solution,
+                technique="continue",
+                success=reward > 0,
+                duration=10.0,
+                d_o=10.0,
+                d_a=0.0,
+                reward=reward,
+                stamp=float(attempt),
+            )
+        )
         choices.append(decision.solution)
     return choices
 
@@ -93,8 +112,9 @@ def restarted(make_learner, path, stop):
 def test_a_restarted_learner_makes_exactly_the_choices_of_an_uninterrupted_one(tmp_path, stop):
     uninterrupted = InMemoryExperienceStore()
     expected = live(SeededBandit(random_state=3), uninterrupted, range(1, ATTEMPTS + 1))
-    choices, _, remembered = restarted(lambda: SeededBandit(random_state=3),
-                                       tmp_path / "experience.db", stop)
+    choices, _, remembered = restarted(
+        lambda: SeededBandit(random_state=3), tmp_path / "experience.db", stop
+    )
     assert choices == expected
     assert remembered == uninterrupted.experiences()
     assert sum(c == STATES[world(n)] for n, c in enumerate(expected, 1)) > ATTEMPTS * 0.6
@@ -103,13 +123,15 @@ def test_a_restarted_learner_makes_exactly_the_choices_of_an_uninterrupted_one(t
 @pytest.mark.parametrize("stop", [1, 57, 150])
 @pytest.mark.parametrize("name", ["ground_truth", "ground_truth_ie", "symbolic"])
 def test_a_restarted_recoverer_makes_exactly_the_choices_of_an_uninterrupted_one(
-        tmp_path, name, stop):
+    tmp_path, name, stop
+):
     from rs_behavior_recovery import registry
 
     def make():
         if name == "ground_truth_ie":
-            return registry.create("ground_truth", {"exploration": {"scheme": "ie"}},
-                                   random_state=3)
+            return registry.create(
+                "ground_truth", {"exploration": {"scheme": "ie"}}, random_state=3
+            )
         return registry.create(name, random_state=3)
 
     uninterrupted = InMemoryExperienceStore()
@@ -133,25 +155,50 @@ def test_replay_gives_the_ground_truth_recoverer_back_its_learned_table(tmp_path
 
 
 def test_the_default_context_gives_back_label_observation_and_parameters():
-    experience = Experience(attempt=1, behaviour="enter_room", parameters={"entrance": 2},
-                            observation="nearby-red-middle-ball distant-blue-left-box",
-                            state="ball", solution="push", technique="halt_and_resume",
-                            success=True, duration=9.0, d_o=9.0, d_a=0.0, reward=1 / 9,
-                            stamp=4.0)
+    experience = Experience(
+        attempt=1,
+        behaviour="enter_room",
+        parameters={"entrance": 2},
+        observation="nearby-red-middle-ball distant-blue-left-box",
+        state="ball",
+        solution="push",
+        technique="halt_and_resume",
+        success=True,
+        duration=9.0,
+        d_o=9.0,
+        d_a=0.0,
+        reward=1 / 9,
+        stamp=4.0,
+    )
     context = context_from_experience(experience)
     assert (context.behaviour, context.label, context.stamp) == ("enter_room", "ball", 4.0)
     assert context.observation == ("nearby-red-middle-ball", "distant-blue-left-box")
     assert context.parameters == {"entrance": 2}
-    nothing = context_from_experience(Experience(**{**experience.__dict__,
-                                                    "observation": "nothing"}))
+    nothing = context_from_experience(
+        Experience(**{**experience.__dict__, "observation": "nothing"})
+    )
     assert nothing.observation == ()
 
 
 def test_replay_of_one_behaviour_skips_the_others():
     learner = SeededBandit()
-    experiences = [Experience(attempt=n, behaviour=b, parameters={}, observation="", state="s",
-                              solution="push", technique="continue", success=True,
-                              duration=1.0, d_o=1.0, d_a=0.0, reward=1.0, stamp=0.0)
-                   for n, b in enumerate(["enter_room", "grasp", "enter_room"], 1)]
+    experiences = [
+        Experience(
+            attempt=n,
+            behaviour=b,
+            parameters={},
+            observation="",
+            state="s",
+            solution="push",
+            technique="continue",
+            success=True,
+            duration=1.0,
+            d_o=1.0,
+            d_a=0.0,
+            reward=1.0,
+            stamp=0.0,
+        )
+        for n, b in enumerate(["enter_room", "grasp", "enter_room"], 1)
+    ]
     assert replay(experiences, learner, behaviour="enter_room") == 2
     assert learner.count_ == {("s", "push"): 2}

@@ -96,7 +96,8 @@ def test_adding_from_several_threads_keeps_every_experience(db):
     for thread in threads:
         thread.join()
     assert sorted(e.attempt for e in store) == sorted(
-        n for k in range(4) for n in range(100 * k, 100 * k + 25))
+        n for k in range(4) for n in range(100 * k, 100 * k + 25)
+    )
 
 
 def test_the_file_is_in_wal_mode_at_the_newest_schema_revision(db):
@@ -104,8 +105,9 @@ def test_the_file_is_in_wal_mode_at_the_newest_schema_revision(db):
     assert store.revision == head_revision() == known_revisions()[-1]
     connection = sqlite3.connect(db)
     assert connection.execute("PRAGMA journal_mode").fetchone() == ("wal",)
-    assert connection.execute("SELECT version_num FROM alembic_version").fetchall() == \
-        [(head_revision(),)]
+    assert connection.execute("SELECT version_num FROM alembic_version").fetchall() == [
+        (head_revision(),)
+    ]
 
 
 def test_the_migrations_create_exactly_the_tables_the_code_uses(db):
@@ -116,15 +118,18 @@ def test_the_migrations_create_exactly_the_tables_the_code_uses(db):
     assert differences == []
 
 
-@pytest.mark.parametrize(("text", "backend"), [
-    ("memory", Backend.MEMORY),
-    ("/tmp/x/experience.db", Backend.SQLITE),
-    ("relative.db", Backend.SQLITE),
-    ("sqlite:///relative.db", Backend.SQLITE),
-    ("sqlite://", Backend.SQLITE),
-    ("postgresql://robot@127.0.0.1:5433/experience", Backend.POSTGRESQL),
-    ("postgresql+psycopg2://robot@localhost/experience", Backend.POSTGRESQL),
-])
+@pytest.mark.parametrize(
+    ("text", "backend"),
+    [
+        ("memory", Backend.MEMORY),
+        ("/tmp/x/experience.db", Backend.SQLITE),
+        ("relative.db", Backend.SQLITE),
+        ("sqlite:///relative.db", Backend.SQLITE),
+        ("sqlite://", Backend.SQLITE),
+        ("postgresql://robot@127.0.0.1:5433/experience", Backend.POSTGRESQL),
+        ("postgresql+psycopg2://robot@localhost/experience", Backend.POSTGRESQL),
+    ],
+)
 def test_locations_name_their_backend(text, backend):
     location = parse_location(text)
     assert location.backend is backend

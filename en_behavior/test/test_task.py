@@ -15,12 +15,21 @@ def test_episodes_run_until_the_attempt_budget_is_spent_and_alternatives_get_the
     clock = FakeClock()
     executor = InProcessExecutor()
     started = {}
-    executor.send = lambda command, b: (executor.commands.append((command, b.name)),
-                                        started.setdefault(b.name, b))
-    handler = FailureHandler(ScriptedRecoverer(["alternative_route"]),
-                             listener=RecordingListener())
-    root = set_up(build_task(TaskConfig(), executor, handler, np.random.default_rng(0),
-                             until=lambda: handler.attempts >= 1), clock)
+    executor.send = lambda command, b: (
+        executor.commands.append((command, b.name)),
+        started.setdefault(b.name, b),
+    )
+    handler = FailureHandler(ScriptedRecoverer(["alternative_route"]), listener=RecordingListener())
+    root = set_up(
+        build_task(
+            TaskConfig(),
+            executor,
+            handler,
+            np.random.default_rng(0),
+            until=lambda: handler.attempts >= 1,
+        ),
+        clock,
+    )
     root.start()
     enter = started["enter_room"]
     assert enter.parameters["entrance"] in {"1", "2", "3"}
@@ -31,6 +40,9 @@ def test_episodes_run_until_the_attempt_budget_is_spent_and_alternatives_get_the
     executor.report(alternative, BehaviourState.FINISHED, 15.0)
     root.tick()
     assert root.state is BehaviourState.FINISHED
-    assert executor.commands == [(Command.START, "enter_room"), (Command.CANCEL, "enter_room"),
-                                 (Command.START, "alternative_route")]
+    assert executor.commands == [
+        (Command.START, "enter_room"),
+        (Command.CANCEL, "enter_room"),
+        (Command.START, "alternative_route"),
+    ]
     assert handler.store.experiences()[0].reward == 1 / 15.0

@@ -93,14 +93,14 @@ def test_naive_never_explores_after_training_even_while_it_keeps_learning():
 def test_naive_keeps_learning_after_training_unless_told_to_freeze():
     attempts = np.array([0, 24, 25, 99])
     assert Naive(n=25).learns(attempts).all()
-    assert Naive(n=25, keep_learning=False).learns(attempts).tolist() == [
-        True, True, False, False]
+    assert Naive(n=25, keep_learning=False).learns(attempts).tolist() == [True, True, False, False]
 
 
 def test_naive_scores_an_untried_arm_zero_when_exploiting():
     rng = np.random.default_rng(0)
-    selection = Naive(n=0).select(arms([[0, 3, 0, 0]] * 50, [[0, 0.05, 0, 0]] * 50),
-                                  np.zeros(50, int), rng)
+    selection = Naive(n=0).select(
+        arms([[0, 3, 0, 0]] * 50, [[0, 0.05, 0, 0]] * 50), np.zeros(50, int), rng
+    )
     assert (selection.action == 1).all()
     assert selection.reason_of(0) is Reason.GREEDY
 
@@ -115,13 +115,19 @@ def test_epsilon_greedy_explores_at_rate_epsilon():
     scheme = EpsilonGreedy(epsilon=epsilon)
     rng = np.random.default_rng(7)
     stats = arms([[5, 5, 5, 5]] * runs, [[0.0, 0.0, 0.1, 0.0]] * runs)
-    random_picks = sum((scheme.select(stats, np.zeros(runs, int), rng).reason
-                        == list(Reason).index(Reason.RANDOM)).sum() for _ in range(attempts))
+    random_picks = sum(
+        (
+            scheme.select(stats, np.zeros(runs, int), rng).reason
+            == list(Reason).index(Reason.RANDOM)
+        ).sum()
+        for _ in range(attempts)
+    )
     rate = random_picks / (runs * attempts)
     assert rate == pytest.approx(epsilon, abs=0.01)  # sd of the rate is 0.0018
     # A random pick lands on the greedy arm a quarter of the time: P(not greedy) = 0.75 epsilon.
-    chosen = np.concatenate([scheme.select(stats, np.zeros(runs, int), rng).action
-                             for _ in range(attempts)])
+    chosen = np.concatenate(
+        [scheme.select(stats, np.zeros(runs, int), rng).action for _ in range(attempts)]
+    )
     assert (chosen != 2).mean() == pytest.approx(0.75 * epsilon, abs=0.01)
 
 

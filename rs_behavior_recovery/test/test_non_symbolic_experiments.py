@@ -27,8 +27,12 @@ from rs_exp.runner import CurveSpec, run_curve
 from rs_exp.scenario import load_scenario
 from rs_exp.situations import build_situations
 
-RGB = {"red": (200, 40, 40), "green": (40, 170, 60), "blue": (40, 60, 200),
-       "yellow": (220, 210, 40)}
+RGB = {
+    "red": (200, 40, 40),
+    "green": (40, 170, 60),
+    "blue": (40, 60, 200),
+    "yellow": (220, 210, 40),
+}
 SIZE = {"box": (0.6, 0.6), "ball": (0.35, 0.35), "person": (0.5, 1.7)}  # width, height (m)
 
 
@@ -37,9 +41,9 @@ def stand_in_snapshot(situation, height=24, width=36, focal=18.0, camera_height=
     colour = np.empty((height, width, 3), dtype=np.uint8)
     depth = np.empty((height, width), dtype=np.float32)
     horizon = height // 2
-    colour[:horizon], depth[:horizon] = (220, 220, 215), 4.8           # wall
+    colour[:horizon], depth[:horizon] = (220, 220, 215), 4.8  # wall
     rows = np.arange(horizon, height) - height / 2 + 0.5
-    colour[horizon:] = (120, 110, 100)                                 # floor
+    colour[horizon:] = (120, 110, 100)  # floor
     depth[horizon:] = np.minimum(focal * camera_height / rows, 4.8)[:, None]
     robot = situation.robot
     placed = []
@@ -48,7 +52,7 @@ def stand_in_snapshot(situation, height=24, width=36, focal=18.0, camera_height=
         ahead = dx * np.cos(robot.yaw) + dy * np.sin(robot.yaw)
         left = -dx * np.sin(robot.yaw) + dy * np.cos(robot.yaw)
         placed.append((ahead, left, concept))
-    for ahead, left, concept in sorted(placed, key=lambda p: -p[0]):   # far ones first
+    for ahead, left, concept in sorted(placed, key=lambda p: -p[0]):  # far ones first
         w, h = SIZE[concept.type.value]
         u = width / 2 - focal * left / ahead
         half = focal * w / 2 / ahead

@@ -33,7 +33,8 @@ def test_the_vector_has_450_values_in_nine_areas_of_one_depth_and_three_colour_h
     assert N_FEATURES == 450 and vector.shape == (450,) and vector.dtype == np.float64
     assert len(feature_slices()) == 9 * 4
     assert sorted(s.start for s in feature_slices().values()) == sorted(
-        [50 * a for a in range(9)] + [50 * a + 20 + 10 * c for a in range(9) for c in range(3)])
+        [50 * a for a in range(9)] + [50 * a + 20 + 10 * c for a in range(9) for c in range(3)]
+    )
 
 
 def test_each_histogram_sums_to_one():
@@ -46,17 +47,17 @@ def test_each_histogram_sums_to_one():
 def test_a_known_image_gives_known_bins():
     colour = np.zeros((30, 30, 3), dtype=np.uint8)
     depth = np.full((30, 30), 4.9, dtype=np.float32)
-    colour[:10, :10] = (255, 0, 128)        # area 0: R bin 9, G bin 0, B bin 128*10//256 = 5
-    depth[:10, :10] = 0.3                   # area 0: depth bin 1 (0.25-0.5 m)
-    depth[20:, 20:] = 12.0                  # area 8: beyond 5 m: the last bin
-    depth[10:20, 10:15] = 1.0               # area 4: half at bin 4 (1.00-1.25 m)
+    colour[:10, :10] = (255, 0, 128)  # area 0: R bin 9, G bin 0, B bin 128*10//256 = 5
+    depth[:10, :10] = 0.3  # area 0: depth bin 1 (0.25-0.5 m)
+    depth[20:, 20:] = 12.0  # area 8: beyond 5 m: the last bin
+    depth[10:20, 10:15] = 1.0  # area 4: half at bin 4 (1.00-1.25 m)
     h = histograms(snapshot_features(colour, depth))
     assert np.flatnonzero(h[0, "red"]).tolist() == [9]
     assert np.flatnonzero(h[0, "green"]).tolist() == [0]
     assert np.flatnonzero(h[0, "blue"]).tolist() == [5]
     assert np.flatnonzero(h[0, "depth"]).tolist() == [1]
     assert h[8, "depth"][19] == 1.0
-    assert h[1, "depth"][19] == 1.0          # 4.9 m is in the last bin, [4.75, 5)
+    assert h[1, "depth"][19] == 1.0  # 4.9 m is in the last bin, [4.75, 5)
     assert h[4, "depth"][4] == 0.5 and h[4, "depth"][19] == 0.5
     assert h[5, "red"][0] == 1.0
 
@@ -65,7 +66,7 @@ def test_areas_follow_the_row_major_three_by_three_grid():
     colour = np.zeros((9, 9, 3), dtype=np.uint8)
     for a in range(9):
         row, col = divmod(a, 3)
-        colour[3 * row:3 * row + 3, 3 * col:3 * col + 3, 0] = 26 * a   # R bin = a
+        colour[3 * row : 3 * row + 3, 3 * col : 3 * col + 3, 0] = 26 * a  # R bin = a
     h = histograms(snapshot_features(colour, np.ones((9, 9), np.float32)))
     assert [int(np.argmax(h[a, "red"])) for a in range(9)] == list(range(9))
 
@@ -88,14 +89,15 @@ def test_nan_and_infinite_depths_are_left_out_of_their_area():
 
 def test_float64_depth_gives_the_same_vector_as_float32():
     colour, depth = snapshot(2)
-    assert np.array_equal(snapshot_features(colour, depth),
-                          snapshot_features(colour, depth.astype(np.float64)))
+    assert np.array_equal(
+        snapshot_features(colour, depth), snapshot_features(colour, depth.astype(np.float64))
+    )
 
 
 # -- bad input -------------------------------------------------------------------------------
 def test_an_area_without_finite_depth_is_empty_unless_told_to_raise():
     colour, depth = snapshot()
-    depth[32:, 42:] = np.nan                                   # all of area 8
+    depth[32:, 42:] = np.nan  # all of area 8
     h = histograms(snapshot_features(colour, depth))
     assert h[8, "depth"].sum() == 0.0 and h[7, "depth"].sum() == pytest.approx(1.0)
     with pytest.raises(SnapshotError, match=r"areas \[8\]") as error:

@@ -44,7 +44,7 @@ def two_states(n_situations=40, seed=0, noise=0.05):
 def test_the_memory_orders_experience_exactly_by_euclidean_distance():
     rng = np.random.default_rng(1)
     features = rng.random((3000, 450))
-    memory = ExperienceMemory(450, 4, capacity=16)        # grows by doubling
+    memory = ExperienceMemory(450, 4, capacity=16)  # grows by doubling
     for x in features:
         memory.add(x, int(rng.integers(4)), float(rng.random()))
     query = rng.random(450)
@@ -70,16 +70,20 @@ def test_equal_experiences_keep_their_order_of_storage():
 
 # -- deciding --------------------------------------------------------------------------------
 def test_with_no_experience_every_solution_is_untried():
-    learner = NonSymbolicLearner(ExperienceSelector(), EpsilonGreedy(0.0), 450, 4,
-                                 random_state=0)
+    learner = NonSymbolicLearner(ExperienceSelector(), EpsilonGreedy(0.0), 450, 4, random_state=0)
     choice = learner.choose(np.zeros(450))
     assert choice.selection.reason_of(0) is Reason.UNTRIED and int(choice.cutoffs.k[0]) == 0
 
 
 def test_a_solution_absent_from_the_selected_experience_counts_as_untried():
     features, state = two_states()
-    learner = NonSymbolicLearner(ExperienceSelector(mode=SelectionMode.FIXED, k=10),
-                                 EpsilonGreedy(0.0), 450, 4, random_state=0)
+    learner = NonSymbolicLearner(
+        ExperienceSelector(mode=SelectionMode.FIXED, k=10),
+        EpsilonGreedy(0.0),
+        450,
+        4,
+        random_state=0,
+    )
     # State 0 tried only push; state 1 tried everything. Near state 0, the others are untried.
     for i in range(40):
         learner.learn(features[i], PUSH if state[i] == 0 else i % 4, 0.1)
@@ -89,9 +93,10 @@ def test_a_solution_absent_from_the_selected_experience_counts_as_untried():
     assert choice.arms.count[0].tolist() == [0, 10, 0, 0]
 
 
-@pytest.mark.parametrize("mode,k,expected", [(SelectionMode.ALL, 10, 40),
-                                             (SelectionMode.FIXED, 10, 10),
-                                             (SelectionMode.FIXED, 50, 40)])
+@pytest.mark.parametrize(
+    "mode,k,expected",
+    [(SelectionMode.ALL, 10, 40), (SelectionMode.FIXED, 10, 10), (SelectionMode.FIXED, 50, 40)],
+)
 def test_fixed_k_variants_select_k_experiences(mode, k, expected):
     features, _ = two_states()
     learner = NonSymbolicLearner(ExperienceSelector(mode=mode, k=k), EpsilonGreedy(), 450, 4)
@@ -108,7 +113,7 @@ def test_the_dynamic_selection_keeps_the_failures_own_state_when_it_has_enough_e
         learner.learn(x, PUSH if state[i] == 0 else ASK, 0.1)
     choice = learner.choose(features[0] + 0.01)
     selected = choice.neighbours
-    assert 100 <= selected.size <= 110                    # 100 own, then within a window
+    assert 100 <= selected.size <= 110  # 100 own, then within a window
     assert (state[selected[:100]] == 0).all()
 
 
@@ -146,8 +151,9 @@ def test_the_robot_and_the_batch_path_make_the_same_decisions():
     best = np.where(state == 0, PUSH, ASK)
     selector, rng = ExperienceSelector(), np.random.default_rng(7)
     robot = NonSymbolicLearner(selector, EpsilonGreedy(), 450, 4, prefix=8, random_state=3)
-    batch = NonSymbolicBatch(SituationDistances(features), selector, EpsilonGreedy(),
-                             n_runs=1, random_state=3)
+    batch = NonSymbolicBatch(
+        SituationDistances(features), selector, EpsilonGreedy(), n_runs=1, random_state=3
+    )
     for situation in rng.integers(0, 30, 120):
         a = int(robot.choose(features[situation]).selection.action[0])
         b = int(batch.decide(np.array([situation])).selection.action[0])
@@ -167,8 +173,9 @@ def test_the_recoverer_reads_snapshots_and_explains_its_choice():
     decision = recoverer.choose(context)
     assert decision.solution in OPTIONS and "no failure like this" in decision.explanation
     recoverer.learn(context, decision, 0.1)
-    assert np.allclose(recoverer.learner_.memory_.features()[0],
-                       snapshot_features(colour, depth), atol=1e-6)
+    assert np.allclose(
+        recoverer.learner_.memory_.features()[0], snapshot_features(colour, depth), atol=1e-6
+    )
     assert recoverer.statistics()[0][:3] == ("all", decision.solution, 1)
     decision = recoverer.choose(context)
     assert decision.state == "nearest 1 of 1" and decision.explanation.startswith("I will")
@@ -213,8 +220,9 @@ def test_a_bad_observation_raises_a_snapshot_error():
 
 
 def test_the_registry_creates_it_from_a_config_mapping():
-    recoverer = registry.create("non_symbolic", {"selection": "fixed", "k": 50,
-                                                 "exploration.epsilon": 0.1}, random_state=0)
+    recoverer = registry.create(
+        "non_symbolic", {"selection": "fixed", "k": 50, "exploration.epsilon": 0.1}, random_state=0
+    )
     assert isinstance(recoverer, NonSymbolicRecoverer)
     assert recoverer.config.k == 50 and recoverer.config.exploration.epsilon == 0.1
     assert recoverer.learner_.selector.mode is SelectionMode.FIXED

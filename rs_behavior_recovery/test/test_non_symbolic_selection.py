@@ -27,27 +27,30 @@ def appendix_a(values, totals, m=10, threshold=1.0):
         return np.array([sums[key] / counts[key] if counts[key] else 0.0 for key in keys])
 
     if len(values) <= m:
-        return len(values)                        # no window to move: all experience
-    w_i = means(values[:m])                       # steps 1-2
-    w_t = means(totals)                           # step 3
-    d_it = np.linalg.norm(w_i - w_t)              # step 4
-    i = 0                                         # step 5
-    while i + m < len(values):                    # step 6: at most till the end
-        window = values[i + 1: i + 1 + m]         # (a) move the window one position
-        w_c = means(window)                       # (b)
-        d_ic = np.linalg.norm(w_i - w_c)          # (c)
+        return len(values)  # no window to move: all experience
+    w_i = means(values[:m])  # steps 1-2
+    w_t = means(totals)  # step 3
+    d_it = np.linalg.norm(w_i - w_t)  # step 4
+    i = 0  # step 5
+    while i + m < len(values):  # step 6: at most till the end
+        window = values[i + 1 : i + 1 + m]  # (a) move the window one position
+        w_c = means(window)  # (b)
+        d_ic = np.linalg.norm(w_i - w_c)  # (c)
         with np.errstate(divide="ignore", invalid="ignore"):
-            d_n = np.float64(d_ic) / d_it         # (d)
-        i += 1                                    # (e)
+            d_n = np.float64(d_ic) / d_it  # (d)
+        i += 1  # (e)
         if d_n > threshold:
             break
-    return m + i                                  # step 7
+    return m + i  # step 7
 
 
 def sorted_experience(distance, action, reward, n_actions=4):
-    return SortedExperience.complete(np.asarray(distance, float)[None],
-                                     np.asarray(action)[None], np.asarray(reward, float)[None],
-                                     n_actions)
+    return SortedExperience.complete(
+        np.asarray(distance, float)[None],
+        np.asarray(action)[None],
+        np.asarray(reward, float)[None],
+        n_actions,
+    )
 
 
 def cut(experience, **kwargs):
@@ -106,8 +109,15 @@ def test_the_cut_off_is_never_below_the_window_plus_one():
 
 def test_the_window_size_moves_the_cut_off():
     distance = [1.0] * 12 + [3.0] * 28
-    ks = [cut(sorted_experience(distance, [0] * 40, [1.0] * 40), window=m, min_experiences=m,
-              criteria=Criteria.DISSIMILARITY)[0] for m in (4, 10, 16)]
+    ks = [
+        cut(
+            sorted_experience(distance, [0] * 40, [1.0] * 40),
+            window=m,
+            min_experiences=m,
+            criteria=Criteria.DISSIMILARITY,
+        )[0]
+        for m in (4, 10, 16)
+    ]
     assert ks == sorted(ks) and ks[0] < ks[-1]
     assert all(k >= 12 for k in ks)
 
@@ -157,8 +167,9 @@ def test_the_vectorised_cut_offs_equal_appendix_a_written_out(seed):
 def test_many_runs_are_cut_independently():
     a = sorted_experience([1.0] * 12 + [3.0] * 8, [0] * 20, [1.0] * 20)
     b = sorted_experience(np.ones(20), [0] * 20, [1.0] * 20)
-    both = SortedExperience(*(np.concatenate([x, y]) for x, y in
-                              zip(vars(a).values(), vars(b).values(), strict=True)))
+    both = SortedExperience(
+        *(np.concatenate([x, y]) for x, y in zip(vars(a).values(), vars(b).values(), strict=True))
+    )
     assert ExperienceSelector().cutoffs(both).k.tolist() == [17, 20]
 
 
@@ -169,9 +180,15 @@ def test_a_prefix_with_the_whole_sets_totals_gives_the_same_cut_off_or_asks_for_
     full = sorted_experience(distance, action, reward)
     expected = ExperienceSelector().cutoffs(full)
     for length in (12, 40, 80):
-        prefix = SortedExperience(full.distance[:, :length], full.action[:, :length],
-                                  full.reward[:, :length], full.n_total, full.distance_total,
-                                  full.count_total, full.reward_total)
+        prefix = SortedExperience(
+            full.distance[:, :length],
+            full.action[:, :length],
+            full.reward[:, :length],
+            full.n_total,
+            full.distance_total,
+            full.count_total,
+            full.reward_total,
+        )
         result = ExperienceSelector().cutoffs(prefix)
         if result.resolved[0]:
             assert result.k[0] == expected.k[0]
@@ -184,8 +201,10 @@ def test_fixed_k_uses_the_k_most_similar_or_all_when_fewer():
     e = sorted_experience(np.arange(60), [0] * 60, [1.0] * 60)
     for k in (10, 50):
         assert cut(e, mode=SelectionMode.FIXED, k=k)[0] == k
-    assert cut(sorted_experience(np.arange(7), [0] * 7, [1.0] * 7),
-               mode=SelectionMode.FIXED, k=50)[0] == 7
+    assert (
+        cut(sorted_experience(np.arange(7), [0] * 7, [1.0] * 7), mode=SelectionMode.FIXED, k=50)[0]
+        == 7
+    )
     assert cut(e, mode=SelectionMode.ALL)[0] == 60
 
 

@@ -19,8 +19,11 @@ BY_HAND = {"x": 4 / 5, "y": 2 / 3, "z": 0.0, "v": 1.0, "w": 0.5}
 
 def posterior(symbol):
     o_success, o_failure = COUNTS[symbol]
-    return float(bayes.symbol_posterior(np.array([o_success]), np.array([o_failure]),
-                                        N_SUCCESS, N_FAILURE)[0])
+    return float(
+        bayes.symbol_posterior(np.array([o_success]), np.array([o_failure]), N_SUCCESS, N_FAILURE)[
+            0
+        ]
+    )
 
 
 def score(*symbols):
@@ -36,8 +39,7 @@ def test_the_prior_is_the_share_of_successful_tries():
 
 
 def test_the_corrected_likelihood_subtracts_the_failures_and_is_clamped():
-    p_os, p_ou, p_star = bayes.likelihoods(np.array([3, 1]), np.array([1, 2]),
-                                           N_SUCCESS, N_FAILURE)
+    p_os, p_ou, p_star = bayes.likelihoods(np.array([3, 1]), np.array([1, 2]), N_SUCCESS, N_FAILURE)
     assert p_os == pytest.approx([3 / 6, 1 / 6])
     assert p_ou == pytest.approx([1 / 6, 2 / 6])
     assert p_star == pytest.approx([1 / 3, 0.0])
@@ -74,8 +76,9 @@ def test_an_empty_set_of_symbols_scores_one_half():
 
 def test_a_solution_never_tried_scores_one_half_whatever_it_sees():
     zeros = np.zeros((1, 2), dtype=int)
-    scores = bayes.score(np.array([[3, 0]]), np.array([[1, 0]]), np.array([[4, 0]]),
-                         np.array([[2, 0]]))
+    scores = bayes.score(
+        np.array([[3, 0]]), np.array([[1, 0]]), np.array([[4, 0]]), np.array([[2, 0]])
+    )
     assert scores[1] == 0.5 and scores[0] == pytest.approx(4 / 5)
     assert np.all(bayes.score(zeros, zeros, zeros, zeros) == 0.5)
 

@@ -28,27 +28,35 @@ def holds(text, sentence):
 
 def test_the_unicode_and_ascii_forms_parse_to_the_same_tree():
     tree = Exists("x", Or((Predicate("blue", "x"), Predicate("green", "x"))))
-    for text in ("∃x(Blue(x) ∨ Green(x))", "exists x (Blue(x) or Green(x))",
-                 "exists x. blue(x) | GREEN(x)"):
+    for text in (
+        "∃x(Blue(x) ∨ Green(x))",
+        "exists x (Blue(x) or Green(x))",
+        "exists x. blue(x) | GREEN(x)",
+    ):
         assert parse_formula(text, ONTOLOGY).root == tree
 
 
 def test_and_binds_tighter_than_or_and_a_quantifier_reaches_to_the_right():
     root = parse_formula("exists x Ball(x) or Box(x) and Red(x)", ONTOLOGY).root
-    assert root == Exists("x", Or((Predicate("ball", "x"),
-                                   And((Predicate("box", "x"), Predicate("red", "x"))))))
+    assert root == Exists(
+        "x", Or((Predicate("ball", "x"), And((Predicate("box", "x"), Predicate("red", "x")))))
+    )
 
 
 def test_the_default_formulas_file_holds_the_three_formulas_of_the_thesis():
-    assert sorted(load_formulas(None, ONTOLOGY)) == ["blue_or_green", "nearby_middle",
-                                                     "red_or_yellow"]
+    assert sorted(load_formulas(None, ONTOLOGY)) == [
+        "blue_or_green",
+        "nearby_middle",
+        "red_or_yellow",
+    ]
 
 
 def test_nearby_and_middle_must_hold_for_the_same_concept():
     text = "∃x(Nearby(x) ∧ Middle(x))"
     assert holds(text, "There is a red ball nearby in the middle.")
-    assert not holds(text, "There is a red ball nearby on the left and a distant box in the "
-                           "middle.")
+    assert not holds(
+        text, "There is a red ball nearby on the left and a distant box in the middle."
+    )
     assert not holds(text, "There is nothing.")
 
 
@@ -72,22 +80,27 @@ def test_a_formula_reads_as_english_for_the_explanations():
     formula = parse_formula("∃x(Nearby(x) ∧ Middle(x))", ONTOLOGY)
     assert describe(formula) == "something is nearby and in the middle"
     assert describe(formula, holds=False) == "nothing is nearby and in the middle"
-    assert describe(parse_formula("exists x (Ball(x) and Left(x))", ONTOLOGY)) == \
-        "something is a ball and on the left"
+    assert (
+        describe(parse_formula("exists x (Ball(x) and Left(x))", ONTOLOGY))
+        == "something is a ball and on the left"
+    )
 
 
-@pytest.mark.parametrize("text, position, message", [
-    ("exists x (Purple(x))", 10, "unknown predicate 'Purple'"),
-    ("exists x (Ball(y))", 15, "the variable 'y' is not bound"),
-    ("Ball(x)", 5, "the variable 'x' is not bound"),
-    ("exists x (Ball(x)", 17, r"expected '\)' to close the '\(' at position 9"),
-    ("exists x Ball(x) Red(x)", 17, "unexpected 'Red' after a complete formula"),
-    ("exists x (Ball(x) # Red(x))", 18, "unexpected character '#'"),
-    ("exists x (and)", 10, "expected a predicate"),
-    ("exists Ball (Ball(x))", 7, "expected a variable, found 'Ball'"),
-    ("exists x Ball x", 14, r"expected '\(' after the predicate 'Ball'"),
-    ("", 0, "the formula is empty"),
-])
+@pytest.mark.parametrize(
+    "text, position, message",
+    [
+        ("exists x (Purple(x))", 10, "unknown predicate 'Purple'"),
+        ("exists x (Ball(y))", 15, "the variable 'y' is not bound"),
+        ("Ball(x)", 5, "the variable 'x' is not bound"),
+        ("exists x (Ball(x)", 17, r"expected '\)' to close the '\(' at position 9"),
+        ("exists x Ball(x) Red(x)", 17, "unexpected 'Red' after a complete formula"),
+        ("exists x (Ball(x) # Red(x))", 18, "unexpected character '#'"),
+        ("exists x (and)", 10, "expected a predicate"),
+        ("exists Ball (Ball(x))", 7, "expected a variable, found 'Ball'"),
+        ("exists x Ball x", 14, r"expected '\(' after the predicate 'Ball'"),
+        ("", 0, "the formula is empty"),
+    ],
+)
 def test_a_broken_formula_raises_an_error_naming_the_position(text, position, message):
     with pytest.raises(FormulaError, match=message) as caught:
         parse_formula(text, ONTOLOGY)

@@ -15,9 +15,15 @@ REPRESENTATIONS = load_representations(ontology=ONTOLOGY)
 def random_scene(rng):
     types = ONTOLOGY.words(Facet.TYPE)
     chosen = rng.choice(len(types), size=rng.integers(0, 4), replace=False)
-    return [Concept(types[i], rng.choice(ONTOLOGY.words(Facet.COLOUR)),
-                    rng.choice(ONTOLOGY.words(Facet.LOCATION)),
-                    rng.choice(ONTOLOGY.words(Facet.DISTANCE))) for i in chosen]
+    return [
+        Concept(
+            types[i],
+            rng.choice(ONTOLOGY.words(Facet.COLOUR)),
+            rng.choice(ONTOLOGY.words(Facet.LOCATION)),
+            rng.choice(ONTOLOGY.words(Facet.DISTANCE)),
+        )
+        for i in chosen
+    ]
 
 
 def scanned_score(experiences, representation, scene, solution):
@@ -28,10 +34,10 @@ def scanned_score(experiences, representation, scene, solution):
     p_s = np.mean([r > 0 for _, r in tries])
     for_s = against = 1.0
     for symbol in representation.transform(scene):
-        p_os = np.mean([symbol in o and r > 0 for o, r in tries])   # 6.4
+        p_os = np.mean([symbol in o and r > 0 for o, r in tries])  # 6.4
         p_ou = np.mean([symbol in o and r == 0 for o, r in tries])  # 6.5
-        p_star = min(max(p_os - p_ou, 0.0), 1.0)                    # 6.8
-        total = p_star * p_s + p_ou * (1 - p_s)                     # 6.3
+        p_star = min(max(p_os - p_ou, 0.0), 1.0)  # 6.8
+        total = p_star * p_s + p_ou * (1 - p_s)  # 6.3
         p_so = p_star * p_s / total if total > 0 else 0.5
         for_s, against = for_s * p_so, against * (1 - p_so)
     return for_s / (for_s + against) if for_s + against > 0 else 0.5  # 6.2
@@ -50,8 +56,9 @@ def test_the_incremental_counts_give_the_scores_of_a_scan_of_all_experiences():
     for _ in range(20):
         scene = random_scene(rng)
         scores, _, _ = learner.scores([learner.add_scene(scene)])
-        expected = [[scanned_score(experiences, r, scene, s) for s in range(4)]
-                    for r in REPRESENTATIONS]
+        expected = [
+            [scanned_score(experiences, r, scene, s) for s in range(4)] for r in REPRESENTATIONS
+        ]
         np.testing.assert_allclose(scores[0], expected, atol=1e-12)
 
 

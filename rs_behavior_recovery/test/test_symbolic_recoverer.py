@@ -14,8 +14,10 @@ from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
 from rs_behavior_recovery.symbolic.recoverer import SymbolicRecoverer, create_symbolic
 
 OPTIONS = ("continue", "push", "ask", "alternative_route")
-PERSON = [{"type": "person", "colour": "red", "location": "middle", "distance": "nearby"},
-          {"type": "ball", "colour": "blue", "location": "left", "distance": "distant"}]
+PERSON = [
+    {"type": "person", "colour": "red", "location": "middle", "distance": "nearby"},
+    {"type": "ball", "colour": "blue", "location": "left", "distance": "distant"},
+]
 
 
 def context(observation, options=OPTIONS):
@@ -33,8 +35,12 @@ def test_ask_is_learned_for_a_person_in_the_way_within_ten_attempts():
     decision = teach(SymbolicRecoverer(random_state=0), PERSON, "ask", 10)
     assert decision.solution == "ask"
     assert decision.explanation.startswith("I will ask, because ")
-    assert decision.state.split(":")[0] in [r["name"] for r in yaml.safe_load(
-        (CONFIG_DIR / "representations.yaml").read_text())["representations"]]
+    assert decision.state.split(":")[0] in [
+        r["name"]
+        for r in yaml.safe_load((CONFIG_DIR / "representations.yaml").read_text())[
+            "representations"
+        ]
+    ]
 
 
 def test_the_explanation_names_the_winning_symbol_as_a_sentence():
@@ -50,8 +56,11 @@ def test_a_first_decision_says_it_has_not_tried_the_solution_yet():
 
 
 def test_observations_may_be_mappings_strings_or_a_sentence():
-    forms = [PERSON, ["nearby-red-middle-person", "distant-blue-left-ball"],
-             "There is a red person nearby in the middle and a distant blue ball on the left."]
+    forms = [
+        PERSON,
+        ["nearby-red-middle-person", "distant-blue-left-ball"],
+        "There is a red person nearby in the middle and a distant blue ball on the left.",
+    ]
     recoverer = SymbolicRecoverer(random_state=0)
     scenes = {recoverer._scene(context(form)) for form in forms}
     assert len(scenes) == 1

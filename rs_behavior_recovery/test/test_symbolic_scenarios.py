@@ -23,8 +23,9 @@ BAYES = SymbolicConfig(use=("original",))
 def final_means(name, config, runs, seed=0):
     """Per-run mean performance over the last 20 of 200 attempts."""
     failures = scenario.load_scenario(name).draw_runs(runs, np.random.default_rng(seed))
-    performance = run_batch(failures.situation, failures.best, seed + 1, scenes=SCENES,
-                            config=config)
+    performance = run_batch(
+        failures.situation, failures.best, seed + 1, scenes=SCENES, config=config
+    )
     assert performance.shape == (runs, 200)
     return performance[:, -20:].mean(axis=1)
 
@@ -47,15 +48,17 @@ def test_the_same_seed_gives_the_same_matrix_bit_for_bit():
     failures = scenario.load_scenario("scenario2").draw_runs(20, np.random.default_rng(5))
     first = run_batch(failures.situation, failures.best, 7, scenes=SCENES)
     assert np.array_equal(first, run_batch(failures.situation, failures.best, 7, scenes=SCENES))
-    assert not np.array_equal(first, run_batch(failures.situation, failures.best, 8,
-                                               scenes=SCENES))
+    assert not np.array_equal(first, run_batch(failures.situation, failures.best, 8, scenes=SCENES))
 
 
 def test_symbolic_dynamic_reaches_095_in_the_custom_scenario_through_the_runner():
     runner = pytest.importorskip("rs_exp.runner")
     methods = pytest.importorskip("rs_exp.methods")
-    curve = runner.run_curve(runner.CurveSpec("custom", methods.Method.parse("symbolic/dynamic"),
-                                              runs=100), jobs=1, progress=False)
+    curve = runner.run_curve(
+        runner.CurveSpec("custom", methods.Method.parse("symbolic/dynamic"), runs=100),
+        jobs=1,
+        progress=False,
+    )
     assert curve.final_mean >= 0.95
 
 
@@ -64,8 +67,9 @@ def test_the_registry_builds_the_symbolic_recoverer():
     from rs_behavior_recovery.recoverer import FailureContext
 
     recoverer = registry.create("symbolic", {"use": ["original"]}, random_state=0)
-    context = FailureContext("enter_room", [s.value for s in SOLUTIONS],
-                             observation=["nearby-red-middle-ball"])
+    context = FailureContext(
+        "enter_room", [s.value for s in SOLUTIONS], observation=["nearby-red-middle-ball"]
+    )
     assert recoverer.choose(context).solution in context.options
 
 
@@ -82,8 +86,15 @@ def ball_on_the_left_scenes(runs, attempts, rng):
         row = []
         for t in range(attempts):
             chosen = rng.choice(3, size=rng.integers(1, 4), replace=False)
-            scene = [Concept(types[i], colours[rng.integers(4)], locations[rng.integers(3)],
-                             distances[rng.integers(2)]) for i in chosen]
+            scene = [
+                Concept(
+                    types[i],
+                    colours[rng.integers(4)],
+                    locations[rng.integers(3)],
+                    distances[rng.integers(2)],
+                )
+                for i in chosen
+            ]
             ball_left = any(c.type == "ball" and c.location == "left" for c in scene)
             best[r, t] = SOLUTIONS.index(Solution.PUSH if ball_left else Solution.ASK)
             row.append(scene)
@@ -95,8 +106,10 @@ def test_a_formula_added_in_the_data_files_is_learned_and_decides(tmp_path):
     formulas = tmp_path / "formulas.yaml"
     formulas.write_text((CONFIG_DIR / "formulas.yaml").read_text() + f"ball_left: {BALL_LEFT}\n")
     representations = tmp_path / "representations.yaml"
-    representations.write_text((CONFIG_DIR / "representations.yaml").read_text() +
-                               "  - {name: ball_left, kind: label, formula: ball_left}\n")
+    representations.write_text(
+        (CONFIG_DIR / "representations.yaml").read_text()
+        + "  - {name: ball_left, kind: label, formula: ball_left}\n"
+    )
     files = dict(formulas=str(formulas), representations=str(representations))
     observations, best = ball_on_the_left_scenes(150, 200, np.random.default_rng(11))
 
@@ -115,15 +128,18 @@ def test_a_formula_added_in_the_data_files_is_learned_and_decides(tmp_path):
     from rs_behavior_recovery.symbolic.recoverer import SymbolicRecoverer
 
     options = [s.value for s in SOLUTIONS]
-    recoverer = SymbolicRecoverer(SymbolicConfig(**files, use=("original", "ball_left")),
-                                  random_state=0)
+    recoverer = SymbolicRecoverer(
+        SymbolicConfig(**files, use=("original", "ball_left")), random_state=0
+    )
     for scene, solution in zip(observations[0], best[0], strict=True):
         context = FailureContext("enter_room", options, observation=scene)
         decision = recoverer.choose(context)
-        recoverer.learn(context, decision,
-                        0.1 if decision.solution == SOLUTIONS[solution].value else 0.0)
-    ball = FailureContext("enter_room", options,
-                          observation="There is a green ball on the left and a red box.")
+        recoverer.learn(
+            context, decision, 0.1 if decision.solution == SOLUTIONS[solution].value else 0.0
+        )
+    ball = FailureContext(
+        "enter_room", options, observation="There is a green ball on the left and a red box."
+    )
     decision = recoverer.choose(ball)
     assert decision.solution == "push"
     assert decision.state == "ball_left:ball_left"

@@ -23,10 +23,12 @@ THESIS = "There is a red ball nearby on the left and a distant person in the mid
 
 def all_scenes_of_up_to_three_concepts():
     """Every scene of at most one concept per type with all three properties."""
-    configurations = [dict(colour=c, location=loc, distance=d)
-                      for c in ONTOLOGY.words(Facet.COLOUR)
-                      for loc in ONTOLOGY.words(Facet.LOCATION)
-                      for d in ONTOLOGY.words(Facet.DISTANCE)]
+    configurations = [
+        dict(colour=c, location=loc, distance=d)
+        for c in ONTOLOGY.words(Facet.COLOUR)
+        for loc in ONTOLOGY.words(Facet.LOCATION)
+        for d in ONTOLOGY.words(Facet.DISTANCE)
+    ]
     types = ONTOLOGY.words(Facet.TYPE)
     for n in range(len(types) + 1):
         for chosen in itertools.combinations(types, n):
@@ -62,8 +64,10 @@ def test_observations_read_as_mappings_strings_or_sentences_agree():
 
 def test_the_thesis_sentence_is_parsed_and_generated_back_verbatim():
     concepts = parse_sentence(THESIS, ONTOLOGY)
-    assert concepts == [Concept("ball", "red", "left", "nearby"),
-                        Concept("person", None, "middle", "distant")]
+    assert concepts == [
+        Concept("ball", "red", "left", "nearby"),
+        Concept("person", None, "middle", "distant"),
+    ]
     assert generate_sentence(concepts, ONTOLOGY) == THESIS
 
 
@@ -79,35 +83,46 @@ def test_every_scene_of_up_to_three_concepts_survives_the_round_trip():
 def test_every_subset_of_properties_survives_the_round_trip():
     full = Concept("person", "green", "right", "distant")
     for mask in itertools.product([False, True], repeat=3):
-        words = {f: (w if keep else None) for f, w, keep in
-                 zip(("colour", "location", "distance"), ("green", "right", "distant"), mask,
-                     strict=True)}
+        words = {
+            f: (w if keep else None)
+            for f, w, keep in zip(
+                ("colour", "location", "distance"), ("green", "right", "distant"), mask, strict=True
+            )
+        }
         concept = full.replace(**words)
         assert parse_sentence(generate_sentence([concept], ONTOLOGY), ONTOLOGY) == [concept]
 
 
 def test_the_parser_accepts_the_variants_the_grammar_allows():
-    expected = [Concept("box", "blue", None, "nearby"), Concept("ball", None, "left", None),
-                Concept("person")]
-    for sentence in ("There are a nearby blue box, a ball on the left, and a person",
-                     "there is a blue box nearby and a ball on the left and a person.",
-                     "THERE IS A BLUE BOX NEARBY, A BALL ON THE LEFT AND A PERSON."):
+    expected = [
+        Concept("box", "blue", None, "nearby"),
+        Concept("ball", None, "left", None),
+        Concept("person"),
+    ]
+    for sentence in (
+        "There are a nearby blue box, a ball on the left, and a person",
+        "there is a blue box nearby and a ball on the left and a person.",
+        "THERE IS A BLUE BOX NEARBY, A BALL ON THE LEFT AND A PERSON.",
+    ):
         assert parse_sentence(sentence, ONTOLOGY) == expected
 
 
-@pytest.mark.parametrize("sentence, word, message", [
-    ("There is a purple ball.", "purple", "unknown word 'purple'"),
-    ("There is a red ball on the top.", "top", "a broken phrase 'on the top'"),
-    ("There is a red.", None, "ends where a noun"),
-    ("There is a ball red.", "red", r"'red' \(colour\) cannot stand after the noun"),
-    ("There is a ball nearby distant.", "distant", "a second distance 'distant'"),
-    ("There is a ball box.", "box", "a second noun 'box'"),
-    ("There is a ball a box.", "a", "expected a property word, found 'a'"),
-    ("Here is a ball.", "here", "expected 'there'"),
-    ("There is nothing and a ball.", "and", "after the end of the scene"),
-    ("There is a ball and.", None, "expected 'a' or 'an', found the end"),
-    ("There is.", None, "ends where 'nothing' or 'a ...' should come"),
-])
+@pytest.mark.parametrize(
+    "sentence, word, message",
+    [
+        ("There is a purple ball.", "purple", "unknown word 'purple'"),
+        ("There is a red ball on the top.", "top", "a broken phrase 'on the top'"),
+        ("There is a red.", None, "ends where a noun"),
+        ("There is a ball red.", "red", r"'red' \(colour\) cannot stand after the noun"),
+        ("There is a ball nearby distant.", "distant", "a second distance 'distant'"),
+        ("There is a ball box.", "box", "a second noun 'box'"),
+        ("There is a ball a box.", "a", "expected a property word, found 'a'"),
+        ("Here is a ball.", "here", "expected 'there'"),
+        ("There is nothing and a ball.", "and", "after the end of the scene"),
+        ("There is a ball and.", None, "expected 'a' or 'an', found the end"),
+        ("There is.", None, "ends where 'nothing' or 'a ...' should come"),
+    ],
+)
 def test_a_broken_sentence_raises_an_error_naming_the_word(sentence, word, message):
     with pytest.raises(SentenceError, match=message) as caught:
         parse_sentence(sentence, ONTOLOGY)
@@ -122,8 +137,11 @@ def test_an_unknown_word_in_an_observation_string_is_named():
 
 
 def test_a_word_added_to_the_ontology_file_is_understood_without_code_changes(tmp_path):
-    text = (CONFIG_DIR / "ontology.yaml").read_text().replace("      Yellow:\n",
-                                                             "      Yellow:\n      Purple:\n")
+    text = (
+        (CONFIG_DIR / "ontology.yaml")
+        .read_text()
+        .replace("      Yellow:\n", "      Yellow:\n      Purple:\n")
+    )
     path = tmp_path / "ontology.yaml"
     path.write_text(text)
     ontology = Ontology.from_file(path)

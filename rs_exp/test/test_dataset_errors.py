@@ -50,6 +50,7 @@ def set_size(folder, name):
         for bag in data["bags"]:
             if bag["name"] == name:
                 bag["size"] = (folder / name).stat().st_size
+
     edit_index(folder, change)
 
 
@@ -97,8 +98,9 @@ def test_a_missing_bag_is_named(copy):
 
 def test_an_index_whose_label_differs_from_the_bag_is_caught_when_verifying(copy):
     # Sample 0 is situation 0, with nothing in front of the entrance: give it a concept.
-    edit_index(copy, lambda data: data["samples"][0]["concepts"].append(
-        data["samples"][1]["concepts"][0]))
+    edit_index(
+        copy, lambda data: data["samples"][0]["concepts"].append(data["samples"][1]["concepts"][0])
+    )
     with pytest.raises(IndexMismatchError, match=rf"{BAG}: the sample at 1.000 s is"):
         Dataset.open(copy)
     Dataset.open(copy, verify=False).close()  # the quick checks pass
@@ -108,8 +110,10 @@ def test_an_index_with_a_stamp_the_bag_does_not_have_is_caught(copy):
     edit_index(copy, lambda data: data["samples"][0].update(stamp_ns=123))
     with pytest.raises(IndexMismatchError, match=BAG):
         Dataset.open(copy)
-    with Dataset.open(copy, verify=False) as dataset, pytest.raises(
-            IndexMismatchError, match=rf"{BAG}: no .* at 0.000 s"):
+    with (
+        Dataset.open(copy, verify=False) as dataset,
+        pytest.raises(IndexMismatchError, match=rf"{BAG}: no .* at 0.000 s"),
+    ):
         dataset.sample(0)
 
 
@@ -119,8 +123,9 @@ def test_an_index_counting_other_samples_than_its_bag_is_caught(copy):
         Dataset.open(copy)
 
 
-@pytest.mark.parametrize("text", ["", "{", "[]", '{"format": "other"}',
-                                  '{"format": "rs_exp.dataset/1", "bags": [{}]}'])
+@pytest.mark.parametrize(
+    "text", ["", "{", "[]", '{"format": "other"}', '{"format": "rs_exp.dataset/1", "bags": [{}]}']
+)
 def test_a_broken_index_is_named(copy, text):
     (copy / "index.json").write_text(text)
     with pytest.raises(DatasetError, match="index.json"):
@@ -148,8 +153,7 @@ def test_a_generation_that_fails_leaves_no_half_bag_and_no_index(copy, tmp_path,
     for out in (tmp_path / "fresh", copy):  # a new folder, and over an earlier dataset
         calls.clear()
         with pytest.raises(RuntimeError, match="renderer died"):
-            generate(GenerationOptions(out, jobs=1, failure_limit=4, training_limit=2,
-                                       per_bag=2))
+            generate(GenerationOptions(out, jobs=1, failure_limit=4, training_limit=2, per_bag=2))
         assert not (out / "index.json").exists()  # the folder is no dataset any more
         assert not list(out.glob(".*.partial"))
         assert (out / BAG).exists()  # the first bag was complete

@@ -41,13 +41,19 @@ def test_the_same_seed_gives_the_same_bytes_in_one_process_and_in_two_workers(tm
     generate(GenerationOptions(tmp_path / "one", jobs=1, **small))
     generate(GenerationOptions(tmp_path / "two", jobs=2, **small))
     one, two = files(tmp_path / "one"), files(tmp_path / "two")
-    assert list(one) == [".generation.json", "failures_000.bag", "failures_001.bag",
-                         "index.json", "training_000.bag"]
+    assert list(one) == [
+        ".generation.json",
+        "failures_000.bag",
+        "failures_001.bag",
+        "index.json",
+        "training_000.bag",
+    ]
     assert one == two
 
 
 def test_resuming_keeps_whole_bags_and_renders_the_missing_and_the_cut_short_ones(
-        tmp_path, monkeypatch):
+    tmp_path, monkeypatch
+):
     from rs_exp.dataset import render
 
     small = {"jobs": 1, "failure_limit": 4, "training_limit": 2, "per_bag": 2}
@@ -59,8 +65,13 @@ def test_resuming_keeps_whole_bags_and_renders_the_missing_and_the_cut_short_one
     cut.write_bytes(cut.read_bytes()[:1000])
     rendered = []
     real = render.render_sample
-    monkeypatch.setattr(render, "render_sample", lambda sim, planned, *redraws: (
-        rendered.append((planned.kind, planned.index)) or real(sim, planned, *redraws)))
+    monkeypatch.setattr(
+        render,
+        "render_sample",
+        lambda sim, planned, *redraws: (
+            rendered.append((planned.kind, planned.index)) or real(sim, planned, *redraws)
+        ),
+    )
     generate(GenerationOptions(out, resume=True, **small))
     failure_bags = plan_bags(GenerationOptions(out, **small))[:2]
     planned = [(s.kind, s.index) for plan in failure_bags for s in plan.samples]  # no training
@@ -114,8 +125,22 @@ def test_the_command_writes_the_dataset_and_replaces_only_its_own_metrics(tmp_pa
     metrics = tmp_path / "metrics.csv"
     metrics.write_text("name,value,unit\nother.metric,1,s\ndataset.size_bytes,0,bytes\n")
     out = tmp_path / "dataset"
-    assert main(["--out", str(out), "--jobs", "1", "--limit", "2", "--no-progress",
-                 "--metrics", str(metrics)]) == 0
+    assert (
+        main(
+            [
+                "--out",
+                str(out),
+                "--jobs",
+                "1",
+                "--limit",
+                "2",
+                "--no-progress",
+                "--metrics",
+                str(metrics),
+            ]
+        )
+        == 0
+    )
     rows = {row["name"]: row for row in csv.DictReader(metrics.open())}
     assert rows["other.metric"]["value"] == "1"
     assert rows["dataset.failure_situations"]["value"] == "2"
@@ -130,20 +155,39 @@ def test_the_command_writes_the_dataset_and_replaces_only_its_own_metrics(tmp_pa
 
 
 def test_the_command_rejects_impossible_options(tmp_path, capsys):
-    assert main(["--out", str(tmp_path), "--jobs", "0", "--metrics",
-                 str(tmp_path / "m.csv")]) == 2
+    assert main(["--out", str(tmp_path), "--jobs", "0", "--metrics", str(tmp_path / "m.csv")]) == 2
     assert "--jobs" in capsys.readouterr().err
 
 
 def test_the_index_records_the_pose_noise_and_a_facing_robot_renders_only_failures(tmp_path):
     out = tmp_path / "facing"
-    assert main(["--out", str(out), "--jobs", "1", "--limit", "2", "--training-limit", "0",
-                 "--noise", "robot_yaw=0", "--no-progress",
-                 "--metrics", str(tmp_path / "m.csv")]) == 0
+    assert (
+        main(
+            [
+                "--out",
+                str(out),
+                "--jobs",
+                "1",
+                "--limit",
+                "2",
+                "--training-limit",
+                "0",
+                "--noise",
+                "robot_yaw=0",
+                "--no-progress",
+                "--metrics",
+                str(tmp_path / "m.csv"),
+            ]
+        )
+        == 0
+    )
     with Dataset.open(out) as dataset:
         assert dataset.index.generator["pose_noise"] == {
-            "robot_position": 0.25, "robot_yaw": 0.0, "concept_position": 0.25,
-            "concept_yaw": 0.5}
+            "robot_position": 0.25,
+            "robot_yaw": 0.0,
+            "concept_position": 0.25,
+            "concept_yaw": 0.5,
+        }
         assert [entry.kind for entry in dataset.entries] == ["failure", "failure"]
         for entry in dataset.entries:
             z, w = entry.truth.robot_pose.orientation[2:]
@@ -153,8 +197,10 @@ def test_the_index_records_the_pose_noise_and_a_facing_robot_renders_only_failur
 
 @pytest.mark.parametrize("noise", ["robot_heading=0", "robot_yaw=-1", "robot_yaw=much"])
 def test_the_command_refuses_unknown_or_impossible_pose_noise(tmp_path, capsys, noise):
-    assert main(["--out", str(tmp_path / "d"), "--noise", noise,
-                 "--metrics", str(tmp_path / "m.csv")]) == 2
+    assert (
+        main(["--out", str(tmp_path / "d"), "--noise", noise, "--metrics", str(tmp_path / "m.csv")])
+        == 2
+    )
     assert "pose noise" in capsys.readouterr().err and not (tmp_path / "d").exists()
 
 
@@ -184,8 +230,10 @@ def test_when_no_draw_shows_every_concept_the_draw_that_shows_them_best_is_kept(
     with Simulator(dataset_config()) as sim:
         kept = render_visible(sim, planned, visibility=impossible)
         rng = np.random.default_rng([planned.noise_seed, REDRAW_STREAM])
-        draws = [planned] + [dataclasses.replace(planned, situation=redraw_poses(
-            planned.situation, rng)) for _ in range(3)]
+        draws = [planned] + [
+            dataclasses.replace(planned, situation=redraw_poses(planned.situation, rng))
+            for _ in range(3)
+        ]
         least = [min(c.pixels for c in render_sample(sim, d).truth.concepts) for d in draws]
     assert kept.truth.redraws == int(np.argmax(least))
     assert min(c.pixels for c in kept.truth.concepts) == max(least)
@@ -195,8 +243,7 @@ def test_the_index_records_the_redraws_and_a_dataset_is_current_for_its_own_opti
     out = tmp_path / "dataset"
     argv = ["--out", str(out), "--limit", "3", "--training-limit", "0", "--per-bag", "3"]
     assert not is_current(argv)
-    assert main([*argv, "--jobs", "1", "--no-progress", "--metrics",
-                 str(tmp_path / "m.csv")]) == 0
+    assert main([*argv, "--jobs", "1", "--no-progress", "--metrics", str(tmp_path / "m.csv")]) == 0
     assert is_current(argv)
     assert not is_current([*argv, "--min-visible-pixels", "100"])
     with Dataset.open(out) as dataset:
@@ -213,6 +260,5 @@ def test_the_index_records_the_redraws_and_a_dataset_is_current_for_its_own_opti
 
 @pytest.mark.parametrize("option", [["--min-visible-pixels", "-1"], ["--max-redraws", "-2"]])
 def test_the_command_refuses_a_negative_visibility_rule(tmp_path, capsys, option):
-    assert main(["--out", str(tmp_path / "d"), *option,
-                 "--metrics", str(tmp_path / "m.csv")]) == 2
+    assert main(["--out", str(tmp_path / "d"), *option, "--metrics", str(tmp_path / "m.csv")]) == 2
     assert "visibility" in capsys.readouterr().err and not (tmp_path / "d").exists()

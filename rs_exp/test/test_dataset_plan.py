@@ -52,7 +52,10 @@ def test_training_poses_carry_the_noise_of_spec_3_on_the_concept_and_the_robot()
 def test_failures_rotate_over_the_three_entrances_and_all_stamps_and_seeds_are_unique():
     samples = failure_samples() + training_samples()
     assert collections.Counter(s.place for s in failure_samples()) == {
-        Place.WEST: 780, Place.SOUTH: 780, Place.EAST: 780}
+        Place.WEST: 780,
+        Place.SOUTH: 780,
+        Place.EAST: 780,
+    }
     assert len({s.stamp for s in samples}) == len({s.noise_seed for s in samples}) == 3060
 
 
@@ -66,8 +69,9 @@ def test_bags_hold_a_blocking_configuration_each_and_the_training_samples_in_fou
     assert [p.name for p in plans][:2] == ["failures_000.bag", "failures_001.bag"]
     assert len(plans) == 13 + 4 and {len(p.samples) for p in plans} == {180}
     for plan in plans[:13]:
-        assert len({s.situation.blocking and s.situation.blocking.symbol
-                    for s in plan.samples}) == 1
+        assert (
+            len({s.situation.blocking and s.situation.blocking.symbol for s in plan.samples}) == 1
+        )
 
 
 @pytest.mark.parametrize("limit", [0, 1, 13, 100])
@@ -86,7 +90,8 @@ def test_pose_noise_changes_the_poses_only_and_keeps_stamps_and_sensor_seeds():
     still = training_samples(noise=PoseNoise(robot_position=0.0))
     assert {(s.situation.robot.x, s.situation.robot.y) for s in still} == {(0.0, 0.0)}
     assert [s.situation.concepts for s in still] == [
-        s.situation.concepts for s in training_samples()]
+        s.situation.concepts for s in training_samples()
+    ]
 
 
 def test_failures_may_all_be_recorded_at_one_entrance_with_nothing_else_changed():

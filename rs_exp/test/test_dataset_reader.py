@@ -29,8 +29,9 @@ HALF_WIDTH = {"box": 0.36, "ball": 0.2, "person": 0.35}
 @pytest.fixture(scope="module")
 def options(tmp_path_factory):
     out = tmp_path_factory.mktemp("dataset")
-    options = GenerationOptions(out, jobs=1, failure_limit=FAILURES, training_limit=TRAINING,
-                                per_bag=4)
+    options = GenerationOptions(
+        out, jobs=1, failure_limit=FAILURES, training_limit=TRAINING, per_bag=4
+    )
     generate(options)
     return options
 
@@ -77,9 +78,11 @@ def test_every_ground_truth_concept_projects_onto_itself_in_the_depth_image(data
         to_optical = pb.invertTransform(camera.position, camera.orientation)
         single = len(sample.ground_truth.concepts) == 1
         for concept in sample.ground_truth.concepts:
-            centre, _ = pb.multiplyTransforms(*to_optical, (
-                concept.pose.position[0], concept.pose.position[1], CENTRE_HEIGHT[concept.type]),
-                (0, 0, 0, 1))
+            centre, _ = pb.multiplyTransforms(
+                *to_optical,
+                (concept.pose.position[0], concept.pose.position[1], CENTRE_HEIGHT[concept.type]),
+                (0, 0, 0, 1),
+            )
             intrinsics = np.asarray(sample.info.K).reshape(3, 3)
             u, v, w = intrinsics @ np.asarray(centre)
             u, v = round(u / w), round(v / w)
@@ -90,10 +93,11 @@ def test_every_ground_truth_concept_projects_onto_itself_in_the_depth_image(data
                 continue
             margin = intrinsics[0, 0] * HALF_WIDTH[concept.type] / w if w > 0 else 0.0
             assert -margin <= u < 640 + margin, (
-                f"{concept.symbol} seen on {concept.pixels} pixels projects {u} px across")
+                f"{concept.symbol} seen on {concept.pixels} pixels projects {u} px across"
+            )
             if not inside:  # at the edge of the view: part of it shows
                 continue
-            window = sample.depth[v - 2:v + 3, u - 2:u + 3]
+            window = sample.depth[v - 2 : v + 3, u - 2 : u + 3]
             depth = float(np.nanmedian(window))
             # Its own surface, or (with other concepts) something in front of it.
             lowest = centre[2] - FRONT[concept.type] - 0.1 if single else 0.0
@@ -142,10 +146,15 @@ def test_samples_are_small_enough_for_2340_failures_and_720_training_samples_in_
 
 def test_rosbag_info_reads_a_generated_bag(options):
     bag = Path(options.out) / "failures_000.bag"
-    result = subprocess.run(["rosbag", "info", str(bag)], capture_output=True, text=True,
-                            timeout=60, check=False)
+    result = subprocess.run(
+        ["rosbag", "info", str(bag)], capture_output=True, text=True, timeout=60, check=False
+    )
     assert result.returncode == 0, result.stderr
-    for topic in ("/camera/rgb/image_raw/compressed", "/camera/depth/image_raw/compressedDepth",
-                  "/camera/rgb/camera_info", "/ground_truth"):
+    for topic in (
+        "/camera/rgb/image_raw/compressed",
+        "/camera/depth/image_raw/compressedDepth",
+        "/camera/rgb/camera_info",
+        "/ground_truth",
+    ):
         assert topic in result.stdout
     assert "4 msgs" in result.stdout

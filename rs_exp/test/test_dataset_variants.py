@@ -38,8 +38,9 @@ def test_the_learner_of_a_variant_compares_the_variant_s_features(monkeypatch, t
     path = workspace.situation_features_path("facing")
     path.parent.mkdir(parents=True)
     np.save(path, features)
-    learner = make_batch_learner(Method.parse("non_symbolic/k10,dataset=facing"), 3, 0,
-                                 load_scenario("scenario1"))
+    learner = make_batch_learner(
+        Method.parse("non_symbolic/k10,dataset=facing"), 3, 0, load_scenario("scenario1")
+    )
     assert np.array_equal(learner.distances.features, features.astype(np.float64))
     with pytest.raises(FileNotFoundError, match="situation_features.npy"):
         make_batch_learner(Method.parse("non_symbolic/k10"), 3, 0, load_scenario("scenario1"))
@@ -47,18 +48,44 @@ def test_the_learner_of_a_variant_compares_the_variant_s_features(monkeypatch, t
 
 def test_the_facing_variant_is_the_dataset_without_the_robot_s_heading_noise(tmp_path):
     out, metrics = tmp_path / "facing", tmp_path / "metrics.csv"
+
     def options(*argv):
         return dataclasses.replace(options_of(["--out", str(out), *argv])[0], out=None)
 
-    assert options("--variant", "facing") == options("--noise", "robot_yaw=0",
-                                                     "--training-limit", "0")
+    assert options("--variant", "facing") == options(
+        "--noise", "robot_yaw=0", "--training-limit", "0"
+    )
     assert options("--variant", "facing_west") == options(
-        "--noise", "robot_yaw=0", "--training-limit", "0", "--entrances", "west")
+        "--noise", "robot_yaw=0", "--training-limit", "0", "--entrances", "west"
+    )
     assert options("--variant", "still_west") == options(
-        "--noise", "robot_yaw=0", "--noise", "robot_position=0", "--training-limit", "0",
-        "--entrances", "west")
-    assert main(["--variant", "facing", "--out", str(out), "--limit", "1", "--jobs", "1",
-                 "--no-progress", "--metrics", str(metrics)]) == 0
+        "--noise",
+        "robot_yaw=0",
+        "--noise",
+        "robot_position=0",
+        "--training-limit",
+        "0",
+        "--entrances",
+        "west",
+    )
+    assert (
+        main(
+            [
+                "--variant",
+                "facing",
+                "--out",
+                str(out),
+                "--limit",
+                "1",
+                "--jobs",
+                "1",
+                "--no-progress",
+                "--metrics",
+                str(metrics),
+            ]
+        )
+        == 0
+    )
     with Dataset.open(out) as dataset:
         assert dataset.index.generator["pose_noise"]["robot_yaw"] == 0.0
         assert dataset.index.generator["pose_noise"]["concept_yaw"] == 0.5

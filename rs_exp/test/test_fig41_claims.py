@@ -37,8 +37,7 @@ def test_naive25_ends_above_08_but_below_naive100_in_scenario1(final_means):
     assert 0.8 <= final_means["scenario1", "naive25"] < final_means["scenario1", "naive100"]
 
 
-def test_naive25_frozen_after_training_settles_on_what_25_random_attempts_taught_it(
-        final_means):
+def test_naive25_frozen_after_training_settles_on_what_25_random_attempts_taught_it(final_means):
     # Without learning after training, the best solution stays untried in about one
     # state in five: about 0.77.
     assert 0.70 <= final_means["scenario1", "naive25,keep_learning=false"] <= 0.84

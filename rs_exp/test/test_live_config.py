@@ -24,15 +24,18 @@ def test_dotted_and_nested_keys_agree():
     assert nested == dotted and nested.drive.cruise_speed == 0.4
 
 
-@pytest.mark.parametrize("values, key", [
-    ({"drive.cruise": 1.0}, "drive.cruise"),
-    ({"drive.cruise_speed": "fast"}, "drive.cruise_speed"),
-    ({"detection.patience": float("nan")}, "detection.patience"),
-    ({"episode.seed": 1.5}, "episode.seed"),
-    ({"rates.camera_on_failure": 1}, "rates.camera_on_failure"),
-    ({"drive.start_back": [1.0]}, "drive.start_back"),
-    ({"episode": 3}, "episode"),
-])
+@pytest.mark.parametrize(
+    "values, key",
+    [
+        ({"drive.cruise": 1.0}, "drive.cruise"),
+        ({"drive.cruise_speed": "fast"}, "drive.cruise_speed"),
+        ({"detection.patience": float("nan")}, "detection.patience"),
+        ({"episode.seed": 1.5}, "episode.seed"),
+        ({"rates.camera_on_failure": 1}, "rates.camera_on_failure"),
+        ({"drive.start_back": [1.0]}, "drive.start_back"),
+        ({"episode": 3}, "episode"),
+    ],
+)
 def test_a_bad_value_is_rejected_naming_its_key(values, key):
     with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
         load_config(values)

@@ -44,8 +44,9 @@ def test_odometry_and_its_transform_carry_the_pose():
 def test_camera_info_keeps_the_intrinsics():
     k = (570.3, 0, 319.5, 0, 570.3, 239.5, 0, 0, 1)
     p = (570.3, 0, 319.5, 0, 0, 570.3, 239.5, 0, 0, 0, 1, 0)
-    info = CameraInfo(640, 480, k, (0,) * 5, (1, 0, 0, 0, 1, 0, 0, 0, 1), p,
-                      "top_camera_rgb_optical_frame")
+    info = CameraInfo(
+        640, 480, k, (0,) * 5, (1, 0, 0, 0, 1, 0, 0, 0, 1), p, "top_camera_rgb_optical_frame"
+    )
     message = messages.camera_info(info, 0.0)
     assert message.K[0] == 570.3 and message.header.frame_id == "top_camera_rgb_optical_frame"
 

@@ -195,8 +195,13 @@ def test_cmd_vel_drives_only_while_no_behaviour_does(world):
 
 
 def time_to_recover(label, solution):
-    world = make_world(**{"episode.person_complies": 1.0, "episode.passer_by_leaves": 1.0,
-                          "episode.other_entrance_blocked": 0.0})
+    world = make_world(
+        **{
+            "episode.person_complies": 1.0,
+            "episode.passer_by_leaves": 1.0,
+            "episode.other_entrance_blocked": 0.0,
+        }
+    )
     report, _ = fail_at(world, label)
     end, _ = recover(world, solution)
     world.close()
@@ -204,11 +209,14 @@ def time_to_recover(label, solution):
     return end.stamp - report.stamp
 
 
-@pytest.mark.parametrize("label, best, slower", [
-    ("nothing", "continue", ("push", "ask")),
-    ("ball", "push", ("alternative_route",)),
-    ("person", "ask", ("alternative_route",)),
-])
+@pytest.mark.parametrize(
+    "label, best, slower",
+    [
+        ("nothing", "continue", ("push", "ask")),
+        ("ball", "push", ("alternative_route",)),
+        ("person", "ask", ("alternative_route",)),
+    ],
+)
 def test_the_best_solution_is_the_quickest_way_in(label, best, slower):
     # Thesis 3.8.1's durations: continue 7 s, push and ask 10 s, the alternative 15 s+.
     quickest = time_to_recover(label, best)

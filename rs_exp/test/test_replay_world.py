@@ -76,8 +76,9 @@ def test_a_small_dataset_replays_a_situation_of_the_same_state(scenario):
 
 def test_a_dataset_without_a_state_of_the_scenario_is_refused(scenario):
     balls = [s.index for s in scenario.pool if scenario.label_of(s) == "ball"][:3]
-    with pytest.raises(ReplayWorldError, match="no failure situation of state '(box|nothing|"
-                                               "person)' of scenario1"):
+    with pytest.raises(
+        ReplayWorldError, match="no failure situation of state '(box|nothing|person)' of scenario1"
+    ):
         plan_attempts(scenario, entries_of(balls), seed=0, attempts=50)
 
 
@@ -96,23 +97,32 @@ class Recorder:
         self.events.append(("status", command.behaviour, state, stamp, reason, label))
 
 
-DURATION = {Solution.CONTINUE: 7.0, Solution.PUSH: 10.0, Solution.ASK: 10.0,
-            Solution.ALTERNATIVE_ROUTE: 15.0}
+DURATION = {
+    Solution.CONTINUE: 7.0,
+    Solution.PUSH: 10.0,
+    Solution.ASK: 10.0,
+    Solution.ALTERNATIVE_ROUTE: 15.0,
+}
 
 
 def certain_rewards():
     """SPEC 2's durations without noise, and success whenever it is possible at all."""
-    return RewardModel(duration=np.array([DURATION[s] for s in SOLUTIONS]),
-                       noise=np.zeros(len(SOLUTIONS)), success=np.ones(len(SOLUTIONS)),
-                       safe=SOLUTIONS.index(Solution.ALTERNATIVE_ROUTE))
+    return RewardModel(
+        duration=np.array([DURATION[s] for s in SOLUTIONS]),
+        noise=np.zeros(len(SOLUTIONS)),
+        success=np.ones(len(SOLUTIONS)),
+        safe=SOLUTIONS.index(Solution.ALTERNATIVE_ROUTE),
+    )
 
 
 def world_of(*bests, approach=2.0):
-    plan = [PlannedAttempt(n + 1, 100 + n, 100 + n, n, best.value, best)
-            for n, best in enumerate(bests)]
+    plan = [
+        PlannedAttempt(n + 1, 100 + n, 100 + n, n, best.value, best) for n, best in enumerate(bests)
+    ]
     recorder = Recorder()
-    world = ReplayWorld(plan, recorder, certain_rewards(), np.random.default_rng(0),
-                        approach=approach, start=0.0)
+    world = ReplayWorld(
+        plan, recorder, certain_rewards(), np.random.default_rng(0), approach=approach, start=0.0
+    )
     return world, recorder
 
 
@@ -125,9 +135,11 @@ def run(world, seconds, step=0.5, commands=()):
 
 def fail_once(world, recorder, enter):
     run(world, 2.0, commands=[enter])
-    assert recorder.events == [("perceive", 1, 1.0), ("failure", enter.id, "continue", 2.0),
-                               ("status", "enter_room", "failed", 2.0, FAILURE_REASON,
-                                "continue")]
+    assert recorder.events == [
+        ("perceive", 1, 1.0),
+        ("failure", enter.id, "continue", 2.0),
+        ("status", "enter_room", "failed", 2.0, FAILURE_REASON, "continue"),
+    ]
     recorder.events.clear()
 
 
@@ -167,8 +179,11 @@ def test_halt_and_resume_the_recovery_takes_half_the_time_the_resumed_behaviour_
 def test_cancel_and_replace_succeeds_with_the_safe_option():
     world, recorder = world_of(Solution.CONTINUE)
     fail_once(world, recorder, ENTER)
-    run(world, 15.0, commands=[Command(1, "enter_room", "cancel"),
-                               Command(4, "alternative_route", "start")])
+    run(
+        world,
+        15.0,
+        commands=[Command(1, "enter_room", "cancel"), Command(4, "alternative_route", "start")],
+    )
     assert recorder.events == [("status", "alternative_route", "finished", 17.0, "", "")]
 
 
@@ -176,8 +191,7 @@ def test_a_solution_other_than_the_best_fails_with_its_reason_and_the_label():
     world, recorder = world_of(Solution.CONTINUE)
     fail_once(world, recorder, ENTER)
     run(world, 10.0, commands=[Command(1, "enter_room", "halt"), Command(5, "ask", "start")])
-    assert recorder.events == [("status", "ask", "failed", 12.0, REASONS[Solution.ASK],
-                                "continue")]
+    assert recorder.events == [("status", "ask", "failed", 12.0, REASONS[Solution.ASK], "continue")]
     run(world, 1.0, commands=[Command(6, "push", "start")])  # nothing left to recover from
     assert recorder.events[-1][1:5] == ("push", "failed", 12.0, "nothing to recover from")
 
@@ -201,9 +215,15 @@ def test_outcomes_follow_the_reward_model():
         run(world, 2.0, commands=[Command(n, "enter_room", "start")])
         recorder.events.clear()
         start = world.now
-        run(world, 20.0, commands=[Command(n, "enter_room", "cancel"),
-                                   Command(1000 + n, "alternative_route", "start")])
-        (_, _, state, stamp, _, _), = recorder.events
+        run(
+            world,
+            20.0,
+            commands=[
+                Command(n, "enter_room", "cancel"),
+                Command(1000 + n, "alternative_route", "start"),
+            ],
+        )
+        ((_, _, state, stamp, _, _),) = recorder.events
         recorder.events.clear()
         finished += state == "finished"
         durations.append(stamp - start)
@@ -228,8 +248,9 @@ def test_the_perception_is_the_recorded_sample_and_its_symbols_at_one_stamp(data
 
     position = 1
     entry = dataset.entries[position]
-    attempt = PlannedAttempt(1, entry.index, entry.index, position, "box",
-                             Solution.ALTERNATIVE_ROUTE)
+    attempt = PlannedAttempt(
+        1, entry.index, entry.index, position, "box", Solution.ALTERNATIVE_ROUTE
+    )
     messages = perception_messages(dataset, attempt, 123.5)
     assert list(messages) == ["symbols", "/tf", *(topic.value for topic in ReplayTopic)]
     assert {m.header.stamp.to_sec() for t, m in messages.items() if t != "/tf"} == {123.5}
@@ -237,8 +258,7 @@ def test_the_perception_is_the_recorded_sample_and_its_symbols_at_one_stamp(data
     assert "symbols" not in perception_messages(dataset, attempt, 1.0, truth_symbols=False)
     symbols = messages["symbols"]
     assert symbols.sentence == entry.sentence == messages["ground_truth"].sentence
-    assert sorted(c.type for c in symbols.concepts) == sorted(c.type for c in
-                                                              entry.truth.concepts)
+    assert sorted(c.type for c in symbols.concepts) == sorted(c.type for c in entry.truth.concepts)
     assert bytes(messages["camera/rgb/image_raw"].data) == dataset.sample(position).rgb.tobytes()
 
 
@@ -256,8 +276,9 @@ def test_the_replayed_tf_tree_puts_the_camera_where_the_ground_truth_saw_it(data
         tree = {t.child_frame_id: t for t in sample_transforms(entry.truth, 0).transforms}
         assert tree["base_link"].header.frame_id == tree["entrance"].header.frame_id == "odom"
         assert tree[entry.truth.frame_id].header.frame_id == "base_link"
-        world_robot, world_entrance = (_matrix(tree[f].transform) for f in ("base_link",
-                                                                             "entrance"))
+        world_robot, world_entrance = (
+            _matrix(tree[f].transform) for f in ("base_link", "entrance")
+        )
         for concept in entry.truth.concepts:
             in_robot = np.array([*concept.pose.position, 1.0])
             x, y = (np.linalg.inv(world_entrance) @ world_robot @ in_robot)[:2]
@@ -283,6 +304,7 @@ def test_the_truth_names_the_best_solution_and_the_words_of_the_scene(dataset):
     assert record["sentence"] == entry.sentence
     concept = entry.truth.concepts[0]
     assert {concept.type, concept.colour, concept.location, concept.distance} <= set(
-        record["words"])
+        record["words"]
+    )
     assert "thing" in record["words"]  # every type is a thing in the ontology
     assert truth_record(attempt, 9.0)["words"] == []

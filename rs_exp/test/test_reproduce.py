@@ -22,15 +22,37 @@ def test_the_figures_that_compare_recordings_say_so():
 
 
 def test_reproduce_writes_the_summary_metrics_and_report_of_a_figure(tmp_path):
-    assert reproduce.main(["--out", str(tmp_path), "--figures", "fig4.1", "--runs", "20",
-                           "--no-progress", "--no-demo"]) == 0
+    assert (
+        reproduce.main(
+            [
+                "--out",
+                str(tmp_path),
+                "--figures",
+                "fig4.1",
+                "--runs",
+                "20",
+                "--no-progress",
+                "--no-demo",
+            ]
+        )
+        == 0
+    )
     with open(tmp_path / "summary.csv", newline="") as stream:
         rows = list(csv.DictReader(stream))
-    assert list(rows[0]) == ["figure", "scenario", "method", "final_mean", "auc", "runs",
-                             "attempts"]
+    assert list(rows[0]) == [
+        "figure",
+        "scenario",
+        "method",
+        "final_mean",
+        "auc",
+        "runs",
+        "attempts",
+    ]
     assert {(r["scenario"], r["method"]) for r in rows} == {
-        (s, f"ground_truth/{m}") for s in ("scenario1", "scenario2", "scenario3")
-        for m in ("naive25", "naive100", "egreedy", "ie")}
+        (s, f"ground_truth/{m}")
+        for s in ("scenario1", "scenario2", "scenario3")
+        for m in ("naive25", "naive100", "egreedy", "ie")
+    }
     with open(tmp_path / "metrics.csv", newline="") as stream:
         metrics = {r["name"]: r for r in csv.DictReader(stream)}
     assert metrics["scenario1.n_states"]["value"] == "4"
@@ -42,14 +64,23 @@ def test_the_report_checks_each_measurement_against_its_target(tmp_path):
     from rs_exp.report import render_report
     from rs_exp.results_io import update_metrics
 
-    update_metrics(tmp_path / "metrics.csv", [
-        ("perception.exact_match", "0.832", "rate"), ("perception.ms_per_frame", "120.5", "ms"),
-        ("perception.benchmark_exact_match", "0.82", "rate"),
-        ("perception.benchmark_exact_match_plain", "0.17", "rate")])
+    update_metrics(
+        tmp_path / "metrics.csv",
+        [
+            ("perception.exact_match", "0.832", "rate"),
+            ("perception.ms_per_frame", "120.5", "ms"),
+            ("perception.benchmark_exact_match", "0.82", "rate"),
+            ("perception.benchmark_exact_match_plain", "0.17", "rate"),
+        ],
+    )
     targets = render_report(tmp_path).split("## Measurements against their targets")[1]
     assert "| perception.exact_match | 0.832 | thesis 7.7: 0.71 | yes |" in targets
-    assert "| perception.ms_per_frame | 120.500 | one 640 x 480 frame, one core: at most " \
-           "100 ms | **no** |" in targets
-    assert "| perception.benchmark_exact_match | 0.820 | at least the plain pipeline's | " \
-           "yes |" in targets
+    assert (
+        "| perception.ms_per_frame | 120.500 | one 640 x 480 frame, one core: at most "
+        "100 ms | **no** |" in targets
+    )
+    assert (
+        "| perception.benchmark_exact_match | 0.820 | at least the plain pipeline's | "
+        "yes |" in targets
+    )
     assert "non_symbolic.decision_ms" not in targets  # not measured: not listed

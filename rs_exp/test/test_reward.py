@@ -65,7 +65,8 @@ def test_sampling_is_vectorised_over_any_shape(model):
 
 def test_a_malformed_reward_file_names_the_file_and_field(tmp_path):
     path = tmp_path / "rewards.yaml"
-    path.write_text("safe_option: alternative_route\nsolutions:\n"
-                    "  continue: {d: 7, alpha: 2.5, p: 0.9}\n")
+    path.write_text(
+        "safe_option: alternative_route\nsolutions:\n  continue: {d: 7, alpha: 2.5, p: 0.9}\n"
+    )
     with pytest.raises(RewardModelError, match=r"rewards\.yaml.*solutions\.push"):
         RewardModel.from_file(path)

@@ -17,8 +17,10 @@ def test_the_same_seed_gives_the_same_curve_bit_for_bit():
 
 
 def test_the_curve_does_not_depend_on_the_number_of_jobs():
-    specs = [CurveSpec("scenario1", Method("ground_truth", preset), runs=BLOCK_RUNS + 30, seed=9)
-             for preset in ("egreedy", "naive25")]
+    specs = [
+        CurveSpec("scenario1", Method("ground_truth", preset), runs=BLOCK_RUNS + 30, seed=9)
+        for preset in ("egreedy", "naive25")
+    ]
     serial = run_curves(specs, jobs=1, progress=False)
     parallel = run_curves(specs, jobs=2, progress=False)
     for a, b in zip(serial, parallel, strict=True):
@@ -39,8 +41,22 @@ def test_exploration_presets_name_the_thesis_settings_and_take_overrides():
 
 
 def test_the_cli_writes_a_csv_per_curve_a_plot_and_a_summary(tmp_path):
-    experiment.main(["--scenario", "scenario1", "--exploration", "egreedy", "ie", "--runs", "20",
-                     "--jobs", "1", "--out", str(tmp_path), "--no-progress"])
+    experiment.main(
+        [
+            "--scenario",
+            "scenario1",
+            "--exploration",
+            "egreedy",
+            "ie",
+            "--runs",
+            "20",
+            "--jobs",
+            "1",
+            "--out",
+            str(tmp_path),
+            "--no-progress",
+        ]
+    )
     with open(tmp_path / "scenario1__ground_truth-ie.csv") as stream:
         rows = list(csv.DictReader(stream))
     assert len(rows) == 200 and list(rows[0]) == ["attempt", "mean", "ci_low", "ci_high"]

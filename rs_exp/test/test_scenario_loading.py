@@ -26,7 +26,8 @@ def scenario1_data():
 
 def test_every_shipped_scenario_loads():
     assert {"scenario1", "scenario2", "scenario3", "custom", "incremental"} <= set(
-        available_scenarios())
+        available_scenarios()
+    )
     for name in available_scenarios():
         assert load_scenario(name).name == name
 
@@ -60,8 +61,9 @@ def test_a_bad_value_is_named_with_the_file(tmp_path):
 def test_an_unknown_solution_name_is_named_with_the_file_and_field(tmp_path):
     data = scenario1_data()
     data["best"]["solutions"]["ball"] = "kick"
-    with pytest.raises(ScenarioError,
-                       match=r"broken\.yaml: field 'best\.solutions\.ball' .*'kick'"):
+    with pytest.raises(
+        ScenarioError, match=r"broken\.yaml: field 'best\.solutions\.ball' .*'kick'"
+    ):
         load_scenario(write(tmp_path, data))
 
 
@@ -103,7 +105,8 @@ def test_a_new_scenario_file_runs_without_code_changes(tmp_path):
     from rs_exp.methods import Method
     from rs_exp.runner import CurveSpec, run_curve
 
-    curve = run_curve(CurveSpec(str(tmp_path / "tiny.yaml"), Method(), runs=20), jobs=1,
-                      progress=False)
+    curve = run_curve(
+        CurveSpec(str(tmp_path / "tiny.yaml"), Method(), runs=20), jobs=1, progress=False
+    )
     assert scenario.name == curve.scenario == "tiny"
     assert curve.performance.shape == (20, 30)

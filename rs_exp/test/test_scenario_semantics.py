@@ -26,8 +26,12 @@ def best_by_label(failures):
 def test_scenario1_has_four_states_with_fixed_best_solutions():
     scenario, failures = draw("scenario1")
     assert scenario.labels == ("ball", "box", "nothing", "person")
-    expected = {"nothing": Solution.CONTINUE, "ball": Solution.PUSH,
-                "box": Solution.ALTERNATIVE_ROUTE, "person": Solution.ASK}
+    expected = {
+        "nothing": Solution.CONTINUE,
+        "ball": Solution.PUSH,
+        "box": Solution.ALTERNATIVE_ROUTE,
+        "person": Solution.ASK,
+    }
     for (_, label), best in best_by_label(failures).items():
         assert best == {INDEX[expected[label]]}
     assert failures.state.shape == (400, 200)
@@ -38,8 +42,11 @@ def test_scenario2_draws_one_solution_per_type_and_colour_at_the_start_of_each_r
     assert scenario.n_states == 13
     pairs = best_by_label(failures)
     assert all(len(best) == 1 for best in pairs.values())  # fixed within a run
-    assert all(best == {INDEX[Solution.CONTINUE]} for (_, label), best in pairs.items()
-               if label == "nothing")
+    assert all(
+        best == {INDEX[Solution.CONTINUE]}
+        for (_, label), best in pairs.items()
+        if label == "nothing"
+    )
     drawn = [next(iter(best)) for (_, label), best in pairs.items() if label != "nothing"]
     frequencies = np.bincount(drawn, minlength=4) / len(drawn)
     assert frequencies[INDEX[Solution.CONTINUE]] == 0
@@ -84,7 +91,7 @@ def test_incremental_introduces_one_new_state_every_70_attempts_in_random_order(
     assert failures.state.shape == (300, 280)
     firsts = []
     for run in range(300):
-        seen = [set(failures.state[run, start:start + 70]) for start in range(0, 280, 70)]
+        seen = [set(failures.state[run, start : start + 70]) for start in range(0, 280, 70)]
         introduced = [set().union(*seen[: k + 1]) for k in range(4)]
         # At most k + 1 states by phase k; with 70 draws a phase all of them show up
         # (nearly always; "nothing" has the smallest share).

@@ -14,15 +14,17 @@ def test_there_are_2340_situations_780_of_them_without_distractors():
     assert len(situations) == 2340
     plain = [s for s in situations if not s.has_distractors]
     assert len(plain) == 780
-    configurations = Counter((s.blocking.type, s.blocking.colour) if s.blocking else None
-                             for s in plain)
+    configurations = Counter(
+        (s.blocking.type, s.blocking.colour) if s.blocking else None for s in plain
+    )
     assert len(configurations) == 13 and set(configurations.values()) == {60}
 
 
 def test_each_configuration_has_120_situations_with_distractors():
     with_distractors = [s for s in build_situations() if s.has_distractors]
-    configurations = Counter((s.blocking.type, s.blocking.colour) if s.blocking else None
-                             for s in with_distractors)
+    configurations = Counter(
+        (s.blocking.type, s.blocking.colour) if s.blocking else None for s in with_distractors
+    )
     assert len(configurations) == 13 and set(configurations.values()) == {120}
 
 
@@ -70,8 +72,12 @@ def test_the_full_scenes_number_about_what_the_thesis_counts():
 
 
 def test_the_default_pose_noise_is_the_thesis_on_the_robot_and_the_concepts():
-    assert PoseNoise().to_dict() == {"robot_position": 0.25, "robot_yaw": 0.5,
-                                     "concept_position": 0.25, "concept_yaw": 0.5}
+    assert PoseNoise().to_dict() == {
+        "robot_position": 0.25,
+        "robot_yaw": 0.5,
+        "concept_position": 0.25,
+        "concept_yaw": 0.5,
+    }
     assert build_situations(noise=PoseNoise()) == build_situations()
 
 
@@ -90,13 +96,21 @@ def test_each_width_scales_only_its_own_poses():
     for a, b in zip(base[::5], still[::5], strict=True):
         assert a.robot == b.robot
         for concept in b.concepts:
-            assert (concept.pose.x, concept.pose.y) == layout.nominal(concept.distance,
-                                                                      concept.location)
+            assert (concept.pose.x, concept.pose.y) == layout.nominal(
+                concept.distance, concept.location
+            )
             assert concept.pose.yaw == 0.0
 
 
-@pytest.mark.parametrize("settings", [{"robot_yaw": -0.1}, {"robot_yaw": float("inf")},
-                                      {"robot_heading": 0.0}, {"concept_yaw": "0.5"}])
+@pytest.mark.parametrize(
+    "settings",
+    [
+        {"robot_yaw": -0.1},
+        {"robot_yaw": float("inf")},
+        {"robot_heading": 0.0},
+        {"concept_yaw": "0.5"},
+    ],
+)
 def test_impossible_pose_noise_is_refused_with_its_name(settings):
     with pytest.raises(ValueError, match="pose noise"):
         PoseNoise.from_settings(settings)

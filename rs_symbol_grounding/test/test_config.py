@@ -19,13 +19,16 @@ def test_overrides_use_dotted_keys_and_win_over_the_file():
     assert config.templates.match_sigma == 3.0
 
 
-@pytest.mark.parametrize("overrides, message", [
-    ({"filter.strides": 2}, "unknown key 'filter.strides'"),
-    ({"nothing.stride": 2}, "unknown key 'nothing'"),
-    ({"filter.stride": "two"}, "'filter.stride' must be an integer"),
-    ({"features.max_iterations": 1.5}, "'features.max_iterations' must be an integer"),
-    ({"templates.bandwidth": float("nan")}, "'templates.bandwidth' must be a number"),
-])
+@pytest.mark.parametrize(
+    "overrides, message",
+    [
+        ({"filter.strides": 2}, "unknown key 'filter.strides'"),
+        ({"nothing.stride": 2}, "unknown key 'nothing'"),
+        ({"filter.stride": "two"}, "'filter.stride' must be an integer"),
+        ({"features.max_iterations": 1.5}, "'features.max_iterations' must be an integer"),
+        ({"templates.bandwidth": float("nan")}, "'templates.bandwidth' must be a number"),
+    ],
+)
 def test_unknown_keys_and_wrong_types_are_rejected_by_name(overrides, message):
     with pytest.raises(ConfigError, match=message):
         load_config(overrides=overrides)

@@ -7,12 +7,19 @@ from rs_symbol_grounding.figures import draw_confusion, example_positions
 
 def test_the_confusion_figure_has_a_panel_per_concept_and_property_with_its_counts():
     evaluation = {
-        "samples": 3, "exact": 2, "exact_match": 2 / 3,
-        "concept_confusion": {"ball": {"rows_truth_absent_present": [[1, 0], [1, 1]]},
-                              "box": {"rows_truth_absent_present": [[2, 1], [0, 0]]}},
-        "property_confusion": {"colour": [
-            {"truth": "red", "predicted": "red", "count": 5},
-            {"truth": "red", "predicted": "blue", "count": 2}]},
+        "samples": 3,
+        "exact": 2,
+        "exact_match": 2 / 3,
+        "concept_confusion": {
+            "ball": {"rows_truth_absent_present": [[1, 0], [1, 1]]},
+            "box": {"rows_truth_absent_present": [[2, 1], [0, 0]]},
+        },
+        "property_confusion": {
+            "colour": [
+                {"truth": "red", "predicted": "red", "count": 5},
+                {"truth": "red", "predicted": "blue", "count": 2},
+            ]
+        },
     }
     figure = draw_confusion(evaluation)
     titles = [axis.get_title() for axis in figure.axes]

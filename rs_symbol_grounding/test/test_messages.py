@@ -27,34 +27,57 @@ def info(width=W, height=H, fx=5.0):
 
 def rgb_msg(rgb, encoding="rgb8"):
     data = rgb[:, :, ::-1] if encoding == "bgr8" else rgb
-    return Image(height=rgb.shape[0], width=rgb.shape[1], encoding=encoding,
-                 step=rgb.shape[1] * 3, data=np.ascontiguousarray(data).tobytes())
+    return Image(
+        height=rgb.shape[0],
+        width=rgb.shape[1],
+        encoding=encoding,
+        step=rgb.shape[1] * 3,
+        data=np.ascontiguousarray(data).tobytes(),
+    )
 
 
 def depth_msg(depth_m, encoding="16UC1"):
     if encoding == "16UC1":
         mm = np.nan_to_num(depth_m * 1000.0).astype("<u2")
-        return Image(height=mm.shape[0], width=mm.shape[1], encoding="16UC1",
-                     step=mm.shape[1] * 2, data=mm.tobytes())
+        return Image(
+            height=mm.shape[0],
+            width=mm.shape[1],
+            encoding="16UC1",
+            step=mm.shape[1] * 2,
+            data=mm.tobytes(),
+        )
     values = depth_m.astype("<f4")
-    return Image(height=values.shape[0], width=values.shape[1], encoding=encoding,
-                 step=values.shape[1] * 4, data=values.tobytes())
+    return Image(
+        height=values.shape[0],
+        width=values.shape[1],
+        encoding=encoding,
+        step=values.shape[1] * 4,
+        data=values.tobytes(),
+    )
 
 
 def cloud_msg(xyz, rgb, fields=("x", "y", "z", "rgb"), height=None):
     h, w = xyz.shape[:2]
-    points = np.zeros((h, w), dtype=[("x", "<f4"), ("y", "<f4"), ("z", "<f4"),
-                                     ("pad", "<f4"), ("rgb", "<u4")])
+    points = np.zeros(
+        (h, w), dtype=[("x", "<f4"), ("y", "<f4"), ("z", "<f4"), ("pad", "<f4"), ("rgb", "<u4")]
+    )
     points["x"], points["y"], points["z"] = xyz[..., 0], xyz[..., 1], xyz[..., 2]
     rgb = rgb.astype(np.uint32)
     points["rgb"] = (rgb[..., 0] << 16) | (rgb[..., 1] << 8) | rgb[..., 2]
     offsets = {"x": 0, "y": 4, "z": 8, "rgb": 16}
     return PointCloud2(
-        height=h if height is None else height, width=w if height is None else h * w,
-        fields=[PointField(name=n, offset=offsets[n], datatype=PointField.FLOAT32, count=1)
-                for n in fields],
-        is_bigendian=False, point_step=20, row_step=20 * (w if height is None else h * w),
-        data=points.tobytes(), is_dense=False)
+        height=h if height is None else height,
+        width=w if height is None else h * w,
+        fields=[
+            PointField(name=n, offset=offsets[n], datatype=PointField.FLOAT32, count=1)
+            for n in fields
+        ],
+        is_bigendian=False,
+        point_step=20,
+        row_step=20 * (w if height is None else h * w),
+        data=points.tobytes(),
+        is_dense=False,
+    )
 
 
 @pytest.fixture
@@ -87,16 +110,27 @@ def test_an_organised_cloud_gives_its_z_as_depth_and_its_packed_colour(scene):
     np.testing.assert_allclose(frame.depth[1:], depth[1:])
 
 
-@pytest.mark.parametrize("make, words", [
-    (lambda s: (rgb_msg(s[0], "mono8"), depth_msg(s[1]), info()), "encoding 'mono8'"),
-    (lambda s: (rgb_msg(s[0]), depth_msg(s[1], "8UC1"), info()), "encoding '8UC1'"),
-    (lambda s: (rgb_msg(s[0][:, :4]), depth_msg(s[1]), info()), "4x6 but depth image is 8x6"),
-    (lambda s: (rgb_msg(s[0]), depth_msg(np.full((H, W), np.nan, np.float32), "32FC1"),
-                info()), "no valid pixel"),
-    (lambda s: (rgb_msg(s[0]), depth_msg(s[1]), info(width=640, height=480)),
-     "640x480 images but the frame is 8x6"),
-    (lambda s: (rgb_msg(s[0]), depth_msg(s[1]), info(fx=0.0)), "no calibration"),
-])
+@pytest.mark.parametrize(
+    "make, words",
+    [
+        (lambda s: (rgb_msg(s[0], "mono8"), depth_msg(s[1]), info()), "encoding 'mono8'"),
+        (lambda s: (rgb_msg(s[0]), depth_msg(s[1], "8UC1"), info()), "encoding '8UC1'"),
+        (lambda s: (rgb_msg(s[0][:, :4]), depth_msg(s[1]), info()), "4x6 but depth image is 8x6"),
+        (
+            lambda s: (
+                rgb_msg(s[0]),
+                depth_msg(np.full((H, W), np.nan, np.float32), "32FC1"),
+                info(),
+            ),
+            "no valid pixel",
+        ),
+        (
+            lambda s: (rgb_msg(s[0]), depth_msg(s[1]), info(width=640, height=480)),
+            "640x480 images but the frame is 8x6",
+        ),
+        (lambda s: (rgb_msg(s[0]), depth_msg(s[1]), info(fx=0.0)), "no calibration"),
+    ],
+)
 def test_bad_images_are_refused_naming_the_problem(scene, make, words):
     with pytest.raises(FrameError, match=words.replace("(", r"\(")):
         frame_from_images(*make(scene))
@@ -136,12 +170,16 @@ def test_a_representation_message_carries_concepts_stamp_and_sentence():
     from std_msgs.msg import Header
 
     concepts = [PerceivedConcept("ball", "red", "left", "nearby")]
-    message = representation_msg(concepts, Header(frame_id="entrance"), "There is a ball.",
-                                 poses=[(1.0, 0.5, 0.2)])
+    message = representation_msg(
+        concepts, Header(frame_id="entrance"), "There is a ball.", poses=[(1.0, 0.5, 0.2)]
+    )
     (concept,) = message.concepts
     assert concept.type == "ball" and message.header.frame_id == "entrance"
     assert {(p.kind, p.value) for p in concept.properties} == {
-        ("colour", "red"), ("location", "left"), ("distance", "nearby")}
+        ("colour", "red"),
+        ("location", "left"),
+        ("distance", "nearby"),
+    }
     assert (concept.pose.position.y, concept.pose.orientation.w) == (0.5, 1.0)
 
 

@@ -15,8 +15,13 @@ from rs_symbol_grounding.perception import (
 
 K = Intrinsics(fx=285.0, fy=285.0, cx=159.5, cy=119.5)
 H, W = 240, 320
-CONFIG = load_config(overrides={"filter.stride": 1, "filter.floor_tolerance": 0.0,
-                                "segmentation.min_cluster_pixels": 100})
+CONFIG = load_config(
+    overrides={
+        "filter.stride": 1,
+        "filter.floor_tolerance": 0.0,
+        "segmentation.min_cluster_pixels": 100,
+    }
+)
 
 
 def rays():
@@ -34,7 +39,7 @@ def sphere_depth(centre=(0.0, 0.0, 2.0), radius=0.3):
     c = np.asarray(centre)
     a = x * x + y * y + 1
     b = -2 * (x * c[0] + y * c[1] + c[2])
-    disc = b * b - 4 * a * (c @ c - radius ** 2)
+    disc = b * b - 4 * a * (c @ c - radius**2)
     with np.errstate(invalid="ignore"):
         return np.where(disc >= 0, (-b - np.sqrt(disc)) / (2 * a), np.nan).astype(np.float32)
 
@@ -93,9 +98,14 @@ def test_a_sphere_seen_with_the_robot_turned_has_the_same_centroid_in_the_refere
 
 
 def test_points_beyond_the_forward_limit_of_the_reference_frame_are_dropped():
-    far = load_config(overrides={"filter.stride": 1, "filter.floor_tolerance": 0.0,
-                                 "segmentation.min_cluster_pixels": 100,
-                                 "filter.max_forward": 1.5})
+    far = load_config(
+        overrides={
+            "filter.stride": 1,
+            "filter.floor_tolerance": 0.0,
+            "segmentation.min_cluster_pixels": 100,
+            "filter.max_forward": 1.5,
+        }
+    )
     assert segment(plane_depth(2.0), grey(), K, far) == []
     assert len(segment(plane_depth(1.2), grey(), K, far)) == 1
 
@@ -116,8 +126,13 @@ def test_a_sphere_is_explained_best_by_the_sphere_model():
 def test_surface_pixels_index_the_full_image_at_any_stride():
     depth = plane_depth()
     for stride in (1, 2, 3):
-        config = load_config(overrides={"filter.stride": stride, "filter.floor_tolerance": 0.0,
-                                        "segmentation.min_cluster_pixels": 100})
+        config = load_config(
+            overrides={
+                "filter.stride": stride,
+                "filter.floor_tolerance": 0.0,
+                "segmentation.min_cluster_pixels": 100,
+            }
+        )
         (surface,) = segment(depth, grey(), K, config)
         assert np.isfinite(depth.ravel()[surface.pixels]).all()
 
@@ -127,7 +142,7 @@ def test_colour_histograms_sum_to_one_per_channel():
     features = extract_features(plane_depth(), rgb, K, CONFIG)
     assert features.shape == (1, 28) and features.dtype == np.float32
     for channel in range(3):
-        assert features[0, 8 + 4 * channel: 12 + 4 * channel].sum() == pytest.approx(1.0)
+        assert features[0, 8 + 4 * channel : 12 + 4 * channel].sum() == pytest.approx(1.0)
 
 
 def test_features_are_the_same_on_every_run():
@@ -154,15 +169,18 @@ def test_the_floor_is_removed_by_the_pre_filter():
     assert len(segment(depth, grey(), K, floor_removed, camera_pose=raised)) >= 1
 
 
-@pytest.mark.parametrize("depth, rgb, message", [
-    (np.zeros((0, 0), np.float32), np.zeros((0, 0, 3), np.uint8), "empty depth image"),
-    (np.full((H, W), np.nan, np.float32), grey(), "no valid"),
-    (plane_depth(), np.zeros((H // 2, W, 3), np.uint8), "colour image is 120x320"),
-    (plane_depth().astype(np.float64), grey(), "float32"),
-    (plane_depth(), np.zeros((H, W), np.uint8), "H x W x 3"),
-    (plane_depth(), np.zeros((H, W, 4), np.uint8), "H x W x 3"),
-    (plane_depth(), grey().astype(np.float32), "uint8"),
-])
+@pytest.mark.parametrize(
+    "depth, rgb, message",
+    [
+        (np.zeros((0, 0), np.float32), np.zeros((0, 0, 3), np.uint8), "empty depth image"),
+        (np.full((H, W), np.nan, np.float32), grey(), "no valid"),
+        (plane_depth(), np.zeros((H // 2, W, 3), np.uint8), "colour image is 120x320"),
+        (plane_depth().astype(np.float64), grey(), "float32"),
+        (plane_depth(), np.zeros((H, W), np.uint8), "H x W x 3"),
+        (plane_depth(), np.zeros((H, W, 4), np.uint8), "H x W x 3"),
+        (plane_depth(), grey().astype(np.float32), "uint8"),
+    ],
+)
 def test_bad_input_raises_a_value_error_naming_the_problem(depth, rgb, message):
     with pytest.raises(ValueError, match=message):
         segment(depth, rgb, K, CONFIG)
@@ -171,8 +189,13 @@ def test_bad_input_raises_a_value_error_naming_the_problem(depth, rgb, message):
 def test_the_core_itself_raises_value_error_for_mismatched_images():
     config = _core._PerceptionConfig()
     with pytest.raises(ValueError, match="colour image is 120x320 but depth image is 240x320"):
-        _core._perceive(depth=plane_depth(), rgb=np.zeros((H // 2, W, 3), np.uint8),
-                        intrinsics=_core._Intrinsics(), config=config, camera_pose=np.eye(4))
+        _core._perceive(
+            depth=plane_depth(),
+            rgb=np.zeros((H // 2, W, 3), np.uint8),
+            intrinsics=_core._Intrinsics(),
+            config=config,
+            camera_pose=np.eye(4),
+        )
 
 
 def test_intrinsics_come_from_a_camera_info():

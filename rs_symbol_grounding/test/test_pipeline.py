@@ -36,11 +36,14 @@ def test_training_learns_a_template_for_every_concept_type(perception):
 
 def test_perceive_names_concepts_with_their_properties(perception, training):
     seen = [s for s in training if np.isfinite(s[1]).sum() > 5000]
-    found = [perception.perceive(rgb, depth, k, camera_pose=pose)
-             for rgb, depth, k, _, pose in seen]
+    found = [
+        perception.perceive(rgb, depth, k, camera_pose=pose) for rgb, depth, k, _, pose in seen
+    ]
     assert all(isinstance(c, PerceivedConcept) for concepts in found for c in concepts)
-    right = sum(truth[0].type in {c.type for c in concepts}
-                for concepts, (_, _, _, truth, _) in zip(found, seen, strict=True))
+    right = sum(
+        truth[0].type in {c.type for c in concepts}
+        for concepts, (_, _, _, truth, _) in zip(found, seen, strict=True)
+    )
     assert right / len(seen) > 0.6  # its own training frames: most types are found again
 
 
@@ -58,14 +61,17 @@ def test_saved_perception_loads_and_perceives_the_same(perception, failures, tmp
     perception.save(tmp_path / "templates.npz")
     loaded = SymbolPerception.load(tmp_path / "templates.npz", perception.config)
     for rgb, depth, k, _, pose in failures[:4]:
-        assert (loaded.perceive(rgb, depth, k, camera_pose=pose)
-                == perception.perceive(rgb, depth, k, camera_pose=pose))
+        assert loaded.perceive(rgb, depth, k, camera_pose=pose) == perception.perceive(
+            rgb, depth, k, camera_pose=pose
+        )
 
 
 def test_a_frame_without_depth_returns_no_concepts(perception):
     depth = np.full((480, 640), np.nan, np.float32)
-    assert perception.perceive(np.zeros((480, 640, 3), np.uint8), depth,
-                               (570.3, 570.3, 319.5, 239.5)) == []
+    assert (
+        perception.perceive(np.zeros((480, 640, 3), np.uint8), depth, (570.3, 570.3, 319.5, 239.5))
+        == []
+    )
 
 
 def test_ground_truth_reads_from_dicts_and_labels_as_the_dataset():

@@ -17,8 +17,13 @@ depends_on = None
 def upgrade() -> None:
     op.create_table(
         "experiences",
-        sa.Column("id", sa.Integer, primary_key=True, autoincrement=True,
-                  comment="Insertion order: oldest first."),
+        sa.Column(
+            "id",
+            sa.Integer,
+            primary_key=True,
+            autoincrement=True,
+            comment="Insertion order: oldest first.",
+        ),
         sa.Column("robot", sa.String(64), nullable=False, comment="Which robot wrote the row."),
         sa.Column("attempt", sa.Integer, nullable=False),
         sa.Column("behaviour", sa.String(128), nullable=False),

@@ -21,8 +21,6 @@ import threading
 
 import numpy as np
 import rospy
-from rs_msgs.msg import SolutionStatistics
-from rs_msgs.srv import GetStatistics, GetStatisticsResponse
 
 from en_behavior.brain import Brain
 from en_behavior.clock import Clock
@@ -37,6 +35,8 @@ from en_behavior.storage import StoreError, open_store, replay
 from en_behavior.task import build_task
 from rs_behavior_recovery import registry
 from rs_behavior_recovery.recoverer import Recoverer
+from rs_msgs.msg import SolutionStatistics
+from rs_msgs.srv import GetStatistics, GetStatisticsResponse
 
 
 class RosClock(Clock):
@@ -62,11 +62,18 @@ class StatisticsService:
         summary = self.store.summary(behaviour)
         with self.lock:  # the recoverer's tables change during ticks
             rows = self.recoverer.statistics()
-        statistics = [SolutionStatistics(state=str(state), solution=solution, count=count,
-                                         mean_reward=mean, std_reward=std)
-                      for state, solution, count, mean, std in rows]
-        return GetStatisticsResponse(attempts=summary.attempts, successes=summary.successes,
-                                     mean_reward=summary.mean_reward, statistics=statistics)
+        statistics = [
+            SolutionStatistics(
+                state=str(state), solution=solution, count=count, mean_reward=mean, std_reward=std
+            )
+            for state, solution, count, mean, std in rows
+        ]
+        return GetStatisticsResponse(
+            attempts=summary.attempts,
+            successes=summary.successes,
+            mean_reward=summary.mean_reward,
+            statistics=statistics,
+        )
 
 
 def sleep(seconds: float) -> None:
@@ -91,22 +98,28 @@ def remember(store, recoverer, handler: FailureHandler) -> None:
     last_attempt = getattr(store, "last_attempt", None)
     handler.attempts = last_attempt() if last_attempt is not None else replayed
     if replayed:
-        rospy.loginfo("%s: learned from %d stored experiences; attempts go on from %d",
-                      rospy.get_name(), replayed, handler.attempts)
+        rospy.loginfo(
+            "%s: learned from %d stored experiences; attempts go on from %d",
+            rospy.get_name(),
+            replayed,
+            handler.attempts,
+        )
 
 
 def main(argv: list[str] | None = None) -> None:
     rospy.init_node("brain", argv=argv if argv is not None else sys.argv)
     try:
         config = read_config()
-        recoverer = registry.create(config.recoverer, config.recoverer_overrides(),
-                                    random_state=config.seed)
+        recoverer = registry.create(
+            config.recoverer, config.recoverer_overrides(), random_state=config.seed
+        )
         store = open_store(config.experience_store, robot=config.robot_name or None)
     except (ConfigError, ValueError, StoreError) as error:
         rospy.logfatal("%s: %s", rospy.get_name(), error)
         raise SystemExit(2) from error
-    rospy.loginfo("%s: recoverer %s (%s)", rospy.get_name(), config.recoverer,
-                  type(recoverer).__name__)
+    rospy.loginfo(
+        "%s: recoverer %s (%s)", rospy.get_name(), config.recoverer, type(recoverer).__name__
+    )
 
     # __init__ configures ...
     clock = RosClock()
@@ -115,21 +128,27 @@ def main(argv: list[str] | None = None) -> None:
     if close is not None:
         rospy.on_shutdown(close)
     reporter = RosRecoveryReporter()
-    handler = FailureHandler(recoverer, store=store, listener=reporter,
-                             max_attempts=config.task.max_attempts,
-                             observation_key=config.observation_key,
-                             failure_key=config.failure_key,
-                             max_observation_age=config.max_observation_age,
-                             timing_origin=config.timing_origin)
+    handler = FailureHandler(
+        recoverer,
+        store=store,
+        listener=reporter,
+        max_attempts=config.task.max_attempts,
+        observation_key=config.observation_key,
+        failure_key=config.failure_key,
+        max_observation_age=config.max_observation_age,
+        timing_origin=config.timing_origin,
+    )
     if config.replay_experience:
         remember(store, recoverer, handler)
     executor = TopicExecutor()
     perception = PerceptionCache(config.perception_sources)
     done = (lambda: handler.attempts >= config.attempts) if config.attempts else (lambda: False)
-    root = build_task(config.task, executor, handler, np.random.default_rng(config.seed),
-                      until=done)
-    brain = Brain(root, memory, rate=config.rate, sensors=[perception.integrate],
-                  body=[executor.flush])
+    root = build_task(
+        config.task, executor, handler, np.random.default_rng(config.seed), until=done
+    )
+    brain = Brain(
+        root, memory, rate=config.rate, sensors=[perception.integrate], body=[executor.flush]
+    )
     service = StatisticsService(store, recoverer, brain.lock)
 
     # ... setup() creates the middleware ...
@@ -154,6 +173,11 @@ def main(argv: list[str] | None = None) -> None:
     if rospy.is_shutdown():
         return
     summary = store.summary()
-    rospy.loginfo("%s: done after %d attempts, %d resolved, mean reward %.4f",
-                  rospy.get_name(), summary.attempts, summary.successes, summary.mean_reward)
+    rospy.loginfo(
+        "%s: done after %d attempts, %d resolved, mean reward %.4f",
+        rospy.get_name(),
+        summary.attempts,
+        summary.successes,
+        summary.mean_reward,
+    )
     rospy.spin()  # keep answering recovery/statistics

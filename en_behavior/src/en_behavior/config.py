@@ -78,7 +78,8 @@ class BrainConfig:
     """Where d_o starts (docs/architecture.md)."""
     task: TaskConfig = dataclasses.field(default_factory=TaskConfig)
     perception: list = dataclasses.field(
-        default_factory=lambda: [dict(source) for source in DEFAULT_PERCEPTION])
+        default_factory=lambda: [dict(source) for source in DEFAULT_PERCEPTION]
+    )
     """Perception topics: a list of ``{topic, type, key}``."""
     observation_key: str = "symbols"
     """Memory name of the observation handed to the recoverer."""
@@ -104,7 +105,8 @@ class BrainConfig:
             raise ValueError(f"attempts must be 0 (forever) or positive, got {self.attempts}")
         if self.max_observation_age < 0:
             raise ValueError(
-                f"max_observation_age cannot be negative, got {self.max_observation_age}")
+                f"max_observation_age cannot be negative, got {self.max_observation_age}"
+            )
         if self.memory_capacity < 1:
             raise ValueError(f"memory_capacity must be at least 1, got {self.memory_capacity}")
         sources = self.perception_sources  # validates
@@ -118,7 +120,8 @@ class BrainConfig:
         for n, entry in enumerate(self.perception):
             if not isinstance(entry, Mapping) or set(entry) != {"topic", "type", "key"}:
                 raise ValueError(
-                    f"perception[{n}] must have exactly topic, type and key: {entry!r}")
+                    f"perception[{n}] must have exactly topic, type and key: {entry!r}"
+                )
             if not all(isinstance(entry[k], str) and entry[k] for k in entry):
                 raise ValueError(f"perception[{n}]: topic, type and key must be non-empty strings")
             if "/" not in entry["type"]:

@@ -194,9 +194,7 @@ class FailureHandler:
         """Report that ``behaviour`` fails for good."""
         self.listener.on_give_up(behaviour, failure, why)
 
-    def _reported_label(
-        self, memory: Memory, behaviour: Behaviour, failure: Failure
-    ) -> str | None:
+    def _reported_label(self, memory: Memory, behaviour: Behaviour, failure: Failure) -> str | None:
         """The label of a failure event in memory about this behaviour, near the failure."""
         for observation in reversed(memory.recent(self.failure_key, self.max_observation_age)):
             report = observation.value

@@ -46,9 +46,7 @@ class Memory:
         """Remember ``value`` under ``name``, stamped now unless ``stamp`` is given."""
         observation = Observation(name, value, self.clock.now() if stamp is None else stamp)
         with self._lock:
-            history = self._observations.setdefault(
-                name, collections.deque(maxlen=self.capacity)
-            )
+            history = self._observations.setdefault(name, collections.deque(maxlen=self.capacity))
             if not history or history[-1].stamp <= observation.stamp:
                 history.append(observation)
             else:  # a late message: keep the history ordered by stamp

@@ -13,10 +13,10 @@ from __future__ import annotations
 import threading
 
 import rospy
-from rs_msgs.msg import BehaviourCommand, BehaviourStatus, KeyValue
 
 from en_behavior.remote import Executor, ExecutorStatus, RemoteBehaviour
 from en_behavior.state import BehaviourState, Command
+from rs_msgs.msg import BehaviourCommand, BehaviourStatus, KeyValue
 
 STATES = {state.value: state for state in BehaviourState}
 
@@ -24,8 +24,9 @@ STATES = {state.value: state for state in BehaviourState}
 class TopicExecutor(Executor):
     """Carries out remote behaviours through an executor node listening on the topics."""
 
-    def __init__(self, command_topic: str = "behaviour/command",
-                 status_topic: str = "behaviour/status") -> None:
+    def __init__(
+        self, command_topic: str = "behaviour/command", status_topic: str = "behaviour/status"
+    ) -> None:
         self.command_topic = command_topic
         self.status_topic = status_topic
         self._lock = threading.Lock()
@@ -42,11 +43,11 @@ class TopicExecutor(Executor):
 
     # -- Executor --------------------------------------------------------------------------
     def send(self, command: Command, behaviour: RemoteBehaviour) -> None:
-        message = BehaviourCommand(id=behaviour.id, behaviour=behaviour.name,
-                                   command=command.value)
+        message = BehaviourCommand(id=behaviour.id, behaviour=behaviour.name, command=command.value)
         message.header.stamp = rospy.Time.now()
-        message.parameters = [KeyValue(key=str(k), value=str(v))
-                              for k, v in sorted(behaviour.parameters.items())]
+        message.parameters = [
+            KeyValue(key=str(k), value=str(v)) for k, v in sorted(behaviour.parameters.items())
+        ]
         with self._lock:
             self._names[behaviour.id] = behaviour.name
             self._outbox.append(message)
@@ -79,21 +80,37 @@ class TopicExecutor(Executor):
     def _on_status(self, message: BehaviourStatus) -> None:
         state = STATES.get(message.state)
         if state is None:
-            rospy.logerr("behaviour/status: unknown state %r for %r (instance %d); expected "
-                         "one of %s", message.state, message.behaviour, message.id,
-                         ", ".join(STATES))
+            rospy.logerr(
+                "behaviour/status: unknown state %r for %r (instance %d); expected one of %s",
+                message.state,
+                message.behaviour,
+                message.id,
+                ", ".join(STATES),
+            )
             return
         with self._lock:
             name = self._names.get(message.id)
             if name is None:
-                rospy.logerr("behaviour/status: no behaviour instance %d (%r) was started by "
-                             "this brain", message.id, message.behaviour)
+                rospy.logerr(
+                    "behaviour/status: no behaviour instance %d (%r) was started by this brain",
+                    message.id,
+                    message.behaviour,
+                )
                 return
             if name != message.behaviour:
-                rospy.logerr("behaviour/status: instance %d is %r, but the status names %r",
-                             message.id, name, message.behaviour)
+                rospy.logerr(
+                    "behaviour/status: instance %d is %r, but the status names %r",
+                    message.id,
+                    name,
+                    message.behaviour,
+                )
                 return
             stamp = message.header.stamp.to_sec() or rospy.get_time()
             self._reports[message.id] = ExecutorStatus(
-                id=message.id, behaviour=name, state=state, stamp=stamp,
-                reason=message.reason, label=message.label)
+                id=message.id,
+                behaviour=name,
+                state=state,
+                stamp=stamp,
+                reason=message.reason,
+                label=message.label,
+            )

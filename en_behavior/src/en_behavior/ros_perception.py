@@ -38,9 +38,13 @@ class FailureReport:
 
 
 def failure_report(message: Any) -> FailureReport:
-    return FailureReport(message.behaviour_id, message.behaviour,
-                         {p.key: p.value for p in message.parameters}, message.reason,
-                         message.label)
+    return FailureReport(
+        message.behaviour_id,
+        message.behaviour,
+        {p.key: p.value for p in message.parameters},
+        message.reason,
+        message.label,
+    )
 
 
 def symbols(message: Any) -> tuple[str, ...]:
@@ -72,13 +76,20 @@ class PerceptionCache:
         for source in self.sources:
             message_class = roslib.message.get_message_class(source.type)
             if message_class is None:
-                raise ValueError(f"perception topic {source.topic!r}: unknown message type "
-                                 f"{source.type!r}")
+                raise ValueError(
+                    f"perception topic {source.topic!r}: unknown message type {source.type!r}"
+                )
             convert = CONVERTERS.get(source.type, lambda message: message)
-            rospy.Subscriber(source.topic, message_class, self._callback,
-                             callback_args=(source, convert), queue_size=100)
-            rospy.loginfo("perception: %s (%s) -> memory '%s'", source.topic, source.type,
-                          source.key)
+            rospy.Subscriber(
+                source.topic,
+                message_class,
+                self._callback,
+                callback_args=(source, convert),
+                queue_size=100,
+            )
+            rospy.loginfo(
+                "perception: %s (%s) -> memory '%s'", source.topic, source.type, source.key
+            )
 
     def integrate(self, memory: Memory) -> None:
         """Sensor integration: move everything received since the last tick into memory."""
@@ -92,8 +103,9 @@ class PerceptionCache:
         try:
             value = convert(message)
         except Exception as error:  # a malformed message must not stop the brain
-            rospy.logerr("perception topic %s: cannot read %s message: %r", source.topic,
-                         source.type, error)
+            rospy.logerr(
+                "perception topic %s: cannot read %s message: %r", source.topic, source.type, error
+            )
             return
         header = getattr(message, "header", None)
         stamp = header.stamp.to_sec() if header is not None else 0.0

@@ -8,13 +8,13 @@ and logs every attempt.
 from __future__ import annotations
 
 import rospy
-from rs_msgs.msg import Experience as ExperienceMsg
-from rs_msgs.msg import KeyValue, RecoveryDecision
 from std_msgs.msg import String
 
 from en_behavior.behaviour import Behaviour, Failure
 from en_behavior.experience import Experience
 from en_behavior.failure_handling import Attempt, RecoveryListener
+from rs_msgs.msg import Experience as ExperienceMsg
+from rs_msgs.msg import KeyValue, RecoveryDecision
 
 
 def sentence(text: str) -> str:
@@ -42,37 +42,58 @@ class RosRecoveryReporter(RecoveryListener):
 
     def on_decision(self, attempt: Attempt) -> None:
         context, decision = attempt.context, attempt.decision
-        message = RecoveryDecision(attempt=attempt.number, behaviour=context.behaviour,
-                                   solution=decision.solution,
-                                   technique=attempt.technique.value,
-                                   explanation=decision.explanation)
+        message = RecoveryDecision(
+            attempt=attempt.number,
+            behaviour=context.behaviour,
+            solution=decision.solution,
+            technique=attempt.technique.value,
+            explanation=decision.explanation,
+        )
         message.header.stamp = rospy.Time.from_sec(context.stamp)
         self._decisions.publish(message)
         failure = sentence(attempt.reason)
         explanation = decision.explanation or f"I will {decision.solution.replace('_', ' ')}."
         self._say.publish(String(data=f"{failure} {sentence(explanation)}".strip()))
-        rospy.loginfo("attempt %d: %s failed in state %r; chose %s (%s)", attempt.number,
-                      context.behaviour, context.label or decision.state, decision.solution,
-                      attempt.technique.value)
+        rospy.loginfo(
+            "attempt %d: %s failed in state %r; chose %s (%s)",
+            attempt.number,
+            context.behaviour,
+            context.label or decision.state,
+            decision.solution,
+            attempt.technique.value,
+        )
 
     def on_experience(self, attempt: Attempt, experience: Experience) -> None:
-        message = ExperienceMsg(attempt=experience.attempt, behaviour=experience.behaviour,
-                                observation=experience.observation,
-                                solution=experience.solution, technique=experience.technique,
-                                success=experience.success, duration=experience.duration,
-                                reward=experience.reward)
+        message = ExperienceMsg(
+            attempt=experience.attempt,
+            behaviour=experience.behaviour,
+            observation=experience.observation,
+            solution=experience.solution,
+            technique=experience.technique,
+            success=experience.success,
+            duration=experience.duration,
+            reward=experience.reward,
+        )
         message.header.stamp = rospy.Time.from_sec(experience.stamp)
-        message.parameters = [KeyValue(key=str(k), value=str(v))
-                              for k, v in sorted(experience.parameters.items())]
+        message.parameters = [
+            KeyValue(key=str(k), value=str(v)) for k, v in sorted(experience.parameters.items())
+        ]
         self._experiences.publish(message)
-        rospy.loginfo("attempt %d: %s %s after %.2f s (d_o %.2f s, d_a %.2f s), reward %.4f",
-                      experience.attempt, experience.solution,
-                      "resolved the failure" if experience.success else "did not resolve it",
-                      experience.duration, experience.d_o, experience.d_a, experience.reward)
+        rospy.loginfo(
+            "attempt %d: %s %s after %.2f s (d_o %.2f s, d_a %.2f s), reward %.4f",
+            experience.attempt,
+            experience.solution,
+            "resolved the failure" if experience.success else "did not resolve it",
+            experience.duration,
+            experience.d_o,
+            experience.d_a,
+            experience.reward,
+        )
 
     def on_give_up(self, behaviour: Behaviour, failure: Failure, why: str) -> None:
-        self._say.publish(String(data=f"I give up on {behaviour.name.replace('_', ' ')}: "
-                                      f"{failure.reason}."))
+        self._say.publish(
+            String(data=f"I give up on {behaviour.name.replace('_', ' ')}: {failure.reason}.")
+        )
         rospy.loginfo("%s gives up: %s (%s)", behaviour.name, failure.reason, why)
 
     def on_error(self, message: str) -> None:

@@ -32,7 +32,8 @@ def declare_solutions(task: TaskConfig, executor: Executor) -> RecoveryDeclarati
     def alternative(name: str) -> Callable[[Behaviour], Behaviour]:
         entrances = ",".join(str(e) for e in task.entrances)
         return lambda failed: RemoteBehaviour(
-            name, executor, {**failed.parameters, "entrances": entrances})
+            name, executor, {**failed.parameters, "entrances": entrances}
+        )
 
     return RecoveryDeclaration(
         recoveries={name: recovery(name) for name in task.recoveries},

@@ -76,12 +76,19 @@ class ActionValueTable:
     def arms(self, states: np.ndarray) -> ArmStatistics:
         """Statistics of all actions in state ``states[r]`` of each run ``r``: arrays (R, A)."""
         states = self._check(states)
-        return ArmStatistics(self._count[self._runs, states].copy(),
-                             self._total[self._runs, states].copy(),
-                             self._total_sq[self._runs, states].copy())
+        return ArmStatistics(
+            self._count[self._runs, states].copy(),
+            self._total[self._runs, states].copy(),
+            self._total_sq[self._runs, states].copy(),
+        )
 
-    def update(self, states: np.ndarray, actions: np.ndarray, rewards: np.ndarray,
-               mask: np.ndarray | None = None) -> None:
+    def update(
+        self,
+        states: np.ndarray,
+        actions: np.ndarray,
+        rewards: np.ndarray,
+        mask: np.ndarray | None = None,
+    ) -> None:
         """Add one reward per run: run ``r`` took ``actions[r]`` in ``states[r]``.
 
         Runs with ``mask[r] == False`` are left unchanged (a scheme that stopped learning).
@@ -117,9 +124,11 @@ class ActionValueTable:
     def _check(self, states: np.ndarray) -> np.ndarray:
         states = np.asarray(states, dtype=np.int64)
         if states.shape != (self.n_runs,):
-            raise ValueError(f"expected one state per run, shape ({self.n_runs},), "
-                             f"got {states.shape}")
+            raise ValueError(
+                f"expected one state per run, shape ({self.n_runs},), got {states.shape}"
+            )
         if states.size and (states.min() < 0 or states.max() >= self.n_states):
-            raise IndexError(f"state index outside 0..{self.n_states - 1}; "
-                             "call ensure_states first")
+            raise IndexError(
+                f"state index outside 0..{self.n_states - 1}; call ensure_states first"
+            )
         return states

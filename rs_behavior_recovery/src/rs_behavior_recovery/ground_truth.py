@@ -38,8 +38,13 @@ class GroundTruthBatch:
     generator seeded by ``random_state``, so a seed fixes the whole batch.
     """
 
-    def __init__(self, exploration: Exploration, n_runs: int = 1,
-                 n_actions: int = len(SOLUTIONS), random_state=None) -> None:
+    def __init__(
+        self,
+        exploration: Exploration,
+        n_runs: int = 1,
+        n_actions: int = len(SOLUTIONS),
+        random_state=None,
+    ) -> None:
         self.exploration = exploration
         self.n_runs = n_runs
         self.n_actions = n_actions

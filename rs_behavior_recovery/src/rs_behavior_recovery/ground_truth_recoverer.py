@@ -37,11 +37,13 @@ class GroundTruthRecoverer(Recoverer):
     def __init__(self, config: GroundTruthConfig | None = None, random_state=None) -> None:
         self.config = config if config is not None else GroundTruthConfig()
         self.random_state = random_state
-        self.batch_ = GroundTruthBatch(make_exploration(self.config.exploration), n_runs=1,
-                                       random_state=random_state)
+        self.batch_ = GroundTruthBatch(
+            make_exploration(self.config.exploration), n_runs=1, random_state=random_state
+        )
         self.states_: dict[str, int] = {}
-        self.actions_ = SolutionNames([solution.value for solution in SOLUTIONS],
-                                      grow=lambda: self.batch_.add_action())
+        self.actions_ = SolutionNames(
+            [solution.value for solution in SOLUTIONS], grow=lambda: self.batch_.add_action()
+        )
 
     # -- Recoverer -------------------------------------------------------------------------
     def choose(self, context: FailureContext) -> Decision:
@@ -51,9 +53,11 @@ class GroundTruthRecoverer(Recoverer):
         selection = self.batch_.choose(np.array([state]), available[None, :])
         action = int(selection.action[0])
         solution = self.actions_[action]
-        return Decision(solution=solution, state=context.label,
-                        explanation=self._explain(context.label, action,
-                                                  selection.reason_of(0)))
+        return Decision(
+            solution=solution,
+            state=context.label,
+            explanation=self._explain(context.label, action, selection.reason_of(0)),
+        )
 
     def learn(self, context: FailureContext, decision: Decision, reward: float) -> None:
         state = self._state(context)
@@ -63,15 +67,17 @@ class GroundTruthRecoverer(Recoverer):
     def statistics(self) -> list[tuple[str, str, int, float, float]]:
         table = self.batch_.table_
         count, mean, std = table.count()[0], table.mean()[0], table.std()[0]
-        return [(label, self.actions_[a], int(count[s, a]), float(mean[s, a]), float(std[s, a]))
-                for label, s in self.states_.items() for a in range(len(self.actions_))]
+        return [
+            (label, self.actions_[a], int(count[s, a]), float(mean[s, a]), float(std[s, a]))
+            for label, s in self.states_.items()
+            for a in range(len(self.actions_))
+        ]
 
     # -- mapping names to indices ----------------------------------------------------------
     def _state(self, context: FailureContext) -> int:
         if context.label is None:
             raise ValueError("the ground-truth recoverer needs FailureContext.label")
         return self.states_.setdefault(context.label, len(self.states_))
-
 
     def _explain(self, label: str, action: int, reason: Reason) -> str:
         table = self.batch_.table_
@@ -87,12 +93,18 @@ class GroundTruthRecoverer(Recoverer):
             if n == 0:
                 return f"I will {name}, because I have not tried it yet in state '{label}'."
             if n == 1:
-                return (f"I will {name}, because in state '{label}' I have tried it only once, "
-                        "too few to rule it out.")
-            return (f"I will {name}, because in state '{label}' it has the best optimistic "
-                    f"estimate of its reward (mean {mean:.2f} over {n} tries).")
-        return (f"I will {name}, because in state '{label}' it earned the best reward so far "
-                f"(mean {mean:.2f} over {n} tries).")
+                return (
+                    f"I will {name}, because in state '{label}' I have tried it only once, "
+                    "too few to rule it out."
+                )
+            return (
+                f"I will {name}, because in state '{label}' it has the best optimistic "
+                f"estimate of its reward (mean {mean:.2f} over {n} tries)."
+            )
+        return (
+            f"I will {name}, because in state '{label}' it earned the best reward so far "
+            f"(mean {mean:.2f} over {n} tries)."
+        )
 
 
 def create_ground_truth(config: Mapping | None = None, random_state=None) -> GroundTruthRecoverer:

@@ -58,8 +58,9 @@ def names() -> list[str]:
     return [name.value for name in FACTORIES]
 
 
-def create(name: str | RecovererName, config: Mapping | None = None,
-           random_state: int | None = None) -> Recoverer:
+def create(
+    name: str | RecovererName, config: Mapping | None = None, random_state: int | None = None
+) -> Recoverer:
     """The recoverer called ``name`` configured by ``config`` and seeded by ``random_state``.
 
     Raises ``ValueError`` for an unknown name and ``rs_util.config.ConfigError`` for a bad

@@ -43,16 +43,19 @@ class OrganisedCloud:
         return cloud
 
 
-def back_project(depth: np.ndarray, rgb: np.ndarray, k: Sequence[float], width: int,
-                 height: int, frame_id: str) -> OrganisedCloud:
+def back_project(
+    depth: np.ndarray, rgb: np.ndarray, k: Sequence[float], width: int, height: int, frame_id: str
+) -> OrganisedCloud:
     """Every pixel (u, v) with depth z: x = (u - cx) z / fx, y = (v - cy) z / fy.
 
     ``k`` is the row-major 3 x 3 camera matrix (CameraInfo's K); the images are undistorted.
     """
     shape = (int(height), int(width))
     if depth.shape != shape or rgb.shape != (*shape, 3):
-        raise ValueError(f"depth {depth.shape} and rgb {rgb.shape} must be "
-                         f"{shape[0]} x {shape[1]} as the camera info says")
+        raise ValueError(
+            f"depth {depth.shape} and rgb {rgb.shape} must be "
+            f"{shape[0]} x {shape[1]} as the camera info says"
+        )
     fx, cx, fy, cy = (np.float32(k[i]) for i in (0, 2, 4, 5))
     v, u = np.indices(shape, dtype=np.float32)
     z = np.asarray(depth, dtype=np.float32)

@@ -60,5 +60,6 @@ BLOCKING_POSITION = (Distance.NEARBY, Location.MIDDLE)
 """The only position that blocks the entrance (the red cross of figure 3.5)."""
 
 POSITIONS: tuple[tuple[Distance, Location], ...] = tuple(
-    (distance, location) for distance in Distance for location in Location)
+    (distance, location) for distance in Distance for location in Location
+)
 """The six concept positions of figure 3.5."""

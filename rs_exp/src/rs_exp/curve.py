@@ -55,8 +55,14 @@ class Curve:
             writer = csv.writer(stream)
             writer.writerow(["attempt", "mean", "ci_low", "ci_high"])
             for t in range(self.attempts):
-                writer.writerow([t + 1, f"{interval.mean[t]:.6f}", f"{interval.low[t]:.6f}",
-                                 f"{interval.high[t]:.6f}"])
+                writer.writerow(
+                    [
+                        t + 1,
+                        f"{interval.mean[t]:.6f}",
+                        f"{interval.low[t]:.6f}",
+                        f"{interval.high[t]:.6f}",
+                    ]
+                )
 
     def file_stem(self) -> str:
         """A file name for this curve, e.g. ``scenario1__ground_truth-egreedy``."""

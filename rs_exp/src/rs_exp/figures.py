@@ -75,24 +75,30 @@ FIG_4_1 = FigureSpec(
         Claim("scenario1", "ground_truth/ie", "reaches 1.0", 0.97),
         Claim("scenario3", "ground_truth/egreedy", "≈ 0.315 (table 8.1)", 0.2, 0.45),
     ),
-    note=("Thesis 4.5: all schemes exceed 0.8 in scenario 1, IE reaches 1.0, ε-greedy stays "
-          "below 1.0 (5% random choices); scenarios 2 and 3 are much harder (more states). "
-          "Thesis 4.6 calls IE the best scheme overall: compare the scenario 3 rows, where "
-          "each new full-scene state costs IE two tries of every solution."),
+    note=(
+        "Thesis 4.5: all schemes exceed 0.8 in scenario 1, IE reaches 1.0, ε-greedy stays "
+        "below 1.0 (5% random choices); scenarios 2 and 3 are much harder (more states). "
+        "Thesis 4.6 calls IE the best scheme overall: compare the scenario 3 rows, where "
+        "each new full-scene state costs IE two tries of every solution."
+    ),
 )
 
 NAIVE_LEARNING = FigureSpec(
     key="naive-learning",
     title="Naive: learning on while exploiting vs. frozen after training (scenario 1)",
     scenarios=("scenario1",),
-    methods=_ground_truth("naive25", "naive25,keep_learning=false", "naive100",
-                          "naive100,keep_learning=false"),
+    methods=_ground_truth(
+        "naive25", "naive25,keep_learning=false", "naive100", "naive100,keep_learning=false"
+    ),
     reference="ground_truth/naive25",
-    note=("After its N random attempts the Naive scheme only exploits (SPEC 5); by default "
-          "it keeps updating the means of what it exploits. `keep_learning=false` freezes "
-          "them after training, the strictest reading of the thesis: with N = 25 that "
-          "leaves the best solution untried in about one state in five."),
+    note=(
+        "After its N random attempts the Naive scheme only exploits (SPEC 5); by default "
+        "it keeps updating the means of what it exploits. `keep_learning=false` freezes "
+        "them after training, the strictest reading of the thesis: with N = 25 that "
+        "leaves the best solution untried in about one state in five."
+    ),
 )
+
 
 def _methods(*names: str) -> tuple[Method, ...]:
     return tuple(Method.parse(name) for name in names)
@@ -106,58 +112,77 @@ FIG_5_3 = FigureSpec(
     reference="ground_truth/egreedy",
     claims=(
         Claim("scenario1", "non_symbolic/dynamic", "below ground truth (clearly)", 0.0, 0.93),
-        Claim("scenario3", "non_symbolic/dynamic", "0.535 (table 8.1), above ground truth",
-              0.385, 1.0),
+        Claim(
+            "scenario3", "non_symbolic/dynamic", "0.535 (table 8.1), above ground truth", 0.385, 1.0
+        ),
     ),
-    note=("Thesis 5.5: the non-symbolic recoverer, comparing the 450-value RGBD histograms "
-          "of the recorded snapshots with dynamic k (appendix A) and ε-greedy, learns "
-          "slower than ground truth where states are few (scenario 1) and better where "
-          "the ground-truth states are too many to learn (scenario 3). Features: "
-          "`rosrun rs_exp situation_features` over the dataset."),
+    note=(
+        "Thesis 5.5: the non-symbolic recoverer, comparing the 450-value RGBD histograms "
+        "of the recorded snapshots with dynamic k (appendix A) and ε-greedy, learns "
+        "slower than ground truth where states are few (scenario 1) and better where "
+        "the ground-truth states are too many to learn (scenario 3). Features: "
+        "`rosrun rs_exp situation_features` over the dataset."
+    ),
 )
 
 FIG_5_4 = FigureSpec(
     key="fig5.4",
     title="Figure 5.4: experience selection, incremental failure states",
     scenarios=("incremental",),
-    methods=_methods("non_symbolic/dynamic", "non_symbolic/k10", "non_symbolic/k50",
-                     "non_symbolic/kN"),
+    methods=_methods(
+        "non_symbolic/dynamic", "non_symbolic/k10", "non_symbolic/k50", "non_symbolic/kN"
+    ),
     reference="non_symbolic/dynamic",
     claims=(Claim("incremental", "non_symbolic/dynamic", "≈ 0.9, best of all", 0.7),),
-    note=("Thesis 5.5.1: a new failure state every 70 attempts; dynamic k should beat every "
-          "fixed k. SPEC 6 names the known limit of appendix A as written: k never drops "
-          "below the window m, so a state with fewer than m experiences of its own is mixed "
-          "with its neighbours; see docs/non_symbolic.md."),
+    note=(
+        "Thesis 5.5.1: a new failure state every 70 attempts; dynamic k should beat every "
+        "fixed k. SPEC 6 names the known limit of appendix A as written: k never drops "
+        "below the window m, so a state with fewer than m experiences of its own is mixed "
+        "with its neighbours; see docs/non_symbolic.md."
+    ),
 )
 
 FIG_6_1 = FigureSpec(
     key="fig6.1",
     title="Figure 6.1: the Bayesian approach over symbols against ground truth",
     scenarios=("scenario1", "scenario2", "scenario3"),
-    methods=_methods("symbolic/bayes", "symbolic/bayes+sp", "non_symbolic/dynamic",
-                     "ground_truth/egreedy"),
+    methods=_methods(
+        "symbolic/bayes", "symbolic/bayes+sp", "non_symbolic/dynamic", "ground_truth/egreedy"
+    ),
     reference="ground_truth/egreedy",
     claims=(
         Claim("scenario1", "symbolic/bayes", "≈ ground truth ε-greedy", 0.85, 1.0),
         Claim("scenario2", "symbolic/bayes", "≈ ground truth ε-greedy", 0.8, 1.0),
-        Claim("scenario3", "symbolic/bayes", "above ground truth, near non-symbolic (≈ 0.535)",
-              0.45, 0.7),
+        Claim(
+            "scenario3",
+            "symbolic/bayes",
+            "above ground truth, near non-symbolic (≈ 0.535)",
+            0.45,
+            0.7,
+        ),
     ),
-    note=("Thesis 6.2.1: in scenarios 1 and 2 the Bayesian approach performs like ε-greedy "
-          "on ground truth; in scenario 3 it is better than ground truth, close to the "
-          "non-symbolic method. Symbols come from the ground truth of each situation. "
-          "Equations 6.4-6.8 as written give `alternative_route`, which succeeds with "
-          "p = 0.5 anywhere (SPEC 2), no evidence from any symbol: the clamp of 6.8 "
-          "scores it 0 like the solutions that always fail, so states whose best solution "
-          "it is (the box of scenario 1) are learned badly; see docs/symbolic.md."),
+    note=(
+        "Thesis 6.2.1: in scenarios 1 and 2 the Bayesian approach performs like ε-greedy "
+        "on ground truth; in scenario 3 it is better than ground truth, close to the "
+        "non-symbolic method. Symbols come from the ground truth of each situation. "
+        "Equations 6.4-6.8 as written give `alternative_route`, which succeeds with "
+        "p = 0.5 anywhere (SPEC 2), no evidence from any symbol: the clamp of 6.8 "
+        "scores it 0 like the solutions that always fail, so states whose best solution "
+        "it is (the box of scenario 1) are learned badly; see docs/symbolic.md."
+    ),
 )
 
 FIG_6_3 = FigureSpec(
     key="fig6.3",
     title="Figure 6.3: dynamic representations",
     scenarios=("custom", "scenario3"),
-    methods=_methods("symbolic/dynamic", "symbolic/dynamic+sp", "symbolic/bayes",
-                     "non_symbolic/dynamic", "ground_truth/egreedy"),
+    methods=_methods(
+        "symbolic/dynamic",
+        "symbolic/dynamic+sp",
+        "symbolic/bayes",
+        "non_symbolic/dynamic",
+        "ground_truth/egreedy",
+    ),
     reference="symbolic/dynamic",
     claims=(
         Claim("custom", "symbolic/dynamic", "0.985 (table 8.1, with perception)", 0.95),
@@ -167,11 +192,13 @@ FIG_6_3 = FigureSpec(
         Claim("custom", "non_symbolic/dynamic", "0.74 (table 8.1)", 0.6, 0.9),
         Claim("scenario3", "symbolic/dynamic", "0.54 (table 8.1, with perception)", 0.5),
     ),
-    note=("Thesis 6.3.4: the eight representations (original, four ontology "
-          "generalisations, the blocking-position formula and the two colour formulas), "
-          "selected per decision by equation 6.9, find that colour alone decides the "
-          "custom scenario and that only the blocking concept matters in scenario 3. "
-          "Symbols come from the ground truth of each situation."),
+    note=(
+        "Thesis 6.3.4: the eight representations (original, four ontology "
+        "generalisations, the blocking-position formula and the two colour formulas), "
+        "selected per decision by equation 6.9, find that colour alone decides the "
+        "custom scenario and that only the blocking concept matters in scenario 3. "
+        "Symbols come from the ground truth of each situation."
+    ),
 )
 
 FIGURES: tuple[FigureSpec, ...] = (FIG_4_1, NAIVE_LEARNING, FIG_5_3, FIG_5_4, FIG_6_1, FIG_6_3)
@@ -185,16 +212,28 @@ FIG_5_3_FACING = FigureSpec(
     methods=_methods(f"non_symbolic/dynamic,{_FACING}", "ground_truth/egreedy"),
     reference="ground_truth/egreedy",
     claims=(
-        Claim("scenario1", f"non_symbolic/dynamic,{_FACING}", "below ground truth (clearly)",
-              0.0, 0.93),
-        Claim("scenario3", f"non_symbolic/dynamic,{_FACING}",
-              "0.535 (table 8.1), above ground truth", 0.385, 1.0),
+        Claim(
+            "scenario1",
+            f"non_symbolic/dynamic,{_FACING}",
+            "below ground truth (clearly)",
+            0.0,
+            0.93,
+        ),
+        Claim(
+            "scenario3",
+            f"non_symbolic/dynamic,{_FACING}",
+            "0.535 (table 8.1), above ground truth",
+            0.385,
+            1.0,
+        ),
     ),
-    note=("Figure 5.3 on `data/dataset_facing` (`generate_dataset --variant facing`): the "
-          "same scenes as the dataset, the robot at the same positions but facing the "
-          "entrance (no heading noise), which the thesis's \"the robot looks at the "
-          "entrance\" (3.8) may also mean. It tests whether the heading noise is what keeps "
-          "the histograms from telling the states apart; see docs/non_symbolic.md."),
+    note=(
+        "Figure 5.3 on `data/dataset_facing` (`generate_dataset --variant facing`): the "
+        "same scenes as the dataset, the robot at the same positions but facing the "
+        "entrance (no heading noise), which the thesis's \"the robot looks at the "
+        'entrance" (3.8) may also mean. It tests whether the heading noise is what keeps '
+        "the histograms from telling the states apart; see docs/non_symbolic.md."
+    ),
 )
 
 FIG_5_4_FACING = FigureSpec(
@@ -203,13 +242,14 @@ FIG_5_4_FACING = FigureSpec(
     scenarios=("incremental",),
     methods=_methods(*(f"non_symbolic/{k},{_FACING}" for k in ("dynamic", "k10", "k50", "kN"))),
     reference=f"non_symbolic/dynamic,{_FACING}",
-    claims=(Claim("incremental", f"non_symbolic/dynamic,{_FACING}", "≈ 0.9, best of all",
-                  0.7),),
-    note=("Figure 5.4 on `data/dataset_facing`. Without heading noise the nearest snapshot "
-          "finds the blocking type far more often than on the dataset, but the three "
-          "entrances and the walls' depth histograms still separate the states less than "
-          "appendix A needs: dynamic k gains little and stays level with k = 10 "
-          "(docs/non_symbolic.md, measured)."),
+    claims=(Claim("incremental", f"non_symbolic/dynamic,{_FACING}", "≈ 0.9, best of all", 0.7),),
+    note=(
+        "Figure 5.4 on `data/dataset_facing`. Without heading noise the nearest snapshot "
+        "finds the blocking type far more often than on the dataset, but the three "
+        "entrances and the walls' depth histograms still separate the states less than "
+        "appendix A needs: dynamic k gains little and stays level with k = 10 "
+        "(docs/non_symbolic.md, measured)."
+    ),
 )
 
 VARIANT_FIGURES: tuple[FigureSpec, ...] = (FIG_5_3_FACING, FIG_5_4_FACING)

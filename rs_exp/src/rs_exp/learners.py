@@ -29,8 +29,9 @@ class BatchLearner(Protocol):
     def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
         """The chosen solution index per run."""
 
-    def learn(self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray,
-              rewards: np.ndarray) -> None:
+    def learn(
+        self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
+    ) -> None:
         """Credit each run's action with its reward."""
 
 
@@ -50,8 +51,9 @@ class GroundTruthLearner:
 
 def _ground_truth(method: Method, n_runs: int, random_state, scenario: Scenario):
     config = load_config(GroundTruthConfig, method.config())
-    batch = GroundTruthBatch(make_exploration(config.exploration), n_runs=n_runs,
-                             random_state=random_state)
+    batch = GroundTruthBatch(
+        make_exploration(config.exploration), n_runs=n_runs, random_state=random_state
+    )
     return GroundTruthLearner(batch, scenario.n_states)
 
 
@@ -65,8 +67,7 @@ def _symbolic(method: Method, n_runs: int, random_state, scenario: Scenario):
         scenes = json.loads(workspace.perceived_path().read_text(encoding="utf-8"))
     else:
         scenes = [situation.concepts for situation in build_situations()]
-    return SymbolicBatchLearner(scenes, n_runs, load_symbolic_config(method.config()),
-                                random_state)
+    return SymbolicBatchLearner(scenes, n_runs, load_symbolic_config(method.config()), random_state)
 
 
 def _non_symbolic(method: Method, n_runs: int, random_state, scenario: Scenario):
@@ -89,8 +90,9 @@ FACTORIES: dict[RecovererName, Callable[..., BatchLearner]] = {
 }
 
 
-def make_batch_learner(method: Method, n_runs: int, random_state,
-                       scenario: Scenario) -> BatchLearner:
+def make_batch_learner(
+    method: Method, n_runs: int, random_state, scenario: Scenario
+) -> BatchLearner:
     """The batch learner of ``method`` for ``n_runs`` runs of ``scenario``."""
     try:
         name = RecovererName(method.recoverer)

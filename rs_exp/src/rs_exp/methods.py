@@ -101,8 +101,9 @@ def exploration_config(preset: str) -> dict[str, Any]:
         except ValueError:
             others = [s for s in ExplorationScheme if s is not ExplorationScheme.NAIVE]
             known = ", ".join(s.value for s in others)
-            raise ValueError(f"unknown exploration preset {head!r} (known: naive<N>, {known})") \
-                from None
+            raise ValueError(
+                f"unknown exploration preset {head!r} (known: naive<N>, {known})"
+            ) from None
     for override in overrides:
         key, sep, value = override.partition("=")
         if not sep:

@@ -19,8 +19,9 @@ def plot_panel(axes, curves: Sequence[Curve], title: str = "") -> None:
         interval = curve.interval()
         attempts = range(1, curve.attempts + 1)
         (line,) = axes.plot(attempts, interval.mean, linewidth=1.2, label=curve.method)
-        axes.fill_between(attempts, interval.low, interval.high, color=line.get_color(),
-                          alpha=0.25, linewidth=0)
+        axes.fill_between(
+            attempts, interval.low, interval.high, color=line.get_color(), alpha=0.25, linewidth=0
+        )
     axes.set_xlim(1, max(c.attempts for c in curves))
     axes.set_ylim(0.0, 1.02)
     axes.set_xlabel("attempts")
@@ -30,8 +31,9 @@ def plot_panel(axes, curves: Sequence[Curve], title: str = "") -> None:
     axes.legend(loc="lower right", fontsize="small")
 
 
-def save_figure(panels: Sequence[tuple[str, Sequence[Curve]]], path: str | os.PathLike,
-                title: str = "") -> None:
+def save_figure(
+    panels: Sequence[tuple[str, Sequence[Curve]]], path: str | os.PathLike, title: str = ""
+) -> None:
     """A row of panels, one per ``(title, curves)``, written to ``path``."""
     figure, axes = plt.subplots(1, len(panels), figsize=(5.0 * len(panels), 4.0), squeeze=False)
     for ax, (panel_title, curves) in zip(axes[0], panels, strict=True):

@@ -70,8 +70,9 @@ class PlannedAttempt:
     best: Solution
 
 
-def plan_attempts(scenario: Scenario, entries: Sequence | None, seed: int,
-                  attempts: int) -> list[PlannedAttempt]:
+def plan_attempts(
+    scenario: Scenario, entries: Sequence | None, seed: int, attempts: int
+) -> list[PlannedAttempt]:
     """The ``attempts`` failures of one run of ``scenario`` on a dataset with ``entries``
     (its index entries: ``kind``, ``index``; ``None``: no recordings, every situation is
     shown as planned). The draw is ``draw_runs(1, default_rng(seed))``; substitutes for
@@ -81,8 +82,11 @@ def plan_attempts(scenario: Scenario, entries: Sequence | None, seed: int,
     if entries is None:
         held = {index: index for index in labels}
     else:
-        held = {e.index: position for position, e in enumerate(entries)
-                if e.kind == "failure" and e.index in labels}
+        held = {
+            e.index: position
+            for position, e in enumerate(entries)
+            if e.kind == "failure" and e.index in labels
+        }
     by_state: dict[str, list[int]] = {}
     for index in sorted(held):
         by_state.setdefault(labels[index], []).append(index)
@@ -98,10 +102,14 @@ def plan_attempts(scenario: Scenario, entries: Sequence | None, seed: int,
                 raise ReplayWorldError(
                     f"the dataset holds no failure situation of state '{label}' of "
                     f"{scenario.name} (it has {sorted(by_state) or 'none'}); generate more "
-                    "situations (generate_dataset --limit)")
+                    "situations (generate_dataset --limit)"
+                )
             shown = choices[int(rng.integers(len(choices)))]
-        plan.append(PlannedAttempt(t + 1, situation, shown, held[shown], label,
-                                   SOLUTIONS[int(runs.best[0, t])]))
+        plan.append(
+            PlannedAttempt(
+                t + 1, situation, shown, held[shown], label, SOLUTIONS[int(runs.best[0, t])]
+            )
+        )
     return plan
 
 
@@ -124,8 +132,9 @@ class WorldOutput(Protocol):
     def failure(self, command: Command, attempt: PlannedAttempt, stamp: float) -> None:
         """``enter_room`` failed in the attempt's state (failure event and truth)."""
 
-    def status(self, command: Command, state: str, stamp: float, reason: str = "",
-               label: str = "") -> None:
+    def status(
+        self, command: Command, state: str, stamp: float, reason: str = "", label: str = ""
+    ) -> None:
         """A behaviour reached ``state``."""
 
 
@@ -144,9 +153,15 @@ class _Pending:
 class ReplayWorld:
     """The world's behaviours on a simulated clock that only ``advance`` moves."""
 
-    def __init__(self, plan: Sequence[PlannedAttempt], output: WorldOutput,
-                 rewards: RewardModel, rng: np.random.Generator, approach: float = 2.0,
-                 start: float = 1.0) -> None:
+    def __init__(
+        self,
+        plan: Sequence[PlannedAttempt],
+        output: WorldOutput,
+        rewards: RewardModel,
+        rng: np.random.Generator,
+        approach: float = 2.0,
+        start: float = 1.0,
+    ) -> None:
         self.plan = list(plan)
         self.output = output
         self.rewards = rewards
@@ -192,8 +207,10 @@ class ReplayWorld:
                 self._choose(Solution(name), command)
         elif name == "enter_room" and kind == "resume" and pending is not None:
             if pending.chosen is not None and pending.success:
-                self.at(max(self.now, pending.started + pending.duration),
-                        lambda due: self._resolve(command, due, "finished"))
+                self.at(
+                    max(self.now, pending.started + pending.duration),
+                    lambda due: self._resolve(command, due, "finished"),
+                )
         elif kind not in ("halt", "cancel"):  # known once the next behaviour starts
             return False
         return True
@@ -201,8 +218,9 @@ class ReplayWorld:
     def _enter(self, command: Command) -> None:
         self.pending = None
         if self.next_attempt >= len(self.plan):
-            self.at(self.now + self.approach,
-                    lambda due: self.output.status(command, "finished", due))
+            self.at(
+                self.now + self.approach, lambda due: self.output.status(command, "finished", due)
+            )
             return
         attempt = self.plan[self.next_attempt]
         self.next_attempt += 1
@@ -222,14 +240,19 @@ class ReplayWorld:
         pending.success, pending.duration = bool(success[0]), float(duration[0])
         if solution in (Solution.PUSH, Solution.ASK) and pending.success:
             # The recovery behaviour takes half the time; the resumed enter_room the rest.
-            self.at(self.now + pending.duration / 2,
-                    lambda due: self.output.status(command, "finished", due))
+            self.at(
+                self.now + pending.duration / 2,
+                lambda due: self.output.status(command, "finished", due),
+            )
         elif pending.success:
-            self.at(self.now + pending.duration,
-                    lambda due: self._resolve(command, due, "finished"))
+            self.at(
+                self.now + pending.duration, lambda due: self._resolve(command, due, "finished")
+            )
         else:
-            self.at(self.now + pending.duration,
-                    lambda due: self._resolve(command, due, "failed", REASONS[solution]))
+            self.at(
+                self.now + pending.duration,
+                lambda due: self._resolve(command, due, "failed", REASONS[solution]),
+            )
 
     def _resolve(self, command: Command, stamp: float, state: str, reason: str = "") -> None:
         label = "" if state == "finished" or self.pending is None else self.pending.attempt.label
@@ -237,8 +260,9 @@ class ReplayWorld:
         self.pending = None
 
 
-def perception_messages(dataset, attempt: PlannedAttempt, seconds: float,
-                        truth_symbols: bool = True) -> dict[str, object]:
+def perception_messages(
+    dataset, attempt: PlannedAttempt, seconds: float, truth_symbols: bool = True
+) -> dict[str, object]:
     """What the robot perceives in ``attempt`` at simulated time ``seconds``: the symbols
     (``symbols``, from the ground-truth concepts; left out without ``truth_symbols``, when
     symbol perception reads them from the images), the tf tree of the sample
@@ -273,12 +297,23 @@ def truth_record(attempt: PlannedAttempt, stamp: float, truth=None) -> dict:
     a* in the symbolic recoverer's ontology)."""
     concepts = truth.concepts if truth is not None else ()
     ontology = _ontology()
-    return {"stamp": stamp, "attempt": attempt.number, "label": attempt.label,
-            "best": attempt.best.value, "situation": attempt.situation,
-            "shown": attempt.shown, "sentence": truth.sentence if truth is not None else "",
-            "words": sorted({ancestor for c in concepts
-                             for word in (c.type, c.colour, c.location, c.distance)
-                             for ancestor in ontology.ancestors(str(word))})}
+    return {
+        "stamp": stamp,
+        "attempt": attempt.number,
+        "label": attempt.label,
+        "best": attempt.best.value,
+        "situation": attempt.situation,
+        "shown": attempt.shown,
+        "sentence": truth.sentence if truth is not None else "",
+        "words": sorted(
+            {
+                ancestor
+                for c in concepts
+                for word in (c.type, c.colour, c.location, c.distance)
+                for ancestor in ontology.ancestors(str(word))
+            }
+        ),
+    }
 
 
 @functools.cache

@@ -50,13 +50,20 @@ class Target:
 
 TARGETS: tuple[Target, ...] = (
     Target(("perception.exact_match",), "thesis 7.7: 0.71", low=0.71),
-    Target(("perception.ms_per_frame",), "one 640 x 480 frame, one core: at most 100 ms",
-           high=100.0),
+    Target(
+        ("perception.ms_per_frame",), "one 640 x 480 frame, one core: at most 100 ms", high=100.0
+    ),
     Target(("perception.speedup_vs_plain_region_growing",), "at least 3", low=3.0),
-    Target(("perception.benchmark_exact_match",), "at least the plain pipeline's",
-           baseline="perception.benchmark_exact_match_plain"),
-    Target(("perception.training_s", "perception.evaluation_s"), "3060 frames: at most 600 s",
-           high=600.0),
+    Target(
+        ("perception.benchmark_exact_match",),
+        "at least the plain pipeline's",
+        baseline="perception.benchmark_exact_match_plain",
+    ),
+    Target(
+        ("perception.training_s", "perception.evaluation_s"),
+        "3060 frames: at most 600 s",
+        high=600.0,
+    ),
     Target(("non_symbolic.decision_ms",), "10,000 experiences: at most 2 ms", high=2.0),
     Target(("fig5.3.wall_s", "fig5.4.wall_s"), "at most 180 s on 2 cores", high=180.0),
     Target(("symbolic.decision_ms",), "at most 2 ms", high=2.0),
@@ -76,8 +83,14 @@ def _targets(metrics: list[dict]) -> list[str]:
         lines.append(f"| {' + '.join(target.metrics)} | {value:.3f} | {target.text} | {met} |")
     if not lines:
         return []
-    return ["## Measurements against their targets", "", "| metric | value | target | met |",
-            "|---|---|---|---|", *lines, ""]
+    return [
+        "## Measurements against their targets",
+        "",
+        "| metric | value | target | met |",
+        "|---|---|---|---|",
+        *lines,
+        "",
+    ]
 
 
 def _fmt(value: str, digits: int = 3) -> str:
@@ -95,40 +108,56 @@ def _figure_section(spec: FigureSpec, summary: list[dict], out: Path) -> list[st
     if spec.note:
         lines += [spec.note, ""]
     claims = {(c.scenario, c.method): c for c in spec.claims}
-    lines += ["| scenario | method | final mean | AUC | runs x attempts | thesis | agrees |",
-              "|---|---|---|---|---|---|---|"]
+    lines += [
+        "| scenario | method | final mean | AUC | runs x attempts | thesis | agrees |",
+        "|---|---|---|---|---|---|---|",
+    ]
     for row in rows:
         claim = claims.get((row["scenario"], row["method"]))
         thesis, agrees = ("", "")
         if claim is not None:
             thesis = claim.thesis
             agrees = "yes" if claim.agrees(float(row["final_mean"])) else "**no**"
-        lines.append(f"| {row['scenario']} | {row['method']} | {_fmt(row['final_mean'])} | "
-                     f"{_fmt(row['auc'])} | {row['runs']} x {row['attempts']} | {thesis} | "
-                     f"{agrees} |")
+        lines.append(
+            f"| {row['scenario']} | {row['method']} | {_fmt(row['final_mean'])} | "
+            f"{_fmt(row['auc'])} | {row['runs']} x {row['attempts']} | {thesis} | "
+            f"{agrees} |"
+        )
     welch = read_rows(out / spec.key / "welch.csv")
     if welch:
-        lines += ["", f"Welch's t-test of the per-run final means against `{spec.reference}`:",
-                  "", "| scenario | method | mean | reference mean | t | p |",
-                  "|---|---|---|---|---|---|"]
+        lines += [
+            "",
+            f"Welch's t-test of the per-run final means against `{spec.reference}`:",
+            "",
+            "| scenario | method | mean | reference mean | t | p |",
+            "|---|---|---|---|---|---|",
+        ]
         for row in welch:
-            lines.append(f"| {row['scenario']} | {row['method']} | {_fmt(row['mean'])} | "
-                         f"{_fmt(row['reference_mean'])} | {_fmt(row['t'], 2)} | "
-                         f"{float(row['p']):.2g} |")
+            lines.append(
+                f"| {row['scenario']} | {row['method']} | {_fmt(row['mean'])} | "
+                f"{_fmt(row['reference_mean'])} | {_fmt(row['t'], 2)} | "
+                f"{float(row['p']):.2g} |"
+            )
     return lines + [""]
 
 
 GALLERIES: tuple[tuple[str, str, str], ...] = (
-    ("Live demo in the simulator", "live_demo/frames/attempt_00[12]_*.png",
-     "The first failures of the live demo run (`python -m rs_exp.live.measure`): the robot's "
-     "colour view, a top view and a side view, as thesis figure 7.4 (a), (b), (d). The "
-     "`demo.*` metrics above are that run's."),
-    ("Symbol perception", "perception/*.png",
-     "Failure situations spread over the dataset: the surfaces of region growing coloured "
-     "by the concept they match (orange ball, blue box, green person; pale: matched but "
-     "not enough for a concept, grey: background) on the depth image, each perceived "
-     "concept labelled, the perceived sentence beneath with the true one, as thesis "
-     "figure 7.4 (c); and the confusion matrices of the evaluation on all failures (7.7)."),
+    (
+        "Live demo in the simulator",
+        "live_demo/frames/attempt_00[12]_*.png",
+        "The first failures of the live demo run (`python -m rs_exp.live.measure`): the robot's "
+        "colour view, a top view and a side view, as thesis figure 7.4 (a), (b), (d). The "
+        "`demo.*` metrics above are that run's.",
+    ),
+    (
+        "Symbol perception",
+        "perception/*.png",
+        "Failure situations spread over the dataset: the surfaces of region growing coloured "
+        "by the concept they match (orange ball, blue box, green person; pale: matched but "
+        "not enough for a concept, grey: background) on the depth image, each perceived "
+        "concept labelled, the perceived sentence beneath with the true one, as thesis "
+        "figure 7.4 (c); and the confusion matrices of the evaluation on all failures (7.7).",
+    ),
 )
 """Pictures the report shows when the main job made them: (title, glob in out, text)."""
 
@@ -149,9 +178,13 @@ def render_report(out: str | os.PathLike) -> str:
     out = Path(out)
     summary = read_rows(out / "summary.csv")
     metrics = read_rows(out / "metrics.csv")
-    lines = ["# Reproduction report", "",
-             "Generated by `rosrun rs_exp reproduce` (`rs_exp/src/rs_exp/reproduce.py`); "
-             "re-run it to refresh. Numbers in **bold** disagree with the thesis.", ""]
+    lines = [
+        "# Reproduction report",
+        "",
+        "Generated by `rosrun rs_exp reproduce` (`rs_exp/src/rs_exp/reproduce.py`); "
+        "re-run it to refresh. Numbers in **bold** disagree with the thesis.",
+        "",
+    ]
     if metrics:
         lines += ["## Metrics", "", "| name | value | unit |", "|---|---|---|"]
         lines += [f"| {m['name']} | {m['value']} | {m['unit']} |" for m in metrics]

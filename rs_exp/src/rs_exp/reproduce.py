@@ -50,12 +50,16 @@ def default_results_dir() -> Path:
 
 def figure_specs(spec: FigureSpec, runs: int, seed: int) -> list[CurveSpec]:
     """The curves of a figure: every scenario x method."""
-    return [CurveSpec(scenario, method, runs=runs, seed=seed)
-            for scenario in spec.scenarios for method in spec.methods]
+    return [
+        CurveSpec(scenario, method, runs=runs, seed=seed)
+        for scenario in spec.scenarios
+        for method in spec.methods
+    ]
 
 
-def reproduce_figure(spec: FigureSpec, out: Path, runs: int, seed: int, jobs: int | None,
-                     progress: bool = True) -> tuple[list[Curve], float]:
+def reproduce_figure(
+    spec: FigureSpec, out: Path, runs: int, seed: int, jobs: int | None, progress: bool = True
+) -> tuple[list[Curve], float]:
     """Run, plot and tabulate one figure; returns its curves and its wall time in seconds."""
     start = time.perf_counter()
     curves = run_curves(figure_specs(spec, runs, seed), jobs=jobs, progress=progress)
@@ -65,14 +69,27 @@ def reproduce_figure(spec: FigureSpec, out: Path, runs: int, seed: int, jobs: in
     folder.mkdir(parents=True, exist_ok=True)
     for curve in curves:
         curve.write_csv(folder / f"{curve.file_stem()}.csv")
-    panels = [(scenario, [c for c in curves if c.scenario == scenario])
-              for scenario in spec.scenarios]
+    panels = [
+        (scenario, [c for c in curves if c.scenario == scenario]) for scenario in spec.scenarios
+    ]
     save_figure(panels, out / f"{spec.key}.png", spec.title)
-    merge_rows(out / "summary.csv", SUMMARY_COLUMNS,
-               [{"figure": spec.key, "scenario": c.scenario, "method": c.method,
-                 "final_mean": f"{c.final_mean:.4f}", "auc": f"{c.auc:.4f}", "runs": c.runs,
-                 "attempts": c.attempts} for c in curves],
-               key=("figure", "scenario", "method"))
+    merge_rows(
+        out / "summary.csv",
+        SUMMARY_COLUMNS,
+        [
+            {
+                "figure": spec.key,
+                "scenario": c.scenario,
+                "method": c.method,
+                "final_mean": f"{c.final_mean:.4f}",
+                "auc": f"{c.auc:.4f}",
+                "runs": c.runs,
+                "attempts": c.attempts,
+            }
+            for c in curves
+        ],
+        key=("figure", "scenario", "method"),
+    )
     _write_welch(spec, curves, folder / "welch.csv")
     return curves, wall
 
@@ -89,9 +106,17 @@ def _write_welch(spec: FigureSpec, curves: list[Curve], path: Path) -> None:
                 if curve.scenario != scenario or curve.method == spec.reference:
                     continue
                 test = welch_t_test(curve.final_means, reference[0].final_means)
-                writer.writerow([scenario, curve.method, spec.reference, f"{test.mean_a:.4f}",
-                                 f"{test.mean_b:.4f}", f"{test.statistic:.3f}",
-                                 f"{test.p_value:.3g}"])
+                writer.writerow(
+                    [
+                        scenario,
+                        curve.method,
+                        spec.reference,
+                        f"{test.mean_a:.4f}",
+                        f"{test.mean_b:.4f}",
+                        f"{test.statistic:.3f}",
+                        f"{test.p_value:.3g}",
+                    ]
+                )
 
 
 def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[str, object, str]]:
@@ -116,8 +141,9 @@ def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[s
     path = situation_features.ensure(folder, jobs=jobs, progress=progress)
     print(f"features: {path}", flush=True)
     return measured + [
-        ("features.situations", len(situation_features.np.load(path, mmap_mode="r")),
-         "situations"), ("features.wall_s", f"{time.perf_counter() - start:.2f}", "s")]
+        ("features.situations", len(situation_features.np.load(path, mmap_mode="r")), "situations"),
+        ("features.wall_s", f"{time.perf_counter() - start:.2f}", "s"),
+    ]
 
 
 def prepare_variant(name: str, jobs: int | None, progress: bool) -> list[tuple[str, object, str]]:
@@ -135,11 +161,16 @@ def prepare_variant(name: str, jobs: int | None, progress: bool) -> list[tuple[s
         argv += [] if progress else ["--no-progress"]
         if generate_dataset(argv) != 0:
             raise SystemExit(f"reproduce: the dataset variant {name} could not be generated")
-    print(f"features: {situation_features.ensure(variant=name, jobs=jobs, progress=progress)}",
-          flush=True)
+    print(
+        f"features: {situation_features.ensure(variant=name, jobs=jobs, progress=progress)}",
+        flush=True,
+    )
     prefix = f"{folder.name}."  # the variant's own rows (generate_dataset names them so)
-    return [(r["name"], r["value"], r["unit"]) for r in read_rows(metrics)
-            if r["name"].startswith(prefix)]
+    return [
+        (r["name"], r["value"], r["unit"])
+        for r in read_rows(metrics)
+        if r["name"].startswith(prefix)
+    ]
 
 
 def prepare_perception(out: Path, progress: bool = True) -> list[tuple[str, object, str]]:
@@ -153,40 +184,74 @@ def prepare_perception(out: Path, progress: bool = True) -> list[tuple[str, obje
     measured = perceived.parent / "metrics.csv"
     if not (perceived.is_file() and perceived.stat().st_mtime >= index.stat().st_mtime):
         print("perception: training on 720 samples, evaluating on 2340 failures", flush=True)
-        argv = ["--dataset", str(workspace.dataset_dir()), "--out", str(perceived.parent),
-                "--metrics", str(measured)] + ([] if progress else ["--no-progress"])
+        argv = [
+            "--dataset",
+            str(workspace.dataset_dir()),
+            "--out",
+            str(perceived.parent),
+            "--metrics",
+            str(measured),
+        ] + ([] if progress else ["--no-progress"])
         if run_perception(argv) != 0:
             raise SystemExit("reproduce: symbol perception could not be trained")
     pictures = out / "perception"
     for stale in pictures.glob("*.png"):
         stale.unlink()  # the examples of earlier templates
-    draw_perception(["--dataset", str(workspace.dataset_dir()), "--templates",
-                     str(perceived.parent / "templates.npz"), "--evaluation",
-                     str(perceived.parent / "evaluation.json"), "--out", str(pictures)])
+    draw_perception(
+        [
+            "--dataset",
+            str(workspace.dataset_dir()),
+            "--templates",
+            str(perceived.parent / "templates.npz"),
+            "--evaluation",
+            str(perceived.parent / "evaluation.json"),
+            "--out",
+            str(pictures),
+        ]
+    )
     return [(r["name"], r["value"], r["unit"]) for r in read_rows(measured)]
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     parser = argparse.ArgumentParser(
-        prog="reproduce", description=__doc__.split("\n\n")[0],
+        prog="reproduce",
+        description=__doc__.split("\n\n")[0],
         formatter_class=argparse.RawDescriptionHelpFormatter,
-        epilog="Outputs: <figure>.png, <figure>/*.csv, summary.csv, metrics.csv, REPORT.md.")
-    parser.add_argument("--out", type=Path, default=None,
-                        help="results folder (default: <workspace>/results)")
-    parser.add_argument("--quick", action="store_true",
-                        help=f"{QUICK_RUNS} runs per curve instead of {FULL_RUNS} (smoke check)")
+        epilog="Outputs: <figure>.png, <figure>/*.csv, summary.csv, metrics.csv, REPORT.md.",
+    )
+    parser.add_argument(
+        "--out", type=Path, default=None, help="results folder (default: <workspace>/results)"
+    )
+    parser.add_argument(
+        "--quick",
+        action="store_true",
+        help=f"{QUICK_RUNS} runs per curve instead of {FULL_RUNS} (smoke check)",
+    )
     parser.add_argument("--runs", type=int, default=None, help="runs per curve (overrides --quick)")
     parser.add_argument("--seed", type=int, default=0, help="seed of all runs (default 0)")
-    parser.add_argument("--jobs", type=int, default=None,
-                        help="worker processes (default: all cores); results do not depend on it")
-    parser.add_argument("--figures", nargs="+", default=[f.key for f in FIGURES],
-                        metavar="KEY", help="figures to run (default: all: "
-                        f"{', '.join(f.key for f in FIGURES)}; also on dataset variants: "
-                        f"{', '.join(f.key for f in VARIANT_FIGURES)})")
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        default=None,
+        help="worker processes (default: all cores); results do not depend on it",
+    )
+    parser.add_argument(
+        "--figures",
+        nargs="+",
+        default=[f.key for f in FIGURES],
+        metavar="KEY",
+        help="figures to run (default: all: "
+        f"{', '.join(f.key for f in FIGURES)}; also on dataset variants: "
+        f"{', '.join(f.key for f in VARIANT_FIGURES)})",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bars")
-    parser.add_argument("--demo", action=argparse.BooleanOptionalAction, default=None,
-                        help="run the live demo in the simulator (100 attempts, twice with "
-                             "one seed; default: on, off with --quick)")
+    parser.add_argument(
+        "--demo",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help="run the live demo in the simulator (100 attempts, twice with "
+        "one seed; default: on, off with --quick)",
+    )
     return parser.parse_args(argv)
 
 
@@ -201,44 +266,63 @@ def main(argv: list[str] | None = None) -> int:
     if any(figure(key).needs_dataset for key in args.figures) and (have_dataset or not args.quick):
         metrics += prepare_dataset(out, args.jobs, progress=not args.no_progress)
         have_dataset = True
-    if have_dataset and any(figure(key).needs_perception for key in args.figures) and (
-            workspace.perceived_path().is_file() or not args.quick):
+    if (
+        have_dataset
+        and any(figure(key).needs_perception for key in args.figures)
+        and (workspace.perceived_path().is_file() or not args.quick)
+    ):
         metrics += prepare_perception(out, progress=not args.no_progress)
     for name in sorted({v for key in args.figures for v in figure(key).dataset_variants}):
         metrics += prepare_variant(name, args.jobs, progress=not args.no_progress)
     for key in args.figures:
         spec = figure(key)
         perceived = workspace.perceived_path().is_file()
-        missing = [m for m in spec.methods
-                   if (m.needs_dataset and not have_dataset) or (m.perceives and not perceived)]
+        missing = [
+            m
+            for m in spec.methods
+            if (m.needs_dataset and not have_dataset) or (m.perceives and not perceived)
+        ]
         if missing:
             # Quick mode before any full run: the curves that need recorded data wait for it.
-            spec = dataclasses.replace(spec, methods=tuple(
-                m for m in spec.methods if m not in missing))
-            print(f"{spec.key}: without {', '.join(m.name for m in missing)} in quick mode "
-                  "(the full run makes the dataset they need)")
+            spec = dataclasses.replace(
+                spec, methods=tuple(m for m in spec.methods if m not in missing)
+            )
+            print(
+                f"{spec.key}: without {', '.join(m.name for m in missing)} in quick mode "
+                "(the full run makes the dataset they need)"
+            )
             if not spec.methods:
                 continue
-        print(f"{spec.key}: {len(spec.scenarios) * len(spec.methods)} curves x {runs} runs",
-              flush=True)
-        curves, wall = reproduce_figure(spec, out, runs, args.seed, args.jobs,
-                                        progress=not args.no_progress)
+        print(
+            f"{spec.key}: {len(spec.scenarios) * len(spec.methods)} curves x {runs} runs",
+            flush=True,
+        )
+        curves, wall = reproduce_figure(
+            spec, out, runs, args.seed, args.jobs, progress=not args.no_progress
+        )
         metrics.append((f"{spec.key}.wall_s", f"{wall:.2f}", "s"))
         for curve in curves:
-            print(f"  {curve.scenario:<12} {curve.method:<40} final {curve.final_mean:.3f}"
-                  f"  auc {curve.auc:.3f}")
+            print(
+                f"  {curve.scenario:<12} {curve.method:<40} final {curve.final_mean:.3f}"
+                f"  auc {curve.auc:.3f}"
+            )
         print(f"  wall time {wall:.1f} s", flush=True)
     if args.demo if args.demo is not None else not args.quick:
         from rs_exp.live.measure import main as measure_demo
 
         print("demo: 100 attempts of scenario 1 in the simulator, twice", flush=True)
-        if measure_demo(["--metrics", str(out / "metrics.csv"),
-                         "--out", str(out / "live_demo")]) != 0:
+        if (
+            measure_demo(["--metrics", str(out / "metrics.csv"), "--out", str(out / "live_demo")])
+            != 0
+        ):
             print("demo: failed; see its log above", flush=True)
     for name in sorted({s for key in args.figures for s in figure(key).scenarios}):
         metrics.append((f"{name}.n_states", load_scenario(name).n_states, "states"))
-    metrics += [("reproduce.runs_per_curve", runs, "runs"), ("reproduce.seed", args.seed, ""),
-                ("reproduce.wall_s", f"{time.perf_counter() - total:.2f}", "s")]
+    metrics += [
+        ("reproduce.runs_per_curve", runs, "runs"),
+        ("reproduce.seed", args.seed, ""),
+        ("reproduce.wall_s", f"{time.perf_counter() - total:.2f}", "s"),
+    ]
     update_metrics(out / "metrics.csv", metrics)
     print(f"report: {write_report(out)}")
     return 0

@@ -11,8 +11,9 @@ SUMMARY_COLUMNS = ("figure", "scenario", "method", "final_mean", "auc", "runs", 
 METRICS_COLUMNS = ("name", "value", "unit")
 
 
-def merge_rows(path: str | os.PathLike, columns: Sequence[str], rows: Iterable[Mapping],
-               key: Sequence[str]) -> list[dict[str, str]]:
+def merge_rows(
+    path: str | os.PathLike, columns: Sequence[str], rows: Iterable[Mapping], key: Sequence[str]
+) -> list[dict[str, str]]:
     """Write ``rows`` into the CSV at ``path``, replacing existing rows with the same key."""
     path = Path(path)
     existing: list[dict[str, str]] = []

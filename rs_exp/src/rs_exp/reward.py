@@ -61,12 +61,16 @@ class RewardModel:
                 value = row.get(key)
                 if isinstance(value, bool) or not isinstance(value, (int, float)):
                     raise RewardModelError(
-                        f"{path}: field 'solutions.{solution.value}.{key}' must be a number")
+                        f"{path}: field 'solutions.{solution.value}.{key}' must be a number"
+                    )
                 values[solution, key] = float(value)
-            if not 0.0 <= values[solution, "p"] <= 1.0 or \
-                    values[solution, "alpha"] >= values[solution, "d"]:
-                raise RewardModelError(f"{path}: field 'solutions.{solution.value}' needs "
-                                       "0 <= p <= 1 and alpha < d")
+            if (
+                not 0.0 <= values[solution, "p"] <= 1.0
+                or values[solution, "alpha"] >= values[solution, "d"]
+            ):
+                raise RewardModelError(
+                    f"{path}: field 'solutions.{solution.value}' needs 0 <= p <= 1 and alpha < d"
+                )
         column = [[values[s, key] for s in SOLUTIONS] for key in ("d", "alpha", "p")]
         return cls(*(np.array(c) for c in column), safe=SOLUTIONS.index(safe))
 
@@ -76,8 +80,9 @@ class RewardModel:
         works = (chosen == np.asarray(best)) | (chosen == self.safe)
         return np.where(works, self.success[chosen], 0.0)
 
-    def sample(self, chosen: np.ndarray, best: np.ndarray,
-               rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    def sample(
+        self, chosen: np.ndarray, best: np.ndarray, rng: np.random.Generator
+    ) -> tuple[np.ndarray, np.ndarray]:
         """``(success, duration)`` of each attempt; arrays shaped like ``chosen``.
 
         The duration ``d + U(-alpha, alpha)`` is drawn for failures too, so that a world

@@ -48,14 +48,23 @@ class _Block:
     seed: np.random.SeedSequence
 
 
-def run_curves(specs: list[CurveSpec], jobs: int | None = None, progress: bool = True,
-               rewards: str | None = None) -> list[Curve]:
+def run_curves(
+    specs: list[CurveSpec],
+    jobs: int | None = None,
+    progress: bool = True,
+    rewards: str | None = None,
+) -> list[Curve]:
     """Run every curve of ``specs`` over ``jobs`` processes (default: all cores)."""
     blocks = [block for spec in specs for block in _blocks(spec)]
     jobs = max(1, min(jobs or available_cores(), len(blocks)))
     work = functools.partial(run_block, rewards=rewards)
-    bar = tqdm(total=sum(b.runs for b in blocks), unit="run", disable=not progress,
-               desc="runs", leave=False)
+    bar = tqdm(
+        total=sum(b.runs for b in blocks),
+        unit="run",
+        disable=not progress,
+        desc="runs",
+        leave=False,
+    )
     results = []
     if jobs == 1:
         for block in blocks:
@@ -70,7 +79,7 @@ def run_curves(specs: list[CurveSpec], jobs: int | None = None, progress: bool =
     curves, start = [], 0
     for spec in specs:
         n_blocks = len(_blocks(spec))
-        performance = np.concatenate(results[start:start + n_blocks], axis=0)
+        performance = np.concatenate(results[start : start + n_blocks], axis=0)
         start += n_blocks
         curves.append(Curve(_scenario(spec.scenario).name, spec.method.name, performance))
     return curves
@@ -91,8 +100,10 @@ def run_curve(spec: CurveSpec, jobs: int | None = None, progress: bool = True) -
 def _blocks(spec: CurveSpec) -> list[_Block]:
     n_blocks = -(-spec.runs // BLOCK_RUNS)
     seeds = np.random.SeedSequence(spec.seed).spawn(n_blocks)
-    return [_Block(spec, i, min(BLOCK_RUNS, spec.runs - i * BLOCK_RUNS), seeds[i])
-            for i in range(n_blocks)]
+    return [
+        _Block(spec, i, min(BLOCK_RUNS, spec.runs - i * BLOCK_RUNS), seeds[i])
+        for i in range(n_blocks)
+    ]
 
 
 @functools.cache
@@ -110,8 +121,9 @@ def run_block(block: _Block, rewards: str | None = None) -> np.ndarray:
     scenario = _scenario(block.spec.scenario)
     model = _rewards(rewards)
     failure_seed, reward_seed, learner_seed = block.seed.spawn(3)
-    failures = scenario.draw_runs(block.runs, np.random.default_rng(failure_seed),
-                                  block.spec.attempts)
+    failures = scenario.draw_runs(
+        block.runs, np.random.default_rng(failure_seed), block.spec.attempts
+    )
     reward_rng = np.random.default_rng(reward_seed)
     learner = make_batch_learner(block.spec.method, block.runs, learner_seed, scenario)
     performance = np.empty(failures.state.shape, dtype=bool)

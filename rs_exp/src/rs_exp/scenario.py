@@ -161,12 +161,18 @@ class Scenario:
         state_arr = np.array(state)
         counts = np.bincount(state_arr, minlength=len(self.labels))
         weight = np.ones(len(state)) if self.draw is Draw.SITUATION else 1.0 / counts[state_arr]
-        return {"state": state_arr, "key": np.array(key), "fixed": np.array(fixed),
-                "weight": weight, "index": np.array([s.index for s in self.pool])}
+        return {
+            "state": state_arr,
+            "key": np.array(key),
+            "fixed": np.array(fixed),
+            "weight": weight,
+            "index": np.array([s.index for s in self.pool]),
+        }
 
     # -- drawing runs ---------------------------------------------------------------------
-    def draw_runs(self, n_runs: int, rng: np.random.Generator,
-                  attempts: int | None = None) -> FailureSequence:
+    def draw_runs(
+        self, n_runs: int, rng: np.random.Generator, attempts: int | None = None
+    ) -> FailureSequence:
         """The failures of ``n_runs`` independent runs of ``attempts`` (default: the file's)."""
         attempts = self.attempts if attempts is None else attempts
         arrays = self._arrays
@@ -184,8 +190,9 @@ class Scenario:
             best = arrays["fixed"][picks]
         return FailureSequence(state, best, arrays["index"][picks], self.labels)
 
-    def _draw_pool_indices(self, n_runs: int, attempts: int,
-                           rng: np.random.Generator) -> np.ndarray:
+    def _draw_pool_indices(
+        self, n_runs: int, attempts: int, rng: np.random.Generator
+    ) -> np.ndarray:
         arrays = self._arrays
         weight = arrays["weight"]
         if self.introduce_every is None:

@@ -18,8 +18,17 @@ from rs_exp.scenario import (
     StateLabel,
 )
 
-FIELDS = {"name", "description", "thesis", "situations", "state", "best", "attempts", "draw",
-          "introduce_every"}
+FIELDS = {
+    "name",
+    "description",
+    "thesis",
+    "situations",
+    "state",
+    "best",
+    "attempts",
+    "draw",
+    "introduce_every",
+}
 REQUIRED = ("situations", "state", "best", "attempts")
 BEST_FIELDS = {"rule", "solutions", "choices", "nothing"}
 
@@ -31,8 +40,9 @@ def parse_scenario(data: Any, path: Path) -> Scenario:
         raise ScenarioError(f"{where}: expected a mapping of fields")
     for key in data:
         if key not in FIELDS:
-            raise ScenarioError(f"{where}: field '{key}' is unknown "
-                                f"(known: {', '.join(sorted(FIELDS))})")
+            raise ScenarioError(
+                f"{where}: field '{key}' is unknown (known: {', '.join(sorted(FIELDS))})"
+            )
     for key in REQUIRED:
         if key not in data:
             raise ScenarioError(f"{where}: missing field '{key}'")
@@ -58,8 +68,9 @@ def _best(block: Any, situations: SituationSet, where: str) -> BestSolution:
         raise ScenarioError(f"{where}: field 'best' must be a mapping with a 'rule'")
     for key in block:
         if key not in BEST_FIELDS:
-            raise ScenarioError(f"{where}: field 'best.{key}' is unknown "
-                                f"(known: {', '.join(sorted(BEST_FIELDS))})")
+            raise ScenarioError(
+                f"{where}: field 'best.{key}' is unknown (known: {', '.join(sorted(BEST_FIELDS))})"
+            )
     if "rule" not in block:
         raise ScenarioError(f"{where}: missing field 'best.rule'")
     rule = _enum(BestRule, block["rule"], where, "best.rule")
@@ -77,16 +88,21 @@ def _best(block: Any, situations: SituationSet, where: str) -> BestSolution:
             raise ScenarioError(f"{where}: missing field 'best.nothing'")
         return BestSolution(rule, choices=parsed, nothing=nothing)
 
-    keys = [kind.value for kind in ConceptType] if rule is BestRule.BY_TYPE \
+    keys = (
+        [kind.value for kind in ConceptType]
+        if rule is BestRule.BY_TYPE
         else [colour.value for colour in Colour]
+    )
     mapping = block.get("solutions")
     if not isinstance(mapping, dict):
         raise ScenarioError(f"{where}: field 'best.solutions' must be a mapping")
     allowed = set(keys) | ({NOTHING} if rule is BestRule.BY_TYPE else set())
     for key in mapping:
         if key not in allowed:
-            raise ScenarioError(f"{where}: field 'best.solutions.{key}' is unknown "
-                                f"(known: {', '.join(sorted(allowed))})")
+            raise ScenarioError(
+                f"{where}: field 'best.solutions.{key}' is unknown "
+                f"(known: {', '.join(sorted(allowed))})"
+            )
     if rule is BestRule.BY_TYPE and needs_nothing and nothing is None:
         keys = keys + [NOTHING]
     solutions = {}
@@ -106,8 +122,9 @@ def _enum(kind: type[enum.Enum], value: Any, where: str, field: str):
         return kind(value)
     except ValueError:
         known = ", ".join(member.value for member in kind)
-        raise ScenarioError(f"{where}: field '{field}' is {value!r}, expected one of {known}") \
-            from None
+        raise ScenarioError(
+            f"{where}: field '{field}' is {value!r}, expected one of {known}"
+        ) from None
 
 
 def _solution(value: Any, where: str, field: str) -> Solution:
@@ -115,8 +132,9 @@ def _solution(value: Any, where: str, field: str) -> Solution:
         return Solution(value)
     except ValueError:
         known = ", ".join(s.value for s in Solution)
-        raise ScenarioError(f"{where}: field '{field}' names unknown solution {value!r} "
-                            f"(known: {known})") from None
+        raise ScenarioError(
+            f"{where}: field '{field}' names unknown solution {value!r} (known: {known})"
+        ) from None
 
 
 def _positive(value: Any, where: str, field: str) -> int:

@@ -49,16 +49,18 @@ def build(dataset_dir: Path, jobs: int | None = None, progress: bool = True) -> 
     context = multiprocessing.get_context("spawn")
     with context.Pool(jobs, initializer=_open, initargs=(str(dataset_dir),)) as pool:
         results = pool.imap_unordered(_features, positions, chunksize=16)
-        for index, vector in tqdm(results, total=len(positions), desc="features",
-                                  unit="snapshot", disable=not progress):
+        for index, vector in tqdm(
+            results, total=len(positions), desc="features", unit="snapshot", disable=not progress
+        ):
             rows[index] = vector
     if sorted(rows) != list(range(len(rows))):
         raise ValueError(f"{dataset_dir}: failure situations are not numbered 0..{len(rows) - 1}")
     return np.stack([rows[i] for i in range(len(rows))]).astype(np.float32)
 
 
-def is_current(dataset_dir: Path | None = None, out: Path | None = None,
-               variant: str | None = None) -> bool:
+def is_current(
+    dataset_dir: Path | None = None, out: Path | None = None, variant: str | None = None
+) -> bool:
     """Is the feature file newer than the dataset's index? (Defaults: the workspace's
     dataset, or its ``variant``, and its feature file.)"""
     dataset_dir = dataset_dir or workspace.dataset_dir(variant)
@@ -67,8 +69,13 @@ def is_current(dataset_dir: Path | None = None, out: Path | None = None,
     return out.is_file() and index.is_file() and out.stat().st_mtime >= index.stat().st_mtime
 
 
-def ensure(dataset_dir: Path | None = None, out: Path | None = None, jobs: int | None = None,
-           progress: bool = True, variant: str | None = None) -> Path:
+def ensure(
+    dataset_dir: Path | None = None,
+    out: Path | None = None,
+    jobs: int | None = None,
+    progress: bool = True,
+    variant: str | None = None,
+) -> Path:
     """The feature file, built unless it is newer than the dataset's index."""
     dataset_dir = dataset_dir or workspace.dataset_dir(variant)
     out = out or workspace.situation_features_path(variant)
@@ -83,18 +90,30 @@ def ensure(dataset_dir: Path | None = None, out: Path | None = None, jobs: int |
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="situation_features",
-                                     description=__doc__.split("\n\n")[0])
-    parser.add_argument("--dataset", type=Path, default=None,
-                        help="dataset folder (default: <workspace>/data/dataset)")
-    parser.add_argument("--out", type=Path, default=None,
-                        help="feature file (default: "
-                             "<workspace>/data/features/situation_features.npy)")
-    parser.add_argument("--variant", default=None,
-                        help="a dataset variant, e.g. facing: data/dataset_<variant> into "
-                             "situation_features_<variant>.npy (unless --dataset, --out)")
-    parser.add_argument("--jobs", type=int, default=None,
-                        help="worker processes (default: all cores)")
+    parser = argparse.ArgumentParser(
+        prog="situation_features", description=__doc__.split("\n\n")[0]
+    )
+    parser.add_argument(
+        "--dataset",
+        type=Path,
+        default=None,
+        help="dataset folder (default: <workspace>/data/dataset)",
+    )
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="feature file (default: <workspace>/data/features/situation_features.npy)",
+    )
+    parser.add_argument(
+        "--variant",
+        default=None,
+        help="a dataset variant, e.g. facing: data/dataset_<variant> into "
+        "situation_features_<variant>.npy (unless --dataset, --out)",
+    )
+    parser.add_argument(
+        "--jobs", type=int, default=None, help="worker processes (default: all cores)"
+    )
     args = parser.parse_args(argv)
     start = time.perf_counter()
     path = ensure(args.dataset, args.out, args.jobs, variant=args.variant)

@@ -99,10 +99,14 @@ class PoseNoise:
     def __post_init__(self) -> None:
         for field in dataclasses.fields(self):
             value = getattr(self, field.name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or \
-                    not 0.0 <= value < float("inf"):
-                raise ValueError(f"pose noise {field.name} must be a finite width >= 0, "
-                                 f"got {value!r}")
+            if (
+                isinstance(value, bool)
+                or not isinstance(value, (int, float))
+                or not 0.0 <= value < float("inf")
+            ):
+                raise ValueError(
+                    f"pose noise {field.name} must be a finite width >= 0, got {value!r}"
+                )
             object.__setattr__(self, field.name, float(value))
 
     @classmethod
@@ -111,8 +115,9 @@ class PoseNoise:
         known = {field.name for field in dataclasses.fields(cls)}
         unknown = sorted(set(settings) - known)
         if unknown:
-            raise ValueError(f"unknown pose noise {', '.join(unknown)} (known: "
-                             f"{', '.join(sorted(known))})")
+            raise ValueError(
+                f"unknown pose noise {', '.join(unknown)} (known: {', '.join(sorted(known))})"
+            )
         return cls(**settings)
 
     def to_dict(self) -> dict[str, float]:
@@ -180,8 +185,9 @@ def configurations() -> list[tuple[ConceptType, Colour] | None]:
 
 
 @functools.lru_cache(maxsize=4)
-def build_situations(seed: int = SITUATION_SEED, layout: Layout = Layout(),
-                     noise: PoseNoise = THESIS_NOISE) -> tuple[Situation, ...]:
+def build_situations(
+    seed: int = SITUATION_SEED, layout: Layout = Layout(), noise: PoseNoise = THESIS_NOISE
+) -> tuple[Situation, ...]:
     """The 2340 situations: per configuration 60 without, then 120 with distractors.
 
     ``noise`` changes only the poses: the scenes, their order and labels are the same.
@@ -196,18 +202,26 @@ def build_situations(seed: int = SITUATION_SEED, layout: Layout = Layout(),
             scenes += [blocking + list(choices[pick])] * RECORDINGS_PER_DISTRACTOR_SCENE
         for placed in scenes:
             # Every recording has its own noise on the concepts' and the robot's poses.
-            concepts = tuple(_concept(kind, colour, position, layout, noise, rng)
-                             for kind, colour, position in placed)
+            concepts = tuple(
+                _concept(kind, colour, position, layout, noise, rng)
+                for kind, colour, position in placed
+            )
             situations.append(Situation(len(situations), concepts, noise.robot(rng)))
     return tuple(situations)
 
 
-def redraw_poses(situation: Situation, rng: np.random.Generator, layout: Layout = Layout(),
-                 noise: PoseNoise = THESIS_NOISE) -> Situation:
+def redraw_poses(
+    situation: Situation,
+    rng: np.random.Generator,
+    layout: Layout = Layout(),
+    noise: PoseNoise = THESIS_NOISE,
+) -> Situation:
     """The same scene with the pose noise drawn again: each concept about its nominal
     position, the robot about the origin, in the order of `build_situations`."""
-    concepts = tuple(_concept(c.type, c.colour, (c.distance, c.location), layout, noise, rng)
-                     for c in situation.concepts)
+    concepts = tuple(
+        _concept(c.type, c.colour, (c.distance, c.location), layout, noise, rng)
+        for c in situation.concepts
+    )
     return dataclasses.replace(situation, concepts=concepts, robot=noise.robot(rng))
 
 
@@ -232,15 +246,16 @@ def distractor_sets(blocking: ConceptType | None) -> tuple[tuple[Placement, ...]
     return tuple(sets)
 
 
-def _concept(kind, colour, position, layout: Layout, noise: PoseNoise,
-             rng: np.random.Generator) -> Concept:
+def _concept(
+    kind, colour, position, layout: Layout, noise: PoseNoise, rng: np.random.Generator
+) -> Concept:
     distance, location = position
-    return Concept(kind, colour, location, distance,
-                   noise.concept(*layout.nominal(distance, location), rng))
+    return Concept(
+        kind, colour, location, distance, noise.concept(*layout.nominal(distance, location), rng)
+    )
 
 
-def _noisy(x: float, y: float, position: float, yaw: float,
-           rng: np.random.Generator) -> Pose2D:
+def _noisy(x: float, y: float, position: float, yaw: float, rng: np.random.Generator) -> Pose2D:
     """Uniform noise: two draws for the position, then one for the orientation."""
     dx, dy = rng.uniform(-position, position, size=2)
     return Pose2D(x + dx, y + dy, float(rng.uniform(-yaw, yaw)))

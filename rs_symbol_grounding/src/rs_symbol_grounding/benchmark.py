@@ -51,18 +51,24 @@ def run_variant(name: str, config: PerceptionConfig, training: list, failures: l
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--dataset", type=Path, default=None)
-    parser.add_argument("--training", type=int, default=2,
-                        help="training samples per configuration (of 10; 72 configurations)")
-    parser.add_argument("--failures", type=int, default=117,
-                        help="failure situations, spread evenly over the 2340")
+    parser.add_argument(
+        "--training",
+        type=int,
+        default=2,
+        help="training samples per configuration (of 10; 72 configurations)",
+    )
+    parser.add_argument(
+        "--failures", type=int, default=117, help="failure situations, spread evenly over the 2340"
+    )
     parser.add_argument("--config", type=Path, default=None, help="perception YAML")
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
     parser.add_argument("--all-cores", action="store_true", help="do not pin to one core")
     args = parser.parse_args(argv)
     if not args.all_cores:
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
-    dataset = args.dataset or (Path("data/dataset") if Path("data/dataset/index.json").exists()
-                               else None)
+    dataset = args.dataset or (
+        Path("data/dataset") if Path("data/dataset/index.json").exists() else None
+    )
     if dataset is not None:
         training = list(dataset_samples(dataset, "training", args.training * 72))
         failures = list(dataset_samples(dataset, "failure", args.failures))
@@ -73,25 +79,36 @@ def main(argv: list[str] | None = None) -> int:
         source = "simulator renders"
     print(f"{source}: {len(training)} training samples, {len(failures)} failure frames")
     config = load_config(args.config)
-    results = [run_variant("filtered", config, training, failures),
-               run_variant("plain", config.plain(), training, failures)]
+    results = [
+        run_variant("filtered", config, training, failures),
+        run_variant("plain", config.plain(), training, failures),
+    ]
     for r in results:
-        print(f"{r.name:9s} median {r.median_ms:7.1f} ms/frame  exact match "
-              f"{r.evaluation.exact_match:.3f} ({r.evaluation.exact}/{r.evaluation.samples})")
+        print(
+            f"{r.name:9s} median {r.median_ms:7.1f} ms/frame  exact match "
+            f"{r.evaluation.exact_match:.3f} ({r.evaluation.exact}/{r.evaluation.samples})"
+        )
         accuracy = ", ".join(f"{k} {v:.2f}" for k, v in r.evaluation.property_accuracy().items())
         print(f"          properties of same-type pairs: {accuracy}")
     speedup = results[1].median_ms / results[0].median_ms
     print(f"speedup vs plain region growing: {speedup:.2f}")
     filtered, plain = results
-    _write_metrics(args.metrics, [
-        ("perception.ms_per_frame", f"{filtered.median_ms:.1f}", "ms"),
-        ("perception.ms_per_frame_plain", f"{plain.median_ms:.1f}", "ms"),
-        ("perception.speedup_vs_plain_region_growing", f"{speedup:.2f}", "x"),
-        ("perception.benchmark_exact_match", f"{filtered.evaluation.exact_match:.3f}", "rate"),
-        ("perception.benchmark_exact_match_plain", f"{plain.evaluation.exact_match:.3f}", "rate"),
-        ("perception.evaluated_frames", len(failures), "frames"),
-        ("perception.training_samples", len(training), "samples"),
-    ])
+    _write_metrics(
+        args.metrics,
+        [
+            ("perception.ms_per_frame", f"{filtered.median_ms:.1f}", "ms"),
+            ("perception.ms_per_frame_plain", f"{plain.median_ms:.1f}", "ms"),
+            ("perception.speedup_vs_plain_region_growing", f"{speedup:.2f}", "x"),
+            ("perception.benchmark_exact_match", f"{filtered.evaluation.exact_match:.3f}", "rate"),
+            (
+                "perception.benchmark_exact_match_plain",
+                f"{plain.evaluation.exact_match:.3f}",
+                "rate",
+            ),
+            ("perception.evaluated_frames", len(failures), "frames"),
+            ("perception.training_samples", len(training), "samples"),
+        ],
+    )
     return 0
 
 

@@ -17,8 +17,16 @@ from rs_util.config import ConfigError, merge
 
 from . import _core
 
-__all__ = ["ConfigError", "FeatureConfig", "FilterConfig", "PerceptionConfig",
-           "SegmentationConfig", "TemplateConfig", "load_config", "to_core"]
+__all__ = [
+    "ConfigError",
+    "FeatureConfig",
+    "FilterConfig",
+    "PerceptionConfig",
+    "SegmentationConfig",
+    "TemplateConfig",
+    "load_config",
+    "to_core",
+]
 
 _FILTER = _core._FilterConfig()
 _SEGMENTATION = _core._SegmentationConfig()
@@ -105,13 +113,22 @@ class PerceptionConfig:
 
     def plain(self) -> PerceptionConfig:
         """The same settings without the pre-filter: region growing on the full cloud."""
-        return dataclasses.replace(self, filter=dataclasses.replace(
-            self.filter, stride=1, min_depth=0.0, max_depth=float("inf"),
-            max_forward=float("inf"), floor_tolerance=0.0))
+        return dataclasses.replace(
+            self,
+            filter=dataclasses.replace(
+                self.filter,
+                stride=1,
+                min_depth=0.0,
+                max_depth=float("inf"),
+                max_forward=float("inf"),
+                floor_tolerance=0.0,
+            ),
+        )
 
 
-def load_config(path: str | os.PathLike | None = None,
-                overrides: Mapping[str, Any] | None = None) -> PerceptionConfig:
+def load_config(
+    path: str | os.PathLike | None = None, overrides: Mapping[str, Any] | None = None
+) -> PerceptionConfig:
     """The defaults, changed by a YAML file and then by ``{"filter.stride": 1}``-style
     overrides (`rs_util.config.merge`). Unknown keys and wrongly typed values raise
     `ConfigError` naming the key."""

@@ -31,13 +31,18 @@ from .symbols import concepts_of
 
 def evaluation_dict(result: Evaluation) -> dict:
     return {
-        "samples": result.samples, "exact": result.exact, "exact_match": result.exact_match,
+        "samples": result.samples,
+        "exact": result.exact,
+        "exact_match": result.exact_match,
         "property_accuracy": result.property_accuracy(),
-        "concept_confusion": {k: {"rows_truth_absent_present": v.tolist()}
-                              for k, v in sorted(result.concept_confusion.items())},
-        "property_confusion": {name: [{"truth": t, "predicted": p, "count": n}
-                                      for (t, p), n in sorted(counts.items())]
-                               for name, counts in sorted(result.property_confusion.items())},
+        "concept_confusion": {
+            k: {"rows_truth_absent_present": v.tolist()}
+            for k, v in sorted(result.concept_confusion.items())
+        },
+        "property_confusion": {
+            name: [{"truth": t, "predicted": p, "count": n} for (t, p), n in sorted(counts.items())]
+            for name, counts in sorted(result.property_confusion.items())
+        },
     }
 
 
@@ -46,8 +51,15 @@ PARTS_PER_JOB = 4
 parts finish."""
 
 
-def evaluate_in_parallel(perception: SymbolPerception, folder: Path, limit: int | None,
-                         pool, jobs: int, total: int, progress: bool = False) -> Evaluation:
+def evaluate_in_parallel(
+    perception: SymbolPerception,
+    folder: Path,
+    limit: int | None,
+    pool,
+    jobs: int,
+    total: int,
+    progress: bool = False,
+) -> Evaluation:
     """`evaluate` on the ``total`` failures of the dataset, split into parts over the
     ``jobs`` processes of `pool` (each part reads its own every n-th sample); the samples
     are added back in situation order."""
@@ -71,9 +83,10 @@ def evaluate_in_parallel(perception: SymbolPerception, folder: Path, limit: int 
 
 def _perceive_part(task) -> tuple[int, list]:
     perception, folder, limit, part = task
-    return part[0], [(concepts_of(truth), perception.perceive(rgb, depth, k, camera_pose=pose))
-                     for rgb, depth, k, truth, pose in
-                     dataset_samples(folder, "failure", limit, part)]
+    return part[0], [
+        (concepts_of(truth), perception.perceive(rgb, depth, k, camera_pose=pose))
+        for rgb, depth, k, truth, pose in dataset_samples(folder, "failure", limit, part)
+    ]
 
 
 def _counted(samples, bar):
@@ -98,9 +111,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--failure-limit", type=int, default=None)
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
-    parser.add_argument("--jobs", type=int, default=None,
-                        help="processes that perceive the failures (default: all cores); "
-                             "the result does not depend on it")
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        default=None,
+        help="processes that perceive the failures (default: all cores); "
+        "the result does not depend on it",
+    )
     args = parser.parse_args(argv)
     config = load_config(args.config)
     total = _failures(args.dataset, args.failure_limit)
@@ -110,34 +127,49 @@ def main(argv: list[str] | None = None) -> int:
     pool = multiprocessing.get_context("fork").Pool(jobs) if jobs > 1 else None
     try:
         start = time.perf_counter()
-        perception = train(dataset_samples(args.dataset, "training", args.training_limit),
-                           config)
+        perception = train(dataset_samples(args.dataset, "training", args.training_limit), config)
         trained = time.perf_counter()
-        result = evaluate_in_parallel(perception, args.dataset, args.failure_limit, pool,
-                                      jobs, total, progress=not args.no_progress)
+        result = evaluate_in_parallel(
+            perception,
+            args.dataset,
+            args.failure_limit,
+            pool,
+            jobs,
+            total,
+            progress=not args.no_progress,
+        )
     finally:
         if pool is not None:
             pool.close()
     args.out.mkdir(parents=True, exist_ok=True)
     perception.save(args.out / "templates.npz")
     (args.out / "evaluation.json").write_text(json.dumps(evaluation_dict(result), indent=1))
-    (args.out / "perceived.json").write_text(json.dumps(
-        [[dataclasses.asdict(c) for c in scene] for scene in result.perceived]))
-    print(f"trained in {trained - start:.0f} s; exact match {result.exact_match:.3f} "
-          f"({result.exact}/{result.samples}) in {time.perf_counter() - trained:.0f} s")
-    print("  properties of same-type pairs: " + ", ".join(
-        f"{k} {v:.2f}" for k, v in result.property_accuracy().items()))
+    (args.out / "perceived.json").write_text(
+        json.dumps([[dataclasses.asdict(c) for c in scene] for scene in result.perceived])
+    )
+    print(
+        f"trained in {trained - start:.0f} s; exact match {result.exact_match:.3f} "
+        f"({result.exact}/{result.samples}) in {time.perf_counter() - trained:.0f} s"
+    )
+    print(
+        "  properties of same-type pairs: "
+        + ", ".join(f"{k} {v:.2f}" for k, v in result.property_accuracy().items())
+    )
     for kind, m in sorted(result.concept_confusion.items()):
         print(f"  {kind:7s} absent->[{m[0, 0]} {m[0, 1]}] present->[{m[1, 0]} {m[1, 1]}]")
     try:
         from rs_exp.results_io import update_metrics
     except ImportError:
         return 0
-    update_metrics(args.metrics, [
-        ("perception.exact_match", f"{result.exact_match:.3f}", "rate"),
-        ("perception.dataset_failures", result.samples, "frames"),
-        ("perception.training_s", f"{trained - start:.1f}", "s"),
-        ("perception.evaluation_s", f"{time.perf_counter() - trained:.1f}", "s")])
+    update_metrics(
+        args.metrics,
+        [
+            ("perception.exact_match", f"{result.exact_match:.3f}", "rate"),
+            ("perception.dataset_failures", result.samples, "frames"),
+            ("perception.training_s", f"{trained - start:.1f}", "s"),
+            ("perception.evaluation_s", f"{time.perf_counter() - trained:.1f}", "s"),
+        ],
+    )
     return 0
 
 

@@ -29,16 +29,25 @@ from .sentence import sentence_of  # noqa: E402
 from .symbols import PerceivedConcept  # noqa: E402
 from .templates import PROPERTIES  # noqa: E402
 
-CLASS_COLOURS = {"ball": (0.95, 0.35, 0.10), "box": (0.20, 0.55, 0.95),
-                 "person": (0.20, 0.80, 0.30)}
+CLASS_COLOURS = {
+    "ball": (0.95, 0.35, 0.10),
+    "box": (0.20, 0.55, 0.95),
+    "person": (0.20, 0.80, 0.30),
+}
 """The colour of the surfaces of each concept type; a surface that matches a type but no
 perceived concept of it is drawn paler, background surfaces grey."""
 BACKGROUND = (0.55, 0.55, 0.55)
 
 
-def draw_segments(perception: SymbolPerception, rgb: np.ndarray, depth: np.ndarray,
-                  intrinsics, camera_pose=None, truth: str | None = None,
-                  title: str = "") -> plt.Figure:
+def draw_segments(
+    perception: SymbolPerception,
+    rgb: np.ndarray,
+    depth: np.ndarray,
+    intrinsics,
+    camera_pose=None,
+    truth: str | None = None,
+    title: str = "",
+) -> plt.Figure:
     """Figure 7.4 (c) for one frame: colour image, and the segments on the depth image
     labelled with the concepts perceived, the sentences beneath."""
     surfaces = perception.surfaces(rgb, depth, intrinsics, camera_pose)
@@ -66,14 +75,20 @@ def draw_segments(perception: SymbolPerception, rgb: np.ndarray, depth: np.ndarr
         rows, cols = np.divmod(pixels, width)
         p = detection.properties
         where = (float(np.median(cols)), float(np.percentile(rows, 25)))  # inside the concept
-        right.annotate(f"{p.get('colour')} {detection.type}\n{p.get('distance')}, "
-                       f"{p.get('location')}", where, ha="center", va="center", fontsize=8,
-                       bbox=dict(boxstyle="round", fc="white", alpha=0.8))
+        right.annotate(
+            f"{p.get('colour')} {detection.type}\n{p.get('distance')}, {p.get('location')}",
+            where,
+            ha="center",
+            va="center",
+            fontsize=8,
+            bbox=dict(boxstyle="round", fc="white", alpha=0.8),
+        )
     for axis in (left, right):
         axis.set_xticks([])
         axis.set_yticks([])
-    perceived = sorted(PerceivedConcept(d.type, *(d.properties[n] for n in PROPERTIES))
-                       for d in detections)
+    perceived = sorted(
+        PerceivedConcept(d.type, *(d.properties[n] for n in PROPERTIES)) for d in detections
+    )
     lines = [f"perceived: {sentence_of(perceived)}"]
     if truth is not None:
         lines.append(f"truth: {truth}")
@@ -92,17 +107,24 @@ def draw_confusion(evaluation: dict) -> plt.Figure:
     panels = len(concepts) + len(properties)
     figure, axes = plt.subplots(1, panels, figsize=(3.2 * panels, 3.6))
     for axis, (kind, data) in zip(axes, sorted(concepts.items()), strict=False):
-        _matrix(axis, np.array(data["rows_truth_absent_present"]), ["absent", "present"],
-                ["absent", "present"], kind)
-    for axis, (name, rows) in zip(axes[len(concepts):], sorted(properties.items()), strict=True):
+        _matrix(
+            axis,
+            np.array(data["rows_truth_absent_present"]),
+            ["absent", "present"],
+            ["absent", "present"],
+            kind,
+        )
+    for axis, (name, rows) in zip(axes[len(concepts) :], sorted(properties.items()), strict=True):
         values = sorted({r["truth"] for r in rows} | {r["predicted"] for r in rows})
         counts = np.zeros((len(values), len(values)), dtype=int)
         for r in rows:
             counts[values.index(r["truth"]), values.index(r["predicted"])] += r["count"]
         _matrix(axis, counts, values, values, name)
-    figure.suptitle(f"exact match {evaluation['exact_match']:.3f} "
-                    f"({evaluation['exact']}/{evaluation['samples']}); rows: truth, "
-                    "columns: perceived")
+    figure.suptitle(
+        f"exact match {evaluation['exact_match']:.3f} "
+        f"({evaluation['exact']}/{evaluation['samples']}); rows: truth, "
+        "columns: perceived"
+    )
     figure.tight_layout()
     return figure
 
@@ -111,8 +133,15 @@ def _matrix(axis, counts: np.ndarray, rows: list[str], columns: list[str], title
     shares = counts / np.maximum(counts.sum(axis=1, keepdims=True), 1)
     axis.imshow(shares, cmap="Blues", vmin=0.0, vmax=1.0)
     for (i, j), n in np.ndenumerate(counts):
-        axis.text(j, i, str(n), ha="center", va="center", fontsize=8,
-                  color="white" if shares[i, j] > 0.6 else "black")
+        axis.text(
+            j,
+            i,
+            str(n),
+            ha="center",
+            va="center",
+            fontsize=8,
+            color="white" if shares[i, j] > 0.6 else "black",
+        )
     axis.set_xticks(range(len(columns)), columns, rotation=45, ha="right", fontsize=8)
     axis.set_yticks(range(len(rows)), rows, fontsize=8)
     axis.set_title(title)
@@ -127,10 +156,13 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--dataset", type=Path, default=Path("data/dataset"))
     parser.add_argument("--templates", type=Path, default=Path("data/perception/templates.npz"))
-    parser.add_argument("--evaluation", type=Path,
-                        default=Path("data/perception/evaluation.json"))
-    parser.add_argument("--config", type=Path, default=None,
-                        help="the perception settings the templates were trained with")
+    parser.add_argument("--evaluation", type=Path, default=Path("data/perception/evaluation.json"))
+    parser.add_argument(
+        "--config",
+        type=Path,
+        default=None,
+        help="the perception settings the templates were trained with",
+    )
     parser.add_argument("--out", type=Path, default=Path("results/perception"))
     parser.add_argument("--examples", type=int, default=6)
     args = parser.parse_args(argv)
@@ -147,9 +179,15 @@ def main(argv: list[str] | None = None) -> int:
         for n in example_positions(args.examples, len(failures)):
             sample = dataset.sample(failures[n])
             truth = sample.ground_truth
-            figure = draw_segments(perception, sample.rgb, sample.depth, sample.info,
-                                   reference_camera_pose(truth), truth.sentence,
-                                   f"failure situation {truth.index} ({truth.place} entrance)")
+            figure = draw_segments(
+                perception,
+                sample.rgb,
+                sample.depth,
+                sample.info,
+                reference_camera_pose(truth),
+                truth.sentence,
+                f"failure situation {truth.index} ({truth.place} entrance)",
+            )
             written.append(_save(figure, args.out / f"segments_{truth.index:04d}.png"))
     if args.evaluation.is_file():
         evaluation = json.loads(args.evaluation.read_text())

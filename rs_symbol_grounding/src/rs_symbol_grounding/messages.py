@@ -41,8 +41,12 @@ class Frame:
     """The std_msgs/Header of the depth image (or cloud): its stamp and optical frame."""
 
 
-_COLOUR_ORDER = {"rgb8": (0, 1, 2, 3), "bgr8": (2, 1, 0, 3),
-                 "rgba8": (0, 1, 2, 4), "bgra8": (2, 1, 0, 4)}
+_COLOUR_ORDER = {
+    "rgb8": (0, 1, 2, 3),
+    "bgr8": (2, 1, 0, 3),
+    "rgba8": (0, 1, 2, 4),
+    "bgra8": (2, 1, 0, 4),
+}
 """Colour encodings: the channel of R, G and B, and the bytes per pixel."""
 
 
@@ -52,8 +56,10 @@ def frame_from_images(rgb_msg: Any, depth_msg: Any, info_msg: Any) -> Frame:
     rgb = colour_image(rgb_msg)
     depth = depth_image(depth_msg)
     if rgb.shape[:2] != depth.shape:
-        raise FrameError(f"colour image is {rgb.shape[1]}x{rgb.shape[0]} but depth image is "
-                         f"{depth.shape[1]}x{depth.shape[0]} (width x height): not registered")
+        raise FrameError(
+            f"colour image is {rgb.shape[1]}x{rgb.shape[0]} but depth image is "
+            f"{depth.shape[1]}x{depth.shape[0]} (width x height): not registered"
+        )
     _check_info_size(info_msg, depth.shape)
     return Frame(rgb, depth, intrinsics, depth_msg.header)
 
@@ -66,42 +72,53 @@ def frame_from_cloud(cloud_msg: Any, info_msg: Any | None) -> Frame:
     if height * width == 0:
         raise FrameError("point cloud is empty (0 points)")
     if height == 1:
-        raise FrameError(f"point cloud is not organised (height 1, width {width}): perception "
-                         "needs the camera's pixel grid")
+        raise FrameError(
+            f"point cloud is not organised (height 1, width {width}): perception "
+            "needs the camera's pixel grid"
+        )
     fields = {f.name: f for f in cloud_msg.fields}
     colour = "rgb" if "rgb" in fields else "rgba" if "rgba" in fields else None
     missing = [n for n in ("x", "y", "z") if n not in fields] + ([] if colour else ["rgb"])
     if missing:
-        raise FrameError(f"point cloud has no field {', '.join(missing)} (fields: "
-                         f"{', '.join(sorted(fields)) or 'none'})")
+        raise FrameError(
+            f"point cloud has no field {', '.join(missing)} (fields: "
+            f"{', '.join(sorted(fields)) or 'none'})"
+        )
     for name in ("x", "y", "z", colour):
         if fields[name].datatype != 7 or fields[name].count not in (0, 1):  # FLOAT32
-            raise FrameError(f"point cloud field {name!r} must be one FLOAT32 (datatype 7), "
-                             f"not datatype {fields[name].datatype} x {fields[name].count}")
+            raise FrameError(
+                f"point cloud field {name!r} must be one FLOAT32 (datatype 7), "
+                f"not datatype {fields[name].datatype} x {fields[name].count}"
+            )
     step, row_step = int(cloud_msg.point_step), int(cloud_msg.row_step)
     if any(fields[n].offset + 4 > step for n in ("x", "y", "z", colour)):
         raise FrameError(f"point cloud fields do not fit its point_step {step}")
     if row_step < width * step or len(cloud_msg.data) < height * row_step:
-        raise FrameError(f"point cloud has {len(cloud_msg.data)} bytes of data, but "
-                         f"{height} rows of {row_step} bytes ({width} points of {step})")
+        raise FrameError(
+            f"point cloud has {len(cloud_msg.data)} bytes of data, but "
+            f"{height} rows of {row_step} bytes ({width} points of {step})"
+        )
     order = ">" if cloud_msg.is_bigendian else "<"
     rows = np.frombuffer(cloud_msg.data, dtype=np.uint8, count=height * row_step)
-    rows = rows.reshape(height, row_step)[:, :width * step].reshape(height, width, step)
+    rows = rows.reshape(height, row_step)[:, : width * step].reshape(height, width, step)
 
     def channel(name: str, dtype: str) -> np.ndarray:
         offset = fields[name].offset
-        return np.ascontiguousarray(rows[:, :, offset:offset + 4]).view(order + dtype)[..., 0]
+        return np.ascontiguousarray(rows[:, :, offset : offset + 4]).view(order + dtype)[..., 0]
 
     z = channel("z", "f4").astype(np.float32)
     z[~np.isfinite(z) | (z <= 0)] = np.nan
     if not np.isfinite(z).any():
-        raise FrameError(f"point cloud has no valid point ({height * width} points, all NaN "
-                         "or infinite)")
+        raise FrameError(
+            f"point cloud has no valid point ({height * width} points, all NaN or infinite)"
+        )
     packed = channel(colour, "u4")
     rgb = np.stack([(packed >> 16) & 255, (packed >> 8) & 255, packed & 255], axis=-1)
     if info_msg is None:
-        raise FrameError("no camera info received yet on camera/rgb/camera_info: the "
-                         "cloud's intrinsics are unknown")
+        raise FrameError(
+            "no camera info received yet on camera/rgb/camera_info: the "
+            "cloud's intrinsics are unknown"
+        )
     intrinsics = intrinsics_of(info_msg)
     _check_info_size(info_msg, z.shape)
     return Frame(rgb.astype(np.uint8), z, intrinsics, cloud_msg.header)
@@ -111,8 +128,10 @@ def colour_image(msg: Any) -> np.ndarray:
     """An H x W x 3 uint8 RGB array of a ``rgb8``/``bgr8``/``rgba8``/``bgra8`` image."""
     encoding = msg.encoding.lower()
     if encoding not in _COLOUR_ORDER:
-        raise FrameError(f"colour image has encoding {msg.encoding!r}; expected one of "
-                         f"{', '.join(_COLOUR_ORDER)}")
+        raise FrameError(
+            f"colour image has encoding {msg.encoding!r}; expected one of "
+            f"{', '.join(_COLOUR_ORDER)}"
+        )
     r, g, b, channels = _COLOUR_ORDER[encoding]
     pixels = _pixels(msg, "colour", channels, np.uint8)
     return np.ascontiguousarray(pixels[:, :, [r, g, b]])
@@ -130,11 +149,15 @@ def depth_image(msg: Any) -> np.ndarray:
         depth = _pixels(msg, "depth", 1, np.float32)[:, :, 0].astype(np.float32)
         depth[~np.isfinite(depth) | (depth <= 0)] = np.nan
     else:
-        raise FrameError(f"depth image has encoding {msg.encoding!r}; expected 16UC1 "
-                         "(millimetres) or 32FC1 (metres)")
+        raise FrameError(
+            f"depth image has encoding {msg.encoding!r}; expected 16UC1 "
+            "(millimetres) or 32FC1 (metres)"
+        )
     if not np.isfinite(depth).any():
-        raise FrameError(f"depth image has no valid pixel ({depth.size} pixels without a "
-                         "return, NaN or infinite)")
+        raise FrameError(
+            f"depth image has no valid pixel ({depth.size} pixels without a "
+            "return, NaN or infinite)"
+        )
     return depth
 
 
@@ -147,9 +170,13 @@ def intrinsics_of(info_msg: Any) -> Intrinsics:
     return Intrinsics.from_camera_info(info_msg)
 
 
-def representation_msg(concepts: Iterable[PerceivedConcept], header: Any, sentence: str,
-                       poses: Iterable[Any] | None = None,
-                       confidences: Iterable[float] | None = None):
+def representation_msg(
+    concepts: Iterable[PerceivedConcept],
+    header: Any,
+    sentence: str,
+    poses: Iterable[Any] | None = None,
+    confidences: Iterable[float] | None = None,
+):
     """An ``rs_msgs/SymbolicRepresentation`` of perceived concepts, with ``header``
     (stamp of the frame, frame of the poses) and the sentence they read as; each
     concept's pose is its centroid (x, y, z) in that frame when given."""
@@ -160,11 +187,15 @@ def representation_msg(concepts: Iterable[PerceivedConcept], header: Any, senten
     poses = list(poses) if poses is not None else [None] * len(concepts)
     confidences = list(confidences) if confidences is not None else [1.0] * len(concepts)
     for concept, position, confidence in zip(concepts, poses, confidences, strict=True):
-        item = Concept(type=concept.type, confidence=float(confidence), properties=[
-            ConceptProperty(kind, value) for kind, value in concept.properties().items()])
+        item = Concept(
+            type=concept.type,
+            confidence=float(confidence),
+            properties=[
+                ConceptProperty(kind, value) for kind, value in concept.properties().items()
+            ],
+        )
         if position is not None:
-            item.pose.position.x, item.pose.position.y, item.pose.position.z = map(
-                float, position)
+            item.pose.position.x, item.pose.position.y, item.pose.position.z = map(float, position)
         item.pose.orientation.w = 1.0
         message.concepts.append(item)
     return message
@@ -188,7 +219,8 @@ def homogeneous(translation, quaternion) -> np.ndarray:
     matrix[:3, :3] = [
         [1 - s * (y * y + z * z), s * (x * y - z * w), s * (x * z + y * w)],
         [s * (x * y + z * w), 1 - s * (x * x + z * z), s * (y * z - x * w)],
-        [s * (x * z - y * w), s * (y * z + x * w), 1 - s * (x * x + y * y)]]
+        [s * (x * z - y * w), s * (y * z + x * w), 1 - s * (x * x + y * y)],
+    ]
     matrix[:3, 3] = [float(v) for v in translation]
     return matrix
 
@@ -200,18 +232,22 @@ def _pixels(msg: Any, what: str, channels: int, dtype) -> np.ndarray:
     itemsize = np.dtype(dtype).itemsize
     row = width * channels * itemsize
     if step < row or len(msg.data) < height * step:
-        raise FrameError(f"{what} image {width}x{height} {msg.encoding} needs {height} rows of "
-                         f"{row} bytes, but has step {step} and {len(msg.data)} bytes of data")
+        raise FrameError(
+            f"{what} image {width}x{height} {msg.encoding} needs {height} rows of "
+            f"{row} bytes, but has step {step} and {len(msg.data)} bytes of data"
+        )
     data = np.frombuffer(msg.data, dtype=np.uint8, count=height * step)
     rows = data.reshape(height, step)[:, :row]
     order = ">" if msg.is_bigendian else "<"
-    values = np.ascontiguousarray(rows).view(np.dtype(dtype).newbyteorder(order)
-                                             if itemsize > 1 else dtype)
+    values = np.ascontiguousarray(rows).view(
+        np.dtype(dtype).newbyteorder(order) if itemsize > 1 else dtype
+    )
     return values.reshape(height, width, channels).astype(dtype, copy=False)
 
 
 def _check_info_size(info_msg: Any, shape: tuple[int, int]) -> None:
     width, height = int(info_msg.width), int(info_msg.height)
     if (width, height) != (0, 0) and (height, width) != tuple(shape):
-        raise FrameError(f"camera info is for {width}x{height} images but the frame is "
-                         f"{shape[1]}x{shape[0]}")
+        raise FrameError(
+            f"camera info is for {width}x{height} images but the frame is {shape[1]}x{shape[0]}"
+        )

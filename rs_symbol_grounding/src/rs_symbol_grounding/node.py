@@ -134,25 +134,29 @@ class SymbolPerceptionNode:
         import message_filters
         import rospy
         import tf2_ros
-        from rs_msgs.msg import SymbolicRepresentation
         from sensor_msgs.msg import CameraInfo, Image, PointCloud2
+
+        from rs_msgs.msg import SymbolicRepresentation
 
         self.publisher = rospy.Publisher("symbols", SymbolicRepresentation, queue_size=10)
         if self.config.reference_frame:
             self.tf_buffer = tf2_ros.Buffer(cache_time=rospy.Duration(30.0))
             self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         if self.config.input is InputKind.IMAGES:
-            topics = [message_filters.Subscriber("camera/rgb/image_raw", Image, queue_size=2),
-                      message_filters.Subscriber("camera/depth/image_raw", Image, queue_size=2),
-                      message_filters.Subscriber("camera/rgb/camera_info", CameraInfo,
-                                                 queue_size=2)]
+            topics = [
+                message_filters.Subscriber("camera/rgb/image_raw", Image, queue_size=2),
+                message_filters.Subscriber("camera/depth/image_raw", Image, queue_size=2),
+                message_filters.Subscriber("camera/rgb/camera_info", CameraInfo, queue_size=2),
+            ]
             self.sync = message_filters.ApproximateTimeSynchronizer(
-                topics, queue_size=5, slop=self.config.sync_slop)
+                topics, queue_size=5, slop=self.config.sync_slop
+            )
             self.sync.registerCallback(self._on_images)
         else:
             rospy.Subscriber("camera/rgb/camera_info", CameraInfo, self._on_info, queue_size=1)
-            rospy.Subscriber("camera/depth/points", PointCloud2, self._on_cloud, queue_size=1,
-                             buff_size=2 ** 24)
+            rospy.Subscriber(
+                "camera/depth/points", PointCloud2, self._on_cloud, queue_size=1, buff_size=2**24
+            )
         self.worker = threading.Thread(target=self._work, name="symbol_perception", daemon=True)
         self.worker.start()
         rospy.on_shutdown(self.mailbox.close)
@@ -187,8 +191,12 @@ class SymbolPerceptionNode:
                 rospy.logerr("%s: frame dropped: %s", rospy.get_name(), error)
             except Exception as error:  # the node must survive whatever a frame holds
                 self.counters.errors += 1
-                rospy.logerr("%s: frame dropped: unexpected %s: %s", rospy.get_name(),
-                             type(error).__name__, error)
+                rospy.logerr(
+                    "%s: frame dropped: unexpected %s: %s",
+                    rospy.get_name(),
+                    type(error).__name__,
+                    error,
+                )
 
     def process(self, item: tuple) -> bool:
         """Perceive one mailbox item and publish its symbols; False if it was stale."""
@@ -198,19 +206,30 @@ class SymbolPerceptionNode:
         age = (rospy.Time.now() - frame.header.stamp).to_sec()
         if age > self.config.max_age:
             self.counters.stale += 1
-            rospy.logwarn_throttle(5.0, "%s: dropped a stale frame (%.2f s old, ~max_age %.2f)",
-                                   rospy.get_name(), age, self.config.max_age)
+            rospy.logwarn_throttle(
+                5.0,
+                "%s: dropped a stale frame (%.2f s old, ~max_age %.2f)",
+                rospy.get_name(),
+                age,
+                self.config.max_age,
+            )
             return False
         camera_pose = self.camera_pose(frame)
         started = time.perf_counter()
-        concepts = self.perception.perceive(frame.rgb, frame.depth, frame.intrinsics,
-                                            camera_pose=camera_pose)
-        header = type(frame.header)(stamp=frame.header.stamp,
-                                    frame_id=self.config.reference_frame or frame.header.frame_id)
+        concepts = self.perception.perceive(
+            frame.rgb, frame.depth, frame.intrinsics, camera_pose=camera_pose
+        )
+        header = type(frame.header)(
+            stamp=frame.header.stamp, frame_id=self.config.reference_frame or frame.header.frame_id
+        )
         self.publisher.publish(representation_msg(concepts, header, self.sentence(concepts)))
         self.counters.published += 1
-        rospy.logdebug("%s: %d concepts in %.0f ms", rospy.get_name(), len(concepts),
-                       1e3 * (time.perf_counter() - started))
+        rospy.logdebug(
+            "%s: %d concepts in %.0f ms",
+            rospy.get_name(),
+            len(concepts),
+            1e3 * (time.perf_counter() - started),
+        )
         return True
 
     def frame(self, item: tuple) -> Frame:
@@ -229,22 +248,30 @@ class SymbolPerceptionNode:
 
         source = frame.header.frame_id
         if not source:
-            raise FrameError("frame has no header.frame_id: cannot look up its pose in "
-                             f"'{self.config.reference_frame}'")
+            raise FrameError(
+                "frame has no header.frame_id: cannot look up its pose in "
+                f"'{self.config.reference_frame}'"
+            )
         # Wait in wall time: a simulator or a replay may hold the clock still while it
         # waits for perception, and tf's own timeout counts ROS time.
         target, stamp = self.config.reference_frame, frame.header.stamp
         deadline = time.monotonic() + self.config.tf_timeout
         while not self.tf_buffer.can_transform(target, source, stamp) and (
-                time.monotonic() < deadline and not rospy.is_shutdown()):
+            time.monotonic() < deadline and not rospy.is_shutdown()
+        ):
             time.sleep(0.005)
         try:
             stamped = self.tf_buffer.lookup_transform(target, source, stamp)
-        except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
-                tf2_ros.ExtrapolationException) as error:
-            raise FrameError(f"no transform from '{source}' to "
-                             f"'{self.config.reference_frame}' at "
-                             f"{frame.header.stamp.to_sec():.3f}: {error}") from None
+        except (
+            tf2_ros.LookupException,
+            tf2_ros.ConnectivityException,
+            tf2_ros.ExtrapolationException,
+        ) as error:
+            raise FrameError(
+                f"no transform from '{source}' to "
+                f"'{self.config.reference_frame}' at "
+                f"{frame.header.stamp.to_sec():.3f}: {error}"
+            ) from None
         return transform_matrix(stamped.transform)
 
 
@@ -284,19 +311,32 @@ def main(argv: list[str] | None = None) -> None:
     if config.wait_for_templates > 0:
         wait_for_new_file(templates, config.wait_for_templates)
     if not templates.is_file():
-        rospy.logfatal("%s: no templates at %s (~templates): train them with "
-                       "`python -m rs_symbol_grounding.dataset_run`", rospy.get_name(),
-                       templates.resolve())
+        rospy.logfatal(
+            "%s: no templates at %s (~templates): train them with "
+            "`python -m rs_symbol_grounding.dataset_run`",
+            rospy.get_name(),
+            templates.resolve(),
+        )
         raise SystemExit(1)
     perception = SymbolPerception.load(templates, load_perception_config(config.config or None))
     node = SymbolPerceptionNode(config, perception, sentence_of)
     node.setup()
-    rospy.loginfo("%s: templates of %s from %s; publishing %s", rospy.get_name(),
-                  ", ".join(perception.templates.classes_), templates,
-                  node.publisher.resolved_name)
+    rospy.loginfo(
+        "%s: templates of %s from %s; publishing %s",
+        rospy.get_name(),
+        ", ".join(perception.templates.classes_),
+        templates,
+        node.publisher.resolved_name,
+    )
     rospy.spin()
     node.mailbox.close()
     c = node.counters
-    rospy.loginfo("%s: %d frames received, %d published, %d dropped for newer, %d stale, "
-                  "%d errors", rospy.get_name(), c.received, c.published, node.mailbox.dropped,
-                  c.stale, c.errors)
+    rospy.loginfo(
+        "%s: %d frames received, %d published, %d dropped for newer, %d stale, %d errors",
+        rospy.get_name(),
+        c.received,
+        c.published,
+        node.mailbox.dropped,
+        c.stale,
+        c.errors,
+    )

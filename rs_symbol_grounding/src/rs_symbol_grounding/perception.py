@@ -27,11 +27,23 @@ from . import _core
 from .config import PerceptionConfig, to_core
 
 FEATURE_NAMES: tuple[str, ...] = (
-    "normal_x", "normal_y", "normal_z", "curvature",                       # 7.4.2 item 1
-    "plane_ratio", "cylinder_ratio", "sphere_ratio", "line_ratio",         # item 2
-    *(f"{channel}_bin{b}" for channel in "rgb" for b in range(4)),         # item 3
-    "centroid_x", "centroid_y", "centroid_z",                              # item 4
-    "surface_size", "cubic_size", "width", "height", "depth",
+    "normal_x",
+    "normal_y",
+    "normal_z",
+    "curvature",  # 7.4.2 item 1
+    "plane_ratio",
+    "cylinder_ratio",
+    "sphere_ratio",
+    "line_ratio",  # item 2
+    *(f"{channel}_bin{b}" for channel in "rgb" for b in range(4)),  # item 3
+    "centroid_x",
+    "centroid_y",
+    "centroid_z",  # item 4
+    "surface_size",
+    "cubic_size",
+    "width",
+    "height",
+    "depth",
 )
 """The 28 features in the core's order (``features.hpp``; docs/perception.md)."""
 assert len(FEATURE_NAMES) == _core._FEATURE_COUNT
@@ -77,19 +89,26 @@ class Surface:
     """The 28 features (float32), in `FEATURE_NAMES` order."""
 
 
-def segment(depth: np.ndarray, rgb: np.ndarray, intrinsics: Intrinsics | Sequence[float],
-            config: PerceptionConfig | None = None,
-            camera_pose: np.ndarray | None = None) -> list[Surface]:
+def segment(
+    depth: np.ndarray,
+    rgb: np.ndarray,
+    intrinsics: Intrinsics | Sequence[float],
+    config: PerceptionConfig | None = None,
+    camera_pose: np.ndarray | None = None,
+) -> list[Surface]:
     """Filter, region growing and the features of each surface (7.4.1, 7.4.2), centroids
     in the reference frame of `camera_pose` (the nominal mounting when None)."""
     features, pixels = _run(depth, rgb, intrinsics, config, camera_pose)
     return [Surface(p, f) for p, f in zip(pixels, features, strict=True)]
 
 
-def extract_features(depth: np.ndarray, rgb: np.ndarray,
-                     intrinsics: Intrinsics | Sequence[float],
-                     config: PerceptionConfig | None = None,
-                     camera_pose: np.ndarray | None = None) -> np.ndarray:
+def extract_features(
+    depth: np.ndarray,
+    rgb: np.ndarray,
+    intrinsics: Intrinsics | Sequence[float],
+    config: PerceptionConfig | None = None,
+    camera_pose: np.ndarray | None = None,
+) -> np.ndarray:
     """The (n_surfaces, 28) feature matrix of one frame: what the templates see."""
     return _run(depth, rgb, intrinsics, config, camera_pose)[0]
 
@@ -103,21 +122,24 @@ def nominal_camera_pose(config: PerceptionConfig | None = None) -> np.ndarray:
 def _run(depth, rgb, intrinsics, config, camera_pose=None):
     depth, rgb = _checked(depth, rgb)
     core = to_core(config or PerceptionConfig())
-    pose = (_core._nominal_camera_pose(filter=core.filter) if camera_pose is None
-            else _checked_pose(camera_pose))
+    pose = (
+        _core._nominal_camera_pose(filter=core.filter)
+        if camera_pose is None
+        else _checked_pose(camera_pose)
+    )
     k = Intrinsics.coerce(intrinsics)
     core_intrinsics = _core._Intrinsics()
     core_intrinsics.fx, core_intrinsics.fy = k.fx, k.fy
     core_intrinsics.cx, core_intrinsics.cy = k.cx, k.cy
-    return _core._perceive(depth=depth, rgb=rgb, intrinsics=core_intrinsics,
-                           config=core, camera_pose=pose)
+    return _core._perceive(
+        depth=depth, rgb=rgb, intrinsics=core_intrinsics, config=core, camera_pose=pose
+    )
 
 
 def _checked_pose(camera_pose) -> np.ndarray:
     pose = np.asarray(camera_pose, dtype=float)
     if pose.shape != (4, 4) or not np.all(np.isfinite(pose)):
-        raise ValueError(f"camera_pose must be a finite 4 x 4 transform, not of shape "
-                         f"{pose.shape}")
+        raise ValueError(f"camera_pose must be a finite 4 x 4 transform, not of shape {pose.shape}")
     return pose
 
 
@@ -137,6 +159,8 @@ def _checked(depth, rgb) -> tuple[np.ndarray, np.ndarray]:
     if rgb.dtype != np.uint8:
         raise ValueError(f"colour image must be uint8, not {rgb.dtype}")
     if rgb.shape[:2] != depth.shape:
-        raise ValueError(f"colour image is {rgb.shape[0]}x{rgb.shape[1]} but depth image is "
-                         f"{depth.shape[0]}x{depth.shape[1]}")
+        raise ValueError(
+            f"colour image is {rgb.shape[0]}x{rgb.shape[1]} but depth image is "
+            f"{depth.shape[0]}x{depth.shape[1]}"
+        )
     return np.ascontiguousarray(depth), np.ascontiguousarray(rgb)

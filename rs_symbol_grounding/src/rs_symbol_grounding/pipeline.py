@@ -41,15 +41,17 @@ class SymbolPerception:
         self.templates = templates
         self.config = config or PerceptionConfig()
 
-    def surfaces(self, rgb: np.ndarray, depth: np.ndarray, intrinsics,
-                 camera_pose: np.ndarray | None = None) -> list[Surface]:
+    def surfaces(
+        self, rgb: np.ndarray, depth: np.ndarray, intrinsics, camera_pose: np.ndarray | None = None
+    ) -> list[Surface]:
         """The frame's surfaces, centroids in the reference frame of `camera_pose` (the
         optical frame's 4 x 4 pose in it; None: the nominal mounting); none for a frame
         without a single depth return."""
         return frame_surfaces(rgb, depth, intrinsics, self.config, camera_pose)
 
-    def perceive(self, rgb: np.ndarray, depth: np.ndarray, intrinsics,
-                 camera_pose: np.ndarray | None = None) -> list[PerceivedConcept]:
+    def perceive(
+        self, rgb: np.ndarray, depth: np.ndarray, intrinsics, camera_pose: np.ndarray | None = None
+    ) -> list[PerceivedConcept]:
         """The concepts in one frame with their colour, location and distance (7.6);
         location and distance are judged in the reference frame of `camera_pose`."""
         surfaces = self.surfaces(rgb, depth, intrinsics, camera_pose)
@@ -58,8 +60,10 @@ class SymbolPerception:
     def classify(self, features) -> list[PerceivedConcept]:
         """The concepts of one frame's feature vectors (a list or an n x 28 matrix)."""
         matrix = np.asarray(features, dtype=float).reshape(-1, len(FEATURE_NAMES))
-        return sorted(PerceivedConcept(d.type, *(d.properties[p] for p in PROPERTIES))
-                      for d in self.templates.classify(matrix))
+        return sorted(
+            PerceivedConcept(d.type, *(d.properties[p] for p in PROPERTIES))
+            for d in self.templates.classify(matrix)
+        )
 
     def save(self, path: str | os.PathLike) -> None:
         """The templates; the perception config is not saved (give the same one to load)."""
@@ -70,8 +74,9 @@ class SymbolPerception:
         return cls(ConceptTemplates.load(path), config)
 
 
-def frame_surfaces(rgb, depth, intrinsics, config: PerceptionConfig,
-                   camera_pose: np.ndarray | None = None) -> list[Surface]:
+def frame_surfaces(
+    rgb, depth, intrinsics, config: PerceptionConfig, camera_pose: np.ndarray | None = None
+) -> list[Surface]:
     """`segment`, except that a frame that sees nothing (no finite depth: the camera looked
     past the concept in the empty place) has no surfaces rather than being an error."""
     if not np.isfinite(np.asarray(depth)).any():
@@ -79,8 +84,11 @@ def frame_surfaces(rgb, depth, intrinsics, config: PerceptionConfig,
     return segment(depth, rgb, intrinsics, config, camera_pose)
 
 
-def train(samples: Iterable[Sample], config: PerceptionConfig | None = None,
-          templates: ConceptTemplates | None = None) -> SymbolPerception:
+def train(
+    samples: Iterable[Sample],
+    config: PerceptionConfig | None = None,
+    templates: ConceptTemplates | None = None,
+) -> SymbolPerception:
     """Templates from training samples of one concept each (7.1, 7.5); a sample whose frame
     shows no surface is skipped, as is one whose ground truth is not a single concept."""
     config = config or load_config()
@@ -95,15 +103,21 @@ def train(samples: Iterable[Sample], config: PerceptionConfig | None = None,
         properties.append(truth_concepts[0].properties())
     t = config.templates
     templates = templates or ConceptTemplates(
-        bandwidth=t.bandwidth, match_sigma=t.match_sigma, presence_sigma=t.presence_sigma,
-        n_neighbors=t.neighbours, instance_radius=t.instance_radius,
-        max_instances=t.max_instances, vote_radius=t.vote_radius,
-        random_state=t.random_state)
+        bandwidth=t.bandwidth,
+        match_sigma=t.match_sigma,
+        presence_sigma=t.presence_sigma,
+        n_neighbors=t.neighbours,
+        instance_radius=t.instance_radius,
+        max_instances=t.max_instances,
+        vote_radius=t.vote_radius,
+        random_state=t.random_state,
+    )
     return SymbolPerception(templates.fit(observations, concepts, properties), config)
 
 
-def training_features(rgb, depth, intrinsics, config: PerceptionConfig,
-                      camera_pose: np.ndarray | None = None) -> np.ndarray:
+def training_features(
+    rgb, depth, intrinsics, config: PerceptionConfig, camera_pose: np.ndarray | None = None
+) -> np.ndarray:
     """The (n, 28) features of one frame."""
     surfaces = frame_surfaces(rgb, depth, intrinsics, config, camera_pose)
     return np.array([s.features for s in surfaces], dtype=float).reshape(-1, len(FEATURE_NAMES))
@@ -118,7 +132,8 @@ class Evaluation:
     concept_confusion: dict[str, np.ndarray] = dataclasses.field(default_factory=dict)
     """Per concept type a 2 x 2 matrix: rows truth absent / present, columns predicted."""
     property_confusion: dict[str, dict[tuple[str, str], int]] = dataclasses.field(
-        default_factory=dict)
+        default_factory=dict
+    )
     """Per property counts of (true value, predicted value) over the pairs of a true and a
     predicted concept of the same type."""
     perceived: list[list[PerceivedConcept]] = dataclasses.field(default_factory=list)
@@ -136,19 +151,23 @@ class Evaluation:
 
     def property_accuracy(self) -> dict[str, float]:
         """Per property the share of same-type (truth, prediction) pairs that agree."""
-        return {name: sum(n for (t, p), n in counts.items() if t == p) / sum(counts.values())
-                for name, counts in sorted(self.property_confusion.items())}
+        return {
+            name: sum(n for (t, p), n in counts.items() if t == p) / sum(counts.values())
+            for name, counts in sorted(self.property_confusion.items())
+        }
 
     def add(self, truth: list[PerceivedConcept], predicted: list[PerceivedConcept]) -> bool:
         self.samples += 1
         self.perceived.append(list(predicted))
         hit = sorted(truth) == sorted(predicted)
         self.exact += hit
-        for kind in {c.type for c in truth} | {c.type for c in predicted} | set(
-                self.concept_confusion):
+        for kind in (
+            {c.type for c in truth} | {c.type for c in predicted} | set(self.concept_confusion)
+        ):
             matrix = self.concept_confusion.setdefault(kind, np.zeros((2, 2), dtype=int))
-            matrix[int(any(c.type == kind for c in truth)),
-                   int(any(c.type == kind for c in predicted))] += 1
+            matrix[
+                int(any(c.type == kind for c in truth)), int(any(c.type == kind for c in predicted))
+            ] += 1
         for t, p in _pairs(truth, predicted):
             for name in PROPERTIES:
                 counts = self.property_confusion.setdefault(name, {})

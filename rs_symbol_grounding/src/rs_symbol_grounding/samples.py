@@ -57,8 +57,10 @@ def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple
     sim = None
     try:
         for planned in plan:
-            name = (f"{planned.kind.value}_{planned.index:04d}_"
-                    f"visible{DEFAULT_VISIBILITY.min_pixels}.npz")
+            name = (
+                f"{planned.kind.value}_{planned.index:04d}_"
+                f"visible{DEFAULT_VISIBILITY.min_pixels}.npz"
+            )
             path = None if cache is None else Path(cache) / name
             cached = _read(path) if path is not None and path.exists() else None
             if cached is not None:
@@ -72,8 +74,13 @@ def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple
             from rs_exp.dataset.render import render_visible
 
             s = render_visible(sim, planned)
-            sample = (s.rgb, s.depth, Intrinsics.from_camera_info(s.info), concepts_of(s.truth),
-                      reference_camera_pose(s.truth))
+            sample = (
+                s.rgb,
+                s.depth,
+                Intrinsics.from_camera_info(s.info),
+                concepts_of(s.truth),
+                reference_camera_pose(s.truth),
+            )
             if path is not None:
                 _write(path, sample)
             yield sample
@@ -82,8 +89,9 @@ def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple
             sim.close()
 
 
-def dataset_samples(folder: str | os.PathLike, kind: str, limit: int | None = None,
-                    part: tuple[int, int] = (0, 1)):
+def dataset_samples(
+    folder: str | os.PathLike, kind: str, limit: int | None = None, part: tuple[int, int] = (0, 1)
+):
     """``kind`` ("failure" or "training") samples of a recorded dataset, `limit` of them
     spread evenly over it; ``part`` (i, n): only every n-th of those from the i-th on."""
     from rs_exp.dataset import Dataset
@@ -93,11 +101,16 @@ def dataset_samples(folder: str | os.PathLike, kind: str, limit: int | None = No
         if limit is not None and limit < len(positions):
             picks = np.unique(np.round(np.linspace(0, len(positions) - 1, limit)).astype(int))
             positions = [positions[i] for i in picks]
-        positions = positions[part[0]::part[1]]
+        positions = positions[part[0] :: part[1]]
         for position in positions:
             s = dataset.sample(position)
-            yield (s.rgb, s.depth, Intrinsics.from_camera_info(s.info),
-                   concepts_of(s.ground_truth), reference_camera_pose(s.ground_truth))
+            yield (
+                s.rgb,
+                s.depth,
+                Intrinsics.from_camera_info(s.info),
+                concepts_of(s.ground_truth),
+                reference_camera_pose(s.ground_truth),
+            )
 
 
 def reference_camera_pose(truth) -> np.ndarray:
@@ -107,8 +120,9 @@ def reference_camera_pose(truth) -> np.ndarray:
     from rs_exp.dataset.frames import entrance_pose
 
     world_stand = pose_matrix(entrance_pose(truth.place))
-    return np.linalg.inv(world_stand) @ pose_matrix(truth.robot_pose) @ pose_matrix(
-        truth.camera_pose)
+    return (
+        np.linalg.inv(world_stand) @ pose_matrix(truth.robot_pose) @ pose_matrix(truth.camera_pose)
+    )
 
 
 def pose_matrix(pose) -> np.ndarray:
@@ -121,9 +135,14 @@ def _write(path: Path, sample) -> None:
     rgb, depth, k, truth, camera_pose = sample
     path.parent.mkdir(parents=True, exist_ok=True)
     partial = path.with_suffix(".partial.npz")
-    np.savez_compressed(partial, rgb=rgb, depth=depth, k=[k.fx, k.fy, k.cx, k.cy],
-                        truth=np.array(json.dumps([c.__dict__ for c in truth])),
-                        camera_pose=camera_pose)
+    np.savez_compressed(
+        partial,
+        rgb=rgb,
+        depth=depth,
+        k=[k.fx, k.fy, k.cx, k.cy],
+        truth=np.array(json.dumps([c.__dict__ for c in truth])),
+        camera_pose=camera_pose,
+    )
     partial.replace(path)  # atomic: a cached file is always whole
 
 
@@ -133,5 +152,10 @@ def _read(path: Path):
         if "camera_pose" not in data:
             return None
         truth = [PerceivedConcept(**c) for c in json.loads(str(data["truth"]))]
-        return (data["rgb"], data["depth"], Intrinsics(*map(float, data["k"])), truth,
-                data["camera_pose"])
+        return (
+            data["rgb"],
+            data["depth"],
+            Intrinsics(*map(float, data["k"])),
+            truth,
+            data["camera_pose"],
+        )

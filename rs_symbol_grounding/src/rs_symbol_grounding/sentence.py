@@ -18,8 +18,9 @@ def sentence_of(concepts: Iterable[PerceivedConcept]) -> str:
     from rs_behavior_recovery.symbolic.concepts import Concept
     from rs_behavior_recovery.symbolic.sentence import generate_sentence
 
-    return generate_sentence([Concept(c.type, c.colour, c.location, c.distance)
-                              for c in concepts], _ontology())
+    return generate_sentence(
+        [Concept(c.type, c.colour, c.location, c.distance) for c in concepts], _ontology()
+    )
 
 
 @functools.cache

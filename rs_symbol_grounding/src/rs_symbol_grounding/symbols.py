@@ -32,8 +32,14 @@ def concepts_of(truth: Any) -> list[PerceivedConcept]:
     concepts = []
     for item in items:
         get = item.get if isinstance(item, Mapping) else lambda k, i=item: getattr(i, k)
-        concepts.append(PerceivedConcept(*(str(getattr(get(k), "value", get(k))) for k in (
-            "type", "colour", "location", "distance"))))
+        concepts.append(
+            PerceivedConcept(
+                *(
+                    str(getattr(get(k), "value", get(k)))
+                    for k in ("type", "colour", "location", "distance")
+                )
+            )
+        )
     return concepts
 
 

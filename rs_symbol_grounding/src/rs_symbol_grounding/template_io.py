@@ -15,15 +15,30 @@ def save_templates(templates, path: str | os.PathLike) -> None:
     templates._check_fitted()
     header = {
         "format": FORMAT,
-        "params": {k: getattr(templates, k) for k in (
-            "bandwidth", "match_sigma", "presence_sigma", "n_neighbors", "instance_radius",
-            "max_instances", "vote_radius", "random_state")},
+        "params": {
+            k: getattr(templates, k)
+            for k in (
+                "bandwidth",
+                "match_sigma",
+                "presence_sigma",
+                "n_neighbors",
+                "instance_radius",
+                "max_instances",
+                "vote_radius",
+                "random_state",
+            )
+        },
         "classes": list(templates.classes_),
         "properties": list(templates.property_names_),
     }
-    arrays = {"header": np.array(json.dumps(header)), "mean": templates.mean_,
-              "scale": templates.scale_, "weights": templates.weights_,
-              "count_mean": templates.count_mean_, "count_std": templates.count_std_}
+    arrays = {
+        "header": np.array(json.dumps(header)),
+        "mean": templates.mean_,
+        "scale": templates.scale_,
+        "weights": templates.weights_,
+        "count_mean": templates.count_mean_,
+        "count_std": templates.count_std_,
+    }
     for i, c in enumerate(templates.classes_):
         arrays[f"prototypes/{c}"] = templates.prototypes_[i]
         arrays[f"sigma/{c}"] = templates.prototype_sigma_[i]
@@ -40,8 +55,9 @@ def load_templates(cls, path: str | os.PathLike):
     with np.load(path, allow_pickle=False) as data:
         header = json.loads(str(data["header"]))
         if header.get("format") != FORMAT:
-            raise ValueError(f"{path}: not a templates file of format {FORMAT} "
-                             f"(found {header.get('format')!r})")
+            raise ValueError(
+                f"{path}: not a templates file of format {FORMAT} (found {header.get('format')!r})"
+            )
         templates = cls(**header["params"])
         templates.classes_ = tuple(header["classes"])
         templates.property_names_ = tuple(header["properties"])
@@ -51,8 +67,13 @@ def load_templates(cls, path: str | os.PathLike):
         templates.prototypes_ = [data[f"prototypes/{c}"] for c in templates.classes_]
         templates.prototype_sigma_ = [data[f"sigma/{c}"] for c in templates.classes_]
         templates.property_data_ = {
-            (c, n): (data[f"property/{c}/{n}/weights"], data[f"property/{c}/{n}/x"],
-                     data[f"property/{c}/{n}/values"])
-            for c in templates.classes_ for n in templates.property_names_}
+            (c, n): (
+                data[f"property/{c}/{n}/weights"],
+                data[f"property/{c}/{n}/x"],
+                data[f"property/{c}/{n}/values"],
+            )
+            for c in templates.classes_
+            for n in templates.property_names_
+        }
     templates._build_neighbours()
     return templates

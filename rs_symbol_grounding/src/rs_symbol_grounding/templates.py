@@ -47,10 +47,17 @@ class Detection:
 class ConceptTemplates:
     """Prototype templates of concepts and kNN classifiers of their properties."""
 
-    def __init__(self, bandwidth: float = 0.2, match_sigma: float = 2.5,
-                 presence_sigma: float = 2.0, n_neighbors: int = 3,
-                 instance_radius: float = 0.6, max_instances: int = 1,
-                 vote_radius: float = 0.2, random_state: int | None = 0) -> None:
+    def __init__(
+        self,
+        bandwidth: float = 0.2,
+        match_sigma: float = 2.5,
+        presence_sigma: float = 2.0,
+        n_neighbors: int = 3,
+        instance_radius: float = 0.6,
+        max_instances: int = 1,
+        vote_radius: float = 0.2,
+        random_state: int | None = 0,
+    ) -> None:
         self.bandwidth = bandwidth
         self.match_sigma = match_sigma
         self.presence_sigma = presence_sigma
@@ -61,8 +68,12 @@ class ConceptTemplates:
         self.random_state = random_state
 
     # -- 7.5: template creation ------------------------------------------------------------
-    def fit(self, observations: Sequence[np.ndarray], concepts: Sequence[str],
-            properties: Sequence[Mapping[str, str]] | None = None) -> ConceptTemplates:
+    def fit(
+        self,
+        observations: Sequence[np.ndarray],
+        concepts: Sequence[str],
+        properties: Sequence[Mapping[str, str]] | None = None,
+    ) -> ConceptTemplates:
         """Learn from training observations; observations without surfaces are skipped."""
         observations, concepts, properties = _validated(observations, concepts, properties)
         x = np.concatenate(observations)
@@ -79,17 +90,23 @@ class ConceptTemplates:
             counts = [len(o) for o, k in zip(observations, concepts, strict=True) if k == c]
             zc = z[y == c] * self.weights_[i]
             k = int(min(len(zc), max(1, round(float(np.mean(counts))))))
-            kmeans = KMeans(n_clusters=k, max_iter=300, tol=1e-4, n_init=10,
-                            random_state=self.random_state).fit(zc)
+            kmeans = KMeans(
+                n_clusters=k, max_iter=300, tol=1e-4, n_init=10, random_state=self.random_state
+            ).fit(zc)
             distances = np.linalg.norm(zc - kmeans.cluster_centers_[kmeans.labels_], axis=1)
             self.prototypes_.append(kmeans.cluster_centers_)
             self.prototype_sigma_.append(_sigmas(distances, kmeans.labels_, k))
         # 7.6: the number of matching vectors a present concept shows, from training itself.
-        self.count_mean_, self.count_std_ = np.zeros(len(self.classes_)), np.zeros(len(
-            self.classes_))
+        self.count_mean_, self.count_std_ = (
+            np.zeros(len(self.classes_)),
+            np.zeros(len(self.classes_)),
+        )
         for i, c in enumerate(self.classes_):
-            matches = [int(np.sum(self._match(o) == i))
-                       for o, k in zip(observations, concepts, strict=True) if k == c]
+            matches = [
+                int(np.sum(self._match(o) == i))
+                for o, k in zip(observations, concepts, strict=True)
+                if k == c
+            ]
             self.count_mean_[i], self.count_std_[i] = np.mean(matches), np.std(matches)
         # 7.6.1: the property kNN of each concept, on its own training surfaces only.
         self.property_names_ = tuple(sorted({k for p in properties for k in p}))
@@ -97,10 +114,16 @@ class ConceptTemplates:
         for c in self.classes_:
             rows = y == c
             for name in self.property_names_:
-                values = np.concatenate([[p[name]] * len(o) for o, p, k in zip(
-                    observations, properties, concepts, strict=True) if k == c])
-                weights = overlap_weights(z[rows], values, sorted(set(values)),
-                                          self.bandwidth).mean(axis=0)
+                values = np.concatenate(
+                    [
+                        [p[name]] * len(o)
+                        for o, p, k in zip(observations, properties, concepts, strict=True)
+                        if k == c
+                    ]
+                )
+                weights = overlap_weights(
+                    z[rows], values, sorted(set(values)), self.bandwidth
+                ).mean(axis=0)
                 self.property_data_[(c, name)] = (weights, z[rows] * weights, values)
         self._build_neighbours()
         return self
@@ -117,9 +140,11 @@ class ConceptTemplates:
         candidates = []
         for i, c in enumerate(self.classes_):
             needed = max(1.0, self.count_mean_[i] - self.presence_sigma * self.count_std_[i])
-            candidates += [(c, g) for g in _instances(ground, np.flatnonzero(match == i),
-                                                     self.instance_radius)
-                           if len(g) >= needed - 1e-9]
+            candidates += [
+                (c, g)
+                for g in _instances(ground, np.flatnonzero(match == i), self.instance_radius)
+                if len(g) >= needed - 1e-9
+            ]
         # Instances with more matching surfaces first (of as many, the closer match), at
         # most max_instances of a type.
         candidates.sort(key=lambda cg: (-len(cg[1]), float(np.mean(score[cg[1]]))))
@@ -190,9 +215,13 @@ class ConceptTemplates:
 def _sigmas(distances: np.ndarray, labels: np.ndarray, k: int) -> np.ndarray:
     """Per prototype the standard deviation of its vectors about it: the root mean square
     of their distances (7.5.3). A prototype of one vector borrows the class's mean."""
-    sigma = np.array([np.sqrt(np.mean(distances[labels == j] ** 2)) if np.any(labels == j)
-                      else 0.0 for j in range(k)])
-    fallback = np.sqrt(np.mean(distances ** 2)) if distances.size else 1.0
+    sigma = np.array(
+        [
+            np.sqrt(np.mean(distances[labels == j] ** 2)) if np.any(labels == j) else 0.0
+            for j in range(k)
+        ]
+    )
+    fallback = np.sqrt(np.mean(distances**2)) if distances.size else 1.0
     sigma[sigma <= 1e-9] = fallback if fallback > 1e-9 else 1.0
     return sigma
 
@@ -219,8 +248,11 @@ def _instances(centroids: np.ndarray, rows: np.ndarray, radius: float) -> list[n
     axis) are within radius of each other."""
     groups: list[list[int]] = []
     for r in rows:
-        near = [g for g in groups
-                if np.min(np.linalg.norm(centroids[g] - centroids[r], axis=1)) <= radius]
+        near = [
+            g
+            for g in groups
+            if np.min(np.linalg.norm(centroids[g] - centroids[r], axis=1)) <= radius
+        ]
         merged = [r] + [m for g in near for m in g]
         groups = [g for g in groups if g not in near] + [merged]
     return [np.array(sorted(g)) for g in groups]
@@ -233,8 +265,11 @@ def _validated(observations, concepts, properties):
         properties = [{} for _ in concepts]
     if len(properties) != len(concepts):
         raise ValueError(f"{len(properties)} property sets but {len(concepts)} concepts")
-    kept = [(np.asarray(o, dtype=float).reshape(-1, len(FEATURE_NAMES)), str(c), dict(p))
-            for o, c, p in zip(observations, concepts, properties, strict=True) if len(o)]
+    kept = [
+        (np.asarray(o, dtype=float).reshape(-1, len(FEATURE_NAMES)), str(c), dict(p))
+        for o, c, p in zip(observations, concepts, properties, strict=True)
+        if len(o)
+    ]
     if not kept:
         raise ValueError("no training observation has a surface")
     if any(not np.all(np.isfinite(o)) for o, _, _ in kept):

@@ -24,8 +24,9 @@ GRID_POINTS = 256
 """Integration points on [0, 1] (trapezoidal rule)."""
 
 
-def overlap_weights(features: np.ndarray, labels: Sequence[str], classes: Sequence[str],
-                    bandwidth: float) -> np.ndarray:
+def overlap_weights(
+    features: np.ndarray, labels: Sequence[str], classes: Sequence[str], bandwidth: float
+) -> np.ndarray:
     """(n_classes, n_features) weights of eq. 7.1 for the rows of `features` labelled
     `labels`; a class with no rows gets weight 1 (nothing overlaps it)."""
     features = np.asarray(features, dtype=float)

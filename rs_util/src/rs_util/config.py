@@ -33,8 +33,12 @@ class ConfigError(ValueError):
     """A configuration value is unknown, missing or of the wrong type."""
 
 
-def load_config(schema: type[T], source: Mapping[str, Any] | str | os.PathLike | None = None,
-                where: str = "", check: Check | None = None) -> T:
+def load_config(
+    schema: type[T],
+    source: Mapping[str, Any] | str | os.PathLike | None = None,
+    where: str = "",
+    check: Check | None = None,
+) -> T:
     """Build a ``schema`` dataclass from defaults overridden by ``source``.
 
     ``source`` is a mapping, the path of a YAML file, or ``None`` for the defaults.
@@ -43,8 +47,12 @@ def load_config(schema: type[T], source: Mapping[str, Any] | str | os.PathLike |
     return merge(schema(), source, where, check)
 
 
-def merge(config: T, source: Mapping[str, Any] | str | os.PathLike | None,
-          where: str = "", check: Check | None = None) -> T:
+def merge(
+    config: T,
+    source: Mapping[str, Any] | str | os.PathLike | None,
+    where: str = "",
+    check: Check | None = None,
+) -> T:
     """A copy of the dataclass instance ``config`` with ``source`` applied (see
     `load_config`); nested sections start from ``config``'s own."""
     if isinstance(source, (str, os.PathLike)):
@@ -104,14 +112,14 @@ def _nest(source: Mapping[str, Any], where: str) -> dict[str, Any]:
     return nested
 
 
-def _apply(config: T, values: Mapping[str, Any], prefix: str, where: str,
-           check: Check | None) -> T:
+def _apply(config: T, values: Mapping[str, Any], prefix: str, where: str, check: Check | None) -> T:
     hints = typing.get_type_hints(type(config))
     names = [field.name for field in dataclasses.fields(config)]
     for key in values:
         if key not in names:
-            raise ConfigError(f"{where or 'config'}: unknown key '{prefix}{key}' (known: "
-                              f"{', '.join(names)})")
+            raise ConfigError(
+                f"{where or 'config'}: unknown key '{prefix}{key}' (known: {', '.join(names)})"
+            )
     changes = {}
     for name, value in values.items():
         key, current = prefix + name, getattr(config, name)
@@ -129,8 +137,9 @@ def _apply(config: T, values: Mapping[str, Any], prefix: str, where: str,
     try:
         return dataclasses.replace(config, **changes)
     except (TypeError, ValueError) as error:
-        raise ConfigError(f"{where or 'config'}: {prefix.rstrip('.') or type(config).__name__}"
-                          f": {error}") from error
+        raise ConfigError(
+            f"{where or 'config'}: {prefix.rstrip('.') or type(config).__name__}: {error}"
+        ) from error
 
 
 def _convert(kind: Any, value: Any, key: str, where: str) -> Any:
@@ -169,6 +178,7 @@ def _tuple(items: tuple, value: Any, key: str, where: str) -> tuple:
     if len(items) == 2 and items[1] is Ellipsis:
         items = (items[0],) * len(value)
     if len(value) != len(items):
-        raise ConfigError(f"{where or 'config'}: '{key}' must be a list of {len(items)} "
-                          f"values, got {len(value)}")
+        raise ConfigError(
+            f"{where or 'config'}: '{key}' must be a list of {len(items)} values, got {len(value)}"
+        )
     return tuple(_convert(kind, v, key, where) for kind, v in zip(items, value, strict=True))

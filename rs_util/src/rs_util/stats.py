@@ -47,5 +47,6 @@ def welch_t_test(a: np.ndarray, b: np.ndarray) -> WelchResult:
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)
     result = stats.ttest_ind(a, b, equal_var=False)
-    return WelchResult(float(result.statistic), float(result.pvalue), float(a.mean()),
-                       float(b.mean()))
+    return WelchResult(
+        float(result.statistic), float(result.pvalue), float(a.mean()), float(b.mean())
+    )

@@ -28,24 +28,29 @@ URL_VARIABLE = "RS_EXPERIENCE_URL"
 
 def parser() -> argparse.ArgumentParser:
     main_parser = argparse.ArgumentParser(
-        prog="experience", description=__doc__.replace("``", ""),
+        prog="experience",
+        description=__doc__.replace("``", ""),
         epilog="Stores: a path or sqlite:///path (SQLite), postgresql://user@host:port/db.",
-        formatter_class=argparse.RawDescriptionHelpFormatter)
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     where = main_parser.add_mutually_exclusive_group()
     where.add_argument("--db", metavar="URL_OR_PATH", help="the store")
-    where.add_argument("--db-file", metavar="FILE", type=Path,
-                       help="a file whose first line is the store's URL")
+    where.add_argument(
+        "--db-file", metavar="FILE", type=Path, help="a file whose first line is the store's URL"
+    )
     commands = main_parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
-    stats = commands.add_parser("stats", help="count, mean reward and success rate per "
-                                "failure state and solution")
+    stats = commands.add_parser(
+        "stats", help="count, mean reward and success rate per failure state and solution"
+    )
     export = commands.add_parser("export", help="write the experiences to a CSV file")
     export.add_argument("file", metavar="FILE.csv", type=Path)
     for command in (stats, export):
         command.add_argument("--behaviour", help="only this failing behaviour")
         command.add_argument("--robot", help="only what this robot wrote")
-    imported = commands.add_parser("import", help="add the experiences of a CSV file "
-                                   "(rows already stored are skipped)")
+    imported = commands.add_parser(
+        "import", help="add the experiences of a CSV file (rows already stored are skipped)"
+    )
     imported.add_argument("file", metavar="FILE.csv", type=Path)
     return main_parser
 
@@ -67,11 +72,12 @@ def store_location(args: argparse.Namespace) -> str:
 def stats(store: SqlExperienceStore, args: argparse.Namespace) -> None:
     rows = store.statistics(args.behaviour, args.robot)
     width = max([len("state"), *(len(row.state) for row in rows)])
-    print(f"{'state':<{width}}  {'solution':<18} {'count':>6} {'mean reward':>12} "
-          f"{'success':>8}")
+    print(f"{'state':<{width}}  {'solution':<18} {'count':>6} {'mean reward':>12} {'success':>8}")
     for row in rows:
-        print(f"{row.state:<{width}}  {row.solution:<18} {row.count:>6} "
-              f"{row.mean_reward:>12.4f} {row.success_rate:>8.1%}")
+        print(
+            f"{row.state:<{width}}  {row.solution:<18} {row.count:>6} "
+            f"{row.mean_reward:>12.4f} {row.success_rate:>8.1%}"
+        )
     attempts = sum(row.count for row in rows)
     robots = store.robots() if args.robot is None else [args.robot]
     print(f"{attempts} attempts by {len(robots)} robot(s): {', '.join(robots) or '-'}")
@@ -87,11 +93,12 @@ def import_(store: SqlExperienceStore, args: argparse.Namespace) -> None:
     with args.file.open(newline="", encoding="utf-8") as stream:
         records = read_csv(stream, args.file)
     stored = {(r.robot, r.experience.attempt, r.experience.stamp) for r in store.records()}
-    new = [r for r in records if (r.robot, r.experience.attempt, r.experience.stamp)
-           not in stored]
+    new = [r for r in records if (r.robot, r.experience.attempt, r.experience.stamp) not in stored]
     store.add_records(new)
-    print(f"imported {len(new)} experiences from {args.file} "
-          f"({len(records) - len(new)} already stored)")
+    print(
+        f"imported {len(new)} experiences from {args.file} "
+        f"({len(records) - len(new)} already stored)"
+    )
 
 
 COMMANDS = {"stats": stats, "export": export, "import": import_}

@@ -43,8 +43,7 @@ def read_csv(stream: TextIO, where: str | os.PathLike = "<csv>") -> list[Record]
     reader = csv.DictReader(stream)
     missing = [name for name in COLUMNS if name not in (reader.fieldnames or ())]
     if missing:
-        raise ValueError(f"{where}: not an experience CSV (missing columns: "
-                         f"{', '.join(missing)})")
+        raise ValueError(f"{where}: not an experience CSV (missing columns: {', '.join(missing)})")
     records = []
     for row in reader:
         try:
@@ -59,7 +58,13 @@ def _experience(row: dict[str, str]) -> Experience:
     if success not in _BOOLEANS:
         raise ValueError(f"success must be true or false, got {row['success']!r}")
     return Experience(
-        attempt=int(row["attempt"]), behaviour=row["behaviour"],
-        parameters=decode_parameters(row["parameters"]), observation=row["observation"],
-        state=row["state"], solution=row["solution"], technique=row["technique"],
-        success=_BOOLEANS[success], **{name: float(row[name]) for name in _FLOATS})
+        attempt=int(row["attempt"]),
+        behaviour=row["behaviour"],
+        parameters=decode_parameters(row["parameters"]),
+        observation=row["observation"],
+        state=row["state"],
+        solution=row["solution"],
+        technique=row["technique"],
+        success=_BOOLEANS[success],
+        **{name: float(row[name]) for name in _FLOATS},
+    )

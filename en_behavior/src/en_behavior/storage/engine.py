@@ -32,12 +32,14 @@ class Synchronous(enum.Enum):
     """Sync at checkpoints only: survives a crashed process, may lose commits at power loss."""
 
 
-def sqlite_engine(url: URL, synchronous: Synchronous = Synchronous.FULL,
-                  busy_timeout: float = 10.0) -> sa.engine.Engine:
+def sqlite_engine(
+    url: URL, synchronous: Synchronous = Synchronous.FULL, busy_timeout: float = 10.0
+) -> sa.engine.Engine:
     """An engine on the SQLite file (or memory) of ``url``."""
     in_memory = url.database in (None, "", ":memory:")
     engine = sa.create_engine(
-        url, future=True,
+        url,
+        future=True,
         poolclass=StaticPool if in_memory else QueuePool,
         connect_args={"check_same_thread": False, "timeout": busy_timeout},
     )
@@ -50,8 +52,9 @@ def sqlite_engine(url: URL, synchronous: Synchronous = Synchronous.FULL,
             if not in_memory:
                 (mode,) = cursor.execute("PRAGMA journal_mode=WAL").fetchone()
                 if mode.lower() != "wal":
-                    raise sa.exc.OperationalError("PRAGMA journal_mode=WAL", {},
-                                                  RuntimeError(f"journal mode is {mode}"))
+                    raise sa.exc.OperationalError(
+                        "PRAGMA journal_mode=WAL", {}, RuntimeError(f"journal mode is {mode}")
+                    )
             cursor.execute(f"PRAGMA synchronous={synchronous.value}")
             cursor.execute("PRAGMA foreign_keys=ON")
             cursor.execute(f"PRAGMA busy_timeout={int(busy_timeout * 1000)}")
@@ -68,5 +71,4 @@ def sqlite_engine(url: URL, synchronous: Synchronous = Synchronous.FULL,
 
 def postgresql_engine(url: URL) -> sa.engine.Engine:
     """An engine on the PostgreSQL database of ``url`` (password from libpq's environment)."""
-    return sa.create_engine(url, future=True, pool_pre_ping=True, pool_size=2,
-                            max_overflow=2)
+    return sa.create_engine(url, future=True, pool_pre_ping=True, pool_size=2, max_overflow=2)

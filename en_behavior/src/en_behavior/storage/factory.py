@@ -11,8 +11,10 @@ from en_behavior.storage.location import Backend, parse_location
 from en_behavior.storage.sql_store import SqlExperienceStore
 
 
-def open_store(url_or_path: str | os.PathLike | URL, robot: str | None = None,
-               ) -> ExperienceStore:
+def open_store(
+    url_or_path: str | os.PathLike | URL,
+    robot: str | None = None,
+) -> ExperienceStore:
     """The store at ``url_or_path``: ``memory``, an SQLite path or URL, or a PostgreSQL URL.
 
     See :mod:`en_behavior.storage.location` for the forms, and

@@ -32,8 +32,10 @@ def inspect_sqlite_file(path: Path) -> None:
     with path.open("rb") as stream:
         header = stream.read(HEADER_SIZE)
     if not header.startswith(SQLITE_HEADER) or len(header) < HEADER_SIZE:
-        raise CorruptStoreError(f"{path} is not an SQLite database (it does not begin with "
-                                "the SQLite header). It was left untouched.")
+        raise CorruptStoreError(
+            f"{path} is not an SQLite database (it does not begin with "
+            "the SQLite header). It was left untouched."
+        )
     # Without a -wal file nobody has the database open and nothing is pending: read it as
     # immutable, else even a read-only open of a WAL file would create -wal and -shm.
     pending = Path(f"{path}-wal").exists()
@@ -42,17 +44,24 @@ def inspect_sqlite_file(path: Path) -> None:
         connection = sqlite3.connect(uri, uri=True)
         try:
             problems = [row[0] for row in connection.execute("PRAGMA quick_check")]
-            tables = [row[0] for row in connection.execute(
-                "SELECT name FROM sqlite_master WHERE type = 'table'")]
-            revisions = ([row[0] for row in connection.execute(
-                f"SELECT version_num FROM {VERSION_TABLE}")]
-                if VERSION_TABLE in tables else [])
+            tables = [
+                row[0]
+                for row in connection.execute("SELECT name FROM sqlite_master WHERE type = 'table'")
+            ]
+            revisions = (
+                [row[0] for row in connection.execute(f"SELECT version_num FROM {VERSION_TABLE}")]
+                if VERSION_TABLE in tables
+                else []
+            )
         finally:
             connection.close()
     except sqlite3.DatabaseError as error:
-        raise CorruptStoreError(f"{path} is a damaged SQLite database ({error}). "
-                                "It was left untouched.") from None
+        raise CorruptStoreError(
+            f"{path} is a damaged SQLite database ({error}). It was left untouched."
+        ) from None
     if problems != ["ok"]:
-        raise CorruptStoreError(f"{path} is a damaged SQLite database (quick_check: "
-                                f"{'; '.join(problems[:3])}). It was left untouched.")
+        raise CorruptStoreError(
+            f"{path} is a damaged SQLite database (quick_check: "
+            f"{'; '.join(problems[:3])}). It was left untouched."
+        )
     check_schema(tables, revisions, str(path))

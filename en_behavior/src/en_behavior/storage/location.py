@@ -80,5 +80,7 @@ def parse_location(url_or_path: str | os.PathLike | URL) -> Location:
         if url.drivername == "postgresql":
             url = url.set(drivername="postgresql+psycopg2")
         return Location(Backend.POSTGRESQL, url)
-    raise StoreError(f"unsupported store {url.render_as_string(hide_password=True)}: "
-                     "use a path, sqlite:///..., postgresql://... or memory")
+    raise StoreError(
+        f"unsupported store {url.render_as_string(hide_password=True)}: "
+        "use a path, sqlite:///..., postgresql://... or memory"
+    )

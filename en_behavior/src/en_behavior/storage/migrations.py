@@ -42,8 +42,10 @@ def migrations_directory() -> Path:
     for candidate in candidates:
         if (candidate / "env.py").is_file():
             return candidate
-    raise StoreError("cannot find the experience store migrations; looked in "
-                     + ", ".join(str(candidate) for candidate in candidates))
+    raise StoreError(
+        "cannot find the experience store migrations; looked in "
+        + ", ".join(str(candidate) for candidate in candidates)
+    )
 
 
 def _config(directory: Path) -> Config:
@@ -87,7 +89,8 @@ def check_schema(tables: Collection[str], revisions: Collection[str], where: str
             raise ForeignDatabaseError(
                 f"{where} is not an experience store: it holds tables of another program "
                 f"({', '.join(others[:6]) or VERSION_TABLE}) and no experience schema. "
-                "It was left untouched; choose another file or database.")
+                "It was left untouched; choose another file or database."
+            )
         return
     known = known_revisions()
     unknown = [revision for revision in revisions if revision not in known]
@@ -95,7 +98,8 @@ def check_schema(tables: Collection[str], revisions: Collection[str], where: str
         raise NewerSchemaError(
             f"{where} has schema revision {', '.join(revisions) or 'none'}, which this code "
             f"does not know (it knows {', '.join(known)}): it was written by a newer version "
-            "of en_behavior. It was left untouched; update the code to open it.")
+            "of en_behavior. It was left untouched; update the code to open it."
+        )
 
 
 def current_revision(connection: sa.engine.Connection) -> str | None:

@@ -55,9 +55,12 @@ class FeatureSet:
         return int(self.vectors.shape[1])
 
     def __eq__(self, other: object) -> bool:
-        return (isinstance(other, FeatureSet) and self.kind == other.kind
-                and self.labels == other.labels
-                and np.array_equal(self.vectors, other.vectors))
+        return (
+            isinstance(other, FeatureSet)
+            and self.kind == other.kind
+            and self.labels == other.labels
+            and np.array_equal(self.vectors, other.vectors)
+        )
 
     __hash__ = None  # type: ignore[assignment]  # mutable array inside
 
@@ -92,61 +95,100 @@ def decode_vectors(blobs: Sequence[bytes], dimension: int) -> np.ndarray:
     for row, blob in enumerate(blobs):
         values = np.frombuffer(blob, dtype=VECTOR_DTYPE)
         if values.size != dimension:
-            raise ValueError(f"a stored feature vector has {values.size} values, "
-                             f"its feature set says {dimension}")
+            raise ValueError(
+                f"a stored feature vector has {values.size} values, "
+                f"its feature set says {dimension}"
+            )
         matrix[row] = values
     return matrix
 
 
-def insert_observation(connection: sa.engine.Connection, observation: Observation,
-                       robot: str, experience_id: int | None = None) -> int:
+def insert_observation(
+    connection: sa.engine.Connection,
+    observation: Observation,
+    robot: str,
+    experience_id: int | None = None,
+) -> int:
     """Write ``observation`` with its feature sets and vectors; returns its id."""
-    result = connection.execute(_INSERT_OBSERVATION, {
-        "robot": robot, "experience_id": experience_id, "stamp": float(observation.stamp),
-        "label": observation.label})
+    result = connection.execute(
+        _INSERT_OBSERVATION,
+        {
+            "robot": robot,
+            "experience_id": experience_id,
+            "stamp": float(observation.stamp),
+            "label": observation.label,
+        },
+    )
     observation_id = int(result.inserted_primary_key[0])
     for position, feature_set in enumerate(observation.feature_sets):
-        result = connection.execute(_INSERT_FEATURE_SET, {
-            "observation_id": observation_id, "position": position, "kind": feature_set.kind,
-            "dimension": feature_set.dimension})
+        result = connection.execute(
+            _INSERT_FEATURE_SET,
+            {
+                "observation_id": observation_id,
+                "position": position,
+                "kind": feature_set.kind,
+                "dimension": feature_set.dimension,
+            },
+        )
         set_id = int(result.inserted_primary_key[0])
-        rows = [{"feature_set_id": set_id, "position": i, "label": label,
-                 "vector": encode_vector(vector)}
-                for i, (vector, label) in enumerate(zip(feature_set.vectors,
-                                                        feature_set.labels, strict=True))]
+        rows = [
+            {
+                "feature_set_id": set_id,
+                "position": i,
+                "label": label,
+                "vector": encode_vector(vector),
+            }
+            for i, (vector, label) in enumerate(
+                zip(feature_set.vectors, feature_set.labels, strict=True)
+            )
+        ]
         if rows:
             connection.execute(_INSERT_FEATURE_VECTOR, rows)
     return observation_id
 
 
-def select_observations(connection: sa.engine.Connection,
-                        where: sa.sql.ColumnElement | None = None) -> list[StoredObservation]:
+def select_observations(
+    connection: sa.engine.Connection, where: sa.sql.ColumnElement | None = None
+) -> list[StoredObservation]:
     """The observations matching ``where`` (all if None), oldest first, with their children."""
     chosen = sa.select(observations.c.id)
     if where is not None:
         chosen = chosen.where(where)
     heads = connection.execute(
-        sa.select(observations).where(observations.c.id.in_(chosen.scalar_subquery()))
-        .order_by(observations.c.id)).all()
+        sa.select(observations)
+        .where(observations.c.id.in_(chosen.scalar_subquery()))
+        .order_by(observations.c.id)
+    ).all()
     if not heads:
         return []
     sets = connection.execute(
-        sa.select(feature_sets).where(feature_sets.c.observation_id.in_(chosen.scalar_subquery()))
-        .order_by(feature_sets.c.observation_id, feature_sets.c.position)).all()
+        sa.select(feature_sets)
+        .where(feature_sets.c.observation_id.in_(chosen.scalar_subquery()))
+        .order_by(feature_sets.c.observation_id, feature_sets.c.position)
+    ).all()
     members: dict[int, list] = {row.id: [] for row in sets}
     for row in connection.execute(
-            sa.select(feature_vectors.c.feature_set_id, feature_vectors.c.label,
-                      feature_vectors.c.vector)
-            .join(feature_sets, feature_sets.c.id == feature_vectors.c.feature_set_id)
-            .where(feature_sets.c.observation_id.in_(chosen.scalar_subquery()))
-            .order_by(feature_vectors.c.feature_set_id, feature_vectors.c.position)):
+        sa.select(
+            feature_vectors.c.feature_set_id, feature_vectors.c.label, feature_vectors.c.vector
+        )
+        .join(feature_sets, feature_sets.c.id == feature_vectors.c.feature_set_id)
+        .where(feature_sets.c.observation_id.in_(chosen.scalar_subquery()))
+        .order_by(feature_vectors.c.feature_set_id, feature_vectors.c.position)
+    ):
         members[row.feature_set_id].append(row)
     children: dict[int, list[FeatureSet]] = {head.id: [] for head in heads}
     for row in sets:
         rows = members[row.id]
         matrix = decode_vectors([member.vector for member in rows], row.dimension)
         children[row.observation_id].append(
-            FeatureSet(row.kind, matrix, tuple(member.label for member in rows)))
-    return [StoredObservation(head.id, head.robot, head.experience_id,
-                              Observation(head.stamp, tuple(children[head.id]), head.label))
-            for head in heads]
+            FeatureSet(row.kind, matrix, tuple(member.label for member in rows))
+        )
+    return [
+        StoredObservation(
+            head.id,
+            head.robot,
+            head.experience_id,
+            Observation(head.stamp, tuple(children[head.id]), head.label),
+        )
+        for head in heads
+    ]

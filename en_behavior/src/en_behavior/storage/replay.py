@@ -29,14 +29,22 @@ def context_from_experience(experience: Experience) -> FailureContext:
     """
     text = experience.observation
     observation = None if not text else () if text == "nothing" else tuple(text.split())
-    return FailureContext(behaviour=experience.behaviour, options=(experience.solution,),
-                          parameters=dict(experience.parameters), label=experience.state,
-                          observation=observation, stamp=experience.stamp)
+    return FailureContext(
+        behaviour=experience.behaviour,
+        options=(experience.solution,),
+        parameters=dict(experience.parameters),
+        label=experience.state,
+        observation=observation,
+        stamp=experience.stamp,
+    )
 
 
-def replay(experiences: ExperienceStore | Iterable[Experience], recoverer: Recoverer,
-           context_of: ContextOf = context_from_experience,
-           behaviour: str | None = None) -> int:
+def replay(
+    experiences: ExperienceStore | Iterable[Experience],
+    recoverer: Recoverer,
+    context_of: ContextOf = context_from_experience,
+    behaviour: str | None = None,
+) -> int:
     """Teach ``recoverer`` every experience (of ``behaviour`` only, if given), oldest first.
 
     Returns how many were replayed.

@@ -22,8 +22,13 @@ metadata = sa.MetaData()
 experiences = sa.Table(
     "experiences",
     metadata,
-    sa.Column("id", sa.Integer, primary_key=True, autoincrement=True,
-              comment="Insertion order: oldest first."),
+    sa.Column(
+        "id",
+        sa.Integer,
+        primary_key=True,
+        autoincrement=True,
+        comment="Insertion order: oldest first.",
+    ),
     sa.Column("robot", sa.String(64), nullable=False, comment="Which robot wrote the row."),
     sa.Column("attempt", sa.Integer, nullable=False),
     sa.Column("behaviour", sa.String(128), nullable=False),
@@ -47,12 +52,20 @@ observations = sa.Table(
     metadata,
     sa.Column("id", sa.Integer, primary_key=True, autoincrement=True),
     sa.Column("robot", sa.String(64), nullable=False),
-    sa.Column("experience_id", sa.Integer,
-              sa.ForeignKey("experiences.id", ondelete="CASCADE"), nullable=True,
-              comment="The attempt this snapshot was taken for; NULL for training scenes."),
+    sa.Column(
+        "experience_id",
+        sa.Integer,
+        sa.ForeignKey("experiences.id", ondelete="CASCADE"),
+        nullable=True,
+        comment="The attempt this snapshot was taken for; NULL for training scenes.",
+    ),
     sa.Column("stamp", sa.Float, nullable=False),
-    sa.Column("label", sa.Text, nullable=False,
-              comment="Annotation, e.g. 'distant-green-left-ball'; '' if none."),
+    sa.Column(
+        "label",
+        sa.Text,
+        nullable=False,
+        comment="Annotation, e.g. 'distant-green-left-ball'; '' if none.",
+    ),
     sa.Index("ix_observations_experience", "experience_id"),
 )
 
@@ -60,8 +73,12 @@ feature_sets = sa.Table(
     "feature_sets",
     metadata,
     sa.Column("id", sa.Integer, primary_key=True, autoincrement=True),
-    sa.Column("observation_id", sa.Integer,
-              sa.ForeignKey("observations.id", ondelete="CASCADE"), nullable=False),
+    sa.Column(
+        "observation_id",
+        sa.Integer,
+        sa.ForeignKey("observations.id", ondelete="CASCADE"),
+        nullable=False,
+    ),
     sa.Column("position", sa.Integer, nullable=False),
     sa.Column("kind", sa.String(64), nullable=False, comment="Which feature extraction."),
     sa.Column("dimension", sa.Integer, nullable=False, comment="Values per vector."),
@@ -72,12 +89,17 @@ feature_vectors = sa.Table(
     "feature_vectors",
     metadata,
     sa.Column("id", sa.Integer, primary_key=True, autoincrement=True),
-    sa.Column("feature_set_id", sa.Integer,
-              sa.ForeignKey("feature_sets.id", ondelete="CASCADE"), nullable=False),
+    sa.Column(
+        "feature_set_id",
+        sa.Integer,
+        sa.ForeignKey("feature_sets.id", ondelete="CASCADE"),
+        nullable=False,
+    ),
     sa.Column("position", sa.Integer, nullable=False),
     sa.Column("label", sa.Text, nullable=False, comment="Annotation of the segment; '' if none."),
-    sa.Column("vector", sa.LargeBinary, nullable=False,
-              comment="dimension float32 values, little-endian."),
+    sa.Column(
+        "vector", sa.LargeBinary, nullable=False, comment="dimension float32 values, little-endian."
+    ),
     sa.UniqueConstraint("feature_set_id", "position", name="uq_feature_vectors_position"),
 )
 

@@ -53,12 +53,18 @@ class SqlExperienceStore(ExperienceStore):
     the database is damaged, another program's or of a newer schema.
     """
 
-    def __init__(self, url_or_path: str | os.PathLike | URL, robot: str | None = None,
-                 synchronous: Synchronous = Synchronous.FULL) -> None:
+    def __init__(
+        self,
+        url_or_path: str | os.PathLike | URL,
+        robot: str | None = None,
+        synchronous: Synchronous = Synchronous.FULL,
+    ) -> None:
         self.location: Location = parse_location(url_or_path)
         if self.location.backend is Backend.MEMORY:
-            raise StoreError("SqlExperienceStore needs a database; use open_store('memory') "
-                             "for a store in memory")
+            raise StoreError(
+                "SqlExperienceStore needs a database; use open_store('memory') "
+                "for a store in memory"
+            )
         self.robot = robot or default_robot_name()
         if not self.robot or len(self.robot) > 64:
             raise ValueError(f"a robot name has 1 to 64 characters, got {self.robot!r}")
@@ -73,22 +79,24 @@ class SqlExperienceStore(ExperienceStore):
             with connection.begin():
                 result = connection.execute(_INSERT_EXPERIENCE, row)
                 if observation is not None:
-                    insert_observation(connection, observation, self.robot,
-                                       int(result.inserted_primary_key[0]))
+                    insert_observation(
+                        connection, observation, self.robot, int(result.inserted_primary_key[0])
+                    )
 
-    def experiences(self, behaviour: str | None = None, *,
-                    robot: str | None = None) -> list[Experience]:
+    def experiences(
+        self, behaviour: str | None = None, *, robot: str | None = None
+    ) -> list[Experience]:
         """Oldest first; of every robot unless ``robot`` is given."""
         return [record.experience for record in self.records(behaviour, robot=robot)]
 
     def __len__(self) -> int:
         with self._lock, self._engine.connect() as connection:
-            return int(connection.execute(
-                sa.select(sa.func.count()).select_from(experiences)).scalar_one())
+            return int(
+                connection.execute(sa.select(sa.func.count()).select_from(experiences)).scalar_one()
+            )
 
     # -- beyond the interface ----------------------------------------------------------
-    def records(self, behaviour: str | None = None, *,
-                robot: str | None = None) -> list[Record]:
+    def records(self, behaviour: str | None = None, *, robot: str | None = None) -> list[Record]:
         """The stored experiences with their robot and id, oldest first."""
         query = sa.select(experiences).order_by(experiences.c.id)
         if behaviour is not None:
@@ -111,7 +119,8 @@ class SqlExperienceStore(ExperienceStore):
     def last_attempt(self, robot: str | None = None) -> int:
         """The highest attempt number ``robot`` (default: this one) stored; 0 if none."""
         query = sa.select(sa.func.max(experiences.c.attempt)).where(
-            experiences.c.robot == (robot or self.robot))
+            experiences.c.robot == (robot or self.robot)
+        )
         with self._lock, self._engine.connect() as connection:
             return int(connection.execute(query).scalar_one() or 0)
 
@@ -121,8 +130,9 @@ class SqlExperienceStore(ExperienceStore):
         with self._lock, self._engine.connect() as connection:
             return list(connection.execute(query).scalars())
 
-    def statistics(self, behaviour: str | None = None,
-                   robot: str | None = None) -> list[SolutionStatistics]:
+    def statistics(
+        self, behaviour: str | None = None, robot: str | None = None
+    ) -> list[SolutionStatistics]:
         """Count, mean reward and success rate per failure state and solution."""
         with self._lock, self._engine.connect() as connection:
             return solution_statistics(connection, behaviour, robot)
@@ -133,8 +143,9 @@ class SqlExperienceStore(ExperienceStore):
             with connection.begin():
                 return insert_observation(connection, observation, self.robot)
 
-    def observations(self, *, robot: str | None = None, label: str | None = None,
-                     training: bool | None = None) -> list[StoredObservation]:
+    def observations(
+        self, *, robot: str | None = None, label: str | None = None, training: bool | None = None
+    ) -> list[StoredObservation]:
         """Stored observations, oldest first, filtered by robot, label, and whether they
         are training scenes (``True``) or belong to attempts (``False``)."""
         conditions = []
@@ -181,15 +192,17 @@ class SqlExperienceStore(ExperienceStore):
             with engine.connect().execution_options(**WRITE) as connection:
                 with connection.begin():
                     if self.location.backend is Backend.POSTGRESQL:
-                        connection.execute(sa.text("SELECT pg_advisory_xact_lock(:key)"),
-                                           {"key": MIGRATION_LOCK})
+                        connection.execute(
+                            sa.text("SELECT pg_advisory_xact_lock(:key)"), {"key": MIGRATION_LOCK}
+                        )
                         self._check_postgresql(connection, where)
                     if migrations.current_revision(connection) != migrations.head_revision():
                         migrations.upgrade(connection)
         except sa.exc.OperationalError as error:
             engine.dispose()
-            raise StoreError(f"cannot open the experience store {where}: "
-                             f"{error.orig or error}") from None
+            raise StoreError(
+                f"cannot open the experience store {where}: {error.orig or error}"
+            ) from None
         except BaseException:
             engine.dispose()
             raise
@@ -200,6 +213,9 @@ class SqlExperienceStore(ExperienceStore):
         tables = sa.inspect(connection).get_table_names()
         revisions: list[str] = []
         if migrations.VERSION_TABLE in tables:
-            revisions = list(connection.execute(sa.text(
-                f"SELECT version_num FROM {migrations.VERSION_TABLE}")).scalars())
+            revisions = list(
+                connection.execute(
+                    sa.text(f"SELECT version_num FROM {migrations.VERSION_TABLE}")
+                ).scalars()
+            )
         migrations.check_schema(tables, revisions, where)

@@ -20,20 +20,29 @@ class SolutionStatistics:
     success_rate: float
 
 
-def solution_statistics(connection: sa.engine.Connection, behaviour: str | None = None,
-                        robot: str | None = None) -> list[SolutionStatistics]:
+def solution_statistics(
+    connection: sa.engine.Connection, behaviour: str | None = None, robot: str | None = None
+) -> list[SolutionStatistics]:
     """One row per (state, solution) that was tried, sorted by state then solution."""
     table = experiences.c
-    query = (sa.select(table.state, table.solution, sa.func.count().label("count"),
-                       sa.func.avg(table.reward).label("mean_reward"),
-                       sa.func.avg(sa.case((table.success, 1.0), else_=0.0))
-                       .label("success_rate"))
-             .group_by(table.state, table.solution)
-             .order_by(table.state, table.solution))
+    query = (
+        sa.select(
+            table.state,
+            table.solution,
+            sa.func.count().label("count"),
+            sa.func.avg(table.reward).label("mean_reward"),
+            sa.func.avg(sa.case((table.success, 1.0), else_=0.0)).label("success_rate"),
+        )
+        .group_by(table.state, table.solution)
+        .order_by(table.state, table.solution)
+    )
     if behaviour is not None:
         query = query.where(table.behaviour == behaviour)
     if robot is not None:
         query = query.where(table.robot == robot)
-    return [SolutionStatistics(row.state, row.solution, int(row.count), float(row.mean_reward),
-                               float(row.success_rate))
-            for row in connection.execute(query)]
+    return [
+        SolutionStatistics(
+            row.state, row.solution, int(row.count), float(row.mean_reward), float(row.success_rate)
+        )
+        for row in connection.execute(query)
+    ]

@@ -88,8 +88,13 @@ class Exploration(abc.ABC):
     scheme: ClassVar[ExplorationScheme]
 
     @abc.abstractmethod
-    def select(self, arms: ArmStatistics, attempt: np.ndarray, rng: np.random.Generator,
-               available: np.ndarray | None = None) -> Selection:
+    def select(
+        self,
+        arms: ArmStatistics,
+        attempt: np.ndarray,
+        rng: np.random.Generator,
+        available: np.ndarray | None = None,
+    ) -> Selection:
         """Pick an action per run.
 
         ``arms`` holds the (R, A) statistics of each run's current state, ``attempt[r]`` the

@@ -33,8 +33,13 @@ class EpsilonGreedy(Exploration):
             raise ValueError(f"epsilon must lie in [0, 1], got {epsilon}")
         self.epsilon = epsilon
 
-    def select(self, arms: ArmStatistics, attempt: np.ndarray, rng: np.random.Generator,
-               available: np.ndarray | None = None) -> Selection:
+    def select(
+        self,
+        arms: ArmStatistics,
+        attempt: np.ndarray,
+        rng: np.random.Generator,
+        available: np.ndarray | None = None,
+    ) -> Selection:
         available = all_available(arms, available)
         # Every draw happens for every run, so the random stream does not depend on the data.
         explore = rng.random(available.shape[0]) < self.epsilon
@@ -45,7 +50,10 @@ class EpsilonGreedy(Exploration):
         exploited = greedy(arms.mean, available, rng)
 
         action = np.where(explore, explored, np.where(has_untried, untried, exploited))
-        reason = np.where(explore, code(Reason.RANDOM),
-                          np.where(has_untried, code(Reason.UNTRIED), code(Reason.GREEDY)))
+        reason = np.where(
+            explore,
+            code(Reason.RANDOM),
+            np.where(has_untried, code(Reason.UNTRIED), code(Reason.GREEDY)),
+        )
         score = np.where(explore | has_untried, np.nan, take(arms.mean, exploited))
         return Selection(action, reason, score)

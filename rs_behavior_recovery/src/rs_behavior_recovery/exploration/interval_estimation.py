@@ -70,8 +70,13 @@ class IntervalEstimation(Exploration):
             bound = arms.mean + q * arms.std / np.sqrt(np.maximum(n, 1))
         return np.where(n < 2, np.inf, bound)
 
-    def select(self, arms: ArmStatistics, attempt: np.ndarray, rng: np.random.Generator,
-               available: np.ndarray | None = None) -> Selection:
+    def select(
+        self,
+        arms: ArmStatistics,
+        attempt: np.ndarray,
+        rng: np.random.Generator,
+        available: np.ndarray | None = None,
+    ) -> Selection:
         available = all_available(arms, available)
         upper = self.upper_bounds(arms)
         action = greedy(upper, available, rng)

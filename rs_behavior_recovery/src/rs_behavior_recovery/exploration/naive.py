@@ -39,8 +39,13 @@ class Naive(Exploration):
         self.n = n
         self.keep_learning = keep_learning
 
-    def select(self, arms: ArmStatistics, attempt: np.ndarray, rng: np.random.Generator,
-               available: np.ndarray | None = None) -> Selection:
+    def select(
+        self,
+        arms: ArmStatistics,
+        attempt: np.ndarray,
+        rng: np.random.Generator,
+        available: np.ndarray | None = None,
+    ) -> Selection:
         available = all_available(arms, available)
         training = np.asarray(attempt) < self.n
         explored = random_choice(available, rng)

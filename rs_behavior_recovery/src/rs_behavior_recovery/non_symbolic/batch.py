@@ -41,9 +41,15 @@ class BatchChoice:
 class NonSymbolicBatch:
     """Experience-based recovery for ``n_runs`` runs over a dataset's situations."""
 
-    def __init__(self, distances: SituationDistances, selector: ExperienceSelector,
-                 exploration: Exploration, n_runs: int = 1, n_actions: int = len(SOLUTIONS),
-                 random_state=None) -> None:
+    def __init__(
+        self,
+        distances: SituationDistances,
+        selector: ExperienceSelector,
+        exploration: Exploration,
+        n_runs: int = 1,
+        n_actions: int = len(SOLUTIONS),
+        random_state=None,
+    ) -> None:
         self.distances = distances
         self.selector = selector
         self.exploration = exploration
@@ -67,8 +73,9 @@ class NonSymbolicBatch:
     def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
         return self.decide(situations, states).selection.action
 
-    def learn(self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray,
-              rewards: np.ndarray) -> None:
+    def learn(
+        self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
+    ) -> None:
         """Store each run's experience (4.4); one attempt passes."""
         learns = self.exploration.learns(self.attempts_)
         if learns.any() and not learns.all():
@@ -85,18 +92,26 @@ class NonSymbolicBatch:
         self.attempts_ += 1
 
     # -- deciding ------------------------------------------------------------------------
-    def decide(self, situations: np.ndarray, states: np.ndarray | None = None,
-               available: np.ndarray | None = None) -> BatchChoice:
+    def decide(
+        self,
+        situations: np.ndarray,
+        states: np.ndarray | None = None,
+        available: np.ndarray | None = None,
+    ) -> BatchChoice:
         """A solution per run for the failure in dataset situation ``situations[r]``."""
         n = self.n_
-        distance = np.take_along_axis(self.distances.rows(situations),
-                                      self.situation_[:, :n], axis=1)
-        order = np.argsort(distance, axis=1, kind="stable")           # 5.2
+        distance = np.take_along_axis(
+            self.distances.rows(situations), self.situation_[:, :n], axis=1
+        )
+        order = np.argsort(distance, axis=1, kind="stable")  # 5.2
         experience = SortedExperience.complete(
-            np.take_along_axis(distance, order, axis=1), self.action_[self._rows, order],
-            self.reward_[self._rows, order], self.n_actions)
-        cutoffs = self.selector.cutoffs(experience)                   # 5.3, 5.4, app. A
-        arms = selected_arms(experience, cutoffs.k)                   # app. A step 8
+            np.take_along_axis(distance, order, axis=1),
+            self.action_[self._rows, order],
+            self.reward_[self._rows, order],
+            self.n_actions,
+        )
+        cutoffs = self.selector.cutoffs(experience)  # 5.3, 5.4, app. A
+        arms = selected_arms(experience, cutoffs.k)  # app. A step 8
         selection = self.exploration.select(arms, self.attempts_, self.rng_, available)
         own_selected = own_stored = np.full(self.n_runs, -1)
         if states is not None:

@@ -57,13 +57,19 @@ class NonSymbolicConfig:
 
     def selector(self) -> ExperienceSelector:
         """The experience selection these settings describe."""
-        return ExperienceSelector(mode=self.selection, k=self.k, window=self.window,
-                                  min_experiences=self.min_experiences,
-                                  threshold=self.threshold, criteria=self.criteria)
+        return ExperienceSelector(
+            mode=self.selection,
+            k=self.k,
+            window=self.window,
+            min_experiences=self.min_experiences,
+            threshold=self.threshold,
+            criteria=self.criteria,
+        )
 
 
-def load_non_symbolic_config(source: Mapping | str | os.PathLike | None = None
-                             ) -> NonSymbolicConfig:
+def load_non_symbolic_config(
+    source: Mapping | str | os.PathLike | None = None,
+) -> NonSymbolicConfig:
     """Defaults overridden by a mapping (nested or dotted keys) or a YAML file."""
     from rs_util.config import load_config
 
@@ -98,13 +104,17 @@ def preset_config(preset: str) -> dict:
     elif fixed:
         config = {"selection": SelectionMode.FIXED.value, "k": int(fixed[1])}
     elif naive:
-        config = {"exploration.scheme": ExplorationScheme.NAIVE.value,
-                  "exploration.n": int(naive[1])}
+        config = {
+            "exploration.scheme": ExplorationScheme.NAIVE.value,
+            "exploration.n": int(naive[1]),
+        }
     elif head in {scheme.value for scheme in ExplorationScheme}:
         config = {"exploration.scheme": head}
     else:
-        raise ValueError(f"unknown non-symbolic preset {head!r} (known: dynamic, all, "
-                         "k<N>, or an exploration scheme: egreedy, ie, naive<N>)")
+        raise ValueError(
+            f"unknown non-symbolic preset {head!r} (known: dynamic, all, "
+            "k<N>, or an exploration scheme: egreedy, ie, naive<N>)"
+        )
     for override in overrides:
         key, sep, value = (part.strip() for part in override.partition("="))
         if not sep:

@@ -15,8 +15,9 @@ class SnapshotError(NonSymbolicError):
     millimetres, a BGRA image, a transposed array) is visible in the message itself.
     """
 
-    def __init__(self, message: str, image: str, shape: tuple[int, ...] | None = None,
-                 dtype: object = None) -> None:
+    def __init__(
+        self, message: str, image: str, shape: tuple[int, ...] | None = None, dtype: object = None
+    ) -> None:
         received = f" (received shape {shape}, dtype {dtype})" if shape is not None else ""
         super().__init__(f"{image}: {message}{received}")
         self.message = message

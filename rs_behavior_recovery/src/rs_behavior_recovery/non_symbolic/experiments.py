@@ -44,22 +44,35 @@ class BatchResult:
             return np.where(self.k > 0, self.own_selected / self.k, np.nan)
 
 
-def batch_learner(config: NonSymbolicConfig, n_runs: int, random_state: Any = None,
-                  distances: SituationDistances | np.ndarray | None = None
-                  ) -> NonSymbolicBatch:
+def batch_learner(
+    config: NonSymbolicConfig,
+    n_runs: int,
+    random_state: Any = None,
+    distances: SituationDistances | np.ndarray | None = None,
+) -> NonSymbolicBatch:
     """A batch learner; without ``distances``, from ``config.situation_features``."""
     if distances is None:
         distances = load_situation_distances(config.situation_features)
     elif not isinstance(distances, SituationDistances):
         distances = SituationDistances(distances, config.features.n_features)
-    return NonSymbolicBatch(distances, config.selector(), make_exploration(config.exploration),
-                            n_runs=n_runs, random_state=random_state)
+    return NonSymbolicBatch(
+        distances,
+        config.selector(),
+        make_exploration(config.exploration),
+        n_runs=n_runs,
+        random_state=random_state,
+    )
 
 
-def run_batch(features: SituationDistances | np.ndarray, situation: np.ndarray,
-              best: np.ndarray, state: np.ndarray | None = None,
-              config: NonSymbolicConfig | None = None, seed: Any = 0,
-              reward_model: Any = None) -> BatchResult:
+def run_batch(
+    features: SituationDistances | np.ndarray,
+    situation: np.ndarray,
+    best: np.ndarray,
+    state: np.ndarray | None = None,
+    config: NonSymbolicConfig | None = None,
+    seed: Any = 0,
+    reward_model: Any = None,
+) -> BatchResult:
     """Play ``(R, T)`` failures (``situation`` and ``best`` indices) against fresh learners.
 
     ``state`` (R, T), the ground-truth state of each failure, is only used to measure the
@@ -78,8 +91,10 @@ def run_batch(features: SituationDistances | np.ndarray, situation: np.ndarray,
     n_runs, n_attempts = best.shape
     learner = batch_learner(config, n_runs, seed, features)
     rng = learner.rng_
-    out = {name: np.zeros((n_runs, n_attempts), dtype=np.int64)
-           for name in ("performance", "k", "own_selected", "own_stored")}
+    out = {
+        name: np.zeros((n_runs, n_attempts), dtype=np.int64)
+        for name in ("performance", "k", "own_selected", "own_stored")
+    }
     for t in range(n_attempts):
         states = None if state is None else state[:, t]
         choice = learner.decide(situation[:, t], states)
@@ -90,5 +105,6 @@ def run_batch(features: SituationDistances | np.ndarray, situation: np.ndarray,
         out["k"][:, t] = choice.cutoffs.k
         out["own_selected"][:, t] = choice.own_selected
         out["own_stored"][:, t] = choice.own_stored
-    return BatchResult(out["performance"].astype(bool), out["k"], out["own_selected"],
-                       out["own_stored"])
+    return BatchResult(
+        out["performance"].astype(bool), out["k"], out["own_selected"], out["own_stored"]
+    )

@@ -61,8 +61,9 @@ class FeatureConfig:
         if self.grid < 1 or self.depth_bins < 1 or not 1 <= self.colour_bins <= 256:
             raise ValueError("need grid >= 1, depth_bins >= 1 and 1 <= colour_bins <= 256")
         if not 0.0 <= self.depth_min < self.depth_max:
-            raise ValueError(f"need 0 <= depth_min < depth_max, got {self.depth_min}, "
-                             f"{self.depth_max}")
+            raise ValueError(
+                f"need 0 <= depth_min < depth_max, got {self.depth_min}, {self.depth_max}"
+            )
         object.__setattr__(self, "empty_area", EmptyArea(self.empty_area))
 
     @property
@@ -79,8 +80,9 @@ N_FEATURES = FeatureConfig().n_features
 """450: the length of the thesis's feature vector."""
 
 
-def snapshot_features(colour: np.ndarray, depth: np.ndarray,
-                      config: FeatureConfig = FeatureConfig()) -> np.ndarray:
+def snapshot_features(
+    colour: np.ndarray, depth: np.ndarray, config: FeatureConfig = FeatureConfig()
+) -> np.ndarray:
     """The ``float64`` feature vector of one colour and depth snapshot (thesis 5.1)."""
     colour, depth = _validated(colour, depth, config)
     height, width = depth.shape
@@ -98,18 +100,27 @@ def snapshot_features(colour: np.ndarray, depth: np.ndarray,
     span = config.depth_max - config.depth_min
     scaled = (depth[valid] - config.depth_min) * (config.depth_bins / span)
     depth_bin = np.minimum(scaled.astype(np.int64), config.depth_bins - 1)
-    depth_counts = np.bincount(area[valid] * config.depth_bins + depth_bin,
-                               minlength=n_areas * config.depth_bins)
+    depth_counts = np.bincount(
+        area[valid] * config.depth_bins + depth_bin, minlength=n_areas * config.depth_bins
+    )
     depth_counts = depth_counts.reshape(n_areas, config.depth_bins).astype(np.float64)
     per_area = depth_counts.sum(axis=1)
     if not per_area.any():
-        raise SnapshotError("the depth image has no finite depth pixel (is the sensor "
-                            "working?)", "depth", depth.shape, depth.dtype)
+        raise SnapshotError(
+            "the depth image has no finite depth pixel (is the sensor working?)",
+            "depth",
+            depth.shape,
+            depth.dtype,
+        )
     if (per_area == 0).any() and config.empty_area is EmptyArea.RAISE:
         empty = [int(a) for a in np.flatnonzero(per_area == 0)]
-        raise SnapshotError(f"areas {empty} (row-major, 0 = top-left) have no finite depth "
-                            "pixel; set empty_area=zeros to describe them as empty",
-                            "depth", depth.shape, depth.dtype)
+        raise SnapshotError(
+            f"areas {empty} (row-major, 0 = top-left) have no finite depth "
+            "pixel; set empty_area=zeros to describe them as empty",
+            "depth",
+            depth.shape,
+            depth.dtype,
+        )
     depth_hist = depth_counts / np.maximum(per_area, 1.0)[:, None]
     return np.concatenate([depth_hist, colour_hist], axis=1).ravel()
 
@@ -134,19 +145,29 @@ def as_feature_vector(observation, config: FeatureConfig = FeatureConfig()) -> n
     if isinstance(observation, dict):
         colour = observation.get("colour", observation.get("color"))
         if colour is None or "depth" not in observation:
-            raise SnapshotError("a snapshot mapping needs the keys 'colour' and 'depth'",
-                                "features")
+            raise SnapshotError(
+                "a snapshot mapping needs the keys 'colour' and 'depth'", "features"
+            )
         return snapshot_features(colour, observation["depth"], config)
     if isinstance(observation, (tuple, list)) and len(observation) == 2:
         return snapshot_features(observation[0], observation[1], config)
     vector = np.asarray(observation)
     if vector.shape != (config.n_features,) or vector.dtype.kind not in "fiu":
-        raise SnapshotError(f"expected a feature vector of {config.n_features} numbers or a "
-                            "(colour, depth) snapshot", "features", vector.shape, vector.dtype)
+        raise SnapshotError(
+            f"expected a feature vector of {config.n_features} numbers or a "
+            "(colour, depth) snapshot",
+            "features",
+            vector.shape,
+            vector.dtype,
+        )
     vector = vector.astype(np.float64)
     if not np.isfinite(vector).all():
-        raise SnapshotError("the feature vector holds NaN or infinite values", "features",
-                            vector.shape, vector.dtype)
+        raise SnapshotError(
+            "the feature vector holds NaN or infinite values",
+            "features",
+            vector.shape,
+            vector.dtype,
+        )
     return vector
 
 
@@ -154,27 +175,46 @@ def as_feature_vector(observation, config: FeatureConfig = FeatureConfig()) -> n
 def _validated(colour, depth, config: FeatureConfig) -> tuple[np.ndarray, np.ndarray]:
     colour, depth = np.asarray(colour), np.asarray(depth)
     if colour.dtype != np.uint8:
-        raise SnapshotError("the colour image must be uint8 RGB", "colour", colour.shape,
-                            colour.dtype)
+        raise SnapshotError(
+            "the colour image must be uint8 RGB", "colour", colour.shape, colour.dtype
+        )
     if colour.ndim != 3 or colour.shape[2] != 3:
-        raise SnapshotError("the colour image must have shape (H, W, 3): three channels, RGB",
-                            "colour", colour.shape, colour.dtype)
+        raise SnapshotError(
+            "the colour image must have shape (H, W, 3): three channels, RGB",
+            "colour",
+            colour.shape,
+            colour.dtype,
+        )
     if depth.dtype not in (np.float32, np.float64):
-        raise SnapshotError("the depth image must be float32 (or float64) metres; convert "
-                            "uint16 millimetres first", "depth", depth.shape, depth.dtype)
+        raise SnapshotError(
+            "the depth image must be float32 (or float64) metres; convert uint16 millimetres first",
+            "depth",
+            depth.shape,
+            depth.dtype,
+        )
     if depth.ndim != 2:
-        raise SnapshotError("the depth image must have shape (H, W)", "depth", depth.shape,
-                            depth.dtype)
+        raise SnapshotError(
+            "the depth image must have shape (H, W)", "depth", depth.shape, depth.dtype
+        )
     if depth.shape != colour.shape[:2]:
-        raise SnapshotError(f"the depth image must have the colour image's size "
-                            f"{colour.shape[:2]}", "depth", depth.shape, depth.dtype)
+        raise SnapshotError(
+            f"the depth image must have the colour image's size {colour.shape[:2]}",
+            "depth",
+            depth.shape,
+            depth.dtype,
+        )
     if min(depth.shape) < config.grid:
-        raise SnapshotError(f"the images must be at least {config.grid} x {config.grid} "
-                            "pixels, one per area", "depth", depth.shape, depth.dtype)
+        raise SnapshotError(
+            f"the images must be at least {config.grid} x {config.grid} pixels, one per area",
+            "depth",
+            depth.shape,
+            depth.dtype,
+        )
     with np.errstate(invalid="ignore"):
         if ((depth < 0) & np.isfinite(depth)).any():
-            raise SnapshotError("the depth image holds negative depths", "depth", depth.shape,
-                                depth.dtype)
+            raise SnapshotError(
+                "the depth image holds negative depths", "depth", depth.shape, depth.dtype
+            )
     return colour, depth
 
 

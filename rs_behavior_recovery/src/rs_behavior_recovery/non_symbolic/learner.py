@@ -40,9 +40,15 @@ class Choice:
 class NonSymbolicLearner:
     """Experience-based choice of a recovery solution for one robot (``R = 1``)."""
 
-    def __init__(self, selector: ExperienceSelector, exploration: Exploration,
-                 n_features: int, n_actions: int, prefix: int = 128,
-                 random_state=None) -> None:
+    def __init__(
+        self,
+        selector: ExperienceSelector,
+        exploration: Exploration,
+        n_features: int,
+        n_actions: int,
+        prefix: int = 128,
+        random_state=None,
+    ) -> None:
         self.selector = selector
         self.exploration = exploration
         self.n_features = n_features
@@ -62,8 +68,7 @@ class NonSymbolicLearner:
         selection = self.exploration.select(arms, self.attempts_, self.rng_, mask)
         return Choice(selection, cutoffs, arms, index[:k], experience)
 
-    def neighbourhood(self, features: np.ndarray
-                      ) -> tuple[np.ndarray, SortedExperience, Cutoffs]:
+    def neighbourhood(self, features: np.ndarray) -> tuple[np.ndarray, SortedExperience, Cutoffs]:
         """The ordered experience and the cut-offs: a prefix sort, longer only if needed."""
         prefix = self.prefix
         memory = self.memory_

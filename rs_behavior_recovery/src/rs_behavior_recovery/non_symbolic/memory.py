@@ -86,8 +86,9 @@ class ExperienceMemory:
         squared += q @ q
         return np.maximum(squared, 0.0, out=squared)
 
-    def nearest(self, query: np.ndarray, prefix: int, squared: np.ndarray | None = None
-                ) -> tuple[np.ndarray, SortedExperience]:
+    def nearest(
+        self, query: np.ndarray, prefix: int, squared: np.ndarray | None = None
+    ) -> tuple[np.ndarray, SortedExperience]:
         """The ``prefix`` most similar experiences in order: their indices and arrays.
 
         Ties keep the order of storage (older first). The totals cover all experience.
@@ -97,8 +98,14 @@ class ExperienceMemory:
         if n == 0:
             empty = np.empty((1, 0))
             return np.empty(0, dtype=np.int64), SortedExperience(
-                empty, empty.astype(np.int64), empty, np.zeros(1, dtype=np.int64),
-                np.zeros(1), self.count_total_[None].copy(), self.reward_total_[None].copy())
+                empty,
+                empty.astype(np.int64),
+                empty,
+                np.zeros(1, dtype=np.int64),
+                np.zeros(1),
+                self.count_total_[None].copy(),
+                self.reward_total_[None].copy(),
+            )
         if squared is None:
             squared = self.squared_distances(query)
         if prefix >= n:
@@ -111,18 +118,27 @@ class ExperienceMemory:
         exact = self._exact(query, candidates)
         order = np.argsort(exact, kind="stable")[:prefix]
         index = candidates[order]
-        total = float(np.sqrt(squared).sum(dtype=np.float64)
-                      - np.sqrt(squared[candidates]).sum(dtype=np.float64) + exact.sum())
+        total = float(
+            np.sqrt(squared).sum(dtype=np.float64)
+            - np.sqrt(squared[candidates]).sum(dtype=np.float64)
+            + exact.sum()
+        )
         experience = SortedExperience(
-            exact[order][None], self._action[index][None], self._reward[index][None],
-            np.array([n]), np.array([total]), self.count_total_[None].copy(),
-            self.reward_total_[None].copy())
+            exact[order][None],
+            self._action[index][None],
+            self._reward[index][None],
+            np.array([n]),
+            np.array([total]),
+            self.count_total_[None].copy(),
+            self.reward_total_[None].copy(),
+        )
         return index, experience
 
     def save(self, path) -> None:
         """Write the experience to an ``.npz`` file: ``features``, ``actions``, ``rewards``."""
-        np.savez_compressed(path, features=self.features(), actions=self.actions,
-                            rewards=self.rewards)
+        np.savez_compressed(
+            path, features=self.features(), actions=self.actions, rewards=self.rewards
+        )
 
     @classmethod
     def load(cls, path, n_actions: int = 1) -> ExperienceMemory:
@@ -131,8 +147,9 @@ class ExperienceMemory:
             return cls.from_arrays(data["features"], data["actions"], data["rewards"], n_actions)
 
     @classmethod
-    def from_arrays(cls, features: np.ndarray, actions: np.ndarray, rewards: np.ndarray,
-                    n_actions: int = 1) -> ExperienceMemory:
+    def from_arrays(
+        cls, features: np.ndarray, actions: np.ndarray, rewards: np.ndarray, n_actions: int = 1
+    ) -> ExperienceMemory:
         """A memory holding the given experiences; at least ``n_actions`` actions."""
         n_actions = max(n_actions, int(np.max(actions, initial=-1)) + 1)
         memory = cls(np.shape(features)[1], n_actions, capacity=max(len(actions), 1))

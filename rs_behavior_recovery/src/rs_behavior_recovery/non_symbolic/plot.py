@@ -33,8 +33,12 @@ MARKERS = ("D", "o", "*", "s", "^", "v", "P", "X")
 """Diamond, circle, star, square as in figure 5.2, then more for extra solutions."""
 
 
-def dissimilarity_graph(experience: SortedExperience, cutoffs: Cutoffs,
-                        names: Sequence[str] | None = None, title: str = ""):
+def dissimilarity_graph(
+    experience: SortedExperience,
+    cutoffs: Cutoffs,
+    names: Sequence[str] | None = None,
+    title: str = "",
+):
     """A matplotlib figure of run 0 of ``experience`` (its whole ordering: ``L = N``)."""
     import matplotlib
 
@@ -52,25 +56,45 @@ def dissimilarity_graph(experience: SortedExperience, cutoffs: Cutoffs,
     for a in range(experience.n_actions):
         mask = action == a
         if mask.any():
-            right.scatter(rank[mask], reward[mask], marker=MARKERS[a % len(MARKERS)], s=22,
-                          label=names[a].replace("_", " "), alpha=0.8)
+            right.scatter(
+                rank[mask],
+                reward[mask],
+                marker=MARKERS[a % len(MARKERS)],
+                s=22,
+                label=names[a].replace("_", " "),
+                alpha=0.8,
+            )
     right.set_ylabel("score (reward)")
     right.set_ylim(bottom=-0.005)
-    for k, style, label in ((int(cutoffs.dissimilarity[0]), "--", "dissimilarity cut-off"),
-                            (int(cutoffs.score[0]), ":", "score cut-off")):
+    for k, style, label in (
+        (int(cutoffs.dissimilarity[0]), "--", "dissimilarity cut-off"),
+        (int(cutoffs.score[0]), ":", "score cut-off"),
+    ):
         left.axvline(k + 0.5, color="black", linestyle=style, label=f"{label} (k = {k})")
     handles = [h for axis in (left, right) for h in axis.get_legend_handles_labels()[0]]
     labels = [t for axis in (left, right) for t in axis.get_legend_handles_labels()[1]]
-    left.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=4,
-                fontsize=8, frameon=False)
+    left.legend(
+        handles,
+        labels,
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.14),
+        ncol=4,
+        fontsize=8,
+        frameon=False,
+    )
     left.set_title(title or f"k = {int(cutoffs.k[0])} of {distance.size} experiences")
     figure.tight_layout()
     return figure
 
 
-def plot_dissimilarity(memory: ExperienceMemory, query: np.ndarray, path: str | os.PathLike,
-                       selector: ExperienceSelector | None = None,
-                       names: Sequence[str] | None = None, title: str = "") -> Cutoffs:
+def plot_dissimilarity(
+    memory: ExperienceMemory,
+    query: np.ndarray,
+    path: str | os.PathLike,
+    selector: ExperienceSelector | None = None,
+    names: Sequence[str] | None = None,
+    title: str = "",
+) -> Cutoffs:
     """Draw the graph of the failure ``query`` against ``memory`` into ``path`` (PNG)."""
     import matplotlib.pyplot as plt
 
@@ -84,8 +108,10 @@ def plot_dissimilarity(memory: ExperienceMemory, query: np.ndarray, path: str | 
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m rs_behavior_recovery.non_symbolic.plot",
-                                     description="The dissimilarity graph of figure 5.2.")
+    parser = argparse.ArgumentParser(
+        prog="python -m rs_behavior_recovery.non_symbolic.plot",
+        description="The dissimilarity graph of figure 5.2.",
+    )
     parser.add_argument("experience", help=".npz with features, actions, rewards")
     which = parser.add_mutually_exclusive_group(required=True)
     which.add_argument("--query", type=int, help="index of the stored experience to draw")
@@ -105,9 +131,11 @@ def main(argv: list[str] | None = None) -> int:
     memory = ExperienceMemory.from_arrays(features, actions, rewards, len(SOLUTIONS))
     selector = load_non_symbolic_config(args.config).selector()
     cutoffs = plot_dissimilarity(memory, query, args.out, selector)
-    print(f"{args.out}: k = {int(cutoffs.k[0])} (dissimilarity cut-off "
-          f"{int(cutoffs.dissimilarity[0])}, score cut-off {int(cutoffs.score[0])}) "
-          f"of {memory.n_} experiences")
+    print(
+        f"{args.out}: k = {int(cutoffs.k[0])} (dissimilarity cut-off "
+        f"{int(cutoffs.dissimilarity[0])}, score cut-off {int(cutoffs.score[0])}) "
+        f"of {memory.n_} experiences"
+    )
     return 0
 
 

@@ -33,16 +33,20 @@ class NonSymbolicRecoverer(Recoverer):
     context does not describe the snapshot twice.
     """
 
-    def __init__(self, config: NonSymbolicConfig | None = None, random_state: Any = None
-                 ) -> None:
+    def __init__(self, config: NonSymbolicConfig | None = None, random_state: Any = None) -> None:
         self.config = config if config is not None else NonSymbolicConfig()
         self.random_state = random_state
-        self.actions_ = SolutionNames([solution.value for solution in SOLUTIONS],
-                                      grow=lambda: self.learner_.add_action())
+        self.actions_ = SolutionNames(
+            [solution.value for solution in SOLUTIONS], grow=lambda: self.learner_.add_action()
+        )
         self.learner_ = NonSymbolicLearner(
-            self.config.selector(), make_exploration(self.config.exploration),
-            n_features=self.config.features.n_features, n_actions=len(self.actions_),
-            prefix=self.config.prefix, random_state=random_state)
+            self.config.selector(),
+            make_exploration(self.config.exploration),
+            n_features=self.config.features.n_features,
+            n_actions=len(self.actions_),
+            prefix=self.config.prefix,
+            random_state=random_state,
+        )
         self.last_choice_: Choice | None = None
         self._last: tuple[FailureContext, np.ndarray] | None = None
 
@@ -56,8 +60,11 @@ class NonSymbolicRecoverer(Recoverer):
         self.last_choice_ = choice
         action = int(choice.selection.action[0])
         k, n = int(choice.cutoffs.k[0]), self.learner_.memory_.n_
-        return Decision(solution=self.actions_[action], state=f"nearest {k} of {n}",
-                        explanation=self._explain(choice, action, k))
+        return Decision(
+            solution=self.actions_[action],
+            state=f"nearest {k} of {n}",
+            explanation=self._explain(choice, action, k),
+        )
 
     def learn(self, context: FailureContext, decision: Decision, reward: float) -> None:
         action = self.actions_.index(decision.solution)
@@ -82,7 +89,6 @@ class NonSymbolicRecoverer(Recoverer):
         self._last = (context, features)
         return features
 
-
     def _explain(self, choice: Choice, action: int, k: int) -> str:
         name = self.actions_[action].replace("_", " ")
         reason = choice.selection.reason_of(0)
@@ -91,15 +97,20 @@ class NonSymbolicRecoverer(Recoverer):
         if k == 0:
             return f"I will {name}: I remember no failure like this one yet."
         if reason is Reason.UNTRIED:
-            return (f"I will {name}, because I have not tried it in the {k} most similar "
-                    "failures I remember.")
+            return (
+                f"I will {name}, because I have not tried it in the {k} most similar "
+                "failures I remember."
+            )
         n = int(choice.arms.count[0, action])
         mean = float(choice.arms.mean[0, action])
-        return (f"I will {name}, because in the {k} most similar failures I remember it "
-                f"earned the best reward (mean {mean:.2f} over {n} tries).")
+        return (
+            f"I will {name}, because in the {k} most similar failures I remember it "
+            f"earned the best reward (mean {mean:.2f} over {n} tries)."
+        )
 
 
-def create_non_symbolic(config: Mapping | None = None, random_state: Any = None
-                        ) -> NonSymbolicRecoverer:
+def create_non_symbolic(
+    config: Mapping | None = None, random_state: Any = None
+) -> NonSymbolicRecoverer:
     """A :class:`NonSymbolicRecoverer` from a (nested or dotted) config mapping."""
     return NonSymbolicRecoverer(load_non_symbolic_config(config), random_state)

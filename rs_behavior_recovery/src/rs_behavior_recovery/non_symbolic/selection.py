@@ -64,13 +64,21 @@ class SortedExperience:
     """(R, A) sum of rewards per action among all N."""
 
     @classmethod
-    def complete(cls, distance: np.ndarray, action: np.ndarray, reward: np.ndarray,
-                 n_actions: int) -> SortedExperience:
+    def complete(
+        cls, distance: np.ndarray, action: np.ndarray, reward: np.ndarray, n_actions: int
+    ) -> SortedExperience:
         """All ``N`` experiences (``L = N``): the totals are sums over the arrays."""
         onehot = _onehot(action, n_actions)
         n = np.full(distance.shape[0], distance.shape[1], dtype=np.int64)
-        return cls(distance, action, reward, n, distance.sum(axis=1), onehot.sum(axis=1),
-                   (onehot * reward[:, :, None]).sum(axis=1))
+        return cls(
+            distance,
+            action,
+            reward,
+            n,
+            distance.sum(axis=1),
+            onehot.sum(axis=1),
+            (onehot * reward[:, :, None]).sum(axis=1),
+        )
 
     @property
     def n_actions(self) -> int:
@@ -106,9 +114,15 @@ class ExperienceSelector:
     normalised distance of appendix A step 6 that ends the window's walk (1.0).
     """
 
-    def __init__(self, mode: SelectionMode = SelectionMode.DYNAMIC, k: int = 10,
-                 window: int = 10, min_experiences: int = 10, threshold: float = 1.0,
-                 criteria: Criteria = Criteria.BOTH) -> None:
+    def __init__(
+        self,
+        mode: SelectionMode = SelectionMode.DYNAMIC,
+        k: int = 10,
+        window: int = 10,
+        min_experiences: int = 10,
+        threshold: float = 1.0,
+        criteria: Criteria = Criteria.BOTH,
+    ) -> None:
         if k < 1 or window < 1 or min_experiences < 0 or threshold <= 0:
             raise ValueError("need k >= 1, window >= 1, min_experiences >= 0, threshold > 0")
         self.mode = SelectionMode(mode)
@@ -147,20 +161,39 @@ class ExperienceSelector:
     def _dissimilarity_cutoff(self, e: SortedExperience) -> tuple[np.ndarray, np.ndarray]:
         """Criterion 1: the window's mean dissimilarity instead of its mean rewards."""
         ones = np.ones_like(e.distance)
-        return sliding_window_cutoff(e.distance[:, :, None], ones[:, :, None],
-                                     e.distance_total[:, None], e.n_total[:, None],
-                                     self.window, self.threshold, e.n_total)
+        return sliding_window_cutoff(
+            e.distance[:, :, None],
+            ones[:, :, None],
+            e.distance_total[:, None],
+            e.n_total[:, None],
+            self.window,
+            self.threshold,
+            e.n_total,
+        )
 
     def _score_cutoff(self, e: SortedExperience) -> tuple[np.ndarray, np.ndarray]:
         """Criterion 2: appendix A, per action type the mean reward in the window."""
         onehot = _onehot(e.action, e.n_actions)
-        return sliding_window_cutoff(onehot * e.reward[:, :, None], onehot, e.reward_total,
-                                     e.count_total, self.window, self.threshold, e.n_total)
+        return sliding_window_cutoff(
+            onehot * e.reward[:, :, None],
+            onehot,
+            e.reward_total,
+            e.count_total,
+            self.window,
+            self.threshold,
+            e.n_total,
+        )
 
 
-def sliding_window_cutoff(values: np.ndarray, counts: np.ndarray, total_values: np.ndarray,
-                          total_counts: np.ndarray, window: int, threshold: float,
-                          n_total: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def sliding_window_cutoff(
+    values: np.ndarray,
+    counts: np.ndarray,
+    total_values: np.ndarray,
+    total_counts: np.ndarray,
+    window: int,
+    threshold: float,
+    n_total: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
     """Appendix A, steps 1-7, for every run at once: ``(k, found)``, arrays (R,).
 
     ``values`` and ``counts`` (R, L, F) are per sorted experience what it adds to each of
@@ -181,18 +214,18 @@ def sliding_window_cutoff(values: np.ndarray, counts: np.ndarray, total_values: 
     w_sum = cum_v[:, window:] - cum_v[:, :-window]
     w_cnt = cum_c[:, window:] - cum_c[:, :-window]
     w_mean = np.where(w_cnt > 0, w_sum / np.maximum(w_cnt, 1), 0.0)
-    w_i = w_mean[:, 0]                                            # steps 1-2
+    w_i = w_mean[:, 0]  # steps 1-2
     w_t = np.where(total_counts > 0, total_values / np.maximum(total_counts, 1), 0.0)  # 3
-    d_it = np.linalg.norm(w_i - w_t, axis=1)                      # step 4
-    d_ic = np.linalg.norm(w_mean[:, 1:] - w_i[:, None], axis=2)   # step 6a-c, s = 1 .. L-m
+    d_it = np.linalg.norm(w_i - w_t, axis=1)  # step 4
+    d_ic = np.linalg.norm(w_mean[:, 1:] - w_i[:, None], axis=2)  # step 6a-c, s = 1 .. L-m
     with np.errstate(divide="ignore", invalid="ignore"):
-        d_n = d_ic / d_it[:, None]                                # step 6d
+        d_n = d_ic / d_it[:, None]  # step 6d
     # d_it = 0 (the nearest window already looks like the whole set): any change is an
     # infinite jump and cuts, no change (0 / 0) never does; IEEE division says just that.
     exceeded = d_n > threshold
     found = exceeded.any(axis=1)
-    moves = exceeded.argmax(axis=1) + 1                           # i after step 6e
-    return np.where(found, window + moves, n_total), found       # step 7: k = m + i
+    moves = exceeded.argmax(axis=1) + 1  # i after step 6e
+    return np.where(found, window + moves, n_total), found  # step 7: k = m + i
 
 
 def selected_arms(experience: SortedExperience, k: np.ndarray) -> ArmStatistics:
@@ -203,8 +236,9 @@ def selected_arms(experience: SortedExperience, k: np.ndarray) -> ArmStatistics:
     take = np.arange(experience.prefix)[None, :] < np.asarray(k)[:, None]
     onehot = _onehot(experience.action, experience.n_actions) & take[:, :, None]
     reward = experience.reward[:, :, None]
-    return ArmStatistics(onehot.sum(axis=1), (onehot * reward).sum(axis=1),
-                         (onehot * reward**2).sum(axis=1))
+    return ArmStatistics(
+        onehot.sum(axis=1), (onehot * reward).sum(axis=1), (onehot * reward**2).sum(axis=1)
+    )
 
 
 def _onehot(action: np.ndarray, n_actions: int) -> np.ndarray:

@@ -22,8 +22,9 @@ from rs_behavior_recovery.non_symbolic.features import (
 )
 
 
-def feature_matrix(snapshots: Iterable[tuple[np.ndarray, np.ndarray]],
-                   config: FeatureConfig | None = None) -> np.ndarray:
+def feature_matrix(
+    snapshots: Iterable[tuple[np.ndarray, np.ndarray]], config: FeatureConfig | None = None
+) -> np.ndarray:
     """One feature vector per ``(colour, depth)`` snapshot, in order: ``(n, 450)``.
 
     Feed it the dataset's snapshots in situation order and ``np.save`` the result as the
@@ -39,13 +40,24 @@ class SituationDistances:
 
     def __init__(self, features: np.ndarray, n_features: int = N_FEATURES) -> None:
         features = np.asarray(features)
-        if features.ndim != 2 or features.shape[1] != n_features or \
-                features.dtype.kind not in "fiu":
-            raise SnapshotError(f"expected a feature matrix (n_situations, {n_features})",
-                                "features", features.shape, features.dtype)
+        if (
+            features.ndim != 2
+            or features.shape[1] != n_features
+            or features.dtype.kind not in "fiu"
+        ):
+            raise SnapshotError(
+                f"expected a feature matrix (n_situations, {n_features})",
+                "features",
+                features.shape,
+                features.dtype,
+            )
         if not np.isfinite(features).all():
-            raise SnapshotError("the feature matrix holds NaN or infinite values", "features",
-                                features.shape, features.dtype)
+            raise SnapshotError(
+                "the feature matrix holds NaN or infinite values",
+                "features",
+                features.shape,
+                features.dtype,
+            )
         self.features = features.astype(np.float64)
         self.sq_norm_ = np.einsum("ij,ij->i", self.features, self.features)
         n = features.shape[0]
@@ -77,7 +89,8 @@ def load_situation_distances(path: str) -> SituationDistances:
         raise FileNotFoundError(
             "the non-symbolic recoverer needs one feature vector per dataset situation: "
             "set 'situation_features' to a .npy file of shape (n_situations, 450), the "
-            "features of every recorded snapshot (features.snapshot_features)")
+            "features of every recorded snapshot (features.snapshot_features)"
+        )
     path = os.path.expanduser(path)
     if not os.path.isfile(path):
         raise FileNotFoundError(f"situation_features: no such file {path!r}")

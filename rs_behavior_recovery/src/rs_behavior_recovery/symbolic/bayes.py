@@ -40,8 +40,9 @@ def prior(n_success: np.ndarray, n_failure: np.ndarray) -> tuple[np.ndarray, np.
     return p_s, 1.0 - p_s
 
 
-def likelihoods(o_success: np.ndarray, o_failure: np.ndarray, n_success: np.ndarray,
-                n_failure: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def likelihoods(
+    o_success: np.ndarray, o_failure: np.ndarray, n_success: np.ndarray, n_failure: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Equations 6.4, 6.5 and 6.8: ``p(o|s)``, ``p(o|u)`` and ``p*(o|s)``.
 
     ``n_success`` and ``n_failure`` broadcast against the per-symbol counts.
@@ -59,8 +60,9 @@ def likelihoods(o_success: np.ndarray, o_failure: np.ndarray, n_success: np.ndar
     return p_os, p_ou, np.clip(p_os - p_ou, 0.0, 1.0)
 
 
-def symbol_posterior(o_success: np.ndarray, o_failure: np.ndarray, n_success: np.ndarray,
-                     n_failure: np.ndarray) -> np.ndarray:
+def symbol_posterior(
+    o_success: np.ndarray, o_failure: np.ndarray, n_success: np.ndarray, n_failure: np.ndarray
+) -> np.ndarray:
     """Equation 6.3 with ``p*(o|s)`` of 6.8: ``p(s|o)``, ``NEUTRAL`` without evidence."""
     p_s, p_u = prior(n_success, n_failure)
     _, p_ou, p_star = likelihoods(o_success, o_failure, n_success, n_failure)
@@ -84,8 +86,13 @@ def combine(p_so: np.ndarray, present: np.ndarray | None = None, axis: int = -2)
     return np.divide(for_s, total, out=np.full(total.shape, NEUTRAL), where=total > 0)
 
 
-def score(o_success: np.ndarray, o_failure: np.ndarray, n_success: np.ndarray,
-          n_failure: np.ndarray, present: np.ndarray | None = None) -> np.ndarray:
+def score(
+    o_success: np.ndarray,
+    o_failure: np.ndarray,
+    n_success: np.ndarray,
+    n_failure: np.ndarray,
+    present: np.ndarray | None = None,
+) -> np.ndarray:
     """``p(s|O)`` of every solution: 6.2 over 6.3; 0.5 for a solution never tried.
 
     Shapes: per-symbol counts ``(..., K, A)`` for ``K`` symbols and ``A`` solutions,

@@ -58,8 +58,10 @@ def concept_from_symbol(symbol: str, ontology: Ontology) -> Concept:
         except OntologyError:
             raise OntologyError(f"unknown word '{word}' in the observation '{symbol}'") from None
         if facet.value in words:
-            raise OntologyError(f"the observation '{symbol}' has two words for its "
-                                f"{facet.value}: '{words[facet.value]}' and '{word}'")
+            raise OntologyError(
+                f"the observation '{symbol}' has two words for its "
+                f"{facet.value}: '{words[facet.value]}' and '{word}'"
+            )
         words[facet.value] = word
     if "type" not in words:
         raise OntologyError(f"the observation '{symbol}' names no type of concept")
@@ -75,8 +77,7 @@ def concept_from_mapping(data: Mapping[str, Any], ontology: Ontology) -> Concept
             continue
         word = str(value.value if isinstance(value, enum.Enum) else value).lower()
         if ontology.facet(word) is not facet:
-            raise OntologyError(f"'{word}' is a {ontology.facet(word).value}, "
-                                f"not a {facet.value}")
+            raise OntologyError(f"'{word}' is a {ontology.facet(word).value}, not a {facet.value}")
         words[facet.value] = word
     unknown = set(data) - {facet.value for facet in Facet}
     if unknown:
@@ -110,8 +111,11 @@ def to_concepts(observation: Any, ontology: Ontology) -> list[Concept]:
             if item.lower() != NOTHING:
                 concepts.append(concept_from_symbol(item, ontology))
         elif hasattr(item, "type"):
-            concepts.append(concept_from_mapping(
-                {f.value: getattr(item, f.value, None) for f in SYMBOL_ORDER}, ontology))
+            concepts.append(
+                concept_from_mapping(
+                    {f.value: getattr(item, f.value, None) for f in SYMBOL_ORDER}, ontology
+                )
+            )
         else:
             raise OntologyError(f"cannot read {item!r} as a concept")
     return concepts

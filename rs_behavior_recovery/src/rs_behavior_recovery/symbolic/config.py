@@ -48,8 +48,9 @@ def build(config: SymbolicConfig) -> tuple[Ontology, list[Representation]]:
         by_name = {r.name: r for r in representations}
         missing = [name for name in config.use if name not in by_name]
         if missing:
-            raise RepresentationError(f"'use' names unknown representations {missing}; "
-                                      f"known: {sorted(by_name)}")
+            raise RepresentationError(
+                f"'use' names unknown representations {missing}; known: {sorted(by_name)}"
+            )
         representations = [by_name[name] for name in config.use]
     return ontology, representations
 

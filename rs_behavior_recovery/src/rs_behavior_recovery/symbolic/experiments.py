@@ -19,9 +19,15 @@ from rs_behavior_recovery.symbolic.config import SymbolicConfig, build
 from rs_behavior_recovery.symbolic.learner import SymbolicBatch
 
 
-def run_batch(observations: Any, best: Any, seed: Any = 0, *,
-              scenes: Sequence[Any] | None = None, config: SymbolicConfig | None = None,
-              reward_model: Any = None) -> np.ndarray:
+def run_batch(
+    observations: Any,
+    best: Any,
+    seed: Any = 0,
+    *,
+    scenes: Sequence[Any] | None = None,
+    config: SymbolicConfig | None = None,
+    reward_model: Any = None,
+) -> np.ndarray:
     """The ``(R, T)`` performance matrix: 1 where the chosen solution is ``best``.
 
     ``observations`` is either an ``(R, T)`` array of indices into ``scenes`` (each scene
@@ -35,14 +41,17 @@ def run_batch(observations: Any, best: Any, seed: Any = 0, *,
     ontology, representations = build(config)
     best = _solution_indices(best)
     n_runs, n_attempts = best.shape
-    learner = SymbolicBatch(representations, n_runs=n_runs, epsilon=config.epsilon,
-                            random_state=seed)
+    learner = SymbolicBatch(
+        representations, n_runs=n_runs, epsilon=config.epsilon, random_state=seed
+    )
     if scenes is not None:
         table = np.array([learner.add_scene(to_concepts(s, ontology)) for s in scenes])
         scene_ids = table[np.asarray(observations, dtype=np.int64)]
     else:
-        scene_ids = np.array([[learner.add_scene(to_concepts(o, ontology)) for o in run]
-                              for run in observations], dtype=np.int64)
+        scene_ids = np.array(
+            [[learner.add_scene(to_concepts(o, ontology)) for o in run] for run in observations],
+            dtype=np.int64,
+        )
     if scene_ids.shape != best.shape:
         raise ValueError(f"observations {scene_ids.shape} and best {best.shape} differ in shape")
     if reward_model is None:
@@ -67,20 +76,28 @@ class SymbolicBatchLearner:
     recoverer interprets the scene itself.
     """
 
-    def __init__(self, scenes: Sequence[Any], n_runs: int, config: SymbolicConfig | None = None,
-                 random_state: Any = None) -> None:
+    def __init__(
+        self,
+        scenes: Sequence[Any],
+        n_runs: int,
+        config: SymbolicConfig | None = None,
+        random_state: Any = None,
+    ) -> None:
         config = config if config is not None else SymbolicConfig()
         ontology, representations = build(config)
-        self.batch_ = SymbolicBatch(representations, n_runs=n_runs, epsilon=config.epsilon,
-                                    random_state=random_state)
-        self.scene_of_ = np.array([self.batch_.add_scene(to_concepts(s, ontology))
-                                   for s in scenes], dtype=np.int64)
+        self.batch_ = SymbolicBatch(
+            representations, n_runs=n_runs, epsilon=config.epsilon, random_state=random_state
+        )
+        self.scene_of_ = np.array(
+            [self.batch_.add_scene(to_concepts(s, ontology)) for s in scenes], dtype=np.int64
+        )
 
     def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
         return self.batch_.choose(self.scene_of_[situations]).action
 
-    def learn(self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray,
-              rewards: np.ndarray) -> None:
+    def learn(
+        self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
+    ) -> None:
         self.batch_.learn(self.scene_of_[situations], actions, rewards)
 
 

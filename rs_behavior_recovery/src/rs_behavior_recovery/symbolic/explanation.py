@@ -18,8 +18,9 @@ VERBS = {
 """How an explanation says each solution; another name reads with its underscores as spaces."""
 
 
-def explain(solution: str, representation: Representation, symbol: str, tried: bool,
-            explored: bool = False) -> str:
+def explain(
+    solution: str, representation: Representation, symbol: str, tried: bool, explored: bool = False
+) -> str:
     """One sentence; ``tried`` says whether ``solution`` was ever tried with ``symbol``."""
     verb = VERBS.get(solution, solution.replace("_", " "))
     if explored:

@@ -30,8 +30,17 @@ from rs_behavior_recovery.symbolic.errors import FormulaError
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Facet, Ontology
 
 _TOKEN = re.compile(r"\s*(?:(?P<ident>[A-Za-z_][A-Za-z_0-9]*)|(?P<sym>[∃∀∧∨¬()&|~!.]))")
-_KEYWORDS = {"exists": "∃", "forall": "∀", "and": "∧", "or": "∨", "not": "¬",
-             "&": "∧", "|": "∨", "~": "¬", "!": "¬"}
+_KEYWORDS = {
+    "exists": "∃",
+    "forall": "∀",
+    "and": "∧",
+    "or": "∨",
+    "not": "¬",
+    "&": "∧",
+    "|": "∨",
+    "~": "¬",
+    "!": "¬",
+}
 
 
 # -- the syntax tree ------------------------------------------------------------------------
@@ -159,7 +168,6 @@ def _evaluate(node: Node, scene: list[frozenset[str]], env: dict[str, frozenset[
     return test(_evaluate(node.body, scene, {**env, node.variable: c}) for c in scene)
 
 
-
 # -- parsing --------------------------------------------------------------------------------
 class _Parser:
     """Recursive descent over the grammar of the module docstring."""
@@ -189,8 +197,9 @@ class _Parser:
         node = self._disjunction()
         if self.i < len(self.tokens):
             token, position = self.tokens[self.i]
-            raise FormulaError(f"unexpected '{token}' after a complete formula", self.text,
-                               position)
+            raise FormulaError(
+                f"unexpected '{token}' after a complete formula", self.text, position
+            )
         return node
 
     def _disjunction(self) -> Node:
@@ -221,26 +230,35 @@ class _Parser:
             self._expect(")", f"to close the '(' at position {position}")
             return node
         if not token[0].isalpha() or token in _KEYWORDS.values():
-            raise FormulaError(f"expected a predicate, '(', '¬' or a quantifier, found "
-                               f"'{token}'", self.text, position)
+            raise FormulaError(
+                f"expected a predicate, '(', '¬' or a quantifier, found '{token}'",
+                self.text,
+                position,
+            )
         word = self.ontology.predicate(token)
         if word is None:
             known = ", ".join(node.name for node in self.ontology.nodes.values())
-            raise FormulaError(f"unknown predicate '{token}' (known: {known})", self.text,
-                               position)
+            raise FormulaError(f"unknown predicate '{token}' (known: {known})", self.text, position)
         self._expect("(", f"after the predicate '{token}'")
         variable_position = self._position()
         variable = self._variable()
         if variable not in self.bound:
-            raise FormulaError(f"the variable '{variable}' is not bound by a quantifier "
-                               "(write ∃x or exists x before it)", self.text, variable_position)
+            raise FormulaError(
+                f"the variable '{variable}' is not bound by a quantifier "
+                "(write ∃x or exists x before it)",
+                self.text,
+                variable_position,
+            )
         self._expect(")", f"to close the argument of '{token}'")
         return Predicate(word, variable)
 
     def _variable(self) -> str:
         token, position = self._next("a variable")
-        if not token[0].isalpha() or token in _KEYWORDS.values() or \
-                self.ontology.predicate(token) is not None:
+        if (
+            not token[0].isalpha()
+            or token in _KEYWORDS.values()
+            or self.ontology.predicate(token) is not None
+        ):
             raise FormulaError(f"expected a variable, found '{token}'", self.text, position)
         return token
 
@@ -253,13 +271,15 @@ class _Parser:
     def _expect(self, token: str, why: str) -> None:
         if not self._accept(token):
             found = f"'{self.tokens[self.i][0]}'" if self.i < len(self.tokens) else "the end"
-            raise FormulaError(f"expected '{token}' {why}, found {found}", self.text,
-                               self._position())
+            raise FormulaError(
+                f"expected '{token}' {why}, found {found}", self.text, self._position()
+            )
 
     def _next(self, expected: str) -> tuple[str, int]:
         if self.i >= len(self.tokens):
-            raise FormulaError(f"the formula ends where {expected} should come", self.text,
-                               len(self.text))
+            raise FormulaError(
+                f"the formula ends where {expected} should come", self.text, len(self.text)
+            )
         self.i += 1
         return self.tokens[self.i - 1]
 

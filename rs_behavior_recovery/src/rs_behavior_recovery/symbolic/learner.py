@@ -48,9 +48,14 @@ class SymbolicBatch:
     runs share the generator seeded by ``random_state``; ties break uniformly at random.
     """
 
-    def __init__(self, representations: Sequence[Representation], n_runs: int = 1,
-                 n_actions: int = len(SOLUTIONS), epsilon: float = 0.0,
-                 random_state: Any = None) -> None:
+    def __init__(
+        self,
+        representations: Sequence[Representation],
+        n_runs: int = 1,
+        n_actions: int = len(SOLUTIONS),
+        epsilon: float = 0.0,
+        random_state: Any = None,
+    ) -> None:
         if not representations:
             raise ValueError("need at least one representation")
         if not 0.0 <= epsilon <= 1.0:
@@ -80,26 +85,30 @@ class SymbolicBatch:
         key = scene_key(concepts)
         if key in self.scenes_:
             return self.scenes_[key]
-        rows = [[self._row(i, symbol) for symbol in r.transform(concepts)]
-                for i, r in enumerate(self.representations)]
+        rows = [
+            [self._row(i, symbol) for symbol in r.transform(concepts)]
+            for i, r in enumerate(self.representations)
+        ]
         scene = len(self.scenes_)
         width = max(len(r) for r in rows)
         # Room for the new scene: capacity doubles, so registering is amortised O(1).
         grow_scenes = self._scene_rows.shape[0] if scene == self._scene_rows.shape[0] else 0
         grow_width = max(0, width - self._scene_rows.shape[2])
         if grow_scenes or grow_width:
-            self._scene_rows = np.pad(self._scene_rows, ((0, grow_scenes), (0, 0),
-                                                         (0, grow_width)),
-                                      constant_values=PADDING)
+            self._scene_rows = np.pad(
+                self._scene_rows,
+                ((0, grow_scenes), (0, 0), (0, grow_width)),
+                constant_values=PADDING,
+            )
         for i, r in enumerate(rows):
-            self._scene_rows[scene, i, :len(r)] = r
+            self._scene_rows[scene, i, : len(r)] = r
         self.scenes_[key] = scene
         return scene
 
     @property
     def scene_rows_(self) -> np.ndarray:
         """Symbol rows of every registered scene ``(n_scenes, n_rep, K)``, PADDING-filled."""
-        return self._scene_rows[:len(self.scenes_)]
+        return self._scene_rows[: len(self.scenes_)]
 
     def symbols_of(self, scene: int, representation: int) -> list[str]:
         """The symbols ``r(O)`` of a registered scene."""
@@ -118,8 +127,9 @@ class SymbolicBatch:
         n_success = self.n_success_[:, None, None, :]
         n_failure = self.n_failure_[:, None, None, :]
         # 6.3-6.8 per symbol, then 6.2 over the symbols of each representation.
-        p_so = bayes.symbol_posterior(self.o_success_[runs, rows], self.o_failure_[runs, rows],
-                                      n_success, n_failure)
+        p_so = bayes.symbol_posterior(
+            self.o_success_[runs, rows], self.o_failure_[runs, rows], n_success, n_failure
+        )
         p_given_obs = bayes.combine(p_so, (rows != PADDING)[..., None], axis=-2)
         tried = (self.n_success_ + self.n_failure_ > 0)[:, None, :]
         return np.where(tried, p_given_obs, bayes.NEUTRAL), p_so, rows
@@ -144,8 +154,13 @@ class SymbolicBatch:
         symbol_p = p_so[self._runs, representation, :, action]  # (R, K)
         symbol_rows = rows[self._runs, representation]
         strongest = np.where(symbol_rows != PADDING, symbol_p, -np.inf).argmax(axis=1)
-        return SymbolicChoice(action, chosen[self._runs, representation], representation,
-                              symbol_rows[self._runs, strongest], explored)
+        return SymbolicChoice(
+            action,
+            chosen[self._runs, representation],
+            representation,
+            symbol_rows[self._runs, strongest],
+            explored,
+        )
 
     def learn(self, scenes: np.ndarray, actions: np.ndarray, rewards: np.ndarray) -> None:
         """Count each run's experience: success is a reward > 0 (6.4-6.6)."""

@@ -74,8 +74,13 @@ _NAME = re.compile(r"[A-Za-z][A-Za-z_]*\Z")
 class Ontology:
     """Concept and property trees with the sentence forms of their words."""
 
-    def __init__(self, nodes: Mapping[str, Node], positions: Mapping[Facet, tuple[Position, ...]],
-                 preferred: Mapping[str, Position], phrases: Mapping[str, str]) -> None:
+    def __init__(
+        self,
+        nodes: Mapping[str, Node],
+        positions: Mapping[Facet, tuple[Position, ...]],
+        preferred: Mapping[str, Position],
+        phrases: Mapping[str, str],
+    ) -> None:
         self.nodes = dict(nodes)
         self.positions = dict(positions)
         self.preferred = dict(preferred)
@@ -138,8 +143,11 @@ class Ontology:
 
     def words(self, facet: Facet, leaves_only: bool = True) -> list[str]:
         """The words of one tree in file order (by default only its leaves)."""
-        return [word for word, node in self.nodes.items()
-                if node.facet is facet and (node.is_leaf or not leaves_only)]
+        return [
+            word
+            for word, node in self.nodes.items()
+            if node.facet is facet and (node.is_leaf or not leaves_only)
+        ]
 
     def ancestors(self, word: str) -> tuple[str, ...]:
         """``word`` and every node above it, up to the root: what ``word`` *is a*."""
@@ -176,8 +184,9 @@ class Ontology:
         return tuple(path)
 
 
-def _add_tree(tree: Any, facet: Facet, parent: str | None, depth: int,
-              nodes: dict[str, Node]) -> None:
+def _add_tree(
+    tree: Any, facet: Facet, parent: str | None, depth: int, nodes: dict[str, Node]
+) -> None:
     if not isinstance(tree, Mapping) or (depth == 0 and len(tree) != 1):
         raise OntologyError(f"the '{facet.value}' tree must be a mapping with one root")
     for name, children in tree.items():
@@ -195,8 +204,9 @@ def _facet(key: Any) -> Facet:
     try:
         facet = Facet(key)
     except ValueError:
-        raise OntologyError(f"unknown property '{key}'; known: colour, location, distance") \
-            from None
+        raise OntologyError(
+            f"unknown property '{key}'; known: colour, location, distance"
+        ) from None
     if facet is Facet.TYPE:
         raise OntologyError("'type' is the concept level, not a property")
     return facet
@@ -206,5 +216,4 @@ def _position(value: Any) -> Position:
     try:
         return Position(value)
     except ValueError:
-        raise OntologyError(f"unknown sentence position '{value}'; known: before, after") \
-            from None
+        raise OntologyError(f"unknown sentence position '{value}'; known: before, after") from None

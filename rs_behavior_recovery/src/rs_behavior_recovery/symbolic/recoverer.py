@@ -45,10 +45,12 @@ class SymbolicRecoverer(Recoverer):
         self.config = config if config is not None else SymbolicConfig()
         self.random_state = random_state
         self.ontology_, representations = build(self.config)
-        self.batch_ = SymbolicBatch(representations, n_runs=1, epsilon=self.config.epsilon,
-                                    random_state=random_state)
-        self.actions_ = SolutionNames([solution.value for solution in SOLUTIONS],
-                                      grow=lambda: self.batch_.add_action())
+        self.batch_ = SymbolicBatch(
+            representations, n_runs=1, epsilon=self.config.epsilon, random_state=random_state
+        )
+        self.actions_ = SolutionNames(
+            [solution.value for solution in SOLUTIONS], grow=lambda: self.batch_.add_action()
+        )
         self.experiences_: list[Experience] = []
 
     # -- Recoverer -------------------------------------------------------------------------
@@ -64,17 +66,17 @@ class SymbolicRecoverer(Recoverer):
         batch = self.batch_
         tried = bool(batch.o_success_[0, row, action] + batch.o_failure_[0, row, action])
         solution = self.actions_[action]
-        return Decision(solution=solution,
-                        explanation=explain(solution, representation, symbol, tried,
-                                            bool(choice.explored[0])),
-                        state=state_name(representation, symbol))
+        return Decision(
+            solution=solution,
+            explanation=explain(solution, representation, symbol, tried, bool(choice.explored[0])),
+            state=state_name(representation, symbol),
+        )
 
     def learn(self, context: FailureContext, decision: Decision, reward: float) -> None:
         scene = self._scene(context)
         action = self.actions_.index(decision.solution)
         self.batch_.learn(np.array([scene]), np.array([action]), np.array([float(reward)]))
-        self.experiences_.append(Experience(scene, decision.solution, float(reward),
-                                            context.stamp))
+        self.experiences_.append(Experience(scene, decision.solution, float(reward), context.stamp))
 
     def statistics(self) -> list[tuple[str, str, int, float, float]]:
         """Per ``representation:symbol`` and solution tried with it: count, mean, std."""
@@ -87,14 +89,20 @@ class SymbolicRecoverer(Recoverer):
                 n = int(count[row, action])
                 mean = batch.o_reward_[0, row, action] / n
                 var = (batch.o_reward_sq_[0, row, action] - n * mean**2) / max(n - 1, 1)
-                rows.append((name, self.actions_[action], n, float(mean),
-                             float(np.sqrt(max(var, 0.0))) if n > 1 else 0.0))
+                rows.append(
+                    (
+                        name,
+                        self.actions_[action],
+                        n,
+                        float(mean),
+                        float(np.sqrt(max(var, 0.0))) if n > 1 else 0.0,
+                    )
+                )
         return rows
 
     # -- mapping observations and names to indices -----------------------------------------
     def _scene(self, context: FailureContext) -> int:
         return self.batch_.add_scene(to_concepts(context.observation, self.ontology_))
-
 
 
 def create_symbolic(config: Mapping | None = None, random_state: Any = None) -> SymbolicRecoverer:

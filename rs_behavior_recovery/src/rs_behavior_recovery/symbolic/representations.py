@@ -73,8 +73,9 @@ class OntologyGeneralisation(Representation):
 
     kind = RepresentationKind.ONTOLOGY
 
-    def __init__(self, name: str, ontology: Ontology, concept_depth: int,
-                 property_depth: int) -> None:
+    def __init__(
+        self, name: str, ontology: Ontology, concept_depth: int, property_depth: int
+    ) -> None:
         super().__init__(name, ontology)
         self.concept_depth = concept_depth
         self.property_depth = property_depth
@@ -128,9 +129,11 @@ class FormulaLabel(Representation):
         return describe(self.formula, holds=symbol == self.label)
 
 
-def load_representations(path: str | os.PathLike | None = None, ontology: Ontology | None = None,
-                         formulas: Mapping[str, Formula] | str | os.PathLike | None = None
-                         ) -> list[Representation]:
+def load_representations(
+    path: str | os.PathLike | None = None,
+    ontology: Ontology | None = None,
+    formulas: Mapping[str, Formula] | str | os.PathLike | None = None,
+) -> list[Representation]:
     """The representations of a data file (default ``config/representations.yaml``).
 
     Entries name a ``kind`` (see :class:`RepresentationKind`) and its fields; a ``formula``
@@ -152,8 +155,9 @@ def load_representations(path: str | os.PathLike | None = None, ontology: Ontolo
     return made
 
 
-def build_representation(entry: Any, ontology: Ontology, formulas: Mapping[str, Formula],
-                         where: str = "representations") -> Representation:
+def build_representation(
+    entry: Any, ontology: Ontology, formulas: Mapping[str, Formula], where: str = "representations"
+) -> Representation:
     """One representation from its mapping ``{name, kind, ...}``."""
     if not isinstance(entry, Mapping) or "kind" not in entry:
         raise RepresentationError(f"{where}: {entry!r} needs at least a 'kind'")
@@ -161,19 +165,23 @@ def build_representation(entry: Any, ontology: Ontology, formulas: Mapping[str, 
         kind = RepresentationKind(entry["kind"])
     except ValueError:
         known = ", ".join(k.value for k in RepresentationKind)
-        raise RepresentationError(f"{where}: unknown kind {entry['kind']!r}; known: {known}") \
-            from None
+        raise RepresentationError(
+            f"{where}: unknown kind {entry['kind']!r}; known: {known}"
+        ) from None
     name = str(entry.get("name", kind.value))
     allowed = {"name", "kind", *_FIELDS[kind]}
     if set(entry) - allowed or set(_FIELDS[kind]) - set(entry):
         given = sorted(set(entry) - {"name", "kind"})
-        raise RepresentationError(f"{where}: representation '{name}' ({kind.value}) takes the "
-                                  f"fields {sorted(_FIELDS[kind])}, got {given}")
+        raise RepresentationError(
+            f"{where}: representation '{name}' ({kind.value}) takes the "
+            f"fields {sorted(_FIELDS[kind])}, got {given}"
+        )
     if kind is RepresentationKind.ORIGINAL:
         return Original(name, ontology)
     if kind is RepresentationKind.ONTOLOGY:
-        return OntologyGeneralisation(name, ontology, int(entry["concept_depth"]),
-                                      int(entry["property_depth"]))
+        return OntologyGeneralisation(
+            name, ontology, int(entry["concept_depth"]), int(entry["property_depth"])
+        )
     key = str(entry["formula"])
     try:
         formula = formulas[key] if key in formulas else parse_formula(key, ontology)

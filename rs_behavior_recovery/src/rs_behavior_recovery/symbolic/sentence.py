@@ -41,8 +41,9 @@ def generate_sentence(concepts: Sequence[Concept], ontology: Ontology) -> str:
 def noun_phrase(concept: Concept, ontology: Ontology) -> str:
     """``a distant red box on the left``: article, words before, noun, words after."""
     before, after = _split(concept, ontology)
-    return " ".join([_article(before[0] if before else concept.type), *before, concept.type,
-                     *after])
+    return " ".join(
+        [_article(before[0] if before else concept.type), *before, concept.type, *after]
+    )
 
 
 def clause(concept: Concept, ontology: Ontology) -> str:
@@ -89,8 +90,9 @@ class _Parser:
         self._expect(*_ARTICLES)
         words: dict[str, str] = {}
         while True:  # the words before the noun, up to and including the noun
-            word = self._property_or_noun("a noun (" + ", ".join(
-                self.ontology.words(Facet.TYPE, leaves_only=False)) + ")")
+            word = self._property_or_noun(
+                "a noun (" + ", ".join(self.ontology.words(Facet.TYPE, leaves_only=False)) + ")"
+            )
             facet = self.ontology.facet(word)
             if facet is Facet.TYPE:
                 words["type"] = word
@@ -100,8 +102,7 @@ class _Parser:
             word = self._property_or_noun("a property word")
             facet = self.ontology.facet(word)
             if facet is Facet.TYPE:
-                self._fail(f"a second noun '{word}' in one phrase (missing 'and a'?)",
-                           self.i - 1)
+                self._fail(f"a second noun '{word}' in one phrase (missing 'and a'?)", self.i - 1)
             self._take(words, word, facet, Position.AFTER)
         return Concept(**words)
 
@@ -109,7 +110,7 @@ class _Parser:
         if self.i >= len(self.words):
             self._fail(f"the sentence ends where {expected} should come", None)
         for length in range(min(self.longest, len(self.words) - self.i), 0, -1):
-            key = tuple(self.words[self.i:self.i + length])
+            key = tuple(self.words[self.i : self.i + length])
             if key in self.lexicon:
                 self.start = self.i
                 self.i += length
@@ -117,10 +118,13 @@ class _Parser:
         word = self.words[self.i]
         started = [key for key in self.lexicon if len(key) > 1 and key[0] == word]
         if started:  # the beginning of a phrase of several words: name where it breaks
-            agree = max(_common_prefix(key, self.words[self.i:]) for key in started)
+            agree = max(_common_prefix(key, self.words[self.i :]) for key in started)
             listed = ", ".join(f"'{' '.join(key)}'" for key in started)
-            self._fail(f"a broken phrase '{' '.join(self.words[self.i:self.i + agree + 1])}' "
-                       f"(expected {listed})", min(self.i + agree, len(self.words) - 1))
+            self._fail(
+                f"a broken phrase '{' '.join(self.words[self.i : self.i + agree + 1])}' "
+                f"(expected {listed})",
+                min(self.i + agree, len(self.words) - 1),
+            )
         if word in (",", "and", *_ARTICLES, "there", "is", "are", NOTHING):
             self._fail(f"expected {expected}, found '{word}'", self.i)
         self._fail(f"unknown word '{word}'", self.i)
@@ -131,8 +135,11 @@ class _Parser:
             where = "before" if position is Position.BEFORE else "after"
             self._fail(f"'{word}' ({facet.value}) cannot stand {where} the noun", self.start)
         if facet.value in words:
-            self._fail(f"a second {facet.value} '{word}' for one concept "
-                       f"(it is already '{words[facet.value]}')", self.start)
+            self._fail(
+                f"a second {facet.value} '{word}' for one concept "
+                f"(it is already '{words[facet.value]}')",
+                self.start,
+            )
         words[facet.value] = word
 
     def _separator(self) -> None:
@@ -146,8 +153,10 @@ class _Parser:
     def _expect(self, *options: str) -> None:
         if self._peek() not in options:
             found = f"'{self._peek()}'" if self._peek() is not None else "the end"
-            self._fail(f"expected {' or '.join(repr(o) for o in options)}, found {found}",
-                       self.i if self.i < len(self.words) else None)
+            self._fail(
+                f"expected {' or '.join(repr(o) for o in options)}, found {found}",
+                self.i if self.i < len(self.words) else None,
+            )
         self.i += 1
 
     def _expect_end(self) -> None:
@@ -160,7 +169,7 @@ class _Parser:
     def _fail(self, message: str, index: int | None) -> None:
         word = self.words[index] if index is not None else None
         where = f" (word {index + 1})" if index is not None else ""
-        raise SentenceError(f"{message}{where} in \"{' '.join(self.words)}\"", word, index)
+        raise SentenceError(f'{message}{where} in "{" ".join(self.words)}"', word, index)
 
 
 def _split(concept: Concept, ontology: Ontology) -> tuple[list[str], list[str]]:

@@ -25,8 +25,16 @@ from .plan import ENTRANCES, SAMPLES_PER_BAG, SampleKind, Visibility
 VARIANTS: dict[str, tuple[str, ...]] = {
     "facing": ("--noise", "robot_yaw=0", "--training-limit", "0"),
     "facing_west": ("--noise", "robot_yaw=0", "--training-limit", "0", "--entrances", "west"),
-    "still_west": ("--noise", "robot_yaw=0", "--noise", "robot_position=0", "--training-limit",
-                   "0", "--entrances", "west"),
+    "still_west": (
+        "--noise",
+        "robot_yaw=0",
+        "--noise",
+        "robot_position=0",
+        "--training-limit",
+        "0",
+        "--entrances",
+        "west",
+    ),
 }
 """Datasets beside the thesis's, by name: the options that make them, before the command
 line's (which may override them). ``facing``: the robot without heading noise, looking
@@ -37,49 +45,112 @@ failures only (docs/non_symbolic.md)."""
 
 def parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
-        prog="generate_dataset", description=__doc__.split("\n\n")[0],
+        prog="generate_dataset",
+        description=__doc__.split("\n\n")[0],
         epilog="Writes OUT/failures_NNN.bag, OUT/training_NNN.bag and OUT/index.json "
-               "(docs/dataset.md), and the dataset.* rows of the metrics file.")
-    parser.add_argument("--out", type=Path, default=None,
-                        help="the dataset folder (default: data/dataset, or "
-                             "data/dataset_<variant>)")
-    parser.add_argument("--variant", choices=sorted(VARIANTS), default=None,
-                        help="a dataset variant: its options first, its folder by default, "
-                             "its metrics as dataset_<variant>.*")
-    parser.add_argument("--jobs", type=int, default=2,
-                        help="worker processes, one pybullet connection each (default: 2)")
-    parser.add_argument("--seed", type=int, default=SITUATION_SEED,
-                        help="seed of the situation plan, the training plan and the sensor "
-                             "noise (default: %(default)s, the thesis-section seed)")
-    parser.add_argument("--limit", type=int, default=None, metavar="N",
-                        help="at most N failure situations and N training samples, evenly "
-                             "spread over the plan (a quick subset)")
-    parser.add_argument("--training-limit", type=int, default=None, metavar="N",
-                        help="at most N training samples (default: --limit; 0: failures only)")
-    parser.add_argument("--noise", action="append", default=[], metavar="KEY=VALUE",
-                        help="a half width of the uniform pose noise: robot_position, "
-                             "concept_position (m), robot_yaw, concept_yaw (rad); default "
-                             "0.25 m and 0.5 rad (thesis 3.8), e.g. robot_yaw=0")
-    parser.add_argument("--entrances", nargs="+", choices=[p.value for p in ENTRANCES],
-                        default=[p.value for p in ENTRANCES], metavar="PLACE",
-                        help="entrances the failures rotate over, situation i at the "
-                             "(i mod n)-th (default: west south east)")
-    parser.add_argument("--min-visible-pixels", type=int, default=Visibility.min_pixels,
-                        metavar="N",
-                        help="pixels each concept of a sample must cover, else its pose noise "
-                             "is drawn again (default: %(default)s; 0: keep every first draw)")
-    parser.add_argument("--max-redraws", type=int, default=Visibility.max_redraws, metavar="N",
-                        help="draws of a sample's pose noise after the first (default: "
-                             "%(default)s); then the draw that shows its concepts best is kept")
-    parser.add_argument("--per-bag", type=int, default=SAMPLES_PER_BAG, metavar="N",
-                        help="samples per bag file (default: %(default)s)")
-    parser.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
-                        help="a simulator setting, e.g. camera.shadows=true (YAML value)")
-    parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"),
-                        help="the name,value,unit CSV to update (default: %(default)s)")
-    parser.add_argument("--resume", action="store_true",
-                        help="keep the whole bags of an interrupted run with the same options "
-                             "in OUT and render only the others")
+        "(docs/dataset.md), and the dataset.* rows of the metrics file.",
+    )
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=None,
+        help="the dataset folder (default: data/dataset, or data/dataset_<variant>)",
+    )
+    parser.add_argument(
+        "--variant",
+        choices=sorted(VARIANTS),
+        default=None,
+        help="a dataset variant: its options first, its folder by default, "
+        "its metrics as dataset_<variant>.*",
+    )
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        default=2,
+        help="worker processes, one pybullet connection each (default: 2)",
+    )
+    parser.add_argument(
+        "--seed",
+        type=int,
+        default=SITUATION_SEED,
+        help="seed of the situation plan, the training plan and the sensor "
+        "noise (default: %(default)s, the thesis-section seed)",
+    )
+    parser.add_argument(
+        "--limit",
+        type=int,
+        default=None,
+        metavar="N",
+        help="at most N failure situations and N training samples, evenly "
+        "spread over the plan (a quick subset)",
+    )
+    parser.add_argument(
+        "--training-limit",
+        type=int,
+        default=None,
+        metavar="N",
+        help="at most N training samples (default: --limit; 0: failures only)",
+    )
+    parser.add_argument(
+        "--noise",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a half width of the uniform pose noise: robot_position, "
+        "concept_position (m), robot_yaw, concept_yaw (rad); default "
+        "0.25 m and 0.5 rad (thesis 3.8), e.g. robot_yaw=0",
+    )
+    parser.add_argument(
+        "--entrances",
+        nargs="+",
+        choices=[p.value for p in ENTRANCES],
+        default=[p.value for p in ENTRANCES],
+        metavar="PLACE",
+        help="entrances the failures rotate over, situation i at the "
+        "(i mod n)-th (default: west south east)",
+    )
+    parser.add_argument(
+        "--min-visible-pixels",
+        type=int,
+        default=Visibility.min_pixels,
+        metavar="N",
+        help="pixels each concept of a sample must cover, else its pose noise "
+        "is drawn again (default: %(default)s; 0: keep every first draw)",
+    )
+    parser.add_argument(
+        "--max-redraws",
+        type=int,
+        default=Visibility.max_redraws,
+        metavar="N",
+        help="draws of a sample's pose noise after the first (default: "
+        "%(default)s); then the draw that shows its concepts best is kept",
+    )
+    parser.add_argument(
+        "--per-bag",
+        type=int,
+        default=SAMPLES_PER_BAG,
+        metavar="N",
+        help="samples per bag file (default: %(default)s)",
+    )
+    parser.add_argument(
+        "--set",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="a simulator setting, e.g. camera.shadows=true (YAML value)",
+    )
+    parser.add_argument(
+        "--metrics",
+        type=Path,
+        default=Path("results/metrics.csv"),
+        help="the name,value,unit CSV to update (default: %(default)s)",
+    )
+    parser.add_argument(
+        "--resume",
+        action="store_true",
+        help="keep the whole bags of an interrupted run with the same options "
+        "in OUT and render only the others",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
 
@@ -90,13 +161,16 @@ def options_of(argv: Sequence[str]) -> tuple[GenerationOptions, argparse.Namespa
     args = parser().parse_args(argv)
     if args.variant is not None:
         args = parser().parse_args([*VARIANTS[args.variant], *argv])
-    out = args.out or Path("data/" + ("dataset" if args.variant is None else
-                                      f"dataset_{args.variant}"))
+    out = args.out or Path(
+        "data/" + ("dataset" if args.variant is None else f"dataset_{args.variant}")
+    )
     training_limit = args.limit if args.training_limit is None else args.training_limit
-    if args.jobs < 1 or args.per_bag < 1 or any(
-            limit is not None and limit < 0 for limit in (args.limit, training_limit)):
-        raise UsageError("--jobs and --per-bag must be >= 1, --limit and --training-limit "
-                         ">= 0")
+    if (
+        args.jobs < 1
+        or args.per_bag < 1
+        or any(limit is not None and limit < 0 for limit in (args.limit, training_limit))
+    ):
+        raise UsageError("--jobs and --per-bag must be >= 1, --limit and --training-limit >= 0")
     try:
         noise = PoseNoise.from_settings(_settings(args.noise, "--noise"))
     except (TypeError, ValueError) as error:
@@ -105,9 +179,19 @@ def options_of(argv: Sequence[str]) -> tuple[GenerationOptions, argparse.Namespa
         visibility = Visibility(args.min_visible_pixels, args.max_redraws)
     except ValueError as error:
         raise UsageError(f"--min-visible-pixels / --max-redraws: {error}") from None
-    options = GenerationOptions(out, args.seed, args.jobs, args.limit, training_limit,
-                                args.per_bag, _settings(args.set), args.resume, noise,
-                                tuple(args.entrances), visibility)
+    options = GenerationOptions(
+        out,
+        args.seed,
+        args.jobs,
+        args.limit,
+        training_limit,
+        args.per_bag,
+        _settings(args.set),
+        args.resume,
+        noise,
+        tuple(args.entrances),
+        visibility,
+    )
     return options, args
 
 
@@ -134,9 +218,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         bar.update(total - bar.n)
     prefix = "dataset" if args.variant is None else f"dataset_{args.variant}"
     update_metrics(args.metrics, metrics(result, prefix))
-    print(f"{result.samples} samples in {len(result.index.bags)} bags, "
-          f"{result.size_bytes / 1e6:.1f} MB, {result.seconds:.1f} s "
-          f"({result.samples / result.seconds:.2f} frames/s) -> {out}")
+    print(
+        f"{result.samples} samples in {len(result.index.bags)} bags, "
+        f"{result.size_bytes / 1e6:.1f} MB, {result.seconds:.1f} s "
+        f"({result.samples / result.seconds:.2f} frames/s) -> {out}"
+    )
     return 0
 
 
@@ -153,8 +239,11 @@ def metrics(result: GenerationResult, prefix: str = "dataset") -> list[tuple[str
         (f"{prefix}.frames_per_s", f"{result.samples / result.seconds:.2f}", "frames/s"),
         (f"{prefix}.redrawn_samples", sum(e.truth.redraws > 0 for e in entries), "samples"),
         (f"{prefix}.redraws", sum(e.truth.redraws for e in entries), "draws"),
-        (f"{prefix}.concepts_below_min_pixels",
-         sum(c.pixels < least for e in entries for c in e.truth.concepts), "concepts"),
+        (
+            f"{prefix}.concepts_below_min_pixels",
+            sum(c.pixels < least for e in entries for c in e.truth.concepts),
+            "concepts",
+        ),
     ]
 
 

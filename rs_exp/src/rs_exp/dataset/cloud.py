@@ -17,6 +17,9 @@ __all__ = ["POINT_XYZRGB", "OrganisedCloud", "rebuild_cloud"]
 def rebuild_cloud(depth: np.ndarray, rgb: np.ndarray, info, frame_id: str = "") -> OrganisedCloud:
     """The organised cloud of a sample; ``info`` is a sensor_msgs/CameraInfo (or anything
     with its ``K``, ``width``, ``height``); the frame is ``frame_id`` or the info's."""
-    frame = frame_id or getattr(getattr(info, "header", None), "frame_id", "") or \
-        getattr(info, "frame_id", "")
+    frame = (
+        frame_id
+        or getattr(getattr(info, "header", None), "frame_id", "")
+        or getattr(info, "frame_id", "")
+    )
     return back_project(depth, rgb, info.K, info.width, info.height, frame)

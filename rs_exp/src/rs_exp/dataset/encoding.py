@@ -79,7 +79,7 @@ def decode_depth_millimetres(data: bytes) -> np.ndarray:
     """H x W uint16 millimetres of compressedDepth bytes."""
     if len(data) <= len(DEPTH_HEADER):
         raise EncodingError(f"compressedDepth data of {len(data)} bytes has no PNG")
-    image = _open(data[len(DEPTH_HEADER):])
+    image = _open(data[len(DEPTH_HEADER) :])
     if image.mode not in ("I;16", "I;16B", "I"):
         raise EncodingError(f"depth PNG has mode {image.mode}, expected 16-bit grey")
     return np.asarray(image).astype(np.uint16)

@@ -40,18 +40,21 @@ def entrance_pose(place: str, layout: Layout | None = None) -> Pose3D:
     """`place_frame` as the pose of the ``entrance`` frame in ``odom``: on the floor, turned
     about z."""
     stand = place_frame(place, layout)
-    return Pose3D((stand.x, stand.y, 0.0),
-                  (0.0, 0.0, math.sin(stand.yaw / 2.0), math.cos(stand.yaw / 2.0)))
+    return Pose3D(
+        (stand.x, stand.y, 0.0), (0.0, 0.0, math.sin(stand.yaw / 2.0), math.cos(stand.yaw / 2.0))
+    )
 
 
 def sample_transforms(truth: GroundTruth, stamp) -> TFMessage:
     """The three transforms of a sample at ``stamp`` (a genpy/rospy Time)."""
     entrance = entrance_pose(truth.place)
-    return TFMessage(transforms=[
-        _stamped(WORLD_FRAME, ROBOT_FRAME, truth.robot_pose, stamp),
-        _stamped(ROBOT_FRAME, truth.frame_id, truth.camera_pose, stamp),
-        _stamped(WORLD_FRAME, ENTRANCE_FRAME, entrance, stamp),
-    ])
+    return TFMessage(
+        transforms=[
+            _stamped(WORLD_FRAME, ROBOT_FRAME, truth.robot_pose, stamp),
+            _stamped(ROBOT_FRAME, truth.frame_id, truth.camera_pose, stamp),
+            _stamped(WORLD_FRAME, ENTRANCE_FRAME, entrance, stamp),
+        ]
+    )
 
 
 def _stamped(parent: str, child: str, pose: Pose3D, stamp) -> TransformStamped:

@@ -85,10 +85,10 @@ class GenerationResult:
 
 
 def plan_bags(options: GenerationOptions) -> tuple[BagPlan, ...]:
-    failures = spread(failure_samples(options.seed, options.noise, options.entrances),
-                      options.failure_limit)
-    training = spread(training_samples(options.seed, noise=options.noise),
-                      options.training_limit)
+    failures = spread(
+        failure_samples(options.seed, options.noise, options.entrances), options.failure_limit
+    )
+    training = spread(training_samples(options.seed, noise=options.noise), options.training_limit)
     return bag_plans(failures, training, options.per_bag)
 
 
@@ -110,8 +110,9 @@ def generate(options: GenerationOptions, progress: Progress | None = None) -> Ge
         results = []
     elif options.jobs <= 1:
         _start_worker(options.overrides, None)
-        results = [_write_bag(plan, out, options.noise, options.visibility, progress)
-                   for plan in todo]
+        results = [
+            _write_bag(plan, out, options.noise, options.visibility, progress) for plan in todo
+        ]
     else:
         results = _in_processes(todo, out, options, progress)
     _remove_stale_bags(out, {plan.name for plan in plans})
@@ -121,12 +122,14 @@ def generate(options: GenerationOptions, progress: Progress | None = None) -> Ge
     index = DatasetIndex(bags, entries, generator_record(options))
     index.write(out)
     size = sum(bag.size for bag in bags) + sum(
-        (out / name).stat().st_size for name in (INDEX_NAME, GENERATION_NAME))
+        (out / name).stat().st_size for name in (INDEX_NAME, GENERATION_NAME)
+    )
     return GenerationResult(index, time.perf_counter() - start, size)
 
 
-def _kept_bags(out: Path, plans: Sequence[BagPlan], record: dict) -> list[
-        tuple[BagEntry, list[IndexEntry]]]:
+def _kept_bags(
+    out: Path, plans: Sequence[BagPlan], record: dict
+) -> list[tuple[BagEntry, list[IndexEntry]]]:
     """The bags of an earlier run with the same record that hold what their plan says."""
     try:
         earlier = json.loads((out / GENERATION_NAME).read_text(encoding="utf-8"))
@@ -146,8 +149,9 @@ def _kept_bags(out: Path, plans: Sequence[BagPlan], record: dict) -> list[
         with bag:
             entries = bag_entries(bag, plan.name)
         found = [(e.kind, e.index, e.stamp_ns, e.label) for e in entries]
-        planned = [(s.kind.value, s.index, round(s.stamp * 1e9), s.situation.label)
-                   for s in plan.samples]
+        planned = [
+            (s.kind.value, s.index, round(s.stamp * 1e9), s.situation.label) for s in plan.samples
+        ]
         if found == planned:
             kept.append((BagEntry(plan.name, path.stat().st_size, len(entries)), entries))
     return kept
@@ -177,12 +181,18 @@ def generator_record(options: GenerationOptions) -> dict:
     """How the dataset was made, as the index records it."""
     from .render import RENDER_OVERRIDES
 
-    return {"seed": options.seed, "failure_limit": options.failure_limit,
-            "training_limit": options.training_limit, "per_bag": options.per_bag,
-            "pose_noise": options.noise.to_dict(), "entrances": list(options.entrances),
-            "visibility": options.visibility.to_dict(),
-            "simulator_overrides": {**RENDER_OVERRIDES, **options.overrides},
-            "rgb_format": encoding.RGB_FORMAT, "depth_format": encoding.DEPTH_FORMAT}
+    return {
+        "seed": options.seed,
+        "failure_limit": options.failure_limit,
+        "training_limit": options.training_limit,
+        "per_bag": options.per_bag,
+        "pose_noise": options.noise.to_dict(),
+        "entrances": list(options.entrances),
+        "visibility": options.visibility.to_dict(),
+        "simulator_overrides": {**RENDER_OVERRIDES, **options.overrides},
+        "rgb_format": encoding.RGB_FORMAT,
+        "depth_format": encoding.DEPTH_FORMAT,
+    }
 
 
 # -- workers ----------------------------------------------------------------------------
@@ -202,8 +212,13 @@ def _start_worker(overrides: dict, progress_queue) -> None:
     _progress_queue = progress_queue
 
 
-def _write_bag(plan: BagPlan, out: Path, noise: PoseNoise, visibility: Visibility,
-               progress: Progress | None = None) -> tuple[BagEntry, list[IndexEntry]]:
+def _write_bag(
+    plan: BagPlan,
+    out: Path,
+    noise: PoseNoise,
+    visibility: Visibility,
+    progress: Progress | None = None,
+) -> tuple[BagEntry, list[IndexEntry]]:
     """Render the samples of one bag (drawn with ``noise``, redrawn by ``visibility``) and
     write it; its entry and its samples' entries."""
     from .render import render_visible
@@ -213,8 +228,13 @@ def _write_bag(plan: BagPlan, out: Path, noise: PoseNoise, visibility: Visibilit
     with atomic_bag(path) as bag:
         for planned in plan.samples:
             rendered = render_visible(_simulator, planned, noise, visibility)
-            write_sample(bag, bag_messages(rendered.rgb, rendered.depth, rendered.info,
-                                           rendered.truth, planned.stamp), planned.stamp)
+            write_sample(
+                bag,
+                bag_messages(
+                    rendered.rgb, rendered.depth, rendered.info, rendered.truth, planned.stamp
+                ),
+                planned.stamp,
+            )
             entries.append(IndexEntry(plan.name, round(planned.stamp * 1e9), rendered.truth))
             if progress is not None:
                 progress(1)
@@ -227,17 +247,22 @@ class WorkerDiedError(RuntimeError):
     """A worker process ended without finishing its bag (killed, or the renderer crashed)."""
 
 
-def _in_processes(plans: Sequence[BagPlan], out: Path, options: GenerationOptions,
-                  progress: Progress | None):
+def _in_processes(
+    plans: Sequence[BagPlan], out: Path, options: GenerationOptions, progress: Progress | None
+):
     """Each bag in a worker; unlike multiprocessing.Pool, the executor notices a worker
     that dies (its task would otherwise never end)."""
     context = multiprocessing.get_context("spawn")
     progress_queue = context.Queue()
-    with ProcessPoolExecutor(min(options.jobs, len(plans)), mp_context=context,
-                             initializer=_start_worker,
-                             initargs=(options.overrides, progress_queue)) as pool:
-        pending = [pool.submit(_write_bag, plan, out, options.noise, options.visibility)
-                   for plan in plans]
+    with ProcessPoolExecutor(
+        min(options.jobs, len(plans)),
+        mp_context=context,
+        initializer=_start_worker,
+        initargs=(options.overrides, progress_queue),
+    ) as pool:
+        pending = [
+            pool.submit(_write_bag, plan, out, options.noise, options.visibility) for plan in plans
+        ]
         while not all(future.done() for future in pending):
             try:
                 done = progress_queue.get(timeout=0.2)
@@ -250,7 +275,8 @@ def _in_processes(plans: Sequence[BagPlan], out: Path, options: GenerationOption
         except BrokenProcessPool:
             raise WorkerDiedError(
                 f"a worker process died while writing the bags of {out}; the whole bags are "
-                "kept: run again with --resume to render the others") from None
+                "kept: run again with --resume to render the others"
+            ) from None
 
 
 def _remove_stale_bags(out: Path, names: set[str]) -> None:

@@ -83,9 +83,12 @@ class DatasetIndex:
         """Write ``folder/index.json`` atomically."""
         path = Path(folder) / INDEX_NAME
         temporary = path.with_name(f".{path.name}.partial")
-        data = {"format": FORMAT, "generator": dict(self.generator),
-                "bags": [dataclasses.asdict(bag) for bag in self.bags],
-                "samples": [entry.to_dict() for entry in self.entries]}
+        data = {
+            "format": FORMAT,
+            "generator": dict(self.generator),
+            "bags": [dataclasses.asdict(bag) for bag in self.bags],
+            "samples": [entry.to_dict() for entry in self.entries],
+        }
         with open(temporary, "w", encoding="utf-8") as stream:
             json.dump(data, stream, indent=None, separators=(",", ":"))
             stream.write("\n")
@@ -99,8 +102,9 @@ class DatasetIndex:
         """Read ``folder/index.json``; `DatasetError` naming the file if it is not one."""
         path, data = _load(folder)
         try:
-            bags = tuple(BagEntry(str(b["name"]), int(b["size"]), int(b["samples"]))
-                         for b in data["bags"])
+            bags = tuple(
+                BagEntry(str(b["name"]), int(b["size"]), int(b["samples"])) for b in data["bags"]
+            )
             entries = tuple(IndexEntry.from_dict(sample) for sample in data["samples"])
         except (KeyError, TypeError, ValueError) as error:
             raise DatasetError(path, f"malformed index entry ({error!r})") from None

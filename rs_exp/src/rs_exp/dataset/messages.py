@@ -11,11 +11,12 @@ from collections.abc import Mapping
 import numpy as np
 import rospy
 from geometry_msgs.msg import Point, Pose, Quaternion
-from rs_msgs.msg import Concept, ConceptProperty
-from rs_msgs.msg import GroundTruth as GroundTruthMsg
 from sensor_msgs.msg import CameraInfo as CameraInfoMsg
 from sensor_msgs.msg import CompressedImage, Image
 from std_msgs.msg import Header
+
+from rs_msgs.msg import Concept, ConceptProperty
+from rs_msgs.msg import GroundTruth as GroundTruthMsg
 
 from . import encoding
 from .topics import BagTopic
@@ -29,8 +30,9 @@ def header(stamp: float, frame_id: str) -> Header:
     return Header(stamp=rospy.Time.from_sec(stamp), frame_id=frame_id)
 
 
-def bag_messages(rgb: np.ndarray, depth: np.ndarray, info, truth: GroundTruth,
-                 stamp: float) -> dict[BagTopic, object]:
+def bag_messages(
+    rgb: np.ndarray, depth: np.ndarray, info, truth: GroundTruth, stamp: float
+) -> dict[BagTopic, object]:
     """The messages of one sample in a bag (`BagTopic`), colour and depth PNG-encoded.
 
     ``info`` is anything with sensor_msgs/CameraInfo's fields (the simulator's CameraInfo).
@@ -38,10 +40,12 @@ def bag_messages(rgb: np.ndarray, depth: np.ndarray, info, truth: GroundTruth,
     head = header(stamp, info.frame_id)
     camera = camera_info_msg(info, head)
     return {
-        BagTopic.RGB: CompressedImage(header=head, format=encoding.RGB_FORMAT,
-                                      data=encoding.encode_rgb(rgb)),
-        BagTopic.DEPTH: CompressedImage(header=head, format=encoding.DEPTH_FORMAT,
-                                        data=encoding.encode_depth(depth)),
+        BagTopic.RGB: CompressedImage(
+            header=head, format=encoding.RGB_FORMAT, data=encoding.encode_rgb(rgb)
+        ),
+        BagTopic.DEPTH: CompressedImage(
+            header=head, format=encoding.DEPTH_FORMAT, data=encoding.encode_depth(depth)
+        ),
         BagTopic.RGB_INFO: camera,
         BagTopic.DEPTH_INFO: camera,
         BagTopic.GROUND_TRUTH: truth_msg(truth, head),
@@ -49,49 +53,98 @@ def bag_messages(rgb: np.ndarray, depth: np.ndarray, info, truth: GroundTruth,
 
 
 def camera_info_msg(info, head: Header) -> CameraInfoMsg:
-    return CameraInfoMsg(header=head, width=info.width, height=info.height,
-                         distortion_model=info.distortion_model, D=list(info.D), K=list(info.K),
-                         R=list(info.R), P=list(info.P))
+    return CameraInfoMsg(
+        header=head,
+        width=info.width,
+        height=info.height,
+        distortion_model=info.distortion_model,
+        D=list(info.D),
+        K=list(info.K),
+        R=list(info.R),
+        P=list(info.P),
+    )
 
 
 def rgb_image_msg(rgb: np.ndarray, head: Header) -> Image:
     """sensor_msgs/Image rgb8."""
     rgb = np.ascontiguousarray(rgb, dtype=np.uint8)
-    return Image(header=head, height=rgb.shape[0], width=rgb.shape[1], encoding="rgb8",
-                 is_bigendian=0, step=rgb.shape[1] * 3, data=rgb.tobytes())
+    return Image(
+        header=head,
+        height=rgb.shape[0],
+        width=rgb.shape[1],
+        encoding="rgb8",
+        is_bigendian=0,
+        step=rgb.shape[1] * 3,
+        data=rgb.tobytes(),
+    )
 
 
 def depth_image_msg(millimetres: np.ndarray, head: Header) -> Image:
     """sensor_msgs/Image 16UC1 (millimetres, 0 without a return), little-endian."""
     mm = np.ascontiguousarray(millimetres, dtype="<u2")
-    return Image(header=head, height=mm.shape[0], width=mm.shape[1], encoding="16UC1",
-                 is_bigendian=0, step=mm.shape[1] * 2, data=mm.tobytes())
+    return Image(
+        header=head,
+        height=mm.shape[0],
+        width=mm.shape[1],
+        encoding="16UC1",
+        is_bigendian=0,
+        step=mm.shape[1] * 2,
+        data=mm.tobytes(),
+    )
 
 
 def truth_msg(truth: GroundTruth, head: Header) -> GroundTruthMsg:
-    concepts = [Concept(type=c.type, confidence=1.0, pose=_pose_msg(c.pose),
-                        properties=[ConceptProperty(kind=kind, value=getattr(c, kind))
-                                    for kind in PROPERTY_KINDS])
-                for c in truth.concepts]
-    return GroundTruthMsg(header=head, kind=truth.kind, index=truth.index, place=truth.place,
-                          label=truth.label, sentence=truth.sentence, concepts=concepts,
-                          pixels=[c.pixels for c in truth.concepts],
-                          robot_pose=_pose_msg(truth.robot_pose),
-                          camera_pose=_pose_msg(truth.camera_pose), overlap=truth.overlap,
-                          redraws=truth.redraws)
+    concepts = [
+        Concept(
+            type=c.type,
+            confidence=1.0,
+            pose=_pose_msg(c.pose),
+            properties=[
+                ConceptProperty(kind=kind, value=getattr(c, kind)) for kind in PROPERTY_KINDS
+            ],
+        )
+        for c in truth.concepts
+    ]
+    return GroundTruthMsg(
+        header=head,
+        kind=truth.kind,
+        index=truth.index,
+        place=truth.place,
+        label=truth.label,
+        sentence=truth.sentence,
+        concepts=concepts,
+        pixels=[c.pixels for c in truth.concepts],
+        robot_pose=_pose_msg(truth.robot_pose),
+        camera_pose=_pose_msg(truth.camera_pose),
+        overlap=truth.overlap,
+        redraws=truth.redraws,
+    )
 
 
 def truth_from_msg(msg: GroundTruthMsg) -> GroundTruth:
-    """The plain ground truth of a message (its label and sentence follow from the concepts).
-    """
+    """The plain ground truth of a message (its label and sentence follow from the concepts)."""
     concepts = []
     for concept, pixels in zip(msg.concepts, msg.pixels, strict=True):
         properties: Mapping[str, str] = {p.kind: p.value for p in concept.properties}
-        concepts.append(ConceptTruth(concept.type, *(properties[k] for k in PROPERTY_KINDS),
-                                     pose=_pose(concept.pose), pixels=int(pixels)))
-    return GroundTruth(msg.kind, int(msg.index), msg.place, tuple(concepts),
-                       _pose(msg.robot_pose), _pose(msg.camera_pose), msg.header.frame_id,
-                       float(msg.overlap), int(getattr(msg, "redraws", 0)))
+        concepts.append(
+            ConceptTruth(
+                concept.type,
+                *(properties[k] for k in PROPERTY_KINDS),
+                pose=_pose(concept.pose),
+                pixels=int(pixels),
+            )
+        )
+    return GroundTruth(
+        msg.kind,
+        int(msg.index),
+        msg.place,
+        tuple(concepts),
+        _pose(msg.robot_pose),
+        _pose(msg.camera_pose),
+        msg.header.frame_id,
+        float(msg.overlap),
+        int(getattr(msg, "redraws", 0)),
+    )
 
 
 def _pose_msg(pose: Pose3D) -> Pose:

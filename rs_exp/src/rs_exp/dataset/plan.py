@@ -92,8 +92,7 @@ class Visibility:
         for field in dataclasses.fields(self):
             value = getattr(self, field.name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 0:
-                raise ValueError(f"visibility {field.name} must be an integer >= 0, "
-                                 f"got {value!r}")
+                raise ValueError(f"visibility {field.name} must be an integer >= 0, got {value!r}")
 
     def to_dict(self) -> dict[str, int]:
         return dataclasses.asdict(self)
@@ -136,8 +135,11 @@ class BagPlan:
     samples: tuple[PlannedSample, ...]
 
 
-def failure_samples(seed: int = SITUATION_SEED, noise: PoseNoise = THESIS_NOISE,
-                    entrances: Sequence[Place] = ENTRANCES) -> tuple[PlannedSample, ...]:
+def failure_samples(
+    seed: int = SITUATION_SEED,
+    noise: PoseNoise = THESIS_NOISE,
+    entrances: Sequence[Place] = ENTRANCES,
+) -> tuple[PlannedSample, ...]:
     """The 2340 failure situations, situation ``i`` at entrance ``i mod 3`` (or at
     ``entrances[i mod len(entrances)]``)."""
     entrances = tuple(Place(place) for place in entrances)
@@ -155,8 +157,9 @@ def failure_samples(seed: int = SITUATION_SEED, noise: PoseNoise = THESIS_NOISE,
     )
 
 
-def training_samples(seed: int = SITUATION_SEED, layout: Layout | None = None,
-                     noise: PoseNoise = THESIS_NOISE) -> tuple[PlannedSample, ...]:
+def training_samples(
+    seed: int = SITUATION_SEED, layout: Layout | None = None, noise: PoseNoise = THESIS_NOISE
+) -> tuple[PlannedSample, ...]:
     """The 720 training samples: one concept each, in the order type, colour, location,
     distance, repetition; noisy poses drawn from a generator of their own."""
     layout = layout or Layout()
@@ -167,10 +170,15 @@ def training_samples(seed: int = SITUATION_SEED, layout: Layout | None = None,
         x, y = layout.nominal(distance, location)
         concept = Concept(kind, colour, location, distance, noise.concept(x, y, rng))
         situation = Situation(number, (concept,), noise.robot(rng))
-        samples.append(PlannedSample(
-            SampleKind.TRAINING, situation, Place.EMPTY,
-            TRAINING_STAMP_START + number * STAMP_PERIOD,
-            _noise_seed(seed, SampleKind.TRAINING, number)))
+        samples.append(
+            PlannedSample(
+                SampleKind.TRAINING,
+                situation,
+                Place.EMPTY,
+                TRAINING_STAMP_START + number * STAMP_PERIOD,
+                _noise_seed(seed, SampleKind.TRAINING, number),
+            )
+        )
     return tuple(samples)
 
 
@@ -185,15 +193,19 @@ def spread(samples: Sequence[PlannedSample], limit: int | None) -> tuple[Planned
     return tuple(samples[i] for i in picks)
 
 
-def bag_plans(failures: Sequence[PlannedSample], training: Sequence[PlannedSample],
-              per_bag: int = SAMPLES_PER_BAG) -> tuple[BagPlan, ...]:
+def bag_plans(
+    failures: Sequence[PlannedSample],
+    training: Sequence[PlannedSample],
+    per_bag: int = SAMPLES_PER_BAG,
+) -> tuple[BagPlan, ...]:
     """Failures in ``failures_000.bag``, ... and training samples in ``training_000.bag``,
     ..., ``per_bag`` samples each, in plan order."""
     plans = []
     for prefix, samples in (("failures", failures), ("training", training)):
         for number, start in enumerate(range(0, len(samples), per_bag)):
-            plans.append(BagPlan(f"{prefix}_{number:03d}.bag",
-                                 tuple(samples[start:start + per_bag])))
+            plans.append(
+                BagPlan(f"{prefix}_{number:03d}.bag", tuple(samples[start : start + per_bag]))
+            )
     return tuple(plans)
 
 
@@ -201,4 +213,3 @@ def _noise_seed(seed: int, kind: SampleKind, index: int) -> int:
     """A sample's own seed for the depth noise, from the dataset seed, its kind and index."""
     code = list(SampleKind).index(kind)
     return int(np.random.SeedSequence([seed, code, index]).generate_state(1)[0])
-

@@ -85,14 +85,17 @@ class Dataset:
             per_bag = Counter(entry.bag for entry in index.entries)
             listed = {bag.name for bag in index.bags}
             for name in sorted(set(per_bag) - listed):
-                raise IndexMismatchError(folder / INDEX_NAME,
-                                         f"samples in {name}, which the index does not list")
+                raise IndexMismatchError(
+                    folder / INDEX_NAME, f"samples in {name}, which the index does not list"
+                )
             for entry in index.bags:
                 path = folder / entry.name
                 if per_bag[entry.name] != entry.samples:
-                    raise IndexMismatchError(folder / INDEX_NAME,
-                                             f"{entry.name} is listed with {entry.samples} "
-                                             f"samples but {per_bag[entry.name]} entries")
+                    raise IndexMismatchError(
+                        folder / INDEX_NAME,
+                        f"{entry.name} is listed with {entry.samples} "
+                        f"samples but {per_bag[entry.name]} entries",
+                    )
                 bags[entry.name] = open_dataset_bag(path, entry.samples, entry.size)
             dataset = cls(folder, index, bags)
             if verify:
@@ -130,8 +133,9 @@ class Dataset:
             rgb = encoding.decode_rgb(bytes(messages[BagTopic.RGB].data))
             depth = encoding.decode_depth(bytes(messages[BagTopic.DEPTH].data))
         except encoding.EncodingError as error:
-            raise CorruptBagError(self.folder / entry.bag,
-                                  f"sample at {_seconds(entry.stamp_ns)} s: {error}") from None
+            raise CorruptBagError(
+                self.folder / entry.bag, f"sample at {_seconds(entry.stamp_ns)} s: {error}"
+            ) from None
         return Sample(rgb, depth, messages[BagTopic.RGB_INFO], truth, entry)
 
     def iter_failures(self) -> Iterator[Sample]:
@@ -148,13 +152,17 @@ class Dataset:
                 stamp = msg.header.stamp.to_nsec()
                 entry = expected.pop(stamp, None)
                 if entry is None:
-                    raise IndexMismatchError(self.folder / name, f"a sample at "
-                                             f"{_seconds(stamp)} s that the index does not list")
+                    raise IndexMismatchError(
+                        self.folder / name,
+                        f"a sample at {_seconds(stamp)} s that the index does not list",
+                    )
                 found = (msg.kind, int(msg.index), msg.label)
                 if found != (entry.kind, entry.index, entry.label):
-                    raise IndexMismatchError(self.folder / name,
-                                             f"the sample at {_seconds(stamp)} s is {found}, the "
-                                             f"index says {(entry.kind, entry.index, entry.label)}")
+                    raise IndexMismatchError(
+                        self.folder / name,
+                        f"the sample at {_seconds(stamp)} s is {found}, the "
+                        f"index says {(entry.kind, entry.index, entry.label)}",
+                    )
 
     # -- lifetime -----------------------------------------------------------------------
     def close(self) -> None:
@@ -172,12 +180,16 @@ class Dataset:
         stamp = rospy.Time(nsecs=entry.stamp_ns)
         found: dict[BagTopic, object] = {}
         for topic, msg, _ in self._bags[entry.bag].read_messages(
-                topics=[t.value for t in BagTopic], start_time=stamp, end_time=stamp):
+            topics=[t.value for t in BagTopic], start_time=stamp, end_time=stamp
+        ):
             found.setdefault(BagTopic(topic), msg)
         missing = [t.value for t in BagTopic if t not in found]
         if missing:
-            raise IndexMismatchError(self.folder / entry.bag, f"no {', '.join(missing)} at "
-                                     f"{_seconds(entry.stamp_ns)} s ({entry.kind} {entry.index})")
+            raise IndexMismatchError(
+                self.folder / entry.bag,
+                f"no {', '.join(missing)} at "
+                f"{_seconds(entry.stamp_ns)} s ({entry.kind} {entry.index})",
+            )
         return found
 
 

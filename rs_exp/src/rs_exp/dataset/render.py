@@ -51,8 +51,12 @@ def dataset_config(overrides: dict | None = None) -> SimConfig:
     return load_config(overrides={**RENDER_OVERRIDES, **(overrides or {})})
 
 
-def render_visible(sim: Simulator, planned: PlannedSample, noise: PoseNoise = THESIS_NOISE,
-                   visibility: Visibility = DEFAULT_VISIBILITY) -> RenderedSample:
+def render_visible(
+    sim: Simulator,
+    planned: PlannedSample,
+    noise: PoseNoise = THESIS_NOISE,
+    visibility: Visibility = DEFAULT_VISIBILITY,
+) -> RenderedSample:
     """`render_sample`, with the pose noise drawn again (from the sample's own seed, so the
     same in any worker) until every concept covers ``visibility.min_pixels``; ``noise`` is
     the plan's. The scene, the stamp and the sensor noise stay the sample's."""
@@ -62,8 +66,7 @@ def render_visible(sim: Simulator, planned: PlannedSample, noise: PoseNoise = TH
         if visibility.shows(best.truth):
             break
         situation = redraw_poses(planned.situation, rng, noise=noise)
-        rendered = render_sample(sim, dataclasses.replace(planned, situation=situation),
-                                 redraw)
+        rendered = render_sample(sim, dataclasses.replace(planned, situation=situation), redraw)
         if visibility.least_shown(rendered.truth) > visibility.least_shown(best.truth):
             best = rendered
     return best
@@ -86,15 +89,29 @@ def render_sample(sim: Simulator, planned: PlannedSample, redraws: int = 0) -> R
         world = ((placed.x, placed.y, 0.0), pb.getQuaternionFromEuler((0.0, 0.0, placed.yaw)))
         pose = _pose(*pb.multiplyTransforms(*to_base, *world))
         pixels = int(np.count_nonzero(frame.labels == sim.obstacles[placed.name].body))
-        concepts.append(ConceptTruth(concept.type.value, concept.colour.value,
-                                     concept.location.value, concept.distance.value,
-                                     pose, pixels))
+        concepts.append(
+            ConceptTruth(
+                concept.type.value,
+                concept.colour.value,
+                concept.location.value,
+                concept.distance.value,
+                pose,
+                pixels,
+            )
+        )
     camera = _pose(*pb.multiplyTransforms(*to_base, frame.position, frame.orientation))
-    overlap = max((depth for a, b, depth in sim.overlaps() if "rita" not in (a, b)),
-                  default=0.0)
-    truth = GroundTruth(planned.kind.value, planned.index, planned.place.value,
-                        tuple(concepts), _pose(*base), camera, frame.info.frame_id,
-                        float(np.float32(overlap)), redraws)  # overlap as the message has it
+    overlap = max((depth for a, b, depth in sim.overlaps() if "rita" not in (a, b)), default=0.0)
+    truth = GroundTruth(
+        planned.kind.value,
+        planned.index,
+        planned.place.value,
+        tuple(concepts),
+        _pose(*base),
+        camera,
+        frame.info.frame_id,
+        float(np.float32(overlap)),
+        redraws,
+    )  # overlap as the message has it
     return RenderedSample(planned, frame.rgb, frame.depth, frame.info, truth)
 
 

@@ -14,24 +14,31 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import rospy
-from rs_msgs.msg import GroundTruth
 from sensor_msgs.msg import CameraInfo, Image
+
+from rs_msgs.msg import GroundTruth
 
 from .reader import Dataset
 from .replay import replay_messages
 from .topics import ReplayTopic
 
-_CLASSES = {ReplayTopic.RGB: Image, ReplayTopic.DEPTH: Image, ReplayTopic.RGB_INFO: CameraInfo,
-            ReplayTopic.DEPTH_INFO: CameraInfo, ReplayTopic.GROUND_TRUTH: GroundTruth}
+_CLASSES = {
+    ReplayTopic.RGB: Image,
+    ReplayTopic.DEPTH: Image,
+    ReplayTopic.RGB_INFO: CameraInfo,
+    ReplayTopic.DEPTH_INFO: CameraInfo,
+    ReplayTopic.GROUND_TRUTH: GroundTruth,
+}
 
 
 class SampleReplayer:
     """Latched publishers of the replay topics; `publish` sends one sample."""
 
     def __init__(self) -> None:
-        self.publishers = {topic: rospy.Publisher(topic.value, _CLASSES[topic], queue_size=1,
-                                                  latch=True)
-                           for topic in ReplayTopic}
+        self.publishers = {
+            topic: rospy.Publisher(topic.value, _CLASSES[topic], queue_size=1, latch=True)
+            for topic in ReplayTopic
+        }
 
     def publish(self, sample, keep_stamp: bool = False) -> None:
         messages = replay_messages(sample, None if keep_stamp else rospy.Time.now())
@@ -43,16 +50,24 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--dataset", type=Path, default=Path("data/dataset"))
     parser.add_argument("--kind", choices=["failure", "training"], default="failure")
-    parser.add_argument("--index", type=int, default=0,
-                        help="situation index (failure) or training sample number")
+    parser.add_argument(
+        "--index", type=int, default=0, help="situation index (failure) or training sample number"
+    )
     parser.add_argument("--rate", type=float, default=0.0, help="Hz; 0: publish once")
-    parser.add_argument("--keep-stamp", action="store_true",
-                        help="the dataset's stamp instead of the current time")
+    parser.add_argument(
+        "--keep-stamp", action="store_true", help="the dataset's stamp instead of the current time"
+    )
     args = parser.parse_args(rospy.myargv(sys.argv[1:] if argv is None else list(argv)))
     rospy.init_node("dataset_replay")
     with Dataset.open(args.dataset, verify=False) as dataset:
-        position = next((i for i, e in enumerate(dataset.entries)
-                         if e.kind == args.kind and e.index == args.index), None)
+        position = next(
+            (
+                i
+                for i, e in enumerate(dataset.entries)
+                if e.kind == args.kind and e.index == args.index
+            ),
+            None,
+        )
         if position is None:
             parser.error(f"no {args.kind} sample {args.index} in {args.dataset}")
         sample = dataset.sample(position)

@@ -56,13 +56,25 @@ class ConceptTruth:
         return f"{self.distance}-{self.location}-{self.colour}-{self.type}"
 
     def to_dict(self) -> dict[str, Any]:
-        return {"type": self.type, "colour": self.colour, "location": self.location,
-                "distance": self.distance, "pose": self.pose.to_dict(), "pixels": self.pixels}
+        return {
+            "type": self.type,
+            "colour": self.colour,
+            "location": self.location,
+            "distance": self.distance,
+            "pose": self.pose.to_dict(),
+            "pixels": self.pixels,
+        }
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> ConceptTruth:
-        return cls(str(data["type"]), str(data["colour"]), str(data["location"]),
-                   str(data["distance"]), Pose3D.from_dict(data["pose"]), int(data["pixels"]))
+        return cls(
+            str(data["type"]),
+            str(data["colour"]),
+            str(data["location"]),
+            str(data["distance"]),
+            Pose3D.from_dict(data["pose"]),
+            int(data["pixels"]),
+        )
 
 
 @dataclasses.dataclass(frozen=True)
@@ -96,19 +108,33 @@ class GroundTruth:
         return sentence_of(self.concepts)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"kind": self.kind, "index": self.index, "place": self.place,
-                "label": self.label, "sentence": self.sentence,
-                "concepts": [concept.to_dict() for concept in self.concepts],
-                "robot_pose": self.robot_pose.to_dict(),
-                "camera_pose": self.camera_pose.to_dict(), "frame_id": self.frame_id,
-                "overlap": self.overlap, "redraws": self.redraws}
+        return {
+            "kind": self.kind,
+            "index": self.index,
+            "place": self.place,
+            "label": self.label,
+            "sentence": self.sentence,
+            "concepts": [concept.to_dict() for concept in self.concepts],
+            "robot_pose": self.robot_pose.to_dict(),
+            "camera_pose": self.camera_pose.to_dict(),
+            "frame_id": self.frame_id,
+            "overlap": self.overlap,
+            "redraws": self.redraws,
+        }
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> GroundTruth:
-        return cls(str(data["kind"]), int(data["index"]), str(data["place"]),
-                   tuple(ConceptTruth.from_dict(c) for c in data["concepts"]),
-                   Pose3D.from_dict(data["robot_pose"]), Pose3D.from_dict(data["camera_pose"]),
-                   str(data["frame_id"]), float(data["overlap"]), int(data.get("redraws", 0)))
+        return cls(
+            str(data["kind"]),
+            int(data["index"]),
+            str(data["place"]),
+            tuple(ConceptTruth.from_dict(c) for c in data["concepts"]),
+            Pose3D.from_dict(data["robot_pose"]),
+            Pose3D.from_dict(data["camera_pose"]),
+            str(data["frame_id"]),
+            float(data["overlap"]),
+            int(data.get("redraws", 0)),
+        )
 
 
 def sentence_of(concepts: Sequence[ConceptTruth]) -> str:

@@ -9,5 +9,4 @@ writes its figures. See docs/live_demo.md.
 from .config import LiveConfig, load_config
 from .world import ArenaWorld, Episode, FailureNotice, Report, Said
 
-__all__ = ["ArenaWorld", "Episode", "FailureNotice", "LiveConfig", "Report", "Said",
-           "load_config"]
+__all__ = ["ArenaWorld", "Episode", "FailureNotice", "LiveConfig", "Report", "Said", "load_config"]

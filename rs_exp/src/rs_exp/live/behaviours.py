@@ -126,8 +126,11 @@ class EnterRoom(_Guarded):
 
     def start(self, body: Body) -> None:
         super().start(body)
-        self._follow(body, enter_path(body.layout, self.entrance, body.pose(),
-                                      body.config.drive.inside), guard_from=0)
+        self._follow(
+            body,
+            enter_path(body.layout, self.entrance, body.pose(), body.config.drive.inside),
+            guard_from=0,
+        )
 
 
 class AlternativeRoute(_Guarded):
@@ -143,8 +146,9 @@ class AlternativeRoute(_Guarded):
     def start(self, body: Body) -> None:
         super().start(body)
         drive = body.config.drive
-        waypoints = detour_path(body.layout, self.entrance, self.there, body.pose(),
-                                drive.corner_margin, drive.inside)
+        waypoints = detour_path(
+            body.layout, self.entrance, self.there, body.pose(), drive.corner_margin, drive.inside
+        )
         self._follow(body, waypoints, guard_from=len(waypoints) - 2)
 
 
@@ -162,8 +166,9 @@ class Push(LiveBehaviour):
 
     def _travelled(self, body: Body) -> float:
         pose = body.pose()
-        return ((pose.x - self.origin.x) * math.cos(self.origin.yaw)
-                + (pose.y - self.origin.y) * math.sin(self.origin.yaw))
+        return (pose.x - self.origin.x) * math.cos(self.origin.yaw) + (
+            pose.y - self.origin.y
+        ) * math.sin(self.origin.yaw)
 
     def command(self, body: Body) -> tuple[float, float]:
         recovery = body.config.recovery
@@ -181,8 +186,9 @@ class Push(LiveBehaviour):
             if body.now - self.stopped > recovery.push_settle + recovery.push_timeout:
                 return Ending(True)  # something behind: it got through all the same
             return None
-        if self.stopped is None and (travelled >= recovery.push_distance
-                                     or body.now - self.began >= recovery.push_timeout):
+        if self.stopped is None and (
+            travelled >= recovery.push_distance or body.now - self.began >= recovery.push_timeout
+        ):
             self.stopped = body.now
         if self.stopped is not None and body.now - self.stopped >= recovery.push_settle - 1e-9:
             if travelled < recovery.push_min_progress:

@@ -154,6 +154,9 @@ def load_config(values: dict[str, Any] | None = None) -> LiveConfig:
 def _finite_and_not_negative(key: str, value: Any) -> None:
     """Every number of the demo is a rate, a time, a length or a probability."""
     for number in value if isinstance(value, tuple) else (value,):
-        if isinstance(number, (int, float)) and not isinstance(number, bool) and (
-                not math.isfinite(number) or number < 0):
+        if (
+            isinstance(number, (int, float))
+            and not isinstance(number, bool)
+            and (not math.isfinite(number) or number < 0)
+        ):
             raise ValueError(f"must be finite and not negative, not {value!r}")

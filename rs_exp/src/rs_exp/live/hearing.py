@@ -8,8 +8,9 @@ from __future__ import annotations
 
 import re
 
-_REQUEST = re.compile(r"\b(step aside|make way|give way|let me (pass|through)|move aside)\b",
-                      re.IGNORECASE)
+_REQUEST = re.compile(
+    r"\b(step aside|make way|give way|let me (pass|through)|move aside)\b", re.IGNORECASE
+)
 
 
 def is_request_to_step_aside(sentence: str) -> bool:

@@ -37,8 +37,10 @@ class Run:
 
     def sequence(self) -> list[tuple]:
         """What must repeat: situation, entrance, label, the decision and its outcome."""
-        return [(a["situation"], a["entrance"], a["label"], a["solution"], a["success"])
-                for a in self.attempts]
+        return [
+            (a["situation"], a["entrance"], a["label"], a["solution"], a["success"])
+            for a in self.attempts
+        ]
 
     def best_rate(self, first: int, last: int) -> float:
         chosen = [a["solution"] == a["best"] for a in self.attempts[first:last]]
@@ -54,15 +56,27 @@ def read_record(path: Path) -> list[dict]:
     joined = []
     for attempt in sorted(experiences):
         if attempt in worlds:
-            joined.append({**worlds[attempt], "solution": experiences[attempt]["solution"],
-                           "success": experiences[attempt]["success"],
-                           "reward": experiences[attempt]["reward"],
-                           "duration": experiences[attempt]["duration"]})
+            joined.append(
+                {
+                    **worlds[attempt],
+                    "solution": experiences[attempt]["solution"],
+                    "success": experiences[attempt]["success"],
+                    "reward": experiences[attempt]["reward"],
+                    "duration": experiences[attempt]["duration"],
+                }
+            )
     return joined
 
 
-def run_demo(seed: int, attempts: int, record: Path, frames_dir: Path | None = None,
-             frames: int = 0, timeout: float = 1800.0, scenario: str = "scenario1") -> Run:
+def run_demo(
+    seed: int,
+    attempts: int,
+    record: Path,
+    frames_dir: Path | None = None,
+    frames: int = 0,
+    timeout: float = 1800.0,
+    scenario: str = "scenario1",
+) -> Run:
     """One `arena.launch` until the brain has closed `attempts` attempts."""
     # roslaunch runs its nodes in ROS_HOME: the node must get absolute paths.
     record = record.resolve()
@@ -72,14 +86,28 @@ def run_demo(seed: int, attempts: int, record: Path, frames_dir: Path | None = N
     record.parent.mkdir(parents=True, exist_ok=True)
     if record.exists():
         record.unlink()
-    command = ["roslaunch", "-p", str(port), "rs_exp", "arena.launch", f"seed:={seed}",
-               f"attempts:={attempts}", f"scenario:={scenario}", f"record:={record}",
-               "output:=log"]
+    command = [
+        "roslaunch",
+        "-p",
+        str(port),
+        "rs_exp",
+        "arena.launch",
+        f"seed:={seed}",
+        f"attempts:={attempts}",
+        f"scenario:={scenario}",
+        f"record:={record}",
+        "output:=log",
+    ]
     if frames_dir is not None and frames:
         command += [f"frames_dir:={frames_dir}", f"frames_at_failures:={frames}"]
     began = time.monotonic()
-    process = subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL,
-                               stderr=subprocess.DEVNULL, start_new_session=True)
+    process = subprocess.Popen(
+        command,
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
     try:
         while _experiences(record) < attempts:
             if process.poll() is not None:
@@ -117,15 +145,24 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--attempts", type=int, default=100)
     parser.add_argument("--runs", type=int, default=2, help="same-seed runs to compare")
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
-    parser.add_argument("--out", type=Path, default=Path("results/live_demo"),
-                        help="records (run_N.jsonl) and frames/")
+    parser.add_argument(
+        "--out",
+        type=Path,
+        default=Path("results/live_demo"),
+        help="records (run_N.jsonl) and frames/",
+    )
     parser.add_argument("--frames", type=int, default=4, help="failures to save as PNGs")
     args = parser.parse_args(argv)
     runs = []
     for n in range(args.runs):
         frames_dir = args.out / "frames" if n == 0 else None
-        run = run_demo(args.seed, args.attempts, args.out / f"run_{n + 1}.jsonl", frames_dir,
-                       args.frames if n == 0 else 0)
+        run = run_demo(
+            args.seed,
+            args.attempts,
+            args.out / f"run_{n + 1}.jsonl",
+            frames_dir,
+            args.frames if n == 0 else 0,
+        )
         print(f"run {n + 1}: {len(run.attempts)} attempts in {run.wall_s:.1f} s")
         runs.append(run)
     first = runs[0]
@@ -133,8 +170,11 @@ def main(argv: list[str] | None = None) -> int:
     repeatable = all(run.sequence() == first.sequence() for run in runs[1:])
     metrics = [
         ("demo.best_rate_first20", round(first.best_rate(0, window), 4), "fraction"),
-        ("demo.best_rate_last20", round(first.best_rate(len(first.attempts) - window, None), 4),
-         "fraction"),
+        (
+            "demo.best_rate_last20",
+            round(first.best_rate(len(first.attempts) - window, None), 4),
+            "fraction",
+        ),
         ("demo.attempts", len(first.attempts), "attempts"),
         ("demo.wall_s", round(first.wall_s, 1), "s"),
         ("demo.repeatable", int(repeatable), "bool"),

@@ -28,8 +28,14 @@ def yaw_quaternion(yaw: float) -> Quaternion:
     return Quaternion(0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
 
 
-def odometry(pose: Pose2D, linear: float, angular: float, now: float,
-             frame: str = "odom", child: str = "base_link") -> Odometry:
+def odometry(
+    pose: Pose2D,
+    linear: float,
+    angular: float,
+    now: float,
+    frame: str = "odom",
+    child: str = "base_link",
+) -> Odometry:
     message = Odometry(child_frame_id=child)
     message.header.stamp, message.header.frame_id = stamp(now), frame
     message.pose.pose.position.x, message.pose.pose.position.y = pose.x, pose.y
@@ -61,9 +67,14 @@ def joint_state(joints: dict[str, tuple[float, float]], now: float) -> JointStat
 
 
 def laser_scan(scan: SimScan, now: float) -> LaserScan:
-    message = LaserScan(angle_min=scan.angle_min, angle_max=scan.angle_max,
-                        angle_increment=scan.angle_increment, range_min=scan.range_min,
-                        range_max=scan.range_max, ranges=np.asarray(scan.ranges).tolist())
+    message = LaserScan(
+        angle_min=scan.angle_min,
+        angle_max=scan.angle_max,
+        angle_increment=scan.angle_increment,
+        range_min=scan.range_min,
+        range_max=scan.range_max,
+        ranges=np.asarray(scan.ranges).tolist(),
+    )
     message.header.stamp, message.header.frame_id = stamp(now), scan.frame_id
     return message
 
@@ -72,29 +83,49 @@ def image(array: np.ndarray, encoding: str, frame: str, now: float) -> Image:
     """`rgb8` (H x W x 3 uint8) or `32FC1` (H x W float32) as sensor_msgs/Image."""
     array = np.ascontiguousarray(array)
     channels = 1 if array.ndim == 2 else array.shape[2]
-    message = Image(height=array.shape[0], width=array.shape[1], encoding=encoding,
-                    is_bigendian=0, step=array.shape[1] * channels * array.itemsize,
-                    data=array.tobytes())
+    message = Image(
+        height=array.shape[0],
+        width=array.shape[1],
+        encoding=encoding,
+        is_bigendian=0,
+        step=array.shape[1] * channels * array.itemsize,
+        data=array.tobytes(),
+    )
     message.header.stamp, message.header.frame_id = stamp(now), frame
     return message
 
 
 def camera_info(info: SimCameraInfo, now: float) -> CameraInfo:
-    message = CameraInfo(height=info.height, width=info.width,
-                         distortion_model=info.distortion_model, D=list(info.D), K=list(info.K),
-                         R=list(info.R), P=list(info.P))
+    message = CameraInfo(
+        height=info.height,
+        width=info.width,
+        distortion_model=info.distortion_model,
+        D=list(info.D),
+        K=list(info.K),
+        R=list(info.R),
+        P=list(info.P),
+    )
     message.header.stamp, message.header.frame_id = stamp(now), info.frame_id
     return message
 
 
 def point_cloud2(cloud: np.ndarray, frame: str, now: float) -> PointCloud2:
     """An organised H x W structured array with float32 x, y, z, rgb as PointCloud2."""
-    fields = [PointField(name, 4 * i, PointField.FLOAT32, 1)
-              for i, name in enumerate(("x", "y", "z", "rgb"))]
+    fields = [
+        PointField(name, 4 * i, PointField.FLOAT32, 1)
+        for i, name in enumerate(("x", "y", "z", "rgb"))
+    ]
     cloud = np.ascontiguousarray(cloud)
-    message = PointCloud2(height=cloud.shape[0], width=cloud.shape[1], fields=fields,
-                          is_bigendian=False, point_step=16, row_step=16 * cloud.shape[1],
-                          data=cloud.tobytes(), is_dense=False)
+    message = PointCloud2(
+        height=cloud.shape[0],
+        width=cloud.shape[1],
+        fields=fields,
+        is_bigendian=False,
+        point_step=16,
+        row_step=16 * cloud.shape[1],
+        data=cloud.tobytes(),
+        is_dense=False,
+    )
     message.header.stamp, message.header.frame_id = stamp(now), frame
     return message
 
@@ -111,18 +142,24 @@ def twist_values(message) -> tuple[float, float]:
 def symbolic_representation(concepts, seconds: float, frame_id: str = "base_link"):
     """The ground-truth symbols of a scene as ``rs_msgs/SymbolicRepresentation`` (SPEC 7):
     one concept per object with its colour, location and distance, and the sentence."""
-    from rs_msgs.msg import Concept, ConceptProperty, SymbolicRepresentation
-
     from rs_exp.dataset.truth import sentence_of
+    from rs_msgs.msg import Concept, ConceptProperty, SymbolicRepresentation
 
     message = SymbolicRepresentation(sentence=sentence_of(concepts))
     message.header.stamp = stamp(seconds)
     message.header.frame_id = frame_id
     for concept in concepts:
-        words = {"colour": concept.colour, "location": concept.location,
-                 "distance": concept.distance}
-        message.concepts.append(Concept(
-            type=str(concept.type), confidence=1.0,
-            properties=[ConceptProperty(kind, str(value)) for kind, value in words.items()]))
+        words = {
+            "colour": concept.colour,
+            "location": concept.location,
+            "distance": concept.distance,
+        }
+        message.concepts.append(
+            Concept(
+                type=str(concept.type),
+                confidence=1.0,
+                properties=[ConceptProperty(kind, str(value)) for kind, value in words.items()],
+            )
+        )
         message.concepts[-1].pose.orientation.w = 1.0
     return message

@@ -69,8 +69,11 @@ class PathFollower:
         omega = max(-self.turn_speed, min(self.turn_speed, 2.0 * error))
         if abs(error) > _TURN_IN_PLACE:
             return 0.0, omega
-        remaining = math.dist((pose.x, pose.y), self.goal) if self.leg == len(self.lengths) - 1 \
+        remaining = (
+            math.dist((pose.x, pose.y), self.goal)
+            if self.leg == len(self.lengths) - 1
             else math.inf
+        )
         speed = min(self.cruise_speed, 0.3 + remaining)  # slow down for the goal
         return speed * math.cos(error), omega
 

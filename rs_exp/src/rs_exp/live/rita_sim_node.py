@@ -22,6 +22,13 @@ import tf2_ros
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud2
+from std_msgs.msg import String
+from std_srvs.srv import Trigger, TriggerResponse
+
+from rs_exp.dataset.frames import ENTRANCE_FRAME, WORLD_FRAME, entrance_pose
+from rs_exp.perception_answer import PerceptionAnswer
+from rs_exp.sim import load_config as load_sim_config
 from rs_msgs.msg import (
     BehaviourCommand,
     BehaviourStatus,
@@ -30,21 +37,19 @@ from rs_msgs.msg import (
     KeyValue,
     SymbolicRepresentation,
 )
-from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud2
-from std_msgs.msg import String
-from std_srvs.srv import Trigger, TriggerResponse
-
-from rs_exp.dataset.frames import ENTRANCE_FRAME, WORLD_FRAME, entrance_pose
-from rs_exp.perception_answer import PerceptionAnswer
-from rs_exp.sim import load_config as load_sim_config
 
 from . import messages
 from .config import ConfigError, LiveConfig, flatten, load_config
 from .world import ArenaWorld, FailureNotice, Report, Said
 
 _FRAMES = ("laser_link", "top_camera_rgb_optical_frame", "lower_camera_rgb_optical_frame")
-_CAMERA_TOPICS = ("camera/rgb/image_raw", "camera/depth/image_raw", "camera/rgb/camera_info",
-                  "camera/depth/camera_info", "camera/depth/points")
+_CAMERA_TOPICS = (
+    "camera/rgb/image_raw",
+    "camera/depth/image_raw",
+    "camera/rgb/camera_info",
+    "camera/depth/camera_info",
+    "camera/depth/points",
+)
 
 
 class _Schedule:
@@ -68,8 +73,10 @@ class RitaSimNode:
         self.lock = threading.Lock()
         self.inbox: list[Callable[[], None]] = []
         rates = config.rates
-        self.schedules = {name: _Schedule(getattr(rates, name))
-                          for name in ("clock", "odom", "joint_states", "scan", "camera")}
+        self.schedules = {
+            name: _Schedule(getattr(rates, name))
+            for name in ("clock", "odom", "joint_states", "scan", "camera")
+        }
         self.record = Path(config.record) if config.record else None
         self._recorded: set[int] = set()  # attempt numbers already in the record
 
@@ -96,12 +103,12 @@ class RitaSimNode:
         self.answer = PerceptionAnswer()
         self._pose_stamp: float | None = None
         if not self.config.truth_symbols:
-            rospy.Subscriber("symbols", SymbolicRepresentation, self.answer.received,
-                             queue_size=10)
+            rospy.Subscriber("symbols", SymbolicRepresentation, self.answer.received, queue_size=10)
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
-        self.commands = rospy.Subscriber("behaviour/command", BehaviourCommand,
-                                         self._queue(self._command), queue_size=1000)
+        self.commands = rospy.Subscriber(
+            "behaviour/command", BehaviourCommand, self._queue(self._command), queue_size=1000
+        )
         rospy.Subscriber("cmd_vel", rospy.AnyMsg, self._queue(self._cmd_vel), queue_size=10)
         rospy.Subscriber("say", String, self._queue(self._heard), queue_size=100)
         if self.record:
@@ -111,17 +118,20 @@ class RitaSimNode:
         rospy.Service("~save_frames", Trigger, self._in_loop(self._save_frames))
         rospy.Service("~render", Trigger, self._in_loop(self._render))
         frames = self.world.sensor_frames(_FRAMES)
-        self.static_tf.sendTransform([messages.transform("base_link", link, *frames[link], 0.0)
-                                      for link in _FRAMES])
+        self.static_tf.sendTransform(
+            [messages.transform("base_link", link, *frames[link], 0.0) for link in _FRAMES]
+        )
 
     def _queue(self, handler: Callable[[Any], None]) -> Callable[[Any], None]:
         def cache(message: Any) -> None:
             with self.lock:
                 self.inbox.append(lambda: handler(message))
+
         return cache
 
     def _in_loop(self, work: Callable[[], str]) -> Callable[[Any], TriggerResponse]:
         """A service handler that has the loop do `work` (pybullet is the loop's) and waits."""
+
         def serve(_request: Any) -> TriggerResponse:
             done, answer = threading.Event(), {}
 
@@ -131,11 +141,13 @@ class RitaSimNode:
                 except Exception as error:  # reported to the caller, the node goes on
                     answer["message"], answer["success"] = f"{type(error).__name__}: {error}", False
                 done.set()
+
             with self.lock:
                 self.inbox.append(job)
             if not done.wait(timeout=30.0):
                 return TriggerResponse(success=False, message="the simulation loop is not running")
             return TriggerResponse(**answer)
+
         return serve
 
     # -- inputs (run by the loop) -------------------------------------------------------
@@ -144,18 +156,26 @@ class RitaSimNode:
         try:
             self.world.command(message.id, message.behaviour, message.command, parameters)
         except ValueError as error:
-            rospy.logerr("rita_sim: cannot %s %s %d: %s", message.command, message.behaviour,
-                         message.id, error)
+            rospy.logerr(
+                "rita_sim: cannot %s %s %d: %s",
+                message.command,
+                message.behaviour,
+                message.id,
+                error,
+            )
             if message.command == "start":
-                self._publish_report(Report(message.id, message.behaviour, "failed",
-                                            self.world.now, str(error)))
+                self._publish_report(
+                    Report(message.id, message.behaviour, "failed", self.world.now, str(error))
+                )
 
     def _cmd_vel(self, raw: rospy.AnyMsg) -> None:
         kind = raw._connection_header.get("type", "?")
         sender = raw._connection_header.get("callerid", "?")
         if kind != "geometry_msgs/Twist":
-            rospy.logerr_throttle(5.0, "rita_sim: cmd_vel must be geometry_msgs/Twist; "
-                                  f"ignored a {kind} from {sender}")
+            rospy.logerr_throttle(
+                5.0,
+                f"rita_sim: cmd_vel must be geometry_msgs/Twist; ignored a {kind} from {sender}",
+            )
             return
         try:
             linear, angular = messages.twist_values(Twist().deserialize(raw._buff))
@@ -172,10 +192,17 @@ class RitaSimNode:
             rospy.loginfo("rita_sim: %s stepped aside after %r", ", ".join(moved), message.data)
 
     def _experience(self, message: Experience) -> None:  # subscriber thread: file only
-        self._append({"kind": "experience", "attempt": message.attempt,
-                      "solution": message.solution, "success": message.success,
-                      "duration": round(message.duration, 4), "reward": message.reward,
-                      "stamp": message.header.stamp.to_sec()})
+        self._append(
+            {
+                "kind": "experience",
+                "attempt": message.attempt,
+                "solution": message.solution,
+                "success": message.success,
+                "duration": round(message.duration, 4),
+                "reward": message.reward,
+                "stamp": message.header.stamp.to_sec(),
+            }
+        )
 
     # -- the loop -----------------------------------------------------------------------
     def wait_for_peers(self, timeout: float = 60.0) -> None:
@@ -184,8 +211,11 @@ class RitaSimNode:
         deadline = time.monotonic() + timeout
         self.clock.publish(Clock(clock=messages.stamp(self.world.now)))
         while not rospy.is_shutdown() and time.monotonic() < deadline:
-            if (self.status.get_num_connections() and self.commands.get_num_connections()
-                    and self.truth.get_num_connections() >= needed):
+            if (
+                self.status.get_num_connections()
+                and self.commands.get_num_connections()
+                and self.truth.get_num_connections() >= needed
+            ):
                 time.sleep(0.5)  # let the remaining subscriptions settle
                 return
             time.sleep(0.05)
@@ -205,8 +235,11 @@ class RitaSimNode:
             self._publish_outbox()
             self._publish_sensors()
             self.clock.publish(Clock(clock=messages.stamp(self.world.now)))
-            wall = pacing.idle_wall if not busy else (dt / pacing.max_speed if pacing.max_speed
-                                                      else 0.0)
+            wall = (
+                pacing.idle_wall
+                if not busy
+                else (dt / pacing.max_speed if pacing.max_speed else 0.0)
+            )
             time.sleep(max(0.0, wall - (time.monotonic() - began)))
         self._write_episodes(final=True)
 
@@ -221,25 +254,48 @@ class RitaSimNode:
         self._write_episodes()
 
     def _publish_report(self, report: Report) -> None:
-        message = BehaviourStatus(id=report.id, behaviour=report.behaviour, state=report.state,
-                                  reason=report.reason, label=report.label)
+        message = BehaviourStatus(
+            id=report.id,
+            behaviour=report.behaviour,
+            state=report.state,
+            reason=report.reason,
+            label=report.label,
+        )
         message.header.stamp = messages.stamp(report.stamp)
         self.status.publish(message)
 
     def _publish_failure(self, notice: FailureNotice) -> None:
         episode = self.world.episode
-        self.truth.publish(String(data=json.dumps({
-            "stamp": notice.stamp, "attempt": notice.attempt, "label": notice.label,
-            "best": notice.best, "situation": episode.situation, "entrance": episode.entrance})))
+        self.truth.publish(
+            String(
+                data=json.dumps(
+                    {
+                        "stamp": notice.stamp,
+                        "attempt": notice.attempt,
+                        "label": notice.label,
+                        "best": notice.best,
+                        "situation": episode.situation,
+                        "entrance": episode.entrance,
+                    }
+                )
+            )
+        )
         self.label.publish(String(data=notice.label))
         if self.config.truth_symbols:
-            self.symbols.publish(messages.symbolic_representation(
-                self.world.situations[episode.situation].concepts, notice.stamp))
+            self.symbols.publish(
+                messages.symbolic_representation(
+                    self.world.situations[episode.situation].concepts, notice.stamp
+                )
+            )
         else:
             self._perceive_failure(notice)
-        event = FailureEvent(behaviour_id=notice.id, behaviour=notice.behaviour,
-                             reason=notice.reason, label=notice.label,
-                             parameters=[KeyValue(k, v) for k, v in notice.parameters.items()])
+        event = FailureEvent(
+            behaviour_id=notice.id,
+            behaviour=notice.behaviour,
+            reason=notice.reason,
+            label=notice.label,
+            parameters=[KeyValue(k, v) for k, v in notice.parameters.items()],
+        )
         event.header.stamp = messages.stamp(notice.stamp)
         self.failure.publish(event)
         if self.config.rates.camera_on_failure and self.config.truth_symbols:
@@ -254,9 +310,12 @@ class RitaSimNode:
         self._publish_pose()  # tf at the frame's stamp: time stands still until the answer
         self._publish_camera()
         if not self.answer.wait(self.config.perception_timeout):
-            rospy.logwarn("rita_sim: no symbols for the frame of attempt %d within %.1f s "
-                          "(is symbol_perception running?)", notice.attempt,
-                          self.config.perception_timeout)
+            rospy.logwarn(
+                "rita_sim: no symbols for the frame of attempt %d within %.1f s "
+                "(is symbol_perception running?)",
+                notice.attempt,
+                self.config.perception_timeout,
+            )
 
     def _publish_pose(self) -> None:
         """tf now, once per stamp: ``odom -> base_link`` and ``odom -> entrance``, the stand
@@ -270,8 +329,11 @@ class RitaSimNode:
         episode = self.world.episode
         if episode is not None:
             entrance = entrance_pose(episode.entrance, self.world.layout)
-            transforms.append(messages.transform(WORLD_FRAME, ENTRANCE_FRAME,
-                                                 entrance.position, entrance.orientation, now))
+            transforms.append(
+                messages.transform(
+                    WORLD_FRAME, ENTRANCE_FRAME, entrance.position, entrance.orientation, now
+                )
+            )
         self.tf.sendTransform(transforms)
 
     def _publish_sensors(self) -> None:

@@ -59,10 +59,17 @@ def detour_path(
     reach = layout.arena.room_size / 2.0 + layout.arena.wall_thickness + margin
     key = tuple(sorted((Entrance(here), Entrance(there))))
     south = layout.stand_pose(Entrance.SOUTH)
-    corners = [(south.x, south.y) if corner is None else (corner[0] * reach, corner[1] * reach)
-               for corner in _CORNERS[key]]
+    corners = [
+        (south.x, south.y) if corner is None else (corner[0] * reach, corner[1] * reach)
+        for corner in _CORNERS[key]
+    ]
     if Entrance(here) > Entrance(there):
         corners.reverse()
     start, goal = layout.stand_pose(here), layout.stand_pose(there)
-    return [(pose.x, pose.y), (start.x, start.y), *corners, (goal.x, goal.y),
-            inside_point(layout, there, inside)]
+    return [
+        (pose.x, pose.y),
+        (start.x, start.y),
+        *corners,
+        (goal.x, goal.y),
+        inside_point(layout, there, inside),
+    ]

@@ -34,8 +34,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--no-shadows", action="store_true")
     args, _ros_args = parser.parse_known_args(argv)  # rosrun/roslaunch append __name:= etc.
     began = time.perf_counter()
-    paths = save_situation(args.out, args.situation, Entrance[args.entrance.upper()],
-                           not args.no_shadows)
+    paths = save_situation(
+        args.out, args.situation, Entrance[args.entrance.upper()], not args.no_shadows
+    )
     for view, path in paths.items():
         print(f"{view}: {path}")
     print(f"saved in {time.perf_counter() - began:.2f} s")

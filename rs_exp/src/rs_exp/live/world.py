@@ -129,7 +129,8 @@ class ArenaWorld:
         self.layout = self.sim.layout
         self.situations = build_situations()
         self.runs = load_scenario(episode.scenario).draw_runs(
-            1, np.random.default_rng(episode.seed), attempts=episode.attempts)
+            1, np.random.default_rng(episode.seed), attempts=episode.attempts
+        )
         self.sim.build(Scene((), self.layout.stand_pose(Entrance.SOUTH)))
         return self
 
@@ -165,8 +166,7 @@ class ArenaWorld:
     @property
     def busy(self) -> bool:
         """Whether a behaviour (or a recent manual cmd_vel) drives the robot."""
-        return self._driver() is not None or (self.manual is not None
-                                              and self.manual[2] > self.now)
+        return self._driver() is not None or (self.manual is not None and self.manual[2] > self.now)
 
     def tick(self) -> float:
         """One loop step: a control period of physics while busy, else an idle step."""
@@ -270,14 +270,19 @@ class ArenaWorld:
         """The next failure situation of the draw at `entrance` (none left: a free way)."""
         if self.episode is not None:
             self.finished_episodes.append(self.episode)
-        self.instances = {i: x for i, x in self.instances.items()
-                          if x.behaviour.phase is not Phase.ENDED}
+        self.instances = {
+            i: x for i, x in self.instances.items() if x.behaviour.phase is not Phase.ENDED
+        }
         attempt, self.next_attempt = self.next_attempt, self.next_attempt + 1
         rng = self._rng(attempt, 0)
         drive = self.config.drive
-        start = self.layout.stand_pose(entrance).compose(Pose2D(
-            -rng.uniform(*drive.start_back), rng.uniform(-drive.start_lateral, drive.start_lateral),
-            rng.uniform(-drive.start_yaw, drive.start_yaw)))
+        start = self.layout.stand_pose(entrance).compose(
+            Pose2D(
+                -rng.uniform(*drive.start_back),
+                rng.uniform(-drive.start_lateral, drive.start_lateral),
+                rng.uniform(-drive.start_yaw, drive.start_yaw),
+            )
+        )
         if attempt >= self.runs.state.shape[1]:
             self.episode = None
             self.sim.build(Scene((), start), seed=attempt)
@@ -288,31 +293,64 @@ class ArenaWorld:
         objects = list(scene_from_situation(situation, self.layout, entrance).objects)
         if not objects:  # "nothing": a passer-by in the door, who will walk on
             block = self.layout.blocking_position(entrance)
-            objects.append(SceneObject("person", _COLOURS[int(rng.integers(4))], block.x,
-                                       block.y, block.yaw, name="passer_by"))
+            objects.append(
+                SceneObject(
+                    "person",
+                    _COLOURS[int(rng.integers(4))],
+                    block.x,
+                    block.y,
+                    block.yaw,
+                    name="passer_by",
+                )
+            )
         blocked = []
         for other in Entrance:
             if other != entrance and rng.random() < self.config.episode.other_entrance_blocked:
                 block = self.layout.blocking_position(other)
-                objects.append(SceneObject("box", _COLOURS[int(rng.integers(4))], block.x,
-                                           block.y, block.yaw, name=f"box_{other.name.lower()}"))
+                objects.append(
+                    SceneObject(
+                        "box",
+                        _COLOURS[int(rng.integers(4))],
+                        block.x,
+                        block.y,
+                        block.yaw,
+                        name=f"box_{other.name.lower()}",
+                    )
+                )
                 blocked.append(other.name.lower())
         self.sim.build(Scene(tuple(objects), start), seed=attempt)
         best = SOLUTION_NAMES[int(self.runs.best[0, attempt])]
-        self.episode = Episode(attempt + 1, index, entrance.name.lower(), self.runs.labels[state],
-                               best, start, tuple(blocked))
+        self.episode = Episode(
+            attempt + 1,
+            index,
+            entrance.name.lower(),
+            self.runs.labels[state],
+            best,
+            start,
+            tuple(blocked),
+        )
 
     def _end(self, instance: _Instance, finished: bool, reason: str) -> None:
         behaviour, episode = instance.behaviour, self.episode
         behaviour.end()
         label = episode.label if episode is not None and not finished else ""
-        first_failure = (episode is not None and episode.failed_at is None
-                         and isinstance(behaviour, EnterRoom))
+        first_failure = (
+            episode is not None and episode.failed_at is None and isinstance(behaviour, EnterRoom)
+        )
         if first_failure and not finished:
             episode.failed_at = self.now
-            self.outbox.append(FailureNotice(behaviour.id, behaviour.name, instance.parameters,
-                                             reason, label, episode.best, episode.attempt,
-                                             self.now))
+            self.outbox.append(
+                FailureNotice(
+                    behaviour.id,
+                    behaviour.name,
+                    instance.parameters,
+                    reason,
+                    label,
+                    episode.best,
+                    episode.attempt,
+                    self.now,
+                )
+            )
             if "passer_by" in self.sim.obstacles and self._willing("passer_by", 2):
                 self.sim.step_aside("passer_by")  # the failure resolves itself
         elif episode is not None and episode.chosen is not None:
@@ -342,8 +380,11 @@ class ArenaWorld:
     def _willing(self, name: str, stream: int = 1) -> bool:
         """Whether person `name` moves in this attempt: one draw per (attempt, stream)."""
         attempt = self.episode.attempt if self.episode is not None else 0
-        p = (self.config.episode.passer_by_leaves if stream == 2
-             else self.config.episode.person_complies)
+        p = (
+            self.config.episode.passer_by_leaves
+            if stream == 2
+            else self.config.episode.person_complies
+        )
         return bool(self._rng(attempt, stream).random() < p)
 
     def _other_entrance(self, here: Entrance, entrances: str) -> Entrance:

@@ -24,9 +24,14 @@ from .types import (
 # What needs pybullet is imported on first use, so that the geometry, the scene vocabulary
 # and the configuration serve processes without it (test nodes on the system Python).
 _LAZY = {
-    "CameraInfo": ".camera", "RgbdFrame": ".camera", "metric_depth": ".camera",
-    "POINT_XYZRGB": ".cloud", "PointCloud": ".cloud", "point_cloud": ".cloud",
-    "LaserScan": ".laser", "Simulator": ".simulator",
+    "CameraInfo": ".camera",
+    "RgbdFrame": ".camera",
+    "metric_depth": ".camera",
+    "POINT_XYZRGB": ".cloud",
+    "PointCloud": ".cloud",
+    "point_cloud": ".cloud",
+    "LaserScan": ".laser",
+    "Simulator": ".simulator",
     "scene_from_situation": ".situation_scene",
 }
 
