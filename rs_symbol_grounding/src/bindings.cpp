@@ -124,9 +124,10 @@ PYBIND11_MODULE(_core, m) {
 
   m.def("_set_pcl_messages", &sg::setPclMessages, arg("on"),
         "PCL's console messages on or off (off: MLESAC's degenerate samples are expected).");
-  m.def("_nominal_camera_pose",
-        [](const sg::FilterConfig& filter) { return poseArray(sg::nominalCameraPose(filter)); },
-        arg("filter"), "The optical frame's 4 x 4 pose in the floor frame of the mounting.");
+  m.def(
+      "_nominal_camera_pose",
+      [](const sg::FilterConfig& filter) { return poseArray(sg::nominalCameraPose(filter)); },
+      arg("filter"), "The optical frame's 4 x 4 pose in the floor frame of the mounting.");
   m.def("_perceive", &perceive, arg("depth"), arg("rgb"), arg("intrinsics"), arg("config"),
         arg("camera_pose"),
         "Surfaces of one RGBD frame: (features float32 n x 28, [full-image pixel indices]),\n"

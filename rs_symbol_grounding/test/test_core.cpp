@@ -75,17 +75,16 @@ std::vector<sg::Surface> perceive(const Frame& f, const sg::PerceptionConfig& c 
 }  // namespace
 
 TEST(Segmentation, APlaneIsOneRegionWithAPlaneInlierRatioNearOne) {
-  const Frame frame = rayCast([](double x, double y) {
-    return std::abs(x) < 0.4 && std::abs(y) < 0.3 ? 2.0f : kNaN;
-  });
+  const Frame frame = rayCast(
+      [](double x, double y) { return std::abs(x) < 0.4 && std::abs(y) < 0.3 ? 2.0f : kNaN; });
   const auto surfaces = perceive(frame);
   ASSERT_EQ(surfaces.size(), 1u);
   const auto& f = surfaces[0].features;
-  EXPECT_GT(f[4], 0.95f);                // plane inlier ratio
-  EXPECT_NEAR(f[2], -1.0f, 1e-3f);       // the normal faces the camera: -z
-  EXPECT_LT(f[3], 1e-3f);                // no curvature
-  EXPECT_NEAR(f[22], 2.0f, 1e-3f);       // centroid z
-  EXPECT_LT(f[27], 0.01f);               // no depth extent
+  EXPECT_GT(f[4], 0.95f);           // plane inlier ratio
+  EXPECT_NEAR(f[2], -1.0f, 1e-3f);  // the normal faces the camera: -z
+  EXPECT_LT(f[3], 1e-3f);           // no curvature
+  EXPECT_NEAR(f[22], 2.0f, 1e-3f);  // centroid z
+  EXPECT_LT(f[27], 0.01f);          // no depth extent
 }
 
 TEST(Features, ASphereHasAHighSphereRatio) {
@@ -117,30 +116,29 @@ TEST(Segmentation, TwoSeparatedBoxesGiveAtLeastTwoRegions) {
 }
 
 TEST(ReferenceFrame, CentroidsAreInTheFrameOfTheCameraPoseAndTheForwardLimitCutsInIt) {
-  const Frame frame = rayCast([](double x, double y) {
-    return std::abs(x) < 0.4 && std::abs(y) < 0.3 ? 2.0f : kNaN;
-  });
+  const Frame frame = rayCast(
+      [](double x, double y) { return std::abs(x) < 0.4 && std::abs(y) < 0.3 ? 2.0f : kNaN; });
   sg::FilterConfig mount;
   mount.camera_height = 1.0;
   mount.camera_pitch_deg = 0.0;  // level: 2 m along the optical axis is 2 m ahead
   const sg::CameraPose pose = sg::nominalCameraPose(mount);
-  const auto surfaces = sg::perceiveSurfaces(frame.depthView(), frame.rgbView(), intrinsics(),
-                                             config(), pose);
+  const auto surfaces =
+      sg::perceiveSurfaces(frame.depthView(), frame.rgbView(), intrinsics(), config(), pose);
   ASSERT_EQ(surfaces.size(), 1u);
   EXPECT_NEAR(surfaces[0].features[20], 2.0f, 1e-3f);  // x forward
   EXPECT_NEAR(surfaces[0].features[21], 0.0f, 1e-2f);  // y left
   EXPECT_NEAR(surfaces[0].features[22], 1.0f, 1e-2f);  // z up: the camera's height
   sg::PerceptionConfig near = config();
   near.filter.max_forward = 1.5;
-  EXPECT_TRUE(sg::perceiveSurfaces(frame.depthView(), frame.rgbView(), intrinsics(), near, pose)
-                  .empty());
+  EXPECT_TRUE(
+      sg::perceiveSurfaces(frame.depthView(), frame.rgbView(), intrinsics(), near, pose).empty());
 }
 
 TEST(Features, EachColourHistogramSumsToOne) {
-  Frame frame = rayCast([](double x, double y) {
-    return std::abs(x) < 0.4 && std::abs(y) < 0.3 ? 2.0f : kNaN;
-  });
-  for (std::size_t i = 0; i < frame.rgb.size(); ++i) frame.rgb[i] = static_cast<std::uint8_t>(i * 7);
+  Frame frame = rayCast(
+      [](double x, double y) { return std::abs(x) < 0.4 && std::abs(y) < 0.3 ? 2.0f : kNaN; });
+  for (std::size_t i = 0; i < frame.rgb.size(); ++i)
+    frame.rgb[i] = static_cast<std::uint8_t>(i * 7);
   const auto surfaces = perceive(frame);
   ASSERT_EQ(surfaces.size(), 1u);
   for (int channel = 0; channel < 3; ++channel) {
@@ -150,9 +148,8 @@ TEST(Features, EachColourHistogramSumsToOne) {
 }
 
 TEST(Filter, AStrideKeepsTheSurfaceAndItsPixelsInTheFullImage) {
-  const Frame frame = rayCast([](double x, double y) {
-    return std::abs(x) < 0.4 && std::abs(y) < 0.3 ? 2.0f : kNaN;
-  });
+  const Frame frame = rayCast(
+      [](double x, double y) { return std::abs(x) < 0.4 && std::abs(y) < 0.3 ? 2.0f : kNaN; });
   auto c = config();
   c.filter.stride = 2;
   const auto surfaces = perceive(frame, c);
@@ -167,17 +164,17 @@ TEST(Input, BadImagesThrowInvalidArgument) {
   EXPECT_THROW(perceive(nan_frame), std::invalid_argument);  // all NaN
   const Frame frame = rayCast([](double, double) { return 2.0f; });
   const sg::ImageView<float> empty{nullptr, 0, 0, 1};
-  EXPECT_THROW(sg::perceiveSurfaces(empty, frame.rgbView(), intrinsics(), config(),
-                                     sg::CameraPose{}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      sg::perceiveSurfaces(empty, frame.rgbView(), intrinsics(), config(), sg::CameraPose{}),
+      std::invalid_argument);
   const sg::ImageView<std::uint8_t> smaller{frame.rgb.data(), kHeight / 2, kWidth, 3};
-  EXPECT_THROW(sg::perceiveSurfaces(frame.depthView(), smaller, intrinsics(), config(),
-                                     sg::CameraPose{}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      sg::perceiveSurfaces(frame.depthView(), smaller, intrinsics(), config(), sg::CameraPose{}),
+      std::invalid_argument);
   const sg::ImageView<std::uint8_t> grey{frame.rgb.data(), kHeight, kWidth, 1};
-  EXPECT_THROW(sg::perceiveSurfaces(frame.depthView(), grey, intrinsics(), config(),
-                                     sg::CameraPose{}),
-               std::invalid_argument);
+  EXPECT_THROW(
+      sg::perceiveSurfaces(frame.depthView(), grey, intrinsics(), config(), sg::CameraPose{}),
+      std::invalid_argument);
 }
 
 int main(int argc, char** argv) {

@@ -2,10 +2,10 @@
 // data extracted from the overlapping color and depth frames").
 #pragma once
 
-#include <cstdint>
-
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+
+#include <cstdint>
 
 #include "rs_symbol_grounding/config.hpp"
 

@@ -22,8 +22,8 @@ struct Intrinsics {
 // (x forward, y left, z up, on the floor); without a pose that frame is the camera's
 // nominal mounting below.
 struct FilterConfig {
-  int stride = 2;            // keep every stride-th row and column
-  double min_depth = 0.5;    // metres along the optical axis: the sensor's range
+  int stride = 2;          // keep every stride-th row and column
+  double min_depth = 0.5;  // metres along the optical axis: the sensor's range
   double max_depth = 4.5;
   double max_forward = 3.5;  // metres ahead in the reference frame: the entrance wall
                              // stands at 3.6 m, concepts end before it
@@ -39,10 +39,10 @@ struct FilterConfig {
 // PCL's RegionGrowing (7.4.1). Cluster sizes are in full-resolution pixels: the core
 // divides them by stride^2, so that a setting means the same surface at every stride.
 struct SegmentationConfig {
-  double smoothness_threshold_deg = 15.0; // PCL tutorial: 3; the ball is drawn in facets
-  double curvature_threshold = 1.0;       // PCL tutorial: 1.0
-  int neighbours = 30;                    // PCL tutorial: 30
-  int min_cluster_pixels = 200;           // occluded concepts show small pieces
+  double smoothness_threshold_deg = 15.0;  // PCL tutorial: 3; the ball is drawn in facets
+  double curvature_threshold = 1.0;        // PCL tutorial: 1.0
+  int neighbours = 30;                     // PCL tutorial: 30
+  int min_cluster_pixels = 200;            // occluded concepts show small pieces
   int max_cluster_pixels = 1000000;
   double normal_max_depth_change = 0.02;  // integral-image normals: factor of depth
   double normal_smoothing = 10.0;         // integral-image window, pixels at stride 1
@@ -50,13 +50,13 @@ struct SegmentationConfig {
 
 // The model fits of 7.4.2 item 2 (MLESAC, seeded: PCL's fixed seed 12345).
 struct FeatureConfig {
-  double plane_threshold = 0.02;     // metres; about the sensor noise at 3.6 m
+  double plane_threshold = 0.02;  // metres; about the sensor noise at 3.6 m
   double cylinder_threshold = 0.02;
   double sphere_threshold = 0.02;
   double line_threshold = 0.02;
   int max_iterations = 50;
-  int max_model_points = 200;        // a surface's points are subsampled evenly to this
-  double min_radius = 0.05;          // sphere and cylinder radius limits, metres
+  int max_model_points = 200;  // a surface's points are subsampled evenly to this
+  double min_radius = 0.05;    // sphere and cylinder radius limits, metres
   double max_radius = 1.0;
 };
 

@@ -10,9 +10,9 @@
 //   25-27 width, height, depth: extents along the 1st, 2nd, 3rd principal axes
 #pragma once
 
-#include <array>
-
 #include <pcl/PointIndices.h>
+
+#include <array>
 
 #include "rs_symbol_grounding/cloud.hpp"
 #include "rs_symbol_grounding/config.hpp"

@@ -10,7 +10,7 @@
 namespace rs_symbol_grounding {
 
 struct Surface {
-  std::vector<int> pixels;   // row * width + column in the full-resolution image
+  std::vector<int> pixels;  // row * width + column in the full-resolution image
   FeatureVector features;
 };
 
@@ -19,8 +19,7 @@ struct Surface {
 // stay in the optical frame: the normal, facing the camera).
 std::vector<Surface> perceiveSurfaces(const ImageView<float>& depth,
                                       const ImageView<std::uint8_t>& rgb,
-                                      const Intrinsics& intrinsics,
-                                      const PerceptionConfig& config,
+                                      const Intrinsics& intrinsics, const PerceptionConfig& config,
                                       const CameraPose& camera_pose);
 
 }  // namespace rs_symbol_grounding

@@ -1,10 +1,10 @@
 // Segmentation of an organised cloud into smooth surfaces (thesis 7.4.1).
 #pragma once
 
-#include <vector>
-
 #include <pcl/PointIndices.h>
 #include <pcl/point_types.h>
+
+#include <vector>
 
 #include "rs_symbol_grounding/cloud.hpp"
 #include "rs_symbol_grounding/config.hpp"
@@ -15,7 +15,8 @@ using Normals = pcl::PointCloud<pcl::Normal>;
 
 // Integral-image normals of an organised cloud (NaN where undefined); the window is
 // normal_smoothing / stride pixels, so that it covers the same area at every stride.
-Normals::Ptr estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationConfig& config, int stride);
+Normals::Ptr estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationConfig& config,
+                             int stride);
 
 // PCL's RegionGrowing over the points with a finite position and normal. Cluster sizes
 // are config's pixels divided by stride^2. Returns the surfaces as indices into cloud.

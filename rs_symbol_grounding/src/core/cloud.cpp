@@ -45,8 +45,8 @@ CameraPose nominalCameraPose(const FilterConfig& filter) {
   const double p = filter.camera_pitch_deg * M_PI / 180.0;
   const double c = std::cos(p), s = std::sin(p);
   CameraPose pose;
-  const double m[4][4] = {{0, -s, c, 0}, {-1, 0, 0, 0}, {0, -c, -s, filter.camera_height},
-                          {0, 0, 0, 1}};
+  const double m[4][4] = {
+      {0, -s, c, 0}, {-1, 0, 0, 0}, {0, -c, -s, filter.camera_height}, {0, 0, 0, 1}};
   std::copy(&m[0][0], &m[0][0] + 16, &pose.matrix[0][0]);
   return pose;
 }

@@ -1,11 +1,5 @@
 #include "rs_symbol_grounding/features.hpp"
 
-#include <algorithm>
-#include <limits>
-#include <memory>
-#include <stdexcept>
-
-#include <Eigen/Eigenvalues>
 #include <pcl/common/centroid.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/sample_consensus/mlesac.h>
@@ -13,6 +7,12 @@
 #include <pcl/sample_consensus/sac_model_line.h>
 #include <pcl/sample_consensus/sac_model_plane.h>
 #include <pcl/sample_consensus/sac_model_sphere.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <limits>
+#include <memory>
+#include <stdexcept>
 
 namespace rs_symbol_grounding {
 
@@ -74,9 +74,8 @@ void colourHistograms(const Cloud& cloud, const pcl::Indices& points, float* out
 }
 
 // 7.4.2 item 4: centroid and the extents along the principal axes (PCA).
-void metricFeatures(const Cloud& cloud, const pcl::Indices& points,
-                    const Eigen::Vector4f& centroid, const Eigen::Matrix3f& covariance,
-                    float* out) {
+void metricFeatures(const Cloud& cloud, const pcl::Indices& points, const Eigen::Vector4f& centroid,
+                    const Eigen::Matrix3f& covariance, float* out) {
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> pca(covariance);
   // Eigenvalues ascend: column 2 is the first principal axis.
   const Eigen::Matrix3f axes = pca.eigenvectors();
@@ -117,8 +116,8 @@ FeatureVector surfaceFeatures(const Cloud::ConstPtr& cloud, const Normals::Const
   float curvature = 0.0f;
   pcl::solvePlaneParameters(covariance, centroid, plane, curvature);
   // The normal's sign is arbitrary: make it face the camera at the origin.
-  pcl::flipNormalTowardsViewpoint(Point(centroid[0], centroid[1], centroid[2]), 0.0f, 0.0f,
-                                  0.0f, plane);
+  pcl::flipNormalTowardsViewpoint(Point(centroid[0], centroid[1], centroid[2]), 0.0f, 0.0f, 0.0f,
+                                  plane);
   f[0] = plane[0];
   f[1] = plane[1];
   f[2] = plane[2];

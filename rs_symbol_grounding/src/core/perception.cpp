@@ -20,8 +20,7 @@ void toReference(const CameraPose& pose, float* centroid) {
 
 std::vector<Surface> perceiveSurfaces(const ImageView<float>& depth,
                                       const ImageView<std::uint8_t>& rgb,
-                                      const Intrinsics& intrinsics,
-                                      const PerceptionConfig& config,
+                                      const Intrinsics& intrinsics, const PerceptionConfig& config,
                                       const CameraPose& camera_pose) {
   // 7.4: the cloud of the overlapping colour and depth frames, through the pre-filter.
   const int stride = config.filter.stride;

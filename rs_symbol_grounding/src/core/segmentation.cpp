@@ -1,15 +1,16 @@
 #include "rs_symbol_grounding/segmentation.hpp"
 
-#include <algorithm>
-#include <cmath>
-
 #include <pcl/features/integral_image_normal.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/segmentation/region_growing.h>
 
+#include <algorithm>
+#include <cmath>
+
 namespace rs_symbol_grounding {
 
-Normals::Ptr estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationConfig& config, int stride) {
+Normals::Ptr estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationConfig& config,
+                             int stride) {
   pcl::IntegralImageNormalEstimation<pcl::PointXYZRGB, pcl::Normal> estimation;
   // Covariance matrix: of the integral-image methods the one that also gives the
   // curvature region growing needs (average 3D gradient leaves it NaN); a depth-dependent
@@ -45,8 +46,8 @@ std::vector<pcl::PointIndices> segmentSurfaces(const Cloud::ConstPtr& cloud,
   pcl::RegionGrowing<pcl::PointXYZRGB, pcl::Normal> growing;
   growing.setMinClusterSize(min_size);
   growing.setMaxClusterSize(std::max(min_size, config.max_cluster_pixels / area));
-  growing.setSearchMethod(pcl::search::KdTree<pcl::PointXYZRGB>::Ptr(
-      new pcl::search::KdTree<pcl::PointXYZRGB>));
+  growing.setSearchMethod(
+      pcl::search::KdTree<pcl::PointXYZRGB>::Ptr(new pcl::search::KdTree<pcl::PointXYZRGB>));
   growing.setNumberOfNeighbours(config.neighbours);
   growing.setInputCloud(cloud);
   growing.setIndices(valid);
