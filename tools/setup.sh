@@ -1,61 +1,121 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine for the workspace, idempotently:
-#   1. Debian packages (ROS 1, PCL, pybind11, scikit-learn, ...), installed only when missing;
+#   1. the Debian packages that tools/dependencies.txt names, installed only when missing;
 #   2. a virtual environment .venv made from /usr/bin/python3 with the system site packages,
 #      for what Debian lacks (requirements.txt), refreshed only when that file changes;
-#   3. the catkin workspace, built into build/ and devel/.
+#   3. a check of every row of tools/dependencies.txt (executables, Python modules imported
+#      by .venv/bin/python, C++ headers): one line naming what is missing and its package;
+#   4. the catkin workspace, built into build/ and devel/.
 # A second run with everything present only checks and rebuilds what changed.
+# Options: --check (steps 2's state and 3 only: install nothing, build nothing).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-
-DEBIAN_PACKAGES=(
-  build-essential cmake git
-  ros-core-dev catkin python3-rospy python3-rostest python3-rosbag python3-roslaunch
-  ros-message-generation ros-message-runtime
-  ros-std-msgs libstd-msgs-dev python3-std-msgs
-  libgeometry-msgs-dev python3-geometry-msgs libsensor-msgs-dev python3-sensor-msgs
-  python3-nav-msgs python3-tf2-ros
-  libpcl-dev pybind11-dev libgtest-dev
-  python3-venv python3-pip python3-numpy python3-scipy python3-sklearn python3-matplotlib
-  python3-tqdm python3-yaml python3-pytest
-  python3-sqlalchemy python3-alembic python3-psycopg2 postgresql
-)
-
-log() { printf '[setup] %s\n' "$*"; }
-
-missing=()
-for pkg in "${DEBIAN_PACKAGES[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$pkg")
-  fi
-done
-if ((${#missing[@]})); then
-  log "installing ${#missing[@]} Debian packages: ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}"
-else
-  log "Debian packages present"
-fi
-
+TABLE="$ROOT/tools/dependencies.txt"
 # The interpreter of every node, test and script: Debian's, which sees rospy.
 PYTHON=/usr/bin/python3
 VENV="$ROOT/.venv"
-stamp="$VENV/.requirements.sha256"
-want="$(sha256sum requirements.txt | cut -d' ' -f1)"
-if [[ ! -x "$VENV/bin/python" ]]; then
-  log "creating $VENV from $PYTHON"
-  "$PYTHON" -m venv --system-site-packages "$VENV"
+
+check_only=0
+case "${1:-}" in
+  "") ;;
+  --check) check_only=1 ;;
+  *) echo "usage: $0 [--check]" >&2; exit 2 ;;
+esac
+
+log() { printf '[setup] %s\n' "$*"; }
+die() { printf 'setup: error: %s\n' "$*" >&2; exit 1; }
+
+# The table's rows: kind, name, provider (a Debian package, or pip for requirements.txt).
+kinds=() names=() providers=()
+while read -r kind name provider _key; do
+  case "$kind" in "" | "#"*) continue ;; esac
+  case "$kind" in deb | exe | py | hdr) ;; *) die "$TABLE: unknown kind '$kind' for '$name'" ;; esac
+  [[ -n "$provider" ]] || die "$TABLE: row '$kind $name' names no package"
+  kinds+=("$kind") names+=("$name") providers+=("$provider")
+done <"$TABLE"
+
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
+
+if ((!check_only)); then
+  missing=()
+  for provider in $(printf '%s\n' "${providers[@]}" | grep -vx pip | sort -u); do
+    installed "$provider" || missing+=("$provider")
+  done
+  if ((${#missing[@]})); then
+    log "installing ${#missing[@]} Debian packages: ${missing[*]}"
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null \
+      || die "apt-get could not install: ${missing[*]}"
+  else
+    log "Debian packages present"
+  fi
+
+  stamp="$VENV/.requirements.sha256"
+  want="$(sha256sum requirements.txt | cut -d' ' -f1)"
+  if [[ ! -x "$VENV/bin/python" ]]; then
+    log "creating $VENV from $PYTHON"
+    "$PYTHON" -m venv --system-site-packages "$VENV"
+  fi
+  if [[ "$(cat "$stamp" 2>/dev/null)" != "$want" ]]; then
+    log "installing requirements.txt into $VENV"
+    "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r requirements.txt \
+      || die "pip could not install requirements.txt into $VENV"
+    echo "$want" >"$stamp"
+  else
+    log "virtual environment up to date"
+  fi
 fi
-if [[ "$(cat "$stamp" 2>/dev/null)" != "$want" ]]; then
-  log "installing requirements.txt into $VENV"
-  "$VENV/bin/python" -m pip install -q --disable-pip-version-check -r requirements.txt
-  echo "$want" >"$stamp"
-else
-  log "virtual environment up to date"
+
+# Every row, checked as the workspace will use it.
+[[ -x "$VENV/bin/python" ]] || die "missing: $VENV (run tools/setup.sh without --check)"
+absent=()
+modules=()
+for i in "${!kinds[@]}"; do
+  kind="${kinds[$i]}" name="${names[$i]}" provider="${providers[$i]}"
+  from="Debian package $provider"
+  [[ "$provider" == pip ]] && from="requirements.txt"
+  case "$kind" in
+    deb) installed "$name" || absent+=("Debian package $name") ;;
+    exe)
+      if [[ "$provider" == pip ]]; then
+        [[ -x "$VENV/bin/$name" ]] || absent+=("executable $name ($from)")
+      else
+        command -v "$name" >/dev/null || absent+=("executable $name ($from)")
+      fi
+      ;;
+    py) modules+=("$name=$from") ;;
+    hdr)
+      [[ -n "$(find /usr/include -path "*/$name" -print -quit 2>/dev/null)" ]] \
+        || absent+=("C++ header $name ($from)")
+      ;;
+  esac
+done
+# One interpreter start for all modules: the one every node, test and script runs on.
+while IFS= read -r line; do
+  [[ -n "$line" ]] && absent+=("$line")
+done < <("$VENV/bin/python" - "${modules[@]}" <<'PY'
+import importlib.util
+import sys
+
+for row in sys.argv[1:]:
+    module, provider = row.split("=", 1)
+    try:
+        found = importlib.util.find_spec(module) is not None
+    except (ImportError, ValueError):
+        found = False
+    if not found:
+        print(f"Python module {module} ({provider})")
+PY
+)
+if ((${#absent[@]})); then
+  joined="$(printf '%s, ' "${absent[@]}")"
+  die "missing after setup: ${joined%, }"
 fi
+log "all ${#kinds[@]} dependencies present ($TABLE)"
+((check_only)) && exit 0
 
 log "building the catkin workspace"
 catkin_make --source "$ROOT" --directory "$ROOT" \
