@@ -29,39 +29,27 @@ eval "$(bash tools/start_postgres.sh --export)"
 trap 'bash tools/start_postgres.sh stop >/dev/null 2>&1 || true' EXIT
 
 echo "== pytest"
+# Exit 5 (nothing collected) is a failure as well; the verdict below says so.
 "$PYTHON" -m pytest -q -p no:cacheprovider --junitxml="$RESULTS/pytest.xml" || status=1
+"$PYTHON" tools/test_results.py junit pytest "$RESULTS/pytest.xml" "$RESULTS" || status=1
 
 echo "== catkin run_tests"
 make -C build -s run_tests >"$RESULTS/run_tests.log" 2>&1 || { tail -n 40 "$RESULTS/run_tests.log"; status=1; }
+"$PYTHON" tools/test_results.py junit gtest_core "$RESULTS/rs_symbol_grounding/gtest-test_core.xml" \
+  "$RESULTS" || status=1
 
 echo "== rostest tests/"
+# A rostest counts as passed only if its test nodes ran tests and no required node died,
+# whatever rostest's own RESULT line says (tools/test_results.py).
 while IFS= read -r launch; do
   name="$(basename "$(dirname "$launch")")_$(basename "$launch" .test)"
   echo "-- $launch"
   rostest --results-base-dir="$RESULTS/rostest" --results-filename="$name.xml" "$launch" \
     >"$RESULTS/$name.log" 2>&1 || { tail -n 40 "$RESULTS/$name.log"; status=1; }
   grep -E "SUMMARY|RESULT|TESTS:|ERRORS:|FAILURES:" "$RESULTS/$name.log" | tr '\n' ' '; echo
+  "$PYTHON" tools/test_results.py rostest "$name" "$RESULTS/$name.log" "$RESULTS" || status=1
 done < <(find tests -name '*.test' | sort)
 
 # One closing line over every junit file written above.
-"$PYTHON" - "$RESULTS" <<'PY' || status=1
-import pathlib, sys, xml.etree.ElementTree as ET
-passed = failed = skipped = 0
-for path in pathlib.Path(sys.argv[1]).rglob("*.xml"):
-    try:
-        root = ET.parse(path).getroot()
-    except ET.ParseError as error:
-        print(f"unreadable test result {path}: {error}")
-        failed += 1
-        continue
-    for case in root.iter("testcase"):
-        if case.find("failure") is not None or case.find("error") is not None:
-            failed += 1
-        elif case.find("skipped") is not None:
-            skipped += 1
-        else:
-            passed += 1
-print(f"tests: {passed} passed, {failed} failed, {skipped} skipped")
-sys.exit(1 if failed or not passed else 0)
-PY
+"$PYTHON" tools/test_results.py summary "$RESULTS" || status=1
 exit $status

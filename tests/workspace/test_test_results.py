@@ -1,0 +1,115 @@
+"""tools/test_results.py fails the runs that rostest and pytest would let pass.
+
+The rostests here are real: rostest runs the launch files in fixtures/ with their own master.
+"""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+TOOL = ROOT / "tools" / "test_results.py"
+FIXTURES = Path(__file__).resolve().parent / "fixtures"
+
+
+def run_rostest(launch: Path, results: Path) -> tuple[int, Path]:
+    """rostest on a fixture as tools/test.sh runs it; its exit code and its log."""
+    env = dict(os.environ)
+    # rostest finds the fixture nodes in the "tests" folder by its manifest.xml.
+    env["ROS_PACKAGE_PATH"] = os.pathsep.join(
+        p for p in (str(ROOT), env.get("ROS_PACKAGE_PATH", "")) if p
+    )
+    log = results / f"{launch.stem}.log"
+    with log.open("w") as out:
+        run = subprocess.run(
+            [
+                "rostest",
+                f"--results-base-dir={results / 'rostest'}",
+                f"--results-filename={launch.stem}.xml",
+                str(launch),
+            ],
+            stdout=out,
+            stderr=subprocess.STDOUT,
+            env=env,
+            timeout=120,
+            check=False,
+        )
+    return run.returncode, log
+
+
+def verdict(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, str(TOOL), *args], capture_output=True, text=True, timeout=60
+    )
+
+
+def test_a_rostest_whose_required_node_dies_at_import_is_a_failure(tmp_path):
+    _, log = run_rostest(FIXTURES / "required_node_dies.xml", tmp_path)
+    assert "ModuleNotFoundError" in log.read_text()
+    run = verdict("rostest", "required_node_dies", str(log), str(tmp_path))
+    assert run.returncode == 1
+    assert "required node dies_at_import-1 died" in run.stdout
+    summary = verdict("summary", str(tmp_path))
+    assert summary.returncode == 1
+    assert "0 passed" in summary.stdout
+
+
+def test_a_rostest_that_reports_success_with_no_test_is_a_failure(tmp_path):
+    code, log = run_rostest(FIXTURES / "runs_no_test.xml", tmp_path)
+    assert code == 0, "rostest itself calls this run a success"
+    assert "RESULT: SUCCESS" in log.read_text()
+    # Without the verdict, rostest's wrapper test case would be counted as a pass.
+    assert verdict("summary", str(tmp_path)).returncode == 1
+    run = verdict("rostest", "runs_no_test", str(log), str(tmp_path))
+    assert run.returncode == 1
+    assert "rostest ran no test" in run.stdout
+    assert "0 passed, 1 failed" in verdict("summary", str(tmp_path)).stdout
+
+
+def test_a_rostest_whose_tests_pass_is_counted_by_its_test_cases(tmp_path):
+    log = tmp_path / "ok.log"
+    log.write_text("SUMMARY\n * RESULT: SUCCESS\n * TESTS: 3\n * ERRORS: 0\n * FAILURES: 0\n")
+    assert verdict("rostest", "ok", str(log), str(tmp_path)).returncode == 0
+    assert not (tmp_path / "verdicts").exists()
+
+
+def test_a_pytest_run_that_collects_nothing_is_a_failure(tmp_path):
+    (tmp_path / "test_empty.py").write_text('"""No test here."""\n')
+    junit = tmp_path / "out" / "pytest.xml"
+    run = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pytest",
+            "-q",
+            "-p",
+            "no:cacheprovider",
+            str(tmp_path),
+            f"--junitxml={junit}",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+        check=False,
+    )
+    assert run.returncode == pytest.ExitCode.NO_TESTS_COLLECTED
+    judged = verdict("junit", "pytest", str(junit), str(tmp_path / "out"))
+    assert judged.returncode == 1
+    assert "no test ran" in judged.stdout
+    assert "0 passed, 1 failed" in verdict("summary", str(tmp_path / "out")).stdout
+
+
+def test_a_missing_junit_file_is_a_failure(tmp_path):
+    run = verdict("junit", "gtest", str(tmp_path / "absent.xml"), str(tmp_path))
+    assert run.returncode == 1
+    assert "no junit file" in run.stdout
+
+
+def test_a_wrong_call_prints_the_usage_and_exits_2():
+    run = verdict("rostest", "only-a-name")
+    assert run.returncode == 2
+    assert "usage:" in run.stderr

@@ -1,0 +1,125 @@
+#!/usr/bin/python3
+"""The verdicts of tools/test.sh over the junit files its runners write.
+
+A runner that says it passed is not believed alone: a rostest whose REQUIRED node died, or
+that ran no test, and a pytest or gtest run that wrote no test case, are failures. Each such
+verdict is written as a junit file of its own, so that the closing line counts it.
+
+    test_results.py rostest NAME LOG RESULTS   # after `rostest --results-base-dir=RESULTS/rostest
+                                               #   --results-filename=NAME.xml ... >LOG 2>&1`
+    test_results.py junit NAME JUNIT RESULTS   # after `pytest --junitxml=JUNIT`, a gtest
+    test_results.py summary RESULTS            # "tests: N passed, N failed, N skipped"
+
+The verdict commands exit 1 when they wrote a failure; summary exits 1 when anything failed
+or nothing passed.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+# roslaunch's words when a node with required="true" exits.
+REQUIRED_DIED = re.compile(r"REQUIRED process \[([^\]]+)\] has died")
+# rostest's summary of the test nodes' own results (rosunit files), not of its wrappers.
+TESTS_RUN = re.compile(r"\* TESTS: (\d+)")
+# rostest's wrapper test case of each <test> node; it passes when the node wrote any result.
+ROSTEST_WRAPPER = "rostest.runner.RosTest"
+
+
+def rostest_problems(log: str) -> list[str]:
+    """Why a rostest run must count as failed, whatever its RESULT line says."""
+    died = dict.fromkeys(REQUIRED_DIED.findall(log))
+    problems = [f"required node {name} died" for name in died]
+    counts = TESTS_RUN.findall(log)
+    if not counts:
+        problems.append("rostest printed no summary")
+    elif int(counts[-1]) == 0:
+        problems.append("rostest ran no test")
+    return problems
+
+
+def junit_problems(junit: Path) -> list[str]:
+    """Why a runner's run must count as failed although it may have exited 0."""
+    try:
+        root = ET.parse(junit).getroot()
+    except FileNotFoundError:
+        return [f"no junit file {junit}"]
+    except (OSError, ET.ParseError) as error:
+        return [f"unreadable junit file {junit} ({error})"]
+    if root.find(".//testcase") is None:
+        return ["no test ran"]
+    return []
+
+
+def write_verdict(results: Path, name: str, problems: list[str]) -> None:
+    """One failing test case per problem, in results/verdicts/NAME.xml."""
+    folder = results / "verdicts"
+    folder.mkdir(parents=True, exist_ok=True)
+    cases = "".join(
+        f'<testcase classname="verdict" name={quoteattr(name)}>'
+        f"<failure message={quoteattr(problem)}/></testcase>"
+        for problem in problems
+    )
+    (folder / f"{name}.xml").write_text(
+        f'<?xml version="1.0" encoding="utf-8"?><testsuite name="verdicts">{cases}</testsuite>\n'
+    )
+
+
+def summary(results: Path) -> tuple[int, int, int]:
+    """Passed, failed and skipped test cases over every junit file below results."""
+    passed = failed = skipped = 0
+    for path in sorted(results.rglob("*.xml")):
+        try:
+            root = ET.parse(path).getroot()
+        except ET.ParseError as error:
+            print(f"unreadable test result {path}: {error}")
+            failed += 1
+            continue
+        for case in root.iter("testcase"):
+            broken = case.find("failure") is not None or case.find("error") is not None
+            if broken:
+                failed += 1
+            elif case.get("classname") == ROSTEST_WRAPPER:
+                continue  # the node's own test cases are counted from its rosunit file
+            elif case.find("skipped") is not None:
+                skipped += 1
+            else:
+                passed += 1
+    return passed, failed, skipped
+
+
+def main(argv: list[str]) -> int:
+    usage = __doc__.split("\n\n")[2]
+    if len(argv) == 2 and argv[0] == "summary":
+        passed, failed, skipped = summary(Path(argv[1]))
+        print(f"tests: {passed} passed, {failed} failed, {skipped} skipped")
+        return 1 if failed or not passed else 0
+    if len(argv) == 4 and argv[0] in ("rostest", "junit"):
+        kind, name, source, results = argv[0], argv[1], Path(argv[2]), Path(argv[3])
+        if kind == "rostest":
+            try:
+                log = source.read_text(errors="replace")
+            except OSError as error:
+                log = ""
+                print(f"{name}: no rostest log {source} ({error.strerror})")
+            # roslaunch's word on a dead node goes to the wrapper's captured stderr.
+            for wrapper in sorted((results / "rostest").glob(f"*/rostest-{name}.xml")):
+                log += wrapper.read_text(errors="replace")
+            problems = rostest_problems(log)
+        else:
+            problems = junit_problems(source)
+        if problems:
+            write_verdict(results, name, problems)
+            print(f"{name}: failed: {'; '.join(problems)}")
+            return 1
+        return 0
+    print(f"usage:\n{usage}", file=sys.stderr)
+    return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
