@@ -11,13 +11,16 @@ with ``rs_behavior_recovery.registry.create``, and ticks the top-level behaviour
   ``rs_msgs/BehaviourStatus`` reports arrive on ``behaviour/status``.
 
 Publishes ``recovery/decision``, ``recovery/experience`` and ``say``; serves
-``recovery/statistics`` (``rs_msgs/GetStatistics``). See docs/architecture.md.
+``recovery/statistics`` (``rs_msgs/GetStatistics``). After ``~attempts`` attempts it logs a
+summary and either keeps serving the statistics or, with ``~exit_when_done``, shuts down
+with exit status 0 (a launch's required node: the launch ends). See docs/architecture.md.
 """
 
 from __future__ import annotations
 
 import sys
 import threading
+import time
 
 import numpy as np
 import rospy
@@ -25,18 +28,21 @@ import rospy
 from en_behavior.brain import Brain
 from en_behavior.clock import Clock
 from en_behavior.config import BrainConfig, ConfigError, flatten, load_config
-from en_behavior.experience import ExperienceStore
+from en_behavior.experience import ExperienceStore, describe
 from en_behavior.failure_handling import FailureHandler
 from en_behavior.memory import Memory
 from en_behavior.ros_executor import TopicExecutor
 from en_behavior.ros_perception import PerceptionCache
 from en_behavior.ros_reporter import RosRecoveryReporter
 from en_behavior.storage import StoreError, open_store, replay
-from en_behavior.task import build_task
+from en_behavior.task import attempt_budget, build_task
 from rs_behavior_recovery import registry
 from rs_behavior_recovery.recoverer import Recoverer
 from rs_msgs.msg import SolutionStatistics
 from rs_msgs.srv import GetStatistics, GetStatisticsResponse
+
+DELIVERY_GRACE = 1.0
+"""Wall seconds between the last publish and the shutdown with ``~exit_when_done``."""
 
 
 class RosClock(Clock):
@@ -142,9 +148,12 @@ def main(argv: list[str] | None = None) -> None:
         remember(store, recoverer, handler)
     executor = TopicExecutor()
     perception = PerceptionCache(config.perception_sources)
-    done = (lambda: handler.attempts >= config.attempts) if config.attempts else (lambda: False)
     root = build_task(
-        config.task, executor, handler, np.random.default_rng(config.seed), until=done
+        config.task,
+        executor,
+        handler,
+        np.random.default_rng(config.seed),
+        until=attempt_budget(handler, config.attempts),
     )
     brain = Brain(
         root, memory, rate=config.rate, sensors=[perception.integrate], body=[executor.flush]
@@ -172,12 +181,14 @@ def main(argv: list[str] | None = None) -> None:
         return
     if rospy.is_shutdown():
         return
-    summary = store.summary()
-    rospy.loginfo(
-        "%s: done after %d attempts, %d resolved, mean reward %.4f",
-        rospy.get_name(),
-        summary.attempts,
-        summary.successes,
-        summary.mean_reward,
-    )
-    rospy.spin()  # keep answering recovery/statistics
+    # The last attempt is closed: learned from, in the store, published.
+    rospy.loginfo("%s: done: %s", rospy.get_name(), describe(store.experiences()))
+    if config.exit_when_done:
+        # A publish returns before rospy's sender threads wrote the message: give the
+        # last decision, experience and sentence time to reach their subscribers.
+        time.sleep(DELIVERY_GRACE)
+        rospy.loginfo("%s: exit_when_done is set; shutting down", rospy.get_name())
+        rospy.signal_shutdown(f"done after {handler.attempts} attempts")  # closes the store
+        return
+    rospy.loginfo("%s: serving recovery/statistics until shut down", rospy.get_name())
+    rospy.spin()

@@ -74,6 +74,9 @@ class BrainConfig:
     """Brain ticks per second (of ROS time, simulated or not)."""
     attempts: int = 0
     """Stop after this many recovery attempts; 0: run forever."""
+    exit_when_done: bool = False
+    """After the last of ``attempts``: shut the node down (exit 0) instead of serving
+    statistics; as a launch's required node, that ends the launch."""
     timing_origin: TimingOrigin = TimingOrigin.FAILURE
     """Where d_o starts (docs/architecture.md)."""
     task: TaskConfig = dataclasses.field(default_factory=TaskConfig)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import abc
 import dataclasses
 import threading
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from typing import Any
 
 
@@ -54,6 +54,51 @@ class Summary:
     attempts: int
     successes: int
     mean_reward: float
+
+
+def best_solutions(experiences: Iterable[Experience]) -> dict[str, tuple[str, int, float] | None]:
+    """Per failure state (in the order first met), the solution with the highest mean
+    reward as ``(solution, tries, mean reward)``; ``None`` where no attempt resolved the
+    failure (every mean reward 0). A tie goes to the solution tried first."""
+    rewards: dict[str, dict[str, list[float]]] = {}
+    for experience in experiences:
+        by_solution = rewards.setdefault(experience.state, {})
+        by_solution.setdefault(experience.solution, []).append(experience.reward)
+    best: dict[str, tuple[str, int, float] | None] = {}
+    for state, by_solution in rewards.items():
+        means = {solution: sum(r) / len(r) for solution, r in by_solution.items()}
+        solution = max(means, key=means.__getitem__)
+        tries, reward = len(by_solution[solution]), means[solution]
+        best[state] = (solution, tries, reward) if reward > 0 else None
+    return best
+
+
+def describe(experiences: Iterable[Experience]) -> str:
+    """One line on what ``experiences`` amount to, for the log at the end of a run, e.g.
+    ``"3 attempts, 1 resolved, mean reward 0.0314; best by mean reward: ball: push
+    (1 try, 0.0943); box: none resolved (2 attempts)"``."""
+    kept = list(experiences)
+    if not kept:
+        return "no attempts"
+    resolved = sum(1 for experience in kept if experience.success)
+    mean = sum(experience.reward for experience in kept) / len(kept)
+    per_state = []
+    for state, best in best_solutions(kept).items():
+        if best is None:
+            n = sum(1 for experience in kept if experience.state == state)
+            per_state.append(f"{state}: none resolved ({_count(n, 'attempt')})")
+        else:
+            solution, tries, reward = best
+            per_state.append(f"{state}: {solution} ({_count(tries, 'try')}, {reward:.4f})")
+    return (
+        f"{_count(len(kept), 'attempt')}, {resolved} resolved, mean reward {mean:.4f}; "
+        f"best by mean reward: {'; '.join(per_state)}"
+    )
+
+
+def _count(n: int, noun: str) -> str:
+    plural = "tries" if noun == "try" else f"{noun}s"
+    return f"{n} {noun if n == 1 else plural}"
 
 
 class ExperienceStore(abc.ABC):

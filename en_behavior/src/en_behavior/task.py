@@ -41,6 +41,21 @@ def declare_solutions(task: TaskConfig, executor: Executor) -> RecoveryDeclarati
     )
 
 
+def attempt_budget(handler: FailureHandler, attempts: int) -> Callable[[], bool]:
+    """``until`` for :func:`build_task`: true once ``handler`` made ``attempts`` recovery
+    attempts (0: never).
+
+    ``Repeat`` asks it when an episode has ended, and an episode ends only after its
+    attempt was closed: when the task finishes, the last attempt has been learned from,
+    stored and reported, and no further episode was started.
+    """
+    if attempts < 0:
+        raise ValueError(f"attempts must be 0 (no limit) or positive, got {attempts}")
+    if not attempts:
+        return lambda: False
+    return lambda: handler.attempts >= attempts
+
+
 def build_task(
     task: TaskConfig,
     executor: Executor,
