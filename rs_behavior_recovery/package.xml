@@ -7,5 +7,12 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>rs_util</depend>
-  <test_depend>rostest</test_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <test_depend>python3-pytest</test_depend>
+  <!-- The experiments' default reward model (rs_exp.reward) and the scenario tests use
+       rs_exp. It is not declared: rs_exp depends on this package, and a declared
+       dependency back would be a cycle. -->
 </package>

@@ -7,5 +7,9 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
 
-  <test_depend>rostest</test_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+
+  <test_depend>python3-pytest</test_depend>
 </package>
