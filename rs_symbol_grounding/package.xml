@@ -6,8 +6,10 @@
   <maintainer email="dev@rs-stack.invalid">rs_stack developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
-  <build_depend>libpcl-all-dev</build_depend>
+  <build_depend>eigen</build_depend>
   <build_depend>pybind11-dev</build_depend>
+  <!-- The core links PCL's libraries: needed to build and to run. -->
+  <depend>libpcl-all-dev</depend>
   <depend>rs_util</depend>
   <exec_depend>rospy</exec_depend>
   <exec_depend>message_filters</exec_depend>
@@ -15,13 +17,15 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>rs_msgs</exec_depend>
   <exec_depend>rs_behavior_recovery</exec_depend>
-  <exec_depend>libpcl-all</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-sklearn</exec_depend>
-  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
-  <test_depend>rostest</test_depend>
+  <test_depend>python3-pybullet-pip</test_depend>
+  <test_depend>geometry_msgs</test_depend>
+  <test_depend>std_msgs</test_depend>
   <!-- The simulator tests and the benchmark also use rs_exp (rendered samples, the
        dataset reader). It is not declared: rs_exp's nodes may come to depend on this
        package, and a declared dependency back would be a cycle. Those tests skip
