@@ -11,8 +11,12 @@
   <depend>rs_msgs</depend>
   <depend>rs_util</depend>
   <depend>rs_behavior_recovery</depend>
+  <exec_depend>roslib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <!-- The experience store: SQLAlchemy, its migrations, and the PostgreSQL driver that
+       SQLAlchemy loads for a postgresql URL. -->
   <exec_depend>python3-sqlalchemy</exec_depend>
-  <test_depend>rostest</test_depend>
+  <exec_depend>python3-alembic</exec_depend>
+  <exec_depend>python3-psycopg2</exec_depend>
   <test_depend>python3-pytest</test_depend>
 </package>
