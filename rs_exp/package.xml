@@ -12,6 +12,8 @@
   <depend>rs_util</depend>
   <depend>rs_behavior_recovery</depend>
   <depend>en_behavior</depend>
+  <!-- The reproduction's perception step, and symbol_perception in the launch files. -->
+  <exec_depend>rs_symbol_grounding</exec_depend>
   <!-- The live demo's rita_sim node. -->
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>
@@ -19,5 +21,18 @@
   <exec_depend>std_srvs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
-  <test_depend>rostest</test_depend>
+  <!-- The live demo's measurement runs arena.launch. -->
+  <exec_depend>roslaunch</exec_depend>
+  <!-- The dataset: rosbags of encoded images and tf, rendered in pybullet. -->
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>genpy</exec_depend>
+  <exec_depend>tf2_msgs</exec_depend>
+  <exec_depend>python3-pybullet-pip</exec_depend>
+  <exec_depend>python3-pil</exec_depend>
+  <!-- The experiments and the report. -->
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-tqdm</exec_depend>
+  <test_depend>python3-pytest</test_depend>
 </package>
