@@ -2,12 +2,16 @@
   <!-- The live demo (docs/live_demo.md): RITA in the pybullet arena (headless) and the
        brain learning which recovery solves each failure of the scenario.
        roslaunch rs_exp arena.launch seed:=1 attempts:=100
+       The brain is required and, with exit_when_done (default), exits after its last
+       attempt: the launch then shuts down and returns (exit_when_done:=false keeps it up
+       serving recovery/statistics until Ctrl-C).
        With perception:=true the symbols come from symbol_perception on the top camera
        (templates of the main job) instead of the scene's ground truth:
        roslaunch rs_exp arena.launch recoverer:=symbolic perception:=true -->
   <arg name="recoverer" default="ground_truth"/>
   <arg name="seed" default="1"/>
   <arg name="attempts" default="100"/>
+  <arg name="exit_when_done" default="true"/>
   <arg name="scenario" default="scenario1"/>
   <arg name="record" default=""/>
   <arg name="frames_dir" default=""/>
@@ -44,6 +48,7 @@
     <param name="recoverer" value="$(arg recoverer)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="attempts" value="$(arg attempts)"/>
+    <param name="exit_when_done" value="$(arg exit_when_done)"/>
     <param name="rate" value="$(arg rate)"/>
   </node>
 </launch>

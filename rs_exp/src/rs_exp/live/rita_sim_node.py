@@ -241,7 +241,14 @@ class RitaSimNode:
                 else (dt / pacing.max_speed if pacing.max_speed else 0.0)
             )
             time.sleep(max(0.0, wall - (time.monotonic() - began)))
+
+    def close(self) -> None:
+        """After the loop (ROS shut down): record the last episode, disconnect pybullet."""
         self._write_episodes(final=True)
+        self.world.close()
+        rospy.loginfo(
+            "rita_sim: shut down after %d episodes; pybullet disconnected", self.world.next_attempt
+        )
 
     def _publish_outbox(self) -> None:
         for item in self.world.take_outbox():
@@ -427,4 +434,7 @@ def main() -> None:
         rospy.loginfo("rita_sim: sim.%s = %r", key, value)
     node = RitaSimNode(config, sim)
     node.setup()
-    node.spin()
+    try:
+        node.spin()
+    finally:
+        node.close()
