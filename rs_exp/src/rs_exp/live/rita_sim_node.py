@@ -206,7 +206,11 @@ class RitaSimNode:
 
     # -- the loop -----------------------------------------------------------------------
     def wait_for_peers(self, timeout: float = 60.0) -> None:
-        """Hold time still until a brain (and `~truth_subscribers` test nodes) listen."""
+        """Hold time still until a brain (and `~truth_subscribers` test nodes) listen.
+
+        Counted here, on the publishers' side: a subscriber may count its connection a second
+        before the publisher does, and what is published meanwhile does not reach it. Test
+        nodes listen to `world/truth` and `failure`, as the brain does to `failure`."""
         needed = rospy.get_param("~truth_subscribers", 0)
         deadline = time.monotonic() + timeout
         self.clock.publish(Clock(clock=messages.stamp(self.world.now)))
@@ -215,6 +219,7 @@ class RitaSimNode:
                 self.status.get_num_connections()
                 and self.commands.get_num_connections()
                 and self.truth.get_num_connections() >= needed
+                and (not needed or self.failure.get_num_connections() >= needed + 1)
             ):
                 time.sleep(0.5)  # let the remaining subscriptions settle
                 return
