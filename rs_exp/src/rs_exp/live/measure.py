@@ -77,7 +77,12 @@ def run_demo(
     timeout: float = 1800.0,
     scenario: str = "scenario1",
 ) -> Run:
-    """One `arena.launch` until the brain has closed `attempts` attempts."""
+    """One `arena.launch`: it ends by itself after the brain's last attempt.
+
+    The brain exits after its `attempts` attempts (arena.launch's `exit_when_done`) and the
+    launch with it; `timeout` guards against a launch that does not end. `wall_s` is from the
+    launch to the record's last experience (polled every 0.5 s), without the shutdown.
+    """
     # roslaunch runs its nodes in ROS_HOME: the node must get absolute paths.
     record = record.resolve()
     frames_dir = frames_dir.resolve() if frames_dir is not None else None
@@ -108,14 +113,14 @@ def run_demo(
         stderr=subprocess.DEVNULL,
         start_new_session=True,
     )
+    wall = None
     try:
-        while _experiences(record) < attempts:
-            if process.poll() is not None:
-                raise RuntimeError(f"roslaunch ended early with code {process.returncode}")
+        while process.poll() is None:
+            if wall is None and _experiences(record) >= attempts:
+                wall = time.monotonic() - began
             if time.monotonic() - began > timeout:
-                raise TimeoutError(f"{attempts} attempts not done in {timeout:.0f} s")
+                raise TimeoutError(f"arena.launch did not end in {timeout:.0f} s")
             time.sleep(0.5)
-        wall = time.monotonic() - began
     finally:
         if process.poll() is None:
             os.killpg(process.pid, signal.SIGINT)  # the launch's own process group only
@@ -124,6 +129,13 @@ def run_demo(
             except subprocess.TimeoutExpired:
                 os.killpg(process.pid, signal.SIGKILL)
                 process.wait()
+    done = _experiences(record)
+    if process.returncode or done < attempts:
+        raise RuntimeError(
+            f"roslaunch ended with code {process.returncode} after {done} of {attempts} attempts"
+        )
+    if wall is None:  # the last experience and the end came within one poll
+        wall = time.monotonic() - began
     return Run(read_record(record)[:attempts], wall)
 
 
