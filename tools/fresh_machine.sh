@@ -94,7 +94,11 @@ mapfile -t named < <(
     | grep -oE '(file://)?/[^ "'\'']+' | sed 's|^file://||' | sort -u
 )
 for path in "${named[@]}"; do
-  case "$path" in /etc/ssl/*) continue ;; esac
+  case "$path" in
+    /etc/ssl/*) continue ;;
+    # A local index's pages link to files beside it: the index's whole folder.
+    */simple | */simple/) path="$(dirname "$path")" ;;
+  esac
   if [[ -d "$path" ]]; then
     bind "$path" ro
   elif [[ -f "$path" ]]; then
