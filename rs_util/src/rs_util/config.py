@@ -11,6 +11,9 @@ section's defaults are the parent's (``SimConfig().lower_camera`` has its own li
 names), and several sources apply one after the other. Values are checked against the
 field's type hint: ``bool``, ``int``, ``float`` (not NaN), ``str``, enums by value, fixed or
 variable-length ``tuple[...]`` from YAML lists; ``check(key, value)`` may refuse more.
+
+`parse_overrides` reads the ``key=value`` overrides of a command line or a method name
+(``epsilon=0.1,quantile=z``) into such a mapping of dotted keys, checked against a schema.
 """
 
 from __future__ import annotations
@@ -19,7 +22,7 @@ import dataclasses
 import enum
 import os
 import typing
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any, TypeVar
 
 import yaml
@@ -66,6 +69,42 @@ def merge(
     return _apply(config, _nest(source, where), prefix="", where=where, check=check)
 
 
+def parse_overrides(
+    items: str | Iterable[str],
+    schema: Any = None,
+    where: str = "override",
+    bare: Sequence[str] = (),
+) -> dict[str, Any]:
+    """``key=value`` overrides as ``{dotted key: value}``, each value read as YAML.
+
+    ``items`` is a sequence of ``key=value`` texts or one text of them separated by commas.
+    With ``schema`` (a config dataclass or an instance of one) each key must name one of its
+    settings and each value have that setting's type; the values stay as YAML reads them, a
+    mapping for `load_config` or `merge`, which check ranges and the settings together.
+    ``bare`` names sections whose keys may be written alone (``epsilon`` for
+    ``exploration.epsilon``). A text without ``=``, an empty key, an unknown key, a value of
+    the wrong type or a key given twice is a `ConfigError` that starts with ``where``.
+    """
+    if isinstance(items, str):
+        items = items.split(",") if items.strip() else []
+    overrides: dict[str, Any] = {}
+    for item in items:
+        key, sep, text = (part.strip() for part in item.partition("="))
+        if not sep:
+            raise ConfigError(f"{where}: {item.strip()!r} is not key=value")
+        if not key:
+            raise ConfigError(f"{where}: {item.strip()!r} has no key before '='")
+        value = yaml.safe_load(text)
+        if schema is not None:
+            key = _checked_override(schema, key, value, where, bare)
+        if key in overrides:
+            raise ConfigError(
+                f"{where}: '{key}' is given twice ({overrides[key]!r}, then {value!r})"
+            )
+        overrides[key] = value
+    return overrides
+
+
 def to_dict(config: Any) -> dict[str, Any]:
     """A config dataclass as plain nested dictionaries (enums become their values)."""
     out: dict[str, Any] = {}
@@ -92,6 +131,32 @@ def flatten(config: Any) -> dict[str, Any]:
             out[prefix] = value
 
     walk("", to_dict(config))
+    return out
+
+
+def _checked_override(schema: Any, key: str, value: Any, where: str, bare: Sequence[str]) -> str:
+    """The dotted key an override names in ``schema`` (a ``bare`` section's key gets the
+    section's name), its value checked against the setting's type hint."""
+    settings = _settings(schema if isinstance(schema, type) else type(schema))
+    if key not in settings:
+        key = next((f"{section}.{key}" for section in bare if f"{section}.{key}" in settings), key)
+    if key not in settings:
+        alone = f"; {', '.join(bare)} keys may be written alone" if bare else ""
+        raise ConfigError(f"{where}: unknown key '{key}' (known: {', '.join(settings)}{alone})")
+    _convert(settings[key], value, key, where)
+    return key
+
+
+def _settings(schema: type, prefix: str = "") -> dict[str, Any]:
+    """The type hint of each setting of a config dataclass by dotted key, sections opened."""
+    hints = typing.get_type_hints(schema)
+    out: dict[str, Any] = {}
+    for field in dataclasses.fields(schema):
+        kind = hints[field.name]
+        if dataclasses.is_dataclass(kind):
+            out.update(_settings(kind, f"{prefix}{field.name}."))
+        else:
+            out[prefix + field.name] = kind
     return out
 
 
