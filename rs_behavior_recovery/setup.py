@@ -3,7 +3,8 @@ from setuptools import setup
 
 PACKAGES = [
     "rs_behavior_recovery",
-    "rs_behavior_recovery.exploration",
+    "rs_behavior_recovery.ground_truth",
+    "rs_behavior_recovery.ground_truth.exploration",
     "rs_behavior_recovery.non_symbolic",
     "rs_behavior_recovery.symbolic",
 ]

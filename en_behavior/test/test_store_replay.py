@@ -11,7 +11,7 @@ import pytest
 
 from en_behavior.experience import Experience, InMemoryExperienceStore
 from en_behavior.storage import SqlExperienceStore, context_from_experience, replay
-from rs_behavior_recovery.ground_truth_recoverer import GroundTruthRecoverer
+from rs_behavior_recovery.ground_truth import GroundTruthRecoverer
 from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
 
 SOLUTIONS = ("continue", "push", "ask", "alternative_route")

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from rs_behavior_recovery.action_values import ActionValueTable
+from rs_behavior_recovery.ground_truth.action_values import ActionValueTable
 
 
 def test_mean_and_sample_std_match_numpy_per_run_state_and_action():

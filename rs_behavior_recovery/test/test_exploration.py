@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
-from rs_behavior_recovery.action_values import ActionValueTable, ArmStatistics
-from rs_behavior_recovery.exploration import (
+from rs_behavior_recovery.ground_truth import GroundTruthBatch
+from rs_behavior_recovery.ground_truth.action_values import ActionValueTable, ArmStatistics
+from rs_behavior_recovery.ground_truth.exploration import (
     EpsilonGreedy,
     ExplorationConfig,
     ExplorationScheme,
@@ -15,7 +16,6 @@ from rs_behavior_recovery.exploration import (
     greedy,
     make_exploration,
 )
-from rs_behavior_recovery.ground_truth import GroundTruthBatch
 
 # A bandit of four arms: arm 2 pays most on average, arm 3 is the safe 50% option.
 P = np.array([0.0, 0.0, 0.9, 0.5])

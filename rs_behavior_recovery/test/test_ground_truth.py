@@ -5,9 +5,12 @@ import pytest
 import yaml
 
 from rs_behavior_recovery import registry
-from rs_behavior_recovery.exploration import EpsilonGreedy, IntervalEstimation, Naive
-from rs_behavior_recovery.ground_truth import GroundTruthBatch, GroundTruthConfig
-from rs_behavior_recovery.ground_truth_recoverer import GroundTruthRecoverer
+from rs_behavior_recovery.ground_truth import (
+    GroundTruthBatch,
+    GroundTruthConfig,
+    GroundTruthRecoverer,
+)
+from rs_behavior_recovery.ground_truth.exploration import EpsilonGreedy, IntervalEstimation, Naive
 from rs_behavior_recovery.recoverer import FailureContext, choice_generator
 from rs_behavior_recovery.solutions import SOLUTIONS
 from rs_util.config import ConfigError, load_config, to_dict

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from rs_behavior_recovery import registry
-from rs_behavior_recovery.exploration import EpsilonGreedy, Reason
+from rs_behavior_recovery.ground_truth.exploration import EpsilonGreedy, Reason
 from rs_behavior_recovery.non_symbolic import (
     ExperienceMemory,
     ExperienceSelector,

@@ -29,7 +29,7 @@ Factory = Callable[[Mapping | None, int | None], Recoverer]
 
 
 def _ground_truth(config: Mapping | None, random_state: int | None) -> Recoverer:
-    from rs_behavior_recovery.ground_truth_recoverer import create_ground_truth
+    from rs_behavior_recovery.ground_truth.recoverer import create_ground_truth
 
     return create_ground_truth(config, random_state)
 

@@ -13,8 +13,8 @@ from typing import Protocol
 
 import numpy as np
 
-from rs_behavior_recovery.exploration import make_exploration
 from rs_behavior_recovery.ground_truth import GroundTruthBatch, GroundTruthConfig
+from rs_behavior_recovery.ground_truth.exploration import make_exploration
 from rs_behavior_recovery.registry import RecovererName
 from rs_exp import workspace
 from rs_exp.methods import Method

@@ -18,7 +18,7 @@ from typing import Any
 
 import yaml
 
-from rs_behavior_recovery.exploration import ExplorationScheme
+from rs_behavior_recovery.ground_truth.exploration import ExplorationScheme
 
 NAIVE_PRESET = re.compile(r"naive(\d+)$")
 PERCEIVED = "+sp"

@@ -15,8 +15,8 @@ import dataclasses
 
 import numpy as np
 
-from rs_behavior_recovery.action_values import ActionValueTable
-from rs_behavior_recovery.exploration import (
+from rs_behavior_recovery.ground_truth.action_values import ActionValueTable
+from rs_behavior_recovery.ground_truth.exploration import (
     Exploration,
     ExplorationConfig,
     Selection,

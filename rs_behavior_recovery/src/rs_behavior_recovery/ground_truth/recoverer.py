@@ -6,8 +6,8 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from rs_behavior_recovery.exploration import Reason, make_exploration
-from rs_behavior_recovery.ground_truth import GroundTruthBatch, GroundTruthConfig
+from rs_behavior_recovery.ground_truth.batch import GroundTruthBatch, GroundTruthConfig
+from rs_behavior_recovery.ground_truth.exploration import Reason, make_exploration
 from rs_behavior_recovery.recoverer import (
     Decision,
     FailureContext,

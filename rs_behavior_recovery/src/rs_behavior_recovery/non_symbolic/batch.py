@@ -15,7 +15,7 @@ import dataclasses
 
 import numpy as np
 
-from rs_behavior_recovery.exploration import Exploration, Selection
+from rs_behavior_recovery.ground_truth.exploration import Exploration, Selection
 from rs_behavior_recovery.non_symbolic.selection import (
     Cutoffs,
     ExperienceSelector,

@@ -11,7 +11,7 @@ import os
 import re
 from collections.abc import Mapping
 
-from rs_behavior_recovery.exploration import (
+from rs_behavior_recovery.ground_truth.exploration import (
     ExplorationConfig,
     ExplorationScheme,
     make_exploration,
@@ -84,7 +84,6 @@ PRESETS: dict[str, dict] = {
 """Selection presets of figure 5.4: ``dynamic``, ``all`` or ``kN`` (k = N, every
 experience) and ``k<number>`` (fixed)."""
 _FIXED = re.compile(r"k(\d+)$")
-_EXPLORATION_KEYS = {field.name for field in dataclasses.fields(ExplorationConfig)}
 
 
 def preset_config(preset: str) -> dict:
@@ -95,7 +94,7 @@ def preset_config(preset: str) -> dict:
     Overrides are ``key=value`` with the keys of :class:`NonSymbolicConfig`; the keys of
     :class:`ExplorationConfig` (``epsilon``, ``scheme``, ...) may be written bare.
     """
-    import yaml
+    from rs_util.config import parse_overrides
 
     head, *overrides = [part.strip() for part in preset.split(",")]
     fixed, naive = _FIXED.match(head), re.match(r"naive(\d+)$", head)
@@ -115,9 +114,5 @@ def preset_config(preset: str) -> dict:
             f"unknown non-symbolic preset {head!r} (known: dynamic, all, "
             "k<N>, or an exploration scheme: egreedy, ie, naive<N>)"
         )
-    for override in overrides:
-        key, sep, value = (part.strip() for part in override.partition("="))
-        if not sep:
-            raise ValueError(f"non-symbolic override {override!r} is not key=value")
-        config[f"exploration.{key}" if key in _EXPLORATION_KEYS else key] = yaml.safe_load(value)
-    return config
+    where = "non-symbolic override"
+    return {**config, **parse_overrides(overrides, NonSymbolicConfig, where, bare=["exploration"])}

@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from rs_behavior_recovery.exploration import make_exploration
+from rs_behavior_recovery.ground_truth.exploration import make_exploration
 from rs_behavior_recovery.non_symbolic.batch import NonSymbolicBatch
 from rs_behavior_recovery.non_symbolic.config import NonSymbolicConfig
 from rs_behavior_recovery.non_symbolic.situations import (

@@ -12,8 +12,8 @@ import dataclasses
 
 import numpy as np
 
-from rs_behavior_recovery.action_values import ArmStatistics
-from rs_behavior_recovery.exploration import Exploration, Selection
+from rs_behavior_recovery.ground_truth.action_values import ArmStatistics
+from rs_behavior_recovery.ground_truth.exploration import Exploration, Selection
 from rs_behavior_recovery.non_symbolic.memory import ExperienceMemory
 from rs_behavior_recovery.non_symbolic.selection import (
     Cutoffs,

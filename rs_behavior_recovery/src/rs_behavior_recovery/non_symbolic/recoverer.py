@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 
-from rs_behavior_recovery.exploration import Reason, make_exploration
+from rs_behavior_recovery.ground_truth.exploration import Reason, make_exploration
 from rs_behavior_recovery.non_symbolic.config import NonSymbolicConfig, load_non_symbolic_config
 from rs_behavior_recovery.non_symbolic.features import as_feature_vector
 from rs_behavior_recovery.non_symbolic.learner import Choice, NonSymbolicLearner

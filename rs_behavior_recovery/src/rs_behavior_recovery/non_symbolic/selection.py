@@ -18,7 +18,7 @@ import enum
 
 import numpy as np
 
-from rs_behavior_recovery.action_values import ArmStatistics
+from rs_behavior_recovery.ground_truth.action_values import ArmStatistics
 
 
 class SelectionMode(enum.Enum):

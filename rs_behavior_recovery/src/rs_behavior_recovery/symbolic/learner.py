@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from rs_behavior_recovery.exploration.base import greedy, random_choice
+from rs_behavior_recovery.ground_truth.exploration.base import greedy, random_choice
 from rs_behavior_recovery.solutions import SOLUTIONS
 from rs_behavior_recovery.symbolic import bayes
 from rs_behavior_recovery.symbolic.concepts import Concept, scene_key

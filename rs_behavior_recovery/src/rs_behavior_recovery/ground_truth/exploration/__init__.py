@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from rs_behavior_recovery.exploration.base import (
+from rs_behavior_recovery.ground_truth.exploration.base import (
     REASONS,
     Exploration,
     ExplorationScheme,
@@ -16,9 +16,12 @@ from rs_behavior_recovery.exploration.base import (
     greedy,
     random_choice,
 )
-from rs_behavior_recovery.exploration.epsilon_greedy import EpsilonGreedy
-from rs_behavior_recovery.exploration.interval_estimation import IntervalEstimation, Quantile
-from rs_behavior_recovery.exploration.naive import Naive
+from rs_behavior_recovery.ground_truth.exploration.epsilon_greedy import EpsilonGreedy
+from rs_behavior_recovery.ground_truth.exploration.interval_estimation import (
+    IntervalEstimation,
+    Quantile,
+)
+from rs_behavior_recovery.ground_truth.exploration.naive import Naive
 
 __all__ = [
     "REASONS",

@@ -15,7 +15,7 @@ from typing import ClassVar
 
 import numpy as np
 
-from rs_behavior_recovery.action_values import ArmStatistics
+from rs_behavior_recovery.ground_truth.action_values import ArmStatistics
 
 
 class ExplorationScheme(enum.Enum):

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from rs_behavior_recovery.action_values import ArmStatistics
-from rs_behavior_recovery.exploration.base import (
+from rs_behavior_recovery.ground_truth.action_values import ArmStatistics
+from rs_behavior_recovery.ground_truth.exploration.base import (
     Exploration,
     ExplorationScheme,
     Reason,

@@ -7,8 +7,8 @@ import enum
 import numpy as np
 from scipy import stats
 
-from rs_behavior_recovery.action_values import ArmStatistics
-from rs_behavior_recovery.exploration.base import (
+from rs_behavior_recovery.ground_truth.action_values import ArmStatistics
+from rs_behavior_recovery.ground_truth.exploration.base import (
     Exploration,
     ExplorationScheme,
     Reason,
