@@ -11,6 +11,8 @@ set(NODES)
 list(APPEND NODES scripts/run_experiment scripts/reproduce)
 # The dataset generator: it renders with pybullet, so it runs with the build's Python.
 list(APPEND NODES scripts/generate_dataset scripts/situation_features)
+# The perception benchmark: renders its samples when there is no dataset.
+list(APPEND NODES scripts/benchmark_perception)
 # The live demo's simulator node and the frame saver (pybullet: the build's Python).
 list(APPEND NODES nodes/rita_sim nodes/save_frames)
 # The dataset world: scenario failures replayed from the dataset bags (docs/dataset.md).

@@ -12,7 +12,8 @@
   <depend>rs_util</depend>
   <depend>rs_behavior_recovery</depend>
   <depend>en_behavior</depend>
-  <!-- The reproduction's perception step, and symbol_perception in the launch files. -->
+  <!-- The experiments of perception (training, evaluation, figure 7.4 (c), the benchmark)
+       and symbol_perception in the launch files. -->
   <exec_depend>rs_symbol_grounding</exec_depend>
   <!-- The live demo's rita_sim node. -->
   <exec_depend>geometry_msgs</exec_depend>

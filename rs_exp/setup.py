@@ -3,6 +3,7 @@ from setuptools import setup
 
 setup(
     **generate_distutils_setup(
-        packages=["rs_exp", "rs_exp.dataset", "rs_exp.live", "rs_exp.sim"], package_dir={"": "src"}
+        packages=["rs_exp", "rs_exp.dataset", "rs_exp.live", "rs_exp.perception", "rs_exp.sim"],
+        package_dir={"": "src"},
     )
 )

@@ -19,15 +19,8 @@
   <exec_depend>rs_behavior_recovery</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-sklearn</exec_depend>
-  <exec_depend>python3-matplotlib</exec_depend>
-  <exec_depend>python3-tqdm</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
-  <test_depend>python3-pybullet-pip</test_depend>
   <test_depend>geometry_msgs</test_depend>
   <test_depend>std_msgs</test_depend>
-  <!-- The simulator tests and the benchmark also use rs_exp (rendered samples, the
-       dataset reader). It is not declared: rs_exp's nodes may come to depend on this
-       package, and a declared dependency back would be a cycle. Those tests skip
-       without it (docs/perception.md). -->
 </package>

@@ -3,7 +3,7 @@
        images and tf tree go to symbol_perception, whose symbols (read in the entrance's
        frame, as the ground truth's locations are) are all the brain's symbolic recoverer
        sees. Templates: the main job's (data/perception), or train them with
-       `python -m rs_symbol_grounding.dataset_run`.
+       `python -m rs_exp.perception.dataset_run`.
        roslaunch rs_exp replay_perception.launch scenario:=scenario3 attempts:=200 -->
   <arg name="dataset" default="$(find rs_exp)/../data/dataset"/>
   <arg name="templates" default="$(find rs_exp)/../data/perception/templates.npz"/>

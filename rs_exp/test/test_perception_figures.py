@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from rs_symbol_grounding.figures import draw_confusion, example_positions
+from rs_exp.perception.figures import draw_confusion, example_positions
 
 
 def test_the_confusion_figure_has_a_panel_per_concept_and_property_with_its_counts():

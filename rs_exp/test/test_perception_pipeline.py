@@ -8,11 +8,11 @@ import numpy as np
 import pytest
 
 pytest.importorskip("pybullet")
-samples = pytest.importorskip("rs_symbol_grounding.samples")
 
+from rs_exp.perception import samples  # noqa: E402
 from rs_symbol_grounding.config import load_config  # noqa: E402
 from rs_symbol_grounding.pipeline import SymbolPerception, evaluate, train  # noqa: E402
-from rs_symbol_grounding.symbols import PerceivedConcept, concepts_of, label_of  # noqa: E402
+from rs_symbol_grounding.symbols import PerceivedConcept  # noqa: E402
 
 
 @pytest.fixture(scope="session")
@@ -72,9 +72,3 @@ def test_a_frame_without_depth_returns_no_concepts(perception):
         perception.perceive(np.zeros((480, 640, 3), np.uint8), depth, (570.3, 570.3, 319.5, 239.5))
         == []
     )
-
-
-def test_ground_truth_reads_from_dicts_and_labels_as_the_dataset():
-    truth = [{"type": "ball", "colour": "red", "location": "left", "distance": "nearby"}]
-    assert label_of(concepts_of(truth)) == "nearby-left-red-ball"
-    assert label_of([]) == "nothing"

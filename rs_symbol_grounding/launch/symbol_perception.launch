@@ -1,6 +1,6 @@
 <launch>
   <!-- Symbol perception on RITA's top camera: the templates of
-       `python -m rs_symbol_grounding.dataset_run` (the main job writes them to
+       `python -m rs_exp.perception.dataset_run` (the main job writes them to
        data/perception), properties judged in `reference_frame`. -->
   <arg name="templates" default="$(find rs_symbol_grounding)/../data/perception/templates.npz"/>
   <arg name="input" default="images"/>             <!-- images | cloud -->

@@ -177,8 +177,8 @@ def prepare_perception(out: Path, progress: bool = True) -> list[tuple[str, obje
     """Symbol perception trained on the dataset's training samples and evaluated on its
     failures (thesis 7.7), unless done since the dataset was made; the pictures of figure
     7.4 (c) and the confusion matrices into ``out``/perception; its measurements."""
-    from rs_symbol_grounding.dataset_run import main as run_perception
-    from rs_symbol_grounding.figures import main as draw_perception
+    from rs_exp.perception.dataset_run import main as run_perception
+    from rs_exp.perception.figures import main as draw_perception
 
     index, perceived = workspace.dataset_dir() / "index.json", workspace.perceived_path()
     measured = perceived.parent / "metrics.csv"

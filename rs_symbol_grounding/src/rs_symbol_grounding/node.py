@@ -57,7 +57,7 @@ class NodeConfig:
     """The node's private parameters."""
 
     templates: str = "data/perception/templates.npz"
-    """The templates file `rs_symbol_grounding.dataset_run` writes."""
+    """The templates file `rs_exp.perception.dataset_run` writes."""
     config: str = ""
     """A perception settings file (config/perception.yaml's keys); empty: the defaults."""
     input: InputKind = InputKind.IMAGES
@@ -313,7 +313,7 @@ def main(argv: list[str] | None = None) -> None:
     if not templates.is_file():
         rospy.logfatal(
             "%s: no templates at %s (~templates): train them with "
-            "`python -m rs_symbol_grounding.dataset_run`",
+            "`python -m rs_exp.perception.dataset_run`",
             rospy.get_name(),
             templates.resolve(),
         )

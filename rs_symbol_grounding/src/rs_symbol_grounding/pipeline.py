@@ -5,7 +5,7 @@ Samples are tuples ``(rgb, depth, intrinsics, ground_truth, camera_pose)``: intr
 (rs_exp's `GroundTruth`, or a list of concepts); camera_pose the 4 x 4 pose of the optical
 frame in the frame the labels are positions in (None, or a 4-tuple without it: the
 camera's nominal mounting). So the same functions run on frames rendered by the simulator
-and on `rs_exp.dataset.Dataset` samples (`samples.dataset_samples`):
+and on `rs_exp.dataset.Dataset` samples (`rs_exp.perception.samples.dataset_samples`):
 
 ```python
 perception = train(dataset_samples("data/dataset", "training"))

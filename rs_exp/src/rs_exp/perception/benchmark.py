@@ -6,7 +6,7 @@ growing, features, template classification), on one core. Samples come from the 
 dataset when ``--dataset`` names one (default ``data/dataset`` if its index exists), else
 from the simulator (`samples.rendered_samples`, cached under /tmp).
 
-    rosrun rs_symbol_grounding benchmark_perception [--failures 117] [--training 2]
+    rosrun rs_exp benchmark_perception [--failures 117] [--training 2]
     .venv/bin/python tools/benchmark_perception.py ...        # the same, without rosrun
 """
 
@@ -20,9 +20,15 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import PerceptionConfig, load_config
-from .pipeline import Evaluation, train
-from .samples import dataset_samples, failure_plan, rendered_samples, training_plan
+from rs_exp.perception.samples import (
+    dataset_samples,
+    failure_plan,
+    rendered_samples,
+    training_plan,
+)
+from rs_exp.results_io import update_metrics
+from rs_symbol_grounding.config import PerceptionConfig, load_config
+from rs_symbol_grounding.pipeline import Evaluation, train
 
 
 @dataclasses.dataclass
@@ -93,7 +99,8 @@ def main(argv: list[str] | None = None) -> int:
     speedup = results[1].median_ms / results[0].median_ms
     print(f"speedup vs plain region growing: {speedup:.2f}")
     filtered, plain = results
-    _write_metrics(
+    args.metrics.parent.mkdir(parents=True, exist_ok=True)
+    update_metrics(
         args.metrics,
         [
             ("perception.ms_per_frame", f"{filtered.median_ms:.1f}", "ms"),
@@ -110,12 +117,3 @@ def main(argv: list[str] | None = None) -> int:
         ],
     )
     return 0
-
-
-def _write_metrics(path: Path, rows) -> None:
-    try:
-        from rs_exp.results_io import update_metrics
-    except ImportError:  # rs_exp absent: print only
-        return
-    path.parent.mkdir(parents=True, exist_ok=True)
-    update_metrics(path, rows)

@@ -1,6 +1,6 @@
 """Train on a recorded dataset's training samples and evaluate on its failures (thesis 7.7).
 
-    python -m rs_symbol_grounding.dataset_run --dataset data/dataset --out data/perception
+    python -m rs_exp.perception.dataset_run --dataset data/dataset --out data/perception
 
 Each sample's camera pose in its reference frame (`samples.reference_camera_pose`) goes
 with it; the failures are perceived by ``--jobs`` processes (default: all cores), added
@@ -23,10 +23,14 @@ import os
 import time
 from pathlib import Path
 
-from .config import load_config
-from .pipeline import Evaluation, SymbolPerception, evaluate, train
-from .samples import dataset_samples
-from .symbols import concepts_of
+from tqdm import tqdm
+
+from rs_exp.dataset import DatasetIndex
+from rs_exp.perception.samples import dataset_samples
+from rs_exp.results_io import update_metrics
+from rs_symbol_grounding.config import load_config
+from rs_symbol_grounding.pipeline import Evaluation, SymbolPerception, evaluate, train
+from rs_symbol_grounding.symbols import concepts_of
 
 
 def evaluation_dict(result: Evaluation) -> dict:
@@ -63,8 +67,6 @@ def evaluate_in_parallel(
     """`evaluate` on the ``total`` failures of the dataset, split into parts over the
     ``jobs`` processes of `pool` (each part reads its own every n-th sample); the samples
     are added back in situation order."""
-    from tqdm import tqdm
-
     with tqdm(total=total, unit="frame", desc="perception", disable=not progress) as bar:
         if pool is None:
             samples = dataset_samples(folder, "failure", limit)
@@ -96,8 +98,6 @@ def _counted(samples, bar):
 
 
 def _failures(folder: Path, limit: int | None) -> int:
-    from rs_exp.dataset import DatasetIndex
-
     count = sum(entry.kind == "failure" for entry in DatasetIndex.read(folder).entries)
     return count if limit is None else min(limit, count)
 
@@ -157,10 +157,6 @@ def main(argv: list[str] | None = None) -> int:
     )
     for kind, m in sorted(result.concept_confusion.items()):
         print(f"  {kind:7s} absent->[{m[0, 0]} {m[0, 1]}] present->[{m[1, 0]} {m[1, 1]}]")
-    try:
-        from rs_exp.results_io import update_metrics
-    except ImportError:
-        return 0
     update_metrics(
         args.metrics,
         [

@@ -1,7 +1,7 @@
 """Pictures of symbol perception: segments on the depth image (thesis figure 7.4 (c)) and the
 confusion matrices of an evaluation (7.7).
 
-    python -m rs_symbol_grounding.figures --dataset data/dataset \\
+    python -m rs_exp.perception.figures --dataset data/dataset \\
         --templates data/perception/templates.npz \\
         --evaluation data/perception/evaluation.json --out results/perception
 
@@ -23,11 +23,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .perception import FEATURE_NAMES  # noqa: E402
-from .pipeline import SymbolPerception  # noqa: E402
-from .sentence import sentence_of  # noqa: E402
-from .symbols import PerceivedConcept  # noqa: E402
-from .templates import PROPERTIES  # noqa: E402
+from rs_exp.dataset import Dataset  # noqa: E402
+from rs_exp.perception.samples import reference_camera_pose  # noqa: E402
+from rs_symbol_grounding.config import load_config  # noqa: E402
+from rs_symbol_grounding.perception import FEATURE_NAMES  # noqa: E402
+from rs_symbol_grounding.pipeline import SymbolPerception  # noqa: E402
+from rs_symbol_grounding.sentence import sentence_of  # noqa: E402
+from rs_symbol_grounding.symbols import PerceivedConcept  # noqa: E402
+from rs_symbol_grounding.templates import PROPERTIES  # noqa: E402
 
 CLASS_COLOURS = {
     "ball": (0.95, 0.35, 0.10),
@@ -166,11 +169,6 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", type=Path, default=Path("results/perception"))
     parser.add_argument("--examples", type=int, default=6)
     args = parser.parse_args(argv)
-    from rs_exp.dataset import Dataset
-
-    from .config import load_config
-    from .samples import reference_camera_pose
-
     perception = SymbolPerception.load(args.templates, load_config(args.config))
     args.out.mkdir(parents=True, exist_ok=True)
     written = []

@@ -1,18 +1,18 @@
-"""Training and failure samples from rs_exp, for tests, tuning and the benchmark.
+"""Training and failure samples of the dataset, for tests, tuning and the benchmark.
 
 `dataset_samples` reads the recorded dataset (`rs_exp.dataset.Dataset`); `rendered_samples`
 renders the same planned samples with the simulator when the dataset is not there, and
 keeps them in a cache folder (one .npz per sample), so that a second run costs no
 rendering. Both yield the ``(rgb, depth, intrinsics, ground_truth, camera_pose)`` samples
-of `pipeline`. The camera pose is the camera's optical frame in the sample's reference
-frame, the frame its labels are positions in: for a failure the stand frame of its
-entrance (`rs_exp.sim.Layout.stand_pose`), for a training sample the empty place's origin.
-A robot knows that pose from its localisation (tf); here it comes from the ground truth:
+of `rs_symbol_grounding.pipeline`. The camera pose is the camera's optical frame in the
+sample's reference frame, the frame its labels are positions in: for a failure the stand
+frame of its entrance (`rs_exp.sim.Layout.stand_pose`), for a training sample the empty
+place's origin. A robot knows that pose from its localisation (tf); here it comes from the
+ground truth:
 
     camera_pose = inv(stand) . robot_pose . camera_pose_in_base_link
 
-rs_exp is imported only here, and only when called: the rest of the package needs none
-of it.
+The simulator is imported only when a sample has to be rendered (it needs pybullet).
 """
 
 from __future__ import annotations
@@ -24,9 +24,18 @@ from pathlib import Path
 
 import numpy as np
 
-from .messages import homogeneous
-from .perception import Intrinsics
-from .symbols import PerceivedConcept, concepts_of
+from rs_exp.dataset import Dataset
+from rs_exp.dataset.frames import entrance_pose
+from rs_exp.dataset.plan import (
+    DEFAULT_VISIBILITY,
+    TRAINING_REPETITIONS,
+    failure_samples,
+    spread,
+    training_samples,
+)
+from rs_symbol_grounding.messages import homogeneous
+from rs_symbol_grounding.perception import Intrinsics
+from rs_symbol_grounding.symbols import PerceivedConcept, concepts_of
 
 DEFAULT_CACHE = Path(os.environ.get("RS_SYMBOL_GROUNDING_CACHE", "/tmp/rs_symbol_grounding_cache"))
 
@@ -34,8 +43,6 @@ DEFAULT_CACHE = Path(os.environ.get("RS_SYMBOL_GROUNDING_CACHE", "/tmp/rs_symbol
 def training_plan(per_configuration: int | None = None):
     """The dataset's 720 planned training samples, or the first `per_configuration` of each
     of the 72 configurations (type x colour x location x distance)."""
-    from rs_exp.dataset.plan import TRAINING_REPETITIONS, training_samples
-
     plan = training_samples()
     if per_configuration is None:
         return plan
@@ -44,16 +51,12 @@ def training_plan(per_configuration: int | None = None):
 
 def failure_plan(limit: int | None = None):
     """The 2340 planned failure situations, or `limit` of them spread evenly."""
-    from rs_exp.dataset.plan import failure_samples, spread
-
     return spread(failure_samples(), limit)
 
 
 def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple]:
     """Render each planned sample as the dataset generator does (its settings and its
     visibility rule, `rs_exp.dataset.render.render_visible`), or read it from the cache."""
-    from rs_exp.dataset.plan import DEFAULT_VISIBILITY
-
     sim = None
     try:
         for planned in plan:
@@ -94,8 +97,6 @@ def dataset_samples(
 ):
     """``kind`` ("failure" or "training") samples of a recorded dataset, `limit` of them
     spread evenly over it; ``part`` (i, n): only every n-th of those from the i-th on."""
-    from rs_exp.dataset import Dataset
-
     with Dataset.open(folder, verify=part == (0, 1)) as dataset:
         positions = dataset.failures() if kind == "failure" else dataset.training()
         if limit is not None and limit < len(positions):
@@ -117,8 +118,6 @@ def reference_camera_pose(truth) -> np.ndarray:
     """The 4 x 4 pose of a sample's optical frame in its reference frame (x forward, y left,
     z up, on the floor): the stand frame of the failure's entrance, or the empty place's
     origin for a training sample (``place`` "empty"; `rs_exp.dataset.frames.place_frame`)."""
-    from rs_exp.dataset.frames import entrance_pose
-
     world_stand = pose_matrix(entrance_pose(truth.place))
     return (
         np.linalg.inv(world_stand) @ pose_matrix(truth.robot_pose) @ pose_matrix(truth.camera_pose)

@@ -1,0 +1,9 @@
+"""Ground truth and perceived symbols in one form, labelled as the dataset labels them."""
+
+from rs_symbol_grounding.symbols import concepts_of, label_of
+
+
+def test_ground_truth_reads_from_dicts_and_labels_as_the_dataset():
+    truth = [{"type": "ball", "colour": "red", "location": "left", "distance": "nearby"}]
+    assert label_of(concepts_of(truth)) == "nearby-left-red-ball"
+    assert label_of([]) == "nothing"
