@@ -69,6 +69,12 @@ def test_an_unknown_key_is_refused_with_the_known_ones():
         parse_overrides("speed=1", Settings, bare=["exploration"])
 
 
+def test_an_unknown_key_in_a_section_is_refused_with_the_sections_keys():
+    known = "exploration.scheme, exploration.epsilon, exploration.learn"
+    with pytest.raises(ConfigError, match=rf"unknown key 'exploration.speed' \(known: {known}\)$"):
+        parse_overrides("exploration.speed=1", Settings)
+
+
 def test_a_section_is_not_a_setting():
     with pytest.raises(ConfigError, match="unknown key 'exploration'"):
         parse_overrides("exploration=1", Settings)

@@ -16,9 +16,8 @@ import dataclasses
 import re
 from typing import Any
 
-import yaml
-
-from rs_behavior_recovery.ground_truth.exploration import ExplorationScheme
+from rs_behavior_recovery.ground_truth.exploration import ExplorationConfig, ExplorationScheme
+from rs_util.config import parse_overrides
 
 NAIVE_PRESET = re.compile(r"naive(\d+)$")
 PERCEIVED = "+sp"
@@ -104,9 +103,4 @@ def exploration_config(preset: str) -> dict[str, Any]:
             raise ValueError(
                 f"unknown exploration preset {head!r} (known: naive<N>, {known})"
             ) from None
-    for override in overrides:
-        key, sep, value = override.partition("=")
-        if not sep:
-            raise ValueError(f"exploration override {override!r} is not key=value")
-        config[key.strip()] = yaml.safe_load(value)
-    return config
+    return {**config, **parse_overrides(overrides, ExplorationConfig, "exploration override")}

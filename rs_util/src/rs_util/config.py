@@ -141,8 +141,13 @@ def _checked_override(schema: Any, key: str, value: Any, where: str, bare: Seque
     if key not in settings:
         key = next((f"{section}.{key}" for section in bare if f"{section}.{key}" in settings), key)
     if key not in settings:
+        # Within a section it names, the section's keys; otherwise all of them.
+        section = key.rpartition(".")[0] + "."
+        while section != "." and not any(name.startswith(section) for name in settings):
+            section = section[:-1].rpartition(".")[0] + "."
+        known = [name for name in settings if section == "." or name.startswith(section)]
         alone = f"; {', '.join(bare)} keys may be written alone" if bare else ""
-        raise ConfigError(f"{where}: unknown key '{key}' (known: {', '.join(settings)}{alone})")
+        raise ConfigError(f"{where}: unknown key '{key}' (known: {', '.join(known)}{alone})")
     _convert(settings[key], value, key, where)
     return key
 

@@ -69,16 +69,11 @@ all representations of 6.3.4 (equation 6.9), or the original one alone (6.2)."""
 
 
 def preset_config(preset: str) -> dict:
-    """The config mapping of a preset with ``key=value`` overrides: ``dynamic,epsilon=0.05``."""
-    import yaml
+    """The config mapping of a preset with ``key=value`` overrides: ``dynamic,epsilon=0.05``
+    (the keys of :class:`SymbolicConfig`)."""
+    from rs_util.config import parse_overrides
 
     head, *overrides = [part.strip() for part in preset.split(",")]
     if head not in PRESETS:
         raise ValueError(f"unknown symbolic preset {head!r} (known: {', '.join(PRESETS)})")
-    config = dict(PRESETS[head])
-    for override in overrides:
-        key, sep, value = override.partition("=")
-        if not sep:
-            raise ValueError(f"symbolic override {override!r} is not key=value")
-        config[key.strip()] = yaml.safe_load(value)
-    return config
+    return {**PRESETS[head], **parse_overrides(overrides, SymbolicConfig, "symbolic override")}

@@ -16,7 +16,9 @@ from pathlib import Path
 from tqdm import tqdm
 
 from rs_exp.results_io import update_metrics
+from rs_exp.sim.config import SimConfig
 from rs_exp.situations import SITUATION_SEED, PoseNoise
+from rs_util.config import ConfigError, parse_overrides
 
 from .generate import GenerationOptions, GenerationResult, generate, plan_bags
 from .generate import is_current as generate_is_current
@@ -159,7 +161,12 @@ def options_of(argv: Sequence[str]) -> tuple[GenerationOptions, argparse.Namespa
     """The generation options of a command line (`UsageError` if it has bad values)."""
     argv = list(argv)
     args = parser().parse_args(argv)
-    if args.variant is not None:
+    noise = _overrides(args.noise, "--noise")
+    if args.variant is not None:  # its options first; the command line's noise wins
+        noise = {
+            **_overrides(parser().parse_args(VARIANTS[args.variant]).noise, "--noise"),
+            **noise,
+        }
         args = parser().parse_args([*VARIANTS[args.variant], *argv])
     out = args.out or Path(
         "data/" + ("dataset" if args.variant is None else f"dataset_{args.variant}")
@@ -172,7 +179,7 @@ def options_of(argv: Sequence[str]) -> tuple[GenerationOptions, argparse.Namespa
     ):
         raise UsageError("--jobs and --per-bag must be >= 1, --limit and --training-limit >= 0")
     try:
-        noise = PoseNoise.from_settings(_settings(args.noise, "--noise"))
+        pose_noise = PoseNoise.from_settings(noise)
     except (TypeError, ValueError) as error:
         raise UsageError(f"--noise: {error}") from None
     try:
@@ -186,9 +193,9 @@ def options_of(argv: Sequence[str]) -> tuple[GenerationOptions, argparse.Namespa
         args.limit,
         training_limit,
         args.per_bag,
-        _settings(args.set),
+        _overrides(args.set, "--set", SimConfig),
         args.resume,
-        noise,
+        pose_noise,
         tuple(args.entrances),
         visibility,
     )
@@ -247,13 +254,9 @@ def metrics(result: GenerationResult, prefix: str = "dataset") -> list[tuple[str
     ]
 
 
-def _settings(pairs: Sequence[str], option: str = "--set") -> dict:
-    import yaml
-
-    settings = {}
-    for pair in pairs:
-        key, separator, value = pair.partition("=")
-        if not separator:
-            raise SystemExit(f"generate_dataset: {option} {pair!r} is not KEY=VALUE")
-        settings[key.strip()] = yaml.safe_load(value)
-    return settings
+def _overrides(items: Sequence[str], option: str, schema: type | None = None) -> dict:
+    """The KEY=VALUE items of a repeatable option (`UsageError` if one is malformed)."""
+    try:
+        return parse_overrides(items, schema, option)
+    except ConfigError as error:
+        raise UsageError(str(error)) from None
