@@ -13,7 +13,8 @@ For a situation-feature matrix (default: the main job's
   experiences of its own the state has stored (< 10, 10-40, 40+), and how often decisions
   whose selection is more than 90% the state's own pick the best solution;
 - **fig 5.4 in brief**: dynamic k, k = 10, 50, N over the same 250 incremental runs
-  (``run_batch``), final means and the own share of their late selections;
+  (``rs_exp.batches.run_non_symbolic_batch``), final means and the own share of their late
+  selections;
 - with ``--curves``, figures 5.3 (scenarios 1 and 3) and 5.4 at ``--runs`` runs through the
   experiment runner, with the seeds ``reproduce`` uses: final means and Welch's p of
   dynamic k against each fixed k, and of non-symbolic against ground truth.
@@ -40,10 +41,10 @@ from pathlib import Path
 import numpy as np
 
 from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
-from rs_behavior_recovery.non_symbolic.experiments import run_batch
 from rs_behavior_recovery.non_symbolic.features import N_FEATURES
 from rs_behavior_recovery.non_symbolic.situations import SituationDistances
 from rs_exp import workspace
+from rs_exp.batches import run_non_symbolic_batch
 from rs_exp.concepts import NOTHING, ConceptType
 from rs_exp.dataset import DatasetIndex
 from rs_exp.dataset.plan import ENTRANCES
@@ -79,9 +80,9 @@ def incremental_runs(
     places=None,
     entrance: str | None = None,
 ) -> dict:
-    """``run_batch`` of each preset over the same incremental runs; with ``entrance``, every
-    failure redrawn among its state's situations recorded there (``places``: the entrance
-    of each situation, from the dataset's index)."""
+    """``run_non_symbolic_batch`` of each preset over the same incremental runs; with
+    ``entrance``, every failure redrawn among its state's situations recorded there
+    (``places``: the entrance of each situation, from the dataset's index)."""
     scenario = load_scenario("incremental")
     failures = scenario.draw_runs(runs, np.random.default_rng(seed))
     situation = failures.situation
@@ -95,7 +96,7 @@ def incremental_runs(
             chosen = failures.state == state
             situation[chosen] = rng.choice(index[here & (states == state)], chosen.sum())
     return {
-        preset: run_batch(
+        preset: run_non_symbolic_batch(
             distances,
             situation,
             failures.best,

@@ -18,10 +18,10 @@ from rs_behavior_recovery.non_symbolic import (
     feature_matrix,
     load_non_symbolic_config,
     load_situation_distances,
-    run_batch,
     snapshot_features,
 )
 from rs_behavior_recovery.non_symbolic.config import preset_config
+from rs_exp.batches import run_non_symbolic_batch
 from rs_exp.methods import Method
 from rs_exp.runner import CurveSpec, run_curve
 from rs_exp.scenario import load_scenario
@@ -117,8 +117,8 @@ def test_a_bad_feature_matrix_or_a_missing_file_is_refused(tmp_path):
 # -- learning curves -------------------------------------------------------------------------
 def test_the_same_seed_gives_the_same_batch_bit_for_bit():
     f = failures("scenario1", 20, 1)
-    a = run_batch(stand_in_features(), f.situation, f.best, f.state, seed=4)
-    b = run_batch(stand_in_features(), f.situation, f.best, f.state, seed=4)
+    a = run_non_symbolic_batch(stand_in_features(), f.situation, f.best, f.state, seed=4)
+    b = run_non_symbolic_batch(stand_in_features(), f.situation, f.best, f.state, seed=4)
     assert np.array_equal(a.performance, b.performance) and np.array_equal(a.k, b.k)
 
 
@@ -126,7 +126,7 @@ def test_scenario_1_is_learned_from_the_stand_in_features():
     # 100 seeded runs x 20 final attempts; random choice scores 0.25 (sd of the mean of
     # 2000 such trials ~0.01); on these features the learner ends near 0.5.
     f = failures("scenario1", 100, 2)
-    result = run_batch(stand_in_features(), f.situation, f.best, f.state, seed=2)
+    result = run_non_symbolic_batch(stand_in_features(), f.situation, f.best, f.state, seed=2)
     final = result.performance[:, -20:].mean()
     assert final > 0.4, final
 
@@ -137,7 +137,9 @@ def test_dynamic_selection_beats_k_equal_n_in_the_incremental_scenario():
     final = {}
     for preset in ("dynamic", "all"):
         config = load_non_symbolic_config(preset_config(preset))
-        result = run_batch(stand_in_features(), f.situation, f.best, f.state, config, seed=3)
+        result = run_non_symbolic_batch(
+            stand_in_features(), f.situation, f.best, f.state, config, seed=3
+        )
         final[preset] = result.performance[:, -20:].mean()
     assert final["dynamic"] > final["all"] + 0.1, final
 
@@ -146,7 +148,7 @@ def test_a_state_with_fewer_than_a_window_of_experiences_is_mixed_with_its_neigh
     # SPEC 6: k = m + i >= m + 1, so while a state has fewer than m experiences of its own,
     # the rest of the selection belongs to other states; with enough it is mostly its own.
     f = failures("incremental", 40, 4)
-    result = run_batch(stand_in_features(), f.situation, f.best, f.state, seed=4)
+    result = run_non_symbolic_batch(stand_in_features(), f.situation, f.best, f.state, seed=4)
     share, own = result.own_share, result.own_stored
     enabled = result.k > 10
     few = enabled & (own < 10)
@@ -158,7 +160,7 @@ def test_a_state_with_fewer_than_a_window_of_experiences_is_mixed_with_its_neigh
 
 def test_the_first_ten_decisions_use_all_experience():
     f = failures("scenario1", 30, 6)
-    result = run_batch(stand_in_features(), f.situation, f.best, f.state, seed=6)
+    result = run_non_symbolic_batch(stand_in_features(), f.situation, f.best, f.state, seed=6)
     assert (result.k[:, :11] == np.arange(11)).all()
     assert (result.k[:, 11:] >= 11).all()
 
@@ -167,7 +169,9 @@ def test_fixed_k_presets_select_at_most_k_experiences():
     f = failures("scenario1", 10, 5)
     for preset, k in (("k10", 10), ("k50", 50)):
         config = load_non_symbolic_config(preset_config(preset))
-        result = run_batch(stand_in_features(), f.situation, f.best, config=config, seed=5)
+        result = run_non_symbolic_batch(
+            stand_in_features(), f.situation, f.best, config=config, seed=5
+        )
         assert (result.k == np.minimum(np.arange(200), k)).all()
         assert (result.own_selected == -1).all()
 

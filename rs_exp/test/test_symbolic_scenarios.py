@@ -5,16 +5,15 @@ custom 0.985 and scenario 3 0.54 for dynamic representations (final means).
 """
 
 import numpy as np
-import pytest
 
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_behavior_recovery.symbolic.concepts import Concept
 from rs_behavior_recovery.symbolic.config import SymbolicConfig
-from rs_behavior_recovery.symbolic.experiments import run_batch
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
+from rs_exp import runner, scenario, situations
+from rs_exp.batches import run_symbolic_batch
+from rs_exp.methods import Method
 
-scenario = pytest.importorskip("rs_exp.scenario")
-situations = pytest.importorskip("rs_exp.situations")
 SCENES = [s.concepts for s in situations.build_situations()]
 DYNAMIC = SymbolicConfig()
 BAYES = SymbolicConfig(use=("original",))
@@ -23,7 +22,7 @@ BAYES = SymbolicConfig(use=("original",))
 def final_means(name, config, runs, seed=0):
     """Per-run mean performance over the last 20 of 200 attempts."""
     failures = scenario.load_scenario(name).draw_runs(runs, np.random.default_rng(seed))
-    performance = run_batch(
+    performance = run_symbolic_batch(
         failures.situation, failures.best, seed + 1, scenes=SCENES, config=config
     )
     assert performance.shape == (runs, 200)
@@ -46,16 +45,18 @@ def test_dynamic_representations_beat_plain_bayes_in_scenario_3():
 
 def test_the_same_seed_gives_the_same_matrix_bit_for_bit():
     failures = scenario.load_scenario("scenario2").draw_runs(20, np.random.default_rng(5))
-    first = run_batch(failures.situation, failures.best, 7, scenes=SCENES)
-    assert np.array_equal(first, run_batch(failures.situation, failures.best, 7, scenes=SCENES))
-    assert not np.array_equal(first, run_batch(failures.situation, failures.best, 8, scenes=SCENES))
+    first = run_symbolic_batch(failures.situation, failures.best, 7, scenes=SCENES)
+    assert np.array_equal(
+        first, run_symbolic_batch(failures.situation, failures.best, 7, scenes=SCENES)
+    )
+    assert not np.array_equal(
+        first, run_symbolic_batch(failures.situation, failures.best, 8, scenes=SCENES)
+    )
 
 
 def test_symbolic_dynamic_reaches_095_in_the_custom_scenario_through_the_runner():
-    runner = pytest.importorskip("rs_exp.runner")
-    methods = pytest.importorskip("rs_exp.methods")
     curve = runner.run_curve(
-        runner.CurveSpec("custom", methods.Method.parse("symbolic/dynamic"), runs=100),
+        runner.CurveSpec("custom", Method.parse("symbolic/dynamic"), runs=100),
         jobs=1,
         progress=False,
     )
@@ -114,7 +115,9 @@ def test_a_formula_added_in_the_data_files_is_learned_and_decides(tmp_path):
     observations, best = ball_on_the_left_scenes(150, 200, np.random.default_rng(11))
 
     def final(**config):
-        performance = run_batch(observations, best, 1, config=SymbolicConfig(**files, **config))
+        performance = run_symbolic_batch(
+            observations, best, 1, config=SymbolicConfig(**files, **config)
+        )
         return performance[:, -20:].mean(axis=1)
 
     # The label alone carries everything the scenario needs (measured 0.979).

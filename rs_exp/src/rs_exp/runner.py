@@ -5,6 +5,9 @@ of its randomness from ``SeedSequence(seed).spawn(n_blocks)[i]``, so a seed give
 curve bit for bit whatever the number of worker processes. Every method of a seed faces
 the same failures (common random numbers), which sharpens comparisons between methods.
 Inside a block the runs are vectorised: one ``(R, A)`` numpy step per attempt.
+
+:func:`play` is the one experiment loop: the curves (:func:`run_block`) and the batches of
+given failures (:func:`run_batch`) both go through it, seeded alike.
 """
 
 from __future__ import annotations
@@ -13,15 +16,16 @@ import dataclasses
 import functools
 import multiprocessing
 import os
+from collections.abc import Callable
 
 import numpy as np
 from tqdm import tqdm
 
 from rs_exp.curve import Curve
-from rs_exp.learners import make_batch_learner
+from rs_exp.learners import BatchLearner, make_batch_learner
 from rs_exp.methods import Method
 from rs_exp.reward import RewardModel
-from rs_exp.scenario import Scenario, load_scenario
+from rs_exp.scenario import FailureSequence, Scenario, load_scenario
 
 BLOCK_RUNS = 250
 """Runs per block; part of the seeding contract (changing it changes the curves)."""
@@ -119,19 +123,47 @@ def _rewards(path: str | None) -> RewardModel:
 def run_block(block: _Block, rewards: str | None = None) -> np.ndarray:
     """Performance (runs, attempts) of one block: 1 where the best solution was chosen."""
     scenario = _scenario(block.spec.scenario)
-    model = _rewards(rewards)
     failure_seed, reward_seed, learner_seed = block.seed.spawn(3)
     failures = scenario.draw_runs(
         block.runs, np.random.default_rng(failure_seed), block.spec.attempts
     )
-    reward_rng = np.random.default_rng(reward_seed)
     learner = make_batch_learner(block.spec.method, block.runs, learner_seed, scenario)
-    performance = np.empty(failures.state.shape, dtype=bool)
-    for t in range(failures.state.shape[1]):
-        states, best = failures.state[:, t], failures.best[:, t]
-        situations = failures.situation[:, t]
+    return play(learner, failures, _rewards(rewards), np.random.default_rng(reward_seed))
+
+
+def run_batch(
+    make_learner: Callable[[np.random.SeedSequence], BatchLearner],
+    failures: FailureSequence,
+    seed: int = 0,
+    reward_model: RewardModel | None = None,
+) -> np.ndarray:
+    """Performance (runs, attempts) of given failures played against a fresh learner.
+
+    Seeded as the first block of a curve with ``seed``: ``make_learner`` gets that block's
+    learner stream and the rewards come from its reward stream; ``failures`` take the place
+    of those the block would draw. ``reward_model``: default the thesis table (3.8.1).
+    """
+    block_seed = np.random.SeedSequence(seed).spawn(1)[0]
+    _failure_seed, reward_seed, learner_seed = block_seed.spawn(3)
+    model = reward_model if reward_model is not None else _rewards(None)
+    return play(make_learner(learner_seed), failures, model, np.random.default_rng(reward_seed))
+
+
+def play(
+    learner: BatchLearner,
+    failures: FailureSequence,
+    model: RewardModel,
+    rng: np.random.Generator,
+) -> np.ndarray:
+    """The experiment loop (3.7): at every attempt each run's learner chooses, the reward
+    model says how the attempt went and the learner learns its reward; 1 where the chosen
+    solution was the best. ``failures.state`` may be None (states not known)."""
+    performance = np.empty(failures.best.shape, dtype=bool)
+    for t in range(failures.best.shape[1]):
+        states = None if failures.state is None else failures.state[:, t]
+        best, situations = failures.best[:, t], failures.situation[:, t]
         chosen = learner.choose(states, situations)
-        success, duration = model.sample(chosen, best, reward_rng)
+        success, duration = model.sample(chosen, best, rng)
         # Learning uses the rewards of 4.2; the 0/1 performance only measures (3.7).
         learner.learn(states, situations, chosen, model.reward(success, duration))
         performance[:, t] = chosen == best

@@ -85,8 +85,9 @@ class Draw(enum.StrEnum):
 class FailureSequence:
     """The failures of ``R`` runs of ``T`` attempts."""
 
-    state: np.ndarray
-    """(R, T) state index of every attempt, into ``labels``."""
+    state: np.ndarray | None
+    """(R, T) state index of every attempt, into ``labels``; None where the failures are
+    given without states (a batch of observations, `rs_exp.batches`)."""
     best: np.ndarray
     """(R, T) designated best solution, an index into ``SOLUTIONS``."""
     situation: np.ndarray

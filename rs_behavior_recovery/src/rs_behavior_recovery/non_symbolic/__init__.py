@@ -16,7 +16,7 @@ from __future__ import annotations
 from rs_behavior_recovery.non_symbolic.batch import BatchChoice, NonSymbolicBatch
 from rs_behavior_recovery.non_symbolic.config import NonSymbolicConfig, load_non_symbolic_config
 from rs_behavior_recovery.non_symbolic.errors import NonSymbolicError, SnapshotError
-from rs_behavior_recovery.non_symbolic.experiments import BatchResult, batch_learner, run_batch
+from rs_behavior_recovery.non_symbolic.experiments import batch_learner
 from rs_behavior_recovery.non_symbolic.features import (
     N_FEATURES,
     EmptyArea,
@@ -46,7 +46,6 @@ from rs_behavior_recovery.non_symbolic.situations import (
 __all__ = [
     "N_FEATURES",
     "BatchChoice",
-    "BatchResult",
     "Choice",
     "Criteria",
     "Cutoffs",
@@ -70,7 +69,6 @@ __all__ = [
     "feature_slices",
     "load_non_symbolic_config",
     "load_situation_distances",
-    "run_batch",
     "selected_arms",
     "sliding_window_cutoff",
     "snapshot_features",

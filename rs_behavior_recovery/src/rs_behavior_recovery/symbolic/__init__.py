@@ -5,7 +5,8 @@ sentences (:mod:`.sentence`); representations (:mod:`.representations`) built fr
 ontology (:mod:`.ontology`) and formulas (:mod:`.formulas`) turn them into symbols; the
 Bayesian approach of equations 6.1-6.8 (:mod:`.bayes`) scores the solutions and 6.9
 (:mod:`.learner`) picks one. :class:`SymbolicRecoverer` is the live robot's recoverer,
-:func:`run_batch` the experiments' fast path. docs/symbolic.md explains the choices.
+:class:`SymbolicBatchLearner` the experiments' fast path. docs/symbolic.md explains the
+choices.
 """
 
 from rs_behavior_recovery.symbolic.concepts import NOTHING, Concept, to_concepts
@@ -17,7 +18,7 @@ from rs_behavior_recovery.symbolic.errors import (
     SentenceError,
     SymbolicError,
 )
-from rs_behavior_recovery.symbolic.experiments import SymbolicBatchLearner, run_batch
+from rs_behavior_recovery.symbolic.experiments import SymbolicBatchLearner
 from rs_behavior_recovery.symbolic.formulas import Formula, parse_formula
 from rs_behavior_recovery.symbolic.learner import SymbolicBatch
 from rs_behavior_recovery.symbolic.ontology import Facet, Ontology
@@ -47,6 +48,5 @@ __all__ = [
     "load_symbolic_config",
     "parse_formula",
     "parse_sentence",
-    "run_batch",
     "to_concepts",
 ]
