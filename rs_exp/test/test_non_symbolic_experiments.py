@@ -23,7 +23,7 @@ from rs_behavior_recovery.non_symbolic import (
 from rs_behavior_recovery.non_symbolic.config import preset_config
 from rs_exp.batches import run_non_symbolic_batch
 from rs_exp.methods import Method
-from rs_exp.runner import CurveSpec, run_curve
+from rs_exp.runner import CurveSpec, first_block_seeds, run_curve
 from rs_exp.scenario import load_scenario
 from rs_exp.situations import build_situations
 
@@ -193,3 +193,14 @@ def test_the_experiment_runner_drives_it_through_a_method(tmp_path):
     method = Method("non_symbolic", f"dynamic,situation_features={path}")
     curve = run_curve(CurveSpec("scenario1", method, runs=20, seed=1), jobs=1, progress=False)
     assert curve.performance.shape == (20, 200) and curve.final_mean > 0.35
+
+
+def test_the_batch_path_and_the_runner_make_the_same_decisions(tmp_path):
+    path = tmp_path / "situation_features.npy"
+    np.save(path, stand_in_features())
+    method = Method("non_symbolic", f"dynamic,situation_features={path}")
+    curve = run_curve(CurveSpec("incremental", method, runs=10, seed=2), jobs=1, progress=False)
+    f = load_scenario("incremental").draw_runs(10, np.random.default_rng(first_block_seeds(2)[0]))
+    config = load_non_symbolic_config(preset_config("dynamic"))
+    result = run_non_symbolic_batch(stand_in_features(), f.situation, f.best, f.state, config, 2)
+    assert np.array_equal(result.performance, curve.performance)

@@ -8,7 +8,7 @@ import numpy as np
 
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_behavior_recovery.symbolic.concepts import Concept
-from rs_behavior_recovery.symbolic.config import SymbolicConfig
+from rs_behavior_recovery.symbolic.config import SymbolicConfig, load_symbolic_config
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
 from rs_exp import runner, scenario, situations
 from rs_exp.batches import run_symbolic_batch
@@ -52,6 +52,20 @@ def test_the_same_seed_gives_the_same_matrix_bit_for_bit():
     assert not np.array_equal(
         first, run_symbolic_batch(failures.situation, failures.best, 8, scenes=SCENES)
     )
+
+
+def test_a_batch_of_the_failures_a_curve_draws_is_that_curve_bit_for_bit():
+    # One loop, one seeding: the batch path and the runner make the same decisions.
+    method = Method.parse("symbolic/dynamic")
+    spec = runner.CurveSpec("scenario2", method, runs=30, seed=3)
+    curve = runner.run_curve(spec, jobs=1, progress=False)
+    failure_seed = runner.first_block_seeds(3)[0]
+    failures = scenario.load_scenario("scenario2").draw_runs(
+        30, np.random.default_rng(failure_seed)
+    )
+    config = load_symbolic_config(method.config())
+    batch = run_symbolic_batch(failures.situation, failures.best, 3, scenes=SCENES, config=config)
+    assert np.array_equal(batch, curve.performance)
 
 
 def test_symbolic_dynamic_reaches_095_in_the_custom_scenario_through_the_runner():
@@ -120,9 +134,9 @@ def test_a_formula_added_in_the_data_files_is_learned_and_decides(tmp_path):
         )
         return performance[:, -20:].mean(axis=1)
 
-    # The label alone carries everything the scenario needs (measured 0.979).
+    # The label alone carries everything the scenario needs (measured 0.988).
     assert final(use=("ball_left",)).mean() >= 0.95
-    # Next to the original representation it lifts 0.64 to 0.87 (equation 6.9 picks it).
+    # Next to the original representation it lifts 0.65 to 0.88 (equation 6.9 picks it).
     difference = final(use=("original", "ball_left")) - final(use=("original",))
     assert difference.mean() > 3 * difference.std(ddof=1) / np.sqrt(len(difference))
 

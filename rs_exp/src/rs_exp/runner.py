@@ -143,10 +143,15 @@ def run_batch(
     learner stream and the rewards come from its reward stream; ``failures`` take the place
     of those the block would draw. ``reward_model``: default the thesis table (3.8.1).
     """
-    block_seed = np.random.SeedSequence(seed).spawn(1)[0]
-    _failure_seed, reward_seed, learner_seed = block_seed.spawn(3)
+    _failure_seed, reward_seed, learner_seed = first_block_seeds(seed)
     model = reward_model if reward_model is not None else _rewards(None)
     return play(make_learner(learner_seed), failures, model, np.random.default_rng(reward_seed))
+
+
+def first_block_seeds(seed: int) -> list[np.random.SeedSequence]:
+    """The failure, reward and learner streams of the first block of a curve with ``seed``
+    (the only block of a curve of at most :data:`BLOCK_RUNS` runs)."""
+    return np.random.SeedSequence(seed).spawn(1)[0].spawn(3)
 
 
 def play(
