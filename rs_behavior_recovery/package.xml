@@ -12,7 +12,4 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <test_depend>python3-pytest</test_depend>
-  <!-- The experiments' default reward model (rs_exp.reward) and the scenario tests use
-       rs_exp. It is not declared: rs_exp depends on this package, and a declared
-       dependency back would be a cycle. -->
 </package>

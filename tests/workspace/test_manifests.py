@@ -4,7 +4,9 @@ names everything those uses take from the machine.
 A package's uses are read from its code: Python imports in src/, nodes/, scripts/ and test/,
 C++ includes, launch files, catkin's CMake components and literal subprocess commands. Each
 is mapped to the key a package.xml declares it by (a workspace package is its own key; the
-rest through the table) and compared with the package.xml in both directions.
+rest through the table) and compared with the package.xml in both directions. A package
+imports only the layers below it (LAYERS): an import of a higher one fails, naming both
+packages and the file and line.
 """
 
 import ast
@@ -36,23 +38,8 @@ LAYERS = (
     ("rs_exp",),
 )
 LAYER = {package: level for level, layer in enumerate(LAYERS) for package in layer}
-# Upward imports that exist today: they cannot be declared (catkin would see a cycle). This
-# set is the debt the layering work removes; it must only shrink, never grow.
-KNOWN_UPWARD = frozenset(
-    {
-        ("rs_behavior_recovery", "rs_exp", "src/rs_behavior_recovery/non_symbolic/experiments.py"),
-        ("rs_behavior_recovery", "rs_exp", "src/rs_behavior_recovery/symbolic/experiments.py"),
-        ("rs_behavior_recovery", "rs_exp", "test/test_non_symbolic_experiments.py"),
-        ("rs_behavior_recovery", "rs_exp", "test/test_symbolic_scenarios.py"),
-        ("rs_symbol_grounding", "rs_exp", "src/rs_symbol_grounding/benchmark.py"),
-        ("rs_symbol_grounding", "rs_exp", "src/rs_symbol_grounding/dataset_run.py"),
-        ("rs_symbol_grounding", "rs_exp", "src/rs_symbol_grounding/figures.py"),
-        ("rs_symbol_grounding", "rs_exp", "src/rs_symbol_grounding/samples.py"),
-        ("rs_symbol_grounding", "rs_exp", "test/test_figures.py"),
-        ("rs_symbol_grounding", "rs_exp", "test/test_perception.py"),
-        ("rs_symbol_grounding", "rs_exp", "test/test_pipeline.py"),
-    }
-)
+# An import of a higher layer cannot be declared (catkin would see a cycle), so none is
+# allowed: not in tests, not inside a function.
 # Modules loaded by name, never imported: SQLAlchemy loads the PostgreSQL driver named in a
 # postgresql+psycopg2 URL. Such a module counts as used where its name appears in the code.
 LOADED_BY_NAME = ("psycopg2",)
@@ -214,11 +201,11 @@ def check(package, table=TABLE):
     rows = read_table(table)
     keys = keys_of(rows)
     table_keys = {row[3] for row in rows} - {"-"}
-    problems, upward, needed = [], set(), {}
+    problems, upward, needed = [], [], {}
     for kind, name, scope, place in uses(package):
         if name in LAYER:
             if LAYER[name] > LAYER[package]:
-                upward.add((package, name, place.split(":")[0]))
+                upward.append(f"{package} imports {name}, a layer above it ({package}/{place})")
                 continue
             key = name
         elif kind == "ros":
@@ -256,10 +243,24 @@ def test_each_package_xml_declares_what_its_package_uses_and_nothing_more(packag
     assert not problems, "\n".join(problems)
 
 
-def test_upward_imports_are_only_the_known_ones_of_today():
-    upward = set().union(*(check(package)[1] for package in PACKAGES))
-    new = sorted(f"{p} imports {q} upward ({p}/{f})" for p, q, f in upward - KNOWN_UPWARD)
-    assert not new, "\n".join(new)
+@pytest.mark.parametrize("package", PACKAGES)
+def test_a_package_imports_only_the_layers_below_it(package):
+    _problems, upward = check(package)
+    assert not upward, "\n".join(upward)
+
+
+def test_an_upward_import_inside_a_function_fails_naming_the_packages_and_the_line(
+    tmp_path, monkeypatch
+):
+    for name in ("package.xml", "CMakeLists.txt"):
+        (tmp_path / "rs_util" / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / "rs_util" / name).write_text((ROOT / "rs_util" / name).read_text())
+    module = tmp_path / "rs_util" / "src" / "rs_util" / "late.py"
+    module.parent.mkdir(parents=True)
+    module.write_text('"""A late import."""\n\n\ndef rewards():\n    import rs_exp.reward\n')
+    monkeypatch.setattr(sys.modules[__name__], "ROOT", tmp_path)
+    _problems, upward = check("rs_util")
+    assert upward == ["rs_util imports rs_exp, a layer above it (rs_util/src/rs_util/late.py:5)"]
 
 
 def test_the_metapackage_runs_exactly_the_six_packages():
