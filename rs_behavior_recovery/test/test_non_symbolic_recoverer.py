@@ -68,6 +68,12 @@ def test_equal_experiences_keep_their_order_of_storage():
     assert (experience.distance == 0.0).all()
 
 
+def test_an_empty_memory_has_no_distances_to_any_query():
+    memory = ExperienceMemory(450, 4)
+    assert memory.squared_distances(np.ones(450)).shape == (0,)
+    assert memory.features().shape == (0, 450)
+
+
 # -- deciding --------------------------------------------------------------------------------
 def test_with_no_experience_every_solution_is_untried():
     learner = NonSymbolicLearner(ExperienceSelector(), EpsilonGreedy(0.0), 450, 4, random_state=0)

@@ -12,6 +12,7 @@ same batch object that maps labels and option names to indices.
 from __future__ import annotations
 
 import dataclasses
+from typing import Any
 
 import numpy as np
 
@@ -43,7 +44,7 @@ class GroundTruthBatch:
         exploration: Exploration,
         n_runs: int = 1,
         n_actions: int = len(SOLUTIONS),
-        random_state=None,
+        random_state: Any = None,
     ) -> None:
         self.exploration = exploration
         self.n_runs = n_runs

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 
@@ -34,7 +35,7 @@ class GroundTruthRecoverer(Recoverer):
     :class:`GroundTruthBatch` with ``n_runs = 1``, the code the experiments run.
     """
 
-    def __init__(self, config: GroundTruthConfig | None = None, random_state=None) -> None:
+    def __init__(self, config: GroundTruthConfig | None = None, random_state: Any = None) -> None:
         self.config = config if config is not None else GroundTruthConfig()
         self.random_state = random_state
         self.batch_ = GroundTruthBatch(
@@ -47,7 +48,8 @@ class GroundTruthRecoverer(Recoverer):
 
     # -- Recoverer -------------------------------------------------------------------------
     def choose(self, context: FailureContext) -> Decision:
-        state = self._state(context)
+        label = _label(context)
+        state = self._state(label)
         available = self.actions_.available(context.options)
         self.batch_.rng_ = choice_generator(self.random_state, int(self.batch_.attempts_[0]))
         selection = self.batch_.choose(np.array([state]), available[None, :])
@@ -55,12 +57,12 @@ class GroundTruthRecoverer(Recoverer):
         solution = self.actions_[action]
         return Decision(
             solution=solution,
-            state=context.label,
-            explanation=self._explain(context.label, action, selection.reason_of(0)),
+            state=label,
+            explanation=self._explain(label, action, selection.reason_of(0)),
         )
 
     def learn(self, context: FailureContext, decision: Decision, reward: float) -> None:
-        state = self._state(context)
+        state = self._state(_label(context))
         action = self.actions_.index(decision.solution)
         self.batch_.learn(np.array([state]), np.array([action]), np.array([float(reward)]))
 
@@ -74,10 +76,8 @@ class GroundTruthRecoverer(Recoverer):
         ]
 
     # -- mapping names to indices ----------------------------------------------------------
-    def _state(self, context: FailureContext) -> int:
-        if context.label is None:
-            raise ValueError("the ground-truth recoverer needs FailureContext.label")
-        return self.states_.setdefault(context.label, len(self.states_))
+    def _state(self, label: str) -> int:
+        return self.states_.setdefault(label, len(self.states_))
 
     def _explain(self, label: str, action: int, reason: Reason) -> str:
         table = self.batch_.table_
@@ -107,7 +107,15 @@ class GroundTruthRecoverer(Recoverer):
         )
 
 
-def create_ground_truth(config: Mapping | None = None, random_state=None) -> GroundTruthRecoverer:
+def _label(context: FailureContext) -> str:
+    if context.label is None:
+        raise ValueError("the ground-truth recoverer needs FailureContext.label")
+    return context.label
+
+
+def create_ground_truth(
+    config: Mapping | None = None, random_state: Any = None
+) -> GroundTruthRecoverer:
     """A :class:`GroundTruthRecoverer` from a (nested or dotted) config mapping."""
     from rs_util.config import load_config
 

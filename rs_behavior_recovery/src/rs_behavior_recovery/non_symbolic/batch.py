@@ -12,6 +12,7 @@ belongs to the failure's own state (the limit of appendix A noted in SPEC 6).
 from __future__ import annotations
 
 import dataclasses
+from typing import Any
 
 import numpy as np
 
@@ -48,7 +49,7 @@ class NonSymbolicBatch:
         exploration: Exploration,
         n_runs: int = 1,
         n_actions: int = len(SOLUTIONS),
-        random_state=None,
+        random_state: Any = None,
     ) -> None:
         self.distances = distances
         self.selector = selector

@@ -25,6 +25,6 @@ class SnapshotError(NonSymbolicError):
         self.shape = shape
         self.dtype = dtype
 
-    def __reduce__(self):
+    def __reduce__(self) -> tuple[type[SnapshotError], tuple[object, ...]]:
         # Crosses process boundaries whole (the experiments compute features in workers).
         return type(self), (self.message, self.image, self.shape, self.dtype)

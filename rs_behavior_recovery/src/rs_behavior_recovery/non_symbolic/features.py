@@ -137,7 +137,7 @@ def feature_slices(config: FeatureConfig = FeatureConfig()) -> dict[tuple[int, s
     return out
 
 
-def as_feature_vector(observation, config: FeatureConfig = FeatureConfig()) -> np.ndarray:
+def as_feature_vector(observation: object, config: FeatureConfig = FeatureConfig()) -> np.ndarray:
     """A feature vector from a ready vector, a ``(colour, depth)`` pair or a mapping.
 
     A mapping needs the keys ``colour`` (or ``color``) and ``depth``.
@@ -172,7 +172,9 @@ def as_feature_vector(observation, config: FeatureConfig = FeatureConfig()) -> n
 
 
 # -- validation ----------------------------------------------------------------------------
-def _validated(colour, depth, config: FeatureConfig) -> tuple[np.ndarray, np.ndarray]:
+def _validated(
+    colour: np.ndarray, depth: np.ndarray, config: FeatureConfig
+) -> tuple[np.ndarray, np.ndarray]:
     colour, depth = np.asarray(colour), np.asarray(depth)
     if colour.dtype != np.uint8:
         raise SnapshotError(

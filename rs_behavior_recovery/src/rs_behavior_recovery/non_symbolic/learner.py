@@ -9,6 +9,7 @@ from the selection counts as untried (SPEC 6). Learning stores the experience (4
 from __future__ import annotations
 
 import dataclasses
+from typing import Any
 
 import numpy as np
 
@@ -47,7 +48,7 @@ class NonSymbolicLearner:
         n_features: int,
         n_actions: int,
         prefix: int = 128,
-        random_state=None,
+        random_state: Any = None,
     ) -> None:
         self.selector = selector
         self.exploration = exploration

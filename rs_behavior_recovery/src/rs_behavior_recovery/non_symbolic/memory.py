@@ -14,6 +14,8 @@ ordering them.
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
 from rs_behavior_recovery.non_symbolic.selection import SortedExperience
@@ -134,14 +136,14 @@ class ExperienceMemory:
         )
         return index, experience
 
-    def save(self, path) -> None:
+    def save(self, path: str | os.PathLike[str]) -> None:
         """Write the experience to an ``.npz`` file: ``features``, ``actions``, ``rewards``."""
         np.savez_compressed(
             path, features=self.features(), actions=self.actions, rewards=self.rewards
         )
 
     @classmethod
-    def load(cls, path, n_actions: int = 1) -> ExperienceMemory:
+    def load(cls, path: str | os.PathLike[str], n_actions: int = 1) -> ExperienceMemory:
         """The experience written by :meth:`save`."""
         with np.load(path) as data:
             return cls.from_arrays(data["features"], data["actions"], data["rewards"], n_actions)
@@ -159,7 +161,9 @@ class ExperienceMemory:
 
     # -- internals -----------------------------------------------------------------------
     def _relative(self, query: np.ndarray) -> np.ndarray:
-        return (np.asarray(query, dtype=np.float64) - self.centre_).astype(np.float32)
+        # An empty memory has no centre yet; its distances are empty whatever the query.
+        centre: float | np.ndarray = 0.0 if self.centre_ is None else self.centre_
+        return (np.asarray(query, dtype=np.float64) - centre).astype(np.float32)
 
     def _exact(self, query: np.ndarray, index: np.ndarray) -> np.ndarray:
         """Distances from differences (no cancellation), summed in float64."""

@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 import os
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -29,6 +30,9 @@ from rs_behavior_recovery.non_symbolic.selection import (
 )
 from rs_behavior_recovery.solutions import SOLUTIONS
 
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
 MARKERS = ("D", "o", "*", "s", "^", "v", "P", "X")
 """Diamond, circle, star, square as in figure 5.2, then more for extra solutions."""
 
@@ -38,7 +42,7 @@ def dissimilarity_graph(
     cutoffs: Cutoffs,
     names: Sequence[str] | None = None,
     title: str = "",
-):
+) -> Figure:
     """A matplotlib figure of run 0 of ``experience`` (its whole ordering: ``L = N``)."""
     import matplotlib
 

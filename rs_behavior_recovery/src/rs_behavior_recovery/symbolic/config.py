@@ -55,8 +55,8 @@ def build(config: SymbolicConfig) -> tuple[Ontology, list[Representation]]:
     return ontology, representations
 
 
-def _resolve(path: str) -> Path:
-    path = Path(os.path.expanduser(path))
+def _resolve(name: str) -> Path:
+    path = Path(os.path.expanduser(name))
     return path if path.is_absolute() else CONFIG_DIR / path
 
 

@@ -24,6 +24,8 @@ from rs_behavior_recovery.symbolic.representations import Representation
 
 PADDING = 0
 """Row of the count arrays that stands for "no symbol" in a padded scene; always zero."""
+NO_SYMBOL: tuple[int, str] = (-1, "")
+"""The ``(representation, symbol)`` of row :data:`PADDING`, which stands for none."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -66,15 +68,15 @@ class SymbolicBatch:
         self.epsilon = epsilon
         self.random_state = random_state
         self.rng_ = np.random.default_rng(random_state)
-        self.symbols_: list[tuple[int, str] | None] = [None]  # row -> (representation, symbol)
+        self.symbols_: list[tuple[int, str]] = [NO_SYMBOL]  # row -> (representation, symbol)
         self.rows_: dict[tuple[int, str], int] = {}
         self.scenes_: dict[tuple[str, ...], int] = {}
         self._scene_rows = np.zeros((16, len(self.representations), 1), dtype=np.int64)
         shape = (n_runs, 16, n_actions)
-        self.o_success_ = np.zeros(shape, dtype=np.int32)
-        self.o_failure_ = np.zeros(shape, dtype=np.int32)
-        self.o_reward_ = np.zeros(shape)
-        self.o_reward_sq_ = np.zeros(shape)
+        self.o_success_: np.ndarray = np.zeros(shape, dtype=np.int32)
+        self.o_failure_: np.ndarray = np.zeros(shape, dtype=np.int32)
+        self.o_reward_: np.ndarray = np.zeros(shape)
+        self.o_reward_sq_: np.ndarray = np.zeros(shape)
         self.n_success_ = np.zeros((n_runs, n_actions), dtype=np.int64)
         self.n_failure_ = np.zeros((n_runs, n_actions), dtype=np.int64)
         self._runs = np.arange(n_runs)

@@ -114,7 +114,9 @@ class Ontology:
             if not any(node.facet is facet for node in nodes.values()):
                 raise OntologyError(f"no tree for '{facet.value}'")
         sentence = data.get("sentence") or {}
-        positions = {facet: (Position.BEFORE,) for facet in PROPERTIES}
+        positions: dict[Facet, tuple[Position, ...]] = {
+            facet: (Position.BEFORE,) for facet in PROPERTIES
+        }
         for key, listed in (sentence.get("positions") or {}).items():
             listed = [listed] if isinstance(listed, str) else list(listed)
             positions[_facet(key)] = tuple(_position(value) for value in listed)
@@ -179,8 +181,8 @@ class Ontology:
 
     def _path(self, word: str) -> tuple[str, ...]:
         path = [word]
-        while self.nodes[path[-1]].parent is not None:
-            path.append(self.nodes[path[-1]].parent)
+        while (parent := self.nodes[path[-1]].parent) is not None:
+            path.append(parent)
         return tuple(path)
 
 

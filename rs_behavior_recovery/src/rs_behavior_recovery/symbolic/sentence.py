@@ -67,7 +67,7 @@ class _Parser:
         self.i = 0
         self.ontology = ontology
         # Every word and multi-word phrase of the ontology, keyed by its words.
-        self.lexicon = {(word,): word for word in ontology.nodes}
+        self.lexicon: dict[tuple[str, ...], str] = {(word,): word for word in ontology.nodes}
         self.lexicon.update({tuple(p.split()): word for word, p in ontology.phrases.items()})
         self.longest = max(len(key) for key in self.lexicon)
 
