@@ -16,7 +16,7 @@ outcome and duration with ``rs_exp.reward.RewardModel`` (SPEC 2):
 
 The brain's own rostests use the same world without a dataset (the planned situations
 are told as ground-truth symbols only). A ``WorldOutput`` receives what the world
-reports, and the node (``rs_exp/nodes/dataset_world``) turns it into messages.
+reports, and the node (``rs_exp.dataset_world_node``) turns it into messages.
 
 A small dataset need not hold the situation the scenario draws: an attempt then replays
 a situation of the same scenario state from the dataset (``PlannedAttempt.shown``), drawn

@@ -1,0 +1,229 @@
+"""The ``dataset_world`` node: scenario failures replayed from the dataset bags, outcomes
+from SPEC 2.
+
+The logic is `rs_exp.replay_world` (ROS-free); this is its rospy part. It owns time: it
+publishes ``/clock`` (``use_sim_time``), ``~speed`` simulated seconds per wall second,
+and holds it still while it replays a situation (``~settle`` wall seconds), so the brain
+has the perception before the failure. Its parameters are `DatasetWorldConfig`'s
+(`rs_exp.dataset_world_config`); docs/dataset.md describes the replay.
+"""
+
+from __future__ import annotations
+
+import json
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import rospy
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import CameraInfo, Image
+from std_msgs.msg import String
+from tf2_msgs.msg import TFMessage
+
+from rs_exp.dataset import Dataset
+from rs_exp.dataset.topics import ReplayTopic
+from rs_exp.dataset_world_config import ConfigError, DatasetWorldConfig, flatten, load_config
+from rs_exp.perception_answer import PerceptionAnswer
+from rs_exp.replay_world import (
+    FAILURE_REASON,
+    Command,
+    ReplayWorld,
+    perception_messages,
+    plan_attempts,
+    truth_record,
+)
+from rs_exp.reward import RewardModel
+from rs_exp.scenario import load_scenario
+from rs_msgs.msg import (
+    BehaviourCommand,
+    BehaviourStatus,
+    FailureEvent,
+    GroundTruth,
+    KeyValue,
+    SymbolicRepresentation,
+)
+
+CLASSES = {
+    "symbols": SymbolicRepresentation,
+    "/tf": TFMessage,
+    ReplayTopic.RGB.value: Image,
+    ReplayTopic.DEPTH.value: Image,
+    ReplayTopic.RGB_INFO.value: CameraInfo,
+    ReplayTopic.DEPTH_INFO.value: CameraInfo,
+    ReplayTopic.GROUND_TRUTH.value: GroundTruth,
+}
+
+
+def main() -> None:
+    rospy.init_node("dataset_world")
+    try:
+        config = load_config(rospy.get_param("~", {}))
+    except ConfigError as error:
+        rospy.logfatal("dataset_world: bad parameter: %s", error)
+        raise SystemExit(2) from None
+    for key, value in flatten(config).items():
+        rospy.loginfo("dataset_world: %s = %r", key, value)
+    folder, scenario = Path(config.dataset), load_scenario(config.scenario)
+    if config.dataset and config.wait_for_dataset > 0:
+        wait_for_index(folder, config.wait_for_dataset)
+    # Without a dataset (~dataset: ""), the situations are only told, as ground-truth symbols.
+    dataset = Dataset.open(folder, verify=False) if config.dataset else None
+    entries = None if dataset is None else dataset.entries
+    plan = plan_attempts(scenario, entries, config.seed, config.attempts)
+    rospy.loginfo(
+        "dataset_world: %d attempts of %s from %s (%d replay a situation of the same state)",
+        len(plan),
+        scenario.name,
+        folder,
+        sum(a.shown != a.situation for a in plan),
+    )
+    output = RosOutput(dataset, config.settle, config.truth_symbols, config.perception_timeout)
+    world = ReplayWorld(
+        plan,
+        output,
+        RewardModel.from_file(),
+        np.random.default_rng(config.seed + 1),
+        approach=config.approach,
+    )
+    clock = rospy.Publisher("/clock", Clock, queue_size=10)
+    inbox = CommandInbox()
+    commands = rospy.Subscriber(
+        "behaviour/command", BehaviourCommand, inbox.received, queue_size=1000
+    )
+    wait_for_subscribers(config, output, commands)
+    run(config, world, inbox, clock)
+
+
+def wait_for_index(folder: Path, timeout: float) -> None:
+    """Until ``folder`` has an index.json newer than now (a generator running beside us)."""
+    started, index = time.time(), folder / "index.json"
+    deadline = time.monotonic() + timeout
+    while not rospy.is_shutdown() and time.monotonic() < deadline:
+        if index.is_file() and index.stat().st_mtime >= started - 1.0:
+            return
+        time.sleep(0.2)
+    raise SystemExit(f"dataset_world: no new {index} within {timeout:.0f} s")
+
+
+class RosOutput:
+    """`WorldOutput` as ROS messages."""
+
+    def __init__(
+        self, dataset, settle: float, truth_symbols: bool, perception_timeout: float
+    ) -> None:
+        self.dataset, self.settle, self.truth_symbols = dataset, settle, truth_symbols
+        self.perception_timeout = perception_timeout
+        self.perception = {
+            name: rospy.Publisher(name, cls, queue_size=10) for name, cls in CLASSES.items()
+        }
+        self.status_pub = rospy.Publisher("behaviour/status", BehaviourStatus, queue_size=100)
+        self.failure_pub = rospy.Publisher("failure", FailureEvent, queue_size=100)
+        self.truth = rospy.Publisher("world/truth", String, queue_size=1000)
+        self.answer = PerceptionAnswer()
+        if not truth_symbols and dataset is not None:
+            rospy.Subscriber("symbols", SymbolicRepresentation, self.answer.received, queue_size=10)
+
+    @property
+    def symbols_source(self) -> rospy.Publisher:
+        """What whoever makes the symbols listens to: the brain itself takes the ground-truth
+        symbols, symbol perception the camera images."""
+        truth = self.truth_symbols or self.dataset is None
+        return self.perception["symbols" if truth else ReplayTopic.RGB.value]
+
+    def perceive(self, attempt, stamp):
+        perceiving = not self.truth_symbols
+        self.answer.expect(rospy.Time.from_sec(stamp))
+        for name, message in perception_messages(
+            self.dataset, attempt, stamp, self.truth_symbols
+        ).items():
+            self.perception[name].publish(message)
+        # The clock stands still until symbol perception has answered for this frame (or
+        # perception_timeout wall seconds), then settle: the brain has it before the failure.
+        if (
+            perceiving
+            and self.dataset is not None
+            and not self.answer.wait(self.perception_timeout)
+        ):
+            rospy.logwarn(
+                "dataset_world: no symbols for the frame of attempt %d within %.1f s",
+                attempt.number,
+                self.perception_timeout,
+            )
+        time.sleep(self.settle)
+
+    def failure(self, command, attempt, stamp):
+        truth = None if self.dataset is None else self.dataset.entries[attempt.position].truth
+        self.truth.publish(String(data=json.dumps(truth_record(attempt, stamp, truth))))
+        event = FailureEvent(
+            behaviour_id=command.id,
+            behaviour=command.behaviour,
+            reason=FAILURE_REASON,
+            label=attempt.label,
+            parameters=[KeyValue(k, v) for k, v in command.parameters],
+        )
+        event.header.stamp = rospy.Time.from_sec(stamp)
+        self.failure_pub.publish(event)
+
+    def status(self, command, state, stamp, reason="", label=""):
+        message = BehaviourStatus(
+            id=command.id, behaviour=command.behaviour, state=state, reason=reason, label=label
+        )
+        message.header.stamp = rospy.Time.from_sec(stamp)
+        self.status_pub.publish(message)
+
+
+class CommandInbox:
+    """The brain's commands as the subscriber received them; the clock loop takes them."""
+
+    def __init__(self) -> None:
+        self.lock, self.commands = threading.Lock(), []
+
+    def received(self, message: BehaviourCommand) -> None:
+        command = Command(
+            message.id,
+            message.behaviour,
+            message.command,
+            tuple((p.key, p.value) for p in message.parameters),
+        )
+        with self.lock:
+            self.commands.append(command)
+
+    def take(self) -> list[Command]:
+        with self.lock:
+            taken, self.commands = self.commands, []
+        return taken
+
+
+def wait_for_subscribers(
+    config: DatasetWorldConfig, output: RosOutput, commands: rospy.Subscriber
+) -> None:
+    """Until the brain, ``~truth_subscribers`` test nodes and whoever makes the symbols
+    listen (at most ``~subscriber_timeout`` wall seconds): they must before the first
+    failure."""
+    deadline = time.monotonic() + config.subscriber_timeout
+    while (
+        not rospy.is_shutdown()
+        and time.monotonic() < deadline
+        and not (
+            output.status_pub.get_num_connections()
+            and commands.get_num_connections()
+            and output.symbols_source.get_num_connections()
+            and output.truth.get_num_connections() >= config.truth_subscribers
+        )
+    ):
+        time.sleep(0.05)
+    time.sleep(0.5)  # let the remaining subscriptions settle
+
+
+def run(
+    config: DatasetWorldConfig, world: ReplayWorld, inbox: CommandInbox, clock: rospy.Publisher
+) -> None:
+    """Move simulated time on at ``~speed`` and carry out the commands that came meanwhile."""
+    step = config.speed / config.clock_rate
+    while not rospy.is_shutdown():
+        time.sleep(1.0 / config.clock_rate)
+        clock.publish(Clock(clock=rospy.Time.from_sec(world.now + step)))
+        for command in world.advance(step, inbox.take()):
+            rospy.logwarn("dataset_world: cannot %s %s", command.command, command.behaviour)
