@@ -26,6 +26,9 @@ from xml.sax.saxutils import quoteattr
 REQUIRED_DIED = re.compile(r"REQUIRED process \[([^\]]+)\] has died")
 # rostest's summary of the test nodes' own results (rosunit files), not of its wrappers.
 TESTS_RUN = re.compile(r"\* TESTS: (\d+)")
+# Where rostest says it logged the run; read up to this many characters of each file.
+ROSTEST_LOG = re.compile(r"rostest log file is in (\S+\.log)")
+MAX_LOG_CHARS = 16 * 1024 * 1024
 # rostest's wrapper test case of each <test> node; it passes when the node wrote any result.
 ROSTEST_WRAPPER = "rostest.runner.RosTest"
 
@@ -106,9 +109,16 @@ def main(argv: list[str]) -> int:
             except OSError as error:
                 log = ""
                 print(f"{name}: no rostest log {source} ({error.strerror})")
-            # roslaunch's word on a dead node goes to the wrapper's captured stderr.
-            for wrapper in sorted((results / "rostest").glob(f"*/rostest-{name}.xml")):
-                log += wrapper.read_text(errors="replace")
+            # roslaunch's word on a dead node goes to rostest's own log file, and to the
+            # wrapper's captured stderr when its capture was still open.
+            extra = [Path(p) for p in ROSTEST_LOG.findall(log)]
+            extra += sorted((results / "rostest").glob(f"*/rostest-{name}.xml"))
+            for path in dict.fromkeys(extra):
+                try:
+                    with path.open(errors="replace") as file:
+                        log += file.read(MAX_LOG_CHARS)
+                except OSError:
+                    pass
             problems = rostest_problems(log)
         else:
             problems = junit_problems(source)
