@@ -27,6 +27,18 @@ def test_a_symbolic_representation_becomes_observation_strings():
     assert symbols(SymbolicRepresentation(concepts=[red_ball()])) == ("nearby-red-middle-ball",)
 
 
+def test_a_property_kind_that_is_no_facet_is_ignored_and_logged_once(monkeypatch):
+    logged = []
+    monkeypatch.setattr(rospy, "logwarn", lambda *args: logged.append(args[0] % args[1:]))
+    ball = red_ball()
+    ball.properties.append(ConceptProperty("shine", "glossy"))
+    for _ in range(2):
+        assert symbols(SymbolicRepresentation(concepts=[ball])) == ("nearby-red-middle-ball",)
+    assert logged == [
+        "symbols: ignored the concept property kind 'shine' (known: colour, location, distance)"
+    ]
+
+
 def test_a_representation_without_concepts_is_the_symbol_nothing():
     assert symbols(SymbolicRepresentation()) == ("nothing",)
 

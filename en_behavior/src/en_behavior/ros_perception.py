@@ -21,9 +21,10 @@ from en_behavior.config import PerceptionSource
 from en_behavior.memory import Memory
 from rs_behavior_recovery.symbolic.concepts import Concept
 from rs_behavior_recovery.symbolic.concepts import symbols as observation_strings
+from rs_behavior_recovery.symbolic.ontology import PROPERTIES, Facet
 
-PROPERTY_KINDS = ("colour", "location", "distance")
-"""The ``rs_msgs/ConceptProperty`` kinds an observation string is made of."""
+_IGNORED_KINDS: set[str] = set()
+"""``rs_msgs/ConceptProperty`` kinds that are no property facet, each logged once."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -52,9 +53,23 @@ def symbols(message: Any) -> tuple[str, ...]:
     ``("nearby-red-middle-ball",)``; ``("nothing",)`` when no concept was seen."""
     concepts = []
     for concept in message.concepts:
-        words = {p.kind: p.value for p in concept.properties if p.kind in PROPERTY_KINDS}
+        words = {
+            facet.value: p.value
+            for p in concept.properties
+            if (facet := _facet(p.kind)) is not None
+        }
         concepts.append(Concept(type=concept.type, **words))
     return observation_strings(concepts)
+
+
+def _facet(kind: str) -> Facet | None:
+    """The property facet a ``ConceptProperty`` kind names; None (logged once) for others."""
+    facet = next((facet for facet in PROPERTIES if facet.value == kind), None)
+    if facet is None and kind not in _IGNORED_KINDS:
+        _IGNORED_KINDS.add(kind)
+        known = ", ".join(f.value for f in PROPERTIES)
+        rospy.logwarn("symbols: ignored the concept property kind %r (known: %s)", kind, known)
+    return facet
 
 
 CONVERTERS: dict[str, Callable[[Any], Any]] = {

@@ -15,6 +15,7 @@ from sensor_msgs.msg import CameraInfo as CameraInfoMsg
 from sensor_msgs.msg import CompressedImage, Image
 from std_msgs.msg import Header
 
+from rs_behavior_recovery.symbolic.ontology import PROPERTIES
 from rs_msgs.msg import Concept, ConceptProperty
 from rs_msgs.msg import GroundTruth as GroundTruthMsg
 
@@ -22,8 +23,9 @@ from . import encoding
 from .topics import BagTopic
 from .truth import ConceptTruth, GroundTruth, Pose3D
 
-PROPERTY_KINDS = ("colour", "location", "distance")
-"""The ConceptProperty kinds of a ground-truth concept, in this order."""
+PROPERTY_KINDS = tuple(facet.value for facet in PROPERTIES)
+"""The ConceptProperty kinds of a ground-truth concept, in this order (the ontology's
+property facets)."""
 
 
 def header(stamp: float, frame_id: str) -> Header:

@@ -142,6 +142,7 @@ def twist_values(message) -> tuple[float, float]:
 def symbolic_representation(concepts, seconds: float, frame_id: str = "base_link"):
     """The ground-truth symbols of a scene as ``rs_msgs/SymbolicRepresentation`` (SPEC 7):
     one concept per object with its colour, location and distance, and the sentence."""
+    from rs_behavior_recovery.symbolic.ontology import PROPERTIES
     from rs_exp.dataset.truth import sentence_of
     from rs_msgs.msg import Concept, ConceptProperty, SymbolicRepresentation
 
@@ -149,11 +150,7 @@ def symbolic_representation(concepts, seconds: float, frame_id: str = "base_link
     message.header.stamp = stamp(seconds)
     message.header.frame_id = frame_id
     for concept in concepts:
-        words = {
-            "colour": concept.colour,
-            "location": concept.location,
-            "distance": concept.distance,
-        }
+        words = {facet.value: getattr(concept, facet.value) for facet in PROPERTIES}
         message.concepts.append(
             Concept(
                 type=str(concept.type),
