@@ -39,4 +39,3 @@ def batch_learner(
         n_runs=n_runs,
         random_state=random_state,
     )
-

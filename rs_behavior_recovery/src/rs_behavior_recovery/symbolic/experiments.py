@@ -49,4 +49,3 @@ class SymbolicBatchLearner:
         self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
     ) -> None:
         self.batch_.learn(self.scene_of_[situations], actions, rewards)
-
