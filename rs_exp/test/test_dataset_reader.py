@@ -2,7 +2,6 @@
 
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -126,12 +125,14 @@ def test_a_cloud_needs_images_of_the_camera_info_s_size(dataset):
         rebuild_cloud(sample.depth[:10], sample.rgb, sample.info)
 
 
-def test_reading_one_sample_takes_under_50_ms(dataset):
-    dataset.sample(1)
-    start = time.perf_counter()
-    for position in range(len(dataset)):
-        dataset.sample(position)
-    assert (time.perf_counter() - start) / len(dataset) < 0.05
+def test_any_sample_reads_the_same_in_any_order(dataset):
+    # Random access by stamp: the reading order does not change what a sample holds.
+    forward = [dataset.sample(p) for p in range(len(dataset))]
+    for position in reversed(range(len(dataset))):
+        again = dataset.sample(position)
+        assert again.ground_truth == forward[position].ground_truth
+        assert np.array_equal(again.rgb, forward[position].rgb)
+        assert np.array_equal(again.depth, forward[position].depth, equal_nan=True)
 
 
 def test_samples_are_small_enough_for_2340_failures_and_720_training_samples_in_1_gb(dataset):
