@@ -10,8 +10,15 @@ import pytest
 
 from rs_exp.live.config import load_config
 from rs_exp.live.world import ArenaWorld, FailureNotice, Report, Said
+from rs_exp.world_behaviours import BehaviourState, WorldBehaviour, behaviour_of, command_of
 
 SEED = 3
+FINISHED, FAILED = BehaviourState.FINISHED, BehaviourState.FAILED
+
+
+def send(world, id, behaviour, command, parameters):
+    """A command as the node reads it from a ``BehaviourCommand``'s text."""
+    world.command(id, behaviour_of(behaviour), command_of(command), parameters)
 
 
 def make_world(**overrides):
@@ -31,7 +38,7 @@ def run_until_ended(world, id, limit=90.0):
         world.tick()
         for item in world.take_outbox():
             seen.append(item)
-            if isinstance(item, Report) and item.id == id and item.state in ("finished", "failed"):
+            if isinstance(item, Report) and item.id == id and item.state in (FINISHED, FAILED):
                 return item, seen
     raise AssertionError(f"instance {id} did not end within {limit} s")
 
@@ -39,28 +46,28 @@ def run_until_ended(world, id, limit=90.0):
 def fail_at(world, label, entrance="2"):
     """Start the episode of the first `label` situation; returns its failure report."""
     world.next_attempt = first_attempt_with(world, label)
-    world.command(1, "enter_room", "start", {"entrance": entrance})
+    send(world, 1, "enter_room", "start", {"entrance": entrance})
     report, seen = run_until_ended(world, 1)
-    assert report.state == "failed"
+    assert report.state is FAILED
     return report, seen
 
 
 def recover(world, solution, entrance="2"):
     """What the brain does for `solution` after the failure of instance 1."""
     if solution == "continue":
-        world.command(1, "enter_room", "start", {"entrance": entrance})
+        send(world, 1, "enter_room", "start", {"entrance": entrance})
         return run_until_ended(world, 1)
     if solution in ("push", "ask"):
-        world.command(1, "enter_room", "halt", {})
-        world.command(2, solution, "start", {"entrance": entrance})
+        send(world, 1, "enter_room", "halt", {})
+        send(world, 2, solution, "start", {"entrance": entrance})
         report, seen = run_until_ended(world, 2)
-        if report.state == "failed":
+        if report.state is FAILED:
             return report, seen
-        world.command(1, "enter_room", "resume", {})
+        send(world, 1, "enter_room", "resume", {})
         resumed, more = run_until_ended(world, 1)
         return resumed, seen + more
-    world.command(1, "enter_room", "cancel", {})
-    world.command(2, "alternative_route", "start", {"entrance": entrance, "entrances": "1,2,3"})
+    send(world, 1, "enter_room", "cancel", {})
+    send(world, 2, "alternative_route", "start", {"entrance": entrance, "entrances": "1,2,3"})
     return run_until_ended(world, 2, limit=120.0)
 
 
@@ -86,7 +93,7 @@ def test_a_pushed_ball_rolls_away_and_the_resumed_enter_room_gets_in(world):
     before = world.sim.object_poses()["ball"]
     report, _ = recover(world, "push")
     after = world.sim.object_poses()["ball"]
-    assert report.state == "finished" and report.behaviour == "enter_room"
+    assert report.state is FINISHED and report.behaviour is WorldBehaviour.ENTER_ROOM
     assert math.dist((before.x, before.y), (after.x, after.y)) > 1.0
     assert world.episode.success is True and world.episode.chosen == "push"
 
@@ -96,7 +103,7 @@ def test_a_box_does_not_move_when_pushed(world):
     before = world.sim.object_poses()["box"]
     report, _ = recover(world, "push")
     after = world.sim.object_poses()["box"]
-    assert report.state == "failed" and report.behaviour == "push"
+    assert report.state is FAILED and report.behaviour is WorldBehaviour.PUSH
     assert report.reason == "the obstacle did not move when pushed" and report.label == "box"
     assert math.dist((before.x, before.y), (after.x, after.y)) < 0.05
 
@@ -109,7 +116,7 @@ def test_a_person_asked_to_step_aside_does_and_the_way_is_free():
     after = world.sim.object_poses()["person"]
     said = [item.sentence for item in seen if isinstance(item, Said)]
     assert said and "step aside" in said[0]
-    assert report.state == "finished" and report.behaviour == "enter_room"
+    assert report.state is FINISHED and report.behaviour is WorldBehaviour.ENTER_ROOM
     assert math.dist((before.x, before.y), (after.x, after.y)) > 1.0
 
 
@@ -117,10 +124,10 @@ def test_an_unwilling_person_and_a_box_do_not_give_way_when_asked():
     world = make_world(**{"episode.person_complies": 0.0})
     fail_at(world, "person")
     report, _ = recover(world, "ask")
-    assert report.state == "failed" and report.reason == "nobody gave way"
+    assert report.state is FAILED and report.reason == "nobody gave way"
     fail_box = make_world()
     fail_at(fail_box, "box")
-    assert recover(fail_box, "ask")[0].state == "failed"
+    assert recover(fail_box, "ask")[0].state is FAILED
 
 
 def test_only_a_request_to_make_way_moves_a_person():
@@ -135,19 +142,19 @@ def test_continue_gets_in_once_the_passer_by_has_walked_on():
     report, _ = fail_at(world, "nothing")
     assert report.label == "nothing"
     resumed, _ = recover(world, "continue")
-    assert resumed.state == "finished"
+    assert resumed.state is FINISHED
 
 
 def test_continue_fails_again_in_front_of_a_box(world):
     fail_at(world, "box")
     report, _ = recover(world, "continue")
-    assert report.state == "failed" and report.label == "box"
+    assert report.state is FAILED and report.label == "box"
 
 
 def test_the_alternative_route_enters_by_another_free_entrance(world):
     fail_at(world, "box")
     report, _ = recover(world, "alternative_route")
-    assert report.state == "finished" and world.episode.target in ("west", "east")
+    assert report.state is FINISHED and world.episode.target in ("west", "east")
     inside = world.sim.robot_pose()
     assert max(abs(inside.x), abs(inside.y)) < 3.0, "ends inside the room"
 
@@ -156,7 +163,7 @@ def test_the_alternative_route_fails_when_the_other_entrance_is_blocked_too():
     world = make_world(**{"episode.other_entrance_blocked": 1.0})
     fail_at(world, "box")
     report, _ = recover(world, "alternative_route")
-    assert report.state == "failed" and report.reason == "the other entrance is blocked too"
+    assert report.state is FAILED and report.reason == "the other entrance is blocked too"
 
 
 def test_the_same_seed_gives_the_same_physics_whatever_the_idle_time():
@@ -174,11 +181,11 @@ def test_the_same_seed_gives_the_same_physics_whatever_the_idle_time():
 
 def test_bad_commands_are_refused_with_a_reason(world):
     with pytest.raises(ValueError, match="unknown behaviour"):
-        world.command(5, "dance", "start", {})
+        send(world, 5, "dance", "start", {})
     with pytest.raises(ValueError, match="never started"):
-        world.command(6, "push", "resume", {})
+        send(world, 6, "push", "resume", {})
     with pytest.raises(ValueError, match="unknown entrance"):
-        world.command(7, "enter_room", "start", {"entrance": "north"})
+        send(world, 7, "enter_room", "start", {"entrance": "north"})
     with pytest.raises(ValueError, match="finite"):
         world.drive_manual(math.nan, 0.0)
 
@@ -190,7 +197,7 @@ def test_cmd_vel_drives_only_while_no_behaviour_does(world):
         world.tick()
     moved = world.sim.robot_pose()
     assert math.dist((start.x, start.y), (moved.x, moved.y)) > 0.05
-    world.command(1, "enter_room", "start", {"entrance": "2"})
+    send(world, 1, "enter_room", "start", {"entrance": "2"})
     assert not world.drive_manual(0.3, 0.0)
 
 
@@ -205,7 +212,7 @@ def time_to_recover(label, solution):
     report, _ = fail_at(world, label)
     end, _ = recover(world, solution)
     world.close()
-    assert end.state == "finished", f"{solution} gets in past {label}"
+    assert end.state is FINISHED, f"{solution} gets in past {label}"
     return end.stamp - report.stamp
 
 

@@ -23,6 +23,8 @@ from rs_exp.replay_world import (  # noqa: E402
 )
 from rs_exp.reward import RewardModel  # noqa: E402
 from rs_exp.scenario import load_scenario  # noqa: E402
+from rs_exp.world_behaviours import Command as Verb  # noqa: E402
+from rs_exp.world_behaviours import WorldBehaviour  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -94,7 +96,7 @@ class Recorder:
         self.events.append(("failure", command.id, attempt.label, stamp))
 
     def status(self, command, state, stamp, reason="", label=""):
-        self.events.append(("status", command.behaviour, state, stamp, reason, label))
+        self.events.append(("status", command.behaviour.value, state.value, stamp, reason, label))
 
 
 DURATION = {
@@ -143,7 +145,7 @@ def fail_once(world, recorder, enter):
     recorder.events.clear()
 
 
-ENTER = Command(1, "enter_room", "start", (("entrance", "1"),))
+ENTER = Command.parse(1, "enter_room", "start", (("entrance", "1"),))
 
 
 def test_entering_perceives_half_way_and_fails_with_the_state_label():
@@ -165,13 +167,13 @@ def test_halt_and_resume_the_recovery_takes_half_the_time_the_resumed_behaviour_
     fail_once(world, recorder, ENTER)
     run(world, 7.0, commands=[ENTER])
     recorder.events.clear()
-    second = Command(2, "enter_room", "start")
+    second = Command.parse(2, "enter_room", "start")
     run(world, 2.0, commands=[second])
     recorder.events.clear()
-    push = Command(3, "push", "start")
-    run(world, 5.0, commands=[Command(2, "enter_room", "halt"), push])
+    push = Command.parse(3, "push", "start")
+    run(world, 5.0, commands=[Command.parse(2, "enter_room", "halt"), push])
     assert recorder.events == [("status", "push", "finished", 16.0, "", "")]
-    run(world, 5.0, commands=[Command(2, "enter_room", "resume")])
+    run(world, 5.0, commands=[Command.parse(2, "enter_room", "resume")])
     assert recorder.events[-1] == ("status", "enter_room", "finished", 21.0, "", "")
     assert world.done
 
@@ -182,7 +184,10 @@ def test_cancel_and_replace_succeeds_with_the_safe_option():
     run(
         world,
         15.0,
-        commands=[Command(1, "enter_room", "cancel"), Command(4, "alternative_route", "start")],
+        commands=[
+            Command.parse(1, "enter_room", "cancel"),
+            Command.parse(4, "alternative_route", "start"),
+        ],
     )
     assert recorder.events == [("status", "alternative_route", "finished", 17.0, "", "")]
 
@@ -190,18 +195,62 @@ def test_cancel_and_replace_succeeds_with_the_safe_option():
 def test_a_solution_other_than_the_best_fails_with_its_reason_and_the_label():
     world, recorder = world_of(Solution.CONTINUE)
     fail_once(world, recorder, ENTER)
-    run(world, 10.0, commands=[Command(1, "enter_room", "halt"), Command(5, "ask", "start")])
+    run(
+        world,
+        10.0,
+        commands=[Command.parse(1, "enter_room", "halt"), Command.parse(5, "ask", "start")],
+    )
     assert recorder.events == [("status", "ask", "failed", 12.0, REASONS[Solution.ASK], "continue")]
-    run(world, 1.0, commands=[Command(6, "push", "start")])  # nothing left to recover from
+    run(world, 1.0, commands=[Command.parse(6, "push", "start")])  # nothing left to recover from
     assert recorder.events[-1][1:5] == ("push", "failed", 12.0, "nothing to recover from")
 
 
-def test_after_the_last_attempt_enter_room_succeeds_and_unknown_commands_are_returned():
+def test_after_the_last_attempt_enter_room_succeeds_and_what_it_cannot_do_is_returned():
     world, recorder = world_of()
-    grasp = Command(9, "grasp", "start")
-    assert run(world, 2.0, commands=[Command(7, "enter_room", "start"), grasp]) == [grasp]
+    resume = Command.parse(9, "push", "resume")
+    assert run(world, 2.0, commands=[Command.parse(7, "enter_room", "start"), resume]) == [resume]
     assert recorder.events == [("status", "enter_room", "finished", 2.0, "", "")]
     assert world.done
+
+
+def test_a_command_is_read_into_enums_and_unknown_text_is_refused_naming_the_known():
+    command = Command.parse(4, "alternative_route", "cancel", (("entrance", "2"),))
+    assert (command.behaviour, command.command) == (WorldBehaviour.ALTERNATIVE_ROUTE, Verb.CANCEL)
+    assert command.behaviour.solution is Solution.ALTERNATIVE_ROUTE
+    assert WorldBehaviour.ENTER_ROOM.solution is Solution.CONTINUE
+    known = "enter_room, push, ask, alternative_route"
+    with pytest.raises(ValueError, match=rf"^unknown behaviour 'grasp' \(known: {known}\)$"):
+        Command.parse(9, "grasp", "start")
+    with pytest.raises(ValueError, match=r"^unknown command 'pause' \(known: start, halt, "):
+        Command.parse(9, "push", "pause")
+
+
+def test_the_node_reads_each_command_where_it_comes_in_and_logs_one_it_cannot_read(monkeypatch):
+    import rospy
+
+    from rs_exp.dataset_world_node import CommandInbox
+    from rs_msgs.msg import BehaviourCommand, KeyValue
+
+    logged = []
+    monkeypatch.setattr(rospy, "logwarn", lambda *args: logged.append(args[0] % args[1:]))
+    inbox = CommandInbox()
+    inbox.received(BehaviourCommand(id=1, behaviour="enter_room", command="start"))
+    inbox.received(BehaviourCommand(id=2, behaviour="grasp", command="start"))
+    inbox.received(BehaviourCommand(id=3, behaviour="push", command="jump"))
+    inbox.received(
+        BehaviourCommand(id=4, behaviour="ask", command="halt", parameters=[KeyValue("a", "b")])
+    )
+    assert inbox.take() == [
+        Command(1, WorldBehaviour.ENTER_ROOM, Verb.START),
+        Command(4, WorldBehaviour.ASK, Verb.HALT, (("a", "b"),)),
+    ]
+    assert inbox.take() == []
+    assert logged == [
+        "dataset_world: ignored command 2: unknown behaviour 'grasp' "
+        "(known: enter_room, push, ask, alternative_route)",
+        "dataset_world: ignored command 3: unknown command 'jump' "
+        "(known: start, halt, resume, cancel)",
+    ]
 
 
 def test_outcomes_follow_the_reward_model():
@@ -212,15 +261,15 @@ def test_outcomes_follow_the_reward_model():
     world = ReplayWorld(plan, recorder, rewards, np.random.default_rng(1), start=0.0)
     durations, finished = [], 0
     for n in range(300):
-        run(world, 2.0, commands=[Command(n, "enter_room", "start")])
+        run(world, 2.0, commands=[Command.parse(n, "enter_room", "start")])
         recorder.events.clear()
         start = world.now
         run(
             world,
             20.0,
             commands=[
-                Command(n, "enter_room", "cancel"),
-                Command(1000 + n, "alternative_route", "start"),
+                Command.parse(n, "enter_room", "cancel"),
+                Command.parse(1000 + n, "alternative_route", "start"),
             ],
         )
         ((_, _, state, stamp, _, _),) = recorder.events

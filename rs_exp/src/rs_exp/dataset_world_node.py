@@ -158,7 +158,7 @@ class RosOutput:
         self.truth.publish(String(data=json.dumps(truth_record(attempt, stamp, truth))))
         event = FailureEvent(
             behaviour_id=command.id,
-            behaviour=command.behaviour,
+            behaviour=command.behaviour.value,
             reason=FAILURE_REASON,
             label=attempt.label,
             parameters=[KeyValue(k, v) for k, v in command.parameters],
@@ -168,7 +168,11 @@ class RosOutput:
 
     def status(self, command, state, stamp, reason="", label=""):
         message = BehaviourStatus(
-            id=command.id, behaviour=command.behaviour, state=state, reason=reason, label=label
+            id=command.id,
+            behaviour=command.behaviour.value,
+            state=state.value,
+            reason=reason,
+            label=label,
         )
         message.header.stamp = rospy.Time.from_sec(stamp)
         self.status_pub.publish(message)
@@ -181,12 +185,16 @@ class CommandInbox:
         self.lock, self.commands = threading.Lock(), []
 
     def received(self, message: BehaviourCommand) -> None:
-        command = Command(
-            message.id,
-            message.behaviour,
-            message.command,
-            tuple((p.key, p.value) for p in message.parameters),
-        )
+        try:
+            command = Command.parse(
+                message.id,
+                message.behaviour,
+                message.command,
+                tuple((p.key, p.value) for p in message.parameters),
+            )
+        except ValueError as error:  # the world goes on without it
+            rospy.logwarn("dataset_world: ignored command %d: %s", message.id, error)
+            return
         with self.lock:
             self.commands.append(command)
 
@@ -226,4 +234,6 @@ def run(
         time.sleep(1.0 / config.clock_rate)
         clock.publish(Clock(clock=rospy.Time.from_sec(world.now + step)))
         for command in world.advance(step, inbox.take()):
-            rospy.logwarn("dataset_world: cannot %s %s", command.command, command.behaviour)
+            rospy.logwarn(
+                "dataset_world: cannot %s %s", command.command.value, command.behaviour.value
+            )

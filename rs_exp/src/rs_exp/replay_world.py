@@ -37,6 +37,13 @@ import numpy as np
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_exp.reward import RewardModel
 from rs_exp.scenario import Scenario
+from rs_exp.world_behaviours import (
+    BehaviourState,
+    WorldBehaviour,
+    behaviour_of,
+    command_of,
+)
+from rs_exp.world_behaviours import Command as Verb
 
 FAILURE_REASON = "the entrance is blocked"
 REASONS = {
@@ -118,9 +125,17 @@ class Command:
     """A ``rs_msgs/BehaviourCommand`` as plain data."""
 
     id: int
-    behaviour: str
-    command: str
+    behaviour: WorldBehaviour
+    command: Verb
     parameters: tuple[tuple[str, str], ...] = ()
+
+    @classmethod
+    def parse(
+        cls, id: int, behaviour: str, command: str, parameters: tuple[tuple[str, str], ...] = ()
+    ) -> Command:
+        """The command of a message's text (ValueError naming an unknown behaviour or
+        command and the known ones)."""
+        return cls(id, behaviour_of(behaviour), command_of(command), parameters)
 
 
 class WorldOutput(Protocol):
@@ -133,7 +148,12 @@ class WorldOutput(Protocol):
         """``enter_room`` failed in the attempt's state (failure event and truth)."""
 
     def status(
-        self, command: Command, state: str, stamp: float, reason: str = "", label: str = ""
+        self,
+        command: Command,
+        state: BehaviourState,
+        stamp: float,
+        reason: str = "",
+        label: str = "",
     ) -> None:
         """A behaviour reached ``state``."""
 
@@ -193,25 +213,28 @@ class ReplayWorld:
 
     # -- the behaviours --------------------------------------------------------------------
     def command(self, command: Command) -> bool:
-        """Carry out ``command``; False if this world has no such behaviour or command."""
-        name, kind, pending = command.behaviour, command.command, self.pending
-        if name == "enter_room" and kind == "start":
+        """Carry out ``command``; False if this world cannot (``resume push``, say)."""
+        entering = command.behaviour is WorldBehaviour.ENTER_ROOM
+        kind, pending = command.command, self.pending
+        if entering and kind is Verb.START:
             if pending is not None and pending.enter_id == command.id:
                 self._choose(Solution.CONTINUE, command)
             else:
                 self._enter(command)
-        elif name in ("push", "ask", "alternative_route") and kind == "start":
+        elif kind is Verb.START:
             if pending is None or pending.chosen is not None:
-                self.output.status(command, "failed", self.now, "nothing to recover from")
+                self.output.status(
+                    command, BehaviourState.FAILED, self.now, "nothing to recover from"
+                )
             else:
-                self._choose(Solution(name), command)
-        elif name == "enter_room" and kind == "resume" and pending is not None:
+                self._choose(command.behaviour.solution, command)
+        elif entering and kind is Verb.RESUME and pending is not None:
             if pending.chosen is not None and pending.success:
                 self.at(
                     max(self.now, pending.started + pending.duration),
-                    lambda due: self._resolve(command, due, "finished"),
+                    lambda due: self._resolve(command, due, BehaviourState.FINISHED),
                 )
-        elif kind not in ("halt", "cancel"):  # known once the next behaviour starts
+        elif kind not in (Verb.HALT, Verb.CANCEL):  # known once the next behaviour starts
             return False
         return True
 
@@ -219,7 +242,8 @@ class ReplayWorld:
         self.pending = None
         if self.next_attempt >= len(self.plan):
             self.at(
-                self.now + self.approach, lambda due: self.output.status(command, "finished", due)
+                self.now + self.approach,
+                lambda due: self.output.status(command, BehaviourState.FINISHED, due),
             )
             return
         attempt = self.plan[self.next_attempt]
@@ -230,7 +254,7 @@ class ReplayWorld:
     def _fail(self, command: Command, attempt: PlannedAttempt, stamp: float) -> None:
         self.pending = _Pending(attempt, command.id)
         self.output.failure(command, attempt, stamp)
-        self.output.status(command, "failed", stamp, FAILURE_REASON, attempt.label)
+        self.output.status(command, BehaviourState.FAILED, stamp, FAILURE_REASON, attempt.label)
 
     def _choose(self, solution: Solution, command: Command) -> None:
         pending = self.pending
@@ -242,20 +266,24 @@ class ReplayWorld:
             # The recovery behaviour takes half the time; the resumed enter_room the rest.
             self.at(
                 self.now + pending.duration / 2,
-                lambda due: self.output.status(command, "finished", due),
+                lambda due: self.output.status(command, BehaviourState.FINISHED, due),
             )
         elif pending.success:
             self.at(
-                self.now + pending.duration, lambda due: self._resolve(command, due, "finished")
+                self.now + pending.duration,
+                lambda due: self._resolve(command, due, BehaviourState.FINISHED),
             )
         else:
             self.at(
                 self.now + pending.duration,
-                lambda due: self._resolve(command, due, "failed", REASONS[solution]),
+                lambda due: self._resolve(command, due, BehaviourState.FAILED, REASONS[solution]),
             )
 
-    def _resolve(self, command: Command, stamp: float, state: str, reason: str = "") -> None:
-        label = "" if state == "finished" or self.pending is None else self.pending.attempt.label
+    def _resolve(
+        self, command: Command, stamp: float, state: BehaviourState, reason: str = ""
+    ) -> None:
+        finished = state is BehaviourState.FINISHED
+        label = "" if finished or self.pending is None else self.pending.attempt.label
         self.output.status(command, state, stamp, reason, label)
         self.pending = None
 

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from rs_exp.sim import Entrance, LaserScan, Layout, Pose2D
+from rs_exp.world_behaviours import WorldBehaviour
 
 from .config import LiveConfig
 from .motion import PathFollower, corridor_distance
@@ -52,7 +53,8 @@ class Body(Protocol):
 
 
 class LiveBehaviour:
-    name = ""
+    kind: WorldBehaviour
+    """Which of the worlds' behaviours this one carries out."""
 
     def __init__(self, id: int, entrance: Entrance) -> None:
         self.id = id
@@ -122,7 +124,7 @@ class _Guarded(LiveBehaviour):
 class EnterRoom(_Guarded):
     """The top-level behaviour: from where RITA is, through `entrance`, into the room."""
 
-    name = "enter_room"
+    kind = WorldBehaviour.ENTER_ROOM
 
     def start(self, body: Body) -> None:
         super().start(body)
@@ -136,7 +138,7 @@ class EnterRoom(_Guarded):
 class AlternativeRoute(_Guarded):
     """Cancel and replace: around the room and in through entrance `there`."""
 
-    name = "alternative_route"
+    kind = WorldBehaviour.ALTERNATIVE_ROUTE
     blocked_reason = "the other entrance is blocked too"
 
     def __init__(self, id: int, entrance: Entrance, there: Entrance) -> None:
@@ -158,7 +160,7 @@ class Push(LiveBehaviour):
     Shoving is quick, so that a ball rolls on faster than RITA follows; backing off lets
     it roll clear before `enter_room` resumes. A box or a held person stop the shove."""
 
-    name = "push"
+    kind = WorldBehaviour.PUSH
 
     def start(self, body: Body) -> None:
         super().start(body)
@@ -203,7 +205,7 @@ class Ask(LiveBehaviour):
     The sentence goes out on `say` at the start; the people hear it once it has been
     spoken (`ask_speech_time`), as a listener would."""
 
-    name = "ask"
+    kind = WorldBehaviour.ASK
 
     def start(self, body: Body) -> None:
         super().start(body)

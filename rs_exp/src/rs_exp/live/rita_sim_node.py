@@ -29,6 +29,7 @@ from std_srvs.srv import Trigger, TriggerResponse
 from rs_exp.dataset.frames import ENTRANCE_FRAME, WORLD_FRAME, entrance_pose
 from rs_exp.perception_answer import PerceptionAnswer
 from rs_exp.sim import load_config as load_sim_config
+from rs_exp.world_behaviours import BehaviourState, Command, behaviour_of, command_of
 from rs_msgs.msg import (
     BehaviourCommand,
     BehaviourStatus,
@@ -153,8 +154,10 @@ class RitaSimNode:
     # -- inputs (run by the loop) -------------------------------------------------------
     def _command(self, message: BehaviourCommand) -> None:
         parameters = {p.key: p.value for p in message.parameters}
+        command: Command | None = None
         try:
-            self.world.command(message.id, message.behaviour, message.command, parameters)
+            command = command_of(message.command)
+            self.world.command(message.id, behaviour_of(message.behaviour), command, parameters)
         except ValueError as error:
             rospy.logerr(
                 "rita_sim: cannot %s %s %d: %s",
@@ -163,9 +166,9 @@ class RitaSimNode:
                 message.id,
                 error,
             )
-            if message.command == "start":
-                self._publish_report(
-                    Report(message.id, message.behaviour, "failed", self.world.now, str(error))
+            if command is Command.START:  # the brain waits for the behaviour's end
+                self._publish_status(
+                    message.id, message.behaviour, BehaviourState.FAILED, self.world.now, str(error)
                 )
 
     def _cmd_vel(self, raw: rospy.AnyMsg) -> None:
@@ -266,14 +269,28 @@ class RitaSimNode:
         self._write_episodes()
 
     def _publish_report(self, report: Report) -> None:
-        message = BehaviourStatus(
-            id=report.id,
-            behaviour=report.behaviour,
-            state=report.state,
-            reason=report.reason,
-            label=report.label,
+        self._publish_status(
+            report.id,
+            report.behaviour.value,
+            report.state,
+            report.stamp,
+            report.reason,
+            report.label,
         )
-        message.header.stamp = messages.stamp(report.stamp)
+
+    def _publish_status(
+        self,
+        id: int,
+        behaviour: str,
+        state: BehaviourState,
+        stamp: float,
+        reason: str = "",
+        label: str = "",
+    ) -> None:
+        message = BehaviourStatus(
+            id=id, behaviour=behaviour, state=state.value, reason=reason, label=label
+        )
+        message.header.stamp = messages.stamp(stamp)
         self.status.publish(message)
 
     def _publish_failure(self, notice: FailureNotice) -> None:
@@ -303,7 +320,7 @@ class RitaSimNode:
             self._perceive_failure(notice)
         event = FailureEvent(
             behaviour_id=notice.id,
-            behaviour=notice.behaviour,
+            behaviour=notice.behaviour.value,
             reason=notice.reason,
             label=notice.label,
             parameters=[KeyValue(k, v) for k, v in notice.parameters.items()],

@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 import pybullet as pb
 
+from rs_behavior_recovery.solutions import SOLUTIONS
 from rs_exp.scenario import load_scenario
 from rs_exp.sim import (
     Entrance,
@@ -36,13 +37,12 @@ from rs_exp.sim import (
     scene_from_situation,
 )
 from rs_exp.situations import build_situations
+from rs_exp.world_behaviours import BehaviourState, Command, WorldBehaviour
 
 from .behaviours import AlternativeRoute, Ask, EnterRoom, LiveBehaviour, Phase, Push
 from .config import LiveConfig
 from .hearing import is_request_to_step_aside
 
-SOLUTION_NAMES = ("continue", "push", "ask", "alternative_route")
-"""The order of `rs_behavior_recovery.solutions.SOLUTIONS` (the scenario's `best`)."""
 _COLOURS = ("red", "green", "blue", "yellow")
 
 
@@ -51,8 +51,8 @@ class Report:
     """A behaviour's state for `behaviour/status`, stamped with the world's clock."""
 
     id: int
-    behaviour: str
-    state: str
+    behaviour: WorldBehaviour
+    state: BehaviourState
     stamp: float
     reason: str = ""
     label: str = ""
@@ -63,7 +63,7 @@ class FailureNotice:
     """`enter_room` failed at the start of an attempt: the failure event and the truth."""
 
     id: int
-    behaviour: str
+    behaviour: WorldBehaviour
     parameters: dict[str, str]
     reason: str
     label: str
@@ -138,30 +138,33 @@ class ArenaWorld:
         self.sim.close()
 
     # -- the executor -------------------------------------------------------------------
-    def command(self, id: int, behaviour: str, command: str, parameters: dict[str, str]) -> None:
-        """Carry out one `behaviour/command`; raises ValueError for one it cannot."""
+    def command(
+        self, id: int, behaviour: WorldBehaviour, command: Command, parameters: dict[str, str]
+    ) -> None:
+        """Carry out one `behaviour/command` (its text read by
+        `rs_exp.world_behaviours.behaviour_of` and `command_of`); raises ValueError for one
+        it cannot."""
         instance = self.instances.get(id)
-        if command == "start":
+        if command is Command.START:
             if instance is None:
                 instance = self._create(id, behaviour, parameters)
-            elif instance.behaviour.name != behaviour:
-                raise ValueError(f"instance {id} is {instance.behaviour.name}, not {behaviour}")
+            elif instance.behaviour.kind is not behaviour:
+                kind = instance.behaviour.kind
+                raise ValueError(f"instance {id} is {kind.value}, not {behaviour.value}")
             self._note_choice(instance)
             instance.behaviour.start(self)
-            self._report(instance, "running")
+            self._report(instance, BehaviourState.RUNNING)
         elif instance is None:
-            raise ValueError(f"cannot {command} {behaviour} {id}: it was never started")
-        elif command == "halt":
+            raise ValueError(f"cannot {command.value} {behaviour.value} {id}: it was never started")
+        elif command is Command.HALT:
             instance.behaviour.halt()
-            self._report(instance, "halted")
-        elif command == "resume":
+            self._report(instance, BehaviourState.HALTED)
+        elif command is Command.RESUME:
             instance.behaviour.resume(self)
-            self._report(instance, "running")
-        elif command == "cancel":
+            self._report(instance, BehaviourState.RUNNING)
+        elif command is Command.CANCEL:
             instance.behaviour.end()
             del self.instances[id]
-        else:
-            raise ValueError(f"unknown command {command!r}")
 
     @property
     def busy(self) -> bool:
@@ -246,22 +249,21 @@ class ArenaWorld:
         self.outbox.append(Said(sentence, self.now))
 
     # -- episodes -----------------------------------------------------------------------
-    def _create(self, id: int, name: str, parameters: dict[str, str]) -> _Instance:
+    def _create(self, id: int, kind: WorldBehaviour, parameters: dict[str, str]) -> _Instance:
         entrance = _entrance(parameters.get("entrance", "1"))
-        if name == "enter_room":
-            behaviour: LiveBehaviour = EnterRoom(id, entrance)
+        behaviour: LiveBehaviour
+        if kind is WorldBehaviour.ENTER_ROOM:
+            behaviour = EnterRoom(id, entrance)
             self._new_episode(entrance)
-        elif name == "push":
+        elif kind is WorldBehaviour.PUSH:
             behaviour = Push(id, entrance)
-        elif name == "ask":
+        elif kind is WorldBehaviour.ASK:
             behaviour = Ask(id, entrance)
-        elif name == "alternative_route":
+        else:
             there = self._other_entrance(entrance, parameters.get("entrances", "1,2,3"))
             if self.episode is not None:
                 self.episode.target = there.name.lower()
             behaviour = AlternativeRoute(id, entrance, there)
-        else:
-            raise ValueError(f"unknown behaviour {name!r}")
         instance = _Instance(behaviour, dict(parameters))
         self.instances[id] = instance
         return instance
@@ -319,7 +321,7 @@ class ArenaWorld:
                 )
                 blocked.append(other.name.lower())
         self.sim.build(Scene(tuple(objects), start), seed=attempt)
-        best = SOLUTION_NAMES[int(self.runs.best[0, attempt])]
+        best = SOLUTIONS[int(self.runs.best[0, attempt])].value
         self.episode = Episode(
             attempt + 1,
             index,
@@ -342,7 +344,7 @@ class ArenaWorld:
             self.outbox.append(
                 FailureNotice(
                     behaviour.id,
-                    behaviour.name,
+                    behaviour.kind,
                     instance.parameters,
                     reason,
                     label,
@@ -356,23 +358,25 @@ class ArenaWorld:
         elif episode is not None and episode.chosen is not None:
             if not finished or not isinstance(behaviour, (Push, Ask)):
                 episode.success = finished
-        self._report(instance, "finished" if finished else "failed", reason, label)
+        state = BehaviourState.FINISHED if finished else BehaviourState.FAILED
+        self._report(instance, state, reason, label)
 
     def _note_choice(self, instance: _Instance) -> None:
         """The first behaviour started after the failure tells the brain's choice."""
         episode = self.episode
         if episode is None or episode.failed_at is None or episode.chosen is not None:
             return
-        behaviour = instance.behaviour
-        episode.chosen = "continue" if isinstance(behaviour, EnterRoom) else behaviour.name
+        episode.chosen = instance.behaviour.kind.solution.value  # enter_room again: continue
 
     def _driver(self) -> _Instance | None:
         running = [x for x in self.instances.values() if x.behaviour.phase is Phase.RUNNING]
         return running[-1] if running else None
 
-    def _report(self, instance: _Instance, state: str, reason: str = "", label: str = "") -> None:
+    def _report(
+        self, instance: _Instance, state: BehaviourState, reason: str = "", label: str = ""
+    ) -> None:
         behaviour = instance.behaviour
-        self.outbox.append(Report(behaviour.id, behaviour.name, state, self.now, reason, label))
+        self.outbox.append(Report(behaviour.id, behaviour.kind, state, self.now, reason, label))
 
     def _rng(self, attempt: int, stream: int) -> np.random.Generator:
         return np.random.default_rng([self.config.episode.seed, attempt, stream])
