@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets the workspace up (tools/setup.sh) and runs every test:
-#   - pytest for the ROS-free modules of each package,
+#   - pytest for the ROS-free modules of each package, mypy on rs_util and rs_behavior_recovery,
 #   - the C++ unit tests and rostests registered with catkin (make run_tests),
 #   - the cross-package rostests in tests/, each launched with its own roscore by rostest.
 # The fleet tests of the experience store get a PostgreSQL server of their own
@@ -32,6 +32,9 @@ echo "== pytest"
 # Exit 5 (nothing collected) is a failure as well; the verdict below says so.
 "$PYTHON" -m pytest -q -p no:cacheprovider --junitxml="$RESULTS/pytest.xml" || status=1
 "$PYTHON" tools/test_results.py junit pytest "$RESULTS/pytest.xml" "$RESULTS" || status=1
+
+bash tools/typecheck.sh --junit-xml "$RESULTS/mypy.xml" || status=1
+"$PYTHON" tools/test_results.py junit mypy "$RESULTS/mypy.xml" "$RESULTS" || status=1
 
 echo "== catkin run_tests"
 make -C build -s run_tests >"$RESULTS/run_tests.log" 2>&1 || { tail -n 40 "$RESULTS/run_tests.log"; status=1; }
