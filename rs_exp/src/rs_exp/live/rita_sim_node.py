@@ -167,9 +167,11 @@ class RitaSimNode:
                 error,
             )
             if command is Command.START:  # the brain waits for the behaviour's end
-                self._publish_status(
-                    message.id, message.behaviour, BehaviourState.FAILED, self.world.now, str(error)
+                failed = BehaviourState.FAILED.value
+                status = BehaviourStatus(
+                    id=message.id, behaviour=message.behaviour, state=failed, reason=str(error)
                 )
+                self._publish_status(status, self.world.now)
 
     def _cmd_vel(self, raw: rospy.AnyMsg) -> None:
         kind = raw._connection_header.get("type", "?")
@@ -269,27 +271,16 @@ class RitaSimNode:
         self._write_episodes()
 
     def _publish_report(self, report: Report) -> None:
-        self._publish_status(
-            report.id,
-            report.behaviour.value,
-            report.state,
-            report.stamp,
-            report.reason,
-            report.label,
-        )
-
-    def _publish_status(
-        self,
-        id: int,
-        behaviour: str,
-        state: BehaviourState,
-        stamp: float,
-        reason: str = "",
-        label: str = "",
-    ) -> None:
         message = BehaviourStatus(
-            id=id, behaviour=behaviour, state=state.value, reason=reason, label=label
+            id=report.id,
+            behaviour=report.behaviour.value,
+            state=report.state.value,
+            reason=report.reason,
+            label=report.label,
         )
+        self._publish_status(message, report.stamp)
+
+    def _publish_status(self, message: BehaviourStatus, stamp: float) -> None:
         message.header.stamp = messages.stamp(stamp)
         self.status.publish(message)
 
