@@ -45,12 +45,12 @@ from rs_behavior_recovery.non_symbolic.features import N_FEATURES
 from rs_behavior_recovery.non_symbolic.situations import SituationDistances
 from rs_exp import workspace
 from rs_exp.batches import run_non_symbolic_batch
-from rs_exp.concepts import NOTHING, ConceptType
 from rs_exp.dataset import DatasetIndex
 from rs_exp.dataset.plan import ENTRANCES
 from rs_exp.methods import Method
 from rs_exp.runner import CurveSpec, run_curves
 from rs_exp.scenario import load_scenario
+from rs_util.concepts import NOTHING, ConceptType
 from rs_util.stats import welch_t_test
 
 OWN_BUCKETS = ((0, 10), (10, 40), (40, None))

@@ -34,16 +34,16 @@ def test_the_dataset_plans_2340_failures_and_720_training_samples():
 def test_every_training_configuration_has_ten_samples_of_one_concept_in_the_empty_place():
     training = training_samples()
     assert all(len(s.situation.concepts) == 1 and s.place is Place.EMPTY for s in training)
-    counts = collections.Counter(s.situation.concepts[0].symbol for s in training)
+    counts = collections.Counter(s.situation.concepts[0].label for s in training)
     assert len(counts) == 3 * 4 * 3 * 2 and set(counts.values()) == {10}
 
 
 def test_training_poses_carry_the_noise_of_spec_3_on_the_concept_and_the_robot():
     layout = Layout()
     for sample in training_samples():
-        concept, robot = sample.situation.concepts[0], sample.situation.robot
-        x, y = layout.nominal(concept.distance, concept.location)
-        assert max(abs(concept.pose.x - x), abs(concept.pose.y - y)) <= POSITION_NOISE
+        placed, robot = sample.situation.placed[0], sample.situation.robot
+        x, y = layout.nominal(placed.concept.distance, placed.concept.location)
+        assert max(abs(placed.pose.x - x), abs(placed.pose.y - y)) <= POSITION_NOISE
         assert abs(robot.x) <= POSITION_NOISE and abs(robot.yaw) <= ORIENTATION_NOISE
     yaws = [s.situation.robot.yaw for s in training_samples()]
     assert max(yaws) - min(yaws) > 0.9  # the noise is really there
@@ -70,7 +70,7 @@ def test_bags_hold_a_blocking_configuration_each_and_the_training_samples_in_fou
     assert len(plans) == 13 + 4 and {len(p.samples) for p in plans} == {180}
     for plan in plans[:13]:
         assert (
-            len({s.situation.blocking and s.situation.blocking.symbol for s in plan.samples}) == 1
+            len({s.situation.blocking and s.situation.blocking.label for s in plan.samples}) == 1
         )
 
 
@@ -79,7 +79,7 @@ def test_a_limited_plan_spreads_over_the_whole_plan(limit):
     picked = spread(failure_samples(), limit)
     assert len(picked) == limit
     if limit >= 13:
-        assert len({s.situation.blocking and s.situation.blocking.symbol for s in picked}) == 13
+        assert len({s.situation.blocking and s.situation.blocking.label for s in picked}) == 13
 
 
 def test_pose_noise_changes_the_poses_only_and_keeps_stamps_and_sensor_seeds():
@@ -116,9 +116,9 @@ def test_redrawn_poses_keep_the_scene_and_stay_within_the_noise_of_the_nominal_o
         assert after.robot != before.robot
         assert max(abs(after.robot.x), abs(after.robot.y)) <= POSITION_NOISE
         assert abs(after.robot.yaw) <= ORIENTATION_NOISE
-        for concept in after.concepts:
-            x, y = layout.nominal(concept.distance, concept.location)
-            assert max(abs(concept.pose.x - x), abs(concept.pose.y - y)) <= POSITION_NOISE
-            assert abs(concept.pose.yaw) <= ORIENTATION_NOISE
+        for placed in after.placed:
+            x, y = layout.nominal(placed.concept.distance, placed.concept.location)
+            assert max(abs(placed.pose.x - x), abs(placed.pose.y - y)) <= POSITION_NOISE
+            assert abs(placed.pose.yaw) <= ORIENTATION_NOISE
     still = redraw_poses(failure_samples()[1000].situation, rng, noise=PoseNoise(robot_yaw=0))
     assert still.robot.yaw == 0.0

@@ -47,11 +47,11 @@ def stand_in_snapshot(situation, height=24, width=36, focal=18.0, camera_height=
     depth[horizon:] = np.minimum(focal * camera_height / rows, 4.8)[:, None]
     robot = situation.robot
     placed = []
-    for concept in situation.concepts:
-        dx, dy = concept.pose.x - robot.x, concept.pose.y - robot.y
+    for planned in situation.placed:
+        dx, dy = planned.pose.x - robot.x, planned.pose.y - robot.y
         ahead = dx * np.cos(robot.yaw) + dy * np.sin(robot.yaw)
         left = -dx * np.sin(robot.yaw) + dy * np.cos(robot.yaw)
-        placed.append((ahead, left, concept))
+        placed.append((ahead, left, planned.concept))
     for ahead, left, concept in sorted(placed, key=lambda p: -p[0]):  # far ones first
         w, h = SIZE[concept.type.value]
         u = width / 2 - focal * left / ahead

@@ -36,13 +36,13 @@ def test_a_situations_poses_are_kept_relative_to_the_entrance_stand_pose(entranc
     situation = next(s for s in build_situations() if s.blocking and s.has_distractors)
     scene = scene_from_situation(situation, LAYOUT, entrance)
     stand = LAYOUT.stand_pose(entrance)
-    for concept, placed in zip(situation.concepts, scene.objects, strict=True):
-        assert placed.type.value == concept.type.value
-        assert placed.colour.value == concept.colour.value
+    for planned, placed in zip(situation.placed, scene.objects, strict=True):
+        assert placed.type.value == planned.concept.type.value
+        assert placed.colour.value == planned.concept.colour.value
         dx, dy = placed.x - stand.x, placed.y - stand.y
         c, s = math.cos(stand.yaw), math.sin(stand.yaw)
         assert (c * dx + s * dy, -s * dx + c * dy) == pytest.approx(
-            (concept.pose.x, concept.pose.y), abs=1e-9
+            (planned.pose.x, planned.pose.y), abs=1e-9
         )
     assert scene.robot.x - stand.x == pytest.approx(
         math.cos(stand.yaw) * situation.robot.x - math.sin(stand.yaw) * situation.robot.y

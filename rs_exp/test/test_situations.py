@@ -5,8 +5,8 @@ from collections import Counter
 import numpy as np
 import pytest
 
-from rs_exp.concepts import BLOCKING_POSITION, NOTHING
 from rs_exp.situations import Layout, PoseNoise, build_situations
+from rs_util.concepts import BLOCKING_POSITION, NOTHING
 
 
 def test_there_are_2340_situations_780_of_them_without_distractors():
@@ -41,10 +41,10 @@ def test_poses_carry_the_thesis_noise_around_the_nominal_positions():
     layout = Layout()
     for situation in build_situations()[::7]:
         assert abs(situation.robot.x) <= 0.25 and abs(situation.robot.y) <= 0.25
-        for concept in situation.concepts:
-            x, y = layout.nominal(concept.distance, concept.location)
-            assert abs(concept.pose.x - x) <= 0.25 and abs(concept.pose.y - y) <= 0.25
-            assert abs(concept.pose.yaw) <= 0.5
+        for placed in situation.placed:
+            x, y = layout.nominal(placed.concept.distance, placed.concept.location)
+            assert abs(placed.pose.x - x) <= 0.25 and abs(placed.pose.y - y) <= 0.25
+            assert abs(placed.pose.yaw) <= 0.5
 
 
 def test_the_plan_is_deterministic_and_labels_are_sorted_scene_symbols():
@@ -62,7 +62,7 @@ def test_each_distractor_scene_is_recorded_twice_with_its_own_noise():
     with_distractors = [s for s in build_situations() if s.has_distractors]
     for first, second in zip(with_distractors[::2], with_distractors[1::2], strict=True):
         assert first.label == second.label
-        assert first.concepts[0].pose != second.concepts[0].pose
+        assert first.placed[0].pose != second.placed[0].pose
 
 
 def test_the_full_scenes_number_about_what_the_thesis_counts():
@@ -95,11 +95,11 @@ def test_each_width_scales_only_its_own_poses():
     layout = Layout()
     for a, b in zip(base[::5], still[::5], strict=True):
         assert a.robot == b.robot
-        for concept in b.concepts:
-            assert (concept.pose.x, concept.pose.y) == layout.nominal(
-                concept.distance, concept.location
+        for placed in b.placed:
+            assert (placed.pose.x, placed.pose.y) == layout.nominal(
+                placed.concept.distance, placed.concept.location
             )
-            assert concept.pose.yaw == 0.0
+            assert placed.pose.yaw == 0.0
 
 
 @pytest.mark.parametrize(

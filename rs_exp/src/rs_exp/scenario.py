@@ -27,8 +27,8 @@ import numpy as np
 import yaml
 
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
-from rs_exp.concepts import NOTHING, Colour, ConceptType
 from rs_exp.situations import Situation, build_situations
+from rs_util.concepts import NOTHING, Colour, ConceptType
 
 SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
 """Where scenario names are looked up: ``rs_exp/scenarios``."""

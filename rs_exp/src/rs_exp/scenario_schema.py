@@ -7,7 +7,6 @@ from pathlib import Path
 from typing import Any
 
 from rs_behavior_recovery.solutions import Solution
-from rs_exp.concepts import NOTHING, Colour, ConceptType
 from rs_exp.scenario import (
     BestRule,
     BestSolution,
@@ -17,6 +16,7 @@ from rs_exp.scenario import (
     SituationSet,
     StateLabel,
 )
+from rs_util.concepts import NOTHING, Colour, ConceptType
 
 FIELDS = {
     "name",

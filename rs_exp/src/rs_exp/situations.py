@@ -1,7 +1,8 @@
 """The 2340 failure situations of the dataset (thesis 3.8, SPEC 9) as a seeded plan.
 
 Each situation is the ground truth of one failure in front of an entrance: the concepts
-present (type, colour, location, distance, noisy pose) and the robot's noisy pose. The
+present (`rs_util.concepts.Concept`), each placed at its noisy pose, and the robot's noisy
+pose. The
 plan is deterministic for its seed, plain data and cheap to build, so that a simulator
 can render exactly these scenes and the experiments can use their labels directly.
 
@@ -27,14 +28,15 @@ import itertools
 
 import numpy as np
 
-from rs_exp.concepts import (
+from rs_util.concepts import (
     BLOCKING_POSITION,
-    NOTHING,
     POSITIONS,
     Colour,
+    Concept,
     ConceptType,
     Distance,
     Location,
+    label_of,
 )
 
 SITUATION_SEED = 38
@@ -137,32 +139,25 @@ THESIS_NOISE = PoseNoise()
 
 
 @dataclasses.dataclass(frozen=True)
-class Concept:
-    """One observable concept of a situation, with its exact (noisy) pose."""
+class PlacedConcept:
+    """One observable concept of a situation at its exact (noisy) pose."""
 
-    type: ConceptType
-    colour: Colour
-    location: Location
-    distance: Distance
+    concept: Concept
     pose: Pose2D
-
-    @property
-    def symbol(self) -> str:
-        """``distance-location-colour-type``, e.g. ``nearby-middle-red-ball``."""
-        return f"{self.distance.value}-{self.location.value}-{self.colour.value}-{self.type.value}"
-
-    @property
-    def blocks(self) -> bool:
-        return (self.distance, self.location) == BLOCKING_POSITION
 
 
 @dataclasses.dataclass(frozen=True)
 class Situation:
-    """One failure situation: its concepts and the robot pose."""
+    """One failure situation: its placed concepts and the robot pose."""
 
     index: int
-    concepts: tuple[Concept, ...]
+    placed: tuple[PlacedConcept, ...]
     robot: Pose2D
+
+    @property
+    def concepts(self) -> tuple[Concept, ...]:
+        """What is there, without the poses."""
+        return tuple(placed.concept for placed in self.placed)
 
     @property
     def blocking(self) -> Concept | None:
@@ -175,8 +170,9 @@ class Situation:
 
     @property
     def label(self) -> str:
-        """The ground-truth label: the sorted symbols of the full scene, or ``nothing``."""
-        return " ".join(sorted(concept.symbol for concept in self.concepts)) or NOTHING
+        """The ground-truth label: the sorted labels of the full scene's concepts, or
+        ``nothing`` (`rs_util.concepts.label_of`)."""
+        return label_of(self.concepts)
 
 
 def configurations() -> list[tuple[ConceptType, Colour] | None]:
@@ -203,8 +199,8 @@ def build_situations(
         for placed in scenes:
             # Every recording has its own noise on the concepts' and the robot's poses.
             concepts = tuple(
-                _concept(kind, colour, position, layout, noise, rng)
-                for kind, colour, position in placed
+                _placed(Concept(kind, colour, location, distance), layout, noise, rng)
+                for kind, colour, (distance, location) in placed
             )
             situations.append(Situation(len(situations), concepts, noise.robot(rng)))
     return tuple(situations)
@@ -218,11 +214,8 @@ def redraw_poses(
 ) -> Situation:
     """The same scene with the pose noise drawn again: each concept about its nominal
     position, the robot about the origin, in the order of `build_situations`."""
-    concepts = tuple(
-        _concept(c.type, c.colour, (c.distance, c.location), layout, noise, rng)
-        for c in situation.concepts
-    )
-    return dataclasses.replace(situation, concepts=concepts, robot=noise.robot(rng))
+    placed = tuple(_placed(p.concept, layout, noise, rng) for p in situation.placed)
+    return dataclasses.replace(situation, placed=placed, robot=noise.robot(rng))
 
 
 Placement = tuple[ConceptType, Colour, tuple[Distance, Location]]
@@ -246,13 +239,12 @@ def distractor_sets(blocking: ConceptType | None) -> tuple[tuple[Placement, ...]
     return tuple(sets)
 
 
-def _concept(
-    kind, colour, position, layout: Layout, noise: PoseNoise, rng: np.random.Generator
-) -> Concept:
-    distance, location = position
-    return Concept(
-        kind, colour, location, distance, noise.concept(*layout.nominal(distance, location), rng)
-    )
+def _placed(
+    concept: Concept, layout: Layout, noise: PoseNoise, rng: np.random.Generator
+) -> PlacedConcept:
+    """``concept`` about the nominal position of its location and distance."""
+    nominal = layout.nominal(concept.distance, concept.location)
+    return PlacedConcept(concept, noise.concept(*nominal, rng))
 
 
 def _noisy(x: float, y: float, position: float, yaw: float, rng: np.random.Generator) -> Pose2D:

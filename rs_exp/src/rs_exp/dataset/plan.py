@@ -29,16 +29,16 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from rs_exp.concepts import Colour, ConceptType, Distance, Location
 from rs_exp.situations import (
     SITUATION_SEED,
     THESIS_NOISE,
-    Concept,
     Layout,
+    PlacedConcept,
     PoseNoise,
     Situation,
     build_situations,
 )
+from rs_util.concepts import Colour, Concept, ConceptType, Distance, Location
 
 TRAINING_REPETITIONS = 10
 """Samples per (type, colour, location, distance) in the training place (SPEC 8)."""
@@ -168,8 +168,8 @@ def training_samples(
     grid = itertools.product(ConceptType, Colour, Location, Distance, range(TRAINING_REPETITIONS))
     for number, (kind, colour, location, distance, _) in enumerate(grid):
         x, y = layout.nominal(distance, location)
-        concept = Concept(kind, colour, location, distance, noise.concept(x, y, rng))
-        situation = Situation(number, (concept,), noise.robot(rng))
+        placed = PlacedConcept(Concept(kind, colour, location, distance), noise.concept(x, y, rng))
+        situation = Situation(number, (placed,), noise.robot(rng))
         samples.append(
             PlannedSample(
                 SampleKind.TRAINING,

@@ -9,13 +9,11 @@ projects into the image without a transform tree.
 from __future__ import annotations
 
 import dataclasses
-import functools
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from rs_behavior_recovery.symbolic import Concept as SymbolicConcept
-from rs_behavior_recovery.symbolic import Ontology, generate_sentence
-from rs_exp.concepts import NOTHING
+from rs_util.concepts import NOTHING, Concept
+from rs_util.concepts import sentence_of as scene_sentence
 
 Vec3 = tuple[float, float, float]
 Quat = tuple[float, float, float, float]
@@ -138,11 +136,5 @@ class GroundTruth:
 
 
 def sentence_of(concepts: Sequence[ConceptTruth]) -> str:
-    """The sentence of the symbolic recoverer's generator (thesis 3.6, 7.1)."""
-    symbolic = [SymbolicConcept(c.type, c.colour, c.location, c.distance) for c in concepts]
-    return generate_sentence(symbolic, _ontology())
-
-
-@functools.cache
-def _ontology() -> Ontology:
-    return Ontology.from_file()
+    """The sentence of the concept vocabulary (thesis 3.6, 7.1)."""
+    return scene_sentence([Concept(c.type, c.colour, c.location, c.distance) for c in concepts])

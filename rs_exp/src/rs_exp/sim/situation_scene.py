@@ -13,6 +13,8 @@ from __future__ import annotations
 import math
 from typing import Protocol
 
+from rs_util.concepts import Concept
+
 from .layout import Entrance, Layout
 from .types import ArenaMode, Pose2D, Scene, SceneObject
 
@@ -23,14 +25,13 @@ class PoseLike(Protocol):
     yaw: float
 
 
-class ConceptLike(Protocol):
-    type: object  # str or a str enum: "box", "ball", "person"
-    colour: object  # "red", "green", "blue", "yellow"
+class PlacedLike(Protocol):
+    concept: Concept
     pose: PoseLike
 
 
 class SituationLike(Protocol):
-    concepts: tuple[ConceptLike, ...]
+    placed: tuple[PlacedLike, ...]
     robot: PoseLike
 
 
@@ -44,9 +45,10 @@ def scene_from_situation(
     mode = ArenaMode(mode)
     stand = layout.stand_pose(entrance) if mode is ArenaMode.ARENA else Pose2D(0.0, 0.0, 0.0)
     objects = []
-    for concept in situation.concepts:
-        local = Pose2D(concept.pose.x, concept.pose.y, concept.pose.yaw + math.pi)
+    for placed in situation.placed:
+        local = Pose2D(placed.pose.x, placed.pose.y, placed.pose.yaw + math.pi)
         world = stand.compose(local)
+        concept = placed.concept
         objects.append(
             SceneObject(_name(concept.type), _name(concept.colour), world.x, world.y, world.yaw)
         )

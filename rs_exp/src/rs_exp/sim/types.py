@@ -12,8 +12,8 @@ import enum
 import math
 from dataclasses import dataclass, field
 
-# The vocabulary is the situations' own; re-exported here for scene descriptions.
-from rs_exp.concepts import Colour, ConceptType, Distance, Location  # noqa: F401
+# The vocabulary is the concepts' own (rs_util.concepts); re-exported for scene descriptions.
+from rs_util.concepts import Colour, ConceptType, Distance, Location  # noqa: F401
 
 
 class UnknownNameError(ValueError):
