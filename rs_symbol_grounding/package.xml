@@ -16,7 +16,6 @@
   <exec_depend>tf2_ros</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>rs_msgs</exec_depend>
-  <exec_depend>rs_behavior_recovery</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-sklearn</exec_depend>
   <test_depend>gtest</test_depend>

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from rs_behavior_recovery.symbolic.concepts import Concept
 from rs_behavior_recovery.symbolic.learner import SymbolicBatch
-from rs_behavior_recovery.symbolic.ontology import Facet, Ontology
+from rs_behavior_recovery.symbolic.ontology import Ontology
 from rs_behavior_recovery.symbolic.representations import load_representations
+from rs_util.concepts import Concept, Facet
 
 ONTOLOGY = Ontology.from_file()
 REPRESENTATIONS = load_representations(ontology=ONTOLOGY)

@@ -1,21 +1,16 @@
-"""Observation strings and sentences, both ways (thesis 3.6, 6.2; SPEC 7)."""
+"""Observation strings and sentences, both ways (thesis 3.6, 6.2; SPEC 7): the vocabulary
+(`rs_util.concepts`) writes them, the symbolic recoverer reads them back."""
 
 import itertools
 
 import pytest
 
-from rs_behavior_recovery.symbolic.concepts import (
-    NOTHING,
-    Concept,
-    concept_from_mapping,
-    concept_from_symbol,
-    symbols,
-    to_concepts,
-)
+from rs_behavior_recovery.symbolic.concepts import symbols, to_concepts, words_of_symbol
 from rs_behavior_recovery.symbolic.errors import OntologyError, SentenceError
 from rs_behavior_recovery.symbolic.formulas import parse_formula
-from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Facet, Ontology
-from rs_behavior_recovery.symbolic.sentence import generate_sentence, parse_sentence
+from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Ontology
+from rs_behavior_recovery.symbolic.sentence import parse_sentence
+from rs_util.concepts import NOTHING, Concept, Facet, VocabularyError, sentence_of
 
 ONTOLOGY = Ontology.from_file()
 THESIS = "There is a red ball nearby on the left and a distant person in the middle."
@@ -45,8 +40,8 @@ def test_the_vocabulary_comes_from_the_ontology_file():
 
 def test_an_observation_string_joins_distance_colour_location_and_type():
     box = Concept("box", colour="blue", location="right", distance="distant")
-    assert box.symbol == "distant-blue-right-box"
-    assert concept_from_symbol("distant-blue-right-box", ONTOLOGY) == box
+    assert box.observation == "distant-blue-right-box"
+    assert to_concepts(["distant-blue-right-box"], ONTOLOGY) == [box]
 
 
 def test_an_empty_observation_is_the_single_symbol_nothing():
@@ -57,7 +52,7 @@ def test_an_empty_observation_is_the_single_symbol_nothing():
 
 def test_observations_read_as_mappings_strings_or_sentences_agree():
     mapping = {"type": "ball", "colour": "red", "location": "left", "distance": "nearby"}
-    from_mapping = concept_from_mapping(mapping, ONTOLOGY)
+    [from_mapping] = to_concepts([mapping], ONTOLOGY)
     assert to_concepts(["nearby-red-left-ball"], ONTOLOGY) == [from_mapping]
     assert to_concepts(THESIS, ONTOLOGY)[0] == from_mapping
 
@@ -68,13 +63,13 @@ def test_the_thesis_sentence_is_parsed_and_generated_back_verbatim():
         Concept("ball", "red", "left", "nearby"),
         Concept("person", None, "middle", "distant"),
     ]
-    assert generate_sentence(concepts, ONTOLOGY) == THESIS
+    assert sentence_of(concepts) == THESIS
 
 
 def test_every_scene_of_up_to_three_concepts_survives_the_round_trip():
     count = 0
     for scene in all_scenes_of_up_to_three_concepts():
-        sentence = generate_sentence(scene, ONTOLOGY)
+        sentence = sentence_of(scene)
         assert parse_sentence(sentence, ONTOLOGY) == scene, sentence
         count += 1
     assert count == 1 + 3 * 24 + 3 * 24**2 + 24**3
@@ -90,7 +85,7 @@ def test_every_subset_of_properties_survives_the_round_trip():
             )
         }
         concept = full.replace(**words)
-        assert parse_sentence(generate_sentence([concept], ONTOLOGY), ONTOLOGY) == [concept]
+        assert parse_sentence(sentence_of([concept]), ONTOLOGY) == [concept]
 
 
 def test_the_parser_accepts_the_variants_the_grammar_allows():
@@ -119,6 +114,8 @@ def test_the_parser_accepts_the_variants_the_grammar_allows():
         ("There is a ball a box.", "a", "expected a property word, found 'a'"),
         ("Here is a ball.", "here", "expected 'there'"),
         ("There is nothing and a ball.", "and", "after the end of the scene"),
+        ("There is an object on the left.", "object", "'object' generalises a type; a concept"),
+        ("There is a ball on the side.", "on", "'side' generalises a location"),
         ("There is a ball and.", None, "expected 'a' or 'an', found the end"),
         ("There is.", None, "ends where 'nothing' or 'a ...' should come"),
     ],
@@ -130,21 +127,53 @@ def test_a_broken_sentence_raises_an_error_naming_the_word(sentence, word, messa
 
 
 def test_an_unknown_word_in_an_observation_string_is_named():
-    with pytest.raises(OntologyError, match="unknown word 'purple'"):
-        concept_from_symbol("nearby-purple-left-ball", ONTOLOGY)
-    with pytest.raises(OntologyError, match="'red' is a colour, not a location"):
-        concept_from_mapping({"type": "ball", "location": "red"}, ONTOLOGY)
+    with pytest.raises(VocabularyError, match="unknown word 'purple'"):
+        to_concepts(["nearby-purple-left-ball"], ONTOLOGY)
+    with pytest.raises(VocabularyError, match="'red' is a colour, not a location"):
+        to_concepts([{"type": "ball", "location": "red"}], ONTOLOGY)
 
 
-def test_a_word_added_to_the_ontology_file_is_understood_without_code_changes(tmp_path):
-    text = (
-        (CONFIG_DIR / "ontology.yaml")
-        .read_text()
-        .replace("      Yellow:\n", "      Yellow:\n      Purple:\n")
-    )
+def test_a_generalised_symbol_reads_as_the_ontology_words_of_its_facets():
+    assert words_of_symbol("distant-side-thing", ONTOLOGY) == {
+        Facet.DISTANCE: "distant",
+        Facet.LOCATION: "side",
+        Facet.TYPE: "thing",
+    }
+    with pytest.raises(VocabularyError, match="unknown word 'purple'"):
+        words_of_symbol("purple-thing", ONTOLOGY)
+
+
+def ontology_with(tmp_path, old, new):
+    text = (CONFIG_DIR / "ontology.yaml").read_text()
+    assert old in text
     path = tmp_path / "ontology.yaml"
-    path.write_text(text)
-    ontology = Ontology.from_file(path)
-    scene = parse_sentence("There is a purple ball nearby on the left.", ontology)
-    assert scene == [Concept("ball", "purple", "left", "nearby")]
-    assert parse_formula("exists x Purple(x)", ontology).holds(scene)
+    path.write_text(text.replace(old, new))
+    return Ontology.from_file(path)
+
+
+def test_a_generalisation_added_to_the_ontology_file_is_understood_without_code_changes(
+    tmp_path,
+):
+    ontology = ontology_with(
+        tmp_path,
+        "      Red:\n      Green:\n      Blue:\n      Yellow:\n",
+        "      Warm:\n        Red:\n        Yellow:\n      Green:\n      Blue:\n",
+    )
+    scene = parse_sentence("There is a red ball nearby on the left.", ontology)
+    assert scene == [Concept("ball", "red", "left", "nearby")]
+    assert parse_formula("exists x Warm(x)", ontology).holds(scene)
+    assert ontology.generalise("yellow", 1) == "warm"
+
+
+def test_an_ontology_leaf_outside_the_vocabulary_is_refused_naming_it(tmp_path):
+    with pytest.raises(OntologyError, match="the colour 'purple' is a leaf but no word"):
+        ontology_with(tmp_path, "      Yellow:\n", "      Yellow:\n      Purple:\n")
+    with pytest.raises(OntologyError, match="the colour tree lacks the vocabulary's 'yellow'"):
+        ontology_with(tmp_path, "      Yellow:\n", "")
+
+
+def test_the_sentence_forms_of_the_vocabulary_are_not_the_ontology_files(tmp_path):
+    with pytest.raises(OntologyError, match="sentence.phrases names 'left', a word of the"):
+        ontology_with(tmp_path, "    side: on the side\n", "    left: to the left\n")
+    with pytest.raises(OntologyError, match="sentence.positions: the sentence forms"):
+        ontology_with(tmp_path, "sentence:\n", "sentence:\n  positions: {colour: [after]}\n")

@@ -19,9 +19,8 @@ import rospy
 
 from en_behavior.config import PerceptionSource
 from en_behavior.memory import Memory
-from rs_behavior_recovery.symbolic.concepts import Concept
 from rs_behavior_recovery.symbolic.concepts import symbols as observation_strings
-from rs_behavior_recovery.symbolic.ontology import PROPERTIES, Facet
+from rs_util.concepts import PROPERTIES, Concept, Facet
 
 _IGNORED_KINDS: set[str] = set()
 """``rs_msgs/ConceptProperty`` kinds that are no property facet, each logged once."""
@@ -58,7 +57,7 @@ def symbols(message: Any) -> tuple[str, ...]:
             for p in concept.properties
             if (facet := _facet(p.kind)) is not None
         }
-        concepts.append(Concept(type=concept.type, **words))
+        concepts.append(Concept.from_text({"type": concept.type, **words}))
     return observation_strings(concepts)
 
 

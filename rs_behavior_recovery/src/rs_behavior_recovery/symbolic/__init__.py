@@ -1,15 +1,15 @@
 """The symbolic recoverer of thesis chapter 6, free of ROS.
 
-Scenes are concepts (:mod:`.concepts`) read from observation strings, mappings or
-sentences (:mod:`.sentence`); representations (:mod:`.representations`) built from the
-ontology (:mod:`.ontology`) and formulas (:mod:`.formulas`) turn them into symbols; the
-Bayesian approach of equations 6.1-6.8 (:mod:`.bayes`) scores the solutions and 6.9
-(:mod:`.learner`) picks one. :class:`SymbolicRecoverer` is the live robot's recoverer,
-:class:`SymbolicBatchLearner` the experiments' fast path. docs/symbolic.md explains the
-choices.
+Scenes are the vocabulary's concepts (`rs_util.concepts`), read from observation strings,
+mappings or sentences (:mod:`.concepts`, :mod:`.sentence`); representations
+(:mod:`.representations`) built from the ontology (:mod:`.ontology`) and formulas
+(:mod:`.formulas`) turn them into symbols; the Bayesian approach of equations 6.1-6.8
+(:mod:`.bayes`) scores the solutions and 6.9 (:mod:`.learner`) picks one.
+:class:`SymbolicRecoverer` is the live robot's recoverer, :class:`SymbolicBatchLearner` the
+experiments' fast path. docs/symbolic.md explains the choices.
 """
 
-from rs_behavior_recovery.symbolic.concepts import NOTHING, Concept, to_concepts
+from rs_behavior_recovery.symbolic.concepts import to_concepts
 from rs_behavior_recovery.symbolic.config import SymbolicConfig, load_symbolic_config
 from rs_behavior_recovery.symbolic.errors import (
     FormulaError,
@@ -21,15 +21,12 @@ from rs_behavior_recovery.symbolic.errors import (
 from rs_behavior_recovery.symbolic.experiments import SymbolicBatchLearner
 from rs_behavior_recovery.symbolic.formulas import Formula, parse_formula
 from rs_behavior_recovery.symbolic.learner import SymbolicBatch
-from rs_behavior_recovery.symbolic.ontology import Facet, Ontology
+from rs_behavior_recovery.symbolic.ontology import Ontology
 from rs_behavior_recovery.symbolic.recoverer import SymbolicRecoverer, create_symbolic
 from rs_behavior_recovery.symbolic.representations import RepresentationKind, load_representations
-from rs_behavior_recovery.symbolic.sentence import generate_sentence, parse_sentence
+from rs_behavior_recovery.symbolic.sentence import parse_sentence
 
 __all__ = [
-    "NOTHING",
-    "Concept",
-    "Facet",
     "Formula",
     "FormulaError",
     "Ontology",
@@ -43,7 +40,6 @@ __all__ = [
     "SymbolicError",
     "SymbolicRecoverer",
     "create_symbolic",
-    "generate_sentence",
     "load_representations",
     "load_symbolic_config",
     "parse_formula",

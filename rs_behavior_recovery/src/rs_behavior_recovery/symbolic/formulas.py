@@ -25,9 +25,9 @@ from pathlib import Path
 
 import yaml
 
-from rs_behavior_recovery.symbolic.concepts import Concept
 from rs_behavior_recovery.symbolic.errors import FormulaError
-from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Facet, Ontology
+from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Ontology
+from rs_util.concepts import Concept, Facet, subject
 
 _TOKEN = re.compile(r"\s*(?:(?P<ident>[A-Za-z_][A-Za-z_0-9]*)|(?P<sym>[∃∀∧∨¬()&|~!.]))")
 _KEYWORDS = {
@@ -140,7 +140,7 @@ def describe(formula: Formula, holds: bool = True) -> str:
 def _words(node: Node, ontology: Ontology) -> str:
     if isinstance(node, Predicate):
         if ontology.facet(node.word) is Facet.TYPE:
-            return ("an " if node.word[:1] in "aeiou" else "a ") + node.word
+            return subject(node.word)
         return ontology.phrase(node.word)
     if isinstance(node, Not):
         return "not " + _words(node.operand, ontology)
@@ -152,7 +152,7 @@ def _words(node: Node, ontology: Ontology) -> str:
 
 # -- evaluation -----------------------------------------------------------------------------
 def _isa(concept: Concept, ontology: Ontology) -> frozenset[str]:
-    return frozenset(a for word in concept.words() for a in ontology.ancestors(word))
+    return frozenset(a for word in concept.words().values() for a in ontology.ancestors(word))
 
 
 def _evaluate(node: Node, scene: list[frozenset[str]], env: dict[str, frozenset[str]]) -> bool:

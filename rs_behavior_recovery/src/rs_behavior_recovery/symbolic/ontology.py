@@ -3,13 +3,15 @@
 One tree for the concept level (``Thing -> {Object -> {Box, Ball}, Person}``) and one per
 property (colour, location, distance). The words of the symbolic representation are the
 node names in lower case; the ontology generalisations of 6.3.1 replace a word by its
-ancestor at a given depth (root = 0). The vocabulary lives in ``config/ontology.yaml``.
+ancestor at a given depth (root = 0). The trees live in ``config/ontology.yaml``; their
+leaves are the words of the concept vocabulary (`rs_util.concepts`), which is what a concept
+is seen as, and the inner nodes are the generalisations. How a word reads in a sentence is
+the vocabulary's (`rs_util.concepts.ENGLISH`); the file adds the forms of the inner nodes.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import enum
 import os
 import re
 from collections.abc import Mapping
@@ -19,35 +21,10 @@ from typing import Any
 import yaml
 
 from rs_behavior_recovery.symbolic.errors import OntologyError
+from rs_util.concepts import ENGLISH, WORDS, Facet, SentenceForms, Side
 
 CONFIG_DIR = Path(__file__).resolve().parents[3] / "config"
 """The package's ``config`` folder, where the default data files live."""
-
-
-class Facet(enum.Enum):
-    """What a word says about a concept: its type or one of its properties."""
-
-    TYPE = "type"
-    """The concept level: box, ball, person (and their generalisations)."""
-    COLOUR = "colour"
-    """Red, green, blue or yellow."""
-    LOCATION = "location"
-    """Left, middle or right of the entrance (left and right are on the side)."""
-    DISTANCE = "distance"
-    """Nearby or distant."""
-
-
-PROPERTIES: tuple[Facet, ...] = (Facet.COLOUR, Facet.LOCATION, Facet.DISTANCE)
-"""The property level of the ontology, in the order of a concept's fields."""
-
-
-class Position(enum.Enum):
-    """Where a property word stands in a sentence, relative to the noun."""
-
-    BEFORE = "before"
-    """An adjective before the noun: "a *red* ball"."""
-    AFTER = "after"
-    """An adverb or phrase after the noun: "a ball *on the left*"."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -74,17 +51,10 @@ _NAME = re.compile(r"[A-Za-z][A-Za-z_]*\Z")
 class Ontology:
     """Concept and property trees with the sentence forms of their words."""
 
-    def __init__(
-        self,
-        nodes: Mapping[str, Node],
-        positions: Mapping[Facet, tuple[Position, ...]],
-        preferred: Mapping[str, Position],
-        phrases: Mapping[str, str],
-    ) -> None:
+    def __init__(self, nodes: Mapping[str, Node], forms: SentenceForms = ENGLISH) -> None:
         self.nodes = dict(nodes)
-        self.positions = dict(positions)
-        self.preferred = dict(preferred)
-        self.phrases = dict(phrases)
+        self.forms = forms
+        """How the words read in a sentence: the vocabulary's and the inner nodes'."""
         self._ancestors = {word: self._path(word) for word in self.nodes}
 
     # -- loading ---------------------------------------------------------------------------
@@ -113,24 +83,24 @@ class Ontology:
         for facet in Facet:
             if not any(node.facet is facet for node in nodes.values()):
                 raise OntologyError(f"no tree for '{facet.value}'")
+            _check_leaves(facet, nodes)
         sentence = data.get("sentence") or {}
-        positions: dict[Facet, tuple[Position, ...]] = {
-            facet: (Position.BEFORE,) for facet in PROPERTIES
+        unknown = sorted(set(sentence) - {"preferred", "phrases"})
+        if unknown:
+            raise OntologyError(
+                f"sentence.{unknown[0]}: the sentence forms of the vocabulary are "
+                "rs_util.concepts.ENGLISH; the file gives only the 'preferred' sides and "
+                "'phrases' of its inner nodes"
+            )
+        preferred = {
+            word: _position(value)
+            for word, value in _own_forms(sentence, "preferred", nodes).items()
         }
-        for key, listed in (sentence.get("positions") or {}).items():
-            listed = [listed] if isinstance(listed, str) else list(listed)
-            positions[_facet(key)] = tuple(_position(value) for value in listed)
-        preferred = {}
-        for word, value in (sentence.get("preferred") or {}).items():
-            if word not in nodes:
-                raise OntologyError(f"sentence.preferred names the unknown word '{word}'")
-            preferred[word] = _position(value)
-        phrases = {}
-        for word, phrase in (sentence.get("phrases") or {}).items():
-            if word not in nodes:
-                raise OntologyError(f"sentence.phrases names the unknown word '{word}'")
-            phrases[word] = " ".join(str(phrase).lower().split())
-        return cls(nodes, positions, preferred, phrases)
+        phrases = {
+            word: " ".join(str(phrase).lower().split())
+            for word, phrase in _own_forms(sentence, "phrases", nodes).items()
+        }
+        return cls(nodes, ENGLISH.extended(preferred, phrases))
 
     # -- the trees -------------------------------------------------------------------------
     def node(self, word: str) -> Node:
@@ -171,13 +141,11 @@ class Ontology:
     # -- sentence forms --------------------------------------------------------------------
     def phrase(self, word: str) -> str:
         """How ``word`` reads in a sentence (``left`` -> ``on the left``)."""
-        return self.phrases.get(word, word)
+        return self.forms.phrase(word)
 
-    def position(self, word: str) -> Position:
-        """Where the generator puts a property ``word`` relative to the noun."""
-        if word in self.preferred:
-            return self.preferred[word]
-        return self.positions[self.facet(word)][0]
+    def position(self, word: str) -> Side:
+        """Where a sentence puts a property ``word`` relative to the noun."""
+        return self.forms.side(word, self.facet(word))
 
     def _path(self, word: str) -> tuple[str, ...]:
         path = [word]
@@ -214,8 +182,37 @@ def _facet(key: Any) -> Facet:
     return facet
 
 
-def _position(value: Any) -> Position:
+def _check_leaves(facet: Facet, nodes: Mapping[str, Node]) -> None:
+    """The leaves of a facet's tree are its words in the vocabulary, every one of them."""
+    known = [word.value for word in WORDS[facet]]
+    words = {word for word, node in nodes.items() if node.facet is facet}
+    for word, node in nodes.items():
+        if node.facet is facet and node.is_leaf and word not in known:
+            raise OntologyError(
+                f"the {facet.value} '{word}' is a leaf but no word of the vocabulary "
+                f"({', '.join(known)}): a concept is never seen as it"
+            )
+    missing = [word for word in known if word not in words]
+    if missing:
+        raise OntologyError(f"the {facet.value} tree lacks the vocabulary's '{missing[0]}'")
+
+
+def _own_forms(sentence: Mapping[str, Any], key: str, nodes: Mapping[str, Node]) -> dict:
+    """The sentence forms ``sentence[key]`` gives, each of an inner node of the ontology."""
+    forms = dict(sentence.get(key) or {})
+    for word in forms:
+        if word not in nodes:
+            raise OntologyError(f"sentence.{key} names the unknown word '{word}'")
+        if nodes[word].is_leaf:
+            raise OntologyError(
+                f"sentence.{key} names '{word}', a word of the vocabulary, which reads as "
+                "rs_util.concepts.ENGLISH says"
+            )
+    return forms
+
+
+def _position(value: Any) -> Side:
     try:
-        return Position(value)
+        return Side(value)
     except ValueError:
         raise OntologyError(f"unknown sentence position '{value}'; known: before, after") from None

@@ -18,11 +18,18 @@ from typing import Any
 
 import yaml
 
-from rs_behavior_recovery.symbolic.concepts import NOTHING, Concept, concept_from_symbol, symbols
+from rs_behavior_recovery.symbolic.concepts import (
+    NOTHING,
+    Concept,
+    symbols,
+    unique_symbols,
+    words_of_symbol,
+)
 from rs_behavior_recovery.symbolic.errors import FormulaError, RepresentationError
 from rs_behavior_recovery.symbolic.formulas import Formula, describe, load_formulas, parse_formula
-from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, PROPERTIES, Ontology
+from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Ontology
 from rs_behavior_recovery.symbolic.sentence import clause
+from rs_util.concepts import PROPERTIES, Facet, symbol_of
 
 
 class RepresentationKind(enum.Enum):
@@ -55,7 +62,7 @@ class Representation(abc.ABC):
         """What ``symbol`` says, as a clause: ``a red ball is nearby on the left``."""
         if symbol == NOTHING:
             return "there is nothing"
-        return clause(concept_from_symbol(symbol, self.ontology), self.ontology)
+        return clause(words_of_symbol(symbol, self.ontology), self.ontology)
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.name!r})"
@@ -81,15 +88,16 @@ class OntologyGeneralisation(Representation):
         self.property_depth = property_depth
 
     def transform(self, concepts: Sequence[Concept]) -> tuple[str, ...]:
-        return symbols(self.generalise(concept) for concept in concepts)
+        return unique_symbols(symbol_of(self.generalise(concept)) for concept in concepts)
 
-    def generalise(self, concept: Concept) -> Concept:
-        words = {"type": self.ontology.generalise(concept.type, self.concept_depth)}
+    def generalise(self, concept: Concept) -> dict[Facet, str]:
+        """The concept's words, each replaced by its ancestor at its level's depth."""
+        words = {Facet.TYPE: self.ontology.generalise(concept.type, self.concept_depth)}
         for facet in PROPERTIES:
             word = concept.word(facet)
             if word is not None:
-                words[facet.value] = self.ontology.generalise(word, self.property_depth)
-        return Concept(**words)
+                words[facet] = self.ontology.generalise(word, self.property_depth)
+        return words
 
 
 class FormulaSelection(Representation):

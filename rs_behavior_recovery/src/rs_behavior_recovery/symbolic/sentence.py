@@ -1,5 +1,5 @@
-"""Sentences about a scene, both ways (thesis 3.6: "There is a red ball nearby on the left
-and a distant person in the middle.").
+"""Sentences about a scene, as the robot hears them (thesis 3.6: "There is a red ball nearby
+on the left and a distant person in the middle.").
 
 The grammar (words are case-insensitive; docs/symbolic.md explains it)::
 
@@ -10,47 +10,30 @@ The grammar (words are case-insensitive; docs/symbolic.md explains it)::
     before    = a property word whose property may stand before the noun
     after     = a property word or phrase whose property may stand after the noun
 
-The nouns and property words, the positions a property may take and the phrases of
-several words ("on the left") come from the ontology data file. A concept gives each
-property at most once. The generator writes ``There is A, B and C.``, each property in
-its preferred position: distance, colour before the noun, then distance, location after.
+The nouns and property words are the vocabulary's (`rs_util.concepts`), as are the sides of
+the noun a property may take and the phrases of several words ("on the left"); the
+ontology adds its inner nodes, which explanations say (`clause`) but no concept is seen as.
+A concept gives each property at most once. `rs_util.concepts.sentence_of` writes the
+sentences: ``There is A, B and C.``, each property on its preferred side.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
-from rs_behavior_recovery.symbolic.concepts import NOTHING, Concept
 from rs_behavior_recovery.symbolic.errors import SentenceError
-from rs_behavior_recovery.symbolic.ontology import Facet, Ontology, Position
+from rs_behavior_recovery.symbolic.ontology import Ontology
+from rs_util.concepts import NOTHING, WORDS, Concept, Facet, Side, subject
 
 _ARTICLES = ("a", "an")
-_WORD_ORDER = (Facet.DISTANCE, Facet.COLOUR, Facet.LOCATION)
-"""Order of the property words on either side of the noun."""
 
 
-def generate_sentence(concepts: Sequence[Concept], ontology: Ontology) -> str:
-    """The sentence of a scene: ``There is nothing.`` or ``There is A, B and C.``"""
-    if not concepts:
-        return f"There is {NOTHING}."
-    phrases = [noun_phrase(concept, ontology) for concept in concepts]
-    listed = phrases[0] if len(phrases) == 1 else ", ".join(phrases[:-1]) + " and " + phrases[-1]
-    return f"There is {listed}."
-
-
-def noun_phrase(concept: Concept, ontology: Ontology) -> str:
-    """``a distant red box on the left``: article, words before, noun, words after."""
-    before, after = _split(concept, ontology)
-    return " ".join(
-        [_article(before[0] if before else concept.type), *before, concept.type, *after]
-    )
-
-
-def clause(concept: Concept, ontology: Ontology) -> str:
-    """``a red ball is nearby on the left``; ``there is a red ball`` with nothing after."""
-    before, after = _split(concept, ontology)
-    subject = " ".join([_article(before[0] if before else concept.type), *before, concept.type])
-    return f"{subject} is {' '.join(after)}" if after else f"there is {subject}"
+def clause(words: Mapping[Facet, str], ontology: Ontology) -> str:
+    """``a red ball is nearby on the left``; ``there is a red ball`` with nothing after;
+    the words are the ontology's (``a distant thing is on the side``)."""
+    before, after = ontology.forms.split(words)
+    said = subject(words[Facet.TYPE], before)
+    return f"{said} is {' '.join(after)}" if after else f"there is {said}"
 
 
 def parse_sentence(sentence: str, ontology: Ontology) -> list[Concept]:
@@ -68,7 +51,7 @@ class _Parser:
         self.ontology = ontology
         # Every word and multi-word phrase of the ontology, keyed by its words.
         self.lexicon: dict[tuple[str, ...], str] = {(word,): word for word in ontology.nodes}
-        self.lexicon.update({tuple(p.split()): word for word, p in ontology.phrases.items()})
+        self.lexicon.update({tuple(p.split()): w for w, p in ontology.forms.phrases.items()})
         self.longest = max(len(key) for key in self.lexicon)
 
     def parse(self) -> list[Concept]:
@@ -95,16 +78,27 @@ class _Parser:
             )
             facet = self.ontology.facet(word)
             if facet is Facet.TYPE:
+                self._seen_as(word, facet)
                 words["type"] = word
                 break
-            self._take(words, word, facet, Position.BEFORE)
+            self._take(words, word, facet, Side.BEFORE)
         while self.i < len(self.words) and self._peek() not in (",", "and"):
             word = self._property_or_noun("a property word")
             facet = self.ontology.facet(word)
             if facet is Facet.TYPE:
                 self._fail(f"a second noun '{word}' in one phrase (missing 'and a'?)", self.i - 1)
-            self._take(words, word, facet, Position.AFTER)
-        return Concept(**words)
+            self._take(words, word, facet, Side.AFTER)
+        return Concept.from_text(words)
+
+    def _seen_as(self, word: str, facet: Facet) -> None:
+        """A concept is seen as the vocabulary's words, not as the ontology's inner nodes."""
+        known = [w.value for w in WORDS[facet]]
+        if word not in known:
+            self._fail(
+                f"'{word}' generalises a {facet.value}; a concept is seen as one of "
+                f"{', '.join(known)}",
+                self.start,
+            )
 
     def _property_or_noun(self, expected: str) -> str:
         if self.i >= len(self.words):
@@ -130,10 +124,10 @@ class _Parser:
         self._fail(f"unknown word '{word}'", self.i)
         raise AssertionError  # unreachable: _fail raises
 
-    def _take(self, words: dict[str, str], word: str, facet: Facet, position: Position) -> None:
-        if position not in self.ontology.positions[facet]:
-            where = "before" if position is Position.BEFORE else "after"
-            self._fail(f"'{word}' ({facet.value}) cannot stand {where} the noun", self.start)
+    def _take(self, words: dict[str, str], word: str, facet: Facet, side: Side) -> None:
+        if side not in self.ontology.forms.sides[facet]:
+            self._fail(f"'{word}' ({facet.value}) cannot stand {side.value} the noun", self.start)
+        self._seen_as(word, facet)
         if facet.value in words:
             self._fail(
                 f"a second {facet.value} '{word}' for one concept "
@@ -170,21 +164,6 @@ class _Parser:
         word = self.words[index] if index is not None else None
         where = f" (word {index + 1})" if index is not None else ""
         raise SentenceError(f'{message}{where} in "{" ".join(self.words)}"', word, index)
-
-
-def _split(concept: Concept, ontology: Ontology) -> tuple[list[str], list[str]]:
-    before: list[str] = []
-    after: list[str] = []
-    for facet in _WORD_ORDER:
-        word = concept.word(facet)
-        if word is not None:
-            side = before if ontology.position(word) is Position.BEFORE else after
-            side.append(ontology.phrase(word))
-    return before, after
-
-
-def _article(word: str) -> str:
-    return "an" if word[:1] in "aeiou" else "a"
 
 
 def _common_prefix(a: Sequence[str], b: Sequence[str]) -> int:

@@ -15,9 +15,9 @@ from sensor_msgs.msg import CameraInfo as CameraInfoMsg
 from sensor_msgs.msg import CompressedImage, Image
 from std_msgs.msg import Header
 
-from rs_behavior_recovery.symbolic.ontology import PROPERTIES
 from rs_msgs.msg import Concept, ConceptProperty
 from rs_msgs.msg import GroundTruth as GroundTruthMsg
+from rs_util.concepts import PROPERTIES
 
 from . import encoding
 from .topics import BagTopic

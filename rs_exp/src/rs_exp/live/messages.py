@@ -142,9 +142,9 @@ def twist_values(message) -> tuple[float, float]:
 def symbolic_representation(concepts, seconds: float, frame_id: str = "base_link"):
     """The ground-truth symbols of a scene as ``rs_msgs/SymbolicRepresentation`` (SPEC 7):
     one concept per object with its colour, location and distance, and the sentence."""
-    from rs_behavior_recovery.symbolic.ontology import PROPERTIES
     from rs_exp.dataset.truth import sentence_of
     from rs_msgs.msg import Concept, ConceptProperty, SymbolicRepresentation
+    from rs_util.concepts import PROPERTIES
 
     message = SymbolicRepresentation(sentence=sentence_of(concepts))
     message.header.stamp = stamp(seconds)
