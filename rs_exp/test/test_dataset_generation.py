@@ -215,9 +215,9 @@ def test_a_concept_out_of_view_is_drawn_again_until_every_concept_shows():
         shown = render_visible(sim, planned)
         again = render_visible(sim, planned)
         kept = render_visible(sim, planned, visibility=Visibility(min_pixels=0))
-    assert min(c.pixels for c in first.truth.concepts) < Visibility().min_pixels
+    assert min(c.pixels for c in first.truth.placed) < Visibility().min_pixels
     assert shown.truth.redraws >= 1
-    assert min(c.pixels for c in shown.truth.concepts) >= Visibility().min_pixels
+    assert min(c.pixels for c in shown.truth.placed) >= Visibility().min_pixels
     assert shown.truth.label == first.truth.label and shown.truth.index == HIDDEN
     assert shown.truth.robot_pose != first.truth.robot_pose  # the noise, not the scene
     assert again.truth == shown.truth and again.rgb.tobytes() == shown.rgb.tobytes()
@@ -234,9 +234,9 @@ def test_when_no_draw_shows_every_concept_the_draw_that_shows_them_best_is_kept(
             dataclasses.replace(planned, situation=redraw_poses(planned.situation, rng))
             for _ in range(3)
         ]
-        least = [min(c.pixels for c in render_sample(sim, d).truth.concepts) for d in draws]
+        least = [min(c.pixels for c in render_sample(sim, d).truth.placed) for d in draws]
     assert kept.truth.redraws == int(np.argmax(least))
-    assert min(c.pixels for c in kept.truth.concepts) == max(least)
+    assert min(c.pixels for c in kept.truth.placed) == max(least)
 
 
 def test_the_index_records_the_redraws_and_a_dataset_is_current_for_its_own_options(tmp_path):
@@ -250,7 +250,7 @@ def test_the_index_records_the_redraws_and_a_dataset_is_current_for_its_own_opti
         assert dataset.index.generator["visibility"] == Visibility().to_dict()
         for entry, position in zip(dataset.entries, range(len(dataset)), strict=True):
             assert dataset.sample(position).ground_truth.redraws == entry.truth.redraws
-            assert all(c.pixels >= Visibility().min_pixels for c in entry.truth.concepts)
+            assert all(c.pixels >= Visibility().min_pixels for c in entry.truth.placed)
     rows = {row["name"]: row["value"] for row in csv.DictReader((tmp_path / "m.csv").open())}
     assert rows["dataset.concepts_below_min_pixels"] == "0"
     redrawn = sum(entry.truth.redraws > 0 for entry in Dataset.open(out).entries)

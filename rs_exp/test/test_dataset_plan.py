@@ -69,9 +69,7 @@ def test_bags_hold_a_blocking_configuration_each_and_the_training_samples_in_fou
     assert [p.name for p in plans][:2] == ["failures_000.bag", "failures_001.bag"]
     assert len(plans) == 13 + 4 and {len(p.samples) for p in plans} == {180}
     for plan in plans[:13]:
-        assert (
-            len({s.situation.blocking and s.situation.blocking.label for s in plan.samples}) == 1
-        )
+        assert len({s.situation.blocking and s.situation.blocking.label for s in plan.samples}) == 1
 
 
 @pytest.mark.parametrize("limit", [0, 1, 13, 100])

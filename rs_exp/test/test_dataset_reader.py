@@ -66,7 +66,7 @@ def test_a_sample_read_back_has_its_images_camera_info_and_ground_truth(dataset)
 
 def test_training_samples_show_no_floor_or_walls(dataset):
     for sample in dataset.iter_training():
-        seen = sum(c.pixels for c in sample.ground_truth.concepts)
+        seen = sum(c.pixels for c in sample.ground_truth.placed)
         assert np.count_nonzero(np.isfinite(sample.depth)) <= seen
 
 
@@ -76,23 +76,24 @@ def test_every_ground_truth_concept_projects_onto_itself_in_the_depth_image(data
         camera = sample.ground_truth.camera_pose
         to_optical = pb.invertTransform(camera.position, camera.orientation)
         single = len(sample.ground_truth.concepts) == 1
-        for concept in sample.ground_truth.concepts:
+        for truth in sample.ground_truth.placed:
+            concept = truth.concept
             centre, _ = pb.multiplyTransforms(
                 *to_optical,
-                (concept.pose.position[0], concept.pose.position[1], CENTRE_HEIGHT[concept.type]),
+                (truth.pose.position[0], truth.pose.position[1], CENTRE_HEIGHT[concept.type]),
                 (0, 0, 0, 1),
             )
             intrinsics = np.asarray(sample.info.K).reshape(3, 3)
             u, v, w = intrinsics @ np.asarray(centre)
             u, v = round(u / w), round(v / w)
             inside = w > 0 and 2 <= u < 638 and 2 <= v < 478
-            if concept.pixels == 0 and single:  # nothing hides it: out of view
-                assert not inside, f"{concept.symbol} unseen but projects into the image"
-            if concept.pixels < 500:  # hidden in part
+            if truth.pixels == 0 and single:  # nothing hides it: out of view
+                assert not inside, f"{concept.label} unseen but projects into the image"
+            if truth.pixels < 500:  # hidden in part
                 continue
             margin = intrinsics[0, 0] * HALF_WIDTH[concept.type] / w if w > 0 else 0.0
             assert -margin <= u < 640 + margin, (
-                f"{concept.symbol} seen on {concept.pixels} pixels projects {u} px across"
+                f"{concept.label} seen on {truth.pixels} pixels projects {u} px across"
             )
             if not inside:  # at the edge of the view: part of it shows
                 continue
@@ -100,7 +101,7 @@ def test_every_ground_truth_concept_projects_onto_itself_in_the_depth_image(data
             depth = float(np.nanmedian(window))
             # Its own surface, or (with other concepts) something in front of it.
             lowest = centre[2] - FRONT[concept.type] - 0.1 if single else 0.0
-            assert lowest <= depth <= centre[2] + 0.1, (concept.symbol, depth, centre[2])
+            assert lowest <= depth <= centre[2] + 0.1, (concept.label, depth, centre[2])
             checked += 1
     assert checked >= 12, checked
 

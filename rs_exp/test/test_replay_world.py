@@ -328,10 +328,10 @@ def test_the_replayed_tf_tree_puts_the_camera_where_the_ground_truth_saw_it(data
         world_robot, world_entrance = (
             _matrix(tree[f].transform) for f in ("base_link", "entrance")
         )
-        for concept in entry.truth.concepts:
-            in_robot = np.array([*concept.pose.position, 1.0])
+        for placed in entry.truth.placed:
+            in_robot = np.array([*placed.pose.position, 1.0])
             x, y = (np.linalg.inv(world_entrance) @ world_robot @ in_robot)[:2]
-            slot = layout.concept_offset(concept.location, concept.distance)
+            slot = layout.concept_offset(placed.concept.location, placed.concept.distance)
             assert abs(x - slot.x) <= 0.26 and abs(y - slot.y) <= 0.26
             checked += 1
     assert checked >= 2

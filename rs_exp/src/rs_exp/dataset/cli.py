@@ -248,7 +248,7 @@ def metrics(result: GenerationResult, prefix: str = "dataset") -> list[tuple[str
         (f"{prefix}.redraws", sum(e.truth.redraws for e in entries), "draws"),
         (
             f"{prefix}.concepts_below_min_pixels",
-            sum(c.pixels < least for e in entries for c in e.truth.concepts),
+            sum(c.pixels < least for e in entries for c in e.truth.placed),
             "concepts",
         ),
     ]

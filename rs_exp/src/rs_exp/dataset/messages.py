@@ -6,8 +6,6 @@ frame, so that a synchroniser pairs them and the reader finds them by stamp.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-
 import numpy as np
 import rospy
 from geometry_msgs.msg import Point, Pose, Quaternion
@@ -15,17 +13,14 @@ from sensor_msgs.msg import CameraInfo as CameraInfoMsg
 from sensor_msgs.msg import CompressedImage, Image
 from std_msgs.msg import Header
 
-from rs_msgs.msg import Concept, ConceptProperty
+from rs_msgs.msg import Concept as ConceptMsg
+from rs_msgs.msg import ConceptProperty
 from rs_msgs.msg import GroundTruth as GroundTruthMsg
-from rs_util.concepts import PROPERTIES
+from rs_util.concepts import Concept, Facet
 
 from . import encoding
 from .topics import BagTopic
 from .truth import ConceptTruth, GroundTruth, Pose3D
-
-PROPERTY_KINDS = tuple(facet.value for facet in PROPERTIES)
-"""The ConceptProperty kinds of a ground-truth concept, in this order (the ontology's
-property facets)."""
 
 
 def header(stamp: float, frame_id: str) -> Header:
@@ -96,17 +91,19 @@ def depth_image_msg(millimetres: np.ndarray, head: Header) -> Image:
 
 
 def truth_msg(truth: GroundTruth, head: Header) -> GroundTruthMsg:
-    concepts = [
-        Concept(
-            type=c.type,
-            confidence=1.0,
-            pose=_pose_msg(c.pose),
-            properties=[
-                ConceptProperty(kind=kind, value=getattr(c, kind)) for kind in PROPERTY_KINDS
-            ],
+    """Each concept's words as text (`rs_util.concepts.Concept.to_text`): the type, then a
+    ConceptProperty per property facet (colour, location, distance)."""
+    concepts = []
+    for placed in truth.placed:
+        words = placed.concept.to_text()
+        concepts.append(
+            ConceptMsg(
+                type=words.pop(Facet.TYPE.value),
+                confidence=1.0,
+                pose=_pose_msg(placed.pose),
+                properties=[ConceptProperty(kind=k, value=v) for k, v in words.items()],
+            )
         )
-        for c in truth.concepts
-    ]
     return GroundTruthMsg(
         header=head,
         kind=truth.kind,
@@ -115,7 +112,7 @@ def truth_msg(truth: GroundTruth, head: Header) -> GroundTruthMsg:
         label=truth.label,
         sentence=truth.sentence,
         concepts=concepts,
-        pixels=[c.pixels for c in truth.concepts],
+        pixels=[placed.pixels for placed in truth.placed],
         robot_pose=_pose_msg(truth.robot_pose),
         camera_pose=_pose_msg(truth.camera_pose),
         overlap=truth.overlap,
@@ -127,15 +124,8 @@ def truth_from_msg(msg: GroundTruthMsg) -> GroundTruth:
     """The plain ground truth of a message (its label and sentence follow from the concepts)."""
     concepts = []
     for concept, pixels in zip(msg.concepts, msg.pixels, strict=True):
-        properties: Mapping[str, str] = {p.kind: p.value for p in concept.properties}
-        concepts.append(
-            ConceptTruth(
-                concept.type,
-                *(properties[k] for k in PROPERTY_KINDS),
-                pose=_pose(concept.pose),
-                pixels=int(pixels),
-            )
-        )
+        words = {"type": concept.type, **{p.kind: p.value for p in concept.properties}}
+        concepts.append(ConceptTruth(Concept.from_text(words), _pose(concept.pose), int(pixels)))
     return GroundTruth(
         msg.kind,
         int(msg.index),

@@ -100,7 +100,7 @@ class Visibility:
     def least_shown(self, truth) -> int:
         """Pixels of the concept of ``truth`` (a `GroundTruth`) that shows least; no
         concepts: no limit."""
-        return min((c.pixels for c in truth.concepts), default=np.iinfo(np.int64).max)
+        return min((c.pixels for c in truth.placed), default=np.iinfo(np.int64).max)
 
     def shows(self, truth) -> bool:
         return self.least_shown(truth) >= self.min_pixels

@@ -89,16 +89,7 @@ def render_sample(sim: Simulator, planned: PlannedSample, redraws: int = 0) -> R
         world = ((placed.x, placed.y, 0.0), pb.getQuaternionFromEuler((0.0, 0.0, placed.yaw)))
         pose = _pose(*pb.multiplyTransforms(*to_base, *world))
         pixels = int(np.count_nonzero(frame.labels == sim.obstacles[placed.name].body))
-        concepts.append(
-            ConceptTruth(
-                concept.type.value,
-                concept.colour.value,
-                concept.location.value,
-                concept.distance.value,
-                pose,
-                pixels,
-            )
-        )
+        concepts.append(ConceptTruth(concept, pose, pixels))
     camera = _pose(*pb.multiplyTransforms(*to_base, frame.position, frame.orientation))
     overlap = max((depth for a, b, depth in sim.overlaps() if "rita" not in (a, b)), default=0.0)
     truth = GroundTruth(

@@ -1,6 +1,8 @@
 """The ground truth of a sample as plain data: what the index lists and a bag records.
 
-A concept's pose is in the robot's ``base_link`` frame (as in ``rs_msgs/Concept``), exact:
+Each concept (`rs_util.concepts.Concept`) comes with its pose and the pixels that show it
+(`ConceptTruth`). A concept's pose is in the robot's ``base_link`` frame (as in
+``rs_msgs/Concept``), exact:
 the pose it was rendered at, noise included. The robot's pose is in the world frame of the
 simulator; the camera's pose is its optical frame in ``base_link``, so that a concept's pose
 projects into the image without a transform tree.
@@ -9,11 +11,10 @@ projects into the image without a transform tree.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from typing import Any
 
-from rs_util.concepts import NOTHING, Concept
-from rs_util.concepts import sentence_of as scene_sentence
+from rs_util.concepts import Concept, Facet, label_of, sentence_of
 
 Vec3 = tuple[float, float, float]
 Quat = tuple[float, float, float, float]
@@ -37,42 +38,22 @@ class Pose3D:
 
 @dataclasses.dataclass(frozen=True)
 class ConceptTruth:
-    """One concept of a sample: what it is, its planned position and its exact pose."""
+    """One concept of a sample with its exact pose and how much of it the image shows."""
 
-    type: str
-    colour: str
-    location: str
-    distance: str
+    concept: Concept
     pose: Pose3D
     """In base_link; the model's origin, on the floor under its centre."""
     pixels: int = 0
     """Pixels of the colour image that show it (0: outside the view or hidden)."""
 
-    @property
-    def symbol(self) -> str:
-        """``distance-location-colour-type``, as `rs_exp.situations.Concept.symbol`."""
-        return f"{self.distance}-{self.location}-{self.colour}-{self.type}"
-
     def to_dict(self) -> dict[str, Any]:
-        return {
-            "type": self.type,
-            "colour": self.colour,
-            "location": self.location,
-            "distance": self.distance,
-            "pose": self.pose.to_dict(),
-            "pixels": self.pixels,
-        }
+        """The concept's words by facet (`Concept.to_text`), its pose and pixels."""
+        return {**self.concept.to_text(), "pose": self.pose.to_dict(), "pixels": self.pixels}
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> ConceptTruth:
-        return cls(
-            str(data["type"]),
-            str(data["colour"]),
-            str(data["location"]),
-            str(data["distance"]),
-            Pose3D.from_dict(data["pose"]),
-            int(data["pixels"]),
-        )
+        concept = Concept.from_text({facet.value: data[facet.value] for facet in Facet})
+        return cls(concept, Pose3D.from_dict(data["pose"]), int(data["pixels"]))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -84,7 +65,7 @@ class GroundTruth:
     index: int
     place: str
     """``west``, ``south``, ``east`` or ``empty``."""
-    concepts: tuple[ConceptTruth, ...]
+    placed: tuple[ConceptTruth, ...]
     robot_pose: Pose3D
     camera_pose: Pose3D
     frame_id: str
@@ -96,9 +77,14 @@ class GroundTruth:
     (`rs_exp.dataset.render.Visibility`); 0: the plan's first draw."""
 
     @property
+    def concepts(self) -> tuple[Concept, ...]:
+        """What the sample shows, without the poses."""
+        return tuple(truth.concept for truth in self.placed)
+
+    @property
     def label(self) -> str:
-        """The sorted concept symbols, or ``nothing``: `rs_exp.situations.Situation.label`."""
-        return " ".join(sorted(concept.symbol for concept in self.concepts)) or NOTHING
+        """The sorted concept labels, or ``nothing``: `rs_exp.situations.Situation.label`."""
+        return label_of(self.concepts)
 
     @property
     def sentence(self) -> str:
@@ -112,7 +98,7 @@ class GroundTruth:
             "place": self.place,
             "label": self.label,
             "sentence": self.sentence,
-            "concepts": [concept.to_dict() for concept in self.concepts],
+            "concepts": [truth.to_dict() for truth in self.placed],
             "robot_pose": self.robot_pose.to_dict(),
             "camera_pose": self.camera_pose.to_dict(),
             "frame_id": self.frame_id,
@@ -133,8 +119,3 @@ class GroundTruth:
             float(data["overlap"]),
             int(data.get("redraws", 0)),
         )
-
-
-def sentence_of(concepts: Sequence[ConceptTruth]) -> str:
-    """The sentence of the concept vocabulary (thesis 3.6, 7.1)."""
-    return scene_sentence([Concept(c.type, c.colour, c.location, c.distance) for c in concepts])

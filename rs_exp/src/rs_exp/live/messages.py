@@ -142,20 +142,19 @@ def twist_values(message) -> tuple[float, float]:
 def symbolic_representation(concepts, seconds: float, frame_id: str = "base_link"):
     """The ground-truth symbols of a scene as ``rs_msgs/SymbolicRepresentation`` (SPEC 7):
     one concept per object with its colour, location and distance, and the sentence."""
-    from rs_exp.dataset.truth import sentence_of
     from rs_msgs.msg import Concept, ConceptProperty, SymbolicRepresentation
-    from rs_util.concepts import PROPERTIES
+    from rs_util.concepts import Facet, sentence_of
 
     message = SymbolicRepresentation(sentence=sentence_of(concepts))
     message.header.stamp = stamp(seconds)
     message.header.frame_id = frame_id
     for concept in concepts:
-        words = {facet.value: getattr(concept, facet.value) for facet in PROPERTIES}
+        words = concept.to_text()
         message.concepts.append(
             Concept(
-                type=str(concept.type),
+                type=words.pop(Facet.TYPE.value),
                 confidence=1.0,
-                properties=[ConceptProperty(kind, str(value)) for kind, value in words.items()],
+                properties=[ConceptProperty(kind, value) for kind, value in words.items()],
             )
         )
         message.concepts[-1].pose.orientation.w = 1.0
