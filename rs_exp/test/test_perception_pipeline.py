@@ -12,7 +12,7 @@ pytest.importorskip("pybullet")
 from rs_exp.perception import samples  # noqa: E402
 from rs_symbol_grounding.config import load_config  # noqa: E402
 from rs_symbol_grounding.pipeline import SymbolPerception, evaluate, train  # noqa: E402
-from rs_symbol_grounding.symbols import PerceivedConcept  # noqa: E402
+from rs_util.concepts import Concept  # noqa: E402
 
 
 @pytest.fixture(scope="session")
@@ -39,7 +39,7 @@ def test_perceive_names_concepts_with_their_properties(perception, training):
     found = [
         perception.perceive(rgb, depth, k, camera_pose=pose) for rgb, depth, k, _, pose in seen
     ]
-    assert all(isinstance(c, PerceivedConcept) for concepts in found for c in concepts)
+    assert all(isinstance(c, Concept) for concepts in found for c in concepts)
     right = sum(
         truth[0].type in {c.type for c in concepts}
         for concepts, (_, _, _, truth, _) in zip(found, seen, strict=True)

@@ -16,7 +16,7 @@ from rs_symbol_grounding.messages import (
     transform_matrix,
 )
 from rs_symbol_grounding.node import LatestFrame
-from rs_symbol_grounding.symbols import PerceivedConcept
+from rs_util.concepts import Concept
 
 H, W = 6, 8
 
@@ -169,7 +169,7 @@ def test_a_bad_cloud_is_named_before_a_missing_camera_info(scene):
 def test_a_representation_message_carries_concepts_stamp_and_sentence():
     from std_msgs.msg import Header
 
-    concepts = [PerceivedConcept("ball", "red", "left", "nearby")]
+    concepts = [Concept("ball", "red", "left", "nearby")]
     message = representation_msg(
         concepts, Header(frame_id="entrance"), "There is a ball.", poses=[(1.0, 0.5, 0.2)]
     )

@@ -1,6 +1,7 @@
 """Ground truth and perceived symbols in one form, labelled as the dataset labels them."""
 
-from rs_symbol_grounding.symbols import concepts_of, label_of
+from rs_symbol_grounding.pipeline import concepts_of
+from rs_util.concepts import label_of
 
 
 def test_ground_truth_reads_from_dicts_and_labels_as_the_dataset():

@@ -20,8 +20,9 @@ from typing import Any
 
 import numpy as np
 
+from rs_util.concepts import Concept, Facet
+
 from .perception import Intrinsics
-from .symbols import PerceivedConcept
 
 
 class FrameError(ValueError):
@@ -171,7 +172,7 @@ def intrinsics_of(info_msg: Any) -> Intrinsics:
 
 
 def representation_msg(
-    concepts: Iterable[PerceivedConcept],
+    concepts: Iterable[Concept],
     header: Any,
     sentence: str,
     poses: Iterable[Any] | None = None,
@@ -180,19 +181,19 @@ def representation_msg(
     """An ``rs_msgs/SymbolicRepresentation`` of perceived concepts, with ``header``
     (stamp of the frame, frame of the poses) and the sentence they read as; each
     concept's pose is its centroid (x, y, z) in that frame when given."""
-    from rs_msgs.msg import Concept, ConceptProperty, SymbolicRepresentation
+    from rs_msgs.msg import Concept as ConceptMsg
+    from rs_msgs.msg import ConceptProperty, SymbolicRepresentation
 
     message = SymbolicRepresentation(header=header, sentence=sentence)
     concepts = list(concepts)
     poses = list(poses) if poses is not None else [None] * len(concepts)
     confidences = list(confidences) if confidences is not None else [1.0] * len(concepts)
     for concept, position, confidence in zip(concepts, poses, confidences, strict=True):
-        item = Concept(
-            type=concept.type,
+        words = concept.to_text()
+        item = ConceptMsg(
+            type=words.pop(Facet.TYPE.value),
             confidence=float(confidence),
-            properties=[
-                ConceptProperty(kind, value) for kind, value in concept.properties().items()
-            ],
+            properties=[ConceptProperty(kind, value) for kind, value in words.items()],
         )
         if position is not None:
             item.pose.position.x, item.pose.position.y, item.pose.position.z = map(float, position)

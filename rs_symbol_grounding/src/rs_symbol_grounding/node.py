@@ -31,6 +31,8 @@ from typing import Any
 
 import numpy as np
 
+from rs_util.concepts import sentence_of
+
 from .messages import (
     Frame,
     FrameError,
@@ -40,7 +42,6 @@ from .messages import (
     transform_matrix,
 )
 from .pipeline import SymbolPerception
-from .sentence import sentence_of
 
 
 class InputKind(enum.Enum):

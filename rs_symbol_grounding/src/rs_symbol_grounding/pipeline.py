@@ -10,8 +10,8 @@ and on `rs_exp.dataset.Dataset` samples (`rs_exp.perception.samples.dataset_samp
 ```python
 perception = train(dataset_samples("data/dataset", "training"))
 result = evaluate(perception, dataset_samples("data/dataset", "failure"))
-perception.perceive(rgb, depth, info, camera_pose=T)   # [PerceivedConcept(type, colour,
-                                                       #   location, distance)]
+perception.perceive(rgb, depth, info, camera_pose=T)   # [Concept(type, colour, location,
+                                                       #   distance)], rs_util.concepts
 ```
 """
 
@@ -24,9 +24,10 @@ from typing import Any
 
 import numpy as np
 
+from rs_util.concepts import Concept, Facet
+
 from .config import PerceptionConfig, load_config
 from .perception import FEATURE_NAMES, Surface, segment
-from .symbols import PerceivedConcept, concepts_of
 from .templates import PROPERTIES, ConceptTemplates
 
 Sample = tuple[np.ndarray, np.ndarray, Any, Any, np.ndarray | None]
@@ -51,19 +52,16 @@ class SymbolPerception:
 
     def perceive(
         self, rgb: np.ndarray, depth: np.ndarray, intrinsics, camera_pose: np.ndarray | None = None
-    ) -> list[PerceivedConcept]:
+    ) -> list[Concept]:
         """The concepts in one frame with their colour, location and distance (7.6);
         location and distance are judged in the reference frame of `camera_pose`."""
         surfaces = self.surfaces(rgb, depth, intrinsics, camera_pose)
         return self.classify([s.features for s in surfaces])
 
-    def classify(self, features) -> list[PerceivedConcept]:
-        """The concepts of one frame's feature vectors (a list or an n x 28 matrix)."""
+    def classify(self, features) -> list[Concept]:
+        """The concepts of one frame's feature vectors (a list or an n x 28 matrix), sorted."""
         matrix = np.asarray(features, dtype=float).reshape(-1, len(FEATURE_NAMES))
-        return sorted(
-            PerceivedConcept(d.type, *(d.properties[p] for p in PROPERTIES))
-            for d in self.templates.classify(matrix)
-        )
+        return sorted(d.concept for d in self.templates.classify(matrix))
 
     def save(self, path: str | os.PathLike) -> None:
         """The templates; the perception config is not saved (give the same one to load)."""
@@ -99,8 +97,9 @@ def train(
             continue
         features = training_features(rgb, depth, intrinsics, config, camera_pose)
         observations.append(features)
-        concepts.append(truth_concepts[0].type)
-        properties.append(truth_concepts[0].properties())
+        words = truth_concepts[0].to_text()
+        concepts.append(words.pop(Facet.TYPE.value))
+        properties.append(words)
     t = config.templates
     templates = templates or ConceptTemplates(
         bandwidth=t.bandwidth,
@@ -136,7 +135,7 @@ class Evaluation:
     )
     """Per property counts of (true value, predicted value) over the pairs of a true and a
     predicted concept of the same type."""
-    perceived: list[list[PerceivedConcept]] = dataclasses.field(default_factory=list)
+    perceived: list[list[Concept]] = dataclasses.field(default_factory=list)
     """What was perceived in each sample, in order: the symbols the experiments with
     symbol perception use."""
 
@@ -156,22 +155,21 @@ class Evaluation:
             for name, counts in sorted(self.property_confusion.items())
         }
 
-    def add(self, truth: list[PerceivedConcept], predicted: list[PerceivedConcept]) -> bool:
+    def add(self, truth: list[Concept], predicted: list[Concept]) -> bool:
         self.samples += 1
         self.perceived.append(list(predicted))
         hit = sorted(truth) == sorted(predicted)
         self.exact += hit
-        for kind in (
-            {c.type for c in truth} | {c.type for c in predicted} | set(self.concept_confusion)
-        ):
+        true_types = {c.type.value for c in truth}
+        predicted_types = {c.type.value for c in predicted}
+        for kind in true_types | predicted_types | set(self.concept_confusion):
             matrix = self.concept_confusion.setdefault(kind, np.zeros((2, 2), dtype=int))
-            matrix[
-                int(any(c.type == kind for c in truth)), int(any(c.type == kind for c in predicted))
-            ] += 1
+            matrix[int(kind in true_types), int(kind in predicted_types)] += 1
         for t, p in _pairs(truth, predicted):
+            true_words, predicted_words = t.to_text(), p.to_text()
             for name in PROPERTIES:
                 counts = self.property_confusion.setdefault(name, {})
-                key = (getattr(t, name), getattr(p, name))
+                key = (true_words[name], predicted_words[name])
                 counts[key] = counts.get(key, 0) + 1
         return hit
 
@@ -199,3 +197,10 @@ def _pairs(truth, predicted):
         best = max(same, key=lambda p: sum(getattr(p, n) == getattr(t, n) for n in PROPERTIES))
         unused.remove(best)
         yield t, best
+
+
+def concepts_of(truth: Any) -> list[Concept]:
+    """The concepts of a ground truth: an object with ``.concepts`` (rs_exp's GroundTruth),
+    or an iterable of concepts or of their words by facet (`Concept.from_text`)."""
+    items: Iterable[Any] = getattr(truth, "concepts", truth)
+    return [c if isinstance(c, Concept) else Concept.from_text(c) for c in items]

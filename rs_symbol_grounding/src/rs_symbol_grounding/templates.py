@@ -18,11 +18,13 @@ import numpy as np
 from sklearn.cluster import KMeans
 from sklearn.neighbors import KNeighborsClassifier
 
+from rs_util import concepts
+
 from .perception import FEATURE_NAMES
 from .weights import overlap_weights
 
-PROPERTIES: tuple[str, ...] = ("colour", "location", "distance")
-"""The properties of every concept of the ontology (figure 6.2), classified in 7.6.1."""
+PROPERTIES: tuple[str, ...] = tuple(facet.value for facet in concepts.PROPERTIES)
+"""The properties of every concept (`rs_util.concepts.PROPERTIES`), classified in 7.6.1."""
 GROUND_PLANE = [FEATURE_NAMES.index("centroid_x"), FEATURE_NAMES.index("centroid_y")]
 """Centroid coordinates on the floor of the reference frame (x forward, y left): the parts
 of one concept (a person's legs, torso and head) lie above each other, so instances are
@@ -38,10 +40,9 @@ class Detection:
     surfaces: tuple[int, ...]
 
     @property
-    def symbol(self) -> str:
-        """``distance-location-colour-type``, the ground truth's symbol."""
-        p = self.properties
-        return f"{p.get('distance')}-{p.get('location')}-{p.get('colour')}-{self.type}"
+    def concept(self) -> concepts.Concept:
+        """What it is perceived as: the type and properties as a concept."""
+        return concepts.Concept.from_text({"type": self.type, **self.properties})
 
 
 class ConceptTemplates:

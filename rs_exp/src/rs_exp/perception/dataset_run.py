@@ -16,7 +16,6 @@ experiments with symbol perception) and the metrics rows ``perception.exact_matc
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import multiprocessing
 import os
@@ -29,8 +28,13 @@ from rs_exp.dataset import DatasetIndex
 from rs_exp.perception.samples import dataset_samples
 from rs_exp.results_io import update_metrics
 from rs_symbol_grounding.config import load_config
-from rs_symbol_grounding.pipeline import Evaluation, SymbolPerception, evaluate, train
-from rs_symbol_grounding.symbols import concepts_of
+from rs_symbol_grounding.pipeline import (
+    Evaluation,
+    SymbolPerception,
+    concepts_of,
+    evaluate,
+    train,
+)
 
 
 def evaluation_dict(result: Evaluation) -> dict:
@@ -145,7 +149,7 @@ def main(argv: list[str] | None = None) -> int:
     perception.save(args.out / "templates.npz")
     (args.out / "evaluation.json").write_text(json.dumps(evaluation_dict(result), indent=1))
     (args.out / "perceived.json").write_text(
-        json.dumps([[dataclasses.asdict(c) for c in scene] for scene in result.perceived])
+        json.dumps([[c.to_text() for c in scene] for scene in result.perceived])
     )
     print(
         f"trained in {trained - start:.0f} s; exact match {result.exact_match:.3f} "

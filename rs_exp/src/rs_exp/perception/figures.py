@@ -28,9 +28,7 @@ from rs_exp.perception.samples import reference_camera_pose  # noqa: E402
 from rs_symbol_grounding.config import load_config  # noqa: E402
 from rs_symbol_grounding.perception import FEATURE_NAMES  # noqa: E402
 from rs_symbol_grounding.pipeline import SymbolPerception  # noqa: E402
-from rs_symbol_grounding.sentence import sentence_of  # noqa: E402
-from rs_symbol_grounding.symbols import PerceivedConcept  # noqa: E402
-from rs_symbol_grounding.templates import PROPERTIES  # noqa: E402
+from rs_util.concepts import sentence_of  # noqa: E402
 
 CLASS_COLOURS = {
     "ball": (0.95, 0.35, 0.10),
@@ -89,9 +87,7 @@ def draw_segments(
     for axis in (left, right):
         axis.set_xticks([])
         axis.set_yticks([])
-    perceived = sorted(
-        PerceivedConcept(d.type, *(d.properties[n] for n in PROPERTIES)) for d in detections
-    )
+    perceived = sorted(d.concept for d in detections)
     lines = [f"perceived: {sentence_of(perceived)}"]
     if truth is not None:
         lines.append(f"truth: {truth}")

@@ -35,7 +35,8 @@ from rs_exp.dataset.plan import (
 )
 from rs_symbol_grounding.messages import homogeneous
 from rs_symbol_grounding.perception import Intrinsics
-from rs_symbol_grounding.symbols import PerceivedConcept, concepts_of
+from rs_symbol_grounding.pipeline import concepts_of
+from rs_util.concepts import Concept
 
 DEFAULT_CACHE = Path(os.environ.get("RS_SYMBOL_GROUNDING_CACHE", "/tmp/rs_symbol_grounding_cache"))
 
@@ -139,7 +140,7 @@ def _write(path: Path, sample) -> None:
         rgb=rgb,
         depth=depth,
         k=[k.fx, k.fy, k.cx, k.cy],
-        truth=np.array(json.dumps([c.__dict__ for c in truth])),
+        truth=np.array(json.dumps([c.to_text() for c in truth])),
         camera_pose=camera_pose,
     )
     partial.replace(path)  # atomic: a cached file is always whole
@@ -150,7 +151,7 @@ def _read(path: Path):
     with np.load(path, allow_pickle=False) as data:
         if "camera_pose" not in data:
             return None
-        truth = [PerceivedConcept(**c) for c in json.loads(str(data["truth"]))]
+        truth = [Concept.from_text(c) for c in json.loads(str(data["truth"]))]
         return (
             data["rgb"],
             data["depth"],
