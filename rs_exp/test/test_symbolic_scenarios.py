@@ -7,12 +7,12 @@ custom 0.985 and scenario 3 0.54 for dynamic representations (final means).
 import numpy as np
 
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
-from rs_behavior_recovery.symbolic.concepts import Concept
 from rs_behavior_recovery.symbolic.config import SymbolicConfig, load_symbolic_config
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
 from rs_exp import runner, scenario, situations
 from rs_exp.batches import run_symbolic_batch
 from rs_exp.methods import Method
+from rs_util.concepts import Concept
 
 SCENES = [s.concepts for s in situations.build_situations()]
 DYNAMIC = SymbolicConfig()

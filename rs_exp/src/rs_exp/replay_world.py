@@ -337,8 +337,8 @@ def truth_record(attempt: PlannedAttempt, stamp: float, truth=None) -> dict:
             {
                 ancestor
                 for c in concepts
-                for word in (c.type, c.colour, c.location, c.distance)
-                for ancestor in ontology.ancestors(str(word))
+                for word in c.words().values()
+                for ancestor in ontology.ancestors(word)
             }
         ),
     }
