@@ -20,6 +20,7 @@ from en_behavior.memory import Memory
 from en_behavior.reward import TimingOrigin, recovery_reward
 from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
 from rs_behavior_recovery.solutions import Technique
+from rs_util.concepts import NOTHING
 
 
 @dataclasses.dataclass
@@ -62,7 +63,7 @@ def describe_observation(value: Any) -> str:
     if value is None:
         return ""
     if isinstance(value, (list, tuple)) and all(isinstance(item, str) for item in value):
-        return " ".join(value) if value else "nothing"
+        return " ".join(value) if value else NOTHING
     return str(value)
 
 

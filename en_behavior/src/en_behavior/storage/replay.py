@@ -13,6 +13,7 @@ from collections.abc import Callable, Iterable
 
 from en_behavior.experience import Experience, ExperienceStore
 from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
+from rs_util.concepts import NOTHING
 
 ContextOf = Callable[[Experience], FailureContext]
 """Rebuilds the context a recoverer saw from the experience it left."""
@@ -28,7 +29,7 @@ def context_from_experience(experience: Experience) -> FailureContext:
     ``context_of``.
     """
     text = experience.observation
-    observation = None if not text else () if text == "nothing" else tuple(text.split())
+    observation = None if not text else () if text == NOTHING else tuple(text.split())
     return FailureContext(
         behaviour=experience.behaviour,
         options=(experience.solution,),

@@ -21,7 +21,7 @@ from typing import Any
 import yaml
 
 from rs_behavior_recovery.symbolic.errors import OntologyError
-from rs_util.concepts import ENGLISH, WORDS, Facet, SentenceForms, Side
+from rs_util.concepts import ENGLISH, NOTHING, WORDS, Facet, SentenceForms, Side
 
 CONFIG_DIR = Path(__file__).resolve().parents[3] / "config"
 """The package's ``config`` folder, where the default data files live."""
@@ -163,7 +163,7 @@ def _add_tree(
         if not isinstance(name, str) or not _NAME.match(name):
             raise OntologyError(f"'{name}' is not a name of one word")
         word = name.lower()
-        if word in nodes or word == "nothing":
+        if word in nodes or word == NOTHING:
             raise OntologyError(f"the word '{word}' appears twice (or is reserved)")
         nodes[word] = Node(name, facet, parent, depth, is_leaf=not children)
         if children:
