@@ -112,6 +112,7 @@ PY
 )
 if ((${#absent[@]})); then
   joined="$(printf '%s, ' "${absent[@]}")"
+  ((check_only)) && die "missing: ${joined%, }"
   die "missing after setup: ${joined%, }"
 fi
 log "all ${#kinds[@]} dependencies present ($TABLE)"
