@@ -22,8 +22,11 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
-# roslaunch's words when a node with required="true" exits.
+# roslaunch's words when a node with required="true" exits, whatever its status; the line
+# after tells "process has died [pid P, exit code N, ..." from "process has finished cleanly".
+# Either way the launch shuts down under the tests, so either fails the run.
 REQUIRED_DIED = re.compile(r"REQUIRED process \[([^\]]+)\] has died")
+HOW = re.compile(r"!?\s*process has (?:died \[pid \d+, exit code (-?\d+)|(finished cleanly))")
 # rostest's summary of the test nodes' own results (rosunit files), not of its wrappers.
 TESTS_RUN = re.compile(r"\* TESTS: (\d+)")
 # Where rostest says it logged the run; read up to this many characters of each file.
@@ -35,8 +38,18 @@ ROSTEST_WRAPPER = "rostest.runner.RosTest"
 
 def rostest_problems(log: str) -> list[str]:
     """Why a rostest run must count as failed, whatever its RESULT line says."""
-    died = dict.fromkeys(REQUIRED_DIED.findall(log))
-    problems = [f"required node {name} died" for name in died]
+    ended: dict[str, str] = {}
+    for match in REQUIRED_DIED.finditer(log):
+        how = HOW.match(log, match.end())
+        if how and how.group(2):
+            said = "ended cleanly during the tests"
+        elif how:
+            said = f"died (exit code {how.group(1)})"
+        else:
+            said = "died"
+        if ended.get(match.group(1), "died") == "died":
+            ended[match.group(1)] = said
+    problems = [f"required node {name} {said}" for name, said in ended.items()]
     counts = TESTS_RUN.findall(log)
     if not counts:
         problems.append("rostest printed no summary")

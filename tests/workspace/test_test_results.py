@@ -51,7 +51,7 @@ def test_a_rostest_whose_required_node_dies_at_import_is_a_failure(tmp_path):
     assert "ModuleNotFoundError" in log.read_text()
     run = verdict("rostest", "required_node_dies", str(log), str(tmp_path))
     assert run.returncode == 1
-    assert "required node dies_at_import-1 died" in run.stdout
+    assert "required node dies_at_import-1 died (exit code 1)" in run.stdout
     summary = verdict("summary", str(tmp_path))
     assert summary.returncode == 1
     assert "0 passed" in summary.stdout
@@ -74,6 +74,17 @@ def test_a_rostest_whose_tests_pass_is_counted_by_its_test_cases(tmp_path):
     log.write_text("SUMMARY\n * RESULT: SUCCESS\n * TESTS: 3\n * ERRORS: 0\n * FAILURES: 0\n")
     assert verdict("rostest", "ok", str(log), str(tmp_path)).returncode == 0
     assert not (tmp_path / "verdicts").exists()
+
+
+def test_a_required_node_that_ends_cleanly_under_the_tests_is_a_failure(tmp_path):
+    log = tmp_path / "ends.log"
+    log.write_text(
+        "REQUIRED process [brain-3] has died!\nprocess has finished cleanly\n"
+        "SUMMARY\n * RESULT: SUCCESS\n * TESTS: 2\n * ERRORS: 0\n * FAILURES: 0\n"
+    )
+    run = verdict("rostest", "ends", str(log), str(tmp_path))
+    assert run.returncode == 1
+    assert "required node brain-3 ended cleanly during the tests" in run.stdout
 
 
 def test_a_pytest_run_that_collects_nothing_is_a_failure(tmp_path):
