@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import dataclasses
 import os
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +21,8 @@ from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 
 DEFAULT_PATH = Path(__file__).resolve().parents[2] / "config" / "rewards.yaml"
 """``rs_exp/config/rewards.yaml``: the table of thesis 3.8.1."""
+FIELDS = ("d", "alpha", "p")
+"""A solution's row: base duration, noise half width, success probability."""
 
 
 class RewardModelError(ValueError):
@@ -57,7 +60,7 @@ class RewardModel:
             row = rows.get(solution.value) if isinstance(rows, dict) else None
             if not isinstance(row, dict):
                 raise RewardModelError(f"{path}: missing field 'solutions.{solution.value}'")
-            for key in ("d", "alpha", "p"):
+            for key in FIELDS:
                 value = row.get(key)
                 if isinstance(value, bool) or not isinstance(value, (int, float)):
                     raise RewardModelError(
@@ -71,8 +74,29 @@ class RewardModel:
                 raise RewardModelError(
                     f"{path}: field 'solutions.{solution.value}' needs 0 <= p <= 1 and alpha < d"
                 )
-        column = [[values[s, key] for s in SOLUTIONS] for key in ("d", "alpha", "p")]
+        column = [[values[s, key] for s in SOLUTIONS] for key in FIELDS]
         return cls(*(np.array(c) for c in column), safe=SOLUTIONS.index(safe))
+
+    def with_overrides(
+        self, overrides: Mapping[Solution, Mapping[str, float]], where: str = "rewards"
+    ) -> RewardModel:
+        """This table with some solutions' ``d``, ``alpha`` or ``p`` replaced."""
+        columns = {"d": self.duration.copy(), "alpha": self.noise.copy(), "p": self.success.copy()}
+        for solution, row in overrides.items():
+            for key, value in row.items():
+                columns[key][SOLUTIONS.index(solution)] = float(value)
+            i = SOLUTIONS.index(solution)
+            if (
+                not 0.0 <= columns["p"][i] <= 1.0
+                or not 0.0 <= columns["alpha"][i] < columns["d"][i]
+            ):
+                raise RewardModelError(
+                    f"{where}: field 'rewards.{solution.value}' needs 0 <= p <= 1 and "
+                    "0 <= alpha < d (with the reward table's values for what it leaves out)"
+                )
+        return dataclasses.replace(
+            self, duration=columns["d"], noise=columns["alpha"], success=columns["p"]
+        )
 
     def success_probability(self, chosen: np.ndarray, best: np.ndarray) -> np.ndarray:
         """P(success) of ``chosen`` where ``best`` is the designated solution (SPEC 2)."""

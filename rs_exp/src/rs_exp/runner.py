@@ -128,7 +128,8 @@ def run_block(block: _Block, rewards: str | None = None) -> np.ndarray:
         block.runs, np.random.default_rng(failure_seed), block.spec.attempts
     )
     learner = make_batch_learner(block.spec.method, block.runs, learner_seed, scenario)
-    return play(learner, failures, _rewards(rewards), np.random.default_rng(reward_seed))
+    model = scenario.reward_model(_rewards(rewards))
+    return play(learner, failures, model, np.random.default_rng(reward_seed))
 
 
 def run_batch(

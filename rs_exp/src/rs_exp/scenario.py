@@ -27,6 +27,8 @@ import numpy as np
 import yaml
 
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
+from rs_exp.reward import RewardModel
+from rs_exp.scene_formulas import SceneFormula
 from rs_exp.situations import Situation, build_situations
 from rs_util.concepts import NOTHING, Colour, ConceptType
 
@@ -70,6 +72,9 @@ class BestRule(enum.StrEnum):
     ``nothing`` is fixed."""
     BY_COLOUR = "by_colour"
     """A fixed solution per blocking colour (``solutions``); ``nothing`` is fixed."""
+    WHEN = "when"
+    """An ordered list of ``{when: formula, solution}`` over the scene, the first that
+    holds wins, and ``{otherwise: solution}`` (the file's ``best`` is a list)."""
 
 
 class Draw(enum.StrEnum):
@@ -97,6 +102,14 @@ class FailureSequence:
 
 
 @dataclasses.dataclass(frozen=True)
+class When:
+    """One rule of a ``best`` list: ``solution`` is best where ``formula`` holds."""
+
+    formula: SceneFormula
+    solution: Solution
+
+
+@dataclasses.dataclass(frozen=True)
 class BestSolution:
     """The best-solution rule of a scenario file (its ``best`` block)."""
 
@@ -104,6 +117,34 @@ class BestSolution:
     solutions: Mapping[str, Solution] = dataclasses.field(default_factory=dict)
     choices: tuple[Solution, ...] = ()
     nothing: Solution | None = None
+    when: tuple[When, ...] = ()
+    """The rules of :attr:`BestRule.WHEN`, in order; ``nothing`` is their ``otherwise``."""
+
+    def of(self, situation: Situation) -> Solution:
+        """The fixed best solution of ``situation`` (a placeholder for random per-run
+        rules, which draw theirs per run)."""
+        if self.rule is BestRule.WHEN:
+            concepts = situation.concepts
+            chosen = next((w.solution for w in self.when if w.formula.holds(concepts)), None)
+            return chosen if chosen is not None else _required(self.nothing)
+        blocking = situation.blocking
+        if blocking is None:
+            return self.nothing if self.nothing is not None else self.solutions[NOTHING]
+        if self.rule is BestRule.BY_TYPE:
+            return self.solutions[blocking.type.value]
+        if self.rule is BestRule.BY_COLOUR:
+            return self.solutions[blocking.colour.value]
+        return self.choices[0]
+
+
+def _required(solution: Solution | None) -> Solution:
+    if solution is None:
+        raise ValueError("a situation matches no rule of 'best' and there is no 'otherwise'")
+    return solution
+
+
+Labelling = StateLabel | SceneFormula
+"""A state labelling: one of the fixed labels, or the concepts a selection formula picks."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -111,8 +152,9 @@ class Scenario:
     """A validated scenario; build it with :func:`load_scenario`."""
 
     name: str
-    situations: SituationSet
-    state: StateLabel
+    situations: SituationSet | SceneFormula
+    """A fixed set, or the situations whose scene satisfies a closed formula."""
+    state: Labelling
     best: BestSolution
     attempts: int
     draw: Draw = Draw.SITUATION
@@ -121,12 +163,18 @@ class Scenario:
     attempts (the incremental scenario of 5.5.1); ``None``: all from the start."""
     description: str = ""
     path: str = ""
+    rewards: Mapping[Solution, Mapping[str, float]] = dataclasses.field(default_factory=dict)
+    """Overrides of the reward table: solution -> {d, alpha, p} (any of them)."""
+
+    def reward_model(self, base: RewardModel) -> RewardModel:
+        """``base`` (the reward table of the run) with this scenario's overrides."""
+        return base.with_overrides(self.rewards, where=self.path) if self.rewards else base
 
     # -- derived data (computed once) -----------------------------------------------------
     @functools.cached_property
     def pool(self) -> tuple[Situation, ...]:
         """The situations this scenario draws from."""
-        return tuple(s for s in build_situations() if _in_set(s, self.situations))
+        return tuple(s for s in build_situations() if in_set(s, self.situations))
 
     @functools.cached_property
     def labels(self) -> tuple[str, ...]:
@@ -140,25 +188,21 @@ class Scenario:
 
     def label_of(self, situation: Situation) -> str:
         """The state label of ``situation`` under this scenario's labelling."""
-        blocking = situation.blocking
-        if self.state is StateLabel.FULL_SCENE:
-            return situation.label
-        if blocking is None:
-            return NOTHING
-        if self.state is StateLabel.BLOCKING_TYPE:
-            return blocking.type.value
-        return f"{blocking.colour.value}-{blocking.type.value}"
+        return labelled(situation, self.state)
 
     @functools.cached_property
     def _arrays(self) -> dict[str, np.ndarray]:
         index = {label: i for i, label in enumerate(self.labels)}
         keys = [(kind, colour) for kind in ConceptType for colour in Colour]
         state, key, fixed = [], [], []
+        best_of: dict[tuple, int] = {}  # the rules are evaluated once per distinct scene
         for situation in self.pool:
             blocking = situation.blocking
             state.append(index[self.label_of(situation)])
             key.append(-1 if blocking is None else keys.index((blocking.type, blocking.colour)))
-            fixed.append(SOLUTIONS.index(_fixed_best(self.best, blocking)))
+            if situation.concepts not in best_of:
+                best_of[situation.concepts] = SOLUTIONS.index(self.best.of(situation))
+            fixed.append(best_of[situation.concepts])
         state_arr = np.array(state)
         counts = np.bincount(state_arr, minlength=len(self.labels))
         weight = np.ones(len(state)) if self.draw is Draw.SITUATION else 1.0 / counts[state_arr]
@@ -212,23 +256,28 @@ class Scenario:
         return picks
 
 
-def _in_set(situation: Situation, which: SituationSet) -> bool:
+def labelled(situation: Situation, labelling: Labelling) -> str:
+    """The state label of ``situation`` under ``labelling``."""
+    if isinstance(labelling, SceneFormula):
+        return labelling.label(situation.concepts)
+    blocking = situation.blocking
+    if labelling is StateLabel.FULL_SCENE:
+        return situation.label
+    if blocking is None:
+        return NOTHING
+    if labelling is StateLabel.BLOCKING_TYPE:
+        return blocking.type.value
+    return f"{blocking.colour.value}-{blocking.type.value}"
+
+
+def in_set(situation: Situation, which: SituationSet | SceneFormula) -> bool:
+    if isinstance(which, SceneFormula):
+        return which.holds(situation.concepts)
     if which is SituationSet.ALL:
         return True
     if situation.has_distractors:
         return False
     return which is SituationSet.BLOCKING or situation.blocking is not None
-
-
-def _fixed_best(best: BestSolution, blocking) -> Solution:
-    """The fixed best solution of a situation (placeholder for random per-run rules)."""
-    if blocking is None:
-        return best.nothing if best.nothing is not None else best.solutions[NOTHING]
-    if best.rule is BestRule.BY_TYPE:
-        return best.solutions[blocking.type.value]
-    if best.rule is BestRule.BY_COLOUR:
-        return best.solutions[blocking.colour.value]
-    return best.choices[0]
 
 
 def available_scenarios() -> list[str]:

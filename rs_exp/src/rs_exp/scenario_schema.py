@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from rs_behavior_recovery.solutions import Solution
+from rs_exp import reward
 from rs_exp.scenario import (
     BestRule,
     BestSolution,
@@ -15,7 +16,11 @@ from rs_exp.scenario import (
     ScenarioError,
     SituationSet,
     StateLabel,
+    When,
+    in_set,
 )
+from rs_exp.scene_formulas import SceneFormula, looks_like_name, named_formulas, parse_scene_formula
+from rs_exp.situations import build_situations
 from rs_util.concepts import NOTHING, Colour, ConceptType
 
 FIELDS = {
@@ -28,6 +33,7 @@ FIELDS = {
     "attempts",
     "draw",
     "introduce_every",
+    "rewards",
 }
 REQUIRED = ("situations", "state", "best", "attempts")
 BEST_FIELDS = {"rule", "solutions", "choices", "nothing"}
@@ -46,26 +52,34 @@ def parse_scenario(data: Any, path: Path) -> Scenario:
     for key in REQUIRED:
         if key not in data:
             raise ScenarioError(f"{where}: missing field '{key}'")
-    situations = _enum(SituationSet, data["situations"], where, "situations")
+    situations = _enum_or_formula(SituationSet, data["situations"], where, "situations")
     attempts = _positive(data["attempts"], where, "attempts")
     every = data.get("introduce_every")
     scenario = Scenario(
         name=_string(data.get("name", path.stem), where, "name"),
         situations=situations,
-        state=_enum(StateLabel, data["state"], where, "state"),
+        state=_enum_or_formula(StateLabel, data["state"], where, "state", selects=True),
         best=_best(data["best"], situations, where),
         attempts=attempts,
         draw=_enum(Draw, data.get("draw", Draw.SITUATION.value), where, "draw"),
         introduce_every=None if every is None else _positive(every, where, "introduce_every"),
         description=_string(data.get("description", ""), where, "description"),
         path=where,
+        rewards=_rewards(data.get("rewards", {}), where),
     )
+    if not scenario.pool:
+        raise ScenarioError(f"{where}: field 'situations' selects none of the dataset situations")
     return scenario
 
 
-def _best(block: Any, situations: SituationSet, where: str) -> BestSolution:
+def _best(block: Any, situations: SituationSet | SceneFormula, where: str) -> BestSolution:
+    if isinstance(block, list):
+        return _when_rules(block, where)
     if not isinstance(block, dict):
-        raise ScenarioError(f"{where}: field 'best' must be a mapping with a 'rule'")
+        raise ScenarioError(
+            f"{where}: field 'best' must be a mapping with a 'rule' or a list of "
+            "{when: formula, solution: name} ending with {otherwise: name}"
+        )
     for key in block:
         if key not in BEST_FIELDS:
             raise ScenarioError(
@@ -74,7 +88,7 @@ def _best(block: Any, situations: SituationSet, where: str) -> BestSolution:
     if "rule" not in block:
         raise ScenarioError(f"{where}: missing field 'best.rule'")
     rule = _enum(BestRule, block["rule"], where, "best.rule")
-    needs_nothing = situations is not SituationSet.BLOCKING_SOMETHING
+    needs_nothing = any(s.blocking is None for s in build_situations() if in_set(s, situations))
     nothing = None
     if "nothing" in block:
         nothing = _solution(block["nothing"], where, "best.nothing")
@@ -115,6 +129,77 @@ def _best(block: Any, situations: SituationSet, where: str) -> BestSolution:
     if rule is BestRule.BY_COLOUR and needs_nothing and nothing is None:
         raise ScenarioError(f"{where}: missing field 'best.nothing'")
     return BestSolution(rule, solutions=solutions, nothing=nothing)
+
+
+def _when_rules(block: list, where: str) -> BestSolution:
+    """``[{when: F, solution: S}, ..., {otherwise: S}]``: the first rule that holds wins."""
+    rules, otherwise = [], None
+    for i, entry in enumerate(block):
+        field = f"best[{i}]"
+        if otherwise is not None:
+            raise ScenarioError(f"{where}: field '{field}' follows 'otherwise', which is last")
+        if isinstance(entry, dict) and set(entry) == {"otherwise"}:
+            otherwise = _solution(entry["otherwise"], where, f"{field}.otherwise")
+            continue
+        if not isinstance(entry, dict) or set(entry) != {"when", "solution"}:
+            raise ScenarioError(
+                f"{where}: field '{field}' must be {{when: formula, solution: name}} "
+                "or, last, {otherwise: name}"
+            )
+        formula = parse_scene_formula(entry["when"], where, f"{field}.when")
+        rules.append(When(formula, _solution(entry["solution"], where, f"{field}.solution")))
+    if not rules:
+        raise ScenarioError(f"{where}: field 'best' lists no {{when, solution}} rule")
+    if otherwise is None:
+        raise ScenarioError(f"{where}: field 'best' needs a last entry {{otherwise: name}}")
+    return BestSolution(BestRule.WHEN, nothing=otherwise, when=tuple(rules))
+
+
+def _enum_or_formula(
+    kind: type[enum.Enum], value: Any, where: str, field: str, selects: bool = False
+):
+    """A member of ``kind`` by value, or else a formula (a name of formulas.yaml or a text)."""
+    try:
+        return kind(value)
+    except ValueError:
+        pass
+    if looks_like_name(value) and value not in named_formulas():
+        known = ", ".join(member.value for member in kind)
+        raise ScenarioError(
+            f"{where}: field '{field}' is {value!r}, expected one of {known}, a formula of "
+            f"formulas.yaml ({', '.join(named_formulas())}) or a formula's text"
+        )
+    return parse_scene_formula(value, where, field, selects=selects)
+
+
+def _rewards(block: Any, where: str) -> dict[Solution, dict[str, float]]:
+    """``{solution: {d, alpha, p}}`` overrides of the reward table (any of the three)."""
+    if not isinstance(block, dict):
+        raise ScenarioError(f"{where}: field 'rewards' must map solutions to {{d, alpha, p}}")
+    overrides = {}
+    for name, row in block.items():
+        solution = _solution(name, where, f"rewards.{name}")
+        if not isinstance(row, dict) or not row:
+            raise ScenarioError(
+                f"{where}: field 'rewards.{name}' must map d, alpha or p to numbers"
+            )
+        values = {}
+        for key, value in row.items():
+            field = f"rewards.{name}.{key}"
+            if key not in reward.FIELDS:
+                known = ", ".join(reward.FIELDS)
+                raise ScenarioError(f"{where}: field '{field}' is unknown (known: {known})")
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or value < 0:
+                raise ScenarioError(f"{where}: field '{field}' must be a number >= 0")
+            if key == "p" and value > 1:
+                raise ScenarioError(f"{where}: field '{field}' is a probability, at most 1")
+            values[key] = float(value)
+        overrides[solution] = values
+    try:
+        reward.RewardModel.from_file().with_overrides(overrides, where)
+    except reward.RewardModelError as error:
+        raise ScenarioError(str(error)) from None
+    return overrides
 
 
 def _enum(kind: type[enum.Enum], value: Any, where: str, field: str):
