@@ -41,6 +41,9 @@ class FigureSpec:
     """Method the others are compared with by Welch's t-test (SPEC 4)."""
     note: str = ""
     """Markdown shown under the figure in the report."""
+    shows_learned_rules: bool = False
+    """The report shows, per scenario, what the symbolic recoverer learned of its rules
+    over the scene (`rs_exp.learned_rules`)."""
 
     @property
     def needs_perception(self) -> bool:
@@ -201,7 +204,43 @@ FIG_6_3 = FigureSpec(
     ),
 )
 
-FIGURES: tuple[FigureSpec, ...] = (FIG_4_1, NAIVE_LEARNING, FIG_5_3, FIG_5_4, FIG_6_1, FIG_6_3)
+SCENE_RULE_METHODS: tuple[Method, ...] = _methods(
+    "ground_truth/egreedy",
+    "non_symbolic/dynamic",
+    "symbolic/bayes",
+    "symbolic/bayes+sp",
+    "symbolic/dynamic",
+    "symbolic/dynamic+sp",
+)
+"""Every recoverer, as the scenarios decided by rules over the scene compare them: a new
+recoverer joins the figure with one line here."""
+
+SCENE_RULES = FigureSpec(
+    key="scene-rules",
+    title="Scenarios decided by the location and by the distance",
+    scenarios=("location", "distance"),
+    methods=SCENE_RULE_METHODS,
+    reference="symbolic/dynamic",
+    shows_learned_rules=True,
+    note=(
+        "Scenario files whose best solution is a list of rules over the scene "
+        "(`rs_exp/scenarios/location.yaml`, `distance.yaml`): where nothing blocks the "
+        "entrance, what stands in the middle decides (a person there is asked, one on the "
+        "side ignored), or whether a ball is nearby (pushed) or distant (ignored). The "
+        "ground-truth recoverer is told the state of the file's `state` formula. Below the "
+        "tables: what `symbolic/dynamic` learned of each rule in one run, in its own words."
+    ),
+)
+
+FIGURES: tuple[FigureSpec, ...] = (
+    FIG_4_1,
+    NAIVE_LEARNING,
+    FIG_5_3,
+    FIG_5_4,
+    FIG_6_1,
+    FIG_6_3,
+    SCENE_RULES,
+)
 """Every figure ``reproduce`` knows, in report order."""
 
 _FACING = "dataset=facing"

@@ -123,6 +123,9 @@ def _figure_section(spec: FigureSpec, summary: list[dict], out: Path) -> list[st
             f"{_fmt(row['auc'])} | {row['runs']} x {row['attempts']} | {thesis} | "
             f"{agrees} |"
         )
+    learned = out / spec.key / "learned_rules.md"
+    if spec.shows_learned_rules and learned.is_file():
+        lines += ["", learned.read_text(encoding="utf-8").rstrip()]
     welch = read_rows(out / spec.key / "welch.csv")
     if welch:
         lines += [

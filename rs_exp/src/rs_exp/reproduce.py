@@ -91,7 +91,23 @@ def reproduce_figure(
         key=("figure", "scenario", "method"),
     )
     _write_welch(spec, curves, folder / "welch.csv")
+    if spec.shows_learned_rules:
+        _write_learned_rules(spec, seed, folder / LEARNED_RULES)
     return curves, wall
+
+
+LEARNED_RULES = "learned_rules.md"
+"""What the symbolic recoverer learned of a figure's rules over the scene, for the report."""
+
+
+def _write_learned_rules(spec: FigureSpec, seed: int, path: Path) -> None:
+    from rs_exp import learned_rules
+
+    lines = []
+    for name in spec.scenarios:
+        answers = learned_rules.learn_and_ask(load_scenario(name), seed=seed)
+        lines += learned_rules.markdown(name, learned_rules.METHOD, learned_rules.ATTEMPTS, answers)
+    path.write_text("\n".join(lines), encoding="utf-8")
 
 
 def _write_welch(spec: FigureSpec, curves: list[Curve], path: Path) -> None:

@@ -1,0 +1,135 @@
+"""What the symbolic recoverer learned of a scenario's rules over the scene, in its words.
+
+One run of the scenario trains a :class:`SymbolicRecoverer` (by default ``symbolic/dynamic``,
+whose representations keep the location and the distance). Then, for every rule of the
+scenario's ``best`` list and its ``otherwise``, the simplest situation of the pool that the
+rule decides is shown to it once, without learning: what it chooses, the best solution, and
+its explanation (thesis 6.3.3), which names the representation and symbol it went by::
+
+    python -m rs_exp.learned_rules --scenario location --attempts 400
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import sys
+
+import numpy as np
+
+from rs_behavior_recovery.recoverer import FailureContext
+from rs_behavior_recovery.solutions import SOLUTIONS, Solution
+from rs_behavior_recovery.symbolic.recoverer import create_symbolic
+from rs_exp.methods import Method
+from rs_exp.reward import RewardModel
+from rs_exp.scenario import BestRule, Scenario, load_scenario
+from rs_exp.situations import Situation
+
+OPTIONS = tuple(solution.value for solution in SOLUTIONS)
+METHOD = "symbolic/dynamic"
+"""The recoverer whose rules are shown: its representations keep location and distance."""
+ATTEMPTS = 400
+"""Attempts of the training run."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Probe:
+    """One rule, the situation shown for it, and the recoverer's answer."""
+
+    rule: str
+    scene: str
+    best: Solution
+    chosen: str
+    explanation: str
+
+    @property
+    def learned(self) -> bool:
+        return self.chosen == self.best.value
+
+
+def probes(scenario: Scenario) -> list[tuple[str, Situation]]:
+    """Per rule (then ``otherwise``): the pool's situation with the fewest concepts that
+    the rule decides (no earlier rule holds, it does)."""
+    if scenario.best.rule is not BestRule.WHEN:
+        raise ValueError(f"{scenario.name}: 'best' is no list of rules over the scene")
+    rules = [(str(w.formula), w.formula.holds) for w in scenario.best.when]
+    rules.append(("otherwise", lambda concepts: True))
+    shown = []
+    for i, (text, holds) in enumerate(rules):
+        earlier = [h for _, h in rules[:i]]
+        decided = [
+            s
+            for s in scenario.pool
+            if holds(s.concepts) and not any(h(s.concepts) for h in earlier)
+        ]
+        if decided:
+            shown.append((text, min(decided, key=lambda s: (len(s.concepts), s.label))))
+    return shown
+
+
+def learn_and_ask(
+    scenario: Scenario, method: str = METHOD, attempts: int = ATTEMPTS, seed: int = 0
+) -> list[Probe]:
+    """Train one run of ``attempts`` on ``scenario``, then ask every probe once."""
+    recoverer = create_symbolic(Method.parse(method).config(), random_state=seed)
+    rng = np.random.default_rng(seed)
+    failures = scenario.draw_runs(1, rng, attempts)
+    model = scenario.reward_model(RewardModel.from_file())
+    situations = {s.index: s for s in scenario.pool}
+    for t in range(attempts):
+        situation = situations[int(failures.situation[0, t])]
+        context = FailureContext("enter_room", OPTIONS, observation=situation.concepts)
+        decision = recoverer.choose(context)
+        chosen = np.array([SOLUTIONS.index(Solution(decision.solution))])
+        success, duration = model.sample(chosen, failures.best[:, t], rng)
+        recoverer.learn(context, decision, float(model.reward(success, duration)[0]))
+    answers = []
+    for rule, situation in probes(scenario):
+        context = FailureContext("enter_room", OPTIONS, observation=situation.concepts)
+        decision = recoverer.choose(context)
+        answers.append(
+            Probe(
+                rule,
+                situation.label,
+                scenario.best.of(situation),
+                decision.solution,
+                decision.explanation,
+            )
+        )
+    return answers
+
+
+def markdown(scenario: str, method: str, attempts: int, answers: list[Probe]) -> list[str]:
+    """A table of the probes, for the report."""
+    lines = [
+        f"What `{method}` learned in `{scenario}` (one run of {attempts} attempts, then one "
+        "question per rule, without learning):",
+        "",
+        "| rule | scene shown | best | chosen | explanation |",
+        "|---|---|---|---|---|",
+    ]
+    for a in answers:
+        chosen = a.chosen if a.learned else f"**{a.chosen}**"
+        lines.append(f"| {a.rule} | {a.scene} | {a.best.value} | {chosen} | {a.explanation} |")
+    return lines + [""]
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="learned_rules", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--scenario", nargs="+", default=["location", "distance"])
+    parser.add_argument("--method", default=METHOD)
+    parser.add_argument("--attempts", type=int, default=ATTEMPTS)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args(argv)
+    for name in args.scenario:
+        try:
+            answers = learn_and_ask(load_scenario(name), args.method, args.attempts, args.seed)
+        except ValueError as error:
+            print(f"learned_rules: {error}", file=sys.stderr)
+            return 2
+        print("\n".join(markdown(name, args.method, args.attempts, answers)))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,43 @@
+"""The symbolic recoverer's learned rules are shown per rule of a scenario over the scene."""
+
+import pytest
+
+from rs_behavior_recovery.solutions import Solution
+from rs_exp.learned_rules import learn_and_ask, main, probes
+from rs_exp.scenario import load_scenario
+
+
+def test_every_rule_and_otherwise_gets_the_simplest_situation_it_decides():
+    scenario = load_scenario("location")
+    shown = probes(scenario)
+    assert [rule for rule, _ in shown] == [
+        *(str(w.formula) for w in scenario.best.when),
+        "otherwise",
+    ]
+    for rule, situation in shown:
+        assert scenario.best.of(situation) is (
+            scenario.best.nothing
+            if rule == "otherwise"
+            else next(w.solution for w in scenario.best.when if str(w.formula) == rule)
+        )
+    assert shown[-1][1].label == "nothing"
+
+
+def test_the_dynamic_representations_mostly_learn_to_ask_a_person_in_the_middle():
+    asked = 0
+    for seed in range(8):
+        person = learn_and_ask(load_scenario("location"), seed=seed)[0]
+        assert person.best is Solution.ASK and "middle-" in person.scene
+        asked += person.learned
+    assert asked >= 5  # 6 of 8 measured; a random choice would ask in 2
+
+
+def test_a_scenario_without_rules_over_the_scene_is_refused(capsys):
+    assert main(["--scenario", "scenario1"]) == 2
+    assert "no list of rules" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("name", ["location", "distance"])
+def test_the_cli_prints_a_table_per_scenario(capsys, name):
+    assert main(["--scenario", name, "--attempts", "50"]) == 0
+    assert "| rule | scene shown | best | chosen | explanation |" in capsys.readouterr().out
