@@ -66,7 +66,7 @@ def test_a_bad_csv_row_is_named_by_its_line(db, tmp_path, capsys):
     lines = exported.read_text().splitlines()
     lines[2] = lines[2].replace("true", "maybe").replace("false", "maybe")
     exported.write_text("\n".join(lines) + "\n")
-    assert main(["--db", str(db), "import", str(exported)]) == 1
+    assert main(["--db", str(db), "import", str(exported)]) == 2
     assert "line 3" in capsys.readouterr().err
 
 
@@ -77,12 +77,12 @@ def test_the_store_comes_from_a_file_or_the_environment(db, tmp_path, monkeypatc
     monkeypatch.setenv("RS_EXPERIENCE_URL", str(db))
     assert main(["stats"]) == 0
     monkeypatch.delenv("RS_EXPERIENCE_URL")
-    assert main(["stats"]) == 1
+    assert main(["stats"]) == 2
     assert "no store given" in capsys.readouterr().err
 
 
 def test_a_missing_store_is_an_error_not_a_new_file(tmp_path, capsys):
-    assert main(["--db", str(tmp_path / "nowhere.db"), "stats"]) == 1
+    assert main(["--db", str(tmp_path / "nowhere.db"), "stats"]) == 2
     assert "there is no store" in capsys.readouterr().err
     assert not (tmp_path / "nowhere.db").exists()
 
@@ -90,7 +90,7 @@ def test_a_missing_store_is_an_error_not_a_new_file(tmp_path, capsys):
 def test_a_foreign_file_is_an_error_message(tmp_path, capsys):
     path = tmp_path / "notes.db"
     path.write_text("not a database at all, just notes " * 10)
-    assert main(["--db", str(path), "stats"]) == 1
+    assert main(["--db", str(path), "stats"]) == 2
     assert "not an SQLite database" in capsys.readouterr().err
 
 

@@ -22,10 +22,11 @@ import numpy as np
 from rs_exp.methods import Method
 from rs_exp.plotting import save_figure
 from rs_exp.runner import CurveSpec, run_curves
+from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog="run_experiment",
         description=__doc__.split("\n\n")[0],
         epilog=__doc__.split("\n\n", 1)[1],
@@ -45,14 +46,28 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
         help="exploration presets: naive<N>, egreedy, ie, with optional "
         "overrides, e.g. egreedy,epsilon=0.1 or ie,quantile=z",
     )
-    parser.add_argument("--runs", type=int, default=1000, help="independent runs per curve")
     parser.add_argument(
-        "--attempts", type=int, default=None, help="attempts per run (default: the scenario's)"
+        "--runs", type=positive_int, default=1000, help="independent runs per curve"
     )
-    parser.add_argument("--seed", type=int, default=0, help="seed; same seed, same curves")
+    parser.add_argument(
+        "--attempts",
+        type=positive_int,
+        default=None,
+        help="attempts per run (default: the scenario's)",
+    )
+    parser.add_argument(
+        "--seed", type=non_negative_int, default=0, help="seed; same seed, same curves"
+    )
+    parser.add_argument(
+        "--max-memory",
+        type=positive_int,
+        default=None,
+        metavar="BYTES",
+        help="refuse curves that need more memory than this (default: what is available)",
+    )
     parser.add_argument(
         "--jobs",
-        type=int,
+        type=positive_int,
         default=None,
         help="worker processes (default: all cores); results do not depend on it",
     )
@@ -64,6 +79,7 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     return parser.parse_args(argv)
 
 
+@entry_point("run_experiment")
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     methods = [Method(args.recoverer, preset) for preset in args.exploration]
@@ -72,7 +88,13 @@ def main(argv: list[str] | None = None) -> int:
         for scenario in args.scenario
         for method in methods
     ]
-    curves = run_curves(specs, jobs=args.jobs, progress=not args.no_progress, rewards=args.rewards)
+    curves = run_curves(
+        specs,
+        jobs=args.jobs,
+        progress=not args.no_progress,
+        rewards=args.rewards,
+        max_memory=args.max_memory,
+    )
     args.out.mkdir(parents=True, exist_ok=True)
     for curve in curves:
         curve.write_csv(args.out / f"{curve.file_stem()}.csv")

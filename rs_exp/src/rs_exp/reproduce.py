@@ -34,6 +34,7 @@ from rs_exp.report import write_report
 from rs_exp.results_io import SUMMARY_COLUMNS, merge_rows, read_rows, update_metrics
 from rs_exp.runner import CurveSpec, run_curves
 from rs_exp.scenario import load_scenario
+from rs_util.cli import ArgumentParser, InputError, entry_point, non_negative_int, positive_int
 from rs_util.stats import welch_t_test
 
 FULL_RUNS = 1000
@@ -229,7 +230,7 @@ def prepare_perception(out: Path, progress: bool = True) -> list[tuple[str, obje
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog="reproduce",
         description=__doc__.split("\n\n")[0],
         formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -243,11 +244,15 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
         action="store_true",
         help=f"{QUICK_RUNS} runs per curve instead of {FULL_RUNS} (smoke check)",
     )
-    parser.add_argument("--runs", type=int, default=None, help="runs per curve (overrides --quick)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of all runs (default 0)")
+    parser.add_argument(
+        "--runs", type=positive_int, default=None, help="runs per curve (overrides --quick)"
+    )
+    parser.add_argument(
+        "--seed", type=non_negative_int, default=0, help="seed of all runs (default 0)"
+    )
     parser.add_argument(
         "--jobs",
-        type=int,
+        type=positive_int,
         default=None,
         help="worker processes (default: all cores); results do not depend on it",
     )
@@ -271,8 +276,14 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     return parser.parse_args(argv)
 
 
+@entry_point("reproduce")
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
+    for key in args.figures:
+        try:
+            figure(key)
+        except ValueError as error:
+            raise InputError(f"--figures: {error}") from None
     out = args.out or default_results_dir()
     out.mkdir(parents=True, exist_ok=True)
     runs = args.runs or (QUICK_RUNS if args.quick else FULL_RUNS)

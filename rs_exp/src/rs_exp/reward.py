@@ -15,9 +15,9 @@ from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
+from rs_util.input_files import InputFileError, load_yaml
 
 DEFAULT_PATH = Path(__file__).resolve().parents[2] / "config" / "rewards.yaml"
 """``rs_exp/config/rewards.yaml``: the table of thesis 3.8.1."""
@@ -46,8 +46,12 @@ class RewardModel:
     def from_file(cls, path: str | os.PathLike | None = None) -> RewardModel:
         """Read the reward table (the thesis's, by default)."""
         path = Path(path) if path is not None else DEFAULT_PATH
-        with open(path, encoding="utf-8") as stream:
-            data = yaml.safe_load(stream) or {}
+        try:
+            data = load_yaml(path) or {}
+        except InputFileError as error:
+            raise RewardModelError(str(error)) from None
+        if not isinstance(data, dict):
+            raise RewardModelError(f"{path}: expected a mapping with 'solutions' and 'safe_option'")
         try:
             rows = data["solutions"]
             safe = Solution(data["safe_option"])

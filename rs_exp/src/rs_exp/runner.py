@@ -23,9 +23,11 @@ from tqdm import tqdm
 
 from rs_exp.curve import Curve
 from rs_exp.learners import BatchLearner, make_batch_learner
+from rs_exp.memory_budget import check_memory
 from rs_exp.methods import Method
 from rs_exp.reward import RewardModel
 from rs_exp.scenario import FailureSequence, Scenario, load_scenario
+from rs_util.cli import InputError
 
 BLOCK_RUNS = 250
 """Runs per block; part of the seeding contract (changing it changes the curves)."""
@@ -57,10 +59,27 @@ def run_curves(
     jobs: int | None = None,
     progress: bool = True,
     rewards: str | None = None,
+    max_memory: int | None = None,
 ) -> list[Curve]:
-    """Run every curve of ``specs`` over ``jobs`` processes (default: all cores)."""
+    """Run every curve of ``specs`` over ``jobs`` processes (default: all cores).
+
+    Refused before anything is allocated (`MemoryBudgetError`): curves that need more than
+    ``max_memory`` bytes (default: the memory available now); `InputError`: a curve of no
+    runs or no attempts, or fewer than one job.
+    """
+    if jobs is not None and jobs < 1:
+        raise InputError(f"jobs must be at least 1, got {jobs}")
+    sizes = [(spec.runs, _attempts(spec)) for spec in specs]
+    for spec, (runs, attempts) in zip(specs, sizes, strict=True):
+        if runs < 1 or attempts < 1:
+            raise InputError(
+                f"{spec.scenario} {spec.method.name}: a curve needs at least 1 run and 1 "
+                f"attempt (runs {runs}, attempts {attempts})"
+            )
+    workers = jobs or available_cores()
+    check_memory(sizes, BLOCK_RUNS, workers, max_memory)
     blocks = [block for spec in specs for block in _blocks(spec)]
-    jobs = max(1, min(jobs or available_cores(), len(blocks)))
+    jobs = max(1, min(workers, len(blocks)))
     work = functools.partial(run_block, rewards=rewards)
     bar = tqdm(
         total=sum(b.runs for b in blocks),
@@ -108,6 +127,10 @@ def _blocks(spec: CurveSpec) -> list[_Block]:
         _Block(spec, i, min(BLOCK_RUNS, spec.runs - i * BLOCK_RUNS), seeds[i])
         for i in range(n_blocks)
     ]
+
+
+def _attempts(spec: CurveSpec) -> int:
+    return _scenario(spec.scenario).attempts if spec.attempts is None else spec.attempts
 
 
 @functools.cache

@@ -24,13 +24,13 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_exp.reward import RewardModel
 from rs_exp.scene_formulas import SceneFormula
 from rs_exp.situations import Situation, build_situations
 from rs_util.concepts import NOTHING, Colour, ConceptType
+from rs_util.input_files import InputFileError, load_yaml
 
 SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
 """Where scenario names are looked up: ``rs_exp/scenarios``."""
@@ -295,9 +295,8 @@ def load_scenario(name_or_path: str | os.PathLike) -> Scenario:
     if not path.is_file():
         known = ", ".join(available_scenarios())
         raise ScenarioError(f"{path}: no such scenario file (known scenarios: {known})")
-    with open(path, encoding="utf-8") as stream:
-        try:
-            data: Any = yaml.safe_load(stream)
-        except yaml.YAMLError as error:
-            raise ScenarioError(f"{path}: not valid YAML: {error}") from None
+    try:
+        data: Any = load_yaml(path)
+    except InputFileError as error:
+        raise ScenarioError(str(error)) from None
     return parse_scenario(data, path)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import enum
+import re
 from pathlib import Path
 from typing import Any
 
@@ -36,6 +37,8 @@ FIELDS = {
     "rewards",
 }
 REQUIRED = ("situations", "state", "best", "attempts")
+NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}")
+"""A scenario name: it becomes part of file names in the output folder."""
 BEST_FIELDS = {"rule", "solutions", "choices", "nothing"}
 
 
@@ -56,7 +59,7 @@ def parse_scenario(data: Any, path: Path) -> Scenario:
     attempts = _positive(data["attempts"], where, "attempts")
     every = data.get("introduce_every")
     scenario = Scenario(
-        name=_string(data.get("name", path.stem), where, "name"),
+        name=_name(data.get("name", path.stem), where),
         situations=situations,
         state=_enum_or_formula(StateLabel, data["state"], where, "state", selects=True),
         best=_best(data["best"], situations, where),
@@ -124,6 +127,16 @@ def _best(block: Any, situations: SituationSet | SceneFormula, where: str) -> Be
         if key not in mapping:
             raise ScenarioError(f"{where}: missing field 'best.solutions.{key}'")
         solutions[key] = _solution(mapping[key], where, f"best.solutions.{key}")
+    field = f"best.solutions.{NOTHING}"
+    if (
+        nothing is not None
+        and NOTHING in mapping
+        and _solution(mapping[NOTHING], where, field) != nothing
+    ):
+        raise ScenarioError(
+            f"{where}: fields 'best.nothing' ({nothing.value}) and 'best.solutions.{NOTHING}' "
+            f"({mapping[NOTHING]}) name two different solutions for {NOTHING}"
+        )
     if NOTHING in mapping and NOTHING not in solutions:
         solutions[NOTHING] = _solution(mapping[NOTHING], where, f"best.solutions.{NOTHING}")
     if rule is BestRule.BY_COLOUR and needs_nothing and nothing is None:
@@ -226,6 +239,17 @@ def _positive(value: Any, where: str, field: str) -> int:
     if isinstance(value, bool) or not isinstance(value, int) or value < 1:
         raise ScenarioError(f"{where}: field '{field}' must be a positive integer, got {value!r}")
     return value
+
+
+def _name(value: Any, where: str) -> str:
+    """A scenario name: it names output files, so it is a plain file name, no path."""
+    name = _string(value, where, "name")
+    if not NAME.fullmatch(name):
+        raise ScenarioError(
+            f"{where}: field 'name' is {name!r}, expected a plain name of letters, digits, "
+            "'_', '-' and '.' (not starting with '.'), no path"
+        )
+    return name
 
 
 def _string(value: Any, where: str, field: str) -> str:

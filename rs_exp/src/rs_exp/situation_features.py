@@ -10,7 +10,6 @@ variant ``data/dataset_facing``, into ``situation_features_facing.npy``.
 
 from __future__ import annotations
 
-import argparse
 import multiprocessing
 import sys
 import time
@@ -21,6 +20,8 @@ import numpy as np
 from tqdm import tqdm
 
 from rs_exp import workspace
+from rs_exp.dataset.errors import DatasetError
+from rs_util.cli import ArgumentParser, entry_point, positive_int
 
 _dataset = None
 
@@ -89,10 +90,9 @@ def ensure(
     return out
 
 
+@entry_point("situation_features", DatasetError)
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(
-        prog="situation_features", description=__doc__.split("\n\n")[0]
-    )
+    parser = ArgumentParser(prog="situation_features", description=__doc__.split("\n\n")[0])
     parser.add_argument(
         "--dataset",
         type=Path,
@@ -112,7 +112,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         "situation_features_<variant>.npy (unless --dataset, --out)",
     )
     parser.add_argument(
-        "--jobs", type=int, default=None, help="worker processes (default: all cores)"
+        "--jobs", type=positive_int, default=None, help="worker processes (default: all cores)"
     )
     args = parser.parse_args(argv)
     start = time.perf_counter()

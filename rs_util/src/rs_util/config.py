@@ -25,7 +25,7 @@ import typing
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any, TypeVar
 
-import yaml
+from rs_util.input_files import InputFileError, load_yaml, parse_yaml
 
 T = TypeVar("T")
 Check = Callable[[str, Any], None]
@@ -60,8 +60,10 @@ def merge(
     `load_config`); nested sections start from ``config``'s own."""
     if isinstance(source, (str, os.PathLike)):
         where = where or os.fspath(source)
-        with open(source, encoding="utf-8") as stream:
-            source = yaml.safe_load(stream) or {}
+        try:
+            source = load_yaml(source) or {}
+        except InputFileError as error:
+            raise ConfigError(str(error)) from None
     if source is None:
         source = {}
     if not isinstance(source, Mapping):
@@ -94,7 +96,10 @@ def parse_overrides(
             raise ConfigError(f"{where}: {item.strip()!r} is not key=value")
         if not key:
             raise ConfigError(f"{where}: {item.strip()!r} has no key before '='")
-        value = yaml.safe_load(text)
+        try:
+            value = parse_yaml(text, f"{where} {key!r}")
+        except InputFileError as error:
+            raise ConfigError(str(error)) from None
         if schema is not None:
             key = _checked_override(schema, key, value, where, bare)
         if key in overrides:

@@ -15,19 +15,23 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 from pathlib import Path
 
 from en_behavior.storage.csv_io import read_csv, write_csv
 from en_behavior.storage.errors import StoreError
 from en_behavior.storage.location import Backend, parse_location
 from en_behavior.storage.sql_store import SqlExperienceStore
+from rs_util.cli import ArgumentParser, entry_point
+from rs_util.input_files import check_size
+
+MAX_IMPORT_BYTES = 1024**3
+"""The largest CSV file ``import`` reads (1 GiB, some millions of experiences)."""
 
 URL_VARIABLE = "RS_EXPERIENCE_URL"
 
 
 def parser() -> argparse.ArgumentParser:
-    main_parser = argparse.ArgumentParser(
+    main_parser = ArgumentParser(
         prog="experience",
         description=__doc__.replace("``", ""),
         epilog="Stores: a path or sqlite:///path (SQLite), postgresql://user@host:port/db.",
@@ -89,9 +93,15 @@ def export(store: SqlExperienceStore, args: argparse.Namespace) -> None:
     print(f"wrote {count} experiences to {args.file}")
 
 
+def read_import(path: Path) -> list:
+    """The records of an import file, every row checked (before any store is opened)."""
+    check_size(path, MAX_IMPORT_BYTES)
+    with path.open(newline="", encoding="utf-8") as stream:
+        return read_csv(stream, path)
+
+
 def import_(store: SqlExperienceStore, args: argparse.Namespace) -> None:
-    with args.file.open(newline="", encoding="utf-8") as stream:
-        records = read_csv(stream, args.file)
+    records = args.records
     stored = {(r.robot, r.experience.attempt, r.experience.stamp) for r in store.records()}
     new = [r for r in records if (r.robot, r.experience.attempt, r.experience.stamp) not in stored]
     store.add_records(new)
@@ -104,17 +114,21 @@ def import_(store: SqlExperienceStore, args: argparse.Namespace) -> None:
 COMMANDS = {"stats": stats, "export": export, "import": import_}
 
 
+@entry_point("experience", StoreError)
 def main(argv: list[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    try:
-        location = parse_location(store_location(args))
-        if location.backend is Backend.MEMORY:
-            raise StoreError("a store in memory holds nothing to look at: give a database")
-        if args.command != "import" and location.path is not None and not location.path.exists():
-            raise StoreError(f"there is no store at {location.path}")
-        with SqlExperienceStore(location.url) as store:
-            COMMANDS[args.command](store, args)
-    except (StoreError, ValueError, OSError) as error:
-        print(f"experience: error: {error}", file=sys.stderr)
-        return 1
+    location = parse_location(store_location(args))
+    if location.backend is Backend.MEMORY or (
+        location.backend is Backend.SQLITE and location.path is None
+    ):
+        raise StoreError(
+            f"--db {location}: a store in memory holds nothing to look at and keeps nothing "
+            "imported: give a database"
+        )
+    if args.command != "import" and location.path is not None and not location.path.exists():
+        raise StoreError(f"there is no store at {location.path}")
+    if args.command == "import":  # all rows checked before a store is opened or created
+        args.records = read_import(args.file)
+    with SqlExperienceStore(location.url) as store:
+        COMMANDS[args.command](store, args)
     return 0

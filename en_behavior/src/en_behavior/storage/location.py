@@ -8,6 +8,10 @@ Accepted (``open_store`` and ``--db``):
 * ``postgresql://user@host:port/db`` (or ``postgresql+psycopg2://...``): a PostgreSQL
   database that several robots share. Leave the password out of the URL: libpq reads
   ``PGPASSWORD`` or ``~/.pgpass``.
+
+A text that looks like a URL but is none of these (a mistyped scheme such as
+``postgresql//...`` or ``postgre-sql://...``, or any ``user:password@`` part outside a URL)
+is refused, never taken for a file name; no message shows a password (``user:***@host``).
 """
 
 from __future__ import annotations
@@ -15,14 +19,20 @@ from __future__ import annotations
 import dataclasses
 import enum
 import os
+import re
 from pathlib import Path
 
 import sqlalchemy as sa
 from sqlalchemy.engine import URL, make_url
 
 from en_behavior.storage.errors import StoreError
+from rs_util.secrets import has_secret, mask_secrets
 
 MEMORY = "memory"
+_URL_LIKE = re.compile(r"^[A-Za-z][\w+.-]*(:|//)|@")
+"""A scheme at the start (``postgresql:``, ``postgresql//``) or a ``user@host`` part:
+what a file path does not have, and a mistyped URL does."""
+FORMS = "a path, sqlite:///path, postgresql://user@host:port/db or memory"
 
 
 class Backend(enum.Enum):
@@ -65,12 +75,19 @@ def parse_location(url_or_path: str | os.PathLike | URL) -> Location:
         if text == MEMORY:
             return Location(Backend.MEMORY)
         if "://" not in text:
+            if _URL_LIKE.search(text) or has_secret(text):
+                raise StoreError(
+                    f"{mask_secrets(text)!r} looks like a URL but is none this store knows; "
+                    f"use {FORMS}"
+                )
             path = Path(text).expanduser().resolve()
             return Location(Backend.SQLITE, URL.create("sqlite", database=str(path)))
         try:
             url = make_url(text)
-        except sa.exc.ArgumentError as error:
-            raise StoreError(f"cannot read the store URL: {error}") from None
+        except sa.exc.ArgumentError:
+            raise StoreError(
+                f"cannot read the store URL {mask_secrets(text)!r}: use {FORMS}"
+            ) from None
     backend = url.get_backend_name()
     if backend == "sqlite":
         if url.database not in (None, "", ":memory:"):
@@ -80,7 +97,4 @@ def parse_location(url_or_path: str | os.PathLike | URL) -> Location:
         if url.drivername == "postgresql":
             url = url.set(drivername="postgresql+psycopg2")
         return Location(Backend.POSTGRESQL, url)
-    raise StoreError(
-        f"unsupported store {url.render_as_string(hide_password=True)}: "
-        "use a path, sqlite:///..., postgresql://... or memory"
-    )
+    raise StoreError(f"unsupported store {url.render_as_string(hide_password=True)}: use {FORMS}")

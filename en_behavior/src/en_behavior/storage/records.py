@@ -12,6 +12,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from en_behavior.experience import Experience
+from rs_util.input_files import parse_json
 
 FIELDS = tuple(field.name for field in dataclasses.fields(Experience))
 """The experience's fields in declaration order (the columns after ``robot``)."""
@@ -36,7 +37,7 @@ def encode_parameters(parameters: Mapping[str, Any]) -> str:
 
 
 def decode_parameters(text: str) -> dict[str, Any]:
-    value = json.loads(text)
+    value = parse_json(text, "parameters")
     if not isinstance(value, dict):
         raise ValueError(f"experience parameters must be a JSON object, got {text!r}")
     return value

@@ -23,11 +23,10 @@ import re
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-import yaml
-
 from rs_behavior_recovery.symbolic.errors import FormulaError
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Ontology
 from rs_util.concepts import Concept, Facet, subject
+from rs_util.input_files import InputFileError, load_yaml
 
 _TOKEN = re.compile(r"\s*(?:(?P<ident>[A-Za-z_][A-Za-z_0-9]*)|(?P<sym>[∃∀∧∨¬()&|~!.]))")
 _KEYWORDS = {
@@ -113,8 +112,10 @@ def parse_formula(text: str, ontology: Ontology) -> Formula:
 def load_formulas(path: str | os.PathLike | None, ontology: Ontology) -> dict[str, Formula]:
     """The named formulas of a data file (default ``config/formulas.yaml``): name: text."""
     path = Path(path) if path is not None else CONFIG_DIR / "formulas.yaml"
-    with open(path, encoding="utf-8") as stream:
-        data = yaml.safe_load(stream) or {}
+    try:
+        data = load_yaml(path) or {}
+    except InputFileError as error:
+        raise FormulaError(str(error)) from None
     if not isinstance(data, Mapping):
         raise FormulaError(f"{path}: expected a mapping of names to formulas")
     formulas = {}

@@ -18,10 +18,9 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from rs_behavior_recovery.symbolic.errors import OntologyError
 from rs_util.concepts import ENGLISH, NOTHING, WORDS, Facet, SentenceForms, Side
+from rs_util.input_files import InputFileError, load_yaml
 
 CONFIG_DIR = Path(__file__).resolve().parents[3] / "config"
 """The package's ``config`` folder, where the default data files live."""
@@ -62,8 +61,10 @@ class Ontology:
     def from_file(cls, path: str | os.PathLike | None = None) -> Ontology:
         """The ontology of a data file (default: ``config/ontology.yaml``)."""
         path = Path(path) if path is not None else CONFIG_DIR / "ontology.yaml"
-        with open(path, encoding="utf-8") as stream:
-            data = yaml.safe_load(stream)
+        try:
+            data = load_yaml(path)
+        except InputFileError as error:
+            raise OntologyError(str(error)) from None
         try:
             return cls.from_mapping(data)
         except OntologyError as error:
@@ -100,7 +101,9 @@ class Ontology:
             word: " ".join(str(phrase).lower().split())
             for word, phrase in _own_forms(sentence, "phrases", nodes).items()
         }
-        return cls(nodes, ENGLISH.extended(preferred, phrases))
+        forms = ENGLISH.extended(preferred, phrases)
+        _check_phrases(phrases, forms, nodes)
+        return cls(nodes, forms)
 
     # -- the trees -------------------------------------------------------------------------
     def node(self, word: str) -> Node:
@@ -209,6 +212,24 @@ def _own_forms(sentence: Mapping[str, Any], key: str, nodes: Mapping[str, Node])
                 "rs_util.concepts.ENGLISH says"
             )
     return forms
+
+
+def _check_phrases(
+    phrases: Mapping[str, str], forms: SentenceForms, nodes: Mapping[str, Node]
+) -> None:
+    """A phrase names its own word only: none reads as another word or holds one (a
+    phrase ``on the left`` for ``side`` would make a sentence say what was not seen)."""
+    for word, phrase in phrases.items():
+        if not phrase:
+            raise OntologyError(f"sentence.phrases.{word}: the phrase is empty")
+        for other in nodes:
+            if other == word:
+                continue
+            if phrase == forms.phrase(other) or other in phrase.split():
+                raise OntologyError(
+                    f"sentence.phrases.{word}: the phrase {phrase!r} names the word "
+                    f"'{other}' (it reads as {forms.phrase(other)!r})"
+                )
 
 
 def _position(value: Any) -> Side:

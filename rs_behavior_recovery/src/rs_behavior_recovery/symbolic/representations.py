@@ -16,8 +16,6 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from rs_behavior_recovery.symbolic.concepts import (
     NOTHING,
     Concept,
@@ -30,6 +28,7 @@ from rs_behavior_recovery.symbolic.formulas import Formula, describe, load_formu
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Ontology
 from rs_behavior_recovery.symbolic.sentence import clause
 from rs_util.concepts import PROPERTIES, Facet, symbol_of
+from rs_util.input_files import InputFileError, load_yaml
 
 
 class RepresentationKind(enum.Enum):
@@ -151,8 +150,10 @@ def load_representations(
     if formulas is None or isinstance(formulas, (str, os.PathLike)):
         formulas = load_formulas(formulas, ontology)
     path = Path(path) if path is not None else CONFIG_DIR / "representations.yaml"
-    with open(path, encoding="utf-8") as stream:
-        data = yaml.safe_load(stream) or {}
+    try:
+        data = load_yaml(path) or {}
+    except InputFileError as error:
+        raise RepresentationError(str(error)) from None
     entries = data.get("representations") if isinstance(data, Mapping) else None
     if not isinstance(entries, list) or not entries:
         raise RepresentationError(f"{path}: expected a non-empty list 'representations'")

@@ -18,9 +18,11 @@ from tqdm import tqdm
 from rs_exp.results_io import update_metrics
 from rs_exp.sim.config import SimConfig
 from rs_exp.situations import SITUATION_SEED, PoseNoise
+from rs_util.cli import ArgumentParser, entry_point
 from rs_util.config import ConfigError, parse_overrides
 
-from .generate import GenerationOptions, GenerationResult, generate, plan_bags
+from .errors import DatasetError
+from .generate import GenerationOptions, GenerationResult, WorkerDiedError, generate, plan_bags
 from .generate import is_current as generate_is_current
 from .plan import ENTRANCES, SAMPLES_PER_BAG, SampleKind, Visibility
 
@@ -46,7 +48,7 @@ failures only (docs/non_symbolic.md)."""
 
 
 def parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog="generate_dataset",
         description=__doc__.split("\n\n")[0],
         epilog="Writes OUT/failures_NNN.bag, OUT/training_NNN.bag and OUT/index.json "
@@ -212,12 +214,9 @@ def is_current(argv: Sequence[str] = ()) -> bool:
     return generate_is_current(options_of(argv)[0])
 
 
+@entry_point("generate_dataset", DatasetError, WorkerDiedError)
 def main(argv: Sequence[str] | None = None) -> int:
-    try:
-        options, args = options_of(sys.argv[1:] if argv is None else argv)
-    except UsageError as error:
-        print(f"generate_dataset: {error}", file=sys.stderr)
-        return 2
+    options, args = options_of(sys.argv[1:] if argv is None else argv)
     out = options.out
     total = sum(len(plan.samples) for plan in plan_bags(options))
     with tqdm(total=total, unit="sample", disable=args.no_progress) as bar:

@@ -12,7 +12,6 @@ from the simulator (`samples.rendered_samples`, cached under /tmp).
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import os
 import time
@@ -20,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from rs_exp.dataset.errors import DatasetError
 from rs_exp.perception.samples import (
     dataset_samples,
     failure_plan,
@@ -29,6 +29,7 @@ from rs_exp.perception.samples import (
 from rs_exp.results_io import update_metrics
 from rs_symbol_grounding.config import PerceptionConfig, load_config
 from rs_symbol_grounding.pipeline import Evaluation, train
+from rs_util.cli import ArgumentParser, entry_point, positive_int
 
 
 @dataclasses.dataclass
@@ -54,17 +55,21 @@ def run_variant(name: str, config: PerceptionConfig, training: list, failures: l
     return VariantResult(name, times, evaluation)
 
 
+@entry_point("benchmark_perception", DatasetError)
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = ArgumentParser(prog="benchmark_perception", description=__doc__.splitlines()[0])
     parser.add_argument("--dataset", type=Path, default=None)
     parser.add_argument(
         "--training",
-        type=int,
+        type=positive_int,
         default=2,
         help="training samples per configuration (of 10; 72 configurations)",
     )
     parser.add_argument(
-        "--failures", type=int, default=117, help="failure situations, spread evenly over the 2340"
+        "--failures",
+        type=positive_int,
+        default=117,
+        help="failure situations, spread evenly over the 2340",
     )
     parser.add_argument("--config", type=Path, default=None, help="perception YAML")
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))

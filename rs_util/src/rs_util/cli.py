@@ -1,0 +1,131 @@
+"""The edge between a command line and the project's errors: one line, exit status 2.
+
+Every command line program of the workspace wraps its ``main`` in :func:`entry_point`::
+
+    @entry_point("run_experiment")
+    def main(argv: list[str] | None = None) -> int:
+        args = ArgumentParser(prog="run_experiment").parse_args(argv)
+        ...
+
+A bad input (a `ValueError` such as ``ConfigError`` or ``ScenarioError``, an `OSError`,
+a YAML error, or an error type the program names) is printed as one line,
+``prog: error: <what, where, which field>``, with any URL password masked, and ``main``
+returns :data:`EXIT_BAD_INPUT`. ``--debug`` on the command line (or ``RS_DEBUG=1``) prints
+the traceback first. :class:`ArgumentParser` reports its own errors the same way, on one
+line without the usage text. Nodes catch the same errors per message with
+:func:`input_error_line` and log that line.
+"""
+
+from __future__ import annotations
+
+import argparse
+import functools
+import os
+import sys
+import traceback
+from collections.abc import Callable, Sequence
+from typing import Any, NoReturn
+
+from rs_util.secrets import mask_secrets
+
+EXIT_BAD_INPUT = 2
+"""Exit status of a program that refused its input (argparse's own)."""
+DEBUG_FLAG = "--debug"
+DEBUG_VARIABLE = "RS_DEBUG"
+"""``RS_DEBUG=1`` shows the traceback of a refused input, as ``--debug`` does."""
+
+
+class InputError(ValueError):
+    """An input (file, argument, message) the program cannot use; the message names what,
+    where and which field."""
+
+
+INPUT_ERRORS: tuple[type[BaseException], ...] = (ValueError, OSError, RecursionError, MemoryError)
+"""What counts as bad input everywhere; a program adds its own (a store's, a dataset's)."""
+
+
+def entry_point(
+    prog: str, *errors: type[BaseException]
+) -> Callable[[Callable[..., int | None]], Callable[..., int]]:
+    """Wrap ``main(argv)`` so that the errors of bad input (:data:`INPUT_ERRORS` and
+    ``errors``) print one line and return :data:`EXIT_BAD_INPUT`."""
+
+    def wrap(main: Callable[..., int | None]) -> Callable[..., int]:
+        @functools.wraps(main)
+        def guarded(argv: Sequence[str] | None = None) -> int:
+            args = list(sys.argv[1:] if argv is None else argv)
+            debug = DEBUG_FLAG in args or os.environ.get(DEBUG_VARIABLE, "") not in ("", "0")
+            args = [arg for arg in args if arg != DEBUG_FLAG]
+            try:
+                return main(args) or 0
+            except (*INPUT_ERRORS, *errors) as error:
+                if debug:
+                    traceback.print_exc()
+                print(input_error_line(prog, error), file=sys.stderr)
+                return EXIT_BAD_INPUT
+            except KeyboardInterrupt:
+                print(f"{prog}: interrupted", file=sys.stderr)
+                return 130
+
+        return guarded
+
+    return wrap
+
+
+def input_error_line(prog: str, error: BaseException | str) -> str:
+    """``prog: error: <message>`` on one line, URL passwords masked."""
+    return f"{prog}: error: {one_line(error)}"
+
+
+def one_line(error: BaseException | str) -> str:
+    """The text of ``error`` on one line (line breaks and runs of blanks become one blank),
+    URL passwords masked; an empty message says the error's type."""
+    text = " ".join(str(error).split())
+    if isinstance(error, RecursionError):
+        text = f"nested too deeply to read ({text})"
+    elif isinstance(error, MemoryError):
+        text = f"not enough memory ({text or 'the input asks for more than there is'})"
+    elif isinstance(error, KeyError):
+        text = f"missing {text}"
+    if not text and isinstance(error, BaseException):
+        text = type(error).__name__
+    return mask_secrets(text)
+
+
+class ArgumentParser(argparse.ArgumentParser):
+    """`argparse.ArgumentParser` whose errors are one line, ``prog: error: ...``, exit 2,
+    and that lists ``--debug``."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        if self.add_help:
+            self.add_argument(
+                DEBUG_FLAG,
+                action="store_true",
+                default=argparse.SUPPRESS,
+                help=f"show the traceback of an error (also {DEBUG_VARIABLE}=1)",
+            )
+
+    def error(self, message: str) -> NoReturn:
+        print(input_error_line(self.prog, message), file=sys.stderr)
+        raise SystemExit(EXIT_BAD_INPUT)
+
+
+def positive_int(text: str) -> int:
+    """An argparse ``type``: an integer of at least 1."""
+    return _bounded_int(text, 1, "a positive integer")
+
+
+def non_negative_int(text: str) -> int:
+    """An argparse ``type``: an integer of at least 0."""
+    return _bounded_int(text, 0, "an integer of at least 0")
+
+
+def _bounded_int(text: str, least: int, what: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be {what}, got {text!r}") from None
+    if value < least:
+        raise argparse.ArgumentTypeError(f"must be {what}, got {value}")
+    return value
