@@ -3,7 +3,9 @@
 The defaults of the PCL stages live in the core (``config.hpp``) and are read from it here,
 so C++ and Python cannot disagree; the template defaults live in this file. A YAML file
 (``config/perception.yaml`` lists every key with its reason) names only what it changes;
-`rs_util.config` reads it, as every other component's settings.
+`rs_util.config` reads it, as every other component's settings. Each section refuses a value
+out of its range and settings that contradict each other (``min_depth > max_depth``,
+``neighbours: 0``) when it is made, so no inconsistent configuration reaches the core.
 """
 
 from __future__ import annotations
@@ -33,6 +35,28 @@ _SEGMENTATION = _core._SegmentationConfig()
 _FEATURES = _core._FeatureConfig()
 
 
+_SECTIONS = {
+    "FilterConfig": "filter",
+    "SegmentationConfig": "segmentation",
+    "FeatureConfig": "features",
+    "TemplateConfig": "templates",
+}
+
+
+def _at_least(section: Any, name: str, least: float) -> None:
+    value = getattr(section, name)
+    if not value >= least:
+        key = f"{_SECTIONS[type(section).__name__]}.{name}"
+        raise ValueError(f"'{key}' must be at least {least}, got {value}")
+
+
+def _above(section: Any, name: str, bound: float) -> None:
+    value = getattr(section, name)
+    if not value > bound:
+        key = f"{_SECTIONS[type(section).__name__]}.{name}"
+        raise ValueError(f"'{key}' must be greater than {bound}, got {value}")
+
+
 @dataclasses.dataclass(frozen=True)
 class FilterConfig:
     """The cheap pre-filter before region growing: organised stride and depth limits."""
@@ -49,6 +73,16 @@ class FilterConfig:
     floor_tolerance: float = _FILTER.floor_tolerance
     """Floor removal: points this close above the reference frame's floor; 0 keeps it."""
 
+    def __post_init__(self) -> None:
+        _at_least(self, "stride", 1)
+        _at_least(self, "min_depth", 0.0)
+        _above(self, "max_forward", 0.0)
+        if not self.max_depth > self.min_depth:
+            raise ValueError(
+                f"'filter.max_depth' ({self.max_depth}) must be greater than "
+                f"'filter.min_depth' ({self.min_depth})"
+            )
+
 
 @dataclasses.dataclass(frozen=True)
 class SegmentationConfig:
@@ -61,6 +95,19 @@ class SegmentationConfig:
     max_cluster_pixels: int = _SEGMENTATION.max_cluster_pixels
     normal_max_depth_change: float = _SEGMENTATION.normal_max_depth_change
     normal_smoothing: float = _SEGMENTATION.normal_smoothing
+
+    def __post_init__(self) -> None:
+        _at_least(self, "neighbours", 1)
+        _at_least(self, "min_cluster_pixels", 1)
+        _above(self, "smoothness_threshold_deg", 0.0)
+        _above(self, "curvature_threshold", 0.0)
+        _above(self, "normal_max_depth_change", 0.0)
+        _above(self, "normal_smoothing", 0.0)
+        if self.max_cluster_pixels < self.min_cluster_pixels:
+            raise ValueError(
+                f"'segmentation.max_cluster_pixels' ({self.max_cluster_pixels}) must be at "
+                f"least 'segmentation.min_cluster_pixels' ({self.min_cluster_pixels})"
+            )
 
 
 @dataclasses.dataclass(frozen=True)
@@ -75,6 +122,19 @@ class FeatureConfig:
     max_model_points: int = _FEATURES.max_model_points
     min_radius: float = _FEATURES.min_radius
     max_radius: float = _FEATURES.max_radius
+
+    def __post_init__(self) -> None:
+        for name in ("plane_threshold", "cylinder_threshold", "sphere_threshold"):
+            _above(self, name, 0.0)
+        _above(self, "line_threshold", 0.0)
+        _at_least(self, "max_iterations", 1)
+        _at_least(self, "max_model_points", 3)
+        _above(self, "min_radius", 0.0)
+        if self.max_radius < self.min_radius:
+            raise ValueError(
+                f"'features.max_radius' ({self.max_radius}) must be at least "
+                f"'features.min_radius' ({self.min_radius})"
+            )
 
 
 @dataclasses.dataclass(frozen=True)
@@ -100,6 +160,15 @@ class TemplateConfig:
     """A matched surface takes the class most matched surfaces within this (metres, on the
     ground plane) have: the parts of one concept stand together (0: off)."""
     random_state: int = 0
+
+    def __post_init__(self) -> None:
+        _above(self, "bandwidth", 0.0)
+        _above(self, "match_sigma", 0.0)
+        _at_least(self, "presence_sigma", 0.0)
+        _at_least(self, "neighbours", 1)
+        _at_least(self, "instance_radius", 0.0)
+        _at_least(self, "max_instances", 0)
+        _at_least(self, "vote_radius", 0.0)
 
 
 @dataclasses.dataclass(frozen=True)

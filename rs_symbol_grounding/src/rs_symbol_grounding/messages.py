@@ -22,11 +22,20 @@ import numpy as np
 
 from rs_util.concepts import Concept, Facet
 
-from .perception import Intrinsics
+from .config import PerceptionConfig
+from .perception import DepthImageError, DepthProblem, Intrinsics, depth_problem
 
 
 class FrameError(ValueError):
     """A camera message perception cannot read; the message says which and why."""
+
+
+class DepthFrameError(FrameError):
+    """A depth image without one valid pixel; ``problem`` says why."""
+
+    def __init__(self, problem: DepthProblem) -> None:
+        super().__init__(str(DepthImageError(problem)))
+        self.problem = problem
 
 
 @dataclasses.dataclass(frozen=True)
@@ -148,17 +157,17 @@ def depth_image(msg: Any) -> np.ndarray:
         depth[millimetres == 0] = np.nan
     elif encoding == "32FC1":
         depth = _pixels(msg, "depth", 1, np.float32)[:, :, 0].astype(np.float32)
+        problem = depth_problem(depth, PerceptionConfig().plain())
+        if problem is not None:
+            raise DepthFrameError(problem)
         depth[~np.isfinite(depth) | (depth <= 0)] = np.nan
     else:
         raise FrameError(
             f"depth image has encoding {msg.encoding!r}; expected 16UC1 "
             "(millimetres) or 32FC1 (metres)"
         )
-    if not np.isfinite(depth).any():
-        raise FrameError(
-            f"depth image has no valid pixel ({depth.size} pixels without a "
-            "return, NaN or infinite)"
-        )
+    if not np.isfinite(depth).any():  # 16UC1: every pixel 0, no return
+        raise DepthFrameError(DepthProblem.NOT_POSITIVE)
     return depth
 
 

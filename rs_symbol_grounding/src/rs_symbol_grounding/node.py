@@ -16,9 +16,12 @@ it is free: frames in between are dropped (``dropped``), and a frame older than
 by default; ``entrance`` in the simulator and on replay, where left, middle and right mean
 what they mean in the ground truth.
 
-A frame perception cannot read (wrong encoding or fields, mismatched sizes, no valid
-depth, no transform) is logged as an error naming the problem; the node goes on with the
-next frame. Parameters (``NodeConfig``) are logged at start.
+A frame perception cannot read (wrong encoding or fields, mismatched sizes, no transform)
+is logged as an error naming the problem; the node goes on with the next frame. A frame
+without usable depth (every pixel NaN or infinite, none above 0 m, or none within the
+filter's depth range: -3 m, +inf, 1e30 m) is dropped, not published as an empty scene, with
+one warning per reason (``unreadable`` counts them). Parameters (``NodeConfig``) are logged
+at start.
 """
 
 from __future__ import annotations
@@ -34,6 +37,7 @@ import numpy as np
 from rs_util.concepts import sentence_of
 
 from .messages import (
+    DepthFrameError,
     Frame,
     FrameError,
     frame_from_cloud,
@@ -41,6 +45,7 @@ from .messages import (
     representation_msg,
     transform_matrix,
 )
+from .perception import DepthImageError, DepthProblem, depth_problem
 from .pipeline import SymbolPerception
 
 
@@ -115,6 +120,8 @@ class Counters:
     published: int = 0
     stale: int = 0
     errors: int = 0
+    unreadable: int = 0
+    """Frames dropped for their depth (`DepthProblem`)."""
 
 
 class SymbolPerceptionNode:
@@ -129,6 +136,8 @@ class SymbolPerceptionNode:
         self.counters = Counters()
         self._info = None
         self._info_lock = threading.Lock()
+        self.warned: set[DepthProblem] = set()
+        """The depth problems already warned about (once each)."""
 
     # -- middleware --------------------------------------------------------------------------
     def setup(self) -> None:
@@ -200,10 +209,14 @@ class SymbolPerceptionNode:
                 )
 
     def process(self, item: tuple) -> bool:
-        """Perceive one mailbox item and publish its symbols; False if it was stale."""
+        """Perceive one mailbox item and publish its symbols; False if it was stale or its
+        depth unreadable."""
         import rospy
 
-        frame = self.frame(item)
+        try:
+            frame = self.frame(item)
+        except (DepthFrameError, DepthImageError) as error:
+            return self._unreadable(error.problem)
         age = (rospy.Time.now() - frame.header.stamp).to_sec()
         if age > self.config.max_age:
             self.counters.stale += 1
@@ -215,6 +228,9 @@ class SymbolPerceptionNode:
                 self.config.max_age,
             )
             return False
+        problem = depth_problem(frame.depth, self.perception.config)
+        if problem is not None:
+            return self._unreadable(problem)
         camera_pose = self.camera_pose(frame)
         started = time.perf_counter()
         concepts = self.perception.perceive(
@@ -232,6 +248,21 @@ class SymbolPerceptionNode:
             1e3 * (time.perf_counter() - started),
         )
         return True
+
+    def _unreadable(self, problem: DepthProblem) -> bool:
+        """Count a frame dropped for its depth; warn the first time of each reason."""
+        import rospy
+
+        self.counters.unreadable += 1
+        if problem not in self.warned:
+            self.warned.add(problem)
+            rospy.logwarn(
+                "%s: dropped a frame that cannot be read: %s; further such frames are "
+                "dropped without a word (counted as unreadable)",
+                rospy.get_name(),
+                problem.value,
+            )
+        return False
 
     def frame(self, item: tuple) -> Frame:
         if item[0] == "images":
@@ -333,11 +364,13 @@ def main(argv: list[str] | None = None) -> None:
     node.mailbox.close()
     c = node.counters
     rospy.loginfo(
-        "%s: %d frames received, %d published, %d dropped for newer, %d stale, %d errors",
+        "%s: %d frames received, %d published, %d dropped for newer, %d stale, %d unreadable, "
+        "%d errors",
         rospy.get_name(),
         c.received,
         c.published,
         node.mailbox.dropped,
         c.stale,
+        c.unreadable,
         c.errors,
     )

@@ -12,12 +12,15 @@ that the frame is the robot's own. The other features do not depend on the frame
 or stay in the optical frame (the normal: how the surface faces the camera).
 Bad input raises `ValueError` naming the problem: an empty image, images of different
 sizes, a depth image that is not float32 H x W, a colour image that is not uint8 H x W x 3,
-and a depth image without one valid pixel.
+a depth image without one valid pixel (`DepthImageError`: every pixel NaN or infinite, or
+none above 0 m), and a camera pose that is not a rigid transform (a rotation and a
+translation, last row ``0 0 0 1``).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import enum
 import os
 from collections.abc import Sequence
 
@@ -51,6 +54,42 @@ assert len(FEATURE_NAMES) == _core._FEATURE_COUNT
 # MLESAC reports each degenerate sample of a small surface on the console; that is expected
 # here, so PCL's messages are off unless RS_SYMBOL_GROUNDING_PCL_MESSAGES=1.
 _core._set_pcl_messages(on=os.environ.get("RS_SYMBOL_GROUNDING_PCL_MESSAGES") == "1")
+
+
+RIGID_TOLERANCE = 1e-3
+"""How far a camera pose's rotation may be from orthonormal (``|R^T R - I|``, ``|det R - 1|``)."""
+
+
+class DepthProblem(enum.Enum):
+    """Why a depth image holds nothing perception can use."""
+
+    NOT_FINITE = "no finite depth: every pixel is NaN or infinite"
+    NOT_POSITIVE = "no depth above 0 m: every finite pixel is zero or negative"
+    OUT_OF_RANGE = "no depth within filter.min_depth .. filter.max_depth"
+    """Readable, but nothing in the range the filter keeps (the node drops such frames)."""
+
+
+class DepthImageError(ValueError):
+    """A depth image without one valid pixel; ``problem`` says why."""
+
+    def __init__(self, problem: DepthProblem) -> None:
+        super().__init__(f"depth image has no valid pixel ({problem.value})")
+        self.problem = problem
+
+
+def depth_problem(depth: np.ndarray, config: PerceptionConfig | None = None) -> DepthProblem | None:
+    """Why ``depth`` (metres) holds no pixel perception can use with ``config``, or None."""
+    depth = np.asarray(depth)
+    finite = np.isfinite(depth)
+    if not finite.any():
+        return DepthProblem.NOT_FINITE
+    values = depth[finite]
+    if not (values > 0).any():
+        return DepthProblem.NOT_POSITIVE
+    limits = (config or PerceptionConfig()).filter
+    if not ((values >= limits.min_depth) & (values <= limits.max_depth)).any():
+        return DepthProblem.OUT_OF_RANGE
+    return None
 
 
 @dataclasses.dataclass(frozen=True)
@@ -140,6 +179,16 @@ def _checked_pose(camera_pose) -> np.ndarray:
     pose = np.asarray(camera_pose, dtype=float)
     if pose.shape != (4, 4) or not np.all(np.isfinite(pose)):
         raise ValueError(f"camera_pose must be a finite 4 x 4 transform, not of shape {pose.shape}")
+    rotation = pose[:3, :3]
+    skew = float(np.abs(rotation.T @ rotation - np.eye(3)).max())
+    det = float(np.linalg.det(rotation))
+    if skew > RIGID_TOLERANCE or abs(det - 1.0) > RIGID_TOLERANCE:
+        raise ValueError(
+            "camera_pose is not a rigid transform: its rotation is not orthonormal with "
+            f"determinant 1 (|R^T R - I| = {skew:.3g}, det R = {det:.3g})"
+        )
+    if np.abs(pose[3] - (0.0, 0.0, 0.0, 1.0)).max() > RIGID_TOLERANCE:
+        raise ValueError(f"camera_pose is not a rigid transform: last row {pose[3].tolist()}")
     return pose
 
 
@@ -163,4 +212,7 @@ def _checked(depth, rgb) -> tuple[np.ndarray, np.ndarray]:
             f"colour image is {rgb.shape[0]}x{rgb.shape[1]} but depth image is "
             f"{depth.shape[0]}x{depth.shape[1]}"
         )
+    problem = depth_problem(depth, PerceptionConfig().plain())
+    if problem is not None:
+        raise DepthImageError(problem)
     return np.ascontiguousarray(depth), np.ascontiguousarray(rgb)
