@@ -22,7 +22,6 @@ import re
 from typing import Any
 
 import yaml
-from yaml.nodes import MappingNode
 
 from rs_util.cli import InputError
 
@@ -163,7 +162,7 @@ class _BoundedLoader(yaml.SafeLoader):
             if collection:
                 self.depth -= 1
 
-    def construct_mapping(self, node: MappingNode, deep: bool = False) -> Any:
+    def construct_mapping(self, node: yaml.MappingNode, deep: bool = False) -> Any:
         seen: dict[Any, Any] = {}
         for key_node, _value in node.value:
             key = self.construct_object(key_node, deep=True)
