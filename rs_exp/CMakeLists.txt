@@ -9,6 +9,8 @@ catkin_package(CATKIN_DEPENDS rospy std_msgs rs_msgs)
 set(NODES)
 # Experiment executables (ROS-free, run with rosrun or directly).
 list(APPEND NODES scripts/run_experiment scripts/reproduce)
+# Sweeps over a grid of methods, parameters, scenarios and seeds, on Dask (docs/sweeps.md).
+list(APPEND NODES scripts/sweep)
 # The dataset generator: it renders with pybullet, so it runs with the build's Python.
 list(APPEND NODES scripts/generate_dataset scripts/situation_features)
 # The perception benchmark: renders its samples when there is no dataset.

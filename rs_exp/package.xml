@@ -35,5 +35,8 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-tqdm</exec_depend>
+  <!-- Sweeps and the dataset renderer on a Dask cluster (rs_exp.cluster). -->
+  <exec_depend>python3-dask</exec_depend>
+  <exec_depend>python3-distributed</exec_depend>
   <test_depend>python3-pytest</test_depend>
 </package>

@@ -3,7 +3,14 @@ from setuptools import setup
 
 setup(
     **generate_distutils_setup(
-        packages=["rs_exp", "rs_exp.dataset", "rs_exp.live", "rs_exp.perception", "rs_exp.sim"],
+        packages=[
+            "rs_exp",
+            "rs_exp.dataset",
+            "rs_exp.live",
+            "rs_exp.perception",
+            "rs_exp.sim",
+            "rs_exp.sweep",
+        ],
         package_dir={"": "src"},
     )
 )
