@@ -4,6 +4,7 @@ the generation metrics.
     rosrun rs_exp generate_dataset --out data/dataset --jobs 2
     rosrun rs_exp generate_dataset --out /tmp/small --limit 20      # a quick subset
     rosrun rs_exp generate_dataset --variant facing   # data/dataset_facing (VARIANTS)
+    rosrun rs_exp generate_dataset --scheduler tcp://host:8786   # on Dask workers
 """
 
 from __future__ import annotations
@@ -155,6 +156,13 @@ def parser() -> argparse.ArgumentParser:
         help="keep the whole bags of an interrupted run with the same options "
         "in OUT and render only the others",
     )
+    parser.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDRESS",
+        help="render on the workers of a Dask scheduler, e.g. tcp://host:8786, or 'local' "
+        "for a local Dask cluster of --jobs workers (docs/sweeps.md); the bags are the same",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
 
@@ -200,6 +208,7 @@ def options_of(argv: Sequence[str]) -> tuple[GenerationOptions, argparse.Namespa
         pose_noise,
         tuple(args.entrances),
         visibility,
+        args.scheduler,
     )
     return options, args
 
@@ -220,7 +229,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     out = options.out
     total = sum(len(plan.samples) for plan in plan_bags(options))
     with tqdm(total=total, unit="sample", disable=args.no_progress) as bar:
-        result = generate(options, bar.update)
+        try:
+            result = generate(options, bar.update)
+        except OSError as error:  # a scheduler that cannot be reached, a full disk
+            print(f"generate_dataset: {error}", file=sys.stderr)
+            return 1
         bar.update(total - bar.n)
     prefix = "dataset" if args.variant is None else f"dataset_{args.variant}"
     update_metrics(args.metrics, metrics(result, prefix))

@@ -70,6 +70,9 @@ class GenerationOptions:
     """The entrances the failures rotate over (all three by default)."""
     visibility: Visibility = DEFAULT_VISIBILITY
     """When a sample shows its concepts; otherwise its pose noise is drawn again."""
+    scheduler: str | None = None
+    """Render on Dask (`rs_exp.cluster`): a scheduler's address, or ``local`` for a local
+    cluster of ``jobs`` workers; None: ``jobs`` processes of this machine."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -108,6 +111,10 @@ def generate(options: GenerationOptions, progress: Progress | None = None) -> Ge
     todo = [plan for plan in plans if plan.name not in {bag.name for bag, _ in kept}]
     if not todo:
         results = []
+    elif options.scheduler is not None:
+        from .on_cluster import render_on_cluster
+
+        results = render_on_cluster(todo, out, options, progress)
     elif options.jobs <= 1:
         _start_worker(options.overrides, None)
         results = [
@@ -197,18 +204,24 @@ def generator_record(options: GenerationOptions) -> dict:
 
 # -- workers ----------------------------------------------------------------------------
 _simulator = None
+_simulator_overrides: dict | None = None
 _progress_queue = None
 
 
 def _start_worker(overrides: dict, progress_queue) -> None:
-    """Once per worker process: one simulator, one pybullet connection."""
-    global _simulator, _progress_queue
+    """Once per worker process (and again when the settings change, as they may on a
+    long-lived cluster worker): one simulator, one pybullet connection."""
+    global _simulator, _simulator_overrides, _progress_queue
     from rs_exp.sim import Simulator
 
     from .render import dataset_config
 
+    if _simulator is not None and _simulator_overrides != overrides:
+        _simulator.close()
+        _simulator = None
     if _simulator is None:
         _simulator = Simulator(dataset_config(overrides)).setup()
+        _simulator_overrides = dict(overrides)
     _progress_queue = progress_queue
 
 
