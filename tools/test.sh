@@ -4,7 +4,8 @@
 #   - the C++ unit tests and rostests registered with catkin (make run_tests),
 #   - the cross-package rostests in tests/, each launched with its own roscore by rostest.
 # The fleet tests of the experience store get a PostgreSQL server of their own
-# (tools/start_postgres.sh, loopback only).
+# (tools/start_postgres.sh, loopback only), the cluster tests a Dask cluster of their own
+# (tools/start_dask.sh: a scheduler and two workers on loopback).
 # Ends with one line "tests: N passed, N failed" and exits non-zero when anything failed.
 set -euo pipefail
 
@@ -24,9 +25,13 @@ mkdir -p "$RESULTS"
 export MPLBACKEND=Agg
 status=0
 
-# A real PostgreSQL on loopback for the fleet tests of the experience store; stopped at exit.
+# A real PostgreSQL on loopback for the fleet tests of the experience store, and a Dask
+# scheduler with two workers on loopback for the sweeps and the dataset on a cluster
+# (RS_DASK_SCHEDULER); both stopped at exit.
+trap 'bash tools/start_dask.sh stop >/dev/null 2>&1 || true
+      bash tools/start_postgres.sh stop >/dev/null 2>&1 || true' EXIT
 eval "$(bash tools/start_postgres.sh --export)"
-trap 'bash tools/start_postgres.sh stop >/dev/null 2>&1 || true' EXIT
+eval "$(bash tools/start_dask.sh --export)"
 
 echo "== pytest"
 # Exit 5 (nothing collected) is a failure as well; the verdict below says so.

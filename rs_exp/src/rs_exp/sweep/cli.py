@@ -79,3 +79,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     for path in result.plots:
         print(f"plot: {path}")
     return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
