@@ -10,6 +10,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without devel/setup.bash
 
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution  # noqa: E402
+from rs_exp import replay_world  # noqa: E402
 from rs_exp.replay_world import (  # noqa: E402
     FAILURE_REASON,
     REASONS,
@@ -357,3 +358,48 @@ def test_the_truth_names_the_best_solution_and_the_words_of_the_scene(dataset):
     )
     assert "thing" in record["words"]  # every type is a thing in the ontology
     assert truth_record(attempt, 9.0)["words"] == []
+
+
+# -- a brain that died and restarted ------------------------------------------------------
+def journaled_world(*bests):
+    world, recorder = world_of(*bests)
+    outcomes = []
+    world.journal = outcomes.append
+    return world, recorder, outcomes
+
+
+def test_a_new_enter_room_instance_abandons_the_pending_failure_instead_of_continuing_it():
+    world, recorder, outcomes = journaled_world(Solution.CONTINUE, Solution.PUSH)
+    fail_once(world, recorder, ENTER)  # the old brain dies here, its failure pending
+    reborn = Command.parse(3_000_000_001, "enter_room", "start", (("entrance", "1"),))
+    run(world, 2.0, commands=[reborn])
+    assert recorder.events == [
+        ("perceive", 2, 3.0),
+        ("failure", reborn.id, "push", 4.0),
+        ("status", "enter_room", "failed", 4.0, FAILURE_REASON, "push"),
+    ], "a new failure of the new instance, not the Continue of the old one"
+    assert outcomes == [
+        replay_world.Outcome(1, "continue", ENTER.id, 2.0, "", False, 2.0, abandoned=True)
+    ]
+
+
+def test_an_abandoned_recovery_never_reports_its_end_nor_ends_the_next_failure():
+    world, recorder, outcomes = journaled_world(Solution.CONTINUE, Solution.PUSH)
+    fail_once(world, recorder, ENTER)
+    run(world, 1.0, commands=[ENTER])  # Continue chosen: it would end at 9.0
+    reborn = Command.parse(3_000_000_001, "enter_room", "start")
+    run(world, 3.0, commands=[reborn])  # fails at 5.0
+    push = Command.parse(3_000_000_002, "push", "start")
+    run(world, 10.0, commands=[Command.parse(reborn.id, "enter_room", "halt"), push])
+    statuses = [e for e in recorder.events if e[0] == "status"]
+    assert ("status", "enter_room", "finished", 9.0, "", "") not in statuses
+    assert statuses[-1] == ("status", "push", "finished", 11.0, "", "")
+    assert world.pending is not None and world.pending.enter_id == reborn.id
+    assert [(o.attempt, o.solution, o.abandoned) for o in outcomes] == [(1, "continue", True)]
+
+
+def test_every_reported_end_of_a_recovery_is_journaled_with_the_failures_stamp():
+    world, recorder, outcomes = journaled_world(Solution.CONTINUE)
+    fail_once(world, recorder, ENTER)
+    run(world, 7.0, commands=[ENTER])
+    assert outcomes == [replay_world.Outcome(1, "continue", ENTER.id, 2.0, "continue", True, 9.0)]

@@ -10,6 +10,10 @@ with ``rs_behavior_recovery.registry.create``, and ticks the top-level behaviour
 * body: ``rs_msgs/BehaviourCommand`` on ``behaviour/command`` to the executor, whose
   ``rs_msgs/BehaviourStatus`` reports arrive on ``behaviour/status``.
 
+The brain claims its robot name on the store (a second live brain of that name is
+refused) and keeps an experience the store refuses, retrying with a growing delay and
+saying so, instead of exiting (``en_behavior.storage.retrying``).
+
 Publishes ``recovery/decision``, ``recovery/experience`` and ``say``; serves
 ``recovery/statistics`` (``rs_msgs/GetStatistics``). After ``~attempts`` attempts it logs a
 summary and either keeps serving the statistics or, with ``~exit_when_done``, shuts down
@@ -35,6 +39,7 @@ from en_behavior.ros_executor import TopicExecutor
 from en_behavior.ros_perception import PerceptionCache
 from en_behavior.ros_reporter import RosRecoveryReporter
 from en_behavior.storage import StoreError, open_store, replay
+from en_behavior.storage.retrying import RetryingStore
 from en_behavior.task import attempt_budget, build_task
 from rs_behavior_recovery import registry
 from rs_behavior_recovery.recoverer import Recoverer
@@ -120,6 +125,9 @@ def main(argv: list[str] | None = None) -> None:
             config.recoverer, config.recoverer_overrides(), random_state=config.seed
         )
         store = open_store(config.experience_store, robot=config.robot_name or None)
+        claim_robot = getattr(store, "claim_robot", None)
+        if claim_robot is not None:  # one live brain per robot name and store
+            claim_robot()
     except (ConfigError, ValueError, StoreError) as error:
         rospy.logfatal("%s: %s", rospy.get_name(), error)
         raise SystemExit(2) from error
@@ -130,9 +138,6 @@ def main(argv: list[str] | None = None) -> None:
     # __init__ configures ...
     clock = RosClock()
     memory = Memory(clock, capacity=config.memory_capacity)
-    close = getattr(store, "close", None)
-    if close is not None:
-        rospy.on_shutdown(close)
     reporter = RosRecoveryReporter()
     handler = FailureHandler(
         recoverer,
@@ -146,6 +151,10 @@ def main(argv: list[str] | None = None) -> None:
     )
     if config.replay_experience:
         remember(store, recoverer, handler)
+    writes = RetryingStore(
+        store, reporter.store_fault, config.store_retry_first, config.store_retry_max
+    )
+    handler.store = writes
     executor = TopicExecutor()
     perception = PerceptionCache(config.perception_sources)
     root = build_task(
@@ -158,7 +167,8 @@ def main(argv: list[str] | None = None) -> None:
     brain = Brain(
         root, memory, rate=config.rate, sensors=[perception.integrate], body=[executor.flush]
     )
-    service = StatisticsService(store, recoverer, brain.lock)
+    service = StatisticsService(writes, recoverer, brain.lock)
+    rospy.on_shutdown(writes.close)  # a last try to store what is kept
 
     # ... setup() creates the middleware ...
     try:
@@ -182,7 +192,7 @@ def main(argv: list[str] | None = None) -> None:
     if rospy.is_shutdown():
         return
     # The last attempt is closed: learned from, in the store, published.
-    rospy.loginfo("%s: done: %s", rospy.get_name(), describe(store.experiences()))
+    rospy.loginfo("%s: done: %s", rospy.get_name(), describe(writes.experiences()))
     if config.exit_when_done:
         # A publish returns before rospy's sender threads wrote the message: give the
         # last decision, experience and sentence time to reach their subscribers.

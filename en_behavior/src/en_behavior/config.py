@@ -100,6 +100,11 @@ class BrainConfig:
     replay_experience: bool = True
     """At start, teach the recoverer every experience in the store (every robot's), so a
     restarted brain goes on learning where it stopped (thesis 4.4)."""
+    store_retry_first: float = 1.0
+    """Seconds before a write the store refused (full disk, read-only, locked) is tried
+    again; the experience is kept in memory meanwhile."""
+    store_retry_max: float = 30.0
+    """The delay doubles at every refusal up to this many seconds."""
 
     def __post_init__(self) -> None:
         if not self.rate > 0:
@@ -109,6 +114,11 @@ class BrainConfig:
         if self.max_observation_age < 0:
             raise ValueError(
                 f"max_observation_age cannot be negative, got {self.max_observation_age}"
+            )
+        if not 0 < self.store_retry_first <= self.store_retry_max:
+            raise ValueError(
+                "store_retry_first and store_retry_max must satisfy 0 < first <= max, got "
+                f"{self.store_retry_first} and {self.store_retry_max}"
             )
         if self.memory_capacity < 1:
             raise ValueError(f"memory_capacity must be at least 1, got {self.memory_capacity}")

@@ -5,6 +5,11 @@ work is done elsewhere: its life-cycle transitions become :class:`Command` messa
 :class:`Executor`, and it ends when the executor reports ``finished`` or ``failed``. The
 brain node implements the executor with the ``behaviour/command`` and
 ``behaviour/status`` topics; tests use an in-process one.
+
+Instance ids are unique across restarts of the brain: each process numbers its
+instances on from a random start (:data:`FIRST_ID`) in the 32 bits of the messages, so a
+world that outlived a dead brain never takes a new brain's command for one of the old
+brain's instances, and the executor drops reports on ids this process never issued.
 """
 
 from __future__ import annotations
@@ -12,6 +17,7 @@ from __future__ import annotations
 import abc
 import dataclasses
 import itertools
+import secrets
 from collections.abc import Mapping
 from typing import Any
 
@@ -47,7 +53,15 @@ class Executor(abc.ABC):
         """Instance ``id`` ended: its reports are no longer needed."""
 
 
-_ids = itertools.count(1)
+ID_SPACE = 2**32
+"""``rs_msgs/BehaviourCommand.id`` is a uint32."""
+ID_RUN = 2**24
+"""Ids one process may issue before they wrap (16 M instances: years of attempts)."""
+FIRST_ID = 1 + secrets.randbelow(ID_SPACE - ID_RUN - 1)
+"""This process's first instance id: random, so two lives of a brain share no id (two
+lives of ``n`` instances each overlap with a probability of about ``2 n / 2**32``: one in
+two million for a thousand instances)."""
+_ids = itertools.count(FIRST_ID)
 
 
 class RemoteBehaviour(Behaviour):

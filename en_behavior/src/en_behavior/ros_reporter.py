@@ -98,3 +98,9 @@ class RosRecoveryReporter(RecoveryListener):
 
     def on_error(self, message: str) -> None:
         rospy.logerr("failure handling: %s", message)
+
+    def store_fault(self, text: str, speak: bool) -> None:
+        """The experience store refused a write, or accepts them again."""
+        rospy.logwarn("experience store: %s", text)
+        if speak and self._say is not None:
+            self._say.publish(String(data=sentence(f"my experience store: {text}")))

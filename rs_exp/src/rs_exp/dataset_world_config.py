@@ -52,6 +52,9 @@ class DatasetWorldConfig:
     subscriber_timeout: float = 30.0
     """Wall seconds to wait for the brain, the test nodes and whoever makes the symbols to
     subscribe."""
+    journal: str = ""
+    """A file to append every outcome the world reports to, one JSON line each
+    (``rs_exp.replay_world.Outcome``); empty: none."""
 
 
 _POSITIVE = ("speed", "clock_rate")

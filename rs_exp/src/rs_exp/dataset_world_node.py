@@ -10,6 +10,7 @@ has the perception before the failure. Its parameters are `DatasetWorldConfig`'s
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import threading
 import time
@@ -29,6 +30,7 @@ from rs_exp.perception_answer import PerceptionAnswer
 from rs_exp.replay_world import (
     FAILURE_REASON,
     Command,
+    Outcome,
     ReplayWorld,
     perception_messages,
     plan_attempts,
@@ -86,6 +88,7 @@ def main() -> None:
         RewardModel.from_file(),
         np.random.default_rng(config.seed + 1),
         approach=config.approach,
+        journal=Journal(config.journal),
     )
     clock = rospy.Publisher("/clock", Clock, queue_size=10)
     inbox = CommandInbox()
@@ -105,6 +108,24 @@ def wait_for_index(folder: Path, timeout: float) -> None:
             return
         time.sleep(0.2)
     raise SystemExit(f"dataset_world: no new {index} within {timeout:.0f} s")
+
+
+class Journal:
+    """The outcomes the world reports, appended to ``path`` as JSON lines (and logged)."""
+
+    def __init__(self, path: str) -> None:
+        self.path = Path(path) if path else None
+
+    def __call__(self, outcome: Outcome) -> None:
+        if outcome.abandoned:
+            rospy.logwarn(
+                "dataset_world: attempt %d abandoned: a new enter_room started before its "
+                "recovery ended (a restarted brain?)",
+                outcome.attempt,
+            )
+        if self.path is not None:
+            with self.path.open("a", encoding="utf-8") as out:
+                out.write(json.dumps(dataclasses.asdict(outcome)) + "\n")
 
 
 class RosOutput:

@@ -14,6 +14,12 @@ outcome and duration with ``rs_exp.reward.RewardModel`` (SPEC 2):
   Halt and resume, ``start alternative_route`` (after ``cancel enter_room``) Cancel and
   replace; it succeeds and lasts as the reward model draws, counted from that command.
 
+A failure belongs to the ``enter_room`` instance that met it. A ``start enter_room`` of
+any other instance id (a restarted brain numbers its instances afresh) abandons a pending
+failure instead of being taken as its Continue, and the outcomes of an abandoned failure
+are never reported. Every outcome the world reports is an ``Outcome`` for its
+``journal`` (the node writes them as JSON lines): what the brain may have learned.
+
 The brain's own rostests use the same world without a dataset (the planned situations
 are told as ground-truth symbols only). A ``WorldOutput`` receives what the world
 reports, and the node (``rs_exp.dataset_world_node``) turns it into messages.
@@ -158,12 +164,32 @@ class WorldOutput(Protocol):
         """A behaviour reached ``state``."""
 
 
+@dataclasses.dataclass(frozen=True)
+class Outcome:
+    """What the world reported of one failure: the recovery's end, or its abandonment."""
+
+    attempt: int
+    label: str
+    enter_id: int
+    """The ``enter_room`` instance that failed."""
+    failed_at: float
+    """The failure's stamp (the brain's experience carries it as its ``stamp``)."""
+    solution: str
+    """The solution carried out; empty when abandoned before one was chosen."""
+    success: bool
+    ended_at: float
+    abandoned: bool = False
+    """The brain went on to a new ``enter_room`` before the recovery ended: nothing of it
+    was reported, so nothing of it may be learned."""
+
+
 @dataclasses.dataclass
 class _Pending:
     """A failure waiting for the brain's recovery."""
 
     attempt: PlannedAttempt
     enter_id: int
+    failed_at: float = 0.0
     chosen: Solution | None = None
     started: float = 0.0
     duration: float = 0.0
@@ -181,9 +207,11 @@ class ReplayWorld:
         rng: np.random.Generator,
         approach: float = 2.0,
         start: float = 1.0,
+        journal: Callable[[Outcome], None] | None = None,
     ) -> None:
         self.plan = list(plan)
         self.output = output
+        self.journal = journal or (lambda outcome: None)
         self.rewards = rewards
         self.rng = rng
         self.approach = approach
@@ -232,13 +260,28 @@ class ReplayWorld:
             if pending.chosen is not None and pending.success:
                 self.at(
                     max(self.now, pending.started + pending.duration),
-                    lambda due: self._resolve(command, due, BehaviourState.FINISHED),
+                    lambda due: self._resolve(pending, command, due, BehaviourState.FINISHED),
                 )
         elif kind not in (Verb.HALT, Verb.CANCEL):  # known once the next behaviour starts
             return False
         return True
 
     def _enter(self, command: Command) -> None:
+        pending = self.pending
+        if pending is not None:  # its brain went on (or died): it ends unreported
+            solution = pending.chosen.value if pending.chosen is not None else ""
+            self.journal(
+                Outcome(
+                    pending.attempt.number,
+                    pending.attempt.label,
+                    pending.enter_id,
+                    pending.failed_at,
+                    solution,
+                    False,
+                    self.now,
+                    abandoned=True,
+                )
+            )
         self.pending = None
         if self.next_attempt >= len(self.plan):
             self.at(
@@ -252,7 +295,7 @@ class ReplayWorld:
         self.at(self.now + self.approach, lambda due: self._fail(command, attempt, due))
 
     def _fail(self, command: Command, attempt: PlannedAttempt, stamp: float) -> None:
-        self.pending = _Pending(attempt, command.id)
+        self.pending = _Pending(attempt, command.id, failed_at=stamp)
         self.output.failure(command, attempt, stamp)
         self.output.status(command, BehaviourState.FAILED, stamp, FAILURE_REASON, attempt.label)
 
@@ -264,28 +307,49 @@ class ReplayWorld:
         pending.success, pending.duration = bool(success[0]), float(duration[0])
         if solution in (Solution.PUSH, Solution.ASK) and pending.success:
             # The recovery behaviour takes half the time; the resumed enter_room the rest.
-            self.at(
-                self.now + pending.duration / 2,
-                lambda due: self.output.status(command, BehaviourState.FINISHED, due),
-            )
+            def recovered(due: float) -> None:
+                if self.pending is pending:  # not abandoned meanwhile
+                    self.output.status(command, BehaviourState.FINISHED, due)
+
+            self.at(self.now + pending.duration / 2, recovered)
         elif pending.success:
             self.at(
                 self.now + pending.duration,
-                lambda due: self._resolve(command, due, BehaviourState.FINISHED),
+                lambda due: self._resolve(pending, command, due, BehaviourState.FINISHED),
             )
         else:
             self.at(
                 self.now + pending.duration,
-                lambda due: self._resolve(command, due, BehaviourState.FAILED, REASONS[solution]),
+                lambda due: self._resolve(
+                    pending, command, due, BehaviourState.FAILED, REASONS[solution]
+                ),
             )
 
     def _resolve(
-        self, command: Command, stamp: float, state: BehaviourState, reason: str = ""
+        self,
+        pending: _Pending,
+        command: Command,
+        stamp: float,
+        state: BehaviourState,
+        reason: str = "",
     ) -> None:
+        if self.pending is not pending or pending.chosen is None:
+            return  # abandoned (a new enter_room started) before it ended: nobody waits
         finished = state is BehaviourState.FINISHED
-        label = "" if finished or self.pending is None else self.pending.attempt.label
+        label = "" if finished else pending.attempt.label
         self.output.status(command, state, stamp, reason, label)
         self.pending = None
+        self.journal(
+            Outcome(
+                pending.attempt.number,
+                pending.attempt.label,
+                pending.enter_id,
+                pending.failed_at,
+                pending.chosen.value,
+                finished,
+                stamp,
+            )
+        )
 
 
 def perception_messages(

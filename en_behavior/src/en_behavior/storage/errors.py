@@ -22,3 +22,12 @@ class ForeignDatabaseError(StoreError):
 
 class NewerSchemaError(StoreError):
     """The schema version (Alembic revision) is unknown to this code: written by a newer one."""
+
+
+class StoreReplacedError(StoreError):
+    """The SQLite file was deleted, moved or replaced after the store opened it: writing on
+    would go into a file nobody can read again, so nothing is written."""
+
+
+class RobotBusyError(StoreError):
+    """Another live brain writes to this store under the same robot name."""

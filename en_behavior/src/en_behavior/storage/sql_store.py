@@ -5,6 +5,13 @@ database whole when ``add`` returns, or not at all if the process dies first. Op
 store checks the database (see :mod:`en_behavior.storage.inspection`) and upgrades its
 schema to the newest revision. Rows carry the robot that wrote them; reads see every
 robot's rows unless asked for one robot's.
+
+Every write first checks that the SQLite file is still the one opened (same device and
+inode): a store deleted, moved or replaced under a running brain is reported
+(``StoreReplacedError``) and never silently written into the unlinked file or recreated.
+A ``-wal`` left without its database is refused at open: its committed frames would be
+dropped. A writer claims its robot name (``claim_robot``; see
+:mod:`en_behavior.storage.robot_claim`).
 """
 
 from __future__ import annotations
@@ -21,7 +28,7 @@ from sqlalchemy.engine import URL
 from en_behavior.experience import Experience, ExperienceStore
 from en_behavior.storage import migrations
 from en_behavior.storage.engine import WRITE, Synchronous, postgresql_engine, sqlite_engine
-from en_behavior.storage.errors import StoreError
+from en_behavior.storage.errors import StoreError, StoreReplacedError
 from en_behavior.storage.inspection import inspect_sqlite_file
 from en_behavior.storage.location import Backend, Location, parse_location
 from en_behavior.storage.perception import (
@@ -31,6 +38,7 @@ from en_behavior.storage.perception import (
     select_observations,
 )
 from en_behavior.storage.records import Record, from_row, to_row
+from en_behavior.storage.robot_claim import RobotClaim
 from en_behavior.storage.schema import experiences, observations
 from en_behavior.storage.statistics import SolutionStatistics, solution_statistics
 
@@ -69,13 +77,17 @@ class SqlExperienceStore(ExperienceStore):
         if not self.robot or len(self.robot) > 64:
             raise ValueError(f"a robot name has 1 to 64 characters, got {self.robot!r}")
         self._lock = threading.RLock()
+        self._claim: RobotClaim | None = None
+        self._identity: tuple[int, int] | None = None
         self._engine = self._open(synchronous)
+        if self.location.path is not None:
+            self._identity = _identity(self.location.path)
 
     # -- ExperienceStore ---------------------------------------------------------------
     def add(self, experience: Experience, *, observation: Observation | None = None) -> None:
         """Keep ``experience`` (and the ``observation`` it was taken for) in one transaction."""
         row = to_row(experience, self.robot)
-        with self._lock, self._engine.connect().execution_options(**WRITE) as connection:
+        with self._lock, self._write() as connection:
             with connection.begin():
                 result = connection.execute(_INSERT_EXPERIENCE, row)
                 if observation is not None:
@@ -111,7 +123,7 @@ class SqlExperienceStore(ExperienceStore):
         """Keep experiences under their own robots' names, all in one transaction."""
         rows = [to_row(record.experience, record.robot) for record in records]
         if rows:
-            with self._lock, self._engine.connect().execution_options(**WRITE) as connection:
+            with self._lock, self._write() as connection:
                 with connection.begin():
                     connection.execute(_INSERT_EXPERIENCE, rows)
         return len(rows)
@@ -139,7 +151,7 @@ class SqlExperienceStore(ExperienceStore):
 
     def add_observation(self, observation: Observation) -> int:
         """Keep an observation of no attempt (e.g. a training scene, 7.1); returns its id."""
-        with self._lock, self._engine.connect().execution_options(**WRITE) as connection:
+        with self._lock, self._write() as connection:
             with connection.begin():
                 return insert_observation(connection, observation, self.robot)
 
@@ -165,8 +177,32 @@ class SqlExperienceStore(ExperienceStore):
         with self._lock, self._engine.connect() as connection:
             return migrations.current_revision(connection)
 
+    def claim_robot(self) -> None:
+        """Claim this store's robot name for this process until ``close``: a writer must.
+        ``RobotBusyError`` (naming the holder) if another live process holds it."""
+        with self._lock:
+            if self._claim is None:
+                self._claim = RobotClaim(self.location, self.robot)
+
     def close(self) -> None:
+        if self._claim is not None:
+            self._claim.release()
+            self._claim = None
         self._engine.dispose()
+
+    def _write(self) -> sa.engine.Connection:
+        """A connection to write with, once the file is known to be the one opened."""
+        path = self.location.path
+        if self._identity is not None and path is not None:
+            now = _identity(path)
+            if now != self._identity:
+                what = "deleted (or moved away)" if now is None else "replaced by another file"
+                raise StoreReplacedError(
+                    f"the experience store {path} was {what} after it was opened; nothing "
+                    "is written to it, and it is not recreated: put the file back or restart "
+                    "the brain on the store it should use"
+                )
+        return self._engine.connect().execution_options(**WRITE)
 
     def __enter__(self) -> SqlExperienceStore:
         return self
@@ -183,6 +219,12 @@ class SqlExperienceStore(ExperienceStore):
         path = self.location.path
         if self.location.backend is Backend.SQLITE:
             if path is not None:
+                if not path.exists() and Path(f"{path}-wal").exists():
+                    raise StoreError(
+                        f"{path} is missing but its write-ahead log {path}-wal is there: "
+                        "opening would drop the commits in the log. Put the database back "
+                        "beside it (or remove the -wal to start an empty store)"
+                    )
                 inspect_sqlite_file(path)  # before anything may write to the file
                 Path(path).parent.mkdir(parents=True, exist_ok=True)
             engine = sqlite_engine(self.location.url, synchronous)
@@ -219,3 +261,12 @@ class SqlExperienceStore(ExperienceStore):
                 ).scalars()
             )
         migrations.check_schema(tables, revisions, where)
+
+
+def _identity(path: Path) -> tuple[int, int] | None:
+    """The file's device and inode; None if there is no file at ``path``."""
+    try:
+        status = os.stat(path)
+    except FileNotFoundError:
+        return None
+    return status.st_dev, status.st_ino
