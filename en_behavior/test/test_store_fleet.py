@@ -114,3 +114,19 @@ def test_a_database_of_another_program_is_refused(database):
     engine.dispose()
     with pytest.raises(ForeignDatabaseError, match="invoices"):
         SqlExperienceStore(database)
+
+
+def test_two_live_brains_of_one_robot_name_on_the_fleets_store_are_refused(database):
+    from en_behavior.storage.errors import RobotBusyError
+
+    with (
+        SqlExperienceStore(database, robot="amigo") as first,
+        SqlExperienceStore(database, robot="amigo") as second,
+        SqlExperienceStore(database, robot="sergey") as other,
+    ):
+        first.claim_robot()
+        with pytest.raises(RobotBusyError, match="'amigo' already writes .*server pid \\d+"):
+            second.claim_robot()
+        other.claim_robot()
+        first.close()  # the claim's connection closes: the server drops the lock
+        second.claim_robot()

@@ -29,6 +29,7 @@ import time
 import numpy as np
 import rospy
 
+from en_behavior import remote
 from en_behavior.brain import Brain
 from en_behavior.clock import Clock
 from en_behavior.config import BrainConfig, ConfigError, flatten, load_config
@@ -134,6 +135,7 @@ def main(argv: list[str] | None = None) -> None:
     rospy.loginfo(
         "%s: recoverer %s (%s)", rospy.get_name(), config.recoverer, type(recoverer).__name__
     )
+    rospy.loginfo("%s: behaviour instance ids from %d", rospy.get_name(), remote.FIRST_ID)
 
     # __init__ configures ...
     clock = RosClock()

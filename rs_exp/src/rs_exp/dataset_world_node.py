@@ -111,7 +111,8 @@ def wait_for_index(folder: Path, timeout: float) -> None:
 
 
 class Journal:
-    """The outcomes the world reports, appended to ``path`` as JSON lines (and logged)."""
+    """The outcomes the world reports, appended to ``path`` as JSON lines with the wall
+    time they were reported at (``wall``); an abandoned attempt is logged too."""
 
     def __init__(self, path: str) -> None:
         self.path = Path(path) if path else None
@@ -125,7 +126,8 @@ class Journal:
             )
         if self.path is not None:
             with self.path.open("a", encoding="utf-8") as out:
-                out.write(json.dumps(dataclasses.asdict(outcome)) + "\n")
+                record = {**dataclasses.asdict(outcome), "wall": time.time()}
+                out.write(json.dumps(record) + "\n")
 
 
 class RosOutput:

@@ -8,8 +8,8 @@ stale claim), because the operating system or the database server drops it:
 
 * SQLite: an exclusive ``flock`` on ``<database>.robot-<name>.lock`` beside the file,
   which holds the holder's host, pid and start time;
-* PostgreSQL: a session advisory lock keyed by the robot name, on a connection kept open
-  for the claim's life; the holder is found in ``pg_stat_activity``.
+* PostgreSQL: a session advisory lock keyed by the schema and robot name, on a connection
+  kept open for the claim's life; the holder is found in ``pg_stat_activity``.
 """
 
 from __future__ import annotations
@@ -77,9 +77,11 @@ class RobotClaim:
             poolclass=NullPool,
             connect_args={"application_name": f"{APPLICATION} {self.robot}"[:63]},
         )
-        key = {"space": CLAIM_NAMESPACE, "name": _signed(zlib.crc32(self.robot.encode()))}
         connection = engine.connect()
         try:
+            schema = connection.execute(sa.text("SELECT current_schema()")).scalar_one()
+            name = zlib.crc32(f"{schema}/{self.robot}".encode())  # a store: a schema
+            key = {"space": CLAIM_NAMESPACE, "name": _signed(name)}
             got = connection.execute(
                 sa.text("SELECT pg_try_advisory_lock(:space, :name)"), key
             ).scalar_one()
@@ -92,7 +94,7 @@ class RobotClaim:
                         "'advisory' AND l.granted AND l.objsubid = 2 "
                         "AND l.classid::bigint = :space AND l.objid::bigint = :name"
                     ),
-                    {"space": CLAIM_NAMESPACE, "name": zlib.crc32(self.robot.encode())},
+                    {"space": CLAIM_NAMESPACE, "name": name},
                 ).first()
                 holder = (
                     "unknown"
