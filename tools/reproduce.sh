@@ -2,8 +2,9 @@
 # Sets the workspace up (tools/setup.sh) and runs the main job: the reproduction of the
 # thesis experiments, written to results/ (REPORT.md, summary.csv, metrics.csv, figures).
 # Arguments go to `rosrun rs_exp reproduce`, e.g. --quick for a first look with fewer runs.
-# A full run then measures the benchmarks (each the median of repeated runs) and the crash
-# test of the experience store into results/metrics.csv, and refreshes the report.
+# A full run then measures the benchmarks (each the median of repeated runs), the crash
+# test of the experience store and that of the brain into results/metrics.csv, and
+# refreshes the report.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -27,5 +28,6 @@ echo "benchmarks -> $METRICS"
 "$PYTHON" tools/benchmark_symbolic.py --metrics "$METRICS"
 "$PYTHON" tools/benchmark_store.py --metrics "$METRICS"
 "$PYTHON" tools/crash_test.py --metrics "$METRICS"
+nice -n 5 "$PYTHON" tools/brain_crash_test.py --metrics "$METRICS" || echo "brain crash test: a check failed (figures above)"
 "$PYTHON" tools/benchmark_perception.py --dataset "$ROOT/data/dataset" --metrics "$METRICS"
 "$PYTHON" -c "import sys; from rs_exp.report import write_report; print('report:', write_report(sys.argv[1]))" "$RESULTS"

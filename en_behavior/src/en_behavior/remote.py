@@ -57,7 +57,14 @@ ID_SPACE = 2**32
 """``rs_msgs/BehaviourCommand.id`` is a uint32."""
 ID_RUN = 2**24
 """Ids one process may issue before they wrap (16 M instances: years of attempts)."""
-FIRST_ID = 1 + secrets.randbelow(ID_SPACE - ID_RUN - 1)
+
+
+def first_id() -> int:
+    """A random first instance id, with ``ID_RUN`` ids after it in the uint32 range."""
+    return 1 + secrets.randbelow(ID_SPACE - ID_RUN - 1)
+
+
+FIRST_ID = first_id()
 """This process's first instance id: random, so two lives of a brain share no id (two
 lives of ``n`` instances each overlap with a probability of about ``2 n / 2**32``: one in
 two million for a thousand instances)."""

@@ -67,6 +67,12 @@ TARGETS: tuple[Target, ...] = (
     Target(("non_symbolic.decision_ms",), "10,000 experiences: at most 2 ms", high=2.0),
     Target(("fig5.3.wall_s", "fig5.4.wall_s"), "at most 180 s on 2 cores", high=180.0),
     Target(("symbolic.decision_ms",), "at most 2 ms", high=2.0),
+    Target(
+        ("brain.crash_false_experiences",),
+        "20 kills of the brain: none the world did not cause",
+        high=0.0,
+    ),
+    Target(("brain.crash_lost",), "20 kills of the brain: none it heard lost", high=0.0),
 )
 
 
