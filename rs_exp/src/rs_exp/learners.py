@@ -7,7 +7,6 @@ themselves). A recoverer joins the experiments with one factory in :data:`FACTOR
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable
 from typing import Protocol
 
@@ -21,6 +20,7 @@ from rs_exp.methods import Method
 from rs_exp.scenario import Scenario
 from rs_exp.situations import build_situations
 from rs_util.config import load_config
+from rs_util.input_files import load_json
 
 
 class BatchLearner(Protocol):
@@ -64,7 +64,7 @@ def _symbolic(method: Method, n_runs: int, random_state, scenario: Scenario):
     # The symbolic recoverer reads each dataset situation's concepts, never its label:
     # the ground truth's, or with +sp what symbol perception found in its images.
     if method.perceives:
-        scenes = json.loads(workspace.perceived_path().read_text(encoding="utf-8"))
+        scenes = load_json(workspace.perceived_path())
     else:
         scenes = [situation.concepts for situation in build_situations()]
     return SymbolicBatchLearner(scenes, n_runs, load_symbolic_config(method.config()), random_state)

@@ -7,6 +7,8 @@ import os
 
 import numpy as np
 
+from rs_util.input_files import parse_json
+
 FORMAT = "rs_symbol_grounding.templates/1"
 """Written into every file; `load_templates` refuses any other."""
 
@@ -53,7 +55,7 @@ def save_templates(templates, path: str | os.PathLike) -> None:
 
 def load_templates(cls, path: str | os.PathLike):
     with np.load(path, allow_pickle=False) as data:
-        header = json.loads(str(data["header"]))
+        header = parse_json(str(data["header"]), f"{path} header")
         if header.get("format") != FORMAT:
             raise ValueError(
                 f"{path}: not a templates file of format {FORMAT} (found {header.get('format')!r})"

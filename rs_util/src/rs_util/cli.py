@@ -94,9 +94,10 @@ def one_line(error: BaseException | str) -> str:
 
 class ArgumentParser(argparse.ArgumentParser):
     """`argparse.ArgumentParser` whose errors are one line, ``prog: error: ...``, exit 2,
-    and that lists ``--debug``."""
+    that lists ``--debug`` and takes no abbreviated option."""
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
+        kwargs.setdefault("allow_abbrev", False)  # --attempt is a typo, not --attempts
         super().__init__(*args, **kwargs)
         if self.add_help:
             self.add_argument(

@@ -61,6 +61,8 @@ def read_csv(stream: TextIO, where: str | os.PathLike = "<csv>") -> list[Record]
                 raise ValueError(f"{where}, line {reader.line_num}: {error}") from None
     except csv.Error as error:
         raise ValueError(f"{where}, line {reader.line_num}: not CSV: {error}") from None
+    except UnicodeDecodeError as error:
+        raise ValueError(f"{where}: not UTF-8 text (byte {error.start})") from None
     return records
 
 

@@ -23,6 +23,7 @@ from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
 
 from rs_exp.situations import SITUATION_SEED, THESIS_NOISE, PoseNoise
+from rs_util.input_files import load_json
 
 from . import encoding
 from .bag_reader import bag_entries, open_dataset_bag
@@ -139,7 +140,7 @@ def _kept_bags(
 ) -> list[tuple[BagEntry, list[IndexEntry]]]:
     """The bags of an earlier run with the same record that hold what their plan says."""
     try:
-        earlier = json.loads((out / GENERATION_NAME).read_text(encoding="utf-8"))
+        earlier = load_json(out / GENERATION_NAME)
     except (OSError, ValueError):
         return []
     if not same_record(earlier, record):

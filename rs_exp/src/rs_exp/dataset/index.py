@@ -20,6 +20,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from rs_util.input_files import InputFileError, load_json
+
 from .errors import DatasetError
 from .truth import GroundTruth
 
@@ -121,9 +123,8 @@ def _load(folder: str | os.PathLike) -> tuple[Path, dict[str, Any]]:
     if not path.is_file():
         raise DatasetError(path, "no dataset index here (generate_dataset writes it)")
     try:
-        with open(path, encoding="utf-8") as stream:
-            data = json.load(stream)
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        data = load_json(path)
+    except (OSError, InputFileError) as error:
         raise DatasetError(path, f"unreadable index ({error})") from None
     if not isinstance(data, dict) or data.get("format") != FORMAT:
         found = data.get("format") if isinstance(data, dict) else type(data).__name__

@@ -75,6 +75,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
     parser.add_argument("--all-cores", action="store_true", help="do not pin to one core")
     args = parser.parse_args(argv)
+    config = load_config(args.config)  # a bad file is refused before any frame is made
     if not args.all_cores:
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
     dataset = args.dataset or (
@@ -89,7 +90,6 @@ def main(argv: list[str] | None = None) -> int:
         failures = list(rendered_samples(failure_plan(args.failures)))
         source = "simulator renders"
     print(f"{source}: {len(training)} training samples, {len(failures)} failure frames")
-    config = load_config(args.config)
     results = [
         run_variant("filtered", config, training, failures),
         run_variant("plain", config.plain(), training, failures),

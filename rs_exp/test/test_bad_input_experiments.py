@@ -1,0 +1,344 @@
+"""Bad input to the experiment command lines: one line naming the field, exit 2, nothing written.
+
+Every case runs a command's ``main`` in-process (``run_experiment``, ``reproduce``,
+``generate_dataset``, ``situation_features``, ``benchmark_perception``) and checks the exit
+status 2, that the output is the one line ``prog: error: ...`` naming the field or the
+file, that no traceback is shown, and that the output folder and metrics file it would
+have written do not exist. A few cases run the real scripts on this interpreter, with and
+without ``--debug``.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from rs_exp.dataset.cli import main as generate_dataset
+from rs_exp.experiment import main as run_experiment
+from rs_exp.perception.benchmark import main as benchmark_perception
+from rs_exp.reproduce import main as reproduce
+from rs_exp.scenario import SCENARIO_DIR
+from rs_exp.situation_features import main as situation_features
+
+SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
+SCENARIO1 = yaml.safe_load((SCENARIO_DIR / "scenario1.yaml").read_text())
+SCENARIO2 = yaml.safe_load((SCENARIO_DIR / "scenario2.yaml").read_text())
+BASE = ["--runs", "2", "--jobs", "1", "--no-progress"]
+
+
+def run(main, argv):
+    try:
+        return main(argv)
+    except SystemExit as exited:  # argparse's own refusals
+        return exited.code
+
+
+def assert_refused(status, captured, prog, words, *absent: Path):
+    lines = (captured.out + captured.err).strip().splitlines()
+    assert status == 2, lines
+    assert len(lines) == 1, lines
+    assert lines[0].startswith(f"{prog}: error: "), lines
+    assert "Traceback" not in lines[0]
+    for word in [words] if isinstance(words, str) else words:
+        assert word in lines[0], lines
+    for path in absent:
+        assert not path.exists(), f"{path} was written"
+
+
+def scenario(base=SCENARIO1, **fields):
+    data = {**base, **fields}
+    return yaml.safe_dump({k: v for k, v in data.items() if v is not None}, sort_keys=False)
+
+
+def best(**fields):
+    return {**SCENARIO1["best"], **fields}
+
+
+SCENARIO_TEXTS = {
+    "duplicate_key": (scenario() + "attempts: 300\n", "key 'attempts' is given twice"),
+    "duplicate_nested_key": (
+        scenario().replace("  solutions:\n", "  solutions:\n    ball: ask\n"),
+        "key 'ball' is given twice",
+    ),
+    "anchor_and_alias": (
+        scenario(description=None, thesis=None) + "description: &d x\nthesis: *d\n",
+        "anchor '&d' refused",
+    ),
+    "alias": (
+        scenario(description=None) + "x: &a 1\ndescription: *a\n",
+        "anchor",
+    ),
+    "alias_bomb": (
+        "a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol]\n"
+        + "".join(f"{chr(98 + i)}: &{chr(98 + i)} [*{chr(97 + i)}] \n" for i in range(8)),
+        "anchor '&a' refused",
+    ),
+    "deep_nesting": ("best: " + "[" * 5000 + "]" * 5000 + "\n", "nested more than 32 deep"),
+    "not_yaml": ("situations: [blocking\n", "not valid YAML"),
+    "not_a_mapping": ("- situations\n- state\n", "expected a mapping"),
+    "empty": ("", "expected a mapping"),
+    "unknown_field": (scenario(colour="red"), "field 'colour' is unknown"),
+    "missing_situations": (scenario(situations=None), "missing field 'situations'"),
+    "missing_state": (scenario(state=None), "missing field 'state'"),
+    "missing_best": (scenario(best=None), "missing field 'best'"),
+    "missing_attempts": (scenario(attempts=None), "missing field 'attempts'"),
+    "bad_situations": (scenario(situations="some"), "field 'situations'"),
+    "bad_state": (scenario(state="colour_only"), "field 'state'"),
+    "bad_draw": (scenario(draw="sometimes"), "field 'draw'"),
+    "attempts_zero": (scenario(attempts=0), "field 'attempts'"),
+    "attempts_negative": (scenario(attempts=-5), "field 'attempts'"),
+    "attempts_text": (scenario(attempts="many"), "field 'attempts'"),
+    "attempts_bool": (scenario(attempts=True), "field 'attempts'"),
+    "attempts_float": (scenario(attempts=2.5), "field 'attempts'"),
+    "attempts_huge": (scenario(attempts=1_000_000_000_000), ["attempts", "max_memory"]),
+    "attempts_2_80": (scenario(attempts=2**80), ["attempts", "max_memory"]),
+    "introduce_every_zero": (scenario(introduce_every=0), "field 'introduce_every'"),
+    "name_parent": (scenario(name="../x"), "field 'name'"),
+    "name_absolute": (scenario(name="/tmp/x"), "field 'name'"),
+    "name_nested": (scenario(name="a/b"), "field 'name'"),
+    "name_hidden": (scenario(name=".x"), "field 'name'"),
+    "name_empty": (scenario(name=""), "field 'name'"),
+    "name_backslash": (scenario(name="a\\b"), "field 'name'"),
+    "name_number": (scenario(name=3), "field 'name'"),
+    "two_nothing_solutions": (scenario(best=best(nothing="ask")), "two different solutions"),
+    "unknown_solution": (
+        scenario(best=best(solutions={**SCENARIO1["best"]["solutions"], "ball": "fly"})),
+        "best.solutions.ball",
+    ),
+    "unknown_solution_key": (
+        scenario(best=best(solutions={**SCENARIO1["best"]["solutions"], "cat": "push"})),
+        "best.solutions.cat",
+    ),
+    "best_not_mapping": (scenario(best="push"), "field 'best'"),
+    "best_without_rule": (scenario(best={"solutions": {}}), "best.rule"),
+    "best_unknown_rule": (scenario(best=best(rule="by_mood")), "best.rule"),
+    "best_unknown_field": (scenario(best=best(colour="red")), "best.colour"),
+    "choices_empty": (scenario(SCENARIO2, best={**SCENARIO2["best"], "choices": []}), "choices"),
+    "choices_unknown": (
+        scenario(SCENARIO2, best={**SCENARIO2["best"], "choices": ["push", "dance"]}),
+        "best.choices[1]",
+    ),
+    "nothing_missing": (
+        scenario(SCENARIO2, best={"rule": "random_per_run", "choices": ["push"]}),
+        "best.nothing",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", SCENARIO_TEXTS)
+def test_a_bad_scenario_file_is_refused_in_one_line(tmp_path, capsys, case):
+    text, words = SCENARIO_TEXTS[case]
+    path = tmp_path / "bad.yaml"
+    path.write_text(text, encoding="utf-8")
+    out = tmp_path / "out"
+    status = run(run_experiment, [*BASE, "--scenario", str(path), "--out", str(out)])
+    assert_refused(status, capsys.readouterr(), "run_experiment", words, out)
+
+
+def test_a_scenario_file_over_the_size_limit_is_refused_unread(tmp_path, capsys):
+    path = tmp_path / "big.yaml"
+    path.write_text(scenario() + ("# padding" * 8 + "\n") * 120_000, encoding="utf-8")
+    out = tmp_path / "out"
+    status = run(run_experiment, [*BASE, "--scenario", str(path), "--out", str(out)])
+    assert_refused(status, capsys.readouterr(), "run_experiment", ["big.yaml", "max_bytes"], out)
+
+
+def test_a_scenario_file_that_is_not_text_is_refused(tmp_path, capsys):
+    path = tmp_path / "bad.yaml"
+    path.write_bytes(b"\xff\xfe\x00\x01" * 64)
+    out = tmp_path / "out"
+    status = run(run_experiment, [*BASE, "--scenario", str(path), "--out", str(out)])
+    assert_refused(status, capsys.readouterr(), "run_experiment", "not UTF-8", out)
+
+
+def bad_yaml(tmp_path: Path, text: str, name: str = "bad.yaml") -> str:
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return str(path)
+
+
+RUN_ARGUMENTS = {
+    "attempts_zero": (["--attempts", "0"], "--attempts"),
+    "attempts_negative": (["--attempts", "-1"], "--attempts"),
+    "attempts_text": (["--attempts", "x"], "--attempts"),
+    "attempts_2_80": (["--attempts", str(2**80)], ["attempts", "max_memory"]),
+    "runs_zero": (["--runs", "0"], "--runs"),
+    "runs_2_80": (["--runs", str(2**80)], ["runs", "max_memory"]),
+    "jobs_negative": (["--jobs", "-3"], "--jobs"),
+    "jobs_zero": (["--jobs", "0"], "--jobs"),
+    "seed_negative": (["--seed", "-1"], "--seed"),
+    "max_memory_small": (["--max-memory", "1000"], "max_memory"),
+    "unknown_option": (["--attempt", "3"], "--attempt"),
+    "unknown_scenario": (["--scenario", "scenario9"], "no such scenario file"),
+    "missing_scenario_file": (["--scenario", "/nonexistent/s.yaml"], "no such scenario"),
+    "unknown_recoverer": (["--recoverer", "oracle"], "unknown recoverer 'oracle'"),
+    "unknown_preset": (["--exploration", "greedy"], "unknown exploration preset"),
+    "bad_override_value": (["--exploration", "egreedy,epsilon=lots"], "epsilon"),
+    "override_out_of_range": (["--exploration", "egreedy,epsilon=7"], "epsilon"),
+    "unknown_override": (["--exploration", "egreedy,zeta=1"], "unknown key 'zeta'"),
+    "override_twice": (["--exploration", "egreedy,epsilon=0.1,epsilon=0.2"], "given twice"),
+    "override_without_value": (["--exploration", "egreedy,epsilon"], "not key=value"),
+    "missing_rewards": (["--rewards", "/nonexistent/r.yaml"], "/nonexistent/r.yaml"),
+}
+
+
+@pytest.mark.parametrize("case", RUN_ARGUMENTS)
+def test_bad_run_experiment_arguments_are_refused_in_one_line(tmp_path, capsys, case):
+    argv, words = RUN_ARGUMENTS[case]
+    out = tmp_path / "out"
+    status = run(run_experiment, ["--jobs", "1", "--no-progress", "--out", str(out), *argv])
+    assert_refused(status, capsys.readouterr(), "run_experiment", words, out)
+
+
+DATA_FILES = {
+    "rewards_duplicate_key": ("--rewards", "safe_option: ask\nsafe_option: push\n", "twice"),
+    "rewards_not_mapping": ("--rewards", "[1, 2]\n", "expected a mapping"),
+    "rewards_missing_field": ("--rewards", "solutions: {}\n", "safe_option"),
+    "ontology_alias": ("ontology", "concepts: &c {Thing: {}}\nproperties: *c\n", "anchor"),
+    "ontology_right_reads_left": ("ontology", None, "names the word 'left'"),
+    "ontology_not_yaml": ("ontology", "concepts: [\n", "not valid YAML"),
+    "formulas_duplicate": ("formulas", "a: Box\na: Ball\n", "key 'a' is given twice"),
+    "formulas_bad_formula": ("formulas", "a: Box and (\n", "formula 'a'"),
+    "representations_empty": ("representations", "representations: []\n", "non-empty list"),
+    "representations_deep": ("representations", "r: " + "[" * 100 + "]" * 100, "deep"),
+}
+
+
+def ontology_with_phrase(word: str, phrase: str) -> str:
+    from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
+
+    data = yaml.safe_load((CONFIG_DIR / "ontology.yaml").read_text())
+    data["sentence"]["phrases"] = {word: phrase}
+    return yaml.safe_dump(data)
+
+
+@pytest.mark.parametrize("case", DATA_FILES)
+def test_a_bad_data_file_of_a_recoverer_is_refused_in_one_line(tmp_path, capsys, case):
+    option, text, words = DATA_FILES[case]
+    text = ontology_with_phrase("side", "on the left") if text is None else text
+    path = bad_yaml(tmp_path, text)
+    out = tmp_path / "out"
+    if option == "--rewards":
+        argv = ["--rewards", path]
+    else:
+        argv = ["--recoverer", "symbolic", "--exploration", f"bayes,{option}={path}"]
+    status = run(run_experiment, [*BASE, "--attempts", "2", "--out", str(out), *argv])
+    assert_refused(status, capsys.readouterr(), "run_experiment", words, out)
+
+
+OTHER_COMMANDS = {
+    "reproduce_unknown_figure": (reproduce, ["--figures", "fig99"], "--figures"),
+    "reproduce_runs_zero": (reproduce, ["--runs", "0"], "--runs"),
+    "reproduce_jobs_negative": (reproduce, ["--jobs", "-3"], "--jobs"),
+    "reproduce_seed_negative": (reproduce, ["--seed", "-2"], "--seed"),
+    "generate_jobs_zero": (generate_dataset, ["--jobs", "0"], "--jobs"),
+    "generate_per_bag_zero": (generate_dataset, ["--per-bag", "0"], "--per-bag"),
+    "generate_limit_negative": (generate_dataset, ["--limit", "-1"], "--limit"),
+    "generate_unknown_noise": (generate_dataset, ["--noise", "wind=1"], "--noise"),
+    "generate_bad_set": (generate_dataset, ["--set", "camera.fov=wide"], "--set"),
+    "generate_unknown_variant": (generate_dataset, ["--variant", "sideways"], "--variant"),
+    "features_jobs_zero": (situation_features, ["--jobs", "0"], "--jobs"),
+    "benchmark_training_zero": (benchmark_perception, ["--training", "0"], "--training"),
+    "benchmark_failures_negative": (benchmark_perception, ["--failures", "-1"], "--failures"),
+}
+
+
+@pytest.mark.parametrize("case", OTHER_COMMANDS)
+def test_bad_arguments_of_the_other_commands_are_refused_in_one_line(tmp_path, capsys, case):
+    main, argv, words = OTHER_COMMANDS[case]
+    prog = main.__module__.rpartition(".")[2]
+    prog = {"cli": "generate_dataset", "benchmark": "benchmark_perception"}.get(prog, prog)
+    out, metrics = tmp_path / "out", tmp_path / "metrics.csv"
+    extra = {
+        reproduce: ["--out", str(out), "--no-progress"],
+        generate_dataset: ["--out", str(out), "--metrics", str(metrics)],
+        situation_features: ["--out", str(out)],
+        benchmark_perception: ["--metrics", str(metrics)],
+    }[main]
+    status = run(main, [*extra, *argv])
+    assert_refused(status, capsys.readouterr(), prog, words, out, metrics)
+
+
+def index_folder(tmp_path: Path, text: str) -> Path:
+    folder = tmp_path / "dataset"
+    folder.mkdir()
+    (folder / "index.json").write_text(text, encoding="utf-8")
+    return folder
+
+
+DATASET_INDEXES = {
+    "no_index": (None, "no dataset index"),
+    "not_json": ("{format: 1", "not valid JSON"),
+    "nested_100000": ("[" * 100_000 + "]" * 100_000, "nested 100000 deep"),
+    "foreign_format": ('{"format": "something else"}', "index format"),
+    "a_list": ("[1, 2, 3]", "index format"),
+}
+
+
+@pytest.mark.parametrize("case", DATASET_INDEXES)
+def test_a_bad_dataset_index_is_refused_in_one_line(tmp_path, capsys, case):
+    text, words = DATASET_INDEXES[case]
+    folder = tmp_path / "dataset"
+    if text is None:
+        folder.mkdir()
+    else:
+        index_folder(tmp_path, text)
+    out = tmp_path / "features.npy"
+    status = run(situation_features, ["--dataset", str(folder), "--out", str(out), "--jobs", "1"])
+    assert_refused(status, capsys.readouterr(), "situation_features", words, out)
+
+
+PERCEPTION_CONFIGS = {
+    "neighbours_zero": ("segmentation:\n  neighbours: 0\n", "segmentation.neighbours"),
+    "knn_zero": ("templates:\n  neighbours: 0\n", "templates.neighbours"),
+    "min_above_max_depth": ("filter:\n  min_depth: 5.0\n  max_depth: 1.0\n", "filter.max_depth"),
+    "stride_zero": ("filter:\n  stride: 0\n", "filter.stride"),
+    "duplicate_key": ("filter:\n  stride: 2\n  stride: 3\n", "key 'stride' is given twice"),
+    "unknown_key": ("filter:\n  strides: 2\n", "unknown key 'filter.strides'"),
+    "cluster_sizes": (
+        "segmentation:\n  min_cluster_pixels: 500\n  max_cluster_pixels: 10\n",
+        "segmentation.max_cluster_pixels",
+    ),
+    "radius_order": ("features:\n  min_radius: 0.5\n  max_radius: 0.1\n", "features.max_radius"),
+}
+
+
+@pytest.mark.parametrize("case", PERCEPTION_CONFIGS)
+def test_a_bad_perception_config_is_refused_before_any_frame(tmp_path, capsys, case):
+    text, words = PERCEPTION_CONFIGS[case]
+    path = bad_yaml(tmp_path, text)
+    metrics = tmp_path / "metrics.csv"
+    argv = ["--config", path, "--metrics", str(metrics), "--dataset", str(tmp_path / "none")]
+    status = run(benchmark_perception, argv)
+    assert_refused(status, capsys.readouterr(), "benchmark_perception", words, metrics)
+
+
+@pytest.mark.parametrize(
+    "script, argv, words",
+    [
+        ("run_experiment", ["--attempts", "0"], "--attempts"),
+        ("run_experiment", ["--scenario", "{bad}"], "key 'attempts' is given twice"),
+        ("generate_dataset", ["--jobs", "0"], "--jobs"),
+        ("reproduce", ["--figures", "fig99"], "fig99"),
+    ],
+)
+def test_the_scripts_say_one_line_and_the_traceback_only_with_debug(tmp_path, script, argv, words):
+    bad = bad_yaml(tmp_path, scenario() + "attempts: 3\n")
+    argv = [a.replace("{bad}", bad) for a in argv]
+    command = [sys.executable, str(SCRIPTS / script), *argv, "--out", str(tmp_path / "out")]
+    plain = subprocess.run(command, capture_output=True, text=True, cwd=tmp_path)
+    assert plain.returncode == 2, plain.stderr
+    lines = (plain.stdout + plain.stderr).strip().splitlines()
+    assert len(lines) == 1 and words in lines[0] and lines[0].startswith(f"{script}: error: ")
+    if script == "run_experiment":
+        env = {**os.environ, "RS_DEBUG": "1"}
+        debug = subprocess.run(command, capture_output=True, text=True, cwd=tmp_path, env=env)
+        assert debug.returncode == 2
+        if "--scenario" in argv:
+            assert "Traceback" in debug.stderr and words in debug.stderr.splitlines()[-1]
+    assert not (tmp_path / "out").exists()
