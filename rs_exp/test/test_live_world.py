@@ -261,3 +261,17 @@ def test_the_node_fails_a_start_it_cannot_read_and_logs_every_bad_command(monkey
         f"rita_sim: cannot start dance 5: unknown behaviour 'dance' (known: {known})",
         "rita_sim: cannot jump push 6: unknown command 'jump' (known: start, halt, resume, cancel)",
     ]
+
+
+def test_a_new_brains_enter_room_ends_what_a_dead_brain_left_running(world):
+    fail_at(world, "box")
+    send(world, 1, "enter_room", "halt", {})
+    send(world, 2, "push", "start", {"entrance": "2"})  # the brain dies while it pushes
+    world.tick()
+    world.take_outbox()
+    reborn = 3_000_000_001
+    send(world, reborn, "enter_room", "start", {"entrance": "2"})
+    assert set(world.instances) == {reborn}, "the push no longer drives"
+    report, seen = run_until_ended(world, reborn)
+    assert report.id == reborn
+    assert not [item for item in seen if isinstance(item, Report) and item.id in (1, 2)]

@@ -272,9 +272,12 @@ class ArenaWorld:
         """The next failure situation of the draw at `entrance` (none left: a free way)."""
         if self.episode is not None:
             self.finished_episodes.append(self.episode)
-        self.instances = {
-            i: x for i, x in self.instances.items() if x.behaviour.phase is not Phase.ENDED
-        }
+        # The brain starts an episode once the last one ended: what still runs or waits is
+        # a dead brain's (its instance ids are not the new brain's) and ends unreported.
+        for instance in self.instances.values():
+            if instance.behaviour.phase is not Phase.ENDED:
+                instance.behaviour.end()
+        self.instances = {}
         attempt, self.next_attempt = self.next_attempt, self.next_attempt + 1
         rng = self._rng(attempt, 0)
         drive = self.config.drive
