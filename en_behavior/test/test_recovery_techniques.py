@@ -205,3 +205,15 @@ def test_without_a_label_in_the_failure_the_label_of_a_failure_event_in_memory_i
 def test_a_declaration_refuses_a_solution_named_continue():
     with pytest.raises(ValueError, match="continue"):
         RecoveryDeclaration(recoveries={"continue": lambda failed: failed})
+
+
+def test_a_failure_event_about_another_instance_lends_no_label():
+    """A world that outlived a dead brain may still report on that brain's instances."""
+    for about, label in ((8, None), (7, "person")):
+        world = World(["continue"])
+        world.original.label = None
+        world.original.id = 7
+        report = types.SimpleNamespace(behaviour="enter_room", behaviour_id=about, label="person")
+        world.recovering.memory.add("failure", report, stamp=2.0)
+        world.run()
+        assert world.recoverer.contexts[0].label == label

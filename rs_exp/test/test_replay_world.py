@@ -1,5 +1,6 @@
 """The dataset world's ROS-free part: the attempts it plans and how it answers commands."""
 
+import dataclasses
 import sys
 from pathlib import Path
 from types import SimpleNamespace
@@ -403,3 +404,15 @@ def test_every_reported_end_of_a_recovery_is_journaled_with_the_failures_stamp()
     fail_once(world, recorder, ENTER)
     run(world, 7.0, commands=[ENTER])
     assert outcomes == [replay_world.Outcome(1, "continue", ENTER.id, 2.0, "continue", True, 9.0)]
+
+
+def test_a_resume_of_an_instance_that_did_not_fail_is_refused():
+    world, recorder, outcomes = journaled_world(Solution.PUSH, Solution.PUSH)
+    world.plan[0] = dataclasses.replace(world.plan[0], label="continue")
+    fail_once(world, recorder, ENTER)
+    push = Command.parse(2, "push", "start")
+    run(world, 5.0, commands=[Command.parse(1, "enter_room", "halt"), push])
+    assert recorder.events[-1] == ("status", "push", "finished", 7.0, "", "")
+    stranger = Command.parse(3_000_000_001, "enter_room", "resume")
+    assert run(world, 6.0, commands=[stranger]) == [stranger]
+    assert outcomes == [] and world.pending is not None

@@ -196,9 +196,15 @@ class FailureHandler:
         self.listener.on_give_up(behaviour, failure, why)
 
     def _reported_label(self, memory: Memory, behaviour: Behaviour, failure: Failure) -> str | None:
-        """The label of a failure event in memory about this behaviour, near the failure."""
+        """The label of a failure event in memory about this behaviour, near the failure
+        (about this very instance, when both carry an id: a failure event on an instance of
+        a dead brain describes nothing of this one)."""
+        instance = getattr(behaviour, "id", None)
         for observation in reversed(memory.recent(self.failure_key, self.max_observation_age)):
             report = observation.value
+            about = getattr(report, "behaviour_id", None)
+            if instance is not None and about is not None and about != instance:
+                continue
             if getattr(report, "behaviour", behaviour.name) == behaviour.name:
                 label = getattr(report, "label", None)
                 if label and abs(observation.stamp - failure.stamp) <= self.max_observation_age:

@@ -257,6 +257,8 @@ class ReplayWorld:
             else:
                 self._choose(command.behaviour.solution, command)
         elif entering and kind is Verb.RESUME and pending is not None:
+            if pending.enter_id != command.id:  # not the instance that failed
+                return False
             if pending.chosen is not None and pending.success:
                 self.at(
                     max(self.now, pending.started + pending.duration),
