@@ -12,7 +12,6 @@ workspace's ``devel/setup.bash`` sourced.
 
 from __future__ import annotations
 
-import argparse
 import statistics
 import sys
 import time
@@ -23,15 +22,21 @@ from rs_exp.report import write_report
 from rs_exp.reproduce import FULL_RUNS, default_results_dir, figure_specs
 from rs_exp.results_io import update_metrics
 from rs_exp.runner import available_cores, run_curves
+from rs_util.cli import ArgumentParser, entry_point, positive_int
 
 TARGET_S = 60.0
 
 
+@entry_point("benchmark_fig41")
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--repeats", type=int, default=3, help="timed repetitions (default 3)")
-    parser.add_argument("--runs", type=int, default=FULL_RUNS, help="runs per curve")
-    parser.add_argument("--jobs", type=int, default=None, help="worker processes (default: all)")
+    parser = ArgumentParser(prog="benchmark_fig41", description=__doc__.split("\n\n")[0])
+    parser.add_argument(
+        "--repeats", type=positive_int, default=3, help="timed repetitions (default 3)"
+    )
+    parser.add_argument("--runs", type=positive_int, default=FULL_RUNS, help="runs per curve")
+    parser.add_argument(
+        "--jobs", type=positive_int, default=None, help="worker processes (default: all)"
+    )
     parser.add_argument(
         "--out",
         type=Path,

@@ -14,7 +14,6 @@ with the devel space sourced or ``PYTHONPATH=rs_behavior_recovery/src:rs_util/sr
 
 from __future__ import annotations
 
-import argparse
 import pathlib
 import sys
 import time
@@ -28,6 +27,7 @@ for package in ("rs_behavior_recovery", "rs_util"):
 from rs_behavior_recovery.non_symbolic import NonSymbolicRecoverer, snapshot_features  # noqa: E402
 from rs_behavior_recovery.recoverer import Decision, FailureContext  # noqa: E402
 from rs_behavior_recovery.solutions import SOLUTIONS  # noqa: E402
+from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int  # noqa: E402
 
 OPTIONS = tuple(solution.value for solution in SOLUTIONS)
 HEIGHT, WIDTH = 48, 64
@@ -57,20 +57,21 @@ def snapshot(scene, rng: np.random.Generator) -> np.ndarray:
     return snapshot_features(colour, np.maximum(depth, 0.0))
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--experiences", type=int, default=10_000)
-    parser.add_argument("--states", type=int, default=13)
-    parser.add_argument("--decisions", type=int, default=1_000)
-    parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--seed", type=int, default=0)
+@entry_point("benchmark_non_symbolic")
+def main(argv: list[str] | None = None) -> int:
+    parser = ArgumentParser(prog="benchmark_non_symbolic", description=__doc__.splitlines()[0])
+    parser.add_argument("--experiences", type=positive_int, default=10_000)
+    parser.add_argument("--states", type=positive_int, default=13)
+    parser.add_argument("--decisions", type=positive_int, default=1_000)
+    parser.add_argument("--repeats", type=positive_int, default=3)
+    parser.add_argument("--seed", type=non_negative_int, default=0)
     parser.add_argument(
         "--metrics",
         type=pathlib.Path,
         default=None,
         help="a name,value,unit CSV to set this benchmark's row in",
     )
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
 
     rng = np.random.default_rng(args.seed)
     scenes = state_scenes(args.states, rng)
@@ -123,7 +124,8 @@ def main() -> None:
         update_metrics(
             args.metrics, [("non_symbolic.decision_ms", f"{np.median(medians):.3f}", "ms")]
         )
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

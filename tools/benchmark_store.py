@@ -15,7 +15,6 @@ Usage: ``tools/benchmark_store.py [--writes 2000] [--repeats 3] [--dir DIR]
 
 from __future__ import annotations
 
-import argparse
 import statistics
 import sys
 import tempfile
@@ -31,6 +30,7 @@ import numpy as np  # noqa: E402
 
 from en_behavior.experience import Experience  # noqa: E402
 from en_behavior.storage import FeatureSet, Observation, SqlExperienceStore  # noqa: E402
+from rs_util.cli import ArgumentParser, entry_point, positive_int  # noqa: E402
 
 TARGET_MS = 1.0
 
@@ -94,10 +94,11 @@ def measure(folder: Path, writes: int, repeats: int, with_observation: bool) -> 
     return statistics.median(medians)
 
 
+@entry_point("benchmark_store")
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--writes", type=int, default=2000, help="writes per run (2000)")
-    parser.add_argument("--repeats", type=int, default=3, help="timed runs (default 3)")
+    parser = ArgumentParser(prog="benchmark_store", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--writes", type=positive_int, default=2000, help="writes per run (2000)")
+    parser.add_argument("--repeats", type=positive_int, default=3, help="timed runs (default 3)")
     parser.add_argument(
         "--dir",
         type=Path,

@@ -11,7 +11,6 @@ experiences. Run from the workspace root, with the devel space sourced or
 
 from __future__ import annotations
 
-import argparse
 import pathlib
 import sys
 import time
@@ -25,6 +24,7 @@ for package in ("rs_behavior_recovery", "rs_util"):
 from rs_behavior_recovery.recoverer import FailureContext  # noqa: E402
 from rs_behavior_recovery.solutions import SOLUTIONS  # noqa: E402
 from rs_behavior_recovery.symbolic.recoverer import SymbolicRecoverer  # noqa: E402
+from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int  # noqa: E402
 
 OPTIONS = tuple(solution.value for solution in SOLUTIONS)
 TYPES = ("box", "ball", "person")
@@ -48,18 +48,19 @@ def random_scene(rng: np.random.Generator) -> list[dict]:
     ]
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--experiences", type=int, default=10_000)
-    parser.add_argument("--decisions", type=int, default=2_000)
-    parser.add_argument("--seed", type=int, default=0)
+@entry_point("benchmark_symbolic")
+def main(argv: list[str] | None = None) -> int:
+    parser = ArgumentParser(prog="benchmark_symbolic", description=__doc__.splitlines()[0])
+    parser.add_argument("--experiences", type=positive_int, default=10_000)
+    parser.add_argument("--decisions", type=positive_int, default=2_000)
+    parser.add_argument("--seed", type=non_negative_int, default=0)
     parser.add_argument(
         "--metrics",
         type=pathlib.Path,
         default=None,
         help="a name,value,unit CSV to set this benchmark's row in",
     )
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
 
     rng = np.random.default_rng(args.seed)
     recoverer = SymbolicRecoverer(random_state=args.seed)
@@ -95,7 +96,8 @@ def main() -> None:
         from rs_exp.results_io import update_metrics
 
         update_metrics(args.metrics, [("symbolic.decision_ms", f"{np.median(times_ms):.3f}", "ms")])
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

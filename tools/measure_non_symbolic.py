@@ -33,7 +33,6 @@ Run from the workspace root with the devel space sourced::
 
 from __future__ import annotations
 
-import argparse
 import sys
 import tempfile
 from pathlib import Path
@@ -50,6 +49,7 @@ from rs_exp.dataset.plan import ENTRANCES
 from rs_exp.methods import Method
 from rs_exp.runner import CurveSpec, run_curves
 from rs_exp.scenario import load_scenario
+from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int
 from rs_util.concepts import NOTHING, ConceptType
 from rs_util.stats import welch_t_test
 
@@ -186,17 +186,18 @@ def curves(features: str, runs: int, seed: int, jobs: int, extra: str = "") -> N
         )
 
 
+@entry_point("measure_non_symbolic")
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = ArgumentParser(prog="measure_non_symbolic", description=__doc__.split("\n\n")[0])
     parser.add_argument("--features", default=None, help="a (2340, 450) .npy feature matrix")
     parser.add_argument(
         "--dataset",
         default=None,
         help="a dataset variant of the workspace, e.g. facing (its features)",
     )
-    parser.add_argument("--runs", type=int, default=1000)
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--runs", type=positive_int, default=1000)
+    parser.add_argument("--seed", type=non_negative_int, default=0)
+    parser.add_argument("--jobs", type=positive_int, default=1)
     parser.add_argument(
         "--preset", default="dynamic", help="non-symbolic preset of the own-share measurement"
     )

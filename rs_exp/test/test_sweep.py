@@ -153,7 +153,7 @@ def test_a_bad_grid_is_one_line_naming_the_file_and_the_field(tmp_path, capsys, 
         load_grid(path)
     assert sweep_cli.main([str(path), "--serial", "--out", str(tmp_path)]) == 2
     err = capsys.readouterr().err.strip()
-    assert err.startswith(f"sweep: {path}: ") and "\n" not in err and "Traceback" not in err
+    assert err.startswith(f"sweep: error: {path}: ") and "\n" not in err and "Traceback" not in err
 
 
 def test_an_unknown_override_key_names_the_method_and_the_known_keys(tmp_path):

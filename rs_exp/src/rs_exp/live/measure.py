@@ -15,7 +15,6 @@ to `--metrics` (only these rows), plus the PNGs of the first `--frames` failures
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import signal
@@ -27,6 +26,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from rs_exp.results_io import update_metrics
+from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int
 
 
 @dataclass(frozen=True)
@@ -151,11 +151,12 @@ def _free_port() -> int:
         return probe.getsockname()[1]
 
 
+@entry_point("measure_live_demo")
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--attempts", type=int, default=100)
-    parser.add_argument("--runs", type=int, default=2, help="same-seed runs to compare")
+    parser = ArgumentParser(prog="measure_live_demo", description=__doc__.splitlines()[0])
+    parser.add_argument("--seed", type=non_negative_int, default=1)
+    parser.add_argument("--attempts", type=positive_int, default=100)
+    parser.add_argument("--runs", type=positive_int, default=2, help="same-seed runs to compare")
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
     parser.add_argument(
         "--out",
@@ -163,7 +164,7 @@ def main(argv: list[str] | None = None) -> int:
         default=Path("results/live_demo"),
         help="records (run_N.jsonl) and frames/",
     )
-    parser.add_argument("--frames", type=int, default=4, help="failures to save as PNGs")
+    parser.add_argument("--frames", type=positive_int, default=4, help="failures to save as PNGs")
     args = parser.parse_args(argv)
     runs = []
     for n in range(args.runs):

@@ -12,7 +12,6 @@ labelled, the perceived sentence beneath with the true one) and ``confusion.png`
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 from pathlib import Path
@@ -28,6 +27,7 @@ from rs_exp.perception.samples import reference_camera_pose  # noqa: E402
 from rs_symbol_grounding.config import load_config  # noqa: E402
 from rs_symbol_grounding.perception import FEATURE_NAMES  # noqa: E402
 from rs_symbol_grounding.pipeline import SymbolPerception  # noqa: E402
+from rs_util.cli import ArgumentParser, entry_point, positive_int  # noqa: E402
 from rs_util.concepts import sentence_of  # noqa: E402
 
 CLASS_COLOURS = {
@@ -151,8 +151,9 @@ def example_positions(count: int, total: int) -> list[int]:
     return sorted({int(round(p)) for p in np.linspace(0, total - 1, count)})
 
 
+@entry_point("perception_figures")
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = ArgumentParser(prog="perception_figures", description=__doc__.splitlines()[0])
     parser.add_argument("--dataset", type=Path, default=Path("data/dataset"))
     parser.add_argument("--templates", type=Path, default=Path("data/perception/templates.npz"))
     parser.add_argument("--evaluation", type=Path, default=Path("data/perception/evaluation.json"))
@@ -163,7 +164,7 @@ def main(argv: list[str] | None = None) -> int:
         help="the perception settings the templates were trained with",
     )
     parser.add_argument("--out", type=Path, default=Path("results/perception"))
-    parser.add_argument("--examples", type=int, default=6)
+    parser.add_argument("--examples", type=positive_int, default=6)
     args = parser.parse_args(argv)
     perception = SymbolPerception.load(args.templates, load_config(args.config))
     args.out.mkdir(parents=True, exist_ok=True)

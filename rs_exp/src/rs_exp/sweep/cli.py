@@ -17,13 +17,14 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from rs_exp.cluster import engine_of
+from rs_util.cli import ArgumentParser, entry_point, positive_int
 
-from .grid import GridError, load_grid
+from .grid import load_grid
 from .run import run_sweep
 
 
 def parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog="sweep",
         description=__doc__.split("\n\n")[0],
         epilog=__doc__.split("\n\n", 1)[1],
@@ -41,7 +42,7 @@ def parser() -> argparse.ArgumentParser:
     )
     parser.add_argument(
         "--workers",
-        type=int,
+        type=positive_int,
         default=None,
         help="worker processes of the local cluster (default: the cores)",
     )
@@ -50,16 +51,10 @@ def parser() -> argparse.ArgumentParser:
     return parser
 
 
+@entry_point("sweep")
 def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    if args.workers is not None and args.workers < 1:
-        print("sweep: --workers must be >= 1", file=sys.stderr)
-        return 2
-    try:
-        grid = load_grid(args.grid)
-    except GridError as error:
-        print(f"sweep: {error}", file=sys.stderr)
-        return 2
+    grid = load_grid(args.grid)
     try:
         result = run_sweep(
             grid,

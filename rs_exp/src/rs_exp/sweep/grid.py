@@ -34,6 +34,7 @@ import yaml
 
 from rs_exp.methods import Method
 from rs_exp.scenario import ScenarioError, load_scenario
+from rs_util.input_files import InputFileError, load_yaml
 
 FIELDS = ("name", "runs", "attempts", "seeds", "scenarios", "methods", "parameters", "rewards")
 
@@ -85,13 +86,11 @@ def load_grid(path: str | os.PathLike) -> Grid:
     """Read and check the grid file at ``path`` (`GridError`: one line)."""
     path = Path(path)
     try:
-        with open(path, encoding="utf-8") as stream:
-            data = yaml.safe_load(stream)
+        data = load_yaml(path)
     except OSError as error:
         raise GridError(f"{path}: cannot read: {error.strerror}") from None
-    except yaml.YAMLError as error:
-        problem = " ".join(str(error).split())
-        raise GridError(f"{path}: not valid YAML: {problem}") from None
+    except InputFileError as error:
+        raise GridError(str(error)) from None
     return parse_grid(data, path)
 
 

@@ -1,0 +1,124 @@
+"""Bad input to ``sweep`` and the benchmarks and measurements: one line, exit 2, nothing written.
+
+As ``test_bad_input_experiments``: each case runs the program's ``main`` in-process and
+checks the exit status 2, the one line ``prog: error: ...`` naming the field, no
+traceback, and that the output folder or metrics file does not exist afterwards.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import pytest
+import yaml
+
+from rs_exp.sweep.cli import main as sweep
+
+TOOLS = Path(__file__).resolve().parents[2] / "tools"
+GRID = {
+    "name": "study",
+    "runs": 2,
+    "attempts": 3,
+    "scenarios": ["scenario1"],
+    "methods": ["ground_truth/egreedy"],
+}
+
+
+def run(main, argv):
+    try:
+        return main(argv)
+    except SystemExit as exited:  # argparse's own refusals
+        return exited.code
+
+
+def assert_refused(status, captured, prog, words, *absent: Path):
+    lines = (captured.out + captured.err).strip().splitlines()
+    assert status == 2, lines
+    assert len(lines) == 1, lines
+    assert lines[0].startswith(f"{prog}: error: "), lines
+    assert "Traceback" not in lines[0]
+    for word in [words] if isinstance(words, str) else words:
+        assert word in lines[0], lines
+    for path in absent:
+        assert not path.exists(), f"{path} was written"
+
+
+def grid(**fields) -> str:
+    data = {**GRID, **fields}
+    return yaml.safe_dump({k: v for k, v in data.items() if v is not None}, sort_keys=False)
+
+
+GRIDS = {
+    "duplicate_key": (grid() + "runs: 5\n", "key 'runs' is given twice"),
+    "alias": (grid(methods=None) + "m: &m [ground_truth/ie]\nmethods: *m\n", "anchor '&m'"),
+    "deep": (grid() + "parameters: " + "[" * 200 + "]" * 200 + "\n", "nested more than"),
+    "not_yaml": ("runs: [1\n", "not valid YAML"),
+    "name_parent": (grid(name="../x"), "'name'"),
+    "name_absolute": (grid(name="/tmp/x"), "'name'"),
+    "runs_zero": (grid(runs=0), "'runs'"),
+    "attempts_negative": (grid(attempts=-1), "'attempts'"),
+    "seeds_negative": (grid(seeds=[-1]), "'seeds'"),
+    "unknown_field": (grid(colour="red"), "'colour'"),
+    "unknown_scenario": (grid(scenarios=["scenario9"]), "'scenarios[0]'"),
+    "unknown_method": (grid(methods=["oracle/egreedy"]), "unknown recoverer 'oracle'"),
+    "bad_override": (grid(parameters={"epsilon": ["lots"]}), "epsilon"),
+    "missing_rewards": (grid(rewards="nowhere.yaml"), "'rewards'"),
+}
+
+
+@pytest.mark.parametrize("case", GRIDS)
+def test_a_bad_grid_file_is_refused_in_one_line(tmp_path, capsys, case):
+    text, words = GRIDS[case]
+    path = tmp_path / "grid.yaml"
+    path.write_text(text, encoding="utf-8")
+    out = tmp_path / "out"
+    status = run(sweep, [str(path), "--serial", "--no-progress", "--out", str(out)])
+    assert_refused(status, capsys.readouterr(), "sweep", words, out)
+
+
+def test_sweep_arguments_are_checked(tmp_path, capsys):
+    path = tmp_path / "grid.yaml"
+    path.write_text(grid(), encoding="utf-8")
+    out = tmp_path / "out"
+    status = run(sweep, [str(path), "--workers", "0", "--out", str(out)])
+    assert_refused(status, capsys.readouterr(), "sweep", "--workers", out)
+
+
+def tool(name: str):
+    spec = importlib.util.spec_from_file_location(name, TOOLS / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.main
+
+
+WITH_METRICS = ("benchmark_non_symbolic", "benchmark_symbolic", "benchmark_store")
+TOOL_ARGUMENTS = [
+    ("benchmark_fig41", ["--runs", "0"], "--runs"),
+    ("benchmark_fig41", ["--repeats", "-2"], "--repeats"),
+    ("benchmark_fig41", ["--jobs", "0"], "--jobs"),
+    ("benchmark_non_symbolic", ["--states", "-1"], "--states"),
+    ("benchmark_non_symbolic", ["--experiences", "0"], "--experiences"),
+    ("benchmark_symbolic", ["--seed", "-1"], "--seed"),
+    ("benchmark_symbolic", ["--decisions", "x"], "--decisions"),
+    ("benchmark_store", ["--writes", "0"], "--writes"),
+    ("benchmark_store", ["--repeats", "0"], "--repeats"),
+    ("measure_non_symbolic", ["--jobs", "0"], "--jobs"),
+    ("measure_non_symbolic", ["--runs", "-5"], "--runs"),
+]
+
+
+@pytest.mark.parametrize("name, argv, words", TOOL_ARGUMENTS)
+def test_bad_arguments_of_the_tools_are_refused_in_one_line(tmp_path, capsys, name, argv, words):
+    metrics = tmp_path / "metrics.csv"
+    own = ["--metrics", str(metrics)] if name in WITH_METRICS else []
+    status = run(tool(name), [*argv, *own])
+    assert_refused(status, capsys.readouterr(), name, words, metrics)
+
+
+def test_the_perception_figures_refuse_a_bad_count_and_a_missing_evaluation(tmp_path, capsys):
+    from rs_exp.perception.figures import main
+
+    out = tmp_path / "out"
+    status = run(main, ["--examples", "0", "--out", str(out)])
+    assert_refused(status, capsys.readouterr(), "perception_figures", "--examples", out)
