@@ -3,6 +3,7 @@ description: Scenario 1's four states introduced one by one in random order, a n
 thesis: "5.5.1"
 situations: blocking
 state: blocking_type
+decisive: blocking_type
 best:
   rule: by_type
   solutions:

@@ -232,6 +232,37 @@ SCENE_RULES = FigureSpec(
     ),
 )
 
+ORACLE_METHOD = "oracle/ie"
+"""The yardstick of every learner: the ground-truth recoverer with interval estimation
+told each failure's decisive state (the scenario file's ``decisive``)."""
+
+ORACLE = FigureSpec(
+    key="oracle",
+    title="The oracle: ground truth told the decisive state",
+    scenarios=(
+        "incremental",
+        "scenario1",
+        "scenario2",
+        "scenario3",
+        "custom",
+        *SCENE_RULES.scenarios,
+    ),
+    methods=_methods(ORACLE_METHOD, "ground_truth/ie", "ground_truth/egreedy"),
+    reference=ORACLE_METHOD,
+    note=(
+        "The oracle is the ground-truth recoverer with interval estimation (4.4) told the "
+        "state that decides each failure's best solution, the scenario file's `decisive` "
+        "labelling: the blocking type in scenario 1 and the incremental scenario, its type "
+        "and colour in scenarios 2 and 3, its colour in the custom scenario; in the "
+        "scenarios decided by rules over the scene, their `state`. No robot can know it; "
+        "it is what a learner of the four solutions can reach at best in these attempts, "
+        "and the section *Share of the oracle* measures every learner against it. Where "
+        "the scenario's own state is the decisive one, the oracle is `ground_truth/ie`; in "
+        "scenario 3 the full-scene states of ground truth are many more than the 13 that "
+        "decide."
+    ),
+)
+
 FIGURES: tuple[FigureSpec, ...] = (
     FIG_4_1,
     NAIVE_LEARNING,
@@ -240,6 +271,7 @@ FIGURES: tuple[FigureSpec, ...] = (
     FIG_6_1,
     FIG_6_3,
     SCENE_RULES,
+    ORACLE,
 )
 """Every figure ``reproduce`` knows, in report order."""
 

@@ -3,6 +3,11 @@
 The runner drives a learner with one failure per run per attempt: the state indices
 (ground truth) and the dataset situations (for recoverers that perceive the scene
 themselves). A recoverer joins the experiments with one factory in :data:`FACTORIES`.
+
+The oracle (``oracle/<preset>``) exists only in the experiments: the ground-truth
+recoverer told each failure's decisive state (the scenario's ``decisive`` labelling),
+which no robot can know. It is the best a learner of the scenario's solutions can do, the
+yardstick of the other recoverers.
 """
 
 from __future__ import annotations
@@ -49,12 +54,33 @@ class GroundTruthLearner:
         self.batch.learn(states, actions, rewards)
 
 
-def _ground_truth(method: Method, n_runs: int, random_state, scenario: Scenario):
+def _ground_truth_batch(method: Method, n_runs: int, random_state) -> GroundTruthBatch:
     config = load_config(GroundTruthConfig, method.config())
-    batch = GroundTruthBatch(
+    return GroundTruthBatch(
         make_exploration(config.exploration), n_runs=n_runs, random_state=random_state
     )
-    return GroundTruthLearner(batch, scenario.n_states)
+
+
+def _ground_truth(method: Method, n_runs: int, random_state, scenario: Scenario):
+    return GroundTruthLearner(_ground_truth_batch(method, n_runs, random_state), scenario.n_states)
+
+
+class OracleLearner(GroundTruthLearner):
+    """The ground-truth recoverer told the decisive state of each failure's situation."""
+
+    def __init__(self, batch: GroundTruthBatch, scenario: Scenario) -> None:
+        super().__init__(batch, len(scenario.decisive_labels))
+        self.decisive_state_ = scenario.decisive_state
+
+    def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
+        return super().choose(self.decisive_state_[situations], situations)
+
+    def learn(self, states, situations, actions, rewards) -> None:
+        super().learn(self.decisive_state_[situations], situations, actions, rewards)
+
+
+def _oracle(method: Method, n_runs: int, random_state, scenario: Scenario):
+    return OracleLearner(_ground_truth_batch(method, n_runs, random_state), scenario)
 
 
 def _symbolic(method: Method, n_runs: int, random_state, scenario: Scenario):
@@ -90,14 +116,20 @@ FACTORIES: dict[RecovererName, Callable[..., BatchLearner]] = {
 }
 
 
+ORACLE = "oracle"
+"""The recoverer name of the oracle, which only the experiments have."""
+
+
 def make_batch_learner(
     method: Method, n_runs: int, random_state, scenario: Scenario
 ) -> BatchLearner:
     """The batch learner of ``method`` for ``n_runs`` runs of ``scenario``."""
+    if method.recoverer == ORACLE:
+        return _oracle(method, n_runs, random_state, scenario)
     try:
         name = RecovererName(method.recoverer)
     except ValueError:
-        known = ", ".join(name.value for name in FACTORIES)
+        known = ", ".join([*(name.value for name in FACTORIES), ORACLE])
         raise ValueError(f"unknown recoverer {method.recoverer!r} (known: {known})") from None
     if name not in FACTORIES:
         raise ValueError(f"recoverer {name.value!r} has no batch learner yet")

@@ -11,7 +11,8 @@ import dataclasses
 import os
 from pathlib import Path
 
-from rs_exp.figures import FIGURES, FigureSpec
+from rs_exp.figures import FIGURES, ORACLE_METHOD, FigureSpec
+from rs_exp.oracle_share import CSV_NAME, PNG_NAME, share_table
 from rs_exp.results_io import read_rows
 
 NOTES = """\
@@ -150,6 +151,35 @@ def _figure_section(spec: FigureSpec, summary: list[dict], out: Path) -> list[st
     return lines + [""]
 
 
+def _share_section(out: Path) -> list[str]:
+    rows = read_rows(out / CSV_NAME)
+    if not rows:
+        return []
+    methods, scenarios, table = share_table(rows)
+    finals = {(r["scenario"], r["method"]): r["final_mean"] for r in rows}
+    oracle = {r["scenario"]: r["oracle_final_mean"] for r in rows}
+    lines = [
+        "## Share of the oracle",
+        "",
+        f"Every learner's final mean divided by the oracle's (`{ORACLE_METHOD}`, figure "
+        "*oracle*) on the same scenario: 1 is as good as being told the decisive state. "
+        f"Cells give the final mean and, in brackets, the share (`{CSV_NAME}`).",
+        "",
+        f"![oracle share]({PNG_NAME})",
+        "",
+        "| method | " + " | ".join(scenarios) + " |",
+        "|---|" + "---|" * len(scenarios),
+        f"| {ORACLE_METHOD} | " + " | ".join(_fmt(oracle[s]) for s in scenarios) + " |",
+    ]
+    for i, method in enumerate(methods):
+        cells = [
+            f"{_fmt(finals[(s, method)])} ({table[i, j]:.0%})" if (s, method) in finals else ""
+            for j, s in enumerate(scenarios)
+        ]
+        lines.append(f"| {method} | " + " | ".join(cells) + " |")
+    return lines + [""]
+
+
 GALLERIES: tuple[tuple[str, str, str], ...] = (
     (
         "Live demo in the simulator",
@@ -201,6 +231,7 @@ def render_report(out: str | os.PathLike) -> str:
         lines += _targets(metrics)
     for spec in FIGURES:
         lines += _figure_section(spec, summary, out)
+    lines += _share_section(out)
     lines += _gallery(out)
     lines.append(NOTES)
     return "\n".join(lines)

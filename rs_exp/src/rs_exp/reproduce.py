@@ -10,6 +10,8 @@ finishes well within 3 minutes) and writes into the results folder (default
 - ``<figure>/welch.csv``: Welch's t-test of per-run final means against the reference;
 - ``summary.csv``: ``figure,scenario,method,final_mean,auc,runs,attempts``;
 - ``metrics.csv``: ``name,value,unit`` (state counts, wall times);
+- ``oracle_share.csv``, ``oracle_share.png``: every learner's final mean as a share of
+  the oracle's (:mod:`rs_exp.oracle_share`);
 - ``REPORT.md``: the figures with each number beside the thesis's.
 
 Figures that compare recorded sensor data need the RGBD dataset (``data/dataset``) and the
@@ -29,6 +31,7 @@ from pathlib import Path
 from rs_exp import situation_features, workspace
 from rs_exp.curve import Curve
 from rs_exp.figures import FIGURES, VARIANT_FIGURES, FigureSpec, figure
+from rs_exp.oracle_share import write_share
 from rs_exp.plotting import save_figure
 from rs_exp.report import write_report
 from rs_exp.results_io import SUMMARY_COLUMNS, merge_rows, read_rows, update_metrics
@@ -351,6 +354,7 @@ def main(argv: list[str] | None = None) -> int:
         ("reproduce.wall_s", f"{time.perf_counter() - total:.2f}", "s"),
     ]
     update_metrics(out / "metrics.csv", metrics)
+    write_share(out)
     print(f"report: {write_report(out)}")
     return 0
 

@@ -60,6 +60,8 @@ class StateLabel(enum.StrEnum):
     """The blocking concept's colour and type, e.g. 'red-ball' (scenario 2)."""
     FULL_SCENE = "full_scene"
     """The full scene, distractors included (scenario 3)."""
+    BLOCKING_COLOUR = "blocking_colour"
+    """The blocking concept's colour, or 'nothing' (what decides the custom scenario)."""
 
 
 class BestRule(enum.StrEnum):
@@ -165,6 +167,9 @@ class Scenario:
     path: str = ""
     rewards: Mapping[Solution, Mapping[str, float]] = dataclasses.field(default_factory=dict)
     """Overrides of the reward table: solution -> {d, alpha, p} (any of them)."""
+    decisive: Labelling | None = None
+    """The labelling that decides the best solution, the state the oracle is told;
+    ``None``: the scenario's ``state``."""
 
     def reward_model(self, base: RewardModel) -> RewardModel:
         """``base`` (the reward table of the run) with this scenario's overrides."""
@@ -189,6 +194,37 @@ class Scenario:
     def label_of(self, situation: Situation) -> str:
         """The state label of ``situation`` under this scenario's labelling."""
         return labelled(situation, self.state)
+
+    @functools.cached_property
+    def decisive_labels(self) -> tuple[str, ...]:
+        """The distinct decisive states (:attr:`decisive`), sorted."""
+        labelling = self.decisive or self.state
+        return tuple(sorted({labelled(s, labelling) for s in self.pool}))
+
+    @functools.cached_property
+    def decisive_state(self) -> np.ndarray:
+        """Decisive state index (into :attr:`decisive_labels`) of every dataset situation,
+        by the situation's dataset index; -1 for situations outside the pool."""
+        labelling = self.decisive or self.state
+        index = {name: i for i, name in enumerate(self.decisive_labels)}
+        table = np.full(len(build_situations()), -1, dtype=np.int64)
+        for situation in self.pool:
+            table[situation.index] = index[labelled(situation, labelling)]
+        return table
+
+    def undecided_state(self) -> str | None:
+        """A decisive state whose situations have different best solutions (None: the
+        decisive labelling decides them all, as it must)."""
+        arrays, labelling = self._arrays, self.decisive or self.state
+        per_situation = (
+            arrays["key"] if self.best.rule is BestRule.RANDOM_PER_RUN else arrays["fixed"]
+        )
+        seen: dict[str, int] = {}
+        for situation, value in zip(self.pool, per_situation, strict=True):
+            name = labelled(situation, labelling)
+            if seen.setdefault(name, int(value)) != value:
+                return name
+        return None
 
     @functools.cached_property
     def _arrays(self) -> dict[str, np.ndarray]:
@@ -267,6 +303,8 @@ def labelled(situation: Situation, labelling: Labelling) -> str:
         return NOTHING
     if labelling is StateLabel.BLOCKING_TYPE:
         return blocking.type.value
+    if labelling is StateLabel.BLOCKING_COLOUR:
+        return blocking.colour.value
     return f"{blocking.colour.value}-{blocking.type.value}"
 
 

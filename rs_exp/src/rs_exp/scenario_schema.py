@@ -35,6 +35,7 @@ FIELDS = {
     "draw",
     "introduce_every",
     "rewards",
+    "decisive",
 }
 REQUIRED = ("situations", "state", "best", "attempts")
 NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.-]{0,99}")
@@ -69,9 +70,20 @@ def parse_scenario(data: Any, path: Path) -> Scenario:
         description=_string(data.get("description", ""), where, "description"),
         path=where,
         rewards=_rewards(data.get("rewards", {}), where),
+        decisive=(
+            None
+            if data.get("decisive") is None
+            else _enum_or_formula(StateLabel, data["decisive"], where, "decisive", selects=True)
+        ),
     )
     if not scenario.pool:
         raise ScenarioError(f"{where}: field 'situations' selects none of the dataset situations")
+    undecided = None if scenario.decisive is None else scenario.undecided_state()
+    if undecided is not None:
+        raise ScenarioError(
+            f"{where}: field 'decisive' does not decide the best solution: the situations "
+            f"of state {undecided!r} have different ones"
+        )
     return scenario
 
 
