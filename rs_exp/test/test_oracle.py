@@ -46,7 +46,9 @@ def test_a_decisive_state_that_does_not_decide_the_best_solution_is_refused(tmp_
     with pytest.raises(ScenarioError, match=r"changed\.yaml: field 'decisive' does not decide"):
         load_scenario(path)
     path = write(tmp_path, "custom", decisive="blocking_type")
-    with pytest.raises(ScenarioError, match=r"field 'decisive' does not decide.*of state '(ball|box|person)'"):
+    with pytest.raises(
+        ScenarioError, match=r"field 'decisive' does not decide.*of state '(ball|box|person)'"
+    ):
         load_scenario(path)
 
 
