@@ -20,6 +20,9 @@ life end by itself after ``--last`` more attempts, and then checks:
   report on an id it did not issue): nothing was learned from either, so they are
   counted apart.
 
+Before the first kill, a second brain of the same robot name is started on the store: it
+must be refused (exit status 2, naming the holder).
+
 Prints the figures and sets the ``brain.crash_*`` rows of the metrics CSV. Exit status 0
 when both checks hold. Needs a sourced workspace (``source devel/setup.bash``).
 
@@ -79,6 +82,7 @@ class Graph:
         )
         self.brain: subprocess.Popen | None = None
         self.lives = 0
+        self.twin_refused = False
 
     def _spawn(self, command: list[str], name: str) -> subprocess.Popen:
         log = (self.folder / f"{name}.log").open("a")
@@ -190,12 +194,36 @@ def check(graph: Graph, kills: list[float], in_flight: float) -> dict[str, objec
     }
 
 
+def twin_is_refused(graph: Graph) -> bool:
+    """Once the brain runs, a second brain of its robot name on its store must exit with
+    status 2, saying who holds the name."""
+    deadline = time.monotonic() + 120.0
+    while time.monotonic() < deadline and first_ids(graph)[-1] is None:
+        time.sleep(0.2)
+    twin = graph._spawn(
+        ["rosrun", "en_behavior", "brain", "__name:=brain_twin"]
+        + [f"_experience_store:={graph.store}", f"_robot_name:={ROBOT}"],
+        "twin",
+    )
+    try:
+        code = twin.wait(120)
+    except subprocess.TimeoutExpired:
+        os.killpg(twin.pid, signal.SIGKILL)
+        twin.wait(10)
+        return False
+    said = (graph.folder / "twin.log").read_text(encoding="utf-8", errors="replace")
+    refused = code == 2 and f"robot '{ROBOT}' already writes" in said
+    print(f"a second brain named {ROBOT}: exit {code}, refused: {refused}", flush=True)
+    return refused
+
+
 def crash(graph: Graph, kills: int, seed: int, last: int, low: float, high: float) -> list[float]:
     """Kill and restart ``kills`` times; then one life that ends by itself after ``last``
     more attempts. Returns the wall times of the kills."""
     rng = np.random.default_rng(seed)
     moments = []
     graph.start_brain(attempts=10**6)
+    graph.twin_refused = twin_is_refused(graph)
     for n in range(kills):
         time.sleep(float(rng.uniform(low, high)))
         if graph.brain is not None and graph.brain.poll() is not None:
@@ -233,7 +261,7 @@ def main(argv: list[str] | None = None) -> int:
         graph.stop()
     wall = time.monotonic() - started
     result = check(graph, moments, args.in_flight)
-    ok = not (result["false"] or result["duplicates"] or result["lost"])
+    ok = graph.twin_refused and not (result["false"] or result["duplicates"] or result["lost"])
     print(f"brain.crash_kills = {args.kills} SIGKILLs in {wall:.0f} s ({graph.lives} lives)")
     for name, value in result.items():
         print(f"  {name}: {value if isinstance(value, int) else len(value)} {value or ''}")
@@ -245,6 +273,7 @@ def main(argv: list[str] | None = None) -> int:
         args.metrics,
         [
             ("brain.crash_kills", args.kills, "kills"),
+            ("brain.twin_refused", int(graph.twin_refused), "bool"),
             ("brain.crash_caused", result["caused"], "attempts"),
             ("brain.crash_stored", result["stored"], "attempts"),
             ("brain.crash_false_experiences", len(result["false"]), "attempts"),
