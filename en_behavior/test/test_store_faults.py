@@ -188,3 +188,38 @@ def test_a_killed_brain_leaves_no_stale_claim(tmp_path):
     finally:
         holder.kill()
         holder.wait(10)
+
+
+def test_the_brain_goes_on_through_a_full_disk_and_stores_every_attempt_once_space_is_back():
+    import numpy as np
+    from behaviour_doubles import ScriptedRecoverer
+    from test_done import BlockedEntrances
+
+    from en_behavior.brain import Brain
+    from en_behavior.clock import FakeClock
+    from en_behavior.config import TaskConfig
+    from en_behavior.failure_handling import FailureHandler
+    from en_behavior.memory import Memory
+    from en_behavior.task import attempt_budget, build_task
+
+    reports = Reports()
+    with small_tmpfs() as folder, SqlExperienceStore(folder / "exp.db", robot="r") as inner:
+        store = RetryingStore(inner, reports, first_delay=0.05, max_delay=0.2)
+        filler = fill(folder)
+        clock = FakeClock()
+        handler = FailureHandler(ScriptedRecoverer(["push"] * 40), store=store)
+        root = build_task(
+            TaskConfig(),
+            BlockedEntrances(clock),
+            handler,
+            np.random.default_rng(0),
+            until=attempt_budget(handler, 30),
+        )
+        brain = Brain(root, Memory(clock), rate=10.0)
+        brain.run(sleep=clock.advance, should_stop=lambda: clock.now() > 1000.0)
+        assert handler.attempts == 30 and store.waiting > 0, "the brain ran on, the disk full"
+        assert any("full" in text for text in reports.said)
+        filler.unlink()
+        assert wait_until(lambda: store.waiting == 0)
+        assert [e.attempt for e in inner.experiences()] == list(range(1, 31))
+        store.close()
