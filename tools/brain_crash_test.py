@@ -35,6 +35,7 @@ import argparse
 import json
 import os
 import re
+import shutil
 import signal
 import socket
 import subprocess
@@ -265,7 +266,9 @@ def main(argv: list[str] | None = None) -> int:
     print(f"brain.crash_kills = {args.kills} SIGKILLs in {wall:.0f} s ({graph.lives} lives)")
     for name, value in result.items():
         print(f"  {name}: {value if isinstance(value, int) else len(value)} {value or ''}")
-    print("brain crash test:", "PASSED" if ok else "FAILED", "" if not args.keep else folder)
+    print("brain crash test:", "PASSED" if ok else "FAILED", folder if args.keep else "")
+    if not args.keep:
+        shutil.rmtree(folder, ignore_errors=True)
     sys.path.append(str(ROOT / "rs_exp" / "src"))
     from rs_exp.results_io import update_metrics
 
