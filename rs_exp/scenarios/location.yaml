@@ -1,7 +1,8 @@
 name: location
 description: Nothing blocks the entrance; what stands in the middle further on decides, what stands on the side is ignored.
 situations: ¬∃x(Nearby(x) ∧ Middle(x))  # the 180 situations where nothing blocks the entrance
-state: ∃x Middle(x)         # the concepts in the middle: nothing or one distant concept, 13 states
+state: full_scene           # the robot's ground truth: every concept, as in scenario 3
+decisive: ∃x Middle(x)      # what decides: the concept in the middle, or nothing (13 states)
 best:                       # the first rule that holds wins
   - when: ∃x(Person(x) ∧ Middle(x))
     solution: ask           # a person in the middle must be asked, one on the side is ignored
@@ -11,4 +12,4 @@ best:                       # the first rule that holds wins
     solution: push
   - otherwise: continue     # whatever stands on the side
 attempts: 200
-draw: state
+draw: state                 # every scene alike, the empty one as one of them

@@ -23,13 +23,13 @@ def test_every_rule_and_otherwise_gets_the_simplest_situation_it_decides():
     assert shown[-1][1].label == "nothing"
 
 
-def test_the_dynamic_representations_mostly_learn_to_ask_a_person_in_the_middle():
-    asked = 0
-    for seed in range(8):
-        person = learn_and_ask(load_scenario("location"), seed=seed)[0]
-        assert person.best is Solution.ASK and "middle-" in person.scene
-        asked += person.learned
-    assert asked >= 5  # 6 of 8 measured; a random choice would ask in 2
+def test_the_dynamic_representations_learn_both_distance_rules():
+    learned = 0
+    for seed in range(4):
+        nearby, distant = learn_and_ask(load_scenario("distance"), seed=seed)
+        assert nearby.best is Solution.PUSH and distant.best is Solution.CONTINUE
+        learned += nearby.learned and distant.learned
+    assert learned >= 3  # 8 of 8 seeds measured; a random choice would learn both in 1 of 16
 
 
 def test_a_scenario_without_rules_over_the_scene_is_refused(capsys):

@@ -49,21 +49,21 @@ def test_the_thesis_scenarios_draw_and_learn_bit_identically_to_before():
         assert digest == reference[f"{curve.scenario} {curve.method}"], curve.method
 
 
-def by_label(scenario):
-    """state label -> the designated best solutions of its situations."""
-    arrays = scenario._arrays
+def by_decisive(scenario):
+    """decisive state label -> the designated best solutions of its situations."""
+    decisive = scenario.decisive_state[scenario._arrays["index"]]
     seen = {}
-    for state, best in zip(arrays["state"], arrays["fixed"], strict=True):
-        seen.setdefault(scenario.labels[state], set()).add(SOLUTIONS[best])
+    for state, best in zip(decisive, scenario._arrays["fixed"], strict=True):
+        seen.setdefault(scenario.decisive_labels[state], set()).add(SOLUTIONS[best])
     return seen
 
 
 def test_location_rules_decide_by_what_stands_in_the_middle():
     scenario = load_scenario("location")
     assert isinstance(scenario.situations, SceneFormula) and scenario.best.rule is BestRule.WHEN
-    assert len(scenario.pool) == 180 and scenario.n_states == 13
+    assert len(scenario.pool) == 180 and len(scenario.decisive_labels) == 13
     assert all(s.blocking is None for s in scenario.pool)
-    for label, best in by_label(scenario).items():
+    for label, best in by_decisive(scenario).items():
         expected = {"person": Solution.ASK, "box": Solution.ALTERNATIVE_ROUTE}.get(
             label.rsplit("-", 1)[-1], Solution.PUSH if label.endswith("ball") else Solution.CONTINUE
         )
@@ -80,14 +80,29 @@ def test_location_rules_decide_by_what_stands_in_the_middle():
 
 def test_distance_rules_push_a_nearby_ball_and_ignore_a_distant_one():
     scenario = load_scenario("distance")
-    assert scenario.n_states == 18
-    for label, best in by_label(scenario).items():
+    assert len(scenario.decisive_labels) == 18
+    for label, best in by_decisive(scenario).items():
         assert label.endswith("-ball")
         assert best == {Solution.PUSH if label.startswith("nearby") else Solution.CONTINUE}
 
 
+@pytest.mark.parametrize("name", ["location", "distance"])
+def test_the_new_scenarios_are_learnable_by_the_oracle(name):
+    oracle, chance = run_curves(
+        [
+            CurveSpec(name, Method.parse(m), runs=200, seed=3)
+            for m in ("oracle/ie", "ground_truth/naive200")
+        ],
+        jobs=1,
+        progress=False,
+    )
+    assert oracle.final_mean > 0.75  # measured 0.82 and 0.81 with 200 runs
+    assert oracle.final_mean > chance.final_mean + 0.2  # a random choice in every attempt
+
+
 def test_the_first_rule_that_holds_wins(tmp_path):
     data = location_data()
+    data["state"] = data.pop("decisive")
     data["best"] = [
         {"when": "∃x Middle(x)", "solution": "push"},
         {"when": "∃x(Person(x) ∧ Middle(x))", "solution": "ask"},  # never reached
@@ -104,6 +119,7 @@ def test_the_first_rule_that_holds_wins(tmp_path):
 def test_a_named_formula_labels_the_state_by_the_concepts_it_selects(tmp_path):
     data = location_data()
     data["situations"], data["state"] = "all", "nearby_middle"
+    del data["decisive"]
     scenario = load_scenario(write(tmp_path, data))
     assert scenario.n_states == 13  # the blocking concept, as blocking_type_colour tells it
     assert "nearby-middle-red-ball" in scenario.labels and "nothing" in scenario.labels
@@ -116,6 +132,7 @@ def test_a_named_formula_labels_the_state_by_the_concepts_it_selects(tmp_path):
         ("best[0].when", "∃x(Person(x) ∧ Middle(x)", 24),
         ("situations", "Person(x)", 7),
         ("state", "∃x Middle(x) ∧", 14),
+        ("decisive", "∃x Midle(x)", 3),
     ],
 )
 def test_a_malformed_formula_names_the_file_the_field_and_the_position(
@@ -136,8 +153,8 @@ def test_a_malformed_formula_names_the_file_the_field_and_the_position(
 
 def test_a_state_formula_must_select_concepts(tmp_path):
     data = location_data()
-    data["state"] = "¬∃x Middle(x)"
-    with pytest.raises(ScenarioError, match=r"field 'state': .*∃x φ\(x\) at position 0$"):
+    data["decisive"] = "¬∃x Middle(x)"
+    with pytest.raises(ScenarioError, match=r"field 'decisive': .*∃x φ\(x\) at position 0$"):
         load_scenario(write(tmp_path, data))
 
 
@@ -203,4 +220,11 @@ def test_a_malformed_reward_override_is_named(tmp_path, rewards, message):
     data = location_data()
     data["rewards"] = rewards
     with pytest.raises(ScenarioError, match=message):
+        load_scenario(write(tmp_path, data))
+
+
+def test_a_decisive_formula_that_does_not_decide_is_refused(tmp_path):
+    data = location_data()
+    data["decisive"] = "∃x(Middle(x) ∧ ¬Ball(x))"  # a ball in the middle reads as nothing
+    with pytest.raises(ScenarioError, match=r"field 'decisive' does not decide .* 'nothing'"):
         load_scenario(write(tmp_path, data))

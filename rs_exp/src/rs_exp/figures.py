@@ -204,7 +204,12 @@ FIG_6_3 = FigureSpec(
     ),
 )
 
+ORACLE_METHOD = "oracle/ie"
+"""The yardstick of every learner: the ground-truth recoverer with interval estimation
+told each failure's decisive state (the scenario file's ``decisive``)."""
+
 SCENE_RULE_METHODS: tuple[Method, ...] = _methods(
+    ORACLE_METHOD,
     "ground_truth/egreedy",
     "non_symbolic/dynamic",
     "symbolic/bayes",
@@ -220,21 +225,23 @@ SCENE_RULES = FigureSpec(
     title="Scenarios decided by the location and by the distance",
     scenarios=("location", "distance"),
     methods=SCENE_RULE_METHODS,
-    reference="symbolic/dynamic",
+    reference=ORACLE_METHOD,
+    claims=(
+        Claim("location", ORACLE_METHOD, "learnable (not in the thesis): above 0.75", 0.75),
+        Claim("distance", ORACLE_METHOD, "learnable (not in the thesis): above 0.75", 0.75),
+    ),
     shows_learned_rules=True,
     note=(
         "Scenario files whose best solution is a list of rules over the scene "
         "(`rs_exp/scenarios/location.yaml`, `distance.yaml`): where nothing blocks the "
         "entrance, what stands in the middle decides (a person there is asked, one on the "
         "side ignored), or whether a ball is nearby (pushed) or distant (ignored). The "
-        "ground-truth recoverer is told the state of the file's `state` formula. Below the "
-        "tables: what `symbolic/dynamic` learned of each rule in one run, in its own words."
+        "ground-truth recoverer is told the full scene (`state: full_scene`, as in scenario "
+        "3), the oracle the concepts the file's `decisive` formula selects (13 and 18 "
+        "states). Below the tables: what `symbolic/dynamic` learned of each rule in one "
+        "run, in its own words."
     ),
 )
-
-ORACLE_METHOD = "oracle/ie"
-"""The yardstick of every learner: the ground-truth recoverer with interval estimation
-told each failure's decisive state (the scenario file's ``decisive``)."""
 
 ORACLE = FigureSpec(
     key="oracle",

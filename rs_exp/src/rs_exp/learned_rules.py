@@ -6,7 +6,7 @@ scenario's ``best`` list and its ``otherwise``, the simplest situation of the po
 rule decides is shown to it once, without learning: what it chooses, the best solution, and
 its explanation (thesis 6.3.3), which names the representation and symbol it went by::
 
-    python -m rs_exp.learned_rules --scenario location --attempts 400
+    python -m rs_exp.learned_rules --scenario distance --attempts 1000
 """
 
 from __future__ import annotations
@@ -28,8 +28,8 @@ from rs_exp.situations import Situation
 OPTIONS = tuple(solution.value for solution in SOLUTIONS)
 METHOD = "symbolic/dynamic"
 """The recoverer whose rules are shown: its representations keep location and distance."""
-ATTEMPTS = 400
-"""Attempts of the training run."""
+ATTEMPTS = 1000
+"""Attempts of the training run (the rules of a few rare scenes need several hundred)."""
 
 
 @dataclasses.dataclass(frozen=True)
