@@ -100,3 +100,12 @@ def test_nan_is_not_a_number_for_a_setting():
 
 def test_flatten_lists_every_setting_by_its_dotted_key():
     assert flatten(Outer()) == {"inner.rate": 0.5, "inner.mode": "fast", "count": 3}
+
+
+def test_flatten_masks_a_password_in_a_url_it_lists():
+    @dataclasses.dataclass(frozen=True)
+    class Store:
+        url: str = "postgresql://rs:s3cret@db:5432/rs"
+        name: str = "plain"
+
+    assert flatten(Store()) == {"url": "postgresql://rs:***@db:5432/rs", "name": "plain"}

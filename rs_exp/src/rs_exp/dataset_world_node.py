@@ -24,8 +24,9 @@ from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
 
 from rs_exp.dataset import Dataset
+from rs_exp.dataset.errors import DatasetError
 from rs_exp.dataset.topics import ReplayTopic
-from rs_exp.dataset_world_config import ConfigError, DatasetWorldConfig, flatten, load_config
+from rs_exp.dataset_world_config import DatasetWorldConfig, flatten, load_config
 from rs_exp.perception_answer import PerceptionAnswer
 from rs_exp.replay_world import (
     FAILURE_REASON,
@@ -46,6 +47,7 @@ from rs_msgs.msg import (
     KeyValue,
     SymbolicRepresentation,
 )
+from rs_util.cli import entry_point
 
 CLASSES = {
     "symbols": SymbolicRepresentation,
@@ -58,13 +60,11 @@ CLASSES = {
 }
 
 
+@entry_point("dataset_world", DatasetError, report=rospy.logfatal)
 def main() -> None:
+    """A bad parameter, scenario or dataset is one line in the log, and exit status 2."""
     rospy.init_node("dataset_world")
-    try:
-        config = load_config(rospy.get_param("~", {}))
-    except ConfigError as error:
-        rospy.logfatal("dataset_world: bad parameter: %s", error)
-        raise SystemExit(2) from None
+    config = load_config(rospy.get_param("~", {}))
     for key, value in flatten(config).items():
         rospy.loginfo("dataset_world: %s = %r", key, value)
     folder, scenario = Path(config.dataset), load_scenario(config.scenario)

@@ -329,7 +329,16 @@ def read_config() -> NodeConfig:
     return config
 
 
-def main(argv: list[str] | None = None) -> None:
+def main(argv: list[str] | None = None) -> int:
+    """The node; a bad parameter or settings file is one line in the log, and exit 2."""
+    import rospy
+
+    from rs_util.cli import entry_point
+
+    return entry_point("symbol_perception", report=rospy.logfatal)(_main)(argv)
+
+
+def _main(argv: list[str]) -> None:
     import sys
     from pathlib import Path
 
@@ -337,7 +346,7 @@ def main(argv: list[str] | None = None) -> None:
 
     from .config import load_config as load_perception_config
 
-    rospy.init_node("symbol_perception", argv=argv if argv is not None else sys.argv)
+    rospy.init_node("symbol_perception", argv=[sys.argv[0], *argv])
     config = read_config()
     templates = Path(config.templates)
     if config.wait_for_templates > 0:

@@ -12,14 +12,16 @@ a YAML error, or an error type the program names) is printed as one line,
 ``prog: error: <what, where, which field>``, with any URL password masked, and ``main``
 returns :data:`EXIT_BAD_INPUT`. ``--debug`` on the command line (or ``RS_DEBUG=1``) prints
 the traceback first. :class:`ArgumentParser` reports its own errors the same way, on one
-line without the usage text. Nodes catch the same errors per message with
-:func:`input_error_line` and log that line.
+line without the usage text. A node's ``main`` takes ``report=rospy.logfatal`` so that a
+bad parameter or file at start is that one line in its log (and on ``/rosout``); while it
+runs, a node catches the same errors per message, logs :func:`input_error_line` and goes on.
 """
 
 from __future__ import annotations
 
 import argparse
 import functools
+import inspect
 import os
 import sys
 import traceback
@@ -45,23 +47,32 @@ INPUT_ERRORS: tuple[type[BaseException], ...] = (ValueError, OSError, RecursionE
 
 
 def entry_point(
-    prog: str, *errors: type[BaseException]
+    prog: str,
+    *errors: type[BaseException],
+    report: Callable[[str], Any] | None = None,
 ) -> Callable[[Callable[..., int | None]], Callable[..., int]]:
-    """Wrap ``main(argv)`` so that the errors of bad input (:data:`INPUT_ERRORS` and
-    ``errors``) print one line and return :data:`EXIT_BAD_INPUT`."""
+    """Wrap ``main(argv)`` (or ``main()``) so that the errors of bad input
+    (:data:`INPUT_ERRORS` and ``errors``) print one line (to stderr, or to ``report``) and
+    return :data:`EXIT_BAD_INPUT`."""
 
     def wrap(main: Callable[..., int | None]) -> Callable[..., int]:
+        takes_argv = bool(inspect.signature(main).parameters)
+
         @functools.wraps(main)
         def guarded(argv: Sequence[str] | None = None) -> int:
             args = list(sys.argv[1:] if argv is None else argv)
             debug = DEBUG_FLAG in args or os.environ.get(DEBUG_VARIABLE, "") not in ("", "0")
             args = [arg for arg in args if arg != DEBUG_FLAG]
             try:
-                return main(args) or 0
+                return (main(args) if takes_argv else main()) or 0
             except (*INPUT_ERRORS, *errors) as error:
                 if debug:
                     traceback.print_exc()
-                print(input_error_line(prog, error), file=sys.stderr)
+                line = input_error_line(prog, error)
+                if report is None:
+                    print(line, file=sys.stderr)
+                else:
+                    report(line)
                 return EXIT_BAD_INPUT
             except KeyboardInterrupt:
                 print(f"{prog}: interrupted", file=sys.stderr)

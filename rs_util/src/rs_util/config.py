@@ -26,6 +26,7 @@ from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any, TypeVar
 
 from rs_util.input_files import InputFileError, load_yaml, parse_yaml
+from rs_util.secrets import mask_secrets
 
 T = TypeVar("T")
 Check = Callable[[str, Any], None]
@@ -125,7 +126,8 @@ def to_dict(config: Any) -> dict[str, Any]:
 
 def flatten(config: Any) -> dict[str, Any]:
     """Every setting of a config dataclass as ``{dotted key: value}`` (enums as their
-    values), in field order: what a node logs of what it read."""
+    values), in field order: what a node logs of what it read, so a URL's password in a
+    text value is masked (``user:***@host``)."""
     out: dict[str, Any] = {}
 
     def walk(prefix: str, value: Any) -> None:
@@ -133,7 +135,7 @@ def flatten(config: Any) -> dict[str, Any]:
             for key, inner in value.items():
                 walk(f"{prefix}.{key}" if prefix else key, inner)
         else:
-            out[prefix] = value
+            out[prefix] = mask_secrets(value) if isinstance(value, str) else value
 
     walk("", to_dict(config))
     return out

@@ -8,7 +8,6 @@ Publishers are latched, so a node that subscribes later still gets the sample; w
 
 from __future__ import annotations
 
-import argparse
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -17,7 +16,9 @@ import rospy
 from sensor_msgs.msg import CameraInfo, Image
 
 from rs_msgs.msg import GroundTruth
+from rs_util.cli import ArgumentParser, entry_point, non_negative_int
 
+from .errors import DatasetError
 from .reader import Dataset
 from .replay import replay_messages
 from .topics import ReplayTopic
@@ -46,12 +47,16 @@ class SampleReplayer:
             self.publishers[topic].publish(message)
 
 
+@entry_point("dataset_replay", DatasetError)
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = ArgumentParser(prog="dataset_replay", description=__doc__.split("\n\n")[0])
     parser.add_argument("--dataset", type=Path, default=Path("data/dataset"))
     parser.add_argument("--kind", choices=["failure", "training"], default="failure")
     parser.add_argument(
-        "--index", type=int, default=0, help="situation index (failure) or training sample number"
+        "--index",
+        type=non_negative_int,
+        default=0,
+        help="situation index (failure) or training sample number",
     )
     parser.add_argument("--rate", type=float, default=0.0, help="Hz; 0: publish once")
     parser.add_argument(

@@ -38,9 +38,10 @@ from rs_msgs.msg import (
     KeyValue,
     SymbolicRepresentation,
 )
+from rs_util.cli import entry_point
 
 from . import messages
-from .config import ConfigError, LiveConfig, flatten, load_config
+from .config import LiveConfig, flatten, load_config
 from .world import ArenaWorld, FailureNotice, Report, Said
 
 _FRAMES = ("laser_link", "top_camera_rgb_optical_frame", "lower_camera_rgb_optical_frame")
@@ -434,13 +435,11 @@ def _dotted(tree: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     return out
 
 
+@entry_point("rita_sim", report=rospy.logfatal)
 def main() -> None:
+    """A bad parameter is one line in the log, and exit status 2."""
     rospy.init_node("rita_sim")
-    try:
-        config, sim = _parameters()
-    except ConfigError as error:
-        rospy.logfatal("rita_sim: bad parameter: %s", error)
-        raise SystemExit(2) from None
+    config, sim = _parameters()
     for key, value in flatten(config).items():
         rospy.loginfo("rita_sim: %s = %r", key, value)
     for key, value in sim.items():

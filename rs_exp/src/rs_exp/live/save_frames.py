@@ -8,12 +8,12 @@ ROS-free (no master needed); a running `rita_sim` saves the live scene with its
 
 from __future__ import annotations
 
-import argparse
 import time
 from pathlib import Path
 
 from rs_exp.sim import Entrance, Simulator, load_config, scene_from_situation
 from rs_exp.situations import build_situations
+from rs_util.cli import ArgumentParser, entry_point, non_negative_int
 
 
 def save_situation(out: Path, index: int, entrance: Entrance, shadows: bool = True) -> dict:
@@ -26,13 +26,18 @@ def save_situation(out: Path, index: int, entrance: Entrance, shadows: bool = Tr
         return sim.save_frames(out, f"situation_{index:04d}_{entrance.name.lower()}")
 
 
+@entry_point("save_frames")
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = ArgumentParser(prog="save_frames", description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=Path("results/frames"))
-    parser.add_argument("--situation", type=int, default=0, help="index of rs_exp.situations")
+    parser.add_argument(
+        "--situation", type=non_negative_int, default=0, help="index of rs_exp.situations"
+    )
     parser.add_argument("--entrance", choices=[e.name.lower() for e in Entrance], default="south")
     parser.add_argument("--no-shadows", action="store_true")
     args, _ros_args = parser.parse_known_args(argv)  # rosrun/roslaunch append __name:= etc.
+    if args.situation >= len(build_situations()):
+        parser.error(f"--situation: {args.situation} is not below {len(build_situations())}")
     began = time.perf_counter()
     paths = save_situation(
         args.out, args.situation, Entrance[args.entrance.upper()], not args.no_shadows
