@@ -200,7 +200,8 @@ DATA_FILES = {
     "rewards_not_mapping": ("--rewards", "[1, 2]\n", "expected a mapping"),
     "rewards_missing_field": ("--rewards", "solutions: {}\n", "safe_option"),
     "ontology_alias": ("ontology", "concepts: &c {Thing: {}}\nproperties: *c\n", "anchor"),
-    "ontology_right_reads_left": ("ontology", None, "names the word 'left'"),
+    "ontology_side_reads_left": ("ontology", None, "names the word 'left'"),
+    "ontology_right_reads_left": ("ontology", "right", "'right', a word of the vocabulary"),
     "ontology_not_yaml": ("ontology", "concepts: [\n", "not valid YAML"),
     "formulas_duplicate": ("formulas", "a: Box\na: Ball\n", "key 'a' is given twice"),
     "formulas_bad_formula": ("formulas", "a: Box and (\n", "formula 'a'"),
@@ -220,7 +221,8 @@ def ontology_with_phrase(word: str, phrase: str) -> str:
 @pytest.mark.parametrize("case", DATA_FILES)
 def test_a_bad_data_file_of_a_recoverer_is_refused_in_one_line(tmp_path, capsys, case):
     option, text, words = DATA_FILES[case]
-    text = ontology_with_phrase("side", "on the left") if text is None else text
+    if text in (None, "right"):
+        text = ontology_with_phrase(text or "side", "on the left")
     path = bad_yaml(tmp_path, text)
     out = tmp_path / "out"
     if option == "--rewards":

@@ -158,3 +158,47 @@ def test_a_generation_that_fails_leaves_no_half_bag_and_no_index(copy, tmp_path,
         assert not list(out.glob(".*.partial"))
         assert (out / BAG).exists()  # the first bag was complete
     assert sorted(p.name for p in (tmp_path / "fresh").iterdir()) == [".generation.json", BAG]
+
+
+def _truncate(folder):
+    path = folder / BAG
+    path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
+
+
+def _truncate_and_resize(folder):
+    _truncate(folder)
+    set_size(folder, BAG)
+
+
+def _foreign(folder):
+    with rosbag.Bag(str(folder / BAG), "w") as bag:
+        bag.write("/chatter", String(data="hello"))
+    set_size(folder, BAG)
+
+
+def _no_bag(folder):
+    (folder / BAG).write_bytes(b"#ROSBAG V2.0\n" + b"\0" * 64)
+    set_size(folder, BAG)
+
+
+BAD_BAGS = {
+    "truncated": (_truncate, "the index says"),
+    "truncated_resized": (_truncate_and_resize, "not a readable bag"),
+    "foreign": (_foreign, "/chatter"),
+    "not_a_bag": (_no_bag, BAG),
+    "missing": (lambda folder: (folder / BAG).unlink(), "listed in the index but missing"),
+}
+
+
+@pytest.mark.parametrize("case", BAD_BAGS)
+def test_the_feature_command_refuses_a_bad_bag_in_one_line(copy, tmp_path, capsys, case):
+    from rs_exp.situation_features import main
+
+    change, words = BAD_BAGS[case]
+    change(copy)
+    out = tmp_path / "features.npy"
+    assert main(["--dataset", str(copy), "--out", str(out), "--jobs", "1"]) == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("situation_features: error: "), lines
+    assert words in lines[0] and BAG in lines[0] and "Traceback" not in lines[0], lines
+    assert not out.exists()
