@@ -176,7 +176,7 @@ RUN_ARGUMENTS = {
     "unknown_option": (["--attempt", "3"], "--attempt"),
     "unknown_scenario": (["--scenario", "scenario9"], "no such scenario file"),
     "missing_scenario_file": (["--scenario", "/nonexistent/s.yaml"], "no such scenario"),
-    "unknown_recoverer": (["--recoverer", "oracle"], "unknown recoverer 'oracle'"),
+    "unknown_recoverer": (["--recoverer", "wizard"], "unknown recoverer 'wizard'"),
     "unknown_preset": (["--exploration", "greedy"], "unknown exploration preset"),
     "bad_override_value": (["--exploration", "egreedy,epsilon=lots"], "epsilon"),
     "override_out_of_range": (["--exploration", "egreedy,epsilon=7"], "epsilon"),

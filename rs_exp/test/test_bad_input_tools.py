@@ -61,7 +61,7 @@ GRIDS = {
     "seeds_negative": (grid(seeds=[-1]), "'seeds'"),
     "unknown_field": (grid(colour="red"), "'colour'"),
     "unknown_scenario": (grid(scenarios=["scenario9"]), "'scenarios[0]'"),
-    "unknown_method": (grid(methods=["oracle/egreedy"]), "unknown recoverer 'oracle'"),
+    "unknown_method": (grid(methods=["wizard/egreedy"]), "unknown recoverer 'wizard'"),
     "bad_override": (grid(parameters={"epsilon": ["lots"]}), "epsilon"),
     "missing_rewards": (grid(rewards="nowhere.yaml"), "'rewards'"),
 }
