@@ -8,7 +8,9 @@ described by ``snapshot_features`` (5.1). Then times ``choose`` on further snaps
 those states, passed as feature vectors, over ``--decisions`` decisions, ``--repeats``
 times (default 3). Prints each repeat's median and 95th percentile, the median over the
 repeats, the selected k, and the time to describe one 640 x 480 snapshot. The target is
-a median decision of at most 2 ms with 10,000 experiences. Run from the workspace root,
+a median decision of at most 2 ms with 10,000 experiences, and a snapshot described in at
+most 10 ms. ``--preset discovery`` times the recoverer of discovered states on the
+heading-invariant features instead (any non-symbolic preset works). Run from the workspace root,
 with the devel space sourced or ``PYTHONPATH=rs_behavior_recovery/src:rs_util/src``.
 """
 
@@ -25,6 +27,11 @@ for package in ("rs_behavior_recovery", "rs_util"):
     sys.path.insert(0, str(ROOT / package / "src"))
 
 from rs_behavior_recovery.non_symbolic import NonSymbolicRecoverer, snapshot_features  # noqa: E402
+from rs_behavior_recovery.non_symbolic.config import (  # noqa: E402
+    load_non_symbolic_config,
+    preset_config,
+)
+from rs_behavior_recovery.non_symbolic.features import FeatureConfig  # noqa: E402
 from rs_behavior_recovery.recoverer import Decision, FailureContext  # noqa: E402
 from rs_behavior_recovery.solutions import SOLUTIONS  # noqa: E402
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int  # noqa: E402
@@ -49,12 +56,12 @@ def state_scenes(n_states: int, rng: np.random.Generator) -> list[tuple[np.ndarr
     return scenes
 
 
-def snapshot(scene, rng: np.random.Generator) -> np.ndarray:
+def snapshot(scene, rng: np.random.Generator, features: FeatureConfig) -> np.ndarray:
     """Features of a shifted, noisy snapshot of ``scene``."""
     colour, depth = (np.roll(image, tuple(rng.integers(-3, 4, 2)), axis=(0, 1)) for image in scene)
     colour = np.clip(colour + rng.integers(-20, 21, colour.shape), 0, 255).astype(np.uint8)
     depth = (depth + rng.normal(0.0, 0.02, depth.shape)).astype(np.float32)
-    return snapshot_features(colour, np.maximum(depth, 0.0))
+    return snapshot_features(colour, np.maximum(depth, 0.0), features)
 
 
 @entry_point("benchmark_non_symbolic")
@@ -65,6 +72,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--decisions", type=positive_int, default=1_000)
     parser.add_argument("--repeats", type=positive_int, default=3)
     parser.add_argument("--seed", type=non_negative_int, default=0)
+    parser.add_argument("--preset", default="dynamic", help="non-symbolic preset (discovery)")
     parser.add_argument(
         "--metrics",
         type=pathlib.Path,
@@ -76,10 +84,13 @@ def main(argv: list[str] | None = None) -> int:
     rng = np.random.default_rng(args.seed)
     scenes = state_scenes(args.states, rng)
     best = rng.integers(0, len(OPTIONS), args.states)
-    recoverer = NonSymbolicRecoverer(random_state=args.seed)
+    config = load_non_symbolic_config(preset_config(args.preset))
+    features = config.features
+    recoverer = NonSymbolicRecoverer(config, random_state=args.seed)
     for _ in range(args.experiences):
         state, action = int(rng.integers(args.states)), int(rng.integers(len(OPTIONS)))
-        context = FailureContext("enter_room", OPTIONS, observation=snapshot(scenes[state], rng))
+        observation = snapshot(scenes[state], rng, features)
+        context = FailureContext("enter_room", OPTIONS, observation=observation)
         reward = 0.1 if action == best[state] and rng.random() < 0.9 else 0.0
         recoverer.learn(context, Decision(OPTIONS[action]), reward)
 
@@ -87,7 +98,9 @@ def main(argv: list[str] | None = None) -> int:
     for repeat in range(args.repeats):
         contexts = [
             FailureContext(
-                "enter_room", OPTIONS, observation=snapshot(scenes[rng.integers(args.states)], rng)
+                "enter_room",
+                OPTIONS,
+                observation=snapshot(scenes[rng.integers(args.states)], rng, features),
             )
             for _ in range(args.decisions)
         ]
@@ -96,16 +109,19 @@ def main(argv: list[str] | None = None) -> int:
             start = time.perf_counter()
             recoverer.choose(context)
             times.append(time.perf_counter() - start)
-            ks.append(int(recoverer.last_choice_.cutoffs.k[0]))
+            if recoverer.discovery_ is None:
+                ks.append(int(recoverer.last_choice_.cutoffs.k[0]))
         times_ms = np.array(times) * 1e3
         medians.append(float(np.median(times_ms)))
         print(
             f"repeat {repeat + 1}: median {medians[-1]:.3f} ms, 95th percentile "
-            f"{np.percentile(times_ms, 95):.3f} ms over {args.decisions} decisions "
-            f"(median k {int(np.median(ks))})"
+            f"{np.percentile(times_ms, 95):.3f} ms over {args.decisions} decisions"
+            + (f" (median k {int(np.median(ks))})" if ks else "")
         )
+    learner = recoverer.learner_ if recoverer.discovery_ is None else recoverer.discovery_
+    memory = learner.memory_
     print(
-        f"decision with {recoverer.learner_.memory_.n_} experiences: median "
+        f"{args.preset}: decision with {memory.n_} experiences: median "
         f"{np.median(medians):.3f} ms (median of {args.repeats} repeats; target 2 ms)"
     )
 
@@ -114,15 +130,21 @@ def main(argv: list[str] | None = None) -> int:
     times = []
     for _ in range(20):
         start = time.perf_counter()
-        snapshot_features(colour, depth)
+        snapshot_features(colour, depth, features)
         times.append(time.perf_counter() - start)
-    print(f"features of one 640 x 480 snapshot: median {np.median(times) * 1e3:.2f} ms")
+    features_ms = float(np.median(times) * 1e3)
+    print(f"{features.kind.value} features of one 640 x 480 snapshot: median {features_ms:.2f} ms")
 
     if args.metrics is not None:
         from rs_exp.results_io import update_metrics
 
+        prefix = "non_symbolic" if args.preset == "dynamic" else f"non_symbolic.{args.preset}"
         update_metrics(
-            args.metrics, [("non_symbolic.decision_ms", f"{np.median(medians):.3f}", "ms")]
+            args.metrics,
+            [
+                (f"{prefix}.decision_ms", f"{np.median(medians):.3f}", "ms"),
+                (f"{prefix}.features_ms", f"{features_ms:.2f}", "ms"),
+            ],
         )
     return 0
 

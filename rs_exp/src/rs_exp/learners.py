@@ -103,9 +103,11 @@ def _non_symbolic(method: Method, n_runs: int, random_state, scenario: Scenario)
     # It compares the feature vectors of the dataset's situations (config key
     # situation_features; by default the main job's data/features/situation_features.npy,
     # or that of the dataset variant the method names, e.g. dataset=facing).
+    # A feature set other than grid450 reads its own file (situation_features_hue_depth.npy).
     config = method.config()
     if not config.get("situation_features"):
-        config["situation_features"] = str(workspace.situation_features_path(method.dataset))
+        kind = load_non_symbolic_config(config).features.kind.value
+        config["situation_features"] = str(workspace.situation_features_path(method.dataset, kind))
     return batch_learner(load_non_symbolic_config(config), n_runs, random_state)
 
 

@@ -5,7 +5,9 @@ depth of the top camera) and writes its 450-value feature vector, in situation o
 ``data/features/situation_features.npy``: what the non-symbolic recoverer's experiments
 compare. The features are computed by the recoverer's own ``snapshot_features``, the code
 the robot runs on its live camera images. ``--variant facing`` does the same for the dataset
-variant ``data/dataset_facing``, into ``situation_features_facing.npy``.
+variant ``data/dataset_facing``, into ``situation_features_facing.npy``; ``--features
+hue_depth`` computes the heading-invariant feature set instead, into
+``situation_features_hue_depth.npy``.
 """
 
 from __future__ import annotations
@@ -23,32 +25,39 @@ from rs_exp import workspace
 from rs_exp.dataset.errors import DatasetError
 from rs_util.cli import ArgumentParser, entry_point, positive_int
 
+GRID450 = "grid450"
+KINDS = (GRID450, "hue_depth")
+"""The feature sets (``rs_behavior_recovery.non_symbolic.features.FeatureSet``)."""
 _dataset = None
+_kind = GRID450
 
 
-def _open(folder: str) -> None:
-    global _dataset
+def _open(folder: str, kind: str) -> None:
+    global _dataset, _kind
     from rs_exp.dataset import Dataset
 
     _dataset = Dataset.open(folder, verify=False)
+    _kind = kind
 
 
 def _features(position: int) -> tuple[int, np.ndarray]:
-    from rs_behavior_recovery.non_symbolic.features import snapshot_features
+    from rs_behavior_recovery.non_symbolic.features import FeatureConfig, snapshot_features
 
     sample = _dataset.sample(position)
-    return sample.entry.index, snapshot_features(sample.rgb, sample.depth)
+    return sample.entry.index, snapshot_features(sample.rgb, sample.depth, FeatureConfig(_kind))
 
 
-def build(dataset_dir: Path, jobs: int | None = None, progress: bool = True) -> np.ndarray:
-    """``(n_failures, 450)`` float32: row ``i`` is the snapshot of situation ``i``."""
+def build(
+    dataset_dir: Path, jobs: int | None = None, progress: bool = True, kind: str = GRID450
+) -> np.ndarray:
+    """``(n_failures, n_features)`` float32: row ``i`` is the snapshot of situation ``i``."""
     from rs_exp.dataset import Dataset
 
     positions = Dataset.open(dataset_dir, verify=False).failures()
     rows: dict[int, np.ndarray] = {}
     jobs = jobs or multiprocessing.cpu_count()
     context = multiprocessing.get_context("spawn")
-    with context.Pool(jobs, initializer=_open, initargs=(str(dataset_dir),)) as pool:
+    with context.Pool(jobs, initializer=_open, initargs=(str(dataset_dir), kind)) as pool:
         results = pool.imap_unordered(_features, positions, chunksize=16)
         for index, vector in tqdm(
             results, total=len(positions), desc="features", unit="snapshot", disable=not progress
@@ -60,12 +69,15 @@ def build(dataset_dir: Path, jobs: int | None = None, progress: bool = True) -> 
 
 
 def is_current(
-    dataset_dir: Path | None = None, out: Path | None = None, variant: str | None = None
+    dataset_dir: Path | None = None,
+    out: Path | None = None,
+    variant: str | None = None,
+    kind: str = GRID450,
 ) -> bool:
     """Is the feature file newer than the dataset's index? (Defaults: the workspace's
-    dataset, or its ``variant``, and its feature file.)"""
+    dataset, or its ``variant``, and its feature file of the feature set ``kind``.)"""
     dataset_dir = dataset_dir or workspace.dataset_dir(variant)
-    out = out or workspace.situation_features_path(variant)
+    out = out or workspace.situation_features_path(variant, kind)
     index = dataset_dir / "index.json"
     return out.is_file() and index.is_file() and out.stat().st_mtime >= index.stat().st_mtime
 
@@ -76,13 +88,14 @@ def ensure(
     jobs: int | None = None,
     progress: bool = True,
     variant: str | None = None,
+    kind: str = GRID450,
 ) -> Path:
     """The feature file, built unless it is newer than the dataset's index."""
     dataset_dir = dataset_dir or workspace.dataset_dir(variant)
-    out = out or workspace.situation_features_path(variant)
+    out = out or workspace.situation_features_path(variant, kind)
     if is_current(dataset_dir, out):
         return out
-    features = build(dataset_dir, jobs, progress)
+    features = build(dataset_dir, jobs, progress, kind)
     out.parent.mkdir(parents=True, exist_ok=True)
     partial = out.with_name(out.name + ".partial.npy")
     np.save(partial, features)
@@ -112,11 +125,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         "situation_features_<variant>.npy (unless --dataset, --out)",
     )
     parser.add_argument(
+        "--features",
+        choices=KINDS,
+        default=GRID450,
+        help="feature set: grid450 (thesis 5.1) or hue_depth (heading-invariant)",
+    )
+    parser.add_argument(
         "--jobs", type=positive_int, default=None, help="worker processes (default: all cores)"
     )
     args = parser.parse_args(argv)
     start = time.perf_counter()
-    path = ensure(args.dataset, args.out, args.jobs, variant=args.variant)
+    path = ensure(args.dataset, args.out, args.jobs, variant=args.variant, kind=args.features)
     print(f"{path}: {np.load(path, mmap_mode='r').shape} in {time.perf_counter() - start:.1f} s")
     return 0
 

@@ -38,10 +38,12 @@ def dataset_metrics_path() -> Path:
     return data_dir() / "dataset_metrics.csv"
 
 
-def situation_features_path(variant: str | None = None) -> Path:
+def situation_features_path(variant: str | None = None, kind: str = "grid450") -> Path:
     """The non-symbolic feature vector of every failure situation, ``(2340, 450)`` .npy
-    (of the dataset ``variant``, if given: ``situation_features_<variant>.npy``)."""
-    return data_dir() / "features" / f"situation_features{_suffix(variant)}.npy"
+    (of the dataset ``variant``, if given: ``situation_features_<variant>.npy``); a feature
+    set other than the thesis's ``grid450`` adds its name (``..._hue_depth.npy``)."""
+    kind_suffix = "" if kind == "grid450" else f"_{kind}"
+    return data_dir() / "features" / f"situation_features{_suffix(variant)}{kind_suffix}.npy"
 
 
 def perception_dir() -> Path:

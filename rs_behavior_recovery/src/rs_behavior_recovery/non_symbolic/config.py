@@ -7,6 +7,7 @@ of an experiment method (``non_symbolic/k50``, ``non_symbolic/dynamic,epsilon=0.
 from __future__ import annotations
 
 import dataclasses
+import enum
 import os
 import re
 from collections.abc import Mapping
@@ -24,12 +25,23 @@ from rs_behavior_recovery.non_symbolic.selection import (
 )
 
 
+class ValueRule(enum.Enum):
+    """Where a decision's action values come from."""
+
+    NEIGHBOURS = "neighbours"
+    """The rewards of the selected most similar experiences (5.2-5.4, the thesis)."""
+    DISCOVERED_STATES = "discovered_states"
+    """The rewards of the failure's discovered state (:mod:`.discovery`)."""
+
+
 @dataclasses.dataclass(frozen=True)
 class NonSymbolicConfig:
     """Features, experience selection and exploration; the defaults are the thesis's."""
 
     exploration: ExplorationConfig = dataclasses.field(default_factory=ExplorationConfig)
     """Thesis 4.6: epsilon-greedy (0.05) for the non-symbolic recoverer."""
+    rule: ValueRule = ValueRule.NEIGHBOURS
+    """neighbours (the thesis: selection, then exploration) or discovered_states."""
     selection: SelectionMode = SelectionMode.DYNAMIC
     """dynamic (5.4, appendix A), fixed (k nearest) or all (k = N)."""
     k: int = 10
@@ -42,16 +54,28 @@ class NonSymbolicConfig:
     """Appendix A step 6: the walk ends when the normalised distance exceeds this."""
     criteria: Criteria = Criteria.BOTH
     """Cut-off criteria of 5.4 in use; both, the lower winning, is the thesis's."""
+    radius: float = 0.1
+    """``rule: discovered_states``: a failure farther than this (Euclidean) from every
+    stored snapshot opens a new state."""
+    pool_k: int = 0
+    """``rule: discovered_states``: also count the rewards of this many nearest snapshots
+    of any state (0: the state's own alone)."""
     features: FeatureConfig = dataclasses.field(default_factory=FeatureConfig)
-    """The histogram layout of 5.1 (450 values)."""
+    """The feature set (grid450: the histograms of 5.1, 450 values; or hue_depth)."""
     prefix: int = 128
     """Robot: how many nearest experiences are ordered first; more only when needed."""
     situation_features: str = ""
-    """Experiments: a ``.npy`` file of one feature vector per dataset situation, (2340, 450)."""
+    """Experiments: a ``.npy`` file of one feature vector per dataset situation, (2340, F);
+    empty: the workspace's file of the feature set."""
 
     def __post_init__(self) -> None:
+        object.__setattr__(self, "rule", ValueRule(self.rule))
         self.selector()  # validates the selection values
         make_exploration(self.exploration)
+        if not self.radius > 0:
+            raise ValueError(f"radius must be positive, got {self.radius}")
+        if self.pool_k < 0:
+            raise ValueError(f"pool_k must be >= 0, got {self.pool_k}")
         if self.prefix < 1:
             raise ValueError(f"prefix must be >= 1, got {self.prefix}")
 
@@ -76,13 +100,24 @@ def load_non_symbolic_config(
     return load_config(NonSymbolicConfig, source)
 
 
+DISCOVERY = {
+    "features.kind": "hue_depth",
+    "rule": ValueRule.DISCOVERED_STATES.value,
+    "radius": 0.1,
+    "pool_k": 0,
+    "exploration.scheme": ExplorationScheme.EGREEDY.value,
+    "exploration.epsilon": 0.02,
+}
+"""``discovery``: the heading-invariant features, states discovered from them,
+epsilon-greedy (0.02) per state (docs/non_symbolic.md; ``config/discovery.yaml``)."""
 PRESETS: dict[str, dict] = {
     "dynamic": {"selection": SelectionMode.DYNAMIC.value},
     "all": {"selection": SelectionMode.ALL.value},
     "kN": {"selection": SelectionMode.ALL.value},
+    "discovery": DISCOVERY,
 }
 """Selection presets of figure 5.4: ``dynamic``, ``all`` or ``kN`` (k = N, every
-experience) and ``k<number>`` (fixed)."""
+experience) and ``k<number>`` (fixed); and ``discovery``, the recoverer beyond the thesis."""
 _FIXED = re.compile(r"k(\d+)$")
 
 
@@ -111,7 +146,7 @@ def preset_config(preset: str) -> dict:
         config = {"exploration.scheme": head}
     else:
         raise ValueError(
-            f"unknown non-symbolic preset {head!r} (known: dynamic, all, "
+            f"unknown non-symbolic preset {head!r} (known: dynamic, all, discovery, "
             "k<N>, or an exploration scheme: egreedy, ie, naive<N>)"
         )
     where = "non-symbolic override"

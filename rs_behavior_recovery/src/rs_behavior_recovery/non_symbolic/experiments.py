@@ -14,7 +14,8 @@ import numpy as np
 
 from rs_behavior_recovery.ground_truth.exploration import make_exploration
 from rs_behavior_recovery.non_symbolic.batch import NonSymbolicBatch
-from rs_behavior_recovery.non_symbolic.config import NonSymbolicConfig
+from rs_behavior_recovery.non_symbolic.config import NonSymbolicConfig, ValueRule
+from rs_behavior_recovery.non_symbolic.discovery import DiscoveryBatch
 from rs_behavior_recovery.non_symbolic.situations import (
     SituationDistances,
     load_situation_distances,
@@ -26,12 +27,21 @@ def batch_learner(
     n_runs: int,
     random_state: Any = None,
     distances: SituationDistances | np.ndarray | None = None,
-) -> NonSymbolicBatch:
+) -> NonSymbolicBatch | DiscoveryBatch:
     """A batch learner; without ``distances``, from ``config.situation_features``."""
     if distances is None:
-        distances = load_situation_distances(config.situation_features)
+        distances = load_situation_distances(config.situation_features, config.features.n_features)
     elif not isinstance(distances, SituationDistances):
         distances = SituationDistances(distances, config.features.n_features)
+    if config.rule is ValueRule.DISCOVERED_STATES:
+        return DiscoveryBatch(
+            distances,
+            make_exploration(config.exploration),
+            config.radius,
+            n_runs,
+            random_state=random_state,
+            pool_k=config.pool_k,
+        )
     return NonSymbolicBatch(
         distances,
         config.selector(),

@@ -1,5 +1,9 @@
 """The low-level feature vector of a failure snapshot (thesis 5.1, SPEC 6).
 
+Two feature sets (``features.kind``): ``grid450``, the thesis's grid histograms described
+here, and ``hue_depth``, the heading-invariant hue x depth histogram of what is near
+(:mod:`.hue_depth`). Both take the same snapshot and refuse the same bad input.
+
 The colour image (``H x W x 3`` ``uint8`` RGB) and the depth image (``H x W`` float,
 metres) are split into a 3 x 3 grid of equal areas (figure 5.1): pixel row ``y``
 belongs to area row ``3 y // H``, column ``x`` to area column ``3 x // W``, so with
@@ -32,6 +36,16 @@ import functools
 import numpy as np
 
 from rs_behavior_recovery.non_symbolic.errors import SnapshotError
+from rs_behavior_recovery.non_symbolic.hue_depth import HueDepthConfig, hue_depth_features
+
+
+class FeatureSet(enum.Enum):
+    """Which feature vector describes a snapshot."""
+
+    GRID450 = "grid450"
+    """Thesis 5.1, SPEC 6: 3 x 3 areas x (depth + R, G, B histograms), 450 values."""
+    HUE_DEPTH = "hue_depth"
+    """Hue x depth of the pixels nearer than 3 m, wherever they are (40 values)."""
 
 
 class EmptyArea(enum.Enum):
@@ -45,8 +59,10 @@ class EmptyArea(enum.Enum):
 
 @dataclasses.dataclass(frozen=True)
 class FeatureConfig:
-    """The histogram layout of thesis 5.1; the defaults give the 450 values of SPEC 6."""
+    """The feature set and its layout; the defaults give the 450 values of SPEC 6 (5.1)."""
 
+    kind: FeatureSet = FeatureSet.GRID450
+    """grid450 (thesis 5.1) or hue_depth (heading-invariant, :mod:`.hue_depth`)."""
     grid: int = 3
     """Areas per image side (3 x 3 = 9 areas, figure 5.1)."""
     depth_bins: int = 20
@@ -56,6 +72,8 @@ class FeatureConfig:
     depth_max: float = 5.0
     """Upper edge of the last depth bin, metres; farther finite depths join the last bin."""
     empty_area: EmptyArea = EmptyArea.ZEROS
+    hue_depth: HueDepthConfig = dataclasses.field(default_factory=HueDepthConfig)
+    """The layout of ``kind: hue_depth``."""
 
     def __post_init__(self) -> None:
         if self.grid < 1 or self.depth_bins < 1 or not 1 <= self.colour_bins <= 256:
@@ -65,6 +83,7 @@ class FeatureConfig:
                 f"need 0 <= depth_min < depth_max, got {self.depth_min}, {self.depth_max}"
             )
         object.__setattr__(self, "empty_area", EmptyArea(self.empty_area))
+        object.__setattr__(self, "kind", FeatureSet(self.kind))
 
     @property
     def area_size(self) -> int:
@@ -73,6 +92,8 @@ class FeatureConfig:
 
     @property
     def n_features(self) -> int:
+        if self.kind is FeatureSet.HUE_DEPTH:
+            return self.hue_depth.n_features
         return self.grid * self.grid * self.area_size
 
 
@@ -83,8 +104,10 @@ N_FEATURES = FeatureConfig().n_features
 def snapshot_features(
     colour: np.ndarray, depth: np.ndarray, config: FeatureConfig = FeatureConfig()
 ) -> np.ndarray:
-    """The ``float64`` feature vector of one colour and depth snapshot (thesis 5.1)."""
+    """The ``float64`` feature vector of one colour and depth snapshot (``config.kind``)."""
     colour, depth = _validated(colour, depth, config)
+    if config.kind is FeatureSet.HUE_DEPTH:
+        return hue_depth_features(colour, depth, config.hue_depth)
     height, width = depth.shape
     n_areas, c = config.grid**2, config.colour_bins
     area = _area_map(height, width, config.grid)
@@ -205,7 +228,7 @@ def _validated(
             depth.shape,
             depth.dtype,
         )
-    if min(depth.shape) < config.grid:
+    if config.kind is FeatureSet.GRID450 and min(depth.shape) < config.grid:
         raise SnapshotError(
             f"the images must be at least {config.grid} x {config.grid} pixels, one per area",
             "depth",
@@ -217,6 +240,13 @@ def _validated(
             raise SnapshotError(
                 "the depth image holds negative depths", "depth", depth.shape, depth.dtype
             )
+    if config.kind is FeatureSet.HUE_DEPTH and not np.isfinite(depth).any():
+        raise SnapshotError(
+            "the depth image has no finite depth pixel (is the sensor working?)",
+            "depth",
+            depth.shape,
+            depth.dtype,
+        )
     return colour, depth
 
 

@@ -12,7 +12,12 @@ from typing import Any
 import numpy as np
 
 from rs_behavior_recovery.ground_truth.exploration import Reason, make_exploration
-from rs_behavior_recovery.non_symbolic.config import NonSymbolicConfig, load_non_symbolic_config
+from rs_behavior_recovery.non_symbolic.config import (
+    NonSymbolicConfig,
+    ValueRule,
+    load_non_symbolic_config,
+)
+from rs_behavior_recovery.non_symbolic.discovery import DiscoveryLearner
 from rs_behavior_recovery.non_symbolic.features import as_feature_vector
 from rs_behavior_recovery.non_symbolic.learner import Choice, NonSymbolicLearner
 from rs_behavior_recovery.recoverer import (
@@ -37,8 +42,18 @@ class NonSymbolicRecoverer(Recoverer):
         self.config = config if config is not None else NonSymbolicConfig()
         self.random_state = random_state
         self.actions_ = SolutionNames(
-            [solution.value for solution in SOLUTIONS], grow=lambda: self.learner_.add_action()
+            [solution.value for solution in SOLUTIONS], grow=lambda: self._add_action()
         )
+        self.discovery_: DiscoveryLearner | None = None
+        if self.config.rule is ValueRule.DISCOVERED_STATES:
+            self.discovery_ = DiscoveryLearner(
+                make_exploration(self.config.exploration),
+                self.config.radius,
+                n_features=self.config.features.n_features,
+                n_actions=len(self.actions_),
+                random_state=random_state,
+                pool_k=self.config.pool_k,
+            )
         self.learner_ = NonSymbolicLearner(
             self.config.selector(),
             make_exploration(self.config.exploration),
@@ -49,10 +64,13 @@ class NonSymbolicRecoverer(Recoverer):
         )
         self.last_choice_: Choice | None = None
         self._last: tuple[FailureContext, np.ndarray] | None = None
+        self._state: tuple[FailureContext, int] | None = None
 
     # -- Recoverer -------------------------------------------------------------------------
     def choose(self, context: FailureContext) -> Decision:
         features = self._features(context)
+        if self.discovery_ is not None:
+            return self._choose_by_state(context, features, self.discovery_)
         # Each choice draws from (seed, attempt), so a brain restarted from its stored
         # experience chooses as the uninterrupted one.
         self.learner_.rng_ = choice_generator(self.random_state, int(self.learner_.attempts_[0]))
@@ -68,11 +86,16 @@ class NonSymbolicRecoverer(Recoverer):
 
     def learn(self, context: FailureContext, decision: Decision, reward: float) -> None:
         action = self.actions_.index(decision.solution)
-        self.learner_.learn(self._features(context), action, float(reward))
+        features = self._features(context)
+        if self.discovery_ is not None:
+            state = self._state_of(context, features, self.discovery_)
+            self.discovery_.learn(features, state, action, float(reward))
+            return
+        self.learner_.learn(features, action, float(reward))
 
     def statistics(self) -> list[tuple[str, str, int, float, float]]:
         """Per solution over all experience: ``("all", solution, count, mean, std)``."""
-        memory = self.learner_.memory_
+        memory = self.learner_.memory_ if self.discovery_ is None else self.discovery_.memory_
         rows = []
         for a, name in enumerate(self.actions_):
             rewards = memory.rewards[memory.actions == a]
@@ -82,6 +105,48 @@ class NonSymbolicRecoverer(Recoverer):
         return rows
 
     # -- internals -------------------------------------------------------------------------
+    def _add_action(self) -> None:
+        self.learner_.add_action()
+        if self.discovery_ is not None:
+            self.discovery_.add_action()
+
+    def _state_of(self, context: FailureContext, features: np.ndarray, learner) -> int:
+        """The discovered state of the context's snapshot (the one chosen for, if any)."""
+        if self._state is not None and self._state[0] is context:
+            return self._state[1]
+        return learner.state_of(features)[0]
+
+    def _choose_by_state(
+        self, context: FailureContext, features: np.ndarray, learner: DiscoveryLearner
+    ) -> Decision:
+        state, new, distance = learner.state_of(features)
+        self._state = (context, state)
+        rng = choice_generator(self.random_state, learner.attempts)
+        arms = learner.arms(features, state)
+        selection = learner.choose(arms, self.actions_.available(context.options), rng)
+        action = int(selection.action[0])
+        name = self.actions_[action].replace("_", " ")
+        reason = selection.reason_of(0)
+        where = (
+            f"a new kind of failure (nothing I remember within {learner.radius:g})"
+            if new
+            else f"failure kind {state} (nearest remembered snapshot {distance:.3f} away)"
+        )
+        if reason is Reason.RANDOM:
+            why = "to explore: a random choice"
+        elif int(arms.count[0, action]) < 2:
+            why = "because I have hardly tried it there"
+        else:
+            why = (
+                f"because its reward there is the most promising (mean "
+                f"{float(arms.mean[0, action]):.2f} over {int(arms.count[0, action])} tries)"
+            )
+        return Decision(
+            solution=self.actions_[action],
+            state=f"kind {state}",
+            explanation=f"I will {name}, {why}: this looks like {where}.",
+        )
+
     def _features(self, context: FailureContext) -> np.ndarray:
         if self._last is not None and self._last[0] is context:
             return self._last[1]

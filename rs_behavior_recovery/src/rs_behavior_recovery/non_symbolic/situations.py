@@ -82,16 +82,16 @@ class SituationDistances:
         return self.table_[situations]
 
 
-@functools.lru_cache(maxsize=2)
-def load_situation_distances(path: str) -> SituationDistances:
+@functools.lru_cache(maxsize=4)
+def load_situation_distances(path: str, n_features: int = N_FEATURES) -> SituationDistances:
     """The distances of the feature matrix in the ``.npy`` file ``path`` (cached per process)."""
     if not path:
         raise FileNotFoundError(
             "the non-symbolic recoverer needs one feature vector per dataset situation: "
-            "set 'situation_features' to a .npy file of shape (n_situations, 450), the "
+            f"set 'situation_features' to a .npy file of shape (n_situations, {n_features}), the "
             "features of every recorded snapshot (features.snapshot_features)"
         )
     path = os.path.expanduser(path)
     if not os.path.isfile(path):
         raise FileNotFoundError(f"situation_features: no such file {path!r}")
-    return SituationDistances(np.load(path))
+    return SituationDistances(np.load(path), n_features)
