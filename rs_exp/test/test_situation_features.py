@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from rs_behavior_recovery.non_symbolic.features import snapshot_features
+from rs_behavior_recovery.non_symbolic.features import FeatureConfig, FeatureSet, snapshot_features
 from rs_exp import situation_features
 from rs_exp.dataset import Dataset
 from rs_exp.dataset.generate import GenerationOptions, generate
@@ -25,6 +25,16 @@ def test_a_worker_describes_a_sample_as_the_recoverer_does(subset):
     assert index == sample.entry.index
     assert np.array_equal(vector, snapshot_features(sample.rgb, sample.depth))
     assert vector.shape == (450,) and np.isfinite(vector).all()
+
+
+def test_the_hue_depth_set_is_described_by_the_same_worker(subset):
+    situation_features._open(str(subset), situation_features.HUE_DEPTH)
+    with Dataset.open(subset) as dataset:
+        position = dataset.failures()[0]
+        sample = dataset.sample(position)
+        _, vector = situation_features._features(position)
+    expected = snapshot_features(sample.rgb, sample.depth, FeatureConfig(FeatureSet.HUE_DEPTH))
+    assert np.array_equal(vector, expected) and vector.shape == (40,)
 
 
 def test_a_dataset_without_every_situation_is_refused_by_name(subset, tmp_path):

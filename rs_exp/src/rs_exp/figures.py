@@ -270,6 +270,30 @@ ORACLE = FigureSpec(
     ),
 )
 
+DISCOVERY_METHOD = "non_symbolic/discovery"
+"""The non-symbolic recoverer beyond the thesis: heading-invariant features, discovered
+states (docs/non_symbolic.md)."""
+
+DISCOVERY = FigureSpec(
+    key="discovery",
+    title="Non-symbolic recovery with discovered states, beside the faithful one and the oracle",
+    scenarios=("incremental", "scenario1", "scenario2", "scenario3"),
+    methods=_methods(
+        DISCOVERY_METHOD, "non_symbolic/dynamic", "ground_truth/egreedy", ORACLE_METHOD
+    ),
+    reference=DISCOVERY_METHOD,
+    note=(
+        "`non_symbolic/discovery` sees what `non_symbolic/dynamic` sees, the recorded "
+        "snapshots alone, but describes each by a heading-invariant hue x depth histogram "
+        "of what is nearer than 3 m (40 values) and learns per failure state it discovers "
+        "itself: a snapshot joins the state of its nearest remembered snapshot within a "
+        "radius, or opens a new one, and each state keeps the action values of chapter 4 "
+        "(ε-greedy, 0.02). Figures 5.3 and 5.4 keep the faithful recoverer; the design, "
+        "its ablation and how far it stands from the oracle are in docs/non_symbolic.md. "
+        "Features: `rosrun rs_exp situation_features --features hue_depth`."
+    ),
+)
+
 FIGURES: tuple[FigureSpec, ...] = (
     FIG_4_1,
     NAIVE_LEARNING,
@@ -279,6 +303,7 @@ FIGURES: tuple[FigureSpec, ...] = (
     FIG_6_3,
     SCENE_RULES,
     ORACLE,
+    DISCOVERY,
 )
 """Every figure ``reproduce`` knows, in report order."""
 

@@ -26,13 +26,14 @@ from rs_exp.dataset.errors import DatasetError
 from rs_util.cli import ArgumentParser, entry_point, positive_int
 
 GRID450 = "grid450"
-KINDS = (GRID450, "hue_depth")
+HUE_DEPTH = "hue_depth"
+KINDS = (GRID450, HUE_DEPTH)
 """The feature sets (``rs_behavior_recovery.non_symbolic.features.FeatureSet``)."""
 _dataset = None
 _kind = GRID450
 
 
-def _open(folder: str, kind: str) -> None:
+def _open(folder: str, kind: str = GRID450) -> None:
     global _dataset, _kind
     from rs_exp.dataset import Dataset
 

@@ -110,7 +110,9 @@ class NonSymbolicRecoverer(Recoverer):
         if self.discovery_ is not None:
             self.discovery_.add_action()
 
-    def _state_of(self, context: FailureContext, features: np.ndarray, learner) -> int:
+    def _state_of(
+        self, context: FailureContext, features: np.ndarray, learner: DiscoveryLearner
+    ) -> int:
         """The discovered state of the context's snapshot (the one chosen for, if any)."""
         if self._state is not None and self._state[0] is context:
             return self._state[1]
