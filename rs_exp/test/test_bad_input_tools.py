@@ -122,3 +122,40 @@ def test_the_perception_figures_refuse_a_bad_count_and_a_missing_evaluation(tmp_
     out = tmp_path / "out"
     status = run(main, ["--examples", "0", "--out", str(out)])
     assert_refused(status, capsys.readouterr(), "perception_figures", "--examples", out)
+
+
+def experience_file(tmp_path: Path, **arrays) -> Path:
+    import numpy as np
+
+    path = tmp_path / "experience.npz"
+    default = {"features": np.zeros((3, 4)), "actions": np.zeros(3, int), "rewards": np.ones(3)}
+    np.savez(path, **{k: v for k, v in {**default, **arrays}.items() if v is not None})
+    return path
+
+
+PLOTS = {
+    "missing_array": (dict(rewards=None), ["--query", "0"], "no array 'rewards'"),
+    "query_out_of_range": ({}, ["--query", "7"], "--query: 7 is not below the 3"),
+    "query_negative": ({}, ["--query", "-1"], "--query"),
+    "not_an_npz": (None, ["--query", "0"], "experience.npz"),
+    "config_duplicate": ({}, ["--query", "0", "--config", "{dup}"], "given twice"),
+}
+
+
+@pytest.mark.parametrize("case", PLOTS)
+def test_the_dissimilarity_plot_refuses_bad_files_in_one_line(tmp_path, capsys, case):
+    from rs_behavior_recovery.non_symbolic.plot import main
+
+    arrays, argv, words = PLOTS[case]
+    if arrays is None:
+        path = tmp_path / "experience.npz"
+        path.write_bytes(b"not a zip file at all")
+    else:
+        path = experience_file(tmp_path, **arrays)
+    dup = tmp_path / "ns.yaml"
+    dup.write_text("window: 10\nwindow: 20\n", encoding="utf-8")
+    out = tmp_path / "graph.png"
+    argv = [a.replace("{dup}", str(dup)) for a in argv]
+    status = run(main, [str(path), *argv, "--out", str(out)])
+    prog = "python -m rs_behavior_recovery.non_symbolic.plot"
+    assert_refused(status, capsys.readouterr(), prog, words, out)

@@ -14,7 +14,6 @@ experiences left of the leftmost one. From the command line::
 
 from __future__ import annotations
 
-import argparse
 import os
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
@@ -29,6 +28,7 @@ from rs_behavior_recovery.non_symbolic.selection import (
     SortedExperience,
 )
 from rs_behavior_recovery.solutions import SOLUTIONS
+from rs_util.cli import ArgumentParser, InputError, entry_point, non_negative_int
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -111,21 +111,33 @@ def plot_dissimilarity(
     return cutoffs
 
 
+@entry_point("python -m rs_behavior_recovery.non_symbolic.plot")
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(
+    parser = ArgumentParser(
         prog="python -m rs_behavior_recovery.non_symbolic.plot",
         description="The dissimilarity graph of figure 5.2.",
     )
     parser.add_argument("experience", help=".npz with features, actions, rewards")
     which = parser.add_mutually_exclusive_group(required=True)
-    which.add_argument("--query", type=int, help="index of the stored experience to draw")
+    which.add_argument(
+        "--query", type=non_negative_int, help="index of the stored experience to draw"
+    )
     which.add_argument("--features", help=".npy with the failure's feature vector")
     parser.add_argument("--out", default="dissimilarity.png", help="PNG to write")
     parser.add_argument("--config", default=None, help="non_symbolic.yaml (window, ...)")
     args = parser.parse_args(argv)
 
-    with np.load(args.experience) as data:
+    try:
+        opened = np.load(args.experience)
+    except (OSError, ValueError) as error:
+        raise InputError(f"{args.experience}: not an .npz of experiences ({error})") from None
+    with opened as data:
+        missing = [name for name in ("features", "actions", "rewards") if name not in data]
+        if missing:
+            raise InputError(f"{args.experience}: no array '{missing[0]}' in the file")
         features, actions, rewards = data["features"], data["actions"], data["rewards"]
+    if args.query is not None and args.query >= len(features):
+        raise InputError(f"--query: {args.query} is not below the {len(features)} experiences")
     if args.query is not None:
         query = features[args.query]
         keep = np.arange(len(actions)) != args.query
