@@ -1,11 +1,14 @@
 #!/usr/bin/python3
-"""Time one decision of the live symbolic recoverer (thesis chapter 6).
+"""Time one decision of the live symbolic recoverers (thesis chapter 6).
 
-Feeds the recoverer N stored experiences of random scenes of up to three concepts (the
+Feeds each recoverer N stored experiences of random scenes of up to three concepts (the
 layout of thesis 3.6), then times ``choose`` on further random scenes given as concept
 mappings, the form the brain passes. Prints the median and the 95th percentile; the
-target is a median of at most 2 ms with the 8 default representations and 10,000
-experiences. Run from the workspace root, with the devel space sourced or
+target is a median of at most 2 ms with 8 representations and 10,000 experiences. Timed:
+the faithful learner (``symbolic.decision_ms``, the 8 default representations) and the
+calibrated one (``symbolic.calibrated.decision_ms``, the ``calibrated`` preset with its
+9 representations; ``symbolic.calibrated8.decision_ms`` over the 8 defaults). Run from
+the workspace root, with the devel space sourced or
 ``PYTHONPATH=rs_behavior_recovery/src:rs_util/src``.
 """
 
@@ -14,6 +17,7 @@ from __future__ import annotations
 import pathlib
 import sys
 import time
+from typing import Any
 
 import numpy as np
 
@@ -23,7 +27,8 @@ for package in ("rs_behavior_recovery", "rs_util"):
 
 from rs_behavior_recovery.recoverer import FailureContext  # noqa: E402
 from rs_behavior_recovery.solutions import SOLUTIONS  # noqa: E402
-from rs_behavior_recovery.symbolic.recoverer import SymbolicRecoverer  # noqa: E402
+from rs_behavior_recovery.symbolic.config import preset_config  # noqa: E402
+from rs_behavior_recovery.symbolic.recoverer import create_symbolic  # noqa: E402
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int  # noqa: E402
 
 OPTIONS = tuple(solution.value for solution in SOLUTIONS)
@@ -48,22 +53,21 @@ def random_scene(rng: np.random.Generator) -> list[dict]:
     ]
 
 
-@entry_point("benchmark_symbolic")
-def main(argv: list[str] | None = None) -> int:
-    parser = ArgumentParser(prog="benchmark_symbolic", description=__doc__.splitlines()[0])
-    parser.add_argument("--experiences", type=positive_int, default=10_000)
-    parser.add_argument("--decisions", type=positive_int, default=2_000)
-    parser.add_argument("--seed", type=non_negative_int, default=0)
-    parser.add_argument(
-        "--metrics",
-        type=pathlib.Path,
-        default=None,
-        help="a name,value,unit CSV to set this benchmark's row in",
-    )
-    args = parser.parse_args(argv)
+LEARNERS = {
+    "symbolic": {},
+    "symbolic.calibrated": preset_config("calibrated"),
+    "symbolic.calibrated8": {
+        **preset_config("calibrated"),
+        "representations": "representations.yaml",
+    },
+}
+"""Metric prefix -> config of the recoverer timed."""
 
+
+def time_recoverer(name: str, config: dict, args: Any) -> float:
+    """Feed ``args.experiences``, time ``args.decisions`` choices; the median in ms."""
     rng = np.random.default_rng(args.seed)
-    recoverer = SymbolicRecoverer(random_state=args.seed)
+    recoverer = create_symbolic(config, random_state=args.seed)
     learn_times = []
     for _ in range(args.experiences):
         context = FailureContext("enter_room", OPTIONS, observation=random_scene(rng))
@@ -81,21 +85,40 @@ def main(argv: list[str] | None = None) -> int:
         recoverer.choose(context)
         times.append(time.perf_counter() - start)
     times_ms = np.array(times) * 1e3
+    batch = recoverer.batch_  # type: ignore[attr-defined]
     print(
-        f"representations: {len(recoverer.batch_.representations)}, stored experiences: "
-        f"{len(recoverer.experiences_)}, symbols: {len(recoverer.batch_.symbols_) - 1}, "
-        f"scenes: {len(recoverer.batch_.scenes_)}"
+        f"{name}: representations: {len(batch.representations)}, stored experiences: "
+        f"{args.experiences}, scenes: {len(batch.scenes_)}"
     )
     print(
-        f"decision: median {np.median(times_ms):.3f} ms, 95th percentile "
-        f"{np.percentile(times_ms, 95):.3f} ms over {len(times)} decisions"
+        f"  decision: median {np.median(times_ms):.3f} ms, 95th percentile "
+        f"{np.percentile(times_ms, 95):.3f} ms over {len(times)} decisions; "
+        f"learning: median {np.median(learn_times) * 1e3:.3f} ms"
     )
-    print(f"learning: median {np.median(learn_times) * 1e3:.3f} ms")
+    return float(np.median(times_ms))
 
+
+@entry_point("benchmark_symbolic")
+def main(argv: list[str] | None = None) -> int:
+    parser = ArgumentParser(prog="benchmark_symbolic", description=__doc__.splitlines()[0])
+    parser.add_argument("--experiences", type=positive_int, default=10_000)
+    parser.add_argument("--decisions", type=positive_int, default=2_000)
+    parser.add_argument("--seed", type=non_negative_int, default=0)
+    parser.add_argument(
+        "--metrics",
+        type=pathlib.Path,
+        default=None,
+        help="a name,value,unit CSV to set this benchmark's rows in",
+    )
+    args = parser.parse_args(argv)
+    rows = [
+        (f"{name}.decision_ms", f"{time_recoverer(name, config, args):.3f}", "ms")
+        for name, config in LEARNERS.items()
+    ]
     if args.metrics is not None:
         from rs_exp.results_io import update_metrics
 
-        update_metrics(args.metrics, [("symbolic.decision_ms", f"{np.median(times_ms):.3f}", "ms")])
+        update_metrics(args.metrics, rows)
     return 0
 
 

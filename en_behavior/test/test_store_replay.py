@@ -13,6 +13,7 @@ from en_behavior.experience import Experience, InMemoryExperienceStore
 from en_behavior.storage import SqlExperienceStore, context_from_experience, replay
 from rs_behavior_recovery.ground_truth import GroundTruthRecoverer
 from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
+from rs_behavior_recovery.symbolic.config import preset_config
 
 SOLUTIONS = ("continue", "push", "ask", "alternative_route")
 STATES = {"none": "continue", "ball": "push", "box": "alternative_route", "person": "ask"}
@@ -121,7 +122,9 @@ def test_a_restarted_learner_makes_exactly_the_choices_of_an_uninterrupted_one(t
 
 
 @pytest.mark.parametrize("stop", [1, 57, 150])
-@pytest.mark.parametrize("name", ["ground_truth", "ground_truth_ie", "symbolic"])
+@pytest.mark.parametrize(
+    "name", ["ground_truth", "ground_truth_ie", "symbolic", "symbolic_calibrated"]
+)
 def test_a_restarted_recoverer_makes_exactly_the_choices_of_an_uninterrupted_one(
     tmp_path, name, stop
 ):
@@ -132,6 +135,8 @@ def test_a_restarted_recoverer_makes_exactly_the_choices_of_an_uninterrupted_one
             return registry.create(
                 "ground_truth", {"exploration": {"scheme": "ie"}}, random_state=3
             )
+        if name == "symbolic_calibrated":
+            return registry.create("symbolic", preset_config("calibrated"), random_state=3)
         return registry.create(name, random_state=3)
 
     uninterrupted = InMemoryExperienceStore()

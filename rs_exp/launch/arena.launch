@@ -7,8 +7,12 @@
        serving recovery/statistics until Ctrl-C).
        With perception:=true the symbols come from symbol_perception on the top camera
        (templates of the main job) instead of the scene's ground truth:
-       roslaunch rs_exp arena.launch recoverer:=symbolic perception:=true -->
+       roslaunch rs_exp arena.launch recoverer:=symbolic perception:=true
+       and with the calibrated symbolic learner:
+       roslaunch rs_exp arena.launch recoverer:=symbolic learner:=calibrated perception:=true -->
   <arg name="recoverer" default="ground_truth"/>
+  <!-- The symbolic recoverer's learner: naive_bayes (chapter 6) or calibrated. -->
+  <arg name="learner" default="naive_bayes"/>
   <arg name="seed" default="1"/>
   <arg name="attempts" default="100"/>
   <arg name="exit_when_done" default="true"/>
@@ -50,5 +54,11 @@
     <param name="attempts" value="$(arg attempts)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
     <param name="rate" value="$(arg rate)"/>
+    <!-- learner:=calibrated: the symbolic recoverer's calibrated learner and its
+         representations (the preset symbolic/calibrated, docs/symbolic.md). -->
+    <param if="$(eval arg('learner') == 'calibrated' and arg('recoverer') == 'symbolic')"
+           name="recoverer_config/learner" value="calibrated"/>
+    <param if="$(eval arg('learner') == 'calibrated' and arg('recoverer') == 'symbolic')"
+           name="recoverer_config/representations" value="representations_calibrated.yaml"/>
   </node>
 </launch>

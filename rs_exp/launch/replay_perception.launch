@@ -16,6 +16,8 @@
   <arg name="truth_subscribers" default="0"/>
   <arg name="subscriber_timeout" default="30.0"/>
   <arg name="output" default="screen"/>
+  <!-- The symbolic recoverer's learner: naive_bayes (chapter 6) or calibrated. -->
+  <arg name="learner" default="naive_bayes"/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -44,5 +46,11 @@
     <param name="recoverer" value="symbolic"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="attempts" value="$(arg attempts)"/>
+    <!-- learner:=calibrated: the symbolic recoverer's calibrated learner and its
+         representations (the preset symbolic/calibrated, docs/symbolic.md). -->
+    <param if="$(eval arg('learner') == 'calibrated')" name="recoverer_config/learner"
+           value="calibrated"/>
+    <param if="$(eval arg('learner') == 'calibrated')" name="recoverer_config/representations"
+           value="representations_calibrated.yaml"/>
   </node>
 </launch>

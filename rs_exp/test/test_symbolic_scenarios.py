@@ -7,7 +7,11 @@ custom 0.985 and scenario 3 0.54 for dynamic representations (final means).
 import numpy as np
 
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
-from rs_behavior_recovery.symbolic.config import SymbolicConfig, load_symbolic_config
+from rs_behavior_recovery.symbolic.config import (
+    SymbolicConfig,
+    load_symbolic_config,
+    preset_config,
+)
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
 from rs_exp import runner, scenario, situations
 from rs_exp.batches import run_symbolic_batch
@@ -17,6 +21,7 @@ from rs_util.concepts import Concept
 SCENES = [s.concepts for s in situations.build_situations()]
 DYNAMIC = SymbolicConfig()
 BAYES = SymbolicConfig(use=("original",))
+CALIBRATED = load_symbolic_config(preset_config("calibrated"))
 
 
 def final_means(name, config, runs, seed=0):
@@ -41,6 +46,24 @@ def test_dynamic_representations_beat_plain_bayes_in_scenario_3():
     standard_error = difference.std(ddof=1) / np.sqrt(len(difference))
     assert dynamic.mean() >= 0.5
     assert difference.mean() > 3 * standard_error
+
+
+def test_the_calibrated_learner_learns_the_safe_option_of_scenario_1():
+    # Measured 0.97 at 1000 runs (ground-truth symbols); the faithful plain Bayes 0.76.
+    assert final_means("scenario1", CALIBRATED, runs=150).mean() >= 0.92
+
+
+def test_the_calibrated_learner_beats_dynamic_representations_in_scenario_3():
+    # Measured 0.93 against 0.63 at 1000 runs; the same failures for both.
+    calibrated = final_means("scenario3", CALIBRATED, runs=150)
+    difference = calibrated - final_means("scenario3", DYNAMIC, runs=150)
+    standard_error = difference.std(ddof=1) / np.sqrt(len(difference))
+    assert calibrated.mean() >= 0.85
+    assert difference.mean() > 5 * standard_error
+
+
+def test_the_calibrated_learner_reaches_095_in_the_custom_scenario():
+    assert final_means("custom", CALIBRATED, runs=150).mean() >= 0.95
 
 
 def test_the_same_seed_gives_the_same_matrix_bit_for_bit():

@@ -216,6 +216,8 @@ SCENE_RULE_METHODS: tuple[Method, ...] = _methods(
     "symbolic/bayes+sp",
     "symbolic/dynamic",
     "symbolic/dynamic+sp",
+    "symbolic/calibrated",
+    "symbolic/calibrated+sp",
 )
 """Every recoverer, as the scenarios decided by rules over the scene compare them: a new
 recoverer joins the figure with one line here."""
@@ -240,6 +242,27 @@ SCENE_RULES = FigureSpec(
         "3), the oracle the concepts the file's `decisive` formula selects (13 and 18 "
         "states). Below the tables: what `symbolic/dynamic` learned of each rule in one "
         "run, in its own words."
+    ),
+)
+
+FIG_CALIBRATED = FigureSpec(
+    key="symbolic-calibrated",
+    title="The calibrated symbolic learner beside equations 6.1-6.9",
+    scenarios=("scenario1", "scenario2", "scenario3", "custom"),
+    methods=_methods(
+        "symbolic/calibrated+sp",
+        "symbolic/calibrated",
+        "symbolic/dynamic+sp",
+        "symbolic/bayes+sp",
+    ),
+    reference="symbolic/dynamic+sp",
+    note=(
+        "Not in the thesis: the symbolic learner with Beta evidence per representation "
+        "cell and solution (the safe `alternative_route` keeps its success rate, "
+        "failures count), the representation of lowest running log-loss instead of the "
+        "largest posterior of 6.9, and exploration by the posterior's upper quantile "
+        "after two tries of each solution in a cell; the representations of 6.3.4 and "
+        "the types alone. `+sp`: symbols from symbol perception; see docs/symbolic.md."
     ),
 )
 
@@ -302,6 +325,7 @@ FIGURES: tuple[FigureSpec, ...] = (
     FIG_6_1,
     FIG_6_3,
     SCENE_RULES,
+    FIG_CALIBRATED,
     ORACLE,
     DISCOVERY,
 )

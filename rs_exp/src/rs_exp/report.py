@@ -84,6 +84,7 @@ TARGETS: tuple[Target, ...] = (
         high=0.0,
     ),
     Target(("brain.crash_lost",), "20 kills of the brain: none it heard lost", high=0.0),
+    Target(("symbolic.calibrated.decision_ms",), "at most 2 ms", high=2.0),
 )
 
 

@@ -3,20 +3,34 @@
 from __future__ import annotations
 
 import dataclasses
+import enum
 import os
 from collections.abc import Mapping
 from pathlib import Path
 
+from rs_behavior_recovery.symbolic.calibrated import ExploreBy
 from rs_behavior_recovery.symbolic.errors import RepresentationError
 from rs_behavior_recovery.symbolic.formulas import load_formulas
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Ontology
 from rs_behavior_recovery.symbolic.representations import Representation, load_representations
 
 
+class SymbolicLearner(enum.Enum):
+    """Which learner reads the representations."""
+
+    NAIVE_BAYES = "naive_bayes"
+    """Equations 6.1-6.9 as the thesis writes them (the reproduction of chapter 6)."""
+    CALIBRATED = "calibrated"
+    """Beta evidence per representation cell, the representation of lowest log-loss,
+    exploration by posterior uncertainty (:mod:`.calibrated`)."""
+
+
 @dataclasses.dataclass(frozen=True)
 class SymbolicConfig:
     """The data files and options; a relative path is read from the package's ``config``."""
 
+    learner: SymbolicLearner = SymbolicLearner.NAIVE_BAYES
+    """The thesis's naive Bayes over representations, or the calibrated learner."""
     epsilon: float = 0.0
     """Epsilon-greedy on top of the Bayesian choice; 0 = off, the thesis setting (SPEC 7)."""
     ontology: str = "ontology.yaml"
@@ -25,10 +39,31 @@ class SymbolicConfig:
     use: tuple[str, ...] = ()
     """Names of the representations to use, in this order; empty = all of the file.
     ``[original]`` is the plain Bayesian approach of 6.2."""
+    prior_strength: float = 0.5
+    """Calibrated learner: weight (in tries) of a solution's overall success rate as the
+    prior of its success rate in a representation cell."""
+    explore_by: ExploreBy = ExploreBy.UPPER_BOUND
+    """Calibrated learner: an upper quantile of the posterior (upper_bound), a sample of
+    it (thompson) or its mean (mean), once every solution had ``min_tries`` in the cell."""
+    upper_quantile: float = 0.75
+    """Calibrated learner: the quantile of ``explore_by: upper_bound``."""
+    min_tries: int = 2
+    """Calibrated learner: tries of each solution in a cell before the posterior decides."""
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.epsilon <= 1.0:
             raise ValueError(f"epsilon must lie in [0, 1], got {self.epsilon}")
+        if not self.prior_strength > 0.0:
+            raise ValueError(f"prior_strength must be positive, got {self.prior_strength}")
+        if not 0.5 <= self.upper_quantile < 1.0:
+            raise ValueError(f"upper_quantile must lie in [0.5, 1), got {self.upper_quantile}")
+        if self.min_tries < 0:
+            raise ValueError(f"min_tries cannot be negative, got {self.min_tries}")
+        if self.learner is SymbolicLearner.CALIBRATED and self.epsilon > 0.0:
+            raise ValueError(
+                "epsilon is for learner naive_bayes; "
+                "the calibrated learner explores by its posterior"
+            )
         object.__setattr__(self, "use", tuple(str(name) for name in self.use))
 
 
@@ -63,9 +98,14 @@ def _resolve(name: str) -> Path:
 PRESETS: dict[str, dict] = {
     "dynamic": {},
     "bayes": {"use": ["original"]},
+    "calibrated": {
+        "learner": SymbolicLearner.CALIBRATED.value,
+        "representations": "representations_calibrated.yaml",
+    },
 }
 """Named settings for experiment method names (``symbolic/dynamic``, ``symbolic/bayes``):
-all representations of 6.3.4 (equation 6.9), or the original one alone (6.2)."""
+all representations of 6.3.4 (equation 6.9), or the original one alone (6.2); or all
+representations read by the calibrated learner (``symbolic/calibrated``)."""
 
 
 def preset_config(preset: str) -> dict:

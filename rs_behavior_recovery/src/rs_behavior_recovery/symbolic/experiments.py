@@ -13,13 +13,15 @@ from typing import Any
 
 import numpy as np
 
+from rs_behavior_recovery.symbolic.calibrated import CalibratedBatch
 from rs_behavior_recovery.symbolic.concepts import to_concepts
-from rs_behavior_recovery.symbolic.config import SymbolicConfig, build
+from rs_behavior_recovery.symbolic.config import SymbolicConfig, SymbolicLearner, build
 from rs_behavior_recovery.symbolic.learner import SymbolicBatch
 
 
 class SymbolicBatchLearner:
-    """The runner's batch-learner interface over :class:`SymbolicBatch`.
+    """The runner's batch-learner interface over :class:`SymbolicBatch` (or, with
+    ``learner: calibrated``, :class:`CalibratedBatch`).
 
     ``scenes[i]`` is what the robot sees in dataset situation ``i`` (e.g.
     ``situation.concepts``); the runner's state labels are not used: the symbolic
@@ -35,9 +37,7 @@ class SymbolicBatchLearner:
     ) -> None:
         config = config if config is not None else SymbolicConfig()
         ontology, representations = build(config)
-        self.batch_ = SymbolicBatch(
-            representations, n_runs=n_runs, epsilon=config.epsilon, random_state=random_state
-        )
+        self.batch_ = make_batch(config, representations, n_runs, random_state)
         self.scene_of_ = np.array(
             [self.batch_.add_scene(to_concepts(s, ontology)) for s in scenes], dtype=np.int64
         )
@@ -49,3 +49,22 @@ class SymbolicBatchLearner:
         self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
     ) -> None:
         self.batch_.learn(self.scene_of_[situations], actions, rewards)
+
+
+def make_batch(
+    config: SymbolicConfig, representations: Sequence[Any], n_runs: int, random_state: Any
+) -> SymbolicBatch | CalibratedBatch:
+    """The learner ``config.learner`` names, over ``representations``, for ``n_runs`` runs."""
+    if config.learner is SymbolicLearner.CALIBRATED:
+        return CalibratedBatch(
+            representations,
+            n_runs=n_runs,
+            prior_strength=config.prior_strength,
+            explore_by=config.explore_by,
+            upper_quantile=config.upper_quantile,
+            min_tries=config.min_tries,
+            random_state=random_state,
+        )
+    return SymbolicBatch(
+        representations, n_runs=n_runs, epsilon=config.epsilon, random_state=random_state
+    )

@@ -17,7 +17,12 @@ from rs_behavior_recovery.recoverer import (
 )
 from rs_behavior_recovery.solutions import SOLUTIONS
 from rs_behavior_recovery.symbolic.concepts import to_concepts
-from rs_behavior_recovery.symbolic.config import SymbolicConfig, build, load_symbolic_config
+from rs_behavior_recovery.symbolic.config import (
+    SymbolicConfig,
+    SymbolicLearner,
+    build,
+    load_symbolic_config,
+)
 from rs_behavior_recovery.symbolic.explanation import explain, state_name
 from rs_behavior_recovery.symbolic.learner import SymbolicBatch
 
@@ -105,6 +110,13 @@ class SymbolicRecoverer(Recoverer):
         return self.batch_.add_scene(to_concepts(context.observation, self.ontology_))
 
 
-def create_symbolic(config: Mapping | None = None, random_state: Any = None) -> SymbolicRecoverer:
-    """A :class:`SymbolicRecoverer` from a (nested or dotted) config mapping."""
-    return SymbolicRecoverer(load_symbolic_config(config), random_state)
+def create_symbolic(config: Mapping | None = None, random_state: Any = None) -> Recoverer:
+    """A :class:`SymbolicRecoverer` from a (nested or dotted) config mapping, or with
+    ``learner: calibrated`` a
+    :class:`~rs_behavior_recovery.symbolic.calibrated_recoverer.CalibratedRecoverer`."""
+    settings = load_symbolic_config(config)
+    if settings.learner is SymbolicLearner.CALIBRATED:
+        from rs_behavior_recovery.symbolic.calibrated_recoverer import CalibratedRecoverer
+
+        return CalibratedRecoverer(settings, random_state)
+    return SymbolicRecoverer(settings, random_state)

@@ -90,11 +90,15 @@ class OntologyGeneralisation(Representation):
         return unique_symbols(symbol_of(self.generalise(concept)) for concept in concepts)
 
     def generalise(self, concept: Concept) -> dict[Facet, str]:
-        """The concept's words, each replaced by its ancestor at its level's depth."""
+        """The concept's words, each replaced by its ancestor at its level's depth.
+
+        A property cut to depth 0 is its tree's root (``colour``), which says nothing of
+        the concept: it is left out, as an unknown property is (``property_depth: 0``
+        keeps the types alone)."""
         words = {Facet.TYPE: self.ontology.generalise(concept.type, self.concept_depth)}
         for facet in PROPERTIES:
             word = concept.word(facet)
-            if word is not None:
+            if word is not None and self.property_depth > 0:
                 words[facet] = self.ontology.generalise(word, self.property_depth)
         return words
 

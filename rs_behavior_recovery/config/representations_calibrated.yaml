@@ -1,0 +1,22 @@
+# The representations r(O) the symbolic recoverer weighs against each other (thesis
+# 6.3.4, equation 6.9). Kinds: original | ontology (concept_depth, property_depth: the
+# depth in the ontology trees of config/ontology.yaml each word is cut to, root = 0) |
+# selection (formula: the concepts c with phi(c) for a formula exists x phi(x)) |
+# label (formula: one symbol, the formula's name or not_<name>). A formula is a name in
+# config/formulas.yaml or a formula's text.
+# The calibrated learner (learner: calibrated) weighs these: the eight of 6.3.4 and the
+# things alone. Its choice of representation by log-loss is not hurt by a representation
+# that does not fit (docs/symbolic.md), so one that fits scenario 1 can join.
+representations:
+  - {name: original, kind: original}
+  # Concept level: 0 = Thing, 1 = Object or Person. Property level: 1 = Left and Right
+  # become Side, 2 = the words as observed (colours and distances have no depth 2).
+  - {name: thing, kind: ontology, concept_depth: 0, property_depth: 2}
+  - {name: thing_side, kind: ontology, concept_depth: 0, property_depth: 1}
+  - {name: object, kind: ontology, concept_depth: 1, property_depth: 2}
+  - {name: object_side, kind: ontology, concept_depth: 1, property_depth: 1}
+  - {name: nearby_middle, kind: selection, formula: nearby_middle}
+  - {name: blue_or_green, kind: label, formula: blue_or_green}
+  - {name: red_or_yellow, kind: label, formula: red_or_yellow}
+  # The things alone: every property cut to depth 0 (box, ball, person, nothing).
+  - {name: type_only, kind: ontology, concept_depth: 2, property_depth: 0}
