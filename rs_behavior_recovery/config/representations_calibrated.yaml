@@ -5,8 +5,9 @@
 # label (formula: one symbol, the formula's name or not_<name>). A formula is a name in
 # config/formulas.yaml or a formula's text.
 # The calibrated learner (learner: calibrated) weighs these: the eight of 6.3.4 and the
-# things alone. Its choice of representation by log-loss is not hurt by a representation
-# that does not fit (docs/symbolic.md), so one that fits scenario 1 can join.
+# things alone, which fit scenario 1. Its choice of representation by log-loss does not
+# use a representation that predicts worse, so one can join at the price of a few
+# attempts spent finding out (docs/symbolic.md).
 representations:
   - {name: original, kind: original}
   # Concept level: 0 = Thing, 1 = Object or Person. Property level: 1 = Left and Right

@@ -7,3 +7,10 @@ ontology: ontology.yaml       # concept and property trees, sentence forms
 formulas: formulas.yaml       # named formulas in first-order logic
 representations: representations.yaml
 use: []                       # representations to use; [] = all; [original] = plain 6.2
+learner: naive_bayes          # naive_bayes (equations 6.1-6.9) or calibrated (docs/symbolic.md)
+# The calibrated learner (preset symbolic/calibrated: learner calibrated, representations
+# representations_calibrated.yaml):
+prior_strength: 0.5           # weight, in tries, of a solution's overall success rate in a cell
+explore_by: upper_bound       # upper_bound | thompson | mean, once each solution had min_tries
+upper_quantile: 0.75          # the quantile of the Beta posterior for upper_bound
+min_tries: 2                  # tries of every solution in a cell before the posterior decides

@@ -207,7 +207,7 @@ def test_the_calibrated_preset_and_its_settings():
 
 
 def test_type_only_keeps_the_types_alone():
-    type_only = build(CALIBRATED)[1][-1]
+    type_only = next(r for r in build(CALIBRATED)[1] if r.name == "type_only")
     scene = blocking("person", "red") + [Concept("box", "blue", "left", "distant")]
     assert sorted(type_only.transform(scene)) == ["box", "person"]
     assert type_only.transform([]) == ("nothing",)

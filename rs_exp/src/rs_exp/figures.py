@@ -262,7 +262,8 @@ FIG_CALIBRATED = FigureSpec(
         "failures count), the representation of lowest running log-loss instead of the "
         "largest posterior of 6.9, and exploration by the posterior's upper quantile "
         "after two tries of each solution in a cell; the representations of 6.3.4 and "
-        "the types alone. `+sp`: symbols from symbol perception; see docs/symbolic.md."
+        "the types alone. `+sp`: symbols from symbol "
+        "perception; see docs/symbolic.md."
     ),
 )
 
