@@ -39,5 +39,5 @@ def test_a_scenario_without_rules_over_the_scene_is_refused(capsys):
 
 @pytest.mark.parametrize("name", ["location", "distance"])
 def test_the_cli_prints_a_table_per_scenario(capsys, name):
-    assert main(["--scenario", name, "--attempts", "50"]) == 0
-    assert "| rule | scene shown | best | chosen | explanation |" in capsys.readouterr().out
+    assert main(["--scenario", name, "--attempts", "50", "--runs", "2"]) == 0
+    assert "| rule | scene shown | best | learned in | explanation |" in capsys.readouterr().out

@@ -1,10 +1,11 @@
 """What the symbolic recoverer learned of a scenario's rules over the scene, in its words.
 
-One run of the scenario trains a :class:`SymbolicRecoverer` (by default ``symbolic/dynamic``,
-whose representations keep the location and the distance). Then, for every rule of the
-scenario's ``best`` list and its ``otherwise``, the simplest situation of the pool that the
-rule decides is shown to it once, without learning: what it chooses, the best solution, and
-its explanation (thesis 6.3.3), which names the representation and symbol it went by::
+Each of a few runs of the scenario trains a :class:`SymbolicRecoverer` (by default
+``symbolic/dynamic``, whose representations keep the location and the distance). Then, for
+every rule of the scenario's ``best`` list and its ``otherwise``, the simplest situation of
+the pool that the rule decides is shown to it once, without learning: what it chooses, the
+best solution, and its explanation (thesis 6.3.3), which names the representation and
+symbol it went by. The table counts the runs that learned each rule::
 
     python -m rs_exp.learned_rules --scenario distance --attempts 1000
 """
@@ -29,6 +30,8 @@ OPTIONS = tuple(solution.value for solution in SOLUTIONS)
 METHOD = "symbolic/dynamic"
 """The recoverer whose rules are shown: its representations keep location and distance."""
 ATTEMPTS = 1000
+RUNS = 8
+"""Independent training runs whose answers are counted."""
 """Attempts of the training run (the rules of a few rare scenes need several hundred)."""
 
 
@@ -99,18 +102,37 @@ def learn_and_ask(
     return answers
 
 
-def markdown(scenario: str, method: str, attempts: int, answers: list[Probe]) -> list[str]:
-    """A table of the probes, for the report."""
+def learn_and_ask_runs(
+    scenario: Scenario,
+    runs: int = RUNS,
+    method: str = METHOD,
+    attempts: int = ATTEMPTS,
+    seed: int = 0,
+) -> list[list[Probe]]:
+    """:func:`learn_and_ask` for ``runs`` independent runs (seeds ``seed``, ``seed + 1``, ...);
+    one list of probes per rule, one probe per run."""
+    per_run = [learn_and_ask(scenario, method, attempts, seed + run) for run in range(runs)]
+    return [list(answers) for answers in zip(*per_run, strict=True)]
+
+
+def markdown(scenario: str, method: str, attempts: int, per_rule: list[list[Probe]]) -> list[str]:
+    """A table of the probes, for the report: per rule, in how many runs it was learned and
+    the explanation of the first run that learned it (else of the first run)."""
+    runs = len(per_rule[0]) if per_rule else 0
     lines = [
-        f"What `{method}` learned in `{scenario}` (one run of {attempts} attempts, then one "
-        "question per rule, without learning):",
+        f"What `{method}` learned in `{scenario}` ({runs} runs of {attempts} attempts, each "
+        "then asked once per rule, without learning):",
         "",
-        "| rule | scene shown | best | chosen | explanation |",
+        "| rule | scene shown | best | learned in | explanation |",
         "|---|---|---|---|---|",
     ]
-    for a in answers:
-        chosen = a.chosen if a.learned else f"**{a.chosen}**"
-        lines.append(f"| {a.rule} | {a.scene} | {a.best.value} | {chosen} | {a.explanation} |")
+    for answers in per_rule:
+        learned = [a for a in answers if a.learned]
+        shown = (learned or answers)[0]
+        count = f"{len(learned)} of {runs}" if learned else f"**0 of {runs}**"
+        lines.append(
+            f"| {shown.rule} | {shown.scene} | {shown.best.value} | {count} | {shown.explanation} |"
+        )
     return lines + [""]
 
 
@@ -119,11 +141,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--scenario", nargs="+", default=["location", "distance"])
     parser.add_argument("--method", default=METHOD)
     parser.add_argument("--attempts", type=int, default=ATTEMPTS)
+    parser.add_argument("--runs", type=int, default=RUNS)
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
     for name in args.scenario:
         try:
-            answers = learn_and_ask(load_scenario(name), args.method, args.attempts, args.seed)
+            scenario = load_scenario(name)
+            answers = learn_and_ask_runs(scenario, args.runs, args.method, args.attempts, args.seed)
         except ValueError as error:
             print(f"learned_rules: {error}", file=sys.stderr)
             return 2

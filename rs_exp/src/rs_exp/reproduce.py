@@ -109,7 +109,7 @@ def _write_learned_rules(spec: FigureSpec, seed: int, path: Path) -> None:
 
     lines = []
     for name in spec.scenarios:
-        answers = learned_rules.learn_and_ask(load_scenario(name), seed=seed)
+        answers = learned_rules.learn_and_ask_runs(load_scenario(name), seed=seed)
         lines += learned_rules.markdown(name, learned_rules.METHOD, learned_rules.ATTEMPTS, answers)
     path.write_text("\n".join(lines), encoding="utf-8")
 
