@@ -181,3 +181,30 @@ def test_observations_may_be_vectors_pairs_or_mappings():
 
 def test_snapshot_errors_are_value_errors():
     assert issubclass(SnapshotError, ValueError)
+
+
+_COLOUR = np.zeros((48, 64, 3), np.uint8)
+_DEPTH = np.ones((48, 64), np.float32)
+BAD_SNAPSHOTS = {
+    "depth_of_another_size": (_COLOUR[:10], _DEPTH, "depth: the depth image must have"),
+    "colour_not_uint8": (_COLOUR.astype(float), _DEPTH, "colour: the colour image must be uint8"),
+    "colour_one_channel": (_COLOUR[..., 0], _DEPTH, "colour: the colour image must have shape"),
+    "negative_depth": (_COLOUR, -3 * _DEPTH, "depth: the depth image holds negative depths"),
+    "infinite_depth": (_COLOUR, _DEPTH * np.inf, "depth: the depth image has no finite depth"),
+    "nan_depth": (_COLOUR, _DEPTH * np.nan, "depth: the depth image has no finite depth"),
+    "empty": (_COLOUR[:0], _DEPTH[:0], "at least 3 x 3 pixels"),
+}
+
+
+@pytest.mark.parametrize("case", BAD_SNAPSHOTS)
+def test_a_bad_snapshot_is_refused_naming_the_image(case):
+    colour, depth, words = BAD_SNAPSHOTS[case]
+    with pytest.raises(SnapshotError, match=words) as error:
+        snapshot_features(colour, depth)
+    assert "\n" not in str(error.value)
+
+
+def test_a_depth_of_1e30_metres_joins_the_last_bin_instead_of_overflowing():
+    features = snapshot_features(_COLOUR, _DEPTH * 1e30)
+    assert np.isfinite(features).all()
+    np.testing.assert_array_equal(features, snapshot_features(_COLOUR, _DEPTH * 99.0))

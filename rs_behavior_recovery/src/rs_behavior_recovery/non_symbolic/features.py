@@ -122,7 +122,8 @@ def snapshot_features(
     valid = np.isfinite(depth)
     span = config.depth_max - config.depth_min
     scaled = (depth[valid] - config.depth_min) * (config.depth_bins / span)
-    depth_bin = np.minimum(scaled.astype(np.int64), config.depth_bins - 1)
+    # Clipped before the cast: a depth of 1e30 m would overflow int64 (and bin nowhere).
+    depth_bin = np.clip(scaled, 0, config.depth_bins - 1).astype(np.int64)
     depth_counts = np.bincount(
         area[valid] * config.depth_bins + depth_bin, minlength=n_areas * config.depth_bins
     )
