@@ -7,6 +7,7 @@ traceback, and that the output folder or metrics file does not exist afterwards.
 
 from __future__ import annotations
 
+import importlib
 import importlib.util
 from pathlib import Path
 
@@ -159,3 +160,26 @@ def test_the_dissimilarity_plot_refuses_bad_files_in_one_line(tmp_path, capsys, 
     status = run(main, [str(path), *argv, "--out", str(out)])
     prog = "python -m rs_behavior_recovery.non_symbolic.plot"
     assert_refused(status, capsys.readouterr(), prog, words, out)
+
+
+MODULES = [
+    ("rs_exp.sim.snapshot", "sim_snapshot", ["--seed", "-1"], "--seed"),
+    ("rs_exp.sim.snapshot", "sim_snapshot", ["--frames", "x"], "--frames"),
+    ("rs_exp.learned_rules", "learned_rules", ["--runs", "0"], "--runs"),
+    ("rs_exp.learned_rules", "learned_rules", ["--attempts", "-4"], "--attempts"),
+    ("rs_exp.perception.dataset_run", "perception_dataset_run", ["--failure-limit", "-1"], "limit"),
+    ("rs_exp.perception.dataset_run", "perception_dataset_run", ["--dataset", "{none}"], "index"),
+]
+
+
+@pytest.mark.parametrize("module, prog, argv, words", MODULES)
+def test_bad_arguments_of_the_module_commands_are_refused(
+    tmp_path, capsys, module, prog, argv, words
+):
+    main = importlib.import_module(module).main
+    out, metrics = tmp_path / "out", tmp_path / "metrics.csv"
+    argv = [a.replace("{none}", str(tmp_path / "none")) for a in argv]
+    own = [] if module == "rs_exp.learned_rules" else ["--out", str(out)]
+    own += ["--metrics", str(metrics)] if "dataset_run" in module else []
+    status = run(main, [*argv, *own])
+    assert_refused(status, capsys.readouterr(), prog, words, out, metrics)

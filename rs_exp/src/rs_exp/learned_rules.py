@@ -12,7 +12,6 @@ symbol it went by. The table counts the runs that learned each rule::
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
 import sys
 
@@ -25,6 +24,7 @@ from rs_exp.methods import Method
 from rs_exp.reward import RewardModel
 from rs_exp.scenario import BestRule, Scenario, load_scenario
 from rs_exp.situations import Situation
+from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int
 
 OPTIONS = tuple(solution.value for solution in SOLUTIONS)
 METHOD = "symbolic/dynamic"
@@ -136,13 +136,14 @@ def markdown(scenario: str, method: str, attempts: int, per_rule: list[list[Prob
     return lines + [""]
 
 
+@entry_point("learned_rules")
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="learned_rules", description=__doc__.split("\n\n")[0])
+    parser = ArgumentParser(prog="learned_rules", description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenario", nargs="+", default=["location", "distance"])
     parser.add_argument("--method", default=METHOD)
-    parser.add_argument("--attempts", type=int, default=ATTEMPTS)
-    parser.add_argument("--runs", type=int, default=RUNS)
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--attempts", type=positive_int, default=ATTEMPTS)
+    parser.add_argument("--runs", type=positive_int, default=RUNS)
+    parser.add_argument("--seed", type=non_negative_int, default=0)
     args = parser.parse_args(argv)
     for name in args.scenario:
         try:

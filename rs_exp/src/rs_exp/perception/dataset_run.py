@@ -15,7 +15,6 @@ experiments with symbol perception) and the metrics rows ``perception.exact_matc
 
 from __future__ import annotations
 
-import argparse
 import json
 import multiprocessing
 import os
@@ -25,6 +24,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from rs_exp.dataset import DatasetIndex
+from rs_exp.dataset.errors import DatasetError
 from rs_exp.perception.samples import dataset_samples
 from rs_exp.results_io import update_metrics
 from rs_symbol_grounding.config import load_config
@@ -35,6 +35,7 @@ from rs_symbol_grounding.pipeline import (
     evaluate,
     train,
 )
+from rs_util.cli import ArgumentParser, entry_point, non_negative_int
 
 
 def evaluation_dict(result: Evaluation) -> dict:
@@ -106,13 +107,14 @@ def _failures(folder: Path, limit: int | None) -> int:
     return count if limit is None else min(limit, count)
 
 
+@entry_point("perception_dataset_run", DatasetError)
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = ArgumentParser(prog="perception_dataset_run", description=__doc__.splitlines()[0])
     parser.add_argument("--dataset", type=Path, default=Path("data/dataset"))
     parser.add_argument("--out", type=Path, default=Path("results/perception"))
     parser.add_argument("--config", type=Path, default=None)
-    parser.add_argument("--training-limit", type=int, default=None)
-    parser.add_argument("--failure-limit", type=int, default=None)
+    parser.add_argument("--training-limit", type=non_negative_int, default=None)
+    parser.add_argument("--failure-limit", type=non_negative_int, default=None)
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument(

@@ -10,13 +10,14 @@ and `<prefix>_depth.png`, and prints the median render time of the top camera.
 
 from __future__ import annotations
 
-import argparse
 import statistics
 import time
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
+
+from rs_util.cli import ArgumentParser, entry_point, non_negative_int
 
 from .config import load_config
 from .layout import Entrance
@@ -58,16 +59,19 @@ def depth_picture(depth: np.ndarray, max_depth: float) -> np.ndarray:
     return np.repeat((np.clip(grey, 0.0, 1.0) * 255).astype(np.uint8)[:, :, None], 3, axis=2)
 
 
+@entry_point("sim_snapshot")
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser = ArgumentParser(prog="sim_snapshot", description=__doc__.split("\n\n")[0])
     parser.add_argument("concepts", nargs="*", help="type:colour:location:distance")
     parser.add_argument("--out", type=Path, default=Path("/tmp/sim_frames"))
     parser.add_argument("--prefix", default="situation")
     parser.add_argument("--entrance", default="south", choices=[e.name.lower() for e in Entrance])
     parser.add_argument("--empty", action="store_true", help="the empty training place")
     parser.add_argument("--config", type=Path, help="a YAML file of simulator settings")
-    parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--frames", type=int, default=20, help="frames to time (0: none)")
+    parser.add_argument("--seed", type=non_negative_int, default=0)
+    parser.add_argument(
+        "--frames", type=non_negative_int, default=20, help="frames to time (0: none)"
+    )
     args = parser.parse_args(argv)
 
     mode = ArenaMode.EMPTY if args.empty else ArenaMode.ARENA
