@@ -229,11 +229,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     out = options.out
     total = sum(len(plan.samples) for plan in plan_bags(options))
     with tqdm(total=total, unit="sample", disable=args.no_progress) as bar:
-        try:
-            result = generate(options, bar.update)
-        except OSError as error:  # a scheduler that cannot be reached, a full disk
-            print(f"generate_dataset: {error}", file=sys.stderr)
-            return 1
+        result = generate(options, bar.update)
         bar.update(total - bar.n)
     prefix = "dataset" if args.variant is None else f"dataset_{args.variant}"
     update_metrics(args.metrics, metrics(result, prefix))

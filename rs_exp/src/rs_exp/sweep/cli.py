@@ -11,24 +11,24 @@ the missing ones. A cell's curve is the same, bit for bit, on every engine.
 
 from __future__ import annotations
 
-import argparse
 import sys
+from argparse import RawDescriptionHelpFormatter
 from collections.abc import Sequence
 from pathlib import Path
 
 from rs_exp.cluster import engine_of
 from rs_util.cli import ArgumentParser, entry_point, positive_int
 
-from .grid import load_grid
+from .grid import GridError, load_grid
 from .run import run_sweep
 
 
-def parser() -> argparse.ArgumentParser:
+def parser() -> ArgumentParser:
     parser = ArgumentParser(
         prog="sweep",
         description=__doc__.split("\n\n")[0],
         epilog=__doc__.split("\n\n", 1)[1],
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+        formatter_class=RawDescriptionHelpFormatter,
     )
     parser.add_argument("grid", type=Path, help="the grid file (YAML)")
     parser.add_argument(
@@ -51,22 +51,18 @@ def parser() -> argparse.ArgumentParser:
     return parser
 
 
-@entry_point("sweep")
+@entry_point("sweep", GridError)
 def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     grid = load_grid(args.grid)
-    try:
-        result = run_sweep(
-            grid,
-            args.out,
-            engine_of(args.scheduler, args.serial),
-            args.scheduler,
-            args.workers,
-            progress=not args.no_progress,
-        )
-    except OSError as error:  # the scheduler cannot be reached
-        print(f"sweep: {args.scheduler or 'local cluster'}: {error}", file=sys.stderr)
-        return 1
+    result = run_sweep(
+        grid,
+        args.out,
+        engine_of(args.scheduler, args.serial),
+        args.scheduler,
+        args.workers,
+        progress=not args.no_progress,
+    )
     print(
         f"{len(result.rows)} cells ({result.ran} run, {result.reused} stored before) in "
         f"{result.seconds:.1f} s -> {result.table}"
