@@ -171,3 +171,10 @@ def test_a_scenario_file_beside_the_grid_is_found_and_its_bytes_key_the_cell(tmp
     before = grid_cells(load_grid(grid_path))[0].key
     write(tmp_path, scenario.replace("attempts: 200", "attempts: 50"), "mine.yaml")
     assert grid_cells(load_grid(grid_path))[0].key != before
+
+
+def test_the_example_grid_is_the_48_cell_study_of_the_docs():
+    grid = load_grid(Path(__file__).resolve().parents[1] / "sweeps" / "epsilon.yaml")
+    cells = grid_cells(grid)
+    assert len(cells) == 4 * 3 * 2 * 2 and {c.runs for c in cells} == {1000}
+    assert grid.swept == ["epsilon", "n"]
