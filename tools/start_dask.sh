@@ -25,7 +25,8 @@ stop() {
   for name in worker-1 worker-2 scheduler; do
     [[ -s "$DIR/$name.pid" ]] || continue
     pid="$(cat "$DIR/$name.pid")"
-    if kill -0 "$pid" 2>/dev/null; then
+    # Only a process of ours: a pid left from before a reboot may be another program's now.
+    if kill -0 "$pid" 2>/dev/null && tr '\0' ' ' <"/proc/$pid/cmdline" | grep -q distributed.cli; then
       kill -TERM "$pid" 2>/dev/null || true
       for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.2; done
       kill -0 "$pid" 2>/dev/null && kill -KILL "$pid" 2>/dev/null || true

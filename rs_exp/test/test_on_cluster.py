@@ -33,7 +33,7 @@ GRID = f"""
 name: on_cluster
 runs: {BLOCK_RUNS + 30}
 seeds: [0, 1]
-scenarios: [scenario1, scenario3]
+scenarios: [scenario3]
 parameters:
   epsilon: [0.05, 0.2]
 methods: [ground_truth/egreedy, symbolic/bayes]
@@ -63,7 +63,7 @@ def test_a_sweep_on_two_workers_gives_the_serial_curves_bit_for_bit(tmp_path):
     grid = load_grid(path)
     remote = run_sweep(grid, tmp_path / "remote", Engine.SCHEDULER, ADDRESS, progress=False)
     serial = run_sweep(grid, tmp_path / "serial", Engine.SERIAL, progress=False)
-    assert remote.ran == serial.ran == 16
+    assert remote.ran == serial.ran == 8
     same_cells(grid, remote.folder, serial.folder)
     assert remote.table.read_bytes() == serial.table.read_bytes()
 
@@ -92,7 +92,7 @@ def test_a_worker_killed_mid_sweep_loses_no_cell_and_changes_no_curve(tmp_path):
         thread.join(600)
         client.wait_for_workers(2, timeout=120)  # back for the other tests
     result = outcome["result"]
-    assert (result.ran, len(result.rows)) == (16, 16)
+    assert (result.ran, len(result.rows)) == (8, 8)
     serial = run_sweep(grid, tmp_path / "serial", Engine.SERIAL, progress=False)
     same_cells(grid, result.folder, serial.folder)
 

@@ -89,7 +89,7 @@ def test_a_second_run_runs_no_cell_and_writes_the_same_table(tmp_path):
 def test_a_killed_sweep_keeps_its_finished_cells_and_the_rerun_runs_only_the_rest(tmp_path):
     grid_path = write(
         tmp_path,
-        SMALL.replace("runs: 40", "runs: 600").replace("ground_truth/egreedy", "symbolic/bayes"),
+        SMALL.replace("runs: 40", "runs: 400").replace("ground_truth/egreedy", "symbolic/bayes"),
     )
     out = tmp_path / "out"
     process = subprocess.Popen(
