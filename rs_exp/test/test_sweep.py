@@ -178,3 +178,18 @@ def test_the_example_grid_is_the_48_cell_study_of_the_docs():
     cells = grid_cells(grid)
     assert len(cells) == 4 * 3 * 2 * 2 and {c.runs for c in cells} == {1000}
     assert grid.swept == ["epsilon", "n"]
+
+
+def test_two_parameters_of_one_method_give_a_heatmap(tmp_path):
+    grid = load_grid(
+        write(
+            tmp_path,
+            "runs: 20\nscenarios: [scenario1]\nmethods:\n  - method: ground_truth/ie\n"
+            "    parameters: {alpha: [0.05, 0.2], quantile: [t, z]}\n",
+        )
+    )
+    result = run_sweep(grid, tmp_path, Engine.SERIAL, progress=False)
+    assert len(result.rows) == 4
+    assert {r["quantile"] for r in result.rows} == {"t", "z"}
+    heatmap = tmp_path / "grid" / "heatmap_alpha_quantile.png"
+    assert heatmap in result.plots and heatmap.stat().st_size > 10_000

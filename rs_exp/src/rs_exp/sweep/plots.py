@@ -83,14 +83,15 @@ def _heatmap(a: str, b: str, rows: Sequence[dict[str, str]], path: Path) -> bool
         image = ax.imshow(grid, origin="lower", vmin=0.0, vmax=1.0, cmap="viridis")
         for j in range(len(ys)):
             for i in range(len(xs)):
-                ax.text(i, j, f"{grid[j, i]:.2f}", ha="center", va="center", color="w")
+                colour = "k" if grid[j, i] > 0.6 else "w"  # readable on viridis
+                ax.text(i, j, f"{grid[j, i]:.2f}", ha="center", va="center", color=colour)
         ax.set_xticks(range(len(xs)), xs)
         ax.set_yticks(range(len(ys)), ys)
         ax.set_xlabel(a)
         ax.set_ylabel(b)
         ax.set_title(f"{method}\n{scenario}", fontsize="small")
     figure.colorbar(image, ax=axes[0].tolist(), label="final mean")
-    figure.savefig(path, dpi=110)
+    figure.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(figure)
     return True
 
