@@ -85,7 +85,7 @@ def main() -> None:
     world = ReplayWorld(
         plan,
         output,
-        RewardModel.from_file(),
+        scenario.reward_model(RewardModel.from_file()),  # the scenario's overrides, if any
         np.random.default_rng(config.seed + 1),
         approach=config.approach,
         journal=Journal(config.journal),
