@@ -15,6 +15,8 @@
   <!-- The experiments of perception (training, evaluation, figure 7.4 (c), the benchmark)
        and symbol_perception in the launch files. -->
   <exec_depend>rs_symbol_grounding</exec_depend>
+  <!-- The speech round trip of the report. -->
+  <exec_depend>rs_speech</exec_depend>
   <!-- The live demo's rita_sim node. -->
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>nav_msgs</exec_depend>

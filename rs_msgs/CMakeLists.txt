@@ -15,6 +15,9 @@ add_message_files(FILES
   GroundTruth.msg
   BehaviourCommand.msg
   BehaviourStatus.msg
+  AudioChunk.msg
+  Heard.msg
+  Spoken.msg
 )
 add_service_files(FILES GetStatistics.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)

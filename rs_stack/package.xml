@@ -12,5 +12,6 @@
   <exec_depend>en_behavior</exec_depend>
   <exec_depend>rs_exp</exec_depend>
   <exec_depend>rs_symbol_grounding</exec_depend>
+  <exec_depend>rs_speech</exec_depend>
   <export><metapackage/></export>
 </package>

@@ -9,6 +9,8 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 
-echo "== mypy rs_util rs_behavior_recovery"
+echo "== mypy rs_util rs_behavior_recovery rs_speech (its ROS-free core)"
 mypy --config-file pyproject.toml "$@" \
-  rs_util/src/rs_util rs_behavior_recovery/src/rs_behavior_recovery
+  rs_util/src/rs_util rs_behavior_recovery/src/rs_behavior_recovery \
+  rs_speech/src/rs_speech --exclude '_node\.py$' --exclude 'microphone\.py$'
+

@@ -38,3 +38,6 @@ sentence:
   # Words that read as a phrase of several words.
   phrases:
     side: on the side
+  # Other words or phrases a person may say for a word ({word: [synonym, ...]}), each read
+  # as that word; the speech grammar (rs_speech) takes them up without code changes.
+  synonyms: {}

@@ -177,3 +177,19 @@ def test_the_sentence_forms_of_the_vocabulary_are_not_the_ontology_files(tmp_pat
         ontology_with(tmp_path, "    side: on the side\n", "    left: to the left\n")
     with pytest.raises(OntologyError, match="sentence.positions: the sentence forms"):
         ontology_with(tmp_path, "sentence:\n", "sentence:\n  positions: {colour: [after]}\n")
+
+
+def test_a_synonym_in_the_ontology_file_reads_as_its_word(tmp_path):
+    ontology = ontology_with(
+        tmp_path, "  synonyms: {}\n", "  synonyms: {person: [human], left: on the port side}\n"
+    )
+    assert ontology.synonyms == {"human": "person", "on the port side": "left"}
+    scene = parse_sentence("There is a red human nearby on the port side.", ontology)
+    assert scene == [Concept("person", "red", "left", "nearby")]
+
+
+def test_a_synonym_that_is_already_a_word_or_of_no_word_is_refused(tmp_path):
+    with pytest.raises(OntologyError, match="'ball' \\(for 'person'\\) is empty or already"):
+        ontology_with(tmp_path, "  synonyms: {}\n", "  synonyms: {person: [ball]}\n")
+    with pytest.raises(OntologyError, match="synonyms names the unknown word 'purple'"):
+        ontology_with(tmp_path, "  synonyms: {}\n", "  synonyms: {purple: [violet]}\n")

@@ -33,6 +33,7 @@ def test_reproduce_writes_the_summary_metrics_and_report_of_a_figure(tmp_path):
                 "20",
                 "--no-progress",
                 "--no-demo",
+                "--no-speech",
             ]
         )
         == 0
@@ -84,3 +85,27 @@ def test_the_report_checks_each_measurement_against_its_target(tmp_path):
         "yes |" in targets
     )
     assert "non_symbolic.decision_ms" not in targets  # not measured: not listed
+
+
+def test_the_report_shows_the_speech_round_trip_with_its_targets_and_confusions(tmp_path):
+    from rs_exp.report import render_report
+    from rs_exp.results_io import update_metrics
+
+    speech = tmp_path / "speech"
+    speech.mkdir()
+    (speech / "round_trip.csv").write_text(
+        "condition,split,said,heard,confidence,correct\n"
+        "clean,held_out,push it,push it,0.2,1\nsnr10,held_out,push it,put it,0.1,0\n"
+    )
+    (speech / "confusions.csv").write_text("condition,said,heard,count\nsnr10,push,put,1\n")
+    update_metrics(
+        tmp_path / "metrics.csv",
+        [
+            ("speech.clean.held_out_sentence_accuracy", "0.95", ""),
+            ("speech.clean.held_out_wer", "0.08", ""),
+        ],
+    )
+    report = render_report(tmp_path)
+    assert "| speech.clean.held_out_sentence_accuracy | 0.950 | at least 0.9 | yes |" in report
+    assert "| speech.clean.held_out_wer | 0.080 | at most 0.05 | **no** |" in report
+    assert "| clean | (none) | | 0 |" in report and "| snr10 | push | put | 1 |" in report

@@ -26,6 +26,7 @@ PACKAGES = (
     "rs_msgs",
     "rs_behavior_recovery",
     "rs_symbol_grounding",
+    "rs_speech",
     "en_behavior",
     "rs_exp",
 )
@@ -34,6 +35,7 @@ LAYERS = (
     ("rs_util",),
     ("rs_msgs",),
     ("rs_behavior_recovery", "rs_symbol_grounding"),
+    ("rs_speech",),
     ("en_behavior",),
     ("rs_exp",),
 )

@@ -85,6 +85,12 @@ TARGETS: tuple[Target, ...] = (
     ),
     Target(("brain.crash_lost",), "20 kills of the brain: none it heard lost", high=0.0),
     Target(("symbolic.calibrated.decision_ms",), "at most 2 ms", high=2.0),
+    Target(("speech.clean.held_out_sentence_accuracy",), "at least 0.9", low=0.9),
+    Target(("speech.clean.held_out_wer",), "at most 0.05", high=0.05),
+    Target(("speech.clean.sentence_accuracy",), "at least 0.9", low=0.9),
+    Target(("speech.clean.wer",), "at most 0.05", high=0.05),
+    Target(("speech.synthesis_ms",), "a sentence: at most 300 ms", high=300.0),
+    Target(("speech.recognise_3s_ms",), "a 3 s utterance, one core: at most 1000 ms", high=1000.0),
 )
 
 
@@ -223,6 +229,33 @@ def _gallery(out: Path) -> list[str]:
     return lines
 
 
+def _speech_section(out: Path) -> list[str]:
+    """The confusions of the speech round trip (``speech/confusions.csv``)."""
+    trials = read_rows(out / "speech" / "round_trip.csv")
+    if not trials:
+        return []
+    lines = [
+        "## Speech round trip",
+        "",
+        "espeak-ng says sentences drawn from the grammar (made from the ontology; the first "
+        "half tuned the voice and the confidence threshold, the second is held out), "
+        "pocketsphinx hears them in grammar mode, clean and with white noise at 10 dB SNR "
+        "(`rs_speech/src/rs_speech/round_trip.py`). The `speech.*` metrics above are its "
+        "sentence accuracy and word error rate; the words confused, most frequent first "
+        '("" is a word missed or added):',
+        "",
+        "| condition | said | heard | count |",
+        "|---|---|---|---|",
+    ]
+    confusions = read_rows(out / "speech" / "confusions.csv")
+    for condition in dict.fromkeys(row["condition"] for row in trials):
+        rows = [r for r in confusions if r["condition"] == condition][:15]
+        if not rows:
+            lines.append(f"| {condition} | (none) | | 0 |")
+        lines += [f"| {condition} | {r['said']} | {r['heard']} | {r['count']} |" for r in rows]
+    return lines + [""]
+
+
 def render_report(out: str | os.PathLike) -> str:
     """The Markdown report of everything in the results folder ``out``."""
     out = Path(out)
@@ -243,6 +276,7 @@ def render_report(out: str | os.PathLike) -> str:
     for spec in FIGURES:
         lines += _figure_section(spec, summary, out)
     lines += _share_section(out)
+    lines += _speech_section(out)
     lines += _gallery(out)
     lines.append(NOTES)
     return "\n".join(lines)

@@ -9,9 +9,10 @@ finishes well within 3 minutes) and writes into the results folder (default
 - ``<figure>/<scenario>__<method>.csv``: ``attempt,mean,ci_low,ci_high`` per curve;
 - ``<figure>/welch.csv``: Welch's t-test of per-run final means against the reference;
 - ``summary.csv``: ``figure,scenario,method,final_mean,auc,runs,attempts``;
-- ``metrics.csv``: ``name,value,unit`` (state counts, wall times);
+- ``metrics.csv``: ``name,value,unit`` (state counts, wall times, the speech round trip);
 - ``oracle_share.csv``, ``oracle_share.png``: every learner's final mean as a share of
   the oracle's (:mod:`rs_exp.oracle_share`);
+- ``speech/round_trip.csv``, ``speech/confusions.csv``: the robot's voice heard by its ears;
 - ``REPORT.md``: the figures with each number beside the thesis's.
 
 Figures that compare recorded sensor data need the RGBD dataset (``data/dataset``) and the
@@ -238,6 +239,22 @@ def prepare_perception(out: Path, progress: bool = True) -> list[tuple[str, obje
     return [(r["name"], r["value"], r["unit"]) for r in read_rows(measured)]
 
 
+SPEECH_SENTENCES = 200
+QUICK_SPEECH_SENTENCES = 40
+
+
+def prepare_speech(out: Path, sentences: int, seed: int, progress: bool = True) -> list:
+    """The round trip of the robot's voice and ears (thesis 3.4): espeak-ng speaks sentences
+    drawn from the grammar, the recogniser hears them, clean and at 10 dB SNR; the trials
+    and confusions into ``out``/speech; its measurements."""
+    from rs_speech.round_trip_cli import measure
+
+    print(f"speech: {sentences} sentences spoken and heard, clean and at 10 dB SNR", flush=True)
+    started = time.perf_counter()
+    rows = measure(out / "speech", sentences, seed, 10.0, progress=progress)
+    return [*rows, ("speech.wall_s", f"{time.perf_counter() - started:.2f}", "s")]
+
+
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     parser = ArgumentParser(
         prog="reproduce",
@@ -282,6 +299,13 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
         help="run the live demo in the simulator (100 attempts, twice with "
         "one seed; default: on, off with --quick)",
     )
+    parser.add_argument(
+        "--speech",
+        action=argparse.BooleanOptionalAction,
+        default=None,
+        help=f"the speech round trip ({SPEECH_SENTENCES} sentences, "
+        f"{QUICK_SPEECH_SENTENCES} with --quick; default: on)",
+    )
     return parser.parse_args(argv)
 
 
@@ -308,6 +332,9 @@ def main(argv: list[str] | None = None) -> int:
         and (workspace.perceived_path().is_file() or not args.quick)
     ):
         metrics += prepare_perception(out, progress=not args.no_progress)
+    if args.speech if args.speech is not None else True:
+        sentences = QUICK_SPEECH_SENTENCES if args.quick else SPEECH_SENTENCES
+        metrics += prepare_speech(out, sentences, args.seed, progress=not args.no_progress)
     for name in sorted({v for key in args.figures for v in figure(key).dataset_variants}):
         metrics += prepare_variant(name, args.jobs, progress=not args.no_progress)
     for key in args.figures:

@@ -6,7 +6,9 @@ node names in lower case; the ontology generalisations of 6.3.1 replace a word b
 ancestor at a given depth (root = 0). The trees live in ``config/ontology.yaml``; their
 leaves are the words of the concept vocabulary (`rs_util.concepts`), which is what a concept
 is seen as, and the inner nodes are the generalisations. How a word reads in a sentence is
-the vocabulary's (`rs_util.concepts.ENGLISH`); the file adds the forms of the inner nodes.
+the vocabulary's (`rs_util.concepts.ENGLISH`); the file adds the forms of the inner nodes
+and the synonyms a person may say for any word ("human" for ``person``), which a sentence
+reads as that word.
 """
 
 from __future__ import annotations
@@ -50,10 +52,17 @@ _NAME = re.compile(r"[A-Za-z][A-Za-z_]*\Z")
 class Ontology:
     """Concept and property trees with the sentence forms of their words."""
 
-    def __init__(self, nodes: Mapping[str, Node], forms: SentenceForms = ENGLISH) -> None:
+    def __init__(
+        self,
+        nodes: Mapping[str, Node],
+        forms: SentenceForms = ENGLISH,
+        synonyms: Mapping[str, str] | None = None,
+    ) -> None:
         self.nodes = dict(nodes)
         self.forms = forms
         """How the words read in a sentence: the vocabulary's and the inner nodes'."""
+        self.synonyms = dict(synonyms or {})
+        """Other words or phrases for a word, each read as that word (``human`` -> ``person``)."""
         self._ancestors = {word: self._path(word) for word in self.nodes}
 
     # -- loading ---------------------------------------------------------------------------
@@ -86,12 +95,12 @@ class Ontology:
                 raise OntologyError(f"no tree for '{facet.value}'")
             _check_leaves(facet, nodes)
         sentence = data.get("sentence") or {}
-        unknown = sorted(set(sentence) - {"preferred", "phrases"})
+        unknown = sorted(set(sentence) - {"preferred", "phrases", "synonyms"})
         if unknown:
             raise OntologyError(
                 f"sentence.{unknown[0]}: the sentence forms of the vocabulary are "
                 "rs_util.concepts.ENGLISH; the file gives only the 'preferred' sides and "
-                "'phrases' of its inner nodes"
+                "'phrases' of its inner nodes and the 'synonyms' of any word"
             )
         preferred = {
             word: _position(value)
@@ -103,7 +112,7 @@ class Ontology:
         }
         forms = ENGLISH.extended(preferred, phrases)
         _check_phrases(phrases, forms, nodes)
-        return cls(nodes, forms)
+        return cls(nodes, forms, _synonyms(sentence.get("synonyms") or {}, nodes, forms))
 
     # -- the trees -------------------------------------------------------------------------
     def node(self, word: str) -> Node:
@@ -230,6 +239,28 @@ def _check_phrases(
                     f"sentence.phrases.{word}: the phrase {phrase!r} names the word "
                     f"'{other}' (it reads as {forms.phrase(other)!r})"
                 )
+
+
+def _synonyms(data: Any, nodes: Mapping[str, Node], forms: SentenceForms) -> dict[str, str]:
+    """``{word: [synonym, ...]}`` of the file as ``{synonym: word}``; a synonym is no word
+    or phrase of the ontology already, nor another word's synonym."""
+    if not isinstance(data, Mapping):
+        raise OntologyError("sentence.synonyms must map each word to a list of synonyms")
+    taken = set(nodes) | {forms.phrase(word) for word in nodes}
+    synonyms: dict[str, str] = {}
+    for word, said in data.items():
+        word = str(word).lower()
+        if word not in nodes:
+            raise OntologyError(f"sentence.synonyms names the unknown word '{word}'")
+        for text in [said] if isinstance(said, str) else list(said or []):
+            synonym = " ".join(str(text).lower().split())
+            if not synonym or synonym in taken or synonym in synonyms:
+                raise OntologyError(
+                    f"sentence.synonyms: '{synonym}' (for '{word}') is empty or already "
+                    "a word, phrase or synonym of the ontology"
+                )
+            synonyms[synonym] = word
+    return synonyms
 
 
 def _position(value: Any) -> Side:

@@ -52,6 +52,7 @@ class _Parser:
         # Every word and multi-word phrase of the ontology, keyed by its words.
         self.lexicon: dict[tuple[str, ...], str] = {(word,): word for word in ontology.nodes}
         self.lexicon.update({tuple(p.split()): w for w, p in ontology.forms.phrases.items()})
+        self.lexicon.update({tuple(s.split()): w for s, w in ontology.synonyms.items()})
         self.longest = max(len(key) for key in self.lexicon)
 
     def parse(self) -> list[Concept]:

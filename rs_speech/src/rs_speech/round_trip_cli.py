@@ -1,0 +1,102 @@
+"""``rosrun rs_speech speech_round_trip``: espeak-ng speaks sentences of the grammar, the
+recogniser hears them in grammar mode, clean and in white noise (`rs_speech.round_trip`).
+
+Writes ``<out>/round_trip.csv`` (every trial), ``<out>/confusions.csv`` (said, heard,
+count per condition); `measure` returns the ``speech.*`` rows of the main job's metrics.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import sys
+from pathlib import Path
+
+from tqdm import tqdm
+
+from rs_speech.config import load_speech
+from rs_speech.recognition import Recogniser
+from rs_speech.round_trip import HELD_OUT, Trial, draw_sentences, run, score
+
+
+def parse_args(argv: list[str] | None) -> argparse.Namespace:
+    parser = argparse.ArgumentParser(prog="speech_round_trip", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--sentences", type=int, default=200, help="sentences drawn (default 200)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the draw and the noise")
+    parser.add_argument("--snr", type=float, default=10.0, help="noise condition, dB (default 10)")
+    parser.add_argument("--out", type=Path, default=Path("results/speech"), help="output folder")
+    parser.add_argument("--config", type=Path, default=None, help="speech settings (YAML)")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    return parser.parse_args(argv)
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parse_args(argv)
+    if args.sentences < 2:
+        print("speech_round_trip: error: --sentences must be at least 2", file=sys.stderr)
+        return 2
+    try:
+        measure(args.out, args.sentences, args.seed, args.snr, args.config, not args.no_progress)
+    except (OSError, ValueError) as error:
+        print(f"speech_round_trip: error: {error}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def measure(
+    out: Path,
+    sentences: int = 200,
+    seed: int = 0,
+    snr: float = 10.0,
+    config: Path | None = None,
+    progress: bool = True,
+) -> list[tuple[str, str, str]]:
+    """Run the round trip, clean and at ``snr`` dB, into ``out``; its metrics rows."""
+    speech = load_speech(config)
+    recogniser = Recogniser()
+    drawn = draw_sentences(speech.grammar, sentences, seed)
+    conditions = (("clean", None), (f"snr{snr:g}", snr))
+    trials: list[Trial] = []
+    for condition, noise in conditions:
+        bar = tqdm(drawn, desc=f"speech {condition}", disable=not progress)
+        trials += run(bar, speech.grammar, recogniser, speech.voice, noise, seed)
+    out.mkdir(parents=True, exist_ok=True)
+    _write_trials(out / "round_trip.csv", trials)
+    rows = [("speech.sentences", str(sentences), "sentences")]
+    confusions = []
+    for condition, noise in conditions:
+        of = [t for t in trials if t.snr_db == noise]
+        held, every = score([t for t in of if t.split == HELD_OUT]), score(of)
+        rows += [
+            (f"speech.{condition}.sentence_accuracy", f"{every.sentence_accuracy:.4f}", ""),
+            (f"speech.{condition}.wer", f"{every.word_error_rate:.4f}", ""),
+            (f"speech.{condition}.held_out_sentence_accuracy", f"{held.sentence_accuracy:.4f}", ""),
+            (f"speech.{condition}.held_out_wer", f"{held.word_error_rate:.4f}", ""),
+        ]
+        confusions += [(condition, *c) for c in every.confusions]
+        print(
+            f"speech {condition}: {every.sentences} sentences, accuracy "
+            f"{every.sentence_accuracy:.3f} (held out {held.sentence_accuracy:.3f}), WER "
+            f"{every.word_error_rate:.4f} (held out {held.word_error_rate:.4f})",
+            flush=True,
+        )
+    with open(out / "confusions.csv", "w", newline="", encoding="utf-8") as stream:
+        writer = csv.writer(stream)
+        writer.writerow(["condition", "said", "heard", "count"])
+        writer.writerows(confusions)
+    return rows
+
+
+def _write_trials(path: Path, trials: list[Trial]) -> None:
+    with open(path, "w", newline="", encoding="utf-8") as stream:
+        writer = csv.writer(stream)
+        writer.writerow(["condition", "split", "said", "heard", "confidence", "correct"])
+        for t in trials:
+            condition = "clean" if t.snr_db is None else f"snr{t.snr_db:g}"
+            writer.writerow(
+                [condition, t.split, t.said, t.heard, f"{t.confidence:.4f}", int(t.correct)]
+            )
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,82 @@
+"""The grammar is the ontology's and the symbolic recoverer's: every sentence it draws
+parses, and a synonym added to a copy of the ontology file is in it."""
+
+import numpy as np
+import pytest
+
+from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
+from rs_behavior_recovery.symbolic.sentence import parse_sentence
+from rs_speech.commands import Command, normalise, read_commands
+from rs_speech.config import load_speech
+from rs_speech.recognition import Recognition
+from rs_speech.understanding import Meaning, understand
+
+SPEECH = load_speech()
+
+
+def test_every_drawn_sentence_is_a_command_or_parses_as_a_scene():
+    rng = np.random.default_rng(3)
+    kinds = set()
+    for _ in range(300):
+        sentence = SPEECH.grammar.sample(rng)
+        if sentence in SPEECH.commands:
+            kinds.add("command")
+            continue
+        concepts = parse_sentence(sentence, SPEECH.ontology)
+        assert len(concepts) <= SPEECH.grammar.max_phrases
+        kinds.add("scene" if concepts else "nothing")
+    assert kinds == {"command", "scene", "nothing"}
+
+
+def test_the_jsgf_names_the_words_phrases_and_commands():
+    text = SPEECH.grammar.jsgf()
+    assert text.startswith("#JSGF V1.0;")
+    for said in ("a distant red person", "a yellow box", "on the left", "in the middle"):
+        assert said in text
+    for command in ("push it", "ask the person", "take another route", "go on", "stop"):
+        assert command in text
+    assert "an red" not in text and "a distant" in text
+
+
+def test_the_thesis_sentence_is_a_sentence_of_the_grammar():
+    said = normalise("There is a red ball nearby on the left and a distant person in the middle.")
+    heard = understand(Recognition(said, 0.9, 3.0), SPEECH.ontology, SPEECH.commands, 0.05)
+    assert heard.meaning is Meaning.SCENE
+    assert [c.label for c in heard.concepts] == ["nearby-left-red-ball", "distant-middle-person"]
+
+
+def test_a_synonym_added_to_a_copy_of_the_ontology_file_is_in_the_grammar(tmp_path):
+    text = (CONFIG_DIR / "ontology.yaml").read_text()
+    ontology = tmp_path / "ontology.yaml"
+    ontology.write_text(text.replace("  synonyms: {}\n", "  synonyms: {person: [human]}\n"))
+    settings = tmp_path / "speech.yaml"
+    settings.write_text(f"grammar: {{ontology: {ontology}}}\ncommands: {{push it: push}}\n")
+    speech = load_speech(settings)
+    assert "human" in speech.grammar.words() and "a red human" in speech.grammar.jsgf()
+    heard = understand(
+        Recognition("there is a human nearby", 0.5, 1.0), speech.ontology, speech.commands, 0.05
+    )
+    assert [c.label for c in heard.concepts] == ["nearby-person"]
+
+
+def test_commands_name_the_recoveries_and_unknown_ones_are_refused():
+    assert SPEECH.commands["push it"] is Command.PUSH
+    assert SPEECH.commands["take another route"].solution.value == "alternative_route"
+    assert SPEECH.commands["stop"].solution is None
+    with pytest.raises(ValueError, match="unknown command 'dance'"):
+        read_commands({"dance now": "dance"})
+
+
+@pytest.mark.parametrize(
+    ("text", "confidence", "meaning", "reason"),
+    [
+        ("push it", 0.5, Meaning.COMMAND, ""),
+        ("", 0.0, Meaning.NOT_UNDERSTOOD, "nothing was heard"),
+        ("push it", 0.01, Meaning.NOT_UNDERSTOOD, "confidence 0.010 under 0.050"),
+        ("there is a ball in the", 0.5, Meaning.NOT_UNDERSTOOD, "a broken phrase 'in the'"),
+    ],
+)
+def test_what_a_heard_sentence_means(text, confidence, meaning, reason):
+    heard = understand(Recognition(text, confidence, 1.0), SPEECH.ontology, SPEECH.commands, 0.05)
+    assert heard.meaning is meaning
+    assert heard.reason.startswith(reason)
