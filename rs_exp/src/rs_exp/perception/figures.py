@@ -12,7 +12,6 @@ labelled, the perceived sentence beneath with the true one) and ``confusion.png`
 
 from __future__ import annotations
 
-import json
 import os
 from pathlib import Path
 
@@ -29,6 +28,7 @@ from rs_symbol_grounding.perception import FEATURE_NAMES  # noqa: E402
 from rs_symbol_grounding.pipeline import SymbolPerception  # noqa: E402
 from rs_util.cli import ArgumentParser, entry_point, positive_int  # noqa: E402
 from rs_util.concepts import sentence_of  # noqa: E402
+from rs_util.input_files import load_json  # noqa: E402
 
 CLASS_COLOURS = {
     "ball": (0.95, 0.35, 0.10),
@@ -185,7 +185,7 @@ def main(argv: list[str] | None = None) -> int:
             )
             written.append(_save(figure, args.out / f"segments_{truth.index:04d}.png"))
     if args.evaluation.is_file():
-        evaluation = json.loads(args.evaluation.read_text())
+        evaluation = load_json(args.evaluation)
         written.append(_save(draw_confusion(evaluation), args.out / "confusion.png"))
     print(f"perception figures: {len(written)} in {args.out}")
     return 0
