@@ -1,0 +1,92 @@
+"""Nodes with a bad parameter or file at start: one FATAL line naming the field, exit status 2.
+
+A real ROS master runs on a free port; each node is started as ``rosrun`` would start it,
+on this interpreter, and must end by itself with status 2, its log holding exactly one
+FATAL line ``<node>: error: ...`` that names the field, and no traceback.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+pytestmark = pytest.mark.skipif(shutil.which("rosmaster") is None, reason="no ROS master")
+
+
+@pytest.fixture(scope="module")
+def master():
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    uri = f"http://127.0.0.1:{port}"
+    process = subprocess.Popen(
+        ["rosmaster", "--core", "-p", str(port)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    deadline = time.monotonic() + 30
+    while time.monotonic() < deadline:
+        with socket.socket() as probe:
+            if probe.connect_ex(("127.0.0.1", port)) == 0:
+                break
+        time.sleep(0.1)
+    yield {**os.environ, "ROS_MASTER_URI": uri, "ROS_HOME": os.environ.get("ROS_HOME", "/tmp")}
+    process.terminate()
+    process.wait(timeout=10)
+
+
+def write(tmp_path: Path, name: str, text: str) -> str:
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return str(path)
+
+
+NODES = {
+    "dataset_world_duplicate_key": (
+        "rs_exp/nodes/dataset_world",
+        lambda t: ["_scenario:=" + write(t, "s.yaml", "situations: all\nsituations: blocking\n")],
+        "dataset_world: error:",
+        "key 'situations' is given twice",
+    ),
+    "rita_sim_bad_parameter": (
+        "rs_exp/nodes/rita_sim",
+        lambda t: ["_seed:=many"],
+        "rita_sim: error:",
+        "'seed'",
+    ),
+    "symbol_perception_bad_settings": (
+        "rs_symbol_grounding/nodes/symbol_perception",
+        lambda t: [
+            "_templates:=" + write(t, "templates.npz", ""),
+            "_config:=" + write(t, "p.yaml", "segmentation:\n  neighbours: 0\n"),
+        ],
+        "symbol_perception: error:",
+        "segmentation.neighbours",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", NODES)
+def test_a_node_with_a_bad_start_logs_one_fatal_line_and_exits_2(master, tmp_path, case):
+    script, arguments, prefix, words = NODES[case]
+    name = f"__name:=bad_{case}"
+    done = subprocess.run(
+        [sys.executable, str(ROOT / script), *arguments(tmp_path), name],
+        capture_output=True,
+        text=True,
+        env=master,
+        timeout=120,
+    )
+    output = done.stdout + done.stderr
+    fatal = [line for line in output.splitlines() if "[FATAL]" in line]
+    assert done.returncode == 2, output
+    assert len(fatal) == 1 and prefix in fatal[0] and words in fatal[0], output
+    assert "Traceback" not in output
