@@ -9,13 +9,12 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from rs_behavior_recovery.symbolic.ontology import Ontology
 from rs_speech.commands import Command, read_commands
 from rs_speech.grammar import Grammar
 from rs_speech.synthesis import Voice
 from rs_util.config import ConfigError, load_config
+from rs_util.input_files import InputFileError, load_yaml
 
 CONFIG = Path(__file__).resolve().parents[2] / "config" / "speech.yaml"
 
@@ -66,8 +65,13 @@ def load_speech(
     """The speech settings of a YAML file (default ``config/speech.yaml``) with
     ``overrides`` (dotted keys, e.g. ROS parameters) on top."""
     path = Path(path) if path is not None else CONFIG
-    with open(path, encoding="utf-8") as stream:
-        data = dict(yaml.safe_load(stream) or {})
+    try:
+        loaded = load_yaml(path) or {}
+    except InputFileError as error:
+        raise ConfigError(str(error)) from None
+    if not isinstance(loaded, dict):
+        raise ConfigError(f"{path}: expected a mapping of settings")
+    data = dict(loaded)
     try:
         commands = read_commands(data.pop("commands", None))
     except ValueError as error:

@@ -17,10 +17,11 @@ from tqdm import tqdm
 from rs_speech.config import load_speech
 from rs_speech.recognition import Recogniser
 from rs_speech.round_trip import HELD_OUT, Trial, draw_sentences, run, score
+from rs_util.cli import ArgumentParser, InputError, entry_point
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
-    parser = argparse.ArgumentParser(prog="speech_round_trip", description=__doc__.split("\n\n")[0])
+    parser = ArgumentParser(prog="speech_round_trip", description=__doc__.split("\n\n")[0])
     parser.add_argument("--sentences", type=int, default=200, help="sentences drawn (default 200)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the draw and the noise")
     parser.add_argument("--snr", type=float, default=10.0, help="noise condition, dB (default 10)")
@@ -30,16 +31,12 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     return parser.parse_args(argv)
 
 
+@entry_point("speech_round_trip")
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     if args.sentences < 2:
-        print("speech_round_trip: error: --sentences must be at least 2", file=sys.stderr)
-        return 2
-    try:
-        measure(args.out, args.sentences, args.seed, args.snr, args.config, not args.no_progress)
-    except (OSError, ValueError) as error:
-        print(f"speech_round_trip: error: {error}", file=sys.stderr)
-        return 1
+        raise InputError("--sentences must be at least 2")
+    measure(args.out, args.sentences, args.seed, args.snr, args.config, not args.no_progress)
     return 0
 
 
