@@ -23,7 +23,6 @@ Usage: ``tools/benchmark_sweep.py [--grid G] [--workers 2] [--repeats 1] [--sche
 
 from __future__ import annotations
 
-import argparse
 import os
 import signal
 import statistics
@@ -45,6 +44,7 @@ from rs_exp.cluster import Engine, dask_client  # noqa: E402
 from rs_exp.results_io import update_metrics  # noqa: E402
 from rs_exp.sweep import Grid, grid_cells, load_cell, load_grid, run_sweep  # noqa: E402
 from rs_exp.sweep.cells import CELLS_DIR  # noqa: E402
+from rs_util.cli import ArgumentParser, entry_point, positive_int  # noqa: E402
 
 
 def timed(grid: Grid, out: Path, engine: Engine, **kwargs) -> float:
@@ -110,15 +110,16 @@ def kill_the_sweep(grid_path: Path, grid: Grid, out: Path, workers: int) -> tupl
     return before, rerun.ran
 
 
-def main() -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+@entry_point("benchmark_sweep")
+def main(argv: list[str] | None = None) -> int:
+    parser = ArgumentParser(prog="benchmark_sweep", description=__doc__.split("\n\n")[0])
     parser.add_argument("--grid", type=Path, default=ROOT / "rs_exp/sweeps/epsilon.yaml")
-    parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument("--repeats", type=int, default=1)
+    parser.add_argument("--workers", type=positive_int, default=2)
+    parser.add_argument("--repeats", type=positive_int, default=1)
     parser.add_argument("--scheduler", default=None)
     parser.add_argument("--dir", type=Path, default=None)
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
-    args = parser.parse_args()
+    args = parser.parse_args(argv)
     grid = load_grid(args.grid)
     cells = len(grid_cells(grid))
     base = Path(args.dir or tempfile.mkdtemp(prefix="rs_sweep_bench_"))

@@ -93,7 +93,12 @@ def tool(name: str):
     return module.main
 
 
-WITH_METRICS = ("benchmark_non_symbolic", "benchmark_symbolic", "benchmark_store")
+WITH_METRICS = (
+    "benchmark_non_symbolic",
+    "benchmark_symbolic",
+    "benchmark_store",
+    "benchmark_sweep",
+)
 TOOL_ARGUMENTS = [
     ("benchmark_fig41", ["--runs", "0"], "--runs"),
     ("benchmark_fig41", ["--repeats", "-2"], "--repeats"),
@@ -106,6 +111,8 @@ TOOL_ARGUMENTS = [
     ("benchmark_store", ["--repeats", "0"], "--repeats"),
     ("measure_non_symbolic", ["--jobs", "0"], "--jobs"),
     ("measure_non_symbolic", ["--runs", "-5"], "--runs"),
+    ("benchmark_sweep", ["--workers", "0"], "--workers"),
+    ("benchmark_sweep", ["--grid", "/nonexistent/grid.yaml"], "/nonexistent/grid.yaml"),
 ]
 
 
