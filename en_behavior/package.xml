@@ -11,6 +11,8 @@
   <depend>rs_msgs</depend>
   <depend>rs_util</depend>
   <depend>rs_behavior_recovery</depend>
+  <depend>rs_symbol_grounding</depend>
+  <depend>sensor_msgs</depend>
   <exec_depend>roslib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <!-- The experience store: SQLAlchemy, its migrations, and the PostgreSQL driver that

@@ -9,7 +9,12 @@
        (templates of the main job) instead of the scene's ground truth:
        roslaunch rs_exp arena.launch recoverer:=symbolic perception:=true
        and with the calibrated symbolic learner:
-       roslaunch rs_exp arena.launch recoverer:=symbolic learner:=calibrated perception:=true -->
+       roslaunch rs_exp arena.launch recoverer:=symbolic learner:=calibrated perception:=true
+       With recoverer:=non_symbolic the brain reads the top camera's colour and depth
+       images at each failure and describes them itself, with the settings of
+       non_symbolic_config (default: discovered states on the hue x depth features;
+       non_symbolic_config:=$(find rs_behavior_recovery)/config/non_symbolic.yaml: the
+       thesis's chapter 5). -->
   <arg name="recoverer" default="ground_truth"/>
   <!-- The symbolic recoverer's learner: naive_bayes (chapter 6) or calibrated. -->
   <arg name="learner" default="naive_bayes"/>
@@ -23,6 +28,7 @@
   <arg name="rate" default="10.0"/>
   <arg name="output" default="screen"/>
   <arg name="perception" default="false"/>
+  <arg name="non_symbolic_config" default="$(find rs_behavior_recovery)/config/discovery.yaml"/>
   <arg name="templates" default="$(find rs_exp)/../data/perception/templates.npz"/>
   <!-- Test nodes that must listen to world/truth before simulated time starts. -->
   <arg name="truth_subscribers" default="0"/>
@@ -60,5 +66,14 @@
            name="recoverer_config/learner" value="calibrated"/>
     <param if="$(eval arg('learner') == 'calibrated' and arg('recoverer') == 'symbolic')"
            name="recoverer_config/representations" value="representations_calibrated.yaml"/>
+    <rosparam if="$(eval arg('recoverer') == 'non_symbolic')" command="load"
+              file="$(arg non_symbolic_config)" ns="recoverer_config"/>
+    <rosparam if="$(eval arg('recoverer') == 'non_symbolic')">
+      observation_key: colour+depth
+      perception:
+        - {topic: failure, type: rs_msgs/FailureEvent, key: failure}
+        - {topic: camera/rgb/image_raw, type: sensor_msgs/Image, key: colour}
+        - {topic: camera/depth/image_raw, type: sensor_msgs/Image, key: depth}
+    </rosparam>
   </node>
 </launch>

@@ -59,11 +59,16 @@ class RecoveryListener:
 
 
 def describe_observation(value: Any) -> str:
-    """An observation as text for the experience: symbols joined by spaces."""
+    """An observation as text for the experience: symbols joined by spaces; named images
+    by their sizes (``colour:480x640x3 depth:480x640``)."""
     if value is None:
         return ""
     if isinstance(value, (list, tuple)) and all(isinstance(item, str) for item in value):
         return " ".join(value) if value else NOTHING
+    if isinstance(value, dict):  # camera images (colour+depth): their sizes, not pixels
+        return " ".join(
+            f"{key}:{'x'.join(map(str, getattr(v, 'shape', ())))}" for key, v in value.items()
+        )
     return str(value)
 
 
@@ -108,18 +113,28 @@ class FailureHandler:
         memory = behaviour.memory
         assert memory is not None
         label = failure.label or self._reported_label(memory, behaviour, failure)
-        observation = memory.last(self.observation_key)
-        too_old = failure.stamp - self.max_observation_age
-        if observation is not None and observation.stamp < too_old:
-            observation = None
         return FailureContext(
             behaviour=behaviour.name,
             options=tuple(options),
             parameters=dict(behaviour.parameters),
             label=label,
-            observation=None if observation is None else observation.value,
+            observation=self._observation(memory, failure.stamp),
             stamp=failure.stamp,
         )
+
+    def _observation(self, memory: Memory, stamp: float) -> Any:
+        """The newest observation named ``observation_key`` that is recent enough; with
+        several names joined by ``+`` (``colour+depth``), a mapping of each name to its
+        newest value, or None unless all of them are recent enough."""
+        too_old = stamp - self.max_observation_age
+        names = self.observation_key.split("+")
+        values = {}
+        for name in names:
+            observation = memory.last(name)
+            if observation is None or observation.stamp < too_old:
+                return None
+            values[name] = observation.value
+        return values if len(names) > 1 else values[names[0]]
 
     def decide(
         self,

@@ -71,9 +71,21 @@ def _facet(kind: str) -> Facet | None:
     return facet
 
 
+def camera_image(message: Any) -> Any:
+    """A ``sensor_msgs/Image`` as an array: colour (``rgb8``, ``bgr8``, ...) as H x W x 3
+    ``uint8`` RGB, depth (``32FC1`` metres, ``16UC1`` millimetres) as H x W ``float32``
+    metres with NaN where there is no return (what the non-symbolic recoverer reads)."""
+    from rs_symbol_grounding.messages import colour_image, depth_image
+
+    if message.encoding.upper() in ("32FC1", "16UC1", "MONO16"):
+        return depth_image(message)
+    return colour_image(message)
+
+
 CONVERTERS: dict[str, Callable[[Any], Any]] = {
     "rs_msgs/FailureEvent": failure_report,
     "rs_msgs/SymbolicRepresentation": symbols,
+    "sensor_msgs/Image": camera_image,
 }
 
 
