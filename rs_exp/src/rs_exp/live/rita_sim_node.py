@@ -44,6 +44,9 @@ from . import messages
 from .config import LiveConfig, flatten, load_config
 from .world import ArenaWorld, FailureNotice, Report, Said
 
+FRAME_DELIVERY = 0.3
+"""Wall seconds a failure's camera frame is given to reach its subscribers before the
+failure's status is published (simulated time stands still meanwhile)."""
 _FRAMES = ("laser_link", "top_camera_rgb_optical_frame", "lower_camera_rgb_optical_frame")
 _CAMERA_TOPICS = (
     "camera/rgb/image_raw",
@@ -262,7 +265,14 @@ class RitaSimNode:
         )
 
     def _publish_outbox(self) -> None:
-        for item in self.world.take_outbox():
+        items = self.world.take_outbox()
+        if self.config.rates.camera_on_failure and self.config.truth_symbols:
+            # The failure's frame before its status and event: a brain that decides on the
+            # camera images (the non-symbolic recoverer) has them when it hears of it.
+            if any(isinstance(item, FailureNotice) for item in items):
+                if self._publish_camera().startswith("published"):
+                    time.sleep(FRAME_DELIVERY)  # simulated time stands still meanwhile
+        for item in items:
             if isinstance(item, Report):
                 self._publish_report(item)
             elif isinstance(item, FailureNotice):
@@ -319,8 +329,6 @@ class RitaSimNode:
         )
         event.header.stamp = messages.stamp(notice.stamp)
         self.failure.publish(event)
-        if self.config.rates.camera_on_failure and self.config.truth_symbols:
-            self._publish_camera()
         if self.config.frames_dir and notice.attempt <= self.config.frames_at_failures:
             self.world.sim.save_frames(self.config.frames_dir, f"attempt_{notice.attempt:03d}")
 
