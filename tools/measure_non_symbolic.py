@@ -15,9 +15,15 @@ For a situation-feature matrix (default: the main job's
 - **fig 5.4 in brief**: dynamic k, k = 10, 50, N over the same 250 incremental runs
   (``rs_exp.batches.run_non_symbolic_batch``), final means and the own share of their late
   selections;
+- **purity per feature set**: the 1-NN and 20-NN same-state shares of every feature set
+  whose file the workspace holds (``grid450``; ``hue_depth``, heading-invariant), on
+  scenario 1 (type), scenario 2 (type, colour) and all 2340 by the decisive (type, colour);
 - with ``--curves``, figures 5.3 (scenarios 1 and 3) and 5.4 at ``--runs`` runs through the
   experiment runner, with the seeds ``reproduce`` uses: final means and Welch's p of
-  dynamic k against each fixed k, and of non-symbolic against ground truth.
+  dynamic k against each fixed k, and of non-symbolic against ground truth; then every
+  method (``non_symbolic/discovery``, the faithful ``non_symbolic/dynamic``, fixed k,
+  ground truth and the oracle) on the incremental scenario and scenarios 1-3, on the same
+  seeds, with Welch's p of ``non_symbolic/discovery`` against each.
 
 Two diagnostics: ``--ideal SIGMA`` replaces the features by ideal ones (the one-hot of the
 blocking type plus Gaussian noise of SIGMA per value: every state one tight cluster), which
@@ -186,6 +192,70 @@ def curves(features: str, runs: int, seed: int, jobs: int, extra: str = "") -> N
         )
 
 
+FEATURE_SETS = ("grid450", "hue_depth")
+
+
+def decisive_label(situation) -> str:
+    """Scenario 3's decisive state: the blocking concept's colour and type, or nothing."""
+    blocking = situation.blocking
+    return NOTHING if blocking is None else f"{blocking.colour.value}-{blocking.type.value}"
+
+
+def feature_set_purity(variant: str | None) -> None:
+    """1-NN and 20-NN same-state shares of each feature set the workspace holds."""
+    for kind in FEATURE_SETS:
+        path = workspace.situation_features_path(variant, kind)
+        if not path.is_file():
+            print(f"purity {kind}: no {path} (rosrun rs_exp situation_features --features {kind})")
+            continue
+        matrix = np.load(path)
+        distances = SituationDistances(matrix, matrix.shape[1])
+        cells = []
+        for name, scenario, label in (
+            ("scenario1", "scenario1", None),
+            ("scenario2", "scenario2", None),
+            ("all/decisive", "scenario3", decisive_label),
+        ):
+            one = nearest_same_state(distances, scenario, label)
+            twenty = nearest_same_state(distances, scenario, label, n=20)
+            cells.append(f"{name} {one:.3f} / {twenty:.3f}")
+        print(f"purity {kind} ({matrix.shape[1]} values), 1-NN / 20-NN: " + ", ".join(cells))
+
+
+EVERY_METHOD = (
+    "non_symbolic/discovery",
+    "non_symbolic/dynamic",
+    "non_symbolic/k10",
+    "non_symbolic/k50",
+    "non_symbolic/kN",
+    "ground_truth/egreedy",
+    "oracle/ie",
+)
+
+
+def every_method(runs: int, seed: int, jobs: int) -> None:
+    """Every method on the incremental scenario and scenarios 1-3, on the same seeds."""
+    scenarios = ("incremental", "scenario1", "scenario2", "scenario3")
+    specs = [
+        CurveSpec(s, Method.parse(m), runs=runs, seed=seed) for s in scenarios for m in EVERY_METHOD
+    ]
+    done = run_curves(specs, jobs=jobs, progress=False)
+    by_key = {(spec.scenario, spec.method.name): c for c, spec in zip(done, specs, strict=True)}
+    for scenario in scenarios:
+        ours = by_key[scenario, EVERY_METHOD[0]]
+        oracle = by_key[scenario, "oracle/ie"].final_mean
+        print(f"{scenario} ({runs} runs): {EVERY_METHOD[0]} {ours.final_mean:.3f}")
+        for method in EVERY_METHOD[1:]:
+            curve = by_key[scenario, method]
+            test = welch_t_test(ours.final_means, curve.final_means)
+            print(
+                f"  {method:<22} {curve.final_mean:.3f} (share of oracle "
+                f"{curve.final_mean / oracle:.2f}); discovery - it "
+                f"{test.mean_a - test.mean_b:+.3f}, p {test.p_value:.3g}"
+            )
+        print(f"  share of oracle of {EVERY_METHOD[0]}: {ours.final_mean / oracle:.2f}")
+
+
 @entry_point("measure_non_symbolic")
 def main(argv: list[str] | None = None) -> int:
     parser = ArgumentParser(prog="measure_non_symbolic", description=__doc__.split("\n\n")[0])
@@ -274,8 +344,10 @@ def main(argv: list[str] | None = None) -> int:
         f"median k over the last {late} attempts {shares['median_k_late']:.0f}"
     )
     brief_figure_5_4(results, runs, late, args.entrance)
+    feature_set_purity(args.dataset)
     if args.curves:
         curves(features, args.runs, args.seed, args.jobs, args.extra)
+        every_method(args.runs, args.seed, args.jobs)
     return 0
 
 
