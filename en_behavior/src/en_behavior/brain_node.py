@@ -5,7 +5,8 @@
 with ``rs_behavior_recovery.registry.create``, and ticks the top-level behaviour at
 ``~rate`` Hz of ROS time (simulated time when ``use_sim_time`` is set):
 
-* sensor integration: perception topics (``failure``, ``symbols``, ...) into memory;
+* sensor integration: perception topics (``failure``, ``symbols``, ...) into memory, and
+  what people say on ``heard`` (a scene as symbols, a command as the next recovery);
 * behaviours: episodes of ``enter_room`` with failure recovery;
 * body: ``rs_msgs/BehaviourCommand`` on ``behaviour/command`` to the executor, whose
   ``rs_msgs/BehaviourStatus`` reports arrive on ``behaviour/status``.
@@ -37,6 +38,7 @@ from en_behavior.experience import ExperienceStore, describe
 from en_behavior.failure_handling import FailureHandler
 from en_behavior.memory import Memory
 from en_behavior.ros_executor import TopicExecutor
+from en_behavior.ros_hearing import HearingCache
 from en_behavior.ros_perception import PerceptionCache
 from en_behavior.ros_reporter import RosRecoveryReporter
 from en_behavior.storage import StoreError, open_store, replay
@@ -159,6 +161,8 @@ def main(argv: list[str] | None = None) -> None:
     handler.store = writes
     executor = TopicExecutor()
     perception = PerceptionCache(config.perception_sources)
+    hearing = HearingCache(config.hearing_topic, handler, config.observation_key, config.advice_age)
+    sensors = [perception.integrate] + ([hearing.integrate] if config.hearing_topic else [])
     root = build_task(
         config.task,
         executor,
@@ -166,9 +170,7 @@ def main(argv: list[str] | None = None) -> None:
         np.random.default_rng(config.seed),
         until=attempt_budget(handler, config.attempts),
     )
-    brain = Brain(
-        root, memory, rate=config.rate, sensors=[perception.integrate], body=[executor.flush]
-    )
+    brain = Brain(root, memory, rate=config.rate, sensors=sensors, body=[executor.flush])
     service = StatisticsService(writes, recoverer, brain.lock)
     rospy.on_shutdown(writes.close)  # a last try to store what is kept
 
@@ -177,6 +179,8 @@ def main(argv: list[str] | None = None) -> None:
         reporter.setup()
         executor.setup()
         perception.setup()
+        if config.hearing_topic:
+            hearing.setup()
         service.setup()
     except ValueError as error:  # e.g. a perception topic of an unknown message type
         rospy.logfatal("%s: %s", rospy.get_name(), error)

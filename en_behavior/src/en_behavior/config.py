@@ -105,6 +105,12 @@ class BrainConfig:
     again; the experience is kept in memory meanwhile."""
     store_retry_max: float = 30.0
     """The delay doubles at every refusal up to this many seconds."""
+    hearing_topic: str = "heard"
+    """What people say (``rs_msgs/Heard`` from rs_speech's listen node): a scene enters the
+    memory under ``observation_key`` with its speaker as source, a command is the next
+    recovery tried; "" hears nothing."""
+    advice_age: float = 30.0
+    """Seconds a heard command stays the next recovery to try."""
 
     def __post_init__(self) -> None:
         if not self.rate > 0:
@@ -120,6 +126,8 @@ class BrainConfig:
                 "store_retry_first and store_retry_max must satisfy 0 < first <= max, got "
                 f"{self.store_retry_first} and {self.store_retry_max}"
             )
+        if self.advice_age <= 0:
+            raise ValueError(f"advice_age must be positive, got {self.advice_age}")
         if self.memory_capacity < 1:
             raise ValueError(f"memory_capacity must be at least 1, got {self.memory_capacity}")
         sources = self.perception_sources  # validates

@@ -45,6 +45,9 @@ class Experience:
     """Thesis 4.2."""
     stamp: float
     """When the failure happened."""
+    advised: bool = False
+    """Whether the solution was a person's advice (a heard command), not the recoverer's
+    choice; the recoverer learns from it all the same."""
 
 
 @dataclasses.dataclass(frozen=True)

@@ -39,6 +39,8 @@ class Attempt:
     """Where ``d_o`` starts (``t_f``, or the original's start; see :mod:`en_behavior.reward`)."""
     replaced_at: float | None = None
     """When the original was cancelled (Cancel and replace)."""
+    advised: bool = False
+    """The solution was a person's advice, not the recoverer's choice."""
     alternative_started_at: float | None = None
 
 
@@ -105,6 +107,8 @@ class FailureHandler:
         self.timing_origin = timing_origin
         self.describe = describe
         self.attempts = 0
+        self.advice: tuple[str, str, float] | None = None
+        """(solution, speaker, until): a heard command, the next recovery to try."""
 
     def context(
         self, behaviour: Behaviour, failure: Failure, options: Sequence[str]
@@ -136,6 +140,22 @@ class FailureHandler:
             values[name] = observation.value
         return values if len(names) > 1 else values[names[0]]
 
+    def advise(self, solution: str, speaker: str, until: float) -> None:
+        """A person said which recovery to try next (until ``until``, brain time)."""
+        self.advice = (solution, speaker, until)
+
+    def _advised(self, context: FailureContext, decision: Decision) -> Decision | None:
+        """The recoverer's ``decision`` with the advised solution instead, if advice is
+        pending, fresh and one of the options (it is used up either way)."""
+        if self.advice is None:
+            return None
+        (solution, speaker, until), self.advice = self.advice, None
+        if context.stamp > until or solution not in context.options:
+            return None
+        return dataclasses.replace(
+            decision, solution=solution, explanation=f"{speaker or 'a person'} told me to"
+        )
+
     def decide(
         self,
         behaviour: Behaviour,
@@ -153,6 +173,8 @@ class FailureHandler:
         except Exception as error:  # a broken recoverer must not stop the brain
             self.listener.on_error(f"the recoverer failed on {context.behaviour}: {error!r}")
             return None
+        advised = self._advised(context, decision)
+        decision = advised or decision
         if decision.solution not in context.options:
             self.listener.on_error(
                 f"the recoverer chose {decision.solution!r}, which {context.behaviour} does "
@@ -171,6 +193,7 @@ class FailureHandler:
             reason=failure.reason,
             failed_at=context.stamp,
             origin=origin,
+            advised=advised is not None,
         )
         self.listener.on_decision(attempt)
         return attempt
@@ -201,6 +224,7 @@ class FailureHandler:
             d_a=d_a,
             reward=reward,
             stamp=attempt.failed_at,
+            advised=attempt.advised,
         )
         self.store.add(experience)
         self.listener.on_experience(attempt, experience)

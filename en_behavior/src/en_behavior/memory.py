@@ -29,6 +29,8 @@ class Observation:
     """The observation itself (a perception module's converted message)."""
     stamp: float
     """When it was observed, in seconds of the brain's clock."""
+    source: str = ""
+    """Who told it, when a person did (a heard sentence's speaker); "" for perception."""
 
 
 class Memory:
@@ -42,9 +44,12 @@ class Memory:
         self._lock = threading.Lock()
         self._observations: dict[str, collections.deque[Observation]] = {}
 
-    def add(self, name: str, value: Any, stamp: float | None = None) -> Observation:
-        """Remember ``value`` under ``name``, stamped now unless ``stamp`` is given."""
-        observation = Observation(name, value, self.clock.now() if stamp is None else stamp)
+    def add(
+        self, name: str, value: Any, stamp: float | None = None, source: str = ""
+    ) -> Observation:
+        """Remember ``value`` under ``name``, stamped now unless ``stamp`` is given, told by
+        ``source`` (a speaker) if given."""
+        observation = Observation(name, value, self.clock.now() if stamp is None else stamp, source)
         with self._lock:
             history = self._observations.setdefault(name, collections.deque(maxlen=self.capacity))
             if not history or history[-1].stamp <= observation.stamp:

@@ -17,6 +17,8 @@ from en_behavior.experience import Experience
 from en_behavior.storage.records import FIELDS, Record, decode_parameters, encode_parameters
 
 COLUMNS = ("robot", *FIELDS)
+OPTIONAL = ("advised",)
+"""Columns a file of an older store may lack (read as false)."""
 _FLOATS = ("duration", "d_o", "d_a", "reward", "stamp")
 _NOT_NEGATIVE = ("duration", "d_o", "d_a", "stamp")
 LENGTHS = {"robot": 64, "behaviour": 128, "solution": 64, "technique": 64}
@@ -35,6 +37,7 @@ def write_csv(stream: TextIO, records: Iterable[Record]) -> int:
         row = {name: getattr(experience, name) for name in FIELDS}
         row["parameters"] = encode_parameters(experience.parameters)
         row["success"] = "true" if experience.success else "false"
+        row["advised"] = "true" if experience.advised else "false"
         for name in _FLOATS:
             row[name] = repr(float(row[name]))
         writer.writerow([record.robot, *(row[name] for name in FIELDS)])
@@ -49,7 +52,11 @@ def read_csv(stream: TextIO, where: str | os.PathLike = "<csv>") -> list[Record]
     reader = csv.DictReader(stream)
     records = []
     try:
-        missing = [name for name in COLUMNS if name not in (reader.fieldnames or ())]
+        missing = [
+            name
+            for name in COLUMNS
+            if name not in (reader.fieldnames or ()) and name not in OPTIONAL
+        ]
         if missing:
             raise ValueError(
                 f"{where}: not an experience CSV (missing columns: {', '.join(missing)})"
@@ -69,7 +76,7 @@ def read_csv(stream: TextIO, where: str | os.PathLike = "<csv>") -> list[Record]
 def _record(row: dict[str, str]) -> Record:
     if None in row:
         raise ValueError(f"{len(COLUMNS) + len(row[None])} columns, expected {len(COLUMNS)}")
-    short = [name for name in COLUMNS if row.get(name) is None]
+    short = [name for name in COLUMNS if row.get(name) is None and name not in OPTIONAL]
     if short:
         raise ValueError(f"column '{short[0]}' is missing (the row is too short)")
     for name, longest in LENGTHS.items():
@@ -95,6 +102,9 @@ def _experience(row: dict[str, str]) -> Experience:
     success = row["success"].strip().lower()
     if success not in _BOOLEANS:
         raise ValueError(f"column 'success' must be true or false, got {row['success']!r}")
+    advised = (row.get("advised") or "false").strip().lower()
+    if advised not in _BOOLEANS:
+        raise ValueError(f"column 'advised' must be true or false, got {row['advised']!r}")
     numbers = {}
     for name in ("attempt", *_FLOATS):
         try:
@@ -116,4 +126,5 @@ def _experience(row: dict[str, str]) -> Experience:
         technique=row["technique"],
         success=_BOOLEANS[success],
         **{name: numbers[name] for name in _FLOATS},
+        advised=_BOOLEANS[advised],
     )

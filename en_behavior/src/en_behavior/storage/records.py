@@ -58,4 +58,5 @@ def from_row(row: Mapping[str, Any]) -> Experience:
     values = {name: row[name] for name in FIELDS}
     values["parameters"] = decode_parameters(row["parameters"])
     values["success"] = bool(row["success"])
+    values["advised"] = bool(row["advised"])
     return Experience(**values)

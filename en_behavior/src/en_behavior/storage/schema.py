@@ -43,6 +43,13 @@ experiences = sa.Table(
     sa.Column("d_a", sa.Float, nullable=False),
     sa.Column("reward", sa.Float, nullable=False),
     sa.Column("stamp", sa.Float, nullable=False),
+    sa.Column(
+        "advised",
+        sa.Boolean,
+        nullable=False,
+        server_default=sa.false(),
+        comment="The solution was a person's advice (a heard command).",
+    ),
     sa.Index("ix_experiences_robot_attempt", "robot", "attempt"),
     sa.Index("ix_experiences_behaviour", "behaviour"),
 )
