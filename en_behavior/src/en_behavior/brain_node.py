@@ -161,7 +161,8 @@ def main(argv: list[str] | None = None) -> None:
     handler.store = writes
     executor = TopicExecutor()
     perception = PerceptionCache(config.perception_sources)
-    hearing = HearingCache(config.hearing_topic, handler, config.observation_key, config.advice_age)
+    heard_key = "symbols" if "+" in config.observation_key else config.observation_key
+    hearing = HearingCache(config.hearing_topic, handler, heard_key, config.advice_age)
     sensors = [perception.integrate] + ([hearing.integrate] if config.hearing_topic else [])
     root = build_task(
         config.task,
