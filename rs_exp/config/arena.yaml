@@ -28,6 +28,7 @@ recovery:
   ask_sentence: "Excuse me, could you please step aside? I would like to enter the room."
   ask_speech_time: 3.0     # people react once the sentence has been said
   ask_timeout: 5.0
+  speech: false            # people hear the ask as sound, through the recogniser (speech:=true)
 episode:
   scenario: scenario1
   seed: 1

@@ -28,6 +28,10 @@
   <arg name="rate" default="10.0"/>
   <arg name="output" default="screen"/>
   <arg name="perception" default="false"/>
+  <!-- speech:=true: the robot speaks (rs_speech's speak node: the sound card, else WAV
+       files under ~/.ros/speech) and the people in the arena hear its ask as sound,
+       through the speech recogniser, instead of as text. -->
+  <arg name="speech" default="false"/>
   <arg name="non_symbolic_config" default="$(find rs_behavior_recovery)/config/discovery.yaml"/>
   <arg name="templates" default="$(find rs_exp)/../data/perception/templates.npz"/>
   <!-- Test nodes that must listen to world/truth before simulated time starts. -->
@@ -44,9 +48,12 @@
     <param name="frames_dir" value="$(arg frames_dir)"/>
     <param name="frames_at_failures" value="$(arg frames_at_failures)"/>
     <param name="truth_subscribers" value="$(arg truth_subscribers)"/>
+    <param name="recovery/speech" value="$(arg speech)"/>
     <param name="truth_symbols" value="true" unless="$(arg perception)"/>
     <param name="truth_symbols" value="false" if="$(arg perception)"/>
   </node>
+
+  <node if="$(arg speech)" name="speak" pkg="rs_speech" type="speak" output="$(arg output)"/>
 
   <node if="$(arg perception)" name="symbol_perception" pkg="rs_symbol_grounding"
         type="symbol_perception" required="true" output="$(arg output)">

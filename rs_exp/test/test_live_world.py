@@ -275,3 +275,11 @@ def test_a_new_brains_enter_room_ends_what_a_dead_brain_left_running(world):
     report, seen = run_until_ended(world, reborn)
     assert report.id == reborn
     assert not [item for item in seen if isinstance(item, Report) and item.id in (1, 2)]
+
+
+def test_with_speech_a_person_hears_the_spoken_ask_through_the_recogniser():
+    world = make_world(**{"episode.person_complies": 1.0, "recovery.speech": True})
+    fail_at(world, "person")
+    assert world.hear("I will push, because a box blocks the entrance.") == []
+    report, _ = recover(world, "ask")
+    assert report.state is FINISHED and report.behaviour is WorldBehaviour.ENTER_ROOM

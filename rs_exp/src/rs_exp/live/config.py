@@ -76,6 +76,9 @@ class RecoveryConfig:
     3.4: speech synthesis, about 15 words at 5 words a second)."""
     ask_timeout: float = 5.0
     """`ask` fails when the doorway corridor is not free this long after the sentence."""
+    speech: bool = False
+    """People hear the robot's ask as sound: espeak-ng says it and the speech recogniser
+    (rs_speech, free dictation) is what they understand of it; false: they hear its text."""
 
 
 @dataclass(frozen=True)

@@ -41,7 +41,7 @@ from rs_exp.world_behaviours import BehaviourState, Command, WorldBehaviour
 
 from .behaviours import AlternativeRoute, Ask, EnterRoom, LiveBehaviour, Phase, Push
 from .config import LiveConfig
-from .hearing import is_request_to_step_aside
+from .hearing import SpokenHearing, is_request_to_step_aside
 
 _COLOURS = ("red", "green", "blue", "yellow")
 
@@ -120,6 +120,7 @@ class ArenaWorld:
         self.manual: tuple[float, float, float] | None = None  # (v, omega, until)
         self._scan: LaserScan | None = None
         self.next_attempt = 0
+        self._ears: SpokenHearing | None = None
         """Index in the scenario draw of the next episode's situation (tests may skip ahead)."""
 
     # -- lifetime -----------------------------------------------------------------------
@@ -206,6 +207,10 @@ class ArenaWorld:
     def hear(self, sentence: str) -> list[str]:
         """Someone said `sentence`: people in front of the robot step aside when it asks
         them to, and when they are willing (drawn per attempt; SPEC 2's p of ask)."""
+        if self.config.recovery.speech:
+            if self._ears is None:
+                self._ears = SpokenHearing()
+            sentence = self._ears(sentence)
         if not is_request_to_step_aside(sentence):
             return []
         robot, moved = self.sim.robot_pose(), []
