@@ -17,8 +17,12 @@ Runs the grid ``--grid`` (default ``rs_exp/sweeps/epsilon.yaml``: 4 methods x 3 
 and compares every cell of every run with the first serial run's, bit for bit. Records
 ``sweep.*`` rows in the metrics CSV.
 
+Each timed run also reports its CPU time (this process and its reaped children, the local
+cluster's workers): on a machine shared with other jobs, wall time over CPU time shows how
+much of a core the run was given. ``--timing-only`` stops after the timed runs.
+
 Usage: ``tools/benchmark_sweep.py [--grid G] [--workers 2] [--repeats 1] [--scheduler ADDR]
-[--dir DIR] [--metrics results/metrics.csv]``
+[--timing-only] [--dir DIR] [--metrics results/metrics.csv]``
 """
 
 from __future__ import annotations
@@ -42,15 +46,31 @@ import numpy as np  # noqa: E402
 
 from rs_exp.cluster import Engine, dask_client  # noqa: E402
 from rs_exp.results_io import update_metrics  # noqa: E402
-from rs_exp.sweep import Grid, grid_cells, load_cell, load_grid, run_sweep  # noqa: E402
+from rs_exp.sweep import Grid, GridError, grid_cells, load_cell, load_grid, run_sweep  # noqa: E402
 from rs_exp.sweep.cells import CELLS_DIR  # noqa: E402
 from rs_util.cli import ArgumentParser, entry_point, positive_int  # noqa: E402
 
+CPU_SECONDS: dict[str, list[float]] = {"serial": [], "local": []}
+"""CPU time of each timed run: this process and its reaped children (the local cluster's
+workers), so that a machine shared with other jobs shows how much of a core a run got."""
+
+
+def cpu_seconds() -> float:
+    times = os.times()
+    return times.user + times.system + times.children_user + times.children_system
+
 
 def timed(grid: Grid, out: Path, engine: Engine, **kwargs) -> float:
+    cpu = cpu_seconds()
     result = run_sweep(grid, out, engine, **kwargs)
+    cpu = cpu_seconds() - cpu
     assert result.ran == len(result.rows), "a fresh folder runs every cell"
-    print(f"  {engine.value:<14} {kwargs} {result.ran} cells: {result.seconds:.1f} s", flush=True)
+    print(
+        f"  {engine.value:<14} {kwargs} {result.ran} cells: {result.seconds:.1f} s wall, "
+        f"{cpu:.1f} s CPU",
+        flush=True,
+    )
+    CPU_SECONDS["serial" if engine is Engine.SERIAL else "local"].append(cpu)
     return result.seconds
 
 
@@ -110,13 +130,16 @@ def kill_the_sweep(grid_path: Path, grid: Grid, out: Path, workers: int) -> tupl
     return before, rerun.ran
 
 
-@entry_point("benchmark_sweep")
+@entry_point("benchmark_sweep", GridError)
 def main(argv: list[str] | None = None) -> int:
     parser = ArgumentParser(prog="benchmark_sweep", description=__doc__.split("\n\n")[0])
     parser.add_argument("--grid", type=Path, default=ROOT / "rs_exp/sweeps/epsilon.yaml")
     parser.add_argument("--workers", type=positive_int, default=2)
     parser.add_argument("--repeats", type=positive_int, default=1)
     parser.add_argument("--scheduler", default=None)
+    parser.add_argument(
+        "--timing-only", action="store_true", help="only the serial and local-cluster runs"
+    )
     parser.add_argument("--dir", type=Path, default=None)
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
     args = parser.parse_args(argv)
@@ -134,6 +157,25 @@ def main(argv: list[str] | None = None) -> int:
     reference = base / "serial0"
     runs = {f"local{r}": base / f"local{r}" for r in range(args.repeats)}
     runs.update({f"serial{r}": base / f"serial{r}" for r in range(1, args.repeats)})
+    s, w = statistics.median(serial), statistics.median(local)
+    cs, cw = (statistics.median(CPU_SECONDS[k]) for k in ("serial", "local"))
+    print(
+        f"serial {s:.1f} s ({cs:.1f} s CPU), local cluster of {args.workers} workers "
+        f"{w:.1f} s ({cw:.1f} s CPU): x{s / w:.2f}"
+    )
+    metrics = [
+        ("sweep.cells", cells, "cells"),
+        ("sweep.serial_s", f"{s:.1f}", "s"),
+        ("sweep.local_cluster_s", f"{w:.1f}", "s"),
+        ("sweep.speedup", f"{s / w:.2f}", "x"),
+        ("sweep.serial_cpu_s", f"{cs:.1f}", "s"),
+        ("sweep.local_cluster_cpu_s", f"{cw:.1f}", "s"),
+    ]
+    if args.timing_only:
+        bad = sum(differing(grid, reference, folder) for folder in runs.values())
+        print(f"cells differing from the first serial run's: {bad}")
+        update_metrics(args.metrics, [*metrics, ("sweep.differing_cells", bad, "cells")])
+        return 1 if bad else 0
     timed(grid, base / "local1worker", Engine.LOCAL_CLUSTER, workers=1, progress=False)
     runs["local cluster, 1 worker"] = base / "local1worker"
     if args.scheduler:
@@ -149,15 +191,10 @@ def main(argv: list[str] | None = None) -> int:
         count = differing(grid, reference, folder)
         bad += count
         print(f"  {name:<28} {count}/{cells}")
-    s, w = statistics.median(serial), statistics.median(local)
-    print(f"serial {s:.1f} s, local cluster of {args.workers} workers {w:.1f} s: x{s / w:.2f}")
     update_metrics(
         args.metrics,
         [
-            ("sweep.cells", cells, "cells"),
-            ("sweep.serial_s", f"{s:.1f}", "s"),
-            ("sweep.local_cluster_s", f"{w:.1f}", "s"),
-            ("sweep.speedup", f"{s / w:.2f}", "x"),
+            *metrics,
             ("sweep.killed_stored_cells", before, "cells"),
             ("sweep.rerun_cells", rerun, "cells"),
             ("sweep.differing_cells", bad, "cells"),
