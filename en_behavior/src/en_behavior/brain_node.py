@@ -151,6 +151,7 @@ def main(argv: list[str] | None = None) -> None:
         observation_key=config.observation_key,
         failure_key=config.failure_key,
         max_observation_age=config.max_observation_age,
+        observation_wait=config.observation_wait,
         timing_origin=config.timing_origin,
     )
     if config.replay_experience:

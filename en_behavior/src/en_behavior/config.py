@@ -90,6 +90,10 @@ class BrainConfig:
     """Memory name of failure events (their label is used when a status has none)."""
     max_observation_age: float = 5.0
     """Seconds an observation may precede the failure and still describe it."""
+    observation_wait: float = 1.0
+    """Wall seconds a decision waits for an observation made while the failing behaviour
+    ran, when perception sends them and none has come yet (it may still be on its way on
+    another topic); then it decides on the newest there is."""
     memory_capacity: int = 100
     """Observations kept per name."""
     experience_store: str = "memory"
@@ -121,6 +125,8 @@ class BrainConfig:
             raise ValueError(
                 f"max_observation_age cannot be negative, got {self.max_observation_age}"
             )
+        if self.observation_wait < 0:
+            raise ValueError(f"observation_wait cannot be negative, got {self.observation_wait}")
         if not 0 < self.store_retry_first <= self.store_retry_max:
             raise ValueError(
                 "store_retry_first and store_retry_max must satisfy 0 < first <= max, got "

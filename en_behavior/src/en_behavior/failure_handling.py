@@ -11,6 +11,7 @@ report to the :class:`RecoveryListener` (the brain node publishes and speaks the
 from __future__ import annotations
 
 import dataclasses
+import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -74,13 +75,21 @@ def describe_observation(value: Any) -> str:
     return str(value)
 
 
+STAMP_TOLERANCE = 1e-3
+"""Seconds by which an observation of a behaviour's run may precede its start (the
+stamps' rounding through ROS time)."""
+
+
 class FailureHandler:
     """Recovers failing behaviours with a recoverer; shared by the whole brain.
 
     ``recoverer=None`` means every failure is given up (thesis 4.1, 1.). ``max_attempts``
     is how many attempts one failing behaviour gets before it gives up. The observation
     handed to the recoverer is the last one named ``observation_key`` in the memory, if
-    it is at most ``max_observation_age`` seconds older than the failure.
+    it is at most ``max_observation_age`` seconds older than the failure. Perception and
+    the failure come on different topics, so the failure may be heard first: with an
+    ``observation_wait``, :meth:`observation_pending` says to wait (up to that many wall
+    seconds) for an observation made while the failing behaviour ran.
     """
 
     def __init__(
@@ -92,6 +101,7 @@ class FailureHandler:
         observation_key: str = "symbols",
         failure_key: str = "failure",
         max_observation_age: float = 5.0,
+        observation_wait: float = 0.0,
         timing_origin: TimingOrigin = TimingOrigin.FAILURE,
         describe: Callable[[Any], str] = describe_observation,
     ) -> None:
@@ -104,6 +114,9 @@ class FailureHandler:
         self.observation_key = observation_key
         self.failure_key = failure_key
         self.max_observation_age = max_observation_age
+        self.observation_wait = observation_wait
+        self._waiting: dict[int, float] = {}
+        """Failures (by id) whose observation is awaited, and since when (monotonic s)."""
         self.timing_origin = timing_origin
         self.describe = describe
         self.attempts = 0
@@ -155,6 +168,24 @@ class FailureHandler:
         return dataclasses.replace(
             decision, solution=solution, explanation=f"{speaker or 'a person'} told me to"
         )
+
+    def observation_pending(self, behaviour: Behaviour, failure: Failure) -> bool:
+        """Should the decision on ``failure`` wait for its observation? Yes while
+        perception has sent observations before, but none made since ``behaviour`` started
+        (the failure's is on its way), for at most ``observation_wait`` wall seconds."""
+        memory = behaviour.memory
+        assert memory is not None
+        since_start = failure.stamp if behaviour.started_at is None else behaviour.started_at
+        newest = [memory.last(name) for name in self.observation_key.split("+")]
+        arrived = all(o is not None and o.stamp >= since_start - STAMP_TOLERANCE for o in newest)
+        if arrived or all(o is None for o in newest) or self.observation_wait <= 0:
+            self._waiting.pop(id(failure), None)
+            return False
+        since = self._waiting.setdefault(id(failure), time.monotonic())
+        if time.monotonic() - since < self.observation_wait:
+            return True
+        del self._waiting[id(failure)]
+        return False
 
     def decide(
         self,

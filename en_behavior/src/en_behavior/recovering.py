@@ -144,10 +144,15 @@ class Recovering(Behaviour):
 
     def _recover(self, failure: Failure, replaced_by: Failure | None = None) -> None:
         """Fail and give up, or carry out the recoverer's choice (thesis 4.1)."""
-        self._original_failure = failure
         if self.attempts_made >= self.handler.max_attempts:
+            self._original_failure = failure
             self._give_up(replaced_by or failure, f"{self.attempts_made} attempt(s) made")
             return
+        if failure is not self._original_failure and self.handler.observation_pending(
+            self.original, failure
+        ):
+            return  # its observation is on its way: a later tick decides
+        self._original_failure = failure
         attempt = self.handler.decide(
             self.original, failure, self.declaration.options, self.declaration.technique
         )
