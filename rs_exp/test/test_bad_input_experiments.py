@@ -17,6 +17,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from refusals import assert_refused, run
 
 from rs_exp.dataset.cli import main as generate_dataset
 from rs_exp.experiment import main as run_experiment
@@ -29,25 +30,6 @@ SCRIPTS = Path(__file__).resolve().parents[1] / "scripts"
 SCENARIO1 = yaml.safe_load((SCENARIO_DIR / "scenario1.yaml").read_text())
 SCENARIO2 = yaml.safe_load((SCENARIO_DIR / "scenario2.yaml").read_text())
 BASE = ["--runs", "2", "--jobs", "1", "--no-progress"]
-
-
-def run(main, argv):
-    try:
-        return main(argv)
-    except SystemExit as exited:  # argparse's own refusals
-        return exited.code
-
-
-def assert_refused(status, captured, prog, words, *absent: Path):
-    lines = (captured.out + captured.err).strip().splitlines()
-    assert status == 2, lines
-    assert len(lines) == 1, lines
-    assert lines[0].startswith(f"{prog}: error: "), lines
-    assert "Traceback" not in lines[0]
-    for word in [words] if isinstance(words, str) else words:
-        assert word in lines[0], lines
-    for path in absent:
-        assert not path.exists(), f"{path} was written"
 
 
 def scenario(base=SCENARIO1, **fields):

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import pytest
 import yaml
+from refusals import assert_refused, run
 
 from rs_exp.sweep.cli import main as sweep
 
@@ -24,25 +25,6 @@ GRID = {
     "scenarios": ["scenario1"],
     "methods": ["ground_truth/egreedy"],
 }
-
-
-def run(main, argv):
-    try:
-        return main(argv)
-    except SystemExit as exited:  # argparse's own refusals
-        return exited.code
-
-
-def assert_refused(status, captured, prog, words, *absent: Path):
-    lines = (captured.out + captured.err).strip().splitlines()
-    assert status == 2, lines
-    assert len(lines) == 1, lines
-    assert lines[0].startswith(f"{prog}: error: "), lines
-    assert "Traceback" not in lines[0]
-    for word in [words] if isinstance(words, str) else words:
-        assert word in lines[0], lines
-    for path in absent:
-        assert not path.exists(), f"{path} was written"
 
 
 def grid(**fields) -> str:
