@@ -240,7 +240,9 @@ def prepare_perception(out: Path, progress: bool = True) -> list[tuple[str, obje
 
 
 SPEECH_SENTENCES = 200
-QUICK_SPEECH_SENTENCES = 40
+QUICK_SPEECH_SENTENCES = 10
+"""Sentences of the speech round trip; in noise the decoder takes 3-4 s of one core a
+sentence (clean about 0.6 s), so the quick run hears only a few."""
 
 
 def prepare_speech(out: Path, sentences: int, seed: int, progress: bool = True) -> list:
