@@ -303,7 +303,11 @@ DISCOVERY = FigureSpec(
     title="Non-symbolic recovery with discovered states, beside the faithful one and the oracle",
     scenarios=("incremental", "scenario1", "scenario2", "scenario3"),
     methods=_methods(
-        DISCOVERY_METHOD, "non_symbolic/dynamic", "ground_truth/egreedy", ORACLE_METHOD
+        DISCOVERY_METHOD,
+        "non_symbolic/views",
+        "non_symbolic/dynamic",
+        "ground_truth/egreedy",
+        ORACLE_METHOD,
     ),
     reference=DISCOVERY_METHOD,
     note=(
@@ -312,7 +316,9 @@ DISCOVERY = FigureSpec(
         "of what is nearer than 3 m (40 values) and learns per failure state it discovers "
         "itself: a snapshot joins the state of its nearest remembered snapshot within a "
         "radius, or opens a new one, and each state keeps the action values of chapter 4 "
-        "(ε-greedy, 0.02). Figures 5.3 and 5.4 keep the faithful recoverer; the design, "
+        "(ε-greedy, 0.02). `non_symbolic/views` discovers states in two views of the same "
+        "histogram, hue alone and hue nearer than 2.25 m, and decides by the view of the "
+        "least predictive log-loss. Figures 5.3 and 5.4 keep the faithful recoverer; the design, "
         "its ablation and how far it stands from the oracle are in docs/non_symbolic.md. "
         "Features: `rosrun rs_exp situation_features --features hue_depth`."
     ),

@@ -23,6 +23,7 @@ from rs_behavior_recovery.non_symbolic.selection import (
     ExperienceSelector,
     SelectionMode,
 )
+from rs_behavior_recovery.non_symbolic.views import View
 
 
 class ValueRule(enum.Enum):
@@ -32,6 +33,8 @@ class ValueRule(enum.Enum):
     """The rewards of the selected most similar experiences (5.2-5.4, the thesis)."""
     DISCOVERED_STATES = "discovered_states"
     """The rewards of the failure's discovered state (:mod:`.discovery`)."""
+    VIEWS = "views"
+    """Discovered states in several views, the best-predicting one deciding (:mod:`.views`)."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -60,6 +63,9 @@ class NonSymbolicConfig:
     pool_k: int = 0
     """``rule: discovered_states``: also count the rewards of this many nearest snapshots
     of any state (0: the state's own alone)."""
+    views: str = "hue+near_hue"
+    """``rule: views``: the views of the hue x depth vector, ``+``-separated (joint,
+    depth, hue, near, near_hue), each optionally ``view:radius``; the first wins ties."""
     features: FeatureConfig = dataclasses.field(default_factory=FeatureConfig)
     """The feature set (grid450: the histograms of 5.1, 450 values; or hue_depth)."""
     prefix: int = 128
@@ -74,10 +80,31 @@ class NonSymbolicConfig:
         make_exploration(self.exploration)
         if not self.radius > 0:
             raise ValueError(f"radius must be positive, got {self.radius}")
+        self.view_list()  # validates the views
         if self.pool_k < 0:
             raise ValueError(f"pool_k must be >= 0, got {self.pool_k}")
         if self.prefix < 1:
             raise ValueError(f"prefix must be >= 1, got {self.prefix}")
+
+    def view_list(self) -> tuple[tuple[View, float], ...]:
+        """The views of ``rule: views`` and their radii (0: ``radius``)."""
+        parts = [part.strip() for part in self.views.split("+") if part.strip()]
+        known = ", ".join(view.value for view in View)
+        views = []
+        for part in parts:
+            name, _, radius = part.partition(":")
+            if name not in {view.value for view in View}:
+                raise ValueError(f"views: unknown view {name!r} (known: {known})")
+            try:
+                value = float(radius) if radius else 0.0
+            except ValueError:
+                raise ValueError(f"views: radius of {name!r} is not a number: {radius!r}") from None
+            if value < 0:
+                raise ValueError(f"views: radius of {name!r} must be positive, got {value}")
+            views.append((View(name), value))
+        if not views:
+            raise ValueError(f"views: name at least one view (known: {known})")
+        return tuple(views)
 
     def selector(self) -> ExperienceSelector:
         """The experience selection these settings describe."""
@@ -110,11 +137,20 @@ DISCOVERY = {
 }
 """``discovery``: the heading-invariant features, states discovered from them,
 epsilon-greedy (0.02) per state (docs/non_symbolic.md; ``config/discovery.yaml``)."""
+VIEWS = {
+    **DISCOVERY,
+    "rule": ValueRule.VIEWS.value,
+    "views": "hue+near_hue",
+    "radius": 0.06,
+}
+"""``views``: discovered states in the hue and near-hue views of the hue x depth
+features (radius 0.06), the least predictive log-loss deciding (:mod:`.views`)."""
 PRESETS: dict[str, dict] = {
     "dynamic": {"selection": SelectionMode.DYNAMIC.value},
     "all": {"selection": SelectionMode.ALL.value},
     "kN": {"selection": SelectionMode.ALL.value},
     "discovery": DISCOVERY,
+    "views": VIEWS,
 }
 """Selection presets of figure 5.4: ``dynamic``, ``all`` or ``kN`` (k = N, every
 experience) and ``k<number>`` (fixed); and ``discovery``, the recoverer beyond the thesis."""
@@ -146,7 +182,7 @@ def preset_config(preset: str) -> dict:
         config = {"exploration.scheme": head}
     else:
         raise ValueError(
-            f"unknown non-symbolic preset {head!r} (known: dynamic, all, discovery, "
+            f"unknown non-symbolic preset {head!r} (known: dynamic, all, discovery, views, "
             "k<N>, or an exploration scheme: egreedy, ie, naive<N>)"
         )
     where = "non-symbolic override"

@@ -112,6 +112,12 @@ class DiscoveryBatch:
 
     def decide(self, situations: np.ndarray, available: np.ndarray | None = None) -> Selection:
         """A solution per run for the failure in dataset situation ``situations[r]``."""
+        arms = self.state_arms(situations)
+        values = self.values_
+        return values.exploration.select(arms, values.attempts_, values.rng_, available)
+
+    def state_arms(self, situations: np.ndarray) -> ArmStatistics:
+        """The action values of each run's discovered state (kept for :meth:`learn`)."""
         distance = np.take_along_axis(
             self.distances.rows(situations), self.situation_[:, : self.n_], axis=1
         )
@@ -130,7 +136,7 @@ class DiscoveryBatch:
                     distance, self.action_[:, :n], self.reward_[:, :n], self.pool_k, self.n_actions
                 ),
             )
-        return values.exploration.select(arms, values.attempts_, values.rng_, available)
+        return arms
 
     def learn(
         self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray

@@ -20,6 +20,7 @@ from rs_behavior_recovery.non_symbolic.situations import (
     SituationDistances,
     load_situation_distances,
 )
+from rs_behavior_recovery.non_symbolic.views import ViewsBatch
 
 
 def batch_learner(
@@ -27,12 +28,22 @@ def batch_learner(
     n_runs: int,
     random_state: Any = None,
     distances: SituationDistances | np.ndarray | None = None,
-) -> NonSymbolicBatch | DiscoveryBatch:
+) -> NonSymbolicBatch | DiscoveryBatch | ViewsBatch:
     """A batch learner; without ``distances``, from ``config.situation_features``."""
     if distances is None:
         distances = load_situation_distances(config.situation_features, config.features.n_features)
     elif not isinstance(distances, SituationDistances):
         distances = SituationDistances(distances, config.features.n_features)
+    if config.rule is ValueRule.VIEWS:
+        return ViewsBatch(
+            distances.features,
+            config.view_list(),
+            config.features.hue_depth.depth_bins,
+            make_exploration(config.exploration),
+            config.radius,
+            n_runs,
+            random_state=random_state,
+        )
     if config.rule is ValueRule.DISCOVERED_STATES:
         return DiscoveryBatch(
             distances,

@@ -45,6 +45,11 @@ class NonSymbolicRecoverer(Recoverer):
             [solution.value for solution in SOLUTIONS], grow=lambda: self._add_action()
         )
         self.discovery_: DiscoveryLearner | None = None
+        if self.config.rule is ValueRule.VIEWS:
+            raise ValueError(
+                "rule 'views' runs in the experiments only (non_symbolic/views); "
+                "the robot takes rule 'discovered_states' or 'neighbours'"
+            )
         if self.config.rule is ValueRule.DISCOVERED_STATES:
             self.discovery_ = DiscoveryLearner(
                 make_exploration(self.config.exploration),

@@ -1,0 +1,162 @@
+"""Several views of a snapshot, each with its own discovered states; the best predictor decides.
+
+The hue x depth vector (:mod:`.hue_depth`) splits by colour what only an object's shape
+may decide, so its discovered states fragment and each fragment learns alone. Views of
+the same vector, each coarser or narrower, generalise where the finer one splits:
+
+- ``joint``: the hue x depth vector itself;
+- ``depth``: the depth bins summed over the colour classes (shape and distance alone);
+- ``hue``: the colour classes summed over the depth bins;
+- ``near``: the hue x depth bins of the nearer three quarters of ``near_max`` (2.25 m),
+  where the blocking object stands, without the distractors behind it;
+- ``near_hue``: the colour classes of ``near``, summed over its depth bins.
+
+A view sums shares, so each is the square root of the summed squares of the vector's
+values. Every view discovers its states and keeps their action values as
+:mod:`.discovery` does, with its own radius. Each view also predicts every outcome
+before it is seen: the success probability (reward above 0) of the chosen solution in
+its state, ``(successes + 1) / (tries + 2)`` (a Beta(1, 1) prior). Its running log-loss
+on these predictions is a proper score; each decision uses the action values of the
+view of the least loss so far (ties: the first listed). Experiments only: the robot's
+recoverer takes ``discovered_states``.
+"""
+
+from __future__ import annotations
+
+import enum
+from typing import Any
+
+import numpy as np
+
+from rs_behavior_recovery.ground_truth.action_values import ArmStatistics
+from rs_behavior_recovery.ground_truth.exploration import Exploration, Selection
+from rs_behavior_recovery.non_symbolic.discovery import DiscoveryBatch
+from rs_behavior_recovery.non_symbolic.situations import SituationDistances
+from rs_behavior_recovery.solutions import SOLUTIONS
+
+
+class View(enum.Enum):
+    """A view of the hue x depth vector."""
+
+    JOINT = "joint"
+    DEPTH = "depth"
+    HUE = "hue"
+    NEAR = "near"
+    NEAR_HUE = "near_hue"
+
+
+def view_features(features: np.ndarray, view: View, depth_bins: int) -> np.ndarray:
+    """The ``view`` of hue x depth vectors ``(n, classes * depth_bins)``."""
+    features = np.asarray(features, dtype=np.float64)
+    if features.ndim != 2 or features.shape[1] % depth_bins:
+        raise ValueError(
+            f"expected hue x depth vectors (n, classes x {depth_bins}), got {features.shape}"
+        )
+    grid = features.reshape(features.shape[0], -1, depth_bins)  # (n, classes, depth bins)
+    if view is View.JOINT:
+        return features
+    if view is View.DEPTH:
+        return np.sqrt((grid**2).sum(axis=1))
+    if view is View.HUE:
+        return np.sqrt((grid**2).sum(axis=2))
+    near = grid[:, :, : max(1, (3 * depth_bins) // 4)]
+    if view is View.NEAR_HUE:
+        return np.sqrt((near**2).sum(axis=2))
+    return near.reshape(features.shape[0], -1)
+
+
+class SuccessCounts:
+    """Tries and successes (reward > 0) per run, discovered state and action."""
+
+    def __init__(self, n_runs: int, n_actions: int) -> None:
+        self.tries_ = np.zeros((n_runs, 0, n_actions))
+        self.successes_ = np.zeros((n_runs, 0, n_actions))
+
+    def probability(self, states: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        """Each run's Beta(1, 1)-smoothed success probability of its action, (R,)."""
+        self._ensure(int(states.max(initial=-1)) + 1)
+        rows = np.arange(states.size)
+        return (self.successes_[rows, states, actions] + 1.0) / (
+            self.tries_[rows, states, actions] + 2.0
+        )
+
+    def add(self, states: np.ndarray, actions: np.ndarray, success: np.ndarray) -> None:
+        self._ensure(int(states.max(initial=-1)) + 1)
+        rows = np.arange(states.size)
+        self.tries_[rows, states, actions] += 1.0
+        self.successes_[rows, states, actions] += success
+
+    def _ensure(self, n_states: int) -> None:
+        have = self.tries_.shape[1]
+        if n_states > have:
+            grow = max(n_states, 2 * have) - have
+            pad = ((0, 0), (0, grow), (0, 0))
+            self.tries_ = np.pad(self.tries_, pad)
+            self.successes_ = np.pad(self.successes_, pad)
+
+
+class ViewsBatch:
+    """Discovered states in every view; each run decides by its best-predicting view."""
+
+    def __init__(
+        self,
+        features: np.ndarray,
+        views: tuple[tuple[View, float], ...],
+        depth_bins: int,
+        exploration: Exploration,
+        radius: float,
+        n_runs: int = 1,
+        n_actions: int = len(SOLUTIONS),
+        random_state: Any = None,
+    ) -> None:
+        if not views:
+            raise ValueError("views: need at least one view")
+        self.views = tuple(View(view) for view, _ in views)
+        matrices = [view_features(features, view, depth_bins) for view in self.views]
+        radii = [view_radius if view_radius > 0 else radius for _, view_radius in views]
+        # The views' own generators are never drawn from: this batch explores.
+        self.batches_ = [
+            DiscoveryBatch(
+                SituationDistances(matrix, matrix.shape[1]), exploration, r, n_runs, n_actions
+            )
+            for matrix, r in zip(matrices, radii, strict=True)
+        ]
+        self.exploration = exploration
+        self.rng_ = np.random.default_rng(random_state)
+        self.loss_ = np.zeros((n_runs, len(views)))
+        self.counts_ = [SuccessCounts(n_runs, n_actions) for _ in self.views]
+        self.arms_: list[ArmStatistics] = []
+
+    def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
+        return self.decide(situations).action
+
+    def decide(self, situations: np.ndarray, available: np.ndarray | None = None) -> Selection:
+        """A solution per run, by the action values of its least-loss view."""
+        self.arms_ = [batch.state_arms(situations) for batch in self.batches_]
+        best = np.argmin(self.loss_, axis=1)  # ties: the first view
+        rows = np.arange(best.size)
+        arms = ArmStatistics(
+            *(
+                np.stack([getattr(a, name) for a in self.arms_], axis=1)[rows, best]
+                for name in ("count", "total", "total_sq")
+            )
+        )
+        attempts = self.batches_[0].values_.attempts_
+        return self.exploration.select(arms, attempts, self.rng_, available)
+
+    def learn(
+        self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
+    ) -> None:
+        """Score every view's prediction of the outcomes, then let every view learn them."""
+        if not self.arms_:
+            raise RuntimeError("learn follows a decision")
+        success = (np.asarray(rewards) > 0).astype(np.float64)
+        actions = np.asarray(actions)
+        for v, (batch, counts) in enumerate(zip(self.batches_, self.counts_, strict=True)):
+            state = batch.last_state_
+            assert state is not None
+            p = counts.probability(state, actions)
+            self.loss_[:, v] -= success * np.log(p) + (1.0 - success) * np.log1p(-p)
+            counts.add(state, actions, success)
+            batch.learn(states, situations, actions, rewards)
+        self.arms_ = []

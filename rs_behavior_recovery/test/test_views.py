@@ -1,0 +1,78 @@
+"""Views of the hue x depth features, each with its own states; the best predictor decides."""
+
+import numpy as np
+import pytest
+
+from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
+from rs_behavior_recovery.non_symbolic.experiments import batch_learner
+from rs_behavior_recovery.non_symbolic.recoverer import NonSymbolicRecoverer
+from rs_behavior_recovery.non_symbolic.views import View, ViewsBatch, view_features
+from rs_behavior_recovery.solutions import SOLUTIONS, Solution
+
+SAFE = SOLUTIONS.index(Solution.ALTERNATIVE_ROUTE)
+
+
+def reward_of(action, best, rng):
+    """SPEC 2 in a few lines: the best succeeds with 0.9, the safe option with 0.5."""
+    p = 0.9 if action == best else 0.5 if action == SAFE else 0.0
+    return 1.0 / 10.0 if rng.random() < p else 0.0
+
+
+def situations(per_state=40, seed=0):
+    """Four states, each one colour class, its pixels in one of four depth bins at random."""
+    rng = np.random.default_rng(seed)
+    state = np.repeat(np.arange(4), per_state)
+    depth = rng.integers(0, 4, state.size)
+    shares = np.zeros((state.size, 10, 4))
+    shares[np.arange(state.size), state, depth] = 0.2 + 0.001 * rng.random(state.size)
+    return np.sqrt(shares).reshape(state.size, 40), state
+
+
+def test_a_view_sums_shares_of_the_hue_x_depth_grid():
+    shares = np.arange(40, dtype=float).reshape(1, 10, 4) / 1000.0
+    features = np.sqrt(shares).reshape(1, 40)
+    assert np.allclose(view_features(features, View.JOINT, 4), features)
+    assert np.allclose(view_features(features, View.DEPTH, 4) ** 2, shares.sum(axis=1))
+    assert np.allclose(view_features(features, View.HUE, 4) ** 2, shares.sum(axis=2))
+    near = view_features(features, View.NEAR, 4)
+    assert near.shape == (1, 30) and np.allclose(near**2, shares[:, :, :3].reshape(1, 30))
+    assert np.allclose(view_features(features, View.NEAR_HUE, 4) ** 2, shares[:, :, :3].sum(2))
+    with pytest.raises(ValueError, match="hue x depth"):
+        view_features(np.zeros((2, 41)), View.HUE, 4)
+
+
+def late_hits(config, runs=200, attempts=120, seed=5):
+    features, state = situations(seed=seed)
+    rng = np.random.default_rng(seed + 1)
+    best = rng.integers(0, 4, (runs, 4))
+    batch = batch_learner(config, runs, seed + 2, features)
+    hits = []
+    for _ in range(attempts):
+        situation = rng.integers(0, len(features), runs)
+        truth = best[np.arange(runs), state[situation]]
+        action = batch.choose(None, situation)
+        hits.append(action == truth)
+        rewards = np.array([reward_of(a, b, rng) for a, b in zip(action, truth, strict=True)])
+        batch.learn(None, situation, action, rewards)
+    return float(np.mean(hits[-20:])), batch
+
+
+def test_the_coarser_view_wins_where_depth_only_fragments_the_states():
+    # 200 seeded runs of 120 attempts: the joint view opens up to 16 states for the 4,
+    # the hue view 4; the views learner decides by the hue view and learns faster.
+    joint, _ = late_hits(load_non_symbolic_config({**preset_config("views"), "views": "joint"}))
+    views, batch = late_hits(
+        load_non_symbolic_config({**preset_config("views"), "views": "joint+hue"})
+    )
+    assert isinstance(batch, ViewsBatch)
+    assert views > 0.8 and views > joint + 0.03, (views, joint)
+    assert (batch.loss_[:, 1] < batch.loss_[:, 0]).mean() > 0.9
+
+
+def test_bad_views_are_refused_in_one_line():
+    with pytest.raises(ValueError, match="unknown view 'colour'"):
+        load_non_symbolic_config({"rule": "views", "views": "hue+colour"})
+    with pytest.raises(ValueError, match="radius of 'hue'"):
+        load_non_symbolic_config({"rule": "views", "views": "hue:x"})
+    with pytest.raises(ValueError, match="experiments only"):
+        NonSymbolicRecoverer(load_non_symbolic_config(preset_config("views")))
