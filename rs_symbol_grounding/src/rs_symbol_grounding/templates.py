@@ -16,10 +16,10 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 from sklearn.cluster import KMeans
-from sklearn.neighbors import KNeighborsClassifier
 
 from rs_util import concepts
 
+from .neighbours import NeighbourVote
 from .perception import FEATURE_NAMES
 from .weights import overlap_weights
 
@@ -185,15 +185,13 @@ class ConceptTemplates:
 
     def _vote(self, concept: str, name: str, z: np.ndarray) -> str:
         weights, _, _ = self.property_data_[(concept, name)]
-        knn = self._neighbours[(concept, name)]
-        proba = knn.predict_proba(z * weights).sum(axis=0)
-        return str(knn.classes_[int(np.argmax(proba))])
+        return self._neighbours[(concept, name)].predict(z * weights)
 
     def _build_neighbours(self) -> None:
-        self._neighbours = {}
-        for key, (_, x, values) in self.property_data_.items():
-            k = min(self.n_neighbors, len(x))
-            self._neighbours[key] = KNeighborsClassifier(n_neighbors=k).fit(x, values)
+        self._neighbours = {
+            key: NeighbourVote(self.n_neighbors).fit(x, values)
+            for key, (_, x, values) in self.property_data_.items()
+        }
 
     def _check_fitted(self) -> None:
         if not hasattr(self, "classes_"):
