@@ -9,10 +9,11 @@ filter:                        # the cheap stage before region growing (organise
   camera_height: 1.19          # the nominal mounting (reference frame without a pose):
   camera_pitch_deg: 10.0       #   height above the floor and downward pitch
   floor_tolerance: 0.03        # points this close above the reference floor (0: keep it)
-segmentation:                  # integral-image normals and PCL RegionGrowing (7.4.1)
+segmentation:                  # integral-image normals and region growing (7.4.1)
+  method: organised            # grid 4-neighbours; nearest_neighbours: PCL RegionGrowing
   smoothness_threshold_deg: 15.0   # PCL's tutorial: 3; the simulator draws the ball in facets
   curvature_threshold: 1.0     # PCL's tutorial
-  neighbours: 30               # PCL's tutorial
+  neighbours: 30               # PCL's tutorial (nearest_neighbours only)
   min_cluster_pixels: 200      # full-resolution pixels (divided by stride^2)
   max_cluster_pixels: 1000000
   normal_max_depth_change: 0.02

@@ -38,7 +38,7 @@ sg::CameraPose cameraPose(const PoseArray& matrix) {
   sg::CameraPose pose;
   const auto m = matrix.unchecked<2>();
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) pose.matrix[r][c] = m(r, c);
+    for (int c = 0; c < 4; ++c) pose.matrix(r, c) = m(r, c);
   return pose;
 }
 
@@ -46,18 +46,19 @@ PoseArray poseArray(const sg::CameraPose& pose) {
   PoseArray matrix({4, 4});
   auto m = matrix.mutable_unchecked<2>();
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) m(r, c) = pose.matrix[r][c];
+    for (int c = 0; c < 4; ++c) m(r, c) = pose.matrix(r, c);
   return matrix;
 }
 
 py::tuple perceive(const DepthArray& depth, const ColourArray& rgb,
                    const sg::Intrinsics& intrinsics, const sg::PerceptionConfig& config,
-                   const PoseArray& camera_pose) {
+                   const PoseArray& camera_pose, sg::StageTimes* times = nullptr) {
   const sg::CameraPose pose = cameraPose(camera_pose);
   std::vector<sg::Surface> surfaces;
   {
     py::gil_scoped_release release;
-    surfaces = sg::perceiveSurfaces(depthView(depth), colourView(rgb), intrinsics, config, pose);
+    surfaces =
+        sg::perceiveSurfaces(depthView(depth), colourView(rgb), intrinsics, config, pose, times);
   }
   const auto n = static_cast<py::ssize_t>(surfaces.size());
   py::array_t<float> features({n, static_cast<py::ssize_t>(sg::kFeatureCount)});
@@ -68,6 +69,19 @@ py::tuple perceive(const DepthArray& depth, const ColourArray& rgb,
     pixels.append(py::array_t<int>(surfaces[i].pixels.size(), surfaces[i].pixels.data()));
   }
   return py::make_tuple(features, pixels);
+}
+
+py::tuple perceiveTimed(const DepthArray& depth, const ColourArray& rgb,
+                        const sg::Intrinsics& intrinsics, const sg::PerceptionConfig& config,
+                        const PoseArray& camera_pose) {
+  sg::StageTimes times;
+  const py::tuple result = perceive(depth, rgb, intrinsics, config, camera_pose, &times);
+  py::dict ms;
+  ms["conversion"] = times.conversion;
+  ms["normals"] = times.normals;
+  ms["region_growing"] = times.region_growing;
+  ms["features"] = times.features;
+  return py::make_tuple(result[0], result[1], ms);
 }
 
 }  // namespace
@@ -93,9 +107,14 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("camera_pitch_deg", &sg::FilterConfig::camera_pitch_deg)
       .def_readwrite("floor_tolerance", &sg::FilterConfig::floor_tolerance);
 
+  py::enum_<sg::SegmentationMethod>(m, "_SegmentationMethod")
+      .value("ORGANISED", sg::SegmentationMethod::kOrganised)
+      .value("NEAREST_NEIGHBOURS", sg::SegmentationMethod::kNearestNeighbours);
+
   using Seg = sg::SegmentationConfig;
   py::class_<Seg>(m, "_SegmentationConfig")
       .def(py::init<>())
+      .def_readwrite("method", &Seg::method)
       .def_readwrite("smoothness_threshold_deg", &Seg::smoothness_threshold_deg)
       .def_readwrite("curvature_threshold", &Seg::curvature_threshold)
       .def_readwrite("neighbours", &Seg::neighbours)
@@ -128,8 +147,16 @@ PYBIND11_MODULE(_core, m) {
       "_nominal_camera_pose",
       [](const sg::FilterConfig& filter) { return poseArray(sg::nominalCameraPose(filter)); },
       arg("filter"), "The optical frame's 4 x 4 pose in the floor frame of the mounting.");
-  m.def("_perceive", &perceive, arg("depth"), arg("rgb"), arg("intrinsics"), arg("config"),
-        arg("camera_pose"),
-        "Surfaces of one RGBD frame: (features float32 n x 28, [full-image pixel indices]),\n"
-        "centroids in the reference frame of camera_pose (the optical frame in it, 4 x 4).");
+  m.def("_perceive_timed", &perceiveTimed, arg("depth"), arg("rgb"), arg("intrinsics"),
+        arg("config"), arg("camera_pose"),
+        "_perceive, and the milliseconds of its stages: (features, pixels, {stage: ms}).");
+  m.def(
+      "_perceive",
+      [](const DepthArray& depth, const ColourArray& rgb, const sg::Intrinsics& intrinsics,
+         const sg::PerceptionConfig& config, const PoseArray& camera_pose) {
+        return perceive(depth, rgb, intrinsics, config, camera_pose);
+      },
+      arg("depth"), arg("rgb"), arg("intrinsics"), arg("config"), arg("camera_pose"),
+      "Surfaces of one RGBD frame: (features float32 n x 28, [full-image pixel indices]),\n"
+      "centroids in the reference frame of camera_pose (the optical frame in it, 4 x 4).");
 }

@@ -33,4 +33,9 @@ Cloud::Ptr cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uin
                          const Intrinsics& intrinsics, const FilterConfig& filter,
                          const CameraPose& camera_pose);
 
+// The same into `cloud`, whose memory is reused when it had the size before.
+void cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uint8_t>& rgb,
+                   const Intrinsics& intrinsics, const FilterConfig& filter,
+                   const CameraPose& camera_pose, Cloud& cloud);
+
 }  // namespace rs_symbol_grounding

@@ -6,6 +6,8 @@
 // (sigma = 0.0015 z^2, docs/simulator.md). docs/perception.md lists the reasons.
 #pragma once
 
+#include <Eigen/Core>
+
 namespace rs_symbol_grounding {
 
 // Pinhole intrinsics of the depth-registered colour camera (CameraInfo K).
@@ -36,12 +38,21 @@ struct FilterConfig {
   double floor_tolerance = 0.03;
 };
 
-// PCL's RegionGrowing (7.4.1). Cluster sizes are in full-resolution pixels: the core
+// How surfaces grow (7.4.1): both join neighbours whose normals differ by less than the
+// smoothness threshold.
+enum class SegmentationMethod {
+  kOrganised,          // connected components over the organised grid's 4-neighbours (PCL's
+                       // OrganizedConnectedComponentSegmentation): no kd-tree, linear in the pixels
+  kNearestNeighbours,  // PCL's RegionGrowing over the k nearest neighbours (kd-tree)
+};
+
+// Region growing (7.4.1). Cluster sizes are in full-resolution pixels: the core
 // divides them by stride^2, so that a setting means the same surface at every stride.
 struct SegmentationConfig {
+  SegmentationMethod method = SegmentationMethod::kOrganised;
   double smoothness_threshold_deg = 15.0;  // PCL tutorial: 3; the ball is drawn in facets
   double curvature_threshold = 1.0;        // PCL tutorial: 1.0
-  int neighbours = 30;                     // PCL tutorial: 30
+  int neighbours = 30;                     // PCL tutorial: 30 (nearest neighbours only)
   int min_cluster_pixels = 200;            // occluded concepts show small pieces
   int max_cluster_pixels = 1000000;
   double normal_max_depth_change = 0.02;  // integral-image normals: factor of depth
@@ -61,9 +72,10 @@ struct FeatureConfig {
 };
 
 // A rigid transform: the camera's optical frame (x right, y down, z forward) in the
-// reference frame, row-major 4 x 4.
+// reference frame, homogeneous 4 x 4.
 struct CameraPose {
-  double matrix[4][4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  EIGEN_MAKE_ALIGNED_OPERATOR_NEW
+  Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
 };
 
 // The optical frame in the frame on the floor under the camera of the nominal mounting.

@@ -9,6 +9,14 @@
 
 namespace rs_symbol_grounding {
 
+// Wall-clock milliseconds of each stage of one frame (the benchmark's profile).
+struct StageTimes {
+  double conversion = 0.0;      // images to the filtered organised cloud
+  double normals = 0.0;         // integral-image normals
+  double region_growing = 0.0;  // PCL region growing
+  double features = 0.0;        // the 28 features of every surface, MLESAC included
+};
+
 struct Surface {
   std::vector<int> pixels;  // row * width + column in the full-resolution image
   FeatureVector features;
@@ -20,7 +28,7 @@ struct Surface {
 std::vector<Surface> perceiveSurfaces(const ImageView<float>& depth,
                                       const ImageView<std::uint8_t>& rgb,
                                       const Intrinsics& intrinsics, const PerceptionConfig& config,
-                                      const CameraPose& camera_pose);
+                                      const CameraPose& camera_pose, StageTimes* times = nullptr);
 
 }  // namespace rs_symbol_grounding
 

@@ -18,8 +18,13 @@ using Normals = pcl::PointCloud<pcl::Normal>;
 Normals::Ptr estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationConfig& config,
                              int stride);
 
-// PCL's RegionGrowing over the points with a finite position and normal. Cluster sizes
-// are config's pixels divided by stride^2. Returns the surfaces as indices into cloud.
+// The same into `normals`; the integral images are kept per thread between frames.
+void estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationConfig& config, int stride,
+                     Normals& normals);
+
+// Surfaces of the points with a finite position and normal (config.method: grid
+// neighbours, or PCL's RegionGrowing over nearest neighbours). Cluster sizes are config's
+// pixels divided by stride^2. Returns the surfaces as indices into cloud.
 std::vector<pcl::PointIndices> segmentSurfaces(const Cloud::ConstPtr& cloud,
                                                const Normals::Ptr& normals,
                                                const SegmentationConfig& config, int stride);

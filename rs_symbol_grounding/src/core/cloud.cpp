@@ -45,31 +45,42 @@ CameraPose nominalCameraPose(const FilterConfig& filter) {
   const double p = filter.camera_pitch_deg * M_PI / 180.0;
   const double c = std::cos(p), s = std::sin(p);
   CameraPose pose;
-  const double m[4][4] = {
-      {0, -s, c, 0}, {-1, 0, 0, 0}, {0, -c, -s, filter.camera_height}, {0, 0, 0, 1}};
-  std::copy(&m[0][0], &m[0][0] + 16, &pose.matrix[0][0]);
+  pose.matrix << 0, -s, c, 0, -1, 0, 0, 0, 0, -c, -s, filter.camera_height, 0, 0, 0, 1;
   return pose;
 }
 
 Cloud::Ptr cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uint8_t>& rgb,
                          const Intrinsics& intrinsics, const FilterConfig& filter,
                          const CameraPose& camera_pose) {
+  auto cloud = Cloud::Ptr(new Cloud);
+  cloudFromRgbd(depth, rgb, intrinsics, filter, camera_pose, *cloud);
+  return cloud;
+}
+
+void cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uint8_t>& rgb,
+                   const Intrinsics& intrinsics, const FilterConfig& filter,
+                   const CameraPose& camera_pose, Cloud& cloud) {
   check(depth, rgb, intrinsics, filter);
   const int s = filter.stride;
   const int rows = (depth.height + s - 1) / s;
   const int cols = (depth.width + s - 1) / s;
-  auto cloud = Cloud::Ptr(new Cloud(cols, rows));
-  cloud->is_dense = false;
+  cloud.resize(static_cast<std::size_t>(rows) * cols);  // keeps its memory between frames
+  cloud.width = cols;
+  cloud.height = rows;
+  cloud.is_dense = false;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   // A point's forward distance and height in the reference frame: rows 0 and 2 of the pose.
-  const auto& m = camera_pose.matrix;
+  const Eigen::Vector4f forward_row = camera_pose.matrix.row(0).transpose().cast<float>();
+  const Eigen::Vector4f height_row = camera_pose.matrix.row(2).transpose().cast<float>();
+  const float max_forward = static_cast<float>(filter.max_forward);
+  const float floor_tolerance = static_cast<float>(filter.floor_tolerance);
   const bool remove_floor = filter.floor_tolerance > 0.0;
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
       const int v = r * s, u = c * s;
       const std::size_t pixel = static_cast<std::size_t>(v) * depth.width + u;
       const float z = depth.data[pixel];
-      pcl::PointXYZRGB& p = cloud->at(c, r);
+      pcl::PointXYZRGB& p = cloud[static_cast<std::size_t>(r) * cols + c];
       const std::uint8_t* colour = rgb.data + 3 * pixel;
       p.r = colour[0];
       p.g = colour[1];
@@ -82,15 +93,14 @@ Cloud::Ptr cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uin
       p.x = static_cast<float>((u - intrinsics.cx) * z / intrinsics.fx);
       p.y = static_cast<float>((v - intrinsics.cy) * z / intrinsics.fy);
       p.z = z;
-      const double forward = m[0][0] * p.x + m[0][1] * p.y + m[0][2] * p.z + m[0][3];
-      const double height = m[2][0] * p.x + m[2][1] * p.y + m[2][2] * p.z + m[2][3];
-      if (forward > filter.max_forward || (remove_floor && height < filter.floor_tolerance)) {
+      const Eigen::Vector4f q(p.x, p.y, p.z, 1.0f);
+      if (forward_row.dot(q) > max_forward ||
+          (remove_floor && height_row.dot(q) < floor_tolerance)) {
         p.x = p.y = p.z = nan;
         continue;
       }
     }
   }
-  return cloud;
 }
 
 }  // namespace rs_symbol_grounding

@@ -2,6 +2,8 @@
 
 #include <pcl/console/print.h>
 
+#include <chrono>
+
 #include "rs_symbol_grounding/segmentation.hpp"
 
 namespace rs_symbol_grounding {
@@ -10,10 +12,17 @@ namespace {
 
 // The centroid (3 values) from the optical into the reference frame.
 void toReference(const CameraPose& pose, float* centroid) {
-  const auto& m = pose.matrix;
-  const double x = centroid[0], y = centroid[1], z = centroid[2];
-  for (int r = 0; r < 3; ++r)
-    centroid[r] = static_cast<float>(m[r][0] * x + m[r][1] * y + m[r][2] * z + m[r][3]);
+  Eigen::Map<Eigen::Vector3f> point(centroid);
+  const Eigen::Vector4d optical(point.x(), point.y(), point.z(), 1.0);
+  point = (pose.matrix * optical).head<3>().cast<float>();
+}
+
+// Milliseconds since `start`, and `start` moved to now.
+double lap(std::chrono::steady_clock::time_point& start) {
+  const auto now = std::chrono::steady_clock::now();
+  const double ms = std::chrono::duration<double, std::milli>(now - start).count();
+  start = now;
+  return ms;
 }
 
 }  // namespace
@@ -21,13 +30,22 @@ void toReference(const CameraPose& pose, float* centroid) {
 std::vector<Surface> perceiveSurfaces(const ImageView<float>& depth,
                                       const ImageView<std::uint8_t>& rgb,
                                       const Intrinsics& intrinsics, const PerceptionConfig& config,
-                                      const CameraPose& camera_pose) {
+                                      const CameraPose& camera_pose, StageTimes* times) {
+  StageTimes unused;
+  StageTimes& t = times != nullptr ? *times : unused;
+  auto clock = std::chrono::steady_clock::now();
   // 7.4: the cloud of the overlapping colour and depth frames, through the pre-filter.
   const int stride = config.filter.stride;
-  const Cloud::Ptr cloud = cloudFromRgbd(depth, rgb, intrinsics, config.filter, camera_pose);
-  const Normals::Ptr normals = estimateNormals(cloud, config.segmentation, stride);
+  // The cloud and its normals keep their memory from frame to frame (one pair per thread).
+  thread_local const Cloud::Ptr cloud(new Cloud);
+  thread_local const Normals::Ptr normals(new Normals);
+  cloudFromRgbd(depth, rgb, intrinsics, config.filter, camera_pose, *cloud);
+  t.conversion = lap(clock);
+  estimateNormals(cloud, config.segmentation, stride, *normals);
+  t.normals = lap(clock);
   // 7.4.1: surfaces by region growing; 7.4.2: one feature vector each.
   const auto regions = segmentSurfaces(cloud, normals, config.segmentation, stride);
+  t.region_growing = lap(clock);
   std::vector<Surface> surfaces;
   surfaces.reserve(regions.size());
   for (const auto& region : regions) {
@@ -43,6 +61,7 @@ std::vector<Surface> perceiveSurfaces(const ImageView<float>& depth,
     }
     surfaces.push_back(std::move(surface));
   }
+  t.features = lap(clock);
   return surfaces;
 }
 

@@ -11,6 +11,7 @@ out of its range and settings that contradict each other (``min_depth > max_dept
 from __future__ import annotations
 
 import dataclasses
+import enum
 import os
 from collections.abc import Mapping
 from typing import Any
@@ -21,6 +22,7 @@ from . import _core
 
 __all__ = [
     "ConfigError",
+    "SegmentationMethod",
     "FeatureConfig",
     "FilterConfig",
     "PerceptionConfig",
@@ -84,10 +86,20 @@ class FilterConfig:
             )
 
 
+class SegmentationMethod(enum.Enum):
+    """How surfaces grow (the core's ``SegmentationMethod``)."""
+
+    ORGANISED = "organised"
+    """Connected components over the organised grid's 4-neighbours."""
+    NEAREST_NEIGHBOURS = "nearest_neighbours"
+    """PCL's RegionGrowing over each point's k nearest neighbours (a kd-tree)."""
+
+
 @dataclasses.dataclass(frozen=True)
 class SegmentationConfig:
     """Integral-image normals and PCL region growing (thesis 7.4.1)."""
 
+    method: SegmentationMethod = SegmentationMethod[_SEGMENTATION.method.name]
     smoothness_threshold_deg: float = _SEGMENTATION.smoothness_threshold_deg
     curvature_threshold: float = _SEGMENTATION.curvature_threshold
     neighbours: int = _SEGMENTATION.neighbours
@@ -181,9 +193,13 @@ class PerceptionConfig:
     templates: TemplateConfig = TemplateConfig()
 
     def plain(self) -> PerceptionConfig:
-        """The same settings without the pre-filter: region growing on the full cloud."""
+        """The same settings without the pre-filter: PCL's region growing over the nearest
+        neighbours on the full cloud."""
         return dataclasses.replace(
             self,
+            segmentation=dataclasses.replace(
+                self.segmentation, method=SegmentationMethod.NEAREST_NEIGHBOURS
+            ),
             filter=dataclasses.replace(
                 self.filter,
                 stride=1,
@@ -211,6 +227,8 @@ def to_core(config: PerceptionConfig) -> _core._PerceptionConfig:
     for section in ("filter", "segmentation", "features"):
         target = getattr(core, section)
         for name, value in dataclasses.asdict(getattr(config, section)).items():
+            if isinstance(value, SegmentationMethod):
+                value = _core._SegmentationMethod.__members__[value.name]
             setattr(target, name, value)
         setattr(core, section, target)  # pybind11 returns copies of nested structs
     return core
