@@ -1,10 +1,18 @@
 """The configuration schema: YAML, dotted overrides and the core's defaults agree."""
 
+import dataclasses
 from pathlib import Path
 
 import pytest
 
-from rs_symbol_grounding.config import ConfigError, PerceptionConfig, load_config, to_core
+from rs_symbol_grounding import _core
+from rs_symbol_grounding.config import (
+    ConfigError,
+    PerceptionConfig,
+    SegmentationMethod,
+    load_config,
+    to_core,
+)
 
 YAML = Path(__file__).resolve().parents[1] / "config" / "perception.yaml"
 
@@ -38,7 +46,18 @@ def test_the_plain_variant_turns_the_pre_filter_off():
     plain = PerceptionConfig().plain()
     assert plain.filter.stride == 1 and plain.filter.floor_tolerance == 0.0
     assert plain.filter.max_forward == float("inf")
-    assert plain.segmentation == PerceptionConfig().segmentation
+    # PCL's region growing over nearest neighbours; its thresholds are the filtered one's.
+    assert PerceptionConfig().segmentation.method is SegmentationMethod.ORGANISED
+    assert plain.segmentation.method is SegmentationMethod.NEAREST_NEIGHBOURS
+    assert dataclasses.replace(plain.segmentation, method=SegmentationMethod.ORGANISED) == (
+        PerceptionConfig().segmentation
+    )
+
+
+def test_the_core_receives_the_segmentation_method():
+    method = to_core(load_config(overrides={"segmentation.method": "nearest_neighbours"}))
+    assert method.segmentation.method == _core._SegmentationMethod.NEAREST_NEIGHBOURS
+    assert to_core(PerceptionConfig()).segmentation.method == _core._SegmentationMethod.ORGANISED
 
 
 def test_the_core_receives_every_setting():

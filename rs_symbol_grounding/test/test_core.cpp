@@ -87,6 +87,31 @@ TEST(Segmentation, APlaneIsOneRegionWithAPlaneInlierRatioNearOne) {
   EXPECT_LT(f[27], 0.01f);          // no depth extent
 }
 
+TEST(Segmentation, BothMethodsSplitAPlaneInFrontOfAWallAtTheDepthJump) {
+  // A 0.6 x 0.4 m panel at 2 m before a wall at 3 m: the same normal, a depth jump between.
+  const Frame frame = rayCast(
+      [](double x, double y) { return std::abs(x) < 0.15 && std::abs(y) < 0.1 ? 2.0f : 3.0f; });
+  for (const auto method :
+       {sg::SegmentationMethod::kOrganised, sg::SegmentationMethod::kNearestNeighbours}) {
+    auto c = config();
+    c.segmentation.method = method;
+    const auto surfaces = perceive(frame, c);
+    ASSERT_EQ(surfaces.size(), 2u) << "method " << static_cast<int>(method);
+    const float z0 = surfaces[0].features[22], z1 = surfaces[1].features[22];
+    EXPECT_NEAR(std::min(z0, z1), 2.0f, 1e-2f);
+    EXPECT_NEAR(std::max(z0, z1), 3.0f, 1e-2f);
+  }
+}
+
+TEST(Profile, EveryStageIsTimed) {
+  const Frame frame = rayCast([](double, double) { return 2.0f; });
+  sg::StageTimes times;
+  sg::perceiveSurfaces(frame.depthView(), frame.rgbView(), intrinsics(), config(), sg::CameraPose{},
+                       &times);
+  for (const double ms : {times.conversion, times.normals, times.region_growing, times.features})
+    EXPECT_GT(ms, 0.0);
+}
+
 TEST(Features, ASphereHasAHighSphereRatio) {
   const Frame frame = rayCast([](double x, double y) { return sphereDepth(x, y, 0, 0, 2, 0.3); });
   const auto surfaces = perceive(frame);

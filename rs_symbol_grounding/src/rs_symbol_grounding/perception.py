@@ -152,13 +152,26 @@ def extract_features(
     return _run(depth, rgb, intrinsics, config, camera_pose)[0]
 
 
+def segment_timed(
+    depth: np.ndarray,
+    rgb: np.ndarray,
+    intrinsics: Intrinsics | Sequence[float],
+    config: PerceptionConfig | None = None,
+    camera_pose: np.ndarray | None = None,
+) -> tuple[list[Surface], dict[str, float]]:
+    """`segment`, and the milliseconds of the core's stages (``conversion``, ``normals``,
+    ``region_growing``, ``features``): the benchmark's profile."""
+    features, pixels, times = _run(depth, rgb, intrinsics, config, camera_pose, timed=True)
+    return [Surface(p, f) for p, f in zip(pixels, features, strict=True)], dict(times)
+
+
 def nominal_camera_pose(config: PerceptionConfig | None = None) -> np.ndarray:
     """The optical frame (x right, y down, z forward) in the frame on the floor under the
     camera (x forward, y left, z up): the camera's mounting of ``config.filter``."""
     return _core._nominal_camera_pose(filter=to_core(config or PerceptionConfig()).filter)
 
 
-def _run(depth, rgb, intrinsics, config, camera_pose=None):
+def _run(depth, rgb, intrinsics, config, camera_pose=None, timed=False):
     depth, rgb = _checked(depth, rgb)
     core = to_core(config or PerceptionConfig())
     pose = (
@@ -170,9 +183,8 @@ def _run(depth, rgb, intrinsics, config, camera_pose=None):
     core_intrinsics = _core._Intrinsics()
     core_intrinsics.fx, core_intrinsics.fy = k.fx, k.fy
     core_intrinsics.cx, core_intrinsics.cy = k.cx, k.cy
-    return _core._perceive(
-        depth=depth, rgb=rgb, intrinsics=core_intrinsics, config=core, camera_pose=pose
-    )
+    perceive = _core._perceive_timed if timed else _core._perceive
+    return perceive(depth=depth, rgb=rgb, intrinsics=core_intrinsics, config=core, camera_pose=pose)
 
 
 def _checked_pose(camera_pose) -> np.ndarray:

@@ -90,15 +90,40 @@ def train(
     """Templates from training samples of one concept each (7.1, 7.5); a sample whose frame
     shows no surface is skipped, as is one whose ground truth is not a single concept."""
     config = config or load_config()
-    observations, concepts, properties = [], [], []
-    for rgb, depth, intrinsics, truth, camera_pose in map(_with_pose, samples):
-        truth_concepts = concepts_of(truth)
-        if len(truth_concepts) != 1:
-            continue
-        features = training_features(rgb, depth, intrinsics, config, camera_pose)
-        observations.append(features)
-        words = truth_concepts[0].to_text()
-        concepts.append(words.pop(Facet.TYPE.value))
+    return fit(training_observations(samples, config), config, templates)
+
+
+Observation = tuple[np.ndarray, str, dict[str, str]]
+"""One training frame: its (n, 28) features, its concept's type and its properties' words."""
+
+
+def training_observations(samples: Iterable[Sample], config: PerceptionConfig) -> list[Observation]:
+    """The observations of the samples that show a single concept (the part of `train`
+    that perceives)."""
+    return [o for o in (observation(s, config) for s in samples) if o is not None]
+
+
+def observation(sample: Sample, config: PerceptionConfig) -> Observation | None:
+    """One training sample's observation, None if its ground truth is not a single concept."""
+    rgb, depth, intrinsics, truth, camera_pose = _with_pose(sample)
+    truth_concepts = concepts_of(truth)
+    if len(truth_concepts) != 1:
+        return None
+    features = training_features(rgb, depth, intrinsics, config, camera_pose)
+    words = truth_concepts[0].to_text()
+    return features, words.pop(Facet.TYPE.value), words
+
+
+def fit(
+    observations: Iterable[Observation],
+    config: PerceptionConfig,
+    templates: ConceptTemplates | None = None,
+) -> SymbolPerception:
+    """Templates fitted to training observations (7.5), in the given order."""
+    features, concepts, properties = [], [], []
+    for f, concept, words in observations:
+        features.append(f)
+        concepts.append(concept)
         properties.append(words)
     t = config.templates
     templates = templates or ConceptTemplates(
@@ -111,7 +136,7 @@ def train(
         vote_radius=t.vote_radius,
         random_state=t.random_state,
     )
-    return SymbolPerception(templates.fit(observations, concepts, properties), config)
+    return SymbolPerception(templates.fit(features, concepts, properties), config)
 
 
 def training_features(

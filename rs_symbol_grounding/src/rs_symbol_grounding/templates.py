@@ -12,6 +12,7 @@ its one concept (7.1: a single concept in the empty place).
 from __future__ import annotations
 
 import dataclasses
+import time
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -130,8 +131,12 @@ class ConceptTemplates:
         return self
 
     # -- 7.6: classification ---------------------------------------------------------------
-    def classify(self, features: np.ndarray) -> list[Detection]:
-        """The concepts present in one frame, each with its properties (7.6, 7.6.1)."""
+    def classify(
+        self, features: np.ndarray, times: dict[str, float] | None = None
+    ) -> list[Detection]:
+        """The concepts present in one frame, each with its properties (7.6, 7.6.1); with
+        `times`, the milliseconds of ``template_matching`` and ``property_knn`` go in it."""
+        start = time.perf_counter()
         self._check_fitted()
         features = np.asarray(features, dtype=float).reshape(-1, len(FEATURE_NAMES))
         match, score = self._match(features, scores=True)
@@ -153,10 +158,14 @@ class ConceptTemplates:
         for c, group in candidates:
             if not self.max_instances or sum(k == c for k, _ in kept) < self.max_instances:
                 kept.append((c, group))
+        matched = time.perf_counter()
         detections = []
         for c, group in kept:
             props = {name: self._vote(c, name, z[group]) for name in self.property_names_}
             detections.append(Detection(c, props, tuple(int(g) for g in group)))
+        if times is not None:
+            times["template_matching"] = 1000.0 * (matched - start)
+            times["property_knn"] = 1000.0 * (time.perf_counter() - matched)
         return sorted(detections, key=lambda d: (d.type, d.surfaces))
 
     def surface_classes(self, features: np.ndarray) -> list[str | None]:

@@ -6,7 +6,7 @@ growing, features, template classification), on one core. Samples come from the 
 dataset when ``--dataset`` names one (default ``data/dataset`` if its index exists), else
 from the simulator (`samples.rendered_samples`, cached under /tmp).
 
-    rosrun rs_exp benchmark_perception [--failures 117] [--training 2]
+    rosrun rs_exp benchmark_perception [--failures 117] [--training 2] [--profile]
     .venv/bin/python tools/benchmark_perception.py ...        # the same, without rosrun
 """
 
@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from rs_exp.dataset.errors import DatasetError
+from rs_exp.perception.profile import median_profile, profile_table
 from rs_exp.perception.samples import (
     dataset_samples,
     failure_plan,
@@ -37,13 +38,16 @@ class VariantResult:
     name: str
     ms_per_frame: list[float]
     evaluation: Evaluation
+    profile: dict[str, float] | None = None
 
     @property
     def median_ms(self) -> float:
         return float(np.median(self.ms_per_frame))
 
 
-def run_variant(name: str, config: PerceptionConfig, training: list, failures: list):
+def run_variant(
+    name: str, config: PerceptionConfig, training: list, failures: list, profile: bool = False
+):
     perception = train(training, config)
     evaluation = Evaluation.for_classes(perception.templates.classes_)
     times = []
@@ -52,7 +56,8 @@ def run_variant(name: str, config: PerceptionConfig, training: list, failures: l
         predicted = perception.perceive(rgb, depth, intrinsics, camera_pose=camera_pose)
         times.append(1000.0 * (time.perf_counter() - start))
         evaluation.add(truth, predicted)
-    return VariantResult(name, times, evaluation)
+    stages = median_profile(perception, failures) if profile else None
+    return VariantResult(name, times, evaluation, stages)
 
 
 @entry_point("benchmark_perception", DatasetError)
@@ -74,6 +79,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--config", type=Path, default=None, help="perception YAML")
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
     parser.add_argument("--all-cores", action="store_true", help="do not pin to one core")
+    parser.add_argument(
+        "--profile", action="store_true", help="also the median milliseconds of every stage"
+    )
     args = parser.parse_args(argv)
     config = load_config(args.config)  # a bad file is refused before any frame is made
     if not args.all_cores:
@@ -91,8 +99,8 @@ def main(argv: list[str] | None = None) -> int:
         source = "simulator renders"
     print(f"{source}: {len(training)} training samples, {len(failures)} failure frames")
     results = [
-        run_variant("filtered", config, training, failures),
-        run_variant("plain", config.plain(), training, failures),
+        run_variant("filtered", config, training, failures, args.profile),
+        run_variant("plain", config.plain(), training, failures, args.profile),
     ]
     for r in results:
         print(
@@ -103,6 +111,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"          properties of same-type pairs: {accuracy}")
     speedup = results[1].median_ms / results[0].median_ms
     print(f"speedup vs plain region growing: {speedup:.2f}")
+    if args.profile:
+        print(f"median ms per stage over {len(failures)} frames:")
+        print(profile_table({r.name: r.profile for r in results if r.profile is not None}))
     filtered, plain = results
     args.metrics.parent.mkdir(parents=True, exist_ok=True)
     update_metrics(

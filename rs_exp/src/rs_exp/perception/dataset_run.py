@@ -3,8 +3,9 @@
     python -m rs_exp.perception.dataset_run --dataset data/dataset --out data/perception
 
 Each sample's camera pose in its reference frame (`samples.reference_camera_pose`) goes
-with it; the failures are perceived by ``--jobs`` processes (default: all cores), added
-back in situation order, so the result does not depend on their number.
+with it; the training samples and the failures are perceived by ``--jobs`` processes
+(default: all cores), added back in their order, so the result does not depend on their
+number.
 
 writes ``templates.npz`` (what the symbol_perception node loads), ``evaluation.json``
 (exact match, the confusion matrices per concept and property), ``perceived.json`` (the
@@ -27,12 +28,14 @@ from rs_exp.dataset import DatasetIndex
 from rs_exp.dataset.errors import DatasetError
 from rs_exp.perception.samples import dataset_samples
 from rs_exp.results_io import update_metrics
-from rs_symbol_grounding.config import load_config
+from rs_symbol_grounding.config import PerceptionConfig, load_config
 from rs_symbol_grounding.pipeline import (
     Evaluation,
     SymbolPerception,
     concepts_of,
     evaluate,
+    fit,
+    observation,
     train,
 )
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int
@@ -96,6 +99,30 @@ def _perceive_part(task) -> tuple[int, list]:
     ]
 
 
+def train_in_parallel(
+    config: PerceptionConfig, folder: Path, limit: int | None, pool, jobs: int
+) -> SymbolPerception:
+    """`train` on the dataset's training samples, perceived in parts over the ``jobs``
+    processes of `pool` and fitted in sample order."""
+    if pool is None:
+        return train(dataset_samples(folder, "training", limit), config)
+    n = jobs * PARTS_PER_JOB
+    parts: list[list] = [[] for _ in range(n)]
+    tasks = [(config, folder, limit, (i, n)) for i in range(n)]
+    for i, observations in pool.imap_unordered(_observe_part, tasks):
+        parts[i] = observations
+    ordered = (parts[i % n][i // n] for i in range(sum(len(p) for p in parts)))
+    return fit((o for o in ordered if o is not None), config)
+
+
+def _observe_part(task) -> tuple[int, list]:
+    """Part i of n of the training samples: each one's observation, or None (in order)."""
+    config, folder, limit, part = task
+    return part[0], [
+        observation(s, config) for s in dataset_samples(folder, "training", limit, part)
+    ]
+
+
 def _counted(samples, bar):
     for sample in samples:
         yield sample
@@ -133,7 +160,7 @@ def main(argv: list[str] | None = None) -> int:
     pool = multiprocessing.get_context("fork").Pool(jobs) if jobs > 1 else None
     try:
         start = time.perf_counter()
-        perception = train(dataset_samples(args.dataset, "training", args.training_limit), config)
+        perception = train_in_parallel(config, args.dataset, args.training_limit, pool, jobs)
         trained = time.perf_counter()
         result = evaluate_in_parallel(
             perception,
