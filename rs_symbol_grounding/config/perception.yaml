@@ -10,10 +10,10 @@ filter:                        # the cheap stage before region growing (organise
   camera_pitch_deg: 10.0       #   height above the floor and downward pitch
   floor_tolerance: 0.03        # points this close above the reference floor (0: keep it)
 segmentation:                  # integral-image normals and region growing (7.4.1)
-  method: organised            # grid 4-neighbours; nearest_neighbours: PCL RegionGrowing
+  search: organised            # neighbours in the image (kd_tree: the same ones, slower)
   smoothness_threshold_deg: 15.0   # PCL's tutorial: 3; the simulator draws the ball in facets
   curvature_threshold: 1.0     # PCL's tutorial
-  neighbours: 30               # PCL's tutorial (nearest_neighbours only)
+  neighbours: 30               # PCL's tutorial
   min_cluster_pixels: 200      # full-resolution pixels (divided by stride^2)
   max_cluster_pixels: 1000000
   normal_max_depth_change: 0.02
@@ -23,8 +23,8 @@ features:                      # MLESAC inlier ratios (7.4.2 item 2), PCL's fixe
   cylinder_threshold: 0.02
   sphere_threshold: 0.02
   line_threshold: 0.02
-  max_iterations: 50
-  max_model_points: 200        # a surface's points, subsampled evenly, that the fits see
+  max_iterations: 25
+  max_model_points: 100        # a surface's points, subsampled evenly, that the fits see
   min_radius: 0.05             # sphere and cylinder radius limits, metres
   max_radius: 1.0
 templates:                     # 7.5 and 7.6

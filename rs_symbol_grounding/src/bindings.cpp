@@ -107,14 +107,14 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("camera_pitch_deg", &sg::FilterConfig::camera_pitch_deg)
       .def_readwrite("floor_tolerance", &sg::FilterConfig::floor_tolerance);
 
-  py::enum_<sg::SegmentationMethod>(m, "_SegmentationMethod")
-      .value("ORGANISED", sg::SegmentationMethod::kOrganised)
-      .value("NEAREST_NEIGHBOURS", sg::SegmentationMethod::kNearestNeighbours);
+  py::enum_<sg::NeighbourSearch>(m, "_NeighbourSearch")
+      .value("ORGANISED", sg::NeighbourSearch::kOrganised)
+      .value("KD_TREE", sg::NeighbourSearch::kKdTree);
 
   using Seg = sg::SegmentationConfig;
   py::class_<Seg>(m, "_SegmentationConfig")
       .def(py::init<>())
-      .def_readwrite("method", &Seg::method)
+      .def_readwrite("search", &Seg::search)
       .def_readwrite("smoothness_threshold_deg", &Seg::smoothness_threshold_deg)
       .def_readwrite("curvature_threshold", &Seg::curvature_threshold)
       .def_readwrite("neighbours", &Seg::neighbours)

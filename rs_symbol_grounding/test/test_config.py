@@ -9,7 +9,7 @@ from rs_symbol_grounding import _core
 from rs_symbol_grounding.config import (
     ConfigError,
     PerceptionConfig,
-    SegmentationMethod,
+    NeighbourSearch,
     load_config,
     to_core,
 )
@@ -46,18 +46,18 @@ def test_the_plain_variant_turns_the_pre_filter_off():
     plain = PerceptionConfig().plain()
     assert plain.filter.stride == 1 and plain.filter.floor_tolerance == 0.0
     assert plain.filter.max_forward == float("inf")
-    # PCL's region growing over nearest neighbours; its thresholds are the filtered one's.
-    assert PerceptionConfig().segmentation.method is SegmentationMethod.ORGANISED
-    assert plain.segmentation.method is SegmentationMethod.NEAREST_NEIGHBOURS
-    assert dataclasses.replace(plain.segmentation, method=SegmentationMethod.ORGANISED) == (
+    # PCL's region growing with a kd-tree; its thresholds are the filtered one's.
+    assert PerceptionConfig().segmentation.search is NeighbourSearch.ORGANISED
+    assert plain.segmentation.search is NeighbourSearch.KD_TREE
+    assert dataclasses.replace(plain.segmentation, search=NeighbourSearch.ORGANISED) == (
         PerceptionConfig().segmentation
     )
 
 
-def test_the_core_receives_the_segmentation_method():
-    method = to_core(load_config(overrides={"segmentation.method": "nearest_neighbours"}))
-    assert method.segmentation.method == _core._SegmentationMethod.NEAREST_NEIGHBOURS
-    assert to_core(PerceptionConfig()).segmentation.method == _core._SegmentationMethod.ORGANISED
+def test_the_core_receives_the_neighbour_search():
+    search = to_core(load_config(overrides={"segmentation.search": "kd_tree"}))
+    assert search.segmentation.search == _core._NeighbourSearch.KD_TREE
+    assert to_core(PerceptionConfig()).segmentation.search == _core._NeighbourSearch.ORGANISED
 
 
 def test_the_core_receives_every_setting():

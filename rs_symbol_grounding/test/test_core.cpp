@@ -87,20 +87,24 @@ TEST(Segmentation, APlaneIsOneRegionWithAPlaneInlierRatioNearOne) {
   EXPECT_LT(f[27], 0.01f);          // no depth extent
 }
 
-TEST(Segmentation, BothMethodsSplitAPlaneInFrontOfAWallAtTheDepthJump) {
+TEST(Segmentation, BothSearchesGiveTheSameSurfaces) {
   // A 0.6 x 0.4 m panel at 2 m before a wall at 3 m: the same normal, a depth jump between.
   const Frame frame = rayCast(
       [](double x, double y) { return std::abs(x) < 0.15 && std::abs(y) < 0.1 ? 2.0f : 3.0f; });
-  for (const auto method :
-       {sg::SegmentationMethod::kOrganised, sg::SegmentationMethod::kNearestNeighbours}) {
-    auto c = config();
-    c.segmentation.method = method;
-    const auto surfaces = perceive(frame, c);
-    ASSERT_EQ(surfaces.size(), 2u) << "method " << static_cast<int>(method);
-    const float z0 = surfaces[0].features[22], z1 = surfaces[1].features[22];
-    EXPECT_NEAR(std::min(z0, z1), 2.0f, 1e-2f);
-    EXPECT_NEAR(std::max(z0, z1), 3.0f, 1e-2f);
+  auto c = config();
+  c.segmentation.search = sg::NeighbourSearch::kKdTree;
+  const auto tree = perceive(frame, c);
+  c.segmentation.search = sg::NeighbourSearch::kOrganised;
+  const auto organised = perceive(frame, c);
+  ASSERT_EQ(tree.size(), 2u);
+  ASSERT_EQ(organised.size(), tree.size());
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    EXPECT_EQ(organised[i].pixels, tree[i].pixels);
+    EXPECT_EQ(organised[i].features, tree[i].features);
   }
+  const float z0 = tree[0].features[22], z1 = tree[1].features[22];
+  EXPECT_NEAR(std::min(z0, z1), 2.0f, 1e-2f);
+  EXPECT_NEAR(std::max(z0, z1), 3.0f, 1e-2f);
 }
 
 TEST(Profile, EveryStageIsTimed) {

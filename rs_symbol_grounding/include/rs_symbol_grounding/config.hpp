@@ -38,18 +38,16 @@ struct FilterConfig {
   double floor_tolerance = 0.03;
 };
 
-// How surfaces grow (7.4.1): both join neighbours whose normals differ by less than the
-// smoothness threshold.
-enum class SegmentationMethod {
-  kOrganised,          // connected components over the organised grid's 4-neighbours (PCL's
-                       // OrganizedConnectedComponentSegmentation): no kd-tree, linear in the pixels
-  kNearestNeighbours,  // PCL's RegionGrowing over the k nearest neighbours (kd-tree)
+// How region growing finds each point's k nearest neighbours; both find the same ones.
+enum class NeighbourSearch {
+  kOrganised,  // PCL's OrganizedNeighbor: in the organised cloud's image, no tree to build
+  kKdTree,     // PCL's KdTree (FLANN); also for a cloud that is not organised
 };
 
 // Region growing (7.4.1). Cluster sizes are in full-resolution pixels: the core
 // divides them by stride^2, so that a setting means the same surface at every stride.
 struct SegmentationConfig {
-  SegmentationMethod method = SegmentationMethod::kOrganised;
+  NeighbourSearch search = NeighbourSearch::kOrganised;
   double smoothness_threshold_deg = 15.0;  // PCL tutorial: 3; the ball is drawn in facets
   double curvature_threshold = 1.0;        // PCL tutorial: 1.0
   int neighbours = 30;                     // PCL tutorial: 30 (nearest neighbours only)
@@ -65,8 +63,8 @@ struct FeatureConfig {
   double cylinder_threshold = 0.02;
   double sphere_threshold = 0.02;
   double line_threshold = 0.02;
-  int max_iterations = 50;
-  int max_model_points = 200;  // a surface's points are subsampled evenly to this
+  int max_iterations = 25;
+  int max_model_points = 100;  // a surface's points are subsampled evenly to this
   double min_radius = 0.05;    // sphere and cylinder radius limits, metres
   double max_radius = 1.0;
 };

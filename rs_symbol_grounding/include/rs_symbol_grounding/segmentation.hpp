@@ -22,11 +22,13 @@ Normals::Ptr estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationCon
 void estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationConfig& config, int stride,
                      Normals& normals);
 
-// Surfaces of the points with a finite position and normal (config.method: grid
-// neighbours, or PCL's RegionGrowing over nearest neighbours). Cluster sizes are config's
-// pixels divided by stride^2. Returns the surfaces as indices into cloud.
+// PCL's RegionGrowing over the points with a finite position and normal, their
+// neighbours found as config.search says (in the image: intrinsics and stride project a
+// point to its grid pixel). Cluster sizes are config's pixels divided by
+// stride^2. Returns the surfaces as indices into cloud.
 std::vector<pcl::PointIndices> segmentSurfaces(const Cloud::ConstPtr& cloud,
                                                const Normals::Ptr& normals,
-                                               const SegmentationConfig& config, int stride);
+                                               const SegmentationConfig& config, int stride,
+                                               const Intrinsics& intrinsics);
 
 }  // namespace rs_symbol_grounding

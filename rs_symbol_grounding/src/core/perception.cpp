@@ -44,7 +44,7 @@ std::vector<Surface> perceiveSurfaces(const ImageView<float>& depth,
   estimateNormals(cloud, config.segmentation, stride, *normals);
   t.normals = lap(clock);
   // 7.4.1: surfaces by region growing; 7.4.2: one feature vector each.
-  const auto regions = segmentSurfaces(cloud, normals, config.segmentation, stride);
+  const auto regions = segmentSurfaces(cloud, normals, config.segmentation, stride, intrinsics);
   t.region_growing = lap(clock);
   std::vector<Surface> surfaces;
   surfaces.reserve(regions.size());

@@ -2,12 +2,12 @@
 
 #include <pcl/features/integral_image_normal.h>
 #include <pcl/search/kdtree.h>
-#include <pcl/segmentation/comparator.h>
-#include <pcl/segmentation/organized_connected_component_segmentation.h>
+#include <pcl/search/organized.h>
 #include <pcl/segmentation/region_growing.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace rs_symbol_grounding {
 
@@ -15,53 +15,33 @@ namespace {
 
 using Point = pcl::PointXYZRGB;
 
-// Two grid neighbours are one surface when both have a normal, their normals differ by
-// less than the smoothness threshold (the test of PCL's RegionGrowing), both curvatures
-// are at most the curvature threshold, and no depth jump lies between them (the depth
-// change of the integral-image normals: a factor of the depth).
-class SmoothnessComparator : public pcl::Comparator<Point> {
+// PCL's OrganizedNeighbor with the camera's projection instead of one estimated from the
+// cloud: that estimate fails for a scene that is one plane (degenerate), and it costs a
+// fit per frame. The grid pixel (column, row) of a point is its image pixel / stride.
+class ProjectedNeighbours : public pcl::search::OrganizedNeighbor<Point> {
  public:
-  SmoothnessComparator(const Normals::ConstPtr& normals, const SegmentationConfig& config)
-      : normals_(normals),
-        cos_smoothness_(
-            static_cast<float>(std::cos(config.smoothness_threshold_deg * M_PI / 180.0))),
-        curvature_(static_cast<float>(config.curvature_threshold)),
-        depth_change_(static_cast<float>(config.normal_max_depth_change)) {}
-
-  bool compare(int a, int b) const override {
-    const pcl::Normal& na = (*normals_)[a];
-    const pcl::Normal& nb = (*normals_)[b];
-    if (!(na.curvature <= curvature_) || !(nb.curvature <= curvature_)) return false;
-    const float za = (*input_)[a].z, zb = (*input_)[b].z;
-    if (!(std::abs(za - zb) <= depth_change_ * std::min(za, zb))) return false;
-    const float dot =
-        na.normal_x * nb.normal_x + na.normal_y * nb.normal_y + na.normal_z * nb.normal_z;
-    return std::abs(dot) >= cos_smoothness_;
+  ProjectedNeighbours(const Intrinsics& intrinsics, int stride) {
+    const float s = static_cast<float>(stride);
+    KR_ << static_cast<float>(intrinsics.fx) / s, 0.0f, static_cast<float>(intrinsics.cx) / s, 0.0f,
+        static_cast<float>(intrinsics.fy) / s, static_cast<float>(intrinsics.cy) / s, 0.0f, 0.0f,
+        1.0f;
+    projection_matrix_.setZero();
+    projection_matrix_.topLeftCorner<3, 3>() = KR_;
+    KR_KRT_ = KR_ * KR_.transpose();
   }
 
- private:
-  Normals::ConstPtr normals_;
-  float cos_smoothness_, curvature_, depth_change_;
+  void setInputCloud(const PointCloudConstPtr& cloud,
+                     const pcl::IndicesConstPtr& indices = pcl::IndicesConstPtr()) override {
+    input_ = cloud;
+    indices_ = indices;
+    if (indices_ && !indices_->empty()) {
+      mask_.assign(input_->size(), 0);
+      for (const auto& i : *indices_) mask_[i] = 1;
+    } else {
+      mask_.assign(input_->size(), 1);
+    }
+  }
 };
-
-std::vector<pcl::PointIndices> organisedSurfaces(const Cloud::ConstPtr& cloud,
-                                                 const Normals::Ptr& normals,
-                                                 const SegmentationConfig& config, int min_size,
-                                                 int max_size) {
-  auto comparator = std::make_shared<SmoothnessComparator>(normals, config);
-  comparator->setInputCloud(cloud);
-  pcl::OrganizedConnectedComponentSegmentation<Point, pcl::Label> segmentation(comparator);
-  segmentation.setInputCloud(cloud);
-  pcl::PointCloud<pcl::Label> labels;
-  std::vector<pcl::PointIndices> components;
-  segmentation.segment(labels, components);
-  std::vector<pcl::PointIndices> surfaces;
-  for (auto& component : components) {
-    const int size = static_cast<int>(component.indices.size());
-    if (size >= min_size && size <= max_size) surfaces.push_back(std::move(component));
-  }
-  return surfaces;
-}
 
 }  // namespace
 
@@ -90,7 +70,8 @@ void estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationConfig& con
 
 std::vector<pcl::PointIndices> segmentSurfaces(const Cloud::ConstPtr& cloud,
                                                const Normals::Ptr& normals,
-                                               const SegmentationConfig& config, int stride) {
+                                               const SegmentationConfig& config, int stride,
+                                               const Intrinsics& intrinsics) {
   // Region growing sees only points with a position and a normal.
   auto valid = pcl::IndicesPtr(new pcl::Indices);
   valid->reserve(cloud->size());
@@ -104,15 +85,18 @@ std::vector<pcl::PointIndices> segmentSurfaces(const Cloud::ConstPtr& cloud,
   const int min_size = std::max(1, config.min_cluster_pixels / area);
   if (static_cast<int>(valid->size()) < min_size) return {};
   const int max_size = std::max(min_size, config.max_cluster_pixels / area);
-  if (config.method == SegmentationMethod::kOrganised)
-    return organisedSurfaces(cloud, normals, config, min_size, max_size);
 
   // 7.4.1: surfaces from a smoothness and a curvature threshold (PCL's tutorial).
   pcl::RegionGrowing<pcl::PointXYZRGB, pcl::Normal> growing;
   growing.setMinClusterSize(min_size);
   growing.setMaxClusterSize(max_size);
-  growing.setSearchMethod(
-      pcl::search::KdTree<pcl::PointXYZRGB>::Ptr(new pcl::search::KdTree<pcl::PointXYZRGB>));
+  // The neighbours of an organised cloud are found in its image (exact k nearest, the
+  // kd-tree's), without building a tree.
+  if (config.search == NeighbourSearch::kOrganised && cloud->isOrganized())
+    growing.setSearchMethod(std::make_shared<ProjectedNeighbours>(intrinsics, stride));
+  else
+    growing.setSearchMethod(
+        pcl::search::KdTree<pcl::PointXYZRGB>::Ptr(new pcl::search::KdTree<pcl::PointXYZRGB>));
   growing.setNumberOfNeighbours(config.neighbours);
   growing.setInputCloud(cloud);
   growing.setIndices(valid);

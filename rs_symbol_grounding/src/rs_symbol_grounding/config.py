@@ -22,7 +22,7 @@ from . import _core
 
 __all__ = [
     "ConfigError",
-    "SegmentationMethod",
+    "NeighbourSearch",
     "FeatureConfig",
     "FilterConfig",
     "PerceptionConfig",
@@ -86,20 +86,21 @@ class FilterConfig:
             )
 
 
-class SegmentationMethod(enum.Enum):
-    """How surfaces grow (the core's ``SegmentationMethod``)."""
+class NeighbourSearch(enum.Enum):
+    """How region growing finds the k nearest neighbours (the core's ``NeighbourSearch``);
+    both find the same ones."""
 
     ORGANISED = "organised"
-    """Connected components over the organised grid's 4-neighbours."""
-    NEAREST_NEIGHBOURS = "nearest_neighbours"
-    """PCL's RegionGrowing over each point's k nearest neighbours (a kd-tree)."""
+    """PCL's OrganizedNeighbor: in the organised cloud's image, no tree to build."""
+    KD_TREE = "kd_tree"
+    """PCL's KdTree (FLANN)."""
 
 
 @dataclasses.dataclass(frozen=True)
 class SegmentationConfig:
     """Integral-image normals and PCL region growing (thesis 7.4.1)."""
 
-    method: SegmentationMethod = SegmentationMethod[_SEGMENTATION.method.name]
+    search: NeighbourSearch = NeighbourSearch[_SEGMENTATION.search.name]
     smoothness_threshold_deg: float = _SEGMENTATION.smoothness_threshold_deg
     curvature_threshold: float = _SEGMENTATION.curvature_threshold
     neighbours: int = _SEGMENTATION.neighbours
@@ -193,13 +194,11 @@ class PerceptionConfig:
     templates: TemplateConfig = TemplateConfig()
 
     def plain(self) -> PerceptionConfig:
-        """The same settings without the pre-filter: PCL's region growing over the nearest
-        neighbours on the full cloud."""
+        """The same settings without the pre-filter: PCL's region growing on the full cloud,
+        its neighbours from a kd-tree."""
         return dataclasses.replace(
             self,
-            segmentation=dataclasses.replace(
-                self.segmentation, method=SegmentationMethod.NEAREST_NEIGHBOURS
-            ),
+            segmentation=dataclasses.replace(self.segmentation, search=NeighbourSearch.KD_TREE),
             filter=dataclasses.replace(
                 self.filter,
                 stride=1,
@@ -227,8 +226,8 @@ def to_core(config: PerceptionConfig) -> _core._PerceptionConfig:
     for section in ("filter", "segmentation", "features"):
         target = getattr(core, section)
         for name, value in dataclasses.asdict(getattr(config, section)).items():
-            if isinstance(value, SegmentationMethod):
-                value = _core._SegmentationMethod.__members__[value.name]
+            if isinstance(value, NeighbourSearch):
+                value = _core._NeighbourSearch.__members__[value.name]
             setattr(target, name, value)
         setattr(core, section, target)  # pybind11 returns copies of nested structs
     return core
