@@ -8,8 +8,8 @@ import pytest
 from rs_symbol_grounding import _core
 from rs_symbol_grounding.config import (
     ConfigError,
-    PerceptionConfig,
     NeighbourSearch,
+    PerceptionConfig,
     load_config,
     to_core,
 )
