@@ -23,8 +23,8 @@ features:                      # MLESAC inlier ratios (7.4.2 item 2), PCL's fixe
   cylinder_threshold: 0.02
   sphere_threshold: 0.02
   line_threshold: 0.02
-  max_iterations: 25
-  max_model_points: 100        # a surface's points, subsampled evenly, that the fits see
+  max_iterations: 50
+  max_model_points: 200        # a surface's points, subsampled evenly, that the fits see
   min_radius: 0.05             # sphere and cylinder radius limits, metres
   max_radius: 1.0
 templates:                     # 7.5 and 7.6

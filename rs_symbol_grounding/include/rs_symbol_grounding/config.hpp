@@ -63,8 +63,8 @@ struct FeatureConfig {
   double cylinder_threshold = 0.02;
   double sphere_threshold = 0.02;
   double line_threshold = 0.02;
-  int max_iterations = 25;
-  int max_model_points = 100;  // a surface's points are subsampled evenly to this
+  int max_iterations = 50;
+  int max_model_points = 200;  // a surface's points are subsampled evenly to this
   double min_radius = 0.05;    // sphere and cylinder radius limits, metres
   double max_radius = 1.0;
 };
