@@ -238,7 +238,7 @@ def _speech_section(out: Path) -> list[str]:
         "## Speech round trip",
         "",
         "espeak-ng says sentences drawn from the grammar (made from the ontology; the first "
-        "half tuned the voice and the confidence threshold, the second is held out), "
+        "half tuned the voice, the second is held out), "
         "pocketsphinx hears them in grammar mode, clean and with white noise at 10 dB SNR "
         "(`rs_speech/src/rs_speech/round_trip.py`). The `speech.*` metrics above are its "
         "sentence accuracy and word error rate; the words confused, most frequent first "

@@ -1,7 +1,7 @@
 """The round trip: the robot's voice speaks sentences of the grammar and its ears hear them.
 
 Sentences are drawn from the grammar with a seed; the first half is the tuning half (what
-the voice and the confidence threshold were chosen on), the second is held out. Each is
+the voice was chosen on), the second is held out. Each is
 synthesised, optionally buried in white noise at a signal-to-noise ratio, and recognised
 in grammar mode. Sentence accuracy is the share heard exactly; the word error rate is the
 word-level edit distance over the words said. The confusions are the aligned word pairs
