@@ -7,7 +7,7 @@ mappings, the form the brain passes. Prints the median and the 95th percentile; 
 target is a median of at most 2 ms with 8 representations and 10,000 experiences. Timed:
 the faithful learner (``symbolic.decision_ms``, the 8 default representations) and the
 calibrated one (``symbolic.calibrated.decision_ms``, the ``calibrated`` preset with its
-9 representations; ``symbolic.calibrated8.decision_ms`` over the 8 defaults). Run from
+11 representations; ``symbolic.calibrated8.decision_ms`` over the 8 defaults). Run from
 the workspace root, with the devel space sourced or
 ``PYTHONPATH=rs_behavior_recovery/src:rs_util/src``.
 """

@@ -4,8 +4,9 @@
 # selection (formula: the concepts c with phi(c) for a formula exists x phi(x)) |
 # label (formula: one symbol, the formula's name or not_<name>). A formula is a name in
 # config/formulas.yaml or a formula's text.
-# The calibrated learner (learner: calibrated) weighs these: the eight of 6.3.4 and the
-# things alone, which fit scenario 1. Its choice of representation by log-loss does not
+# The calibrated learner (learner: calibrated) weighs these: the eight of 6.3.4, the
+# things alone, which fit scenario 1, and what stands in the middle and the ball, which fit
+# scenarios where the location or the distance decides. Its choice of representation by log-loss does not
 # use a representation that predicts worse, so one can join at the price of a few
 # attempts spent finding out (docs/symbolic.md).
 representations:
@@ -21,3 +22,6 @@ representations:
   - {name: red_or_yellow, kind: label, formula: red_or_yellow}
   # The things alone: every property cut to depth 0 (box, ball, person, nothing).
   - {name: type_only, kind: ontology, concept_depth: 2, property_depth: 0}
+  # What stands in the middle, and the ball: where the location or the distance decides.
+  - {name: middle, kind: selection, formula: ∃x Middle(x)}
+  - {name: ball, kind: selection, formula: ∃x Ball(x)}

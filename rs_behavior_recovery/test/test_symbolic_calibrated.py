@@ -196,7 +196,7 @@ def test_a_first_explanation_says_the_solution_was_not_tried_yet():
 
 def test_the_calibrated_preset_and_its_settings():
     assert CALIBRATED.learner is SymbolicLearner.CALIBRATED
-    assert [r.name for r in build(CALIBRATED)[1]] == NAMES + ["type_only"]
+    assert [r.name for r in build(CALIBRATED)[1]] == NAMES + ["type_only", "middle", "ball"]
     assert SymbolicConfig().learner is SymbolicLearner.NAIVE_BAYES
     with pytest.raises(ValueError, match="epsilon"):
         SymbolicConfig(learner=SymbolicLearner.CALIBRATED, epsilon=0.1)

@@ -261,9 +261,9 @@ FIG_CALIBRATED = FigureSpec(
         "cell and solution (the safe `alternative_route` keeps its success rate, "
         "failures count), the representation of lowest running log-loss instead of the "
         "largest posterior of 6.9, and exploration by the posterior's upper quantile "
-        "after two tries of each solution in a cell; the representations of 6.3.4 and "
-        "the types alone. `+sp`: symbols from symbol "
-        "perception; see docs/symbolic.md."
+        "after two tries of each solution in a cell; the representations of 6.3.4, the "
+        "types alone, and what stands in the middle and the ball (figure scene-rules). "
+        "`+sp`: symbols from symbol perception; see docs/symbolic.md."
     ),
 )
 
