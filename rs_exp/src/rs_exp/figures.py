@@ -324,6 +324,29 @@ DISCOVERY = FigureSpec(
     ),
 )
 
+EVERY_LEARNER = FigureSpec(
+    key="every-learner",
+    title="Every learner on every scenario, beside the oracle",
+    scenarios=ORACLE.scenarios,
+    methods=_methods(
+        ORACLE_METHOD,
+        "ground_truth/egreedy",
+        "non_symbolic/dynamic",
+        "non_symbolic/discovery",
+        "non_symbolic/views",
+        "symbolic/bayes+sp",
+        "symbolic/dynamic+sp",
+        "symbolic/calibrated+sp",
+    ),
+    reference=ORACLE_METHOD,
+    note=(
+        "The faithful recoverers of chapters 4-6 and the ones built beside them, each on "
+        "every scenario with the same seed (so a curve shown in another figure is the "
+        "same here), against the oracle; the symbolic ones with perceived symbols. It "
+        "fills the table *Share of the oracle*."
+    ),
+)
+
 FIGURES: tuple[FigureSpec, ...] = (
     FIG_4_1,
     NAIVE_LEARNING,
@@ -335,6 +358,7 @@ FIGURES: tuple[FigureSpec, ...] = (
     FIG_CALIBRATED,
     ORACLE,
     DISCOVERY,
+    EVERY_LEARNER,
 )
 """Every figure ``reproduce`` knows, in report order."""
 
