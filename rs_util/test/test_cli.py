@@ -2,7 +2,7 @@
 
 import pytest
 
-from rs_util.cli import ArgumentParser, InputError, entry_point, positive_int
+from rs_util.cli import MAX_LINE, ArgumentParser, InputError, entry_point, one_line, positive_int
 from rs_util.secrets import mask_secrets
 
 
@@ -69,3 +69,24 @@ def test_a_message_with_a_password_is_masked_on_the_edge(capsys):
 
     assert leak([]) == 2
     assert "hunter2" not in capsys.readouterr().err
+
+
+def test_a_long_value_echoed_in_an_error_is_shortened_to_its_start_and_end():
+    value = "a" * 5000 + "END"
+    line = one_line(ValueError(f"s.yaml: field 'draw' is '{value}', expected one of situation"))
+    assert len(line) < 300
+    assert line.startswith("s.yaml: field 'draw' is 'aaa") and "END'," in line
+    assert "4886 characters left out" in line and line.endswith("expected one of situation")
+
+
+def test_an_error_line_of_many_words_keeps_its_start_and_end():
+    line = one_line(ValueError("start " + "word " * 2000 + "end"))
+    assert len(line) <= MAX_LINE + 60
+    assert line.startswith("start word") and line.endswith("word end")
+    assert "characters left out" in line
+
+
+def test_a_password_in_a_long_url_stays_masked():
+    url = "postgresql://rs:secret@host/" + "d" * 500
+    line = one_line(OSError(f"no store at {url}"))
+    assert "secret" not in line and "rs:***@host" in line

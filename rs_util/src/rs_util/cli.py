@@ -42,6 +42,11 @@ class InputError(ValueError):
     where and which field."""
 
 
+MAX_TOKEN = 120
+"""A run of more than this many characters without a blank is shortened in an error line."""
+MAX_LINE = 1000
+"""An error line is at most about this long; the middle of a longer one is left out."""
+
 INPUT_ERRORS: tuple[type[BaseException], ...] = (ValueError, OSError, RecursionError, MemoryError)
 """What counts as bad input everywhere; a program adds its own (a store's, a dataset's)."""
 
@@ -90,8 +95,9 @@ def input_error_line(prog: str, error: BaseException | str) -> str:
 
 def one_line(error: BaseException | str) -> str:
     """The text of ``error`` on one line (line breaks and runs of blanks become one blank),
-    URL passwords masked; an empty message says the error's type."""
-    text = " ".join(str(error).split())
+    URL passwords masked, bounded (a value echoed from the input is shortened to its start
+    and end, :data:`MAX_TOKEN`, :data:`MAX_LINE`); an empty message says the error's type."""
+    text = " ".join(_shortened(word) for word in mask_secrets(str(error)).split())
     if isinstance(error, RecursionError):
         text = f"nested too deeply to read ({text})"
     elif isinstance(error, MemoryError):
@@ -100,7 +106,17 @@ def one_line(error: BaseException | str) -> str:
         text = f"missing {text}"
     if not text and isinstance(error, BaseException):
         text = type(error).__name__
+    if len(text) > MAX_LINE:
+        head, tail = text[: MAX_LINE * 3 // 4], text[-MAX_LINE // 4 :]
+        text = f"{head} [... {len(text) - MAX_LINE} characters left out ...] {tail}"
     return mask_secrets(text)
+
+
+def _shortened(word: str) -> str:
+    if len(word) <= MAX_TOKEN:
+        return word
+    head, tail = word[: MAX_TOKEN * 2 // 3], word[-MAX_TOKEN // 3 :]
+    return f"{head}[... {len(word) - MAX_TOKEN} characters left out ...]{tail}"
 
 
 class ArgumentParser(argparse.ArgumentParser):
