@@ -17,13 +17,17 @@ values. Every view discovers its states and keeps their action values as
 before it is seen: the success probability (reward above 0) of the chosen solution in
 its state, ``(successes + 1) / (tries + 2)`` (a Beta(1, 1) prior). Its running log-loss
 on these predictions is a proper score; each decision uses the action values of the
-view of the least loss so far (ties: the first listed). Experiments only: the robot's
-recoverer takes ``discovered_states``.
+view of the least loss so far (ties: the first listed). :class:`ViewsBatch` runs ``R``
+runs of an experiment; the robot's learner (:mod:`.views_learner`) is ``R = 1``. Both
+compute the views by :func:`view_matrices`, find states by
+:func:`~.discovery.discovered_states` and score and pick the views by :class:`ViewScores`
+and :func:`chosen_arms`, so the two paths decide alike.
 """
 
 from __future__ import annotations
 
 import enum
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -65,6 +69,21 @@ def view_features(features: np.ndarray, view: View, depth_bins: int) -> np.ndarr
     return near.reshape(features.shape[0], -1)
 
 
+def view_matrices(features: np.ndarray, views: Sequence[View], depth_bins: int) -> list[np.ndarray]:
+    """Each view of hue x depth vectors ``(n, F)``, in the order of ``views``."""
+    return [view_features(features, view, depth_bins) for view in views]
+
+
+def view_radii(views: Sequence[tuple[View, float]], radius: float) -> list[float]:
+    """Each view's radius: its own, or ``radius`` where it names none (0)."""
+    return [view_radius if view_radius > 0 else radius for _, view_radius in views]
+
+
+def success_of(rewards: np.ndarray) -> np.ndarray:
+    """1.0 where an outcome succeeded (reward above 0), else 0.0."""
+    return (np.asarray(rewards) > 0).astype(np.float64)
+
+
 class SuccessCounts:
     """Tries and successes (reward > 0) per run, discovered state and action."""
 
@@ -86,6 +105,18 @@ class SuccessCounts:
         self.tries_[rows, states, actions] += 1.0
         self.successes_[rows, states, actions] += success
 
+    def record(self, states: np.ndarray, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Each run's successes and tries of its action in its state, (R,) each."""
+        self._ensure(int(states.max(initial=-1)) + 1)
+        rows = np.arange(states.size)
+        return self.successes_[rows, states, actions], self.tries_[rows, states, actions]
+
+    def add_action(self) -> None:
+        """Append an action (a behaviour declared a new solution)."""
+        pad = ((0, 0), (0, 0), (0, 1))
+        self.tries_ = np.pad(self.tries_, pad)
+        self.successes_ = np.pad(self.successes_, pad)
+
     def _ensure(self, n_states: int) -> None:
         have = self.tries_.shape[1]
         if n_states > have:
@@ -93,6 +124,44 @@ class SuccessCounts:
             pad = ((0, 0), (0, grow), (0, 0))
             self.tries_ = np.pad(self.tries_, pad)
             self.successes_ = np.pad(self.successes_, pad)
+
+
+class ViewScores:
+    """Every view's running log-loss and success counts, for ``n_runs`` runs."""
+
+    def __init__(self, n_runs: int, n_views: int, n_actions: int) -> None:
+        self.loss_ = np.zeros((n_runs, n_views))
+        self.counts_ = [SuccessCounts(n_runs, n_actions) for _ in range(n_views)]
+
+    def best(self) -> np.ndarray:
+        """Each run's view of the least loss so far (ties: the first view), (R,)."""
+        return np.argmin(self.loss_, axis=1)
+
+    def score(self, states: Sequence[np.ndarray], actions: np.ndarray, success: np.ndarray) -> None:
+        """Charge each view the log-loss of its prediction, then count the outcome.
+
+        ``states[v]`` (R,) are the runs' states in view ``v``; ``success`` (R,) 1 or 0.
+        """
+        actions = np.asarray(actions)
+        for v, (state, counts) in enumerate(zip(states, self.counts_, strict=True)):
+            p = counts.probability(state, actions)
+            self.loss_[:, v] -= success * np.log(p) + (1.0 - success) * np.log1p(-p)
+            counts.add(state, actions, success)
+
+    def add_action(self) -> None:
+        for counts in self.counts_:
+            counts.add_action()
+
+
+def chosen_arms(arms: Sequence[ArmStatistics], best: np.ndarray) -> ArmStatistics:
+    """Each run's action values in view ``best[r]``, from every view's ``arms`` (R, A)."""
+    rows = np.arange(best.size)
+    return ArmStatistics(
+        *(
+            np.stack([getattr(a, name) for a in arms], axis=1)[rows, best]
+            for name in ("count", "total", "total_sq")
+        )
+    )
 
 
 class ViewsBatch:
@@ -112,8 +181,8 @@ class ViewsBatch:
         if not views:
             raise ValueError("views: need at least one view")
         self.views = tuple(View(view) for view, _ in views)
-        matrices = [view_features(features, view, depth_bins) for view in self.views]
-        radii = [view_radius if view_radius > 0 else radius for _, view_radius in views]
+        matrices = view_matrices(features, self.views, depth_bins)
+        radii = view_radii(views, radius)
         # The views' own generators are never drawn from: this batch explores.
         self.batches_ = [
             DiscoveryBatch(
@@ -123,9 +192,13 @@ class ViewsBatch:
         ]
         self.exploration = exploration
         self.rng_ = np.random.default_rng(random_state)
-        self.loss_ = np.zeros((n_runs, len(views)))
-        self.counts_ = [SuccessCounts(n_runs, n_actions) for _ in self.views]
+        self.scores_ = ViewScores(n_runs, len(views), n_actions)
         self.arms_: list[ArmStatistics] = []
+
+    @property
+    def loss_(self) -> np.ndarray:
+        """Each run's running log-loss per view, (R, V)."""
+        return self.scores_.loss_
 
     def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
         return self.decide(situations).action
@@ -133,14 +206,7 @@ class ViewsBatch:
     def decide(self, situations: np.ndarray, available: np.ndarray | None = None) -> Selection:
         """A solution per run, by the action values of its least-loss view."""
         self.arms_ = [batch.state_arms(situations) for batch in self.batches_]
-        best = np.argmin(self.loss_, axis=1)  # ties: the first view
-        rows = np.arange(best.size)
-        arms = ArmStatistics(
-            *(
-                np.stack([getattr(a, name) for a in self.arms_], axis=1)[rows, best]
-                for name in ("count", "total", "total_sq")
-            )
-        )
+        arms = chosen_arms(self.arms_, self.scores_.best())
         attempts = self.batches_[0].values_.attempts_
         return self.exploration.select(arms, attempts, self.rng_, available)
 
@@ -150,13 +216,9 @@ class ViewsBatch:
         """Score every view's prediction of the outcomes, then let every view learn them."""
         if not self.arms_:
             raise RuntimeError("learn follows a decision")
-        success = (np.asarray(rewards) > 0).astype(np.float64)
-        actions = np.asarray(actions)
-        for v, (batch, counts) in enumerate(zip(self.batches_, self.counts_, strict=True)):
-            state = batch.last_state_
-            assert state is not None
-            p = counts.probability(state, actions)
-            self.loss_[:, v] -= success * np.log(p) + (1.0 - success) * np.log1p(-p)
-            counts.add(state, actions, success)
+        view_states = [batch.last_state_ for batch in self.batches_]
+        assert all(state is not None for state in view_states)
+        self.scores_.score(view_states, actions, success_of(rewards))  # type: ignore[arg-type]
+        for batch in self.batches_:
             batch.learn(states, situations, actions, rewards)
         self.arms_ = []
