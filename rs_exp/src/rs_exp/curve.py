@@ -8,6 +8,7 @@ import os
 
 import numpy as np
 
+from rs_util.atomic_files import atomic_output
 from rs_util.stats import MeanInterval, mean_ci
 
 FINAL_ATTEMPTS = 20
@@ -51,7 +52,7 @@ class Curve:
     def write_csv(self, path: str | os.PathLike) -> None:
         """``attempt,mean,ci_low,ci_high`` rows, attempts counted from 1."""
         interval = self.interval()
-        with open(path, "w", newline="", encoding="utf-8") as stream:
+        with atomic_output(path, newline="", encoding="utf-8") as stream:
             writer = csv.writer(stream)
             writer.writerow(["attempt", "mean", "ci_low", "ci_high"])
             for t in range(self.attempts):

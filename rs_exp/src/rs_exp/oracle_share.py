@@ -16,6 +16,7 @@ import numpy as np
 
 from rs_exp.figures import ORACLE_METHOD
 from rs_exp.results_io import read_rows
+from rs_util.atomic_files import atomic_output
 
 SHARE_COLUMNS = ("scenario", "method", "final_mean", "oracle_final_mean", "share")
 CSV_NAME = "oracle_share.csv"
@@ -98,5 +99,6 @@ def _plot(rows: list[dict[str, str]], path: Path) -> None:
     axes.set_title(f"final mean as a share of the oracle's ({ORACLE_METHOD})")
     figure.colorbar(image, ax=axes, fraction=0.04)
     figure.tight_layout()
-    figure.savefig(path, dpi=110)
+    with atomic_output(path, "wb") as stream:
+        figure.savefig(stream, dpi=110, format="png")
     plt.close(figure)

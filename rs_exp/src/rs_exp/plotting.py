@@ -11,6 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from rs_exp.curve import Curve  # noqa: E402
+from rs_util.atomic_files import atomic_output  # noqa: E402
 
 
 def plot_panel(axes, curves: Sequence[Curve], title: str = "") -> None:
@@ -41,5 +42,6 @@ def save_figure(
     if title:
         figure.suptitle(title)
     figure.tight_layout()
-    figure.savefig(path, dpi=110)
+    with atomic_output(path, "wb") as stream:
+        figure.savefig(stream, dpi=110, format="png")
     plt.close(figure)

@@ -14,6 +14,7 @@ from pathlib import Path
 from rs_exp.figures import FIGURES, ORACLE_METHOD, FigureSpec
 from rs_exp.oracle_share import CSV_NAME, PNG_NAME, share_table
 from rs_exp.results_io import read_rows
+from rs_util.atomic_files import atomic_output
 
 NOTES = """\
 ## Choices behind these numbers
@@ -285,5 +286,7 @@ def render_report(out: str | os.PathLike) -> str:
 def write_report(out: str | os.PathLike) -> Path:
     """Write ``REPORT.md`` into ``out``; returns its path."""
     path = Path(out) / "REPORT.md"
-    path.write_text(render_report(out), encoding="utf-8")
+    text = render_report(out)
+    with atomic_output(path, encoding="utf-8") as stream:
+        stream.write(text)
     return path

@@ -38,6 +38,7 @@ from rs_exp.report import write_report
 from rs_exp.results_io import SUMMARY_COLUMNS, merge_rows, read_rows, update_metrics
 from rs_exp.runner import CurveSpec, run_curves
 from rs_exp.scenario import load_scenario
+from rs_util.atomic_files import atomic_output
 from rs_util.cli import ArgumentParser, InputError, entry_point, non_negative_int, positive_int
 from rs_util.stats import welch_t_test
 
@@ -112,7 +113,8 @@ def _write_learned_rules(spec: FigureSpec, seed: int, path: Path) -> None:
     for name in spec.scenarios:
         answers = learned_rules.learn_and_ask_runs(load_scenario(name), seed=seed)
         lines += learned_rules.markdown(name, learned_rules.METHOD, learned_rules.ATTEMPTS, answers)
-    path.write_text("\n".join(lines), encoding="utf-8")
+    with atomic_output(path, encoding="utf-8") as stream:
+        stream.write("\n".join(lines))
 
 
 def _write_welch(spec: FigureSpec, curves: list[Curve], path: Path) -> None:

@@ -1,4 +1,8 @@
-"""Writing result tables that several jobs add to: rows are merged by their key columns."""
+"""Writing result tables that several jobs add to: rows are merged by their key columns.
+
+A merge holds a lock on the table while it reads and rewrites it, and replaces the file
+whole (`rs_util.atomic_files`): two jobs adding rows at once keep both, and a job killed
+while writing leaves the table as it was."""
 
 from __future__ import annotations
 
@@ -6,6 +10,8 @@ import csv
 import os
 from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
+
+from rs_util.atomic_files import atomic_output, exclusive
 
 SUMMARY_COLUMNS = ("figure", "scenario", "method", "final_mean", "auc", "runs", "attempts")
 METRICS_COLUMNS = ("name", "value", "unit")
@@ -16,18 +22,16 @@ def merge_rows(
 ) -> list[dict[str, str]]:
     """Write ``rows`` into the CSV at ``path``, replacing existing rows with the same key."""
     path = Path(path)
-    existing: list[dict[str, str]] = []
-    if path.is_file():
-        with open(path, newline="", encoding="utf-8") as stream:
-            existing = list(csv.DictReader(stream))
     new = [{column: str(row[column]) for column in columns} for row in rows]
     keys = {tuple(row[k] for k in key) for row in new}
-    merged = [row for row in existing if tuple(row.get(k, "") for k in key) not in keys] + new
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with open(path, "w", newline="", encoding="utf-8") as stream:
-        writer = csv.DictWriter(stream, fieldnames=list(columns), extrasaction="ignore")
-        writer.writeheader()
-        writer.writerows(merged)
+    with exclusive(path):
+        existing = read_rows(path)
+        merged = [row for row in existing if tuple(row.get(k, "") for k in key) not in keys]
+        merged += new
+        with atomic_output(path, newline="", encoding="utf-8") as stream:
+            writer = csv.DictWriter(stream, fieldnames=list(columns), extrasaction="ignore")
+            writer.writeheader()
+            writer.writerows(merged)
     return merged
 
 

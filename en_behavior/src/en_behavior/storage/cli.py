@@ -21,6 +21,7 @@ from en_behavior.storage.csv_io import read_csv, write_csv
 from en_behavior.storage.errors import StoreError
 from en_behavior.storage.location import Backend, parse_location
 from en_behavior.storage.sql_store import SqlExperienceStore
+from rs_util.atomic_files import atomic_output
 from rs_util.cli import ArgumentParser, entry_point
 from rs_util.input_files import check_size
 
@@ -88,7 +89,7 @@ def stats(store: SqlExperienceStore, args: argparse.Namespace) -> None:
 
 
 def export(store: SqlExperienceStore, args: argparse.Namespace) -> None:
-    with args.file.open("w", newline="", encoding="utf-8") as stream:
+    with atomic_output(args.file, newline="", encoding="utf-8") as stream:
         count = write_csv(stream, store.records(args.behaviour, robot=args.robot))
     print(f"wrote {count} experiences to {args.file}")
 
