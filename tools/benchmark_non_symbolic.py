@@ -9,8 +9,9 @@ those states, passed as feature vectors, over ``--decisions`` decisions, ``--rep
 times (default 3). Prints each repeat's median and 95th percentile, the median over the
 repeats, the selected k, and the time to describe one 640 x 480 snapshot. The target is
 a median decision of at most 2 ms with 10,000 experiences, and a snapshot described in at
-most 10 ms. ``--preset discovery`` times the recoverer of discovered states on the
-heading-invariant features instead (any non-symbolic preset works). Run from the workspace root,
+most 10 ms. ``--preset views`` times the robot's default, the recoverer of several
+views of the heading-invariant features, ``--preset discovery`` the one of discovered
+states on them (any non-symbolic preset works). Run from the workspace root,
 with the devel space sourced or ``PYTHONPATH=rs_behavior_recovery/src:rs_util/src``.
 """
 
@@ -72,7 +73,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--decisions", type=positive_int, default=1_000)
     parser.add_argument("--repeats", type=positive_int, default=3)
     parser.add_argument("--seed", type=non_negative_int, default=0)
-    parser.add_argument("--preset", default="dynamic", help="non-symbolic preset (discovery)")
+    parser.add_argument(
+        "--preset", default="dynamic", help="non-symbolic preset (views, discovery)"
+    )
     parser.add_argument(
         "--metrics",
         type=pathlib.Path,
@@ -109,7 +112,7 @@ def main(argv: list[str] | None = None) -> int:
             start = time.perf_counter()
             recoverer.choose(context)
             times.append(time.perf_counter() - start)
-            if recoverer.discovery_ is None:
+            if recoverer.last_choice_ is not None:
                 ks.append(int(recoverer.last_choice_.cutoffs.k[0]))
         times_ms = np.array(times) * 1e3
         medians.append(float(np.median(times_ms)))
@@ -118,8 +121,8 @@ def main(argv: list[str] | None = None) -> int:
             f"{np.percentile(times_ms, 95):.3f} ms over {args.decisions} decisions"
             + (f" (median k {int(np.median(ks))})" if ks else "")
         )
-    learner = recoverer.learner_ if recoverer.discovery_ is None else recoverer.discovery_
-    memory = learner.memory_
+    learners = (recoverer.views_, recoverer.discovery_, recoverer.learner_)
+    memory = next(learner for learner in learners if learner is not None).memory_
     print(
         f"{args.preset}: decision with {memory.n_} experiences: median "
         f"{np.median(medians):.3f} ms (median of {args.repeats} repeats; target 2 ms)"

@@ -5,7 +5,6 @@ import pytest
 
 from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
 from rs_behavior_recovery.non_symbolic.experiments import batch_learner
-from rs_behavior_recovery.non_symbolic.recoverer import NonSymbolicRecoverer
 from rs_behavior_recovery.non_symbolic.views import View, ViewsBatch, view_features
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 
@@ -74,5 +73,3 @@ def test_bad_views_are_refused_in_one_line():
         load_non_symbolic_config({"rule": "views", "views": "hue+colour"})
     with pytest.raises(ValueError, match="radius of 'hue'"):
         load_non_symbolic_config({"rule": "views", "views": "hue:x"})
-    with pytest.raises(ValueError, match="experiments only"):
-        NonSymbolicRecoverer(load_non_symbolic_config(preset_config("views")))

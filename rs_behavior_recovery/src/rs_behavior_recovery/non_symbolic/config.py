@@ -138,13 +138,14 @@ DISCOVERY = {
 """``discovery``: the heading-invariant features, states discovered from them,
 epsilon-greedy (0.02) per state (docs/non_symbolic.md; ``config/discovery.yaml``)."""
 VIEWS = {
-    **DISCOVERY,
+    **{key: value for key, value in DISCOVERY.items() if key != "pool_k"},
     "rule": ValueRule.VIEWS.value,
     "views": "hue+near_hue",
     "radius": 0.06,
 }
 """``views``: discovered states in the hue and near-hue views of the hue x depth
-features (radius 0.06), the least predictive log-loss deciding (:mod:`.views`)."""
+features (radius 0.06), the least predictive log-loss deciding (:mod:`.views`);
+``config/views.yaml``, the robot's default."""
 PRESETS: dict[str, dict] = {
     "dynamic": {"selection": SelectionMode.DYNAMIC.value},
     "all": {"selection": SelectionMode.ALL.value},

@@ -1,7 +1,9 @@
-"""The live robot's non-symbolic recoverer (thesis chapter 5).
+"""The live robot's non-symbolic recoverer (thesis chapter 5, and the rules beyond it).
 
 ``FailureContext.observation`` is the failure's snapshot: a ``(colour, depth)`` pair, a
-mapping with ``colour`` and ``depth``, or a ready feature vector of 450 values (5.1).
+mapping with ``colour`` and ``depth``, or a ready feature vector of the feature set's
+size (450 values for 5.1's). ``rule`` picks the learner: the selected neighbours of the
+thesis, discovered states (:mod:`.discovery`) or several views (:mod:`.views_learner`).
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from rs_behavior_recovery.non_symbolic.config import (
 from rs_behavior_recovery.non_symbolic.discovery import DiscoveryLearner
 from rs_behavior_recovery.non_symbolic.features import as_feature_vector
 from rs_behavior_recovery.non_symbolic.learner import Choice, NonSymbolicLearner
+from rs_behavior_recovery.non_symbolic.views_learner import ViewsLearner, ViewsLook, explain
 from rs_behavior_recovery.recoverer import (
     Decision,
     FailureContext,
@@ -45,10 +48,16 @@ class NonSymbolicRecoverer(Recoverer):
             [solution.value for solution in SOLUTIONS], grow=lambda: self._add_action()
         )
         self.discovery_: DiscoveryLearner | None = None
+        self.views_: ViewsLearner | None = None
         if self.config.rule is ValueRule.VIEWS:
-            raise ValueError(
-                "rule 'views' runs in the experiments only (non_symbolic/views); "
-                "the robot takes rule 'discovered_states' or 'neighbours'"
+            self.views_ = ViewsLearner(
+                self.config.view_list(),
+                self.config.features.hue_depth.depth_bins,
+                make_exploration(self.config.exploration),
+                self.config.radius,
+                n_features=self.config.features.n_features,
+                n_actions=len(self.actions_),
+                random_state=random_state,
             )
         if self.config.rule is ValueRule.DISCOVERED_STATES:
             self.discovery_ = DiscoveryLearner(
@@ -70,10 +79,13 @@ class NonSymbolicRecoverer(Recoverer):
         self.last_choice_: Choice | None = None
         self._last: tuple[FailureContext, np.ndarray] | None = None
         self._state: tuple[FailureContext, int] | None = None
+        self._look: tuple[FailureContext, ViewsLook] | None = None
 
     # -- Recoverer -------------------------------------------------------------------------
     def choose(self, context: FailureContext) -> Decision:
         features = self._features(context)
+        if self.views_ is not None:
+            return self._choose_by_views(context, features, self.views_)
         if self.discovery_ is not None:
             return self._choose_by_state(context, features, self.discovery_)
         # Each choice draws from (seed, attempt), so a brain restarted from its stored
@@ -92,6 +104,9 @@ class NonSymbolicRecoverer(Recoverer):
     def learn(self, context: FailureContext, decision: Decision, reward: float) -> None:
         action = self.actions_.index(decision.solution)
         features = self._features(context)
+        if self.views_ is not None:
+            self.views_.learn(self._look_of(context, features, self.views_), action, float(reward))
+            return
         if self.discovery_ is not None:
             state = self._state_of(context, features, self.discovery_)
             self.discovery_.learn(features, state, action, float(reward))
@@ -100,7 +115,11 @@ class NonSymbolicRecoverer(Recoverer):
 
     def statistics(self) -> list[tuple[str, str, int, float, float]]:
         """Per solution over all experience: ``("all", solution, count, mean, std)``."""
-        memory = self.learner_.memory_ if self.discovery_ is None else self.discovery_.memory_
+        memory = self.learner_.memory_
+        if self.views_ is not None:
+            memory = self.views_.memory_
+        elif self.discovery_ is not None:
+            memory = self.discovery_.memory_
         rows = []
         for a, name in enumerate(self.actions_):
             rewards = memory.rewards[memory.actions == a]
@@ -114,6 +133,34 @@ class NonSymbolicRecoverer(Recoverer):
         self.learner_.add_action()
         if self.discovery_ is not None:
             self.discovery_.add_action()
+        if self.views_ is not None:
+            self.views_.add_action()
+
+    def _look_of(
+        self, context: FailureContext, features: np.ndarray, learner: ViewsLearner
+    ) -> ViewsLook:
+        """Where the context's snapshot falls in the views (as chosen for, if it was)."""
+        if self._look is not None and self._look[0] is context:
+            return self._look[1]
+        return learner.look(features)
+
+    def _choose_by_views(
+        self, context: FailureContext, features: np.ndarray, learner: ViewsLearner
+    ) -> Decision:
+        available = self.actions_.available(context.options)  # new names first: new actions
+        look = learner.look(features)
+        self._look = (context, look)
+        rng = choice_generator(self.random_state, learner.attempts)
+        arms = learner.arms(look)
+        selection = learner.choose(arms, available, rng)
+        action = int(selection.action[0])
+        name = self.actions_[action].replace("_", " ")
+        view = learner.views[look.view].value
+        return Decision(
+            solution=self.actions_[action],
+            state=f"{view} state {int(look.states[look.view])}",
+            explanation=explain(name, learner, look, selection, arms, action),
+        )
 
     def _state_of(
         self, context: FailureContext, features: np.ndarray, learner: DiscoveryLearner
@@ -126,11 +173,12 @@ class NonSymbolicRecoverer(Recoverer):
     def _choose_by_state(
         self, context: FailureContext, features: np.ndarray, learner: DiscoveryLearner
     ) -> Decision:
+        available = self.actions_.available(context.options)  # new names first: new actions
         state, new, distance = learner.state_of(features)
         self._state = (context, state)
         rng = choice_generator(self.random_state, learner.attempts)
         arms = learner.arms(features, state)
-        selection = learner.choose(arms, self.actions_.available(context.options), rng)
+        selection = learner.choose(arms, available, rng)
         action = int(selection.action[0])
         name = self.actions_[action].replace("_", " ")
         reason = selection.reason_of(0)

@@ -1,0 +1,14 @@
+# The non-symbolic recoverer of several views (docs/non_symbolic.md): the preset
+# non_symbolic/views of the experiments, as settings for the brain node. The live
+# default: roslaunch rs_exp arena.launch recoverer:=non_symbolic loads this file into
+# ~recoverer_config (non_symbolic_config:=discovery.yaml: one view). Every key the preset
+# sets is here with its tuned value (a test keeps the two equal); other keys and their
+# defaults: non_symbolic.yaml.
+rule: views             # discovered states in every view; the least log-loss view decides
+views: hue+near_hue     # views of the hue x depth vector, '+'-separated, each name[:radius]
+radius: 0.06            # a view's snapshot farther than this from all it remembers: a new state
+exploration:
+  scheme: egreedy
+  epsilon: 0.02
+features:
+  kind: hue_depth       # heading-invariant: (8 hues + 2 greys) x 4 depth bins, 40 values
