@@ -47,11 +47,11 @@ def test_colour_plus_depth_is_one_observation_when_both_are_recent():
     observation = handler._observation(memory, 10.0)
     assert set(observation) == {"colour", "depth"}
     assert describe_observation(observation) == "colour:6x8x3 depth:6x8"
-    # ... which the non-symbolic recoverer describes and decides on.
-    recoverer = registry.create("non_symbolic", preset_config("discovery"), random_state=1)
+    # ... which the non-symbolic recoverer of the live robot (views) describes and decides on.
+    recoverer = registry.create("non_symbolic", preset_config("views"), random_state=1)
     options = [solution.value for solution in SOLUTIONS]
     decision = recoverer.choose(FailureContext("enter_room", options, observation=observation))
-    assert decision.solution in options and "new kind of failure" in decision.explanation
+    assert decision.solution in options and "a new state 0" in decision.explanation
 
 
 def test_one_key_is_the_observation_itself():

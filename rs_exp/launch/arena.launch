@@ -12,9 +12,11 @@
        roslaunch rs_exp arena.launch recoverer:=symbolic learner:=calibrated perception:=true
        With recoverer:=non_symbolic the brain reads the top camera's colour and depth
        images at each failure and describes them itself, with the settings of
-       non_symbolic_config (default: discovered states on the hue x depth features;
-       non_symbolic_config:=$(find rs_behavior_recovery)/config/non_symbolic.yaml: the
-       thesis's chapter 5). -->
+       non_symbolic_config: a file of rs_behavior_recovery/config by name, or a path
+       (default views.yaml: discovered states in several views of the hue x depth
+       features; discovery.yaml: discovered states in one; non_symbolic.yaml: the
+       thesis's chapter 5), e.g.
+       roslaunch rs_exp arena.launch recoverer:=non_symbolic non_symbolic_config:=discovery.yaml -->
   <arg name="recoverer" default="ground_truth"/>
   <!-- The symbolic recoverer's learner: naive_bayes (chapter 6) or calibrated. -->
   <arg name="learner" default="naive_bayes"/>
@@ -32,7 +34,8 @@
        files under ~/.ros/speech) and the people in the arena hear its ask as sound,
        through the speech recogniser, instead of as text. -->
   <arg name="speech" default="false"/>
-  <arg name="non_symbolic_config" default="$(find rs_behavior_recovery)/config/discovery.yaml"/>
+  <arg name="non_symbolic_config" default="views.yaml"/>
+  <arg name="non_symbolic_file" value="$(eval arg('non_symbolic_config') if '/' in arg('non_symbolic_config') else find('rs_behavior_recovery') + '/config/' + arg('non_symbolic_config'))"/>
   <arg name="templates" default="$(find rs_exp)/../data/perception/templates.npz"/>
   <!-- Test nodes that must listen to world/truth before simulated time starts. -->
   <arg name="truth_subscribers" default="0"/>
@@ -74,7 +77,7 @@
     <param if="$(eval arg('learner') == 'calibrated' and arg('recoverer') == 'symbolic')"
            name="recoverer_config/representations" value="representations_calibrated.yaml"/>
     <rosparam if="$(eval arg('recoverer') == 'non_symbolic')" command="load"
-              file="$(arg non_symbolic_config)" ns="recoverer_config"/>
+              file="$(arg non_symbolic_file)" ns="recoverer_config"/>
     <rosparam if="$(eval arg('recoverer') == 'non_symbolic')">
       observation_key: colour+depth
       perception:
