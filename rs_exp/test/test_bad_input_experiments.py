@@ -10,6 +10,7 @@ without ``--debug``.
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -213,6 +214,52 @@ def test_a_bad_data_file_of_a_recoverer_is_refused_in_one_line(tmp_path, capsys,
         argv = ["--recoverer", "symbolic", "--exploration", f"bayes,{option}={path}"]
     status = run(run_experiment, [*BASE, "--attempts", "2", "--out", str(out), *argv])
     assert_refused(status, capsys.readouterr(), "run_experiment", words, out)
+
+
+def perceived(**scenes):
+    document = [[] for _ in range(2340)]
+    for key, scene in scenes.items():
+        document[int(key[1:])] = scene
+    return json.dumps(document)
+
+
+PERCEIVED_FILES = {
+    "missing": (None, "no perceived scenes; symbol perception writes it"),
+    "not_json": ("[[", "not valid JSON"),
+    "not_a_list": ('{"0": []}', "expected a list of scenes, got dict"),
+    "too_few_scenes": ("[[], []]", "holds 2 scenes, the dataset 2340 situations"),
+    "scene_not_a_list": (perceived(s4=7), "situation 4: expected a list of concepts, got int"),
+    "concept_not_a_mapping": (perceived(s5=["ball"]), "situation 5, concept 0: expected a map"),
+    "unknown_colour": (
+        perceived(s6=[{"type": "ball", "colour": "purple"}]),
+        "situation 6, concept 0: unknown colour 'purple'",
+    ),
+    "unknown_facet": (perceived(s7=[{"type": "box", "size": 3}]), "no facet 'size'"),
+    "no_type": (perceived(s8=[{"colour": "red"}]), "situation 8, concept 0"),
+}
+
+
+@pytest.mark.parametrize("case", PERCEIVED_FILES)
+def test_a_bad_perceived_scenes_file_is_refused_in_one_line(tmp_path, capsys, monkeypatch, case):
+    text, words = PERCEIVED_FILES[case]
+    monkeypatch.setenv("RS_WORKSPACE", str(tmp_path))
+    if text is not None:
+        (tmp_path / "data" / "perception").mkdir(parents=True)
+        (tmp_path / "data" / "perception" / "perceived.json").write_text(text)
+    out = tmp_path / "out"
+    argv = ["--recoverer", "symbolic", "--exploration", "dynamic+sp", "--attempts", "2"]
+    status = run(run_experiment, [*BASE, "--out", str(out), *argv])
+    assert_refused(status, capsys.readouterr(), "run_experiment", words, out)
+
+
+def test_a_features_file_that_is_not_a_feature_matrix_is_refused_naming_it(tmp_path, capsys):
+    bad = tmp_path / "features.npy"
+    bad.write_bytes(b"\x93NUMPY not really")
+    out = tmp_path / "out"
+    method = f"dynamic,situation_features={bad}"
+    argv = ["--recoverer", "non_symbolic", "--exploration", method, "--attempts", "2"]
+    status = run(run_experiment, [*BASE, "--out", str(out), *argv])
+    assert_refused(status, capsys.readouterr(), "run_experiment", [str(bad), "not a .npy"], out)
 
 
 OTHER_COMMANDS = {

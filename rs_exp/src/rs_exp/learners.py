@@ -22,10 +22,10 @@ from rs_behavior_recovery.ground_truth.exploration import make_exploration
 from rs_behavior_recovery.registry import RecovererName
 from rs_exp import workspace
 from rs_exp.methods import Method
+from rs_exp.perceived_scenes import read_perceived_scenes
 from rs_exp.scenario import Scenario
 from rs_exp.situations import build_situations
 from rs_util.config import load_config
-from rs_util.input_files import load_json
 
 
 class BatchLearner(Protocol):
@@ -89,10 +89,11 @@ def _symbolic(method: Method, n_runs: int, random_state, scenario: Scenario):
 
     # The symbolic recoverer reads each dataset situation's concepts, never its label:
     # the ground truth's, or with +sp what symbol perception found in its images.
+    situations = build_situations()
     if method.perceives:
-        scenes = load_json(workspace.perceived_path())
+        scenes = read_perceived_scenes(workspace.perceived_path(), len(situations))
     else:
-        scenes = [situation.concepts for situation in build_situations()]
+        scenes = [situation.concepts for situation in situations]
     return SymbolicBatchLearner(scenes, n_runs, load_symbolic_config(method.config()), random_state)
 
 

@@ -94,4 +94,10 @@ def load_situation_distances(path: str, n_features: int = N_FEATURES) -> Situati
     path = os.path.expanduser(path)
     if not os.path.isfile(path):
         raise FileNotFoundError(f"situation_features: no such file {path!r}")
-    return SituationDistances(np.load(path), n_features)
+    try:
+        features = np.load(path)
+    except (ValueError, OSError, EOFError) as error:
+        raise ValueError(
+            f"situation_features: {path!r} is not a .npy feature matrix ({error})"
+        ) from None
+    return SituationDistances(features, n_features)
