@@ -81,6 +81,7 @@ class RecordingListener(RecoveryListener):
 
     def __init__(self) -> None:
         self.decisions, self.experiences, self.give_ups, self.errors = [], [], [], []
+        self.give_up_reasons: list[str] = []
 
     def on_decision(self, attempt) -> None:
         self.decisions.append(attempt)
@@ -90,6 +91,7 @@ class RecordingListener(RecoveryListener):
 
     def on_give_up(self, behaviour, failure, why) -> None:
         self.give_ups.append((behaviour.name, failure.reason))
+        self.give_up_reasons.append(why)
 
     def on_error(self, message: str) -> None:
         self.errors.append(message)

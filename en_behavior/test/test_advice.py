@@ -1,9 +1,12 @@
 """Teaching by speech: a heard command is the next recovery tried, stored as advised and
-learned from; a heard scene is in the memory with its speaker as source."""
+learned from; "stop" gives the next failure up; a heard scene is in the memory with its
+speaker as source."""
 
 from test_recovery_techniques import World
 
 from en_behavior.experience import Experience
+from en_behavior.failure_handling import STOP
+from en_behavior.state import BehaviourState
 from en_behavior.storage.csv_io import read_csv, write_csv
 from en_behavior.storage.records import Record
 
@@ -29,6 +32,39 @@ def test_stale_advice_or_advice_not_among_the_options_is_not_followed():
     world.handler.advise("fly", "tester", until=100.0)
     world.run()
     assert world.handler.store.experiences()[0].solution == "continue"
+
+
+def test_stop_gives_the_next_failure_up_without_trying_or_learning_anything():
+    world = World(["push"])
+    world.handler.advise(STOP, "tester", until=100.0)
+    world.run()
+    assert world.recovering.state is BehaviourState.FAILED
+    assert world.listener.give_ups == [("enter_room", "entrance blocked")]
+    assert world.listener.give_up_reasons == ["tester told me to stop"]
+    assert world.listener.decisions == [] and world.recoverer.learned == []
+    assert world.handler.store.experiences() == [] and world.handler.advice is None
+
+
+def test_a_stale_stop_is_dropped_and_the_failure_recovered_as_usual():
+    world = World(["push"])
+    world.handler.advise(STOP, "tester", until=0.5)  # the failure comes at 2.0
+    world.run()
+    assert world.recovering.state is BehaviourState.FINISHED
+    assert [e.solution for e in world.handler.store.experiences()] == ["push"]
+    assert world.listener.give_ups == [] and world.handler.advice is None
+
+
+def test_a_later_command_replaces_a_stop_and_a_later_stop_a_command():
+    world = World(["continue"])
+    world.handler.advise(STOP, "tester", until=100.0)
+    world.handler.advise("push", "tester", until=100.0)
+    world.run()
+    assert [e.solution for e in world.handler.store.experiences()] == ["push"]
+    world = World(["continue"])
+    world.handler.advise("push", "tester", until=100.0)
+    world.handler.advise(STOP, "ann", until=100.0)
+    world.run()
+    assert world.listener.give_up_reasons == ["ann told me to stop"]
 
 
 def test_a_heard_scene_is_in_the_memory_with_its_speaker():

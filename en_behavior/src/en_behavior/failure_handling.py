@@ -23,6 +23,9 @@ from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
 from rs_behavior_recovery.solutions import Technique
 from rs_util.concepts import NOTHING
 
+STOP = "stop"
+"""The advice to give up the next failure instead of recovering it (a spoken "stop")."""
+
 
 @dataclasses.dataclass
 class Attempt:
@@ -154,8 +157,17 @@ class FailureHandler:
         return values if len(names) > 1 else values[names[0]]
 
     def advise(self, solution: str, speaker: str, until: float) -> None:
-        """A person said which recovery to try next (until ``until``, brain time)."""
+        """A person said which recovery to try next (until ``until``, brain time), or
+        :data:`STOP`: to give up the next failure instead of recovering it."""
         self.advice = (solution, speaker, until)
+
+    def told_to_stop(self, stamp: float) -> str | None:
+        """Who said "stop" for a failure at ``stamp``, if a fresh stop is pending (it is
+        used up; a stale one too)."""
+        if self.advice is None or self.advice[0] != STOP:
+            return None
+        (_, speaker, until), self.advice = self.advice, None
+        return (speaker or "a person") if stamp <= until else None
 
     def _advised(self, context: FailureContext, decision: Decision) -> Decision | None:
         """The recoverer's ``decision`` with the advised solution instead, if advice is

@@ -153,6 +153,10 @@ class Recovering(Behaviour):
         ):
             return  # its observation is on its way: a later tick decides
         self._original_failure = failure
+        speaker = self.handler.told_to_stop(failure.stamp)
+        if speaker is not None:
+            self._give_up(replaced_by or failure, f"{speaker} told me to stop")
+            return
         attempt = self.handler.decide(
             self.original, failure, self.declaration.options, self.declaration.technique
         )

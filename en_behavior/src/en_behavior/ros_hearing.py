@@ -5,7 +5,9 @@ the brain (thesis 3.4): teaching by speech.
   symbols perception would have given (observation strings under ``observation_key``),
   with the speaker as their source; the recoverer uses it like any observation.
 - A command that names a recovery ("push it") is the next recovery the failure handler
-  tries (for ``advice_age`` seconds); the experience is stored as advised.
+  tries (for ``advice_age`` seconds); the experience is stored as advised. "Stop" gives
+  up the next failure in that time instead: the behaviour fails for good, nothing is
+  tried or learned.
 - What was not understood changes nothing (the listen node apologises).
 
 As with perception, a callback only caches; the sensor-integration step of a tick moves
@@ -19,7 +21,7 @@ from typing import Any
 
 import rospy
 
-from en_behavior.failure_handling import FailureHandler
+from en_behavior.failure_handling import STOP, FailureHandler
 from en_behavior.memory import Memory
 from en_behavior.ros_perception import symbols
 
@@ -73,6 +75,11 @@ class HearingCache:
                 message.speaker,
                 message.text,
                 message.command,
+            )
+        elif message.meaning == "command" and message.command == STOP:
+            self.handler.advise(STOP, message.speaker, stamp + self.advice_age)
+            rospy.loginfo(
+                'hearing: %s said "%s": the next failure is given up', message.speaker, message.text
             )
         elif message.meaning == "command":
             rospy.loginfo('hearing: %s said "%s"', message.speaker, message.text)
