@@ -77,6 +77,16 @@ TARGETS: tuple[Target, ...] = (
         "hue x depth of one 640 x 480 snapshot: at most 10 ms",
         high=10.0,
     ),
+    Target(
+        ("non_symbolic.views.decision_ms",),
+        "views (the robot's), 10,000 experiences: at most 2 ms",
+        high=2.0,
+    ),
+    Target(
+        ("non_symbolic.views.features_ms",),
+        "hue x depth of one 640 x 480 snapshot: at most 10 ms",
+        high=10.0,
+    ),
     Target(("fig5.3.wall_s", "fig5.4.wall_s"), "at most 180 s on 2 cores", high=180.0),
     Target(("symbolic.decision_ms",), "at most 2 ms", high=2.0),
     Target(
