@@ -144,6 +144,8 @@ def colour_image(msg: Any) -> np.ndarray:
         )
     r, g, b, channels = _COLOUR_ORDER[encoding]
     pixels = _pixels(msg, "colour", channels, np.uint8)
+    if (r, g, b, channels) == (0, 1, 2, 3):
+        return pixels  # rgb8: the message's own bytes, without a copy
     return np.ascontiguousarray(pixels[:, :, [r, g, b]])
 
 
@@ -153,7 +155,7 @@ def depth_image(msg: Any) -> np.ndarray:
     encoding = msg.encoding.upper()
     if encoding in ("16UC1", "MONO16"):
         millimetres = _pixels(msg, "depth", 1, np.uint16)[:, :, 0]
-        depth = millimetres.astype(np.float32) / 1000.0
+        depth = np.divide(millimetres, np.float32(1000.0), dtype=np.float32)
         depth[millimetres == 0] = np.nan
     elif encoding == "32FC1":
         depth = _pixels(msg, "depth", 1, np.float32)[:, :, 0].astype(np.float32)

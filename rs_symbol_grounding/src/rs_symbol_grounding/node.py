@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import dataclasses
 import enum
+import gc
 import threading
 import time
 from typing import Any
@@ -36,6 +37,7 @@ import numpy as np
 
 from rs_util.concepts import sentence_of
 
+from .config import PerceptionConfig
 from .messages import (
     DepthFrameError,
     Frame,
@@ -45,8 +47,15 @@ from .messages import (
     representation_msg,
     transform_matrix,
 )
+from .node_timing import StageTimes
 from .perception import DepthImageError, DepthProblem, depth_problem
 from .pipeline import SymbolPerception
+
+IMAGE_BUFFER = 2**24
+"""Bytes rospy reads from a camera topic's socket at once: more than a frame (640 x 480
+colour is 0.9 MB), so that each read takes every message waiting and the subscriber's
+queue keeps the newest. With rospy's default of 64 kB it reads one message at a time and
+the others wait in the socket, each frame older than the last."""
 
 
 class InputKind(enum.Enum):
@@ -138,6 +147,8 @@ class SymbolPerceptionNode:
         self._info_lock = threading.Lock()
         self.warned: set[DepthProblem] = set()
         """The depth problems already warned about (once each)."""
+        self.times = StageTimes()
+        """The milliseconds of each frame's stages (`node_timing`)."""
 
     # -- middleware --------------------------------------------------------------------------
     def setup(self) -> None:
@@ -154,8 +165,12 @@ class SymbolPerceptionNode:
             self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         if self.config.input is InputKind.IMAGES:
             topics = [
-                message_filters.Subscriber("camera/rgb/image_raw", Image, queue_size=2),
-                message_filters.Subscriber("camera/depth/image_raw", Image, queue_size=2),
+                message_filters.Subscriber(
+                    "camera/rgb/image_raw", Image, queue_size=2, buff_size=IMAGE_BUFFER
+                ),
+                message_filters.Subscriber(
+                    "camera/depth/image_raw", Image, queue_size=2, buff_size=IMAGE_BUFFER
+                ),
                 message_filters.Subscriber("camera/rgb/camera_info", CameraInfo, queue_size=2),
             ]
             self.sync = message_filters.ApproximateTimeSynchronizer(
@@ -165,7 +180,11 @@ class SymbolPerceptionNode:
         else:
             rospy.Subscriber("camera/rgb/camera_info", CameraInfo, self._on_info, queue_size=1)
             rospy.Subscriber(
-                "camera/depth/points", PointCloud2, self._on_cloud, queue_size=1, buff_size=2**24
+                "camera/depth/points",
+                PointCloud2,
+                self._on_cloud,
+                queue_size=1,
+                buff_size=4 * IMAGE_BUFFER,
             )
         self.worker = threading.Thread(target=self._work, name="symbol_perception", daemon=True)
         self.worker.start()
@@ -213,11 +232,14 @@ class SymbolPerceptionNode:
         depth unreadable."""
         import rospy
 
+        clock = self.times.frame()
         try:
             frame = self.frame(item)
         except (DepthFrameError, DepthImageError) as error:
             return self._unreadable(error.problem)
+        clock.lap("conversion")
         age = (rospy.Time.now() - frame.header.stamp).to_sec()
+        clock.add("waiting", 1000.0 * age)
         if age > self.config.max_age:
             self.counters.stale += 1
             rospy.logwarn_throttle(
@@ -228,25 +250,24 @@ class SymbolPerceptionNode:
                 self.config.max_age,
             )
             return False
-        problem = depth_problem(frame.depth, self.perception.config)
+        problem = usable_depth(frame.depth, self.perception.config)
         if problem is not None:
             return self._unreadable(problem)
+        clock.lap("checks")
         camera_pose = self.camera_pose(frame)
-        started = time.perf_counter()
+        clock.lap("transform")
         concepts = self.perception.perceive(
             frame.rgb, frame.depth, frame.intrinsics, camera_pose=camera_pose
         )
+        clock.lap("perception")
         header = type(frame.header)(
             stamp=frame.header.stamp, frame_id=self.config.reference_frame or frame.header.frame_id
         )
         self.publisher.publish(representation_msg(concepts, header, self.sentence(concepts)))
+        clock.lap("publish")
+        clock.done()
         self.counters.published += 1
-        rospy.logdebug(
-            "%s: %d concepts in %.0f ms",
-            rospy.get_name(),
-            len(concepts),
-            1e3 * (time.perf_counter() - started),
-        )
+        rospy.logdebug("%s: %d concepts; %s", rospy.get_name(), len(concepts), clock.text())
         return True
 
     def _unreadable(self, problem: DepthProblem) -> bool:
@@ -307,6 +328,17 @@ class SymbolPerceptionNode:
         return transform_matrix(stamped.transform)
 
 
+def usable_depth(depth: np.ndarray, config: PerceptionConfig) -> DepthProblem | None:
+    """`depth_problem`, in one pass over the image for the usual frame that has a pixel
+    within the filter's depth range."""
+    limits = config.filter
+    lower = depth > 0.0 if limits.min_depth <= 0.0 else depth >= limits.min_depth
+    upper = depth <= limits.max_depth if np.isfinite(limits.max_depth) else depth < np.inf
+    if np.logical_and(lower, upper, out=lower).any():
+        return None
+    return depth_problem(depth, config)
+
+
 def wait_for_new_file(path, timeout: float) -> None:
     """Until ``path`` is a file written after now - 1 s, or ``timeout`` wall seconds."""
     import rospy
@@ -362,6 +394,10 @@ def _main(argv: list[str]) -> None:
     perception = SymbolPerception.load(templates, load_perception_config(config.config or None))
     node = SymbolPerceptionNode(config, perception, sentence_of)
     node.setup()
+    # What is loaded now lives as long as the node: out of the collector's sight, so that a
+    # full collection walks only what frames allocate (no pauses of every module's objects).
+    gc.collect()
+    gc.freeze()
     rospy.loginfo(
         "%s: templates of %s from %s; publishing %s",
         rospy.get_name(),
@@ -383,3 +419,4 @@ def _main(argv: list[str]) -> None:
         c.unreadable,
         c.errors,
     )
+    rospy.loginfo("%s: stage times: %s", rospy.get_name(), node.times.summary())

@@ -3,15 +3,19 @@
     python -m rs_exp.perception.dataset_run --dataset data/dataset --out data/perception
 
 Each sample's camera pose in its reference frame (`samples.reference_camera_pose`) goes
-with it; the training samples and the failures are perceived by ``--jobs`` processes
-(default: all cores), added back in their order, so the result does not depend on their
-number.
+with it. ``--jobs`` processes (default: all cores) each open the dataset once and turn
+parts of it into surfaces' features, the training parts first: the templates are fitted
+as soon as the training parts are in, while the processes go on with the failures, whose
+features are then classified as they come. Everything is put back in sample order, so the
+result does not depend on the number of processes (a failure's symbols are the templates'
+classification of its surfaces' features, what `SymbolPerception.perceive` does).
 
 writes ``templates.npz`` (what the symbol_perception node loads), ``evaluation.json``
 (exact match, the confusion matrices per concept and property), ``perceived.json`` (the
 concepts perceived in each failure situation, in situation order: the symbols of the
-experiments with symbol perception) and the metrics rows ``perception.exact_match``,
-``perception.dataset_failures`` and ``perception.evaluation_s``.
+experiments with symbol perception) and the metrics rows (`dataset_timing`):
+``perception.exact_match``, ``perception.dataset_failures``, ``perception.training_s``,
+``perception.evaluation_s`` and where the time went.
 """
 
 from __future__ import annotations
@@ -24,19 +28,19 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from rs_exp.dataset import DatasetIndex
+from rs_exp.dataset import Dataset, DatasetIndex
 from rs_exp.dataset.errors import DatasetError
-from rs_exp.perception.samples import dataset_samples
+from rs_exp.perception.dataset_timing import Timing
+from rs_exp.perception.samples import samples_of
 from rs_exp.results_io import update_metrics
 from rs_symbol_grounding.config import PerceptionConfig, load_config
 from rs_symbol_grounding.pipeline import (
     Evaluation,
     SymbolPerception,
     concepts_of,
-    evaluate,
     fit,
     observation,
-    train,
+    training_features,
 )
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int
 
@@ -58,79 +62,100 @@ def evaluation_dict(result: Evaluation) -> dict:
     }
 
 
-PARTS_PER_JOB = 4
-"""The failures are split into this many parts per process, so that progress shows as the
-parts finish."""
+PARTS_PER_JOB = 12
+"""Each kind of sample is split into this many parts per process: small enough that the
+processes finish together and progress shows, each part costs one task message."""
+
+TRAINING, FAILURE = "training", "failure"
+
+_dataset: Dataset | None = None
+"""The dataset of this process, opened once (`_open_dataset`)."""
 
 
-def evaluate_in_parallel(
-    perception: SymbolPerception,
+def _open_dataset(folder: Path) -> None:
+    global _dataset
+    _dataset = Dataset.open(folder, verify=False)
+
+
+def _features_of_part(task) -> tuple[str, int, list, float, float]:
+    """Part i of n of a kind of sample: per sample its observation (training; None if it
+    does not show one concept) or its truth and features (failure), in order; and the CPU
+    seconds of reading and of perceiving."""
+    kind, i, n, limit, config = task
+    assert _dataset is not None, "the dataset is opened when the process starts"
+    items, reading, perceiving = [], 0.0, 0.0
+    samples = samples_of(_dataset, kind, limit, (i, n))
+    while True:
+        started = time.process_time()
+        sample = next(samples, None)
+        read = time.process_time()
+        reading += read - started
+        if sample is None:
+            break
+        if kind == TRAINING:
+            items.append(observation(sample, config))
+        else:
+            rgb, depth, k, truth, pose = sample
+            items.append((concepts_of(truth), training_features(rgb, depth, k, config, pose)))
+        perceiving += time.process_time() - read
+    return kind, i, items, reading, perceiving
+
+
+def run(
+    config: PerceptionConfig,
     folder: Path,
-    limit: int | None,
+    limits: tuple[int | None, int | None],
     pool,
     jobs: int,
-    total: int,
     progress: bool = False,
-) -> Evaluation:
-    """`evaluate` on the ``total`` failures of the dataset, split into parts over the
-    ``jobs`` processes of `pool` (each part reads its own every n-th sample); the samples
-    are added back in situation order."""
-    with tqdm(total=total, unit="frame", desc="perception", disable=not progress) as bar:
-        if pool is None:
-            samples = dataset_samples(folder, "failure", limit)
-            return evaluate(perception, _counted(samples, bar))
-        n = max(1, min(total, jobs * PARTS_PER_JOB))
-        parts: list[list] = [[] for _ in range(n)]
-        tasks = [(perception, folder, limit, (i, n)) for i in range(n)]
-        for i, perceived in pool.imap_unordered(_perceive_part, tasks):
-            parts[i] = perceived
-            bar.update(len(perceived))
-    result = Evaluation.for_classes(perception.templates.classes_)
-    for i in range(sum(len(p) for p in parts)):
-        result.add(*parts[i % n][i // n])
-    return result
-
-
-def _perceive_part(task) -> tuple[int, list]:
-    perception, folder, limit, part = task
-    return part[0], [
-        (concepts_of(truth), perception.perceive(rgb, depth, k, camera_pose=pose))
-        for rgb, depth, k, truth, pose in dataset_samples(folder, "failure", limit, part)
-    ]
-
-
-def train_in_parallel(
-    config: PerceptionConfig, folder: Path, limit: int | None, pool, jobs: int
-) -> SymbolPerception:
-    """`train` on the dataset's training samples, perceived in parts over the ``jobs``
-    processes of `pool` and fitted in sample order."""
-    if pool is None:
-        return train(dataset_samples(folder, "training", limit), config)
+) -> tuple[SymbolPerception, Evaluation, Timing]:
+    """Templates fitted to the training samples, the evaluation of the failures (``limits``:
+    how many of each, None: all), and where the time went; in ``pool``'s ``jobs``
+    processes, or in this one when ``pool`` is None."""
+    timing = Timing(jobs=jobs, started=time.perf_counter(), cpu_started=time.process_time())
     n = jobs * PARTS_PER_JOB
-    parts: list[list] = [[] for _ in range(n)]
-    tasks = [(config, folder, limit, (i, n)) for i in range(n)]
-    for i, observations in pool.imap_unordered(_observe_part, tasks):
-        parts[i] = observations
-    ordered = (parts[i % n][i // n] for i in range(sum(len(p) for p in parts)))
-    return fit((o for o in ordered if o is not None), config)
+    tasks = [(TRAINING, i, n, limits[0], config) for i in range(n)]
+    tasks += [(FAILURE, i, n, limits[1], config) for i in range(n)]
+    if pool is None:
+        _open_dataset(folder)
+        results = map(_features_of_part, tasks)
+    else:
+        results = pool.imap_unordered(_features_of_part, tasks)
+    parts: dict[str, dict[int, list]] = {TRAINING: {}, FAILURE: {}}
+    perceived: dict[int, list] = {}
+    perception = None
+    total = _count(folder, limits[1])
+    with tqdm(total=total, unit="frame", desc="perception", disable=not progress) as bar:
+        for kind, i, items, reading, perceiving in results:
+            parts[kind][i] = items
+            timing.add_part(kind, len(items), reading, perceiving)
+            if kind == FAILURE:
+                bar.update(len(items))
+            if perception is None and len(parts[TRAINING]) == n:
+                observations = [o for o in _in_order(parts[TRAINING], n) if o is not None]
+                with timing.main("fit"):
+                    perception = fit(observations, config)
+            if perception is not None:
+                for j in sorted(set(parts[FAILURE]) - set(perceived)):
+                    with timing.main("classify"):
+                        perceived[j] = [perception.classify(f) for _, f in parts[FAILURE][j]]
+    assert perception is not None, "every training part came back"
+    result = Evaluation.for_classes(perception.templates.classes_)
+    truths = (truth for truth, _ in _in_order(parts[FAILURE], n))
+    for truth, predicted in zip(truths, _in_order(perceived, n), strict=True):
+        result.add(truth, predicted)
+    timing.finish()
+    return perception, result, timing
 
 
-def _observe_part(task) -> tuple[int, list]:
-    """Part i of n of the training samples: each one's observation, or None (in order)."""
-    config, folder, limit, part = task
-    return part[0], [
-        observation(s, config) for s in dataset_samples(folder, "training", limit, part)
-    ]
+def _in_order(parts: dict[int, list], n: int):
+    """The items of parts 0..n-1 (each every n-th) back in sample order."""
+    total = sum(len(p) for p in parts.values())
+    return (parts[i % n][i // n] for i in range(total))
 
 
-def _counted(samples, bar):
-    for sample in samples:
-        yield sample
-        bar.update(1)
-
-
-def _failures(folder: Path, limit: int | None) -> int:
-    count = sum(entry.kind == "failure" for entry in DatasetIndex.read(folder).entries)
+def _count(folder: Path, limit: int | None) -> int:
+    count = sum(entry.kind == FAILURE for entry in DatasetIndex.read(folder).entries)
     return count if limit is None else min(limit, count)
 
 
@@ -148,27 +173,29 @@ def main(argv: list[str] | None = None) -> int:
         "--jobs",
         type=int,
         default=None,
-        help="processes that perceive the failures (default: all cores); "
+        help="processes that perceive the samples (default: all cores); "
         "the result does not depend on it",
     )
     args = parser.parse_args(argv)
     config = load_config(args.config)
-    total = _failures(args.dataset, args.failure_limit)
-    jobs = max(1, min(args.jobs or len(os.sched_getaffinity(0)), total))
+    total = _count(args.dataset, args.failure_limit)
+    jobs = max(1, min(args.jobs or len(os.sched_getaffinity(0)), max(total, 1)))
     # The workers are forked before training starts threads (scikit-learn's, rosbag's):
     # a fork copies the locks those hold, not the threads that would release them.
-    pool = multiprocessing.get_context("fork").Pool(jobs) if jobs > 1 else None
+    pool = (
+        multiprocessing.get_context("fork").Pool(
+            jobs, initializer=_open_dataset, initargs=(args.dataset,)
+        )
+        if jobs > 1
+        else None
+    )
     try:
-        start = time.perf_counter()
-        perception = train_in_parallel(config, args.dataset, args.training_limit, pool, jobs)
-        trained = time.perf_counter()
-        result = evaluate_in_parallel(
-            perception,
+        perception, result, timing = run(
+            config,
             args.dataset,
-            args.failure_limit,
+            (args.training_limit, args.failure_limit),
             pool,
             jobs,
-            total,
             progress=not args.no_progress,
         )
     finally:
@@ -180,23 +207,20 @@ def main(argv: list[str] | None = None) -> int:
     (args.out / "perceived.json").write_text(
         json.dumps([[c.to_text() for c in scene] for scene in result.perceived])
     )
-    print(
-        f"trained in {trained - start:.0f} s; exact match {result.exact_match:.3f} "
-        f"({result.exact}/{result.samples}) in {time.perf_counter() - trained:.0f} s"
-    )
+    print(f"exact match {result.exact_match:.3f} ({result.exact}/{result.samples})")
     print(
         "  properties of same-type pairs: "
         + ", ".join(f"{k} {v:.2f}" for k, v in result.property_accuracy().items())
     )
     for kind, m in sorted(result.concept_confusion.items()):
         print(f"  {kind:7s} absent->[{m[0, 0]} {m[0, 1]}] present->[{m[1, 0]} {m[1, 1]}]")
+    print(timing.summary())
     update_metrics(
         args.metrics,
         [
             ("perception.exact_match", f"{result.exact_match:.3f}", "rate"),
             ("perception.dataset_failures", result.samples, "frames"),
-            ("perception.training_s", f"{trained - start:.1f}", "s"),
-            ("perception.evaluation_s", f"{time.perf_counter() - trained:.1f}", "s"),
+            *timing.rows(),
         ],
     )
     return 0

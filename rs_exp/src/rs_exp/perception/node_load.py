@@ -2,22 +2,26 @@
 
 A master on a free port, the node pinned to one core (``taskset``), and this process on
 another core playing colour + depth + camera info at ``--rate`` Hz for ``--seconds``
-(dataset failure frames, round robin, stamped when sent) while it listens to ``symbols``:
+(dataset failure frames, round robin, stamped when sent; with ``--reference-frame`` also
+the camera's static transform, which the node looks up for every frame) while it listens
+to ``symbols``:
 
-    .venv/bin/python tools/benchmark_node_load.py [--rate 30] [--seconds 60] [--core 0]
+    .venv/bin/python tools/benchmark_node_load.py [--rate 30] [--seconds 60] [--repeats 3]
 
-It reports the processed frames per second (symbols received / seconds), the frames the
-node dropped (sent, not answered), the latency from a frame's stamp to its symbols (median,
-p95), and the node's resident memory after the warm-up and at the end. A benchmark, not a
-test: the figures depend on the machine and what else runs on it.
+Per run it reports the frames sent (and the rate they went out at), the frames answered
+and so the processed frames per second (symbols received / seconds), the frames the node
+dropped (sent, not answered), the latency from a frame's stamp to its symbols (median,
+p95), the node's resident memory after the warm-up and at the end, its CPU seconds over
+the measurement (per answered frame: what one free core would take), the node's own
+medians of its stages (its log) and the machine's load average; with ``--repeats`` the
+median of each figure over the runs, printed and as ``perception.node_*`` metrics rows.
+A benchmark, not a test: the figures depend on the machine and what else runs on it.
 """
 
 from __future__ import annotations
 
-import argparse
 import os
-import socket
-import subprocess
+import re
 import tempfile
 import threading
 import time
@@ -25,71 +29,18 @@ from pathlib import Path
 
 import numpy as np
 
+from rs_exp.dataset.errors import DatasetError
+from rs_exp.perception.node_graph import Graph, cpu_seconds, resident_mb
 from rs_exp.perception.samples import dataset_samples
+from rs_exp.results_io import update_metrics
+from rs_util.cli import ArgumentParser, entry_point, positive_int
 
 WARM_UP_S = 3.0
 """Seconds of input before the measurement starts (templates loaded, caches warm)."""
+CAMERA_FRAME = "camera_rgb_optical_frame"
 
 
-def free_port() -> int:
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        return probe.getsockname()[1]
-
-
-def resident_mb(pid: int) -> float:
-    """VmRSS of a process, MB."""
-    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
-        if line.startswith("VmRSS:"):
-            return int(line.split()[1]) / 1024.0
-    return float("nan")
-
-
-class Graph:
-    """A master and the node in their own ROS home, ended by `close`."""
-
-    def __init__(self, folder: Path, templates: Path, core: int) -> None:
-        port = free_port()
-        self.env = {
-            **os.environ,
-            "ROS_MASTER_URI": f"http://127.0.0.1:{port}",
-            "ROS_HOME": str(folder),
-            "ROS_LOG_DIR": str(folder / "log"),
-        }
-        os.environ.update(ROS_MASTER_URI=self.env["ROS_MASTER_URI"], ROS_HOME=str(folder))
-        self.processes = [self._spawn(["rosmaster", "--core", "-p", str(port)], folder, "master")]
-        self._wait_for_master()
-        node = ["rosrun", "rs_symbol_grounding", "symbol_perception", f"_templates:={templates}"]
-        node += ['_reference_frame:=""', "_input:=images"]
-        self.node = self._spawn(["taskset", "-c", str(core), *node], folder, "node")
-        self.processes.append(self.node)
-
-    def _spawn(self, command: list[str], folder: Path, name: str) -> subprocess.Popen:
-        log = (folder / f"{name}.log").open("w")
-        return subprocess.Popen(
-            command, env=self.env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
-        )
-
-    def _wait_for_master(self) -> None:
-        deadline = time.monotonic() + 30.0
-        while time.monotonic() < deadline:
-            if not subprocess.run(
-                ["rosparam", "list"], env=self.env, capture_output=True
-            ).returncode:
-                return
-            time.sleep(0.2)
-        raise SystemExit("benchmark_node_load: the ROS master did not start")
-
-    def close(self) -> None:
-        for process in reversed(self.processes):
-            process.terminate()
-            try:
-                process.wait(10.0)
-            except subprocess.TimeoutExpired:
-                process.kill()
-
-
-def frames(dataset: Path, count: int, stamp_frame: str = "camera_rgb_optical_frame"):
+def frames(dataset: Path, count: int, stamp_frame: str = CAMERA_FRAME):
     """`count` failure frames as (rgb Image, depth Image, CameraInfo) messages, unstamped."""
     from rs_exp.dataset.messages import camera_info_msg, depth_image_msg, header, rgb_image_msg
 
@@ -115,7 +66,37 @@ class _Info:
         self.P = [k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0]
 
 
-def play(messages, rate: float, seconds: float, node_pid: int) -> dict:
+def _publish_camera_transform(reference_frame: str):
+    """The camera's nominal mounting as the static transform reference -> optical frame."""
+    import rospy
+    import tf2_ros
+    from geometry_msgs.msg import TransformStamped
+
+    from rs_symbol_grounding.perception import nominal_camera_pose
+
+    pose = nominal_camera_pose()
+    message = TransformStamped()
+    message.header.stamp = rospy.Time.now()
+    message.header.frame_id, message.child_frame_id = reference_frame, CAMERA_FRAME
+    t, q = message.transform.translation, message.transform.rotation
+    t.x, t.y, t.z = (float(v) for v in pose[:3, 3])
+    q.x, q.y, q.z, q.w = quaternion(pose[:3, :3])
+    broadcaster = tf2_ros.StaticTransformBroadcaster()
+    broadcaster.sendTransform(message)
+    return broadcaster
+
+
+def quaternion(rotation: np.ndarray) -> tuple[float, float, float, float]:
+    """(x, y, z, w) of a rotation matrix (the largest of w, x, y, z first, for precision)."""
+    r = np.asarray(rotation, dtype=float)
+    w = np.sqrt(max(0.0, 1.0 + r[0, 0] + r[1, 1] + r[2, 2])) / 2.0
+    x = np.copysign(np.sqrt(max(0.0, 1.0 + r[0, 0] - r[1, 1] - r[2, 2])) / 2.0, r[2, 1] - r[1, 2])
+    y = np.copysign(np.sqrt(max(0.0, 1.0 - r[0, 0] + r[1, 1] - r[2, 2])) / 2.0, r[0, 2] - r[2, 0])
+    z = np.copysign(np.sqrt(max(0.0, 1.0 - r[0, 0] - r[1, 1] + r[2, 2])) / 2.0, r[1, 0] - r[0, 1])
+    return float(x), float(y), float(z), float(w)
+
+
+def play(messages, rate: float, seconds: float, node_pid: int, reference_frame: str) -> dict:
     """Publish at `rate` Hz; latencies of the symbols of the frames sent after the warm-up."""
     import rospy
     from sensor_msgs.msg import CameraInfo, Image
@@ -123,7 +104,8 @@ def play(messages, rate: float, seconds: float, node_pid: int) -> dict:
     from rs_msgs.msg import SymbolicRepresentation
 
     rospy.init_node("node_load", anonymous=True, disable_signals=True)
-    sent: dict[float, float] = {}
+    broadcaster = _publish_camera_transform(reference_frame) if reference_frame else None
+    sent: set[float] = set()
     latencies: list[float] = []
     lock = threading.Lock()
 
@@ -139,27 +121,32 @@ def play(messages, rate: float, seconds: float, node_pid: int) -> dict:
     publishers = [rospy.Publisher(t, k, queue_size=2) for t, k in zip(topics, kinds, strict=True)]
     _wait_for_node(publishers)
     period, start = 1.0 / rate, time.monotonic()
-    rss_start = None
+    rss_start = cpu_start = None
     i = 0
     while time.monotonic() - start < WARM_UP_S + seconds:
         measuring = time.monotonic() - start >= WARM_UP_S
         if measuring and rss_start is None:
-            rss_start = resident_mb(node_pid)
+            rss_start, cpu_start, measured = resident_mb(node_pid), cpu_seconds(node_pid), i
+            began = time.monotonic()
         stamp = rospy.Time.from_sec(time.time())
         for publisher, msg in zip(publishers, messages[i % len(messages)], strict=True):
             msg.header.stamp = stamp
             publisher.publish(msg)
         if measuring:
             with lock:
-                sent[stamp.to_sec()] = time.monotonic()
+                sent.add(stamp.to_sec())
         i += 1
         time.sleep(max(0.0, start + i * period - time.monotonic()))
+    sending = time.monotonic() - began
+    cpu = cpu_seconds(node_pid) - cpu_start
     time.sleep(1.0)  # the last frames' symbols
     rss_end = resident_mb(node_pid)
     with lock:
         answered = list(latencies)
+    del broadcaster
     return {
         "sent": len(sent),
+        "send_rate_hz": (i - measured) / sending,
         "processed": len(answered),
         "processed_fps": len(answered) / seconds,
         "dropped": len(sent) - len(answered),
@@ -167,6 +154,9 @@ def play(messages, rate: float, seconds: float, node_pid: int) -> dict:
         "latency_p95_ms": float(np.percentile(answered, 95)) if answered else float("nan"),
         "rss_start_mb": rss_start,
         "rss_end_mb": rss_end,
+        "rss_growth": rss_end / rss_start - 1.0,
+        "cpu_s": cpu,
+        "cpu_ms_per_frame": 1000.0 * cpu / len(answered) if answered else float("nan"),
     }
 
 
@@ -179,30 +169,112 @@ def _wait_for_node(publishers, timeout: float = 120.0) -> None:
     time.sleep(2.0)  # the node has loaded its templates once it subscribed; let it settle
 
 
+def node_report(log: str) -> dict[str, str]:
+    """The node's closing lines: its counters and its stage medians."""
+    found = {}
+    for key, pattern in (("counters", r"frames received.*"), ("stages", r"stage times: (.*)")):
+        match = re.findall(pattern, log)
+        found[key] = (match[-1] if match else "(not in the node's log)").strip()
+    return found
+
+
+def run_once(args, messages) -> dict:
+    load_before = os.getloadavg()[0]
+    with tempfile.TemporaryDirectory(prefix="node_load_") as folder:
+        graph = Graph(Path(folder), args.templates.resolve(), args.core, args.reference_frame)
+        try:
+            result = play(messages, args.rate, args.seconds, graph.node.pid, args.reference_frame)
+            result.update(node_report(graph.stop_node()))
+        finally:
+            graph.close()
+    result["load"] = max(load_before, os.getloadavg()[0])
+    return result
+
+
+def line(result: dict, args) -> str:
+    return (
+        f"{args.rate:.0f} Hz for {args.seconds:.0f} s into symbol_perception on core "
+        f"{args.core} (load {result['load']:.1f}): sent {result['sent']:.0f} "
+        f"({result['send_rate_hz']:.1f} Hz), processed {result['processed']:.0f} "
+        f"({result['processed_fps']:.1f} fps), dropped {result['dropped']:.0f}; latency "
+        f"median {result['latency_median_ms']:.0f} ms, p95 {result['latency_p95_ms']:.0f} ms; "
+        f"RSS {result['rss_start_mb']:.0f} MB at start, {result['rss_end_mb']:.0f} MB at end "
+        f"({100 * result['rss_growth']:+.1f} %); node CPU {result['cpu_s']:.1f} s, "
+        f"{result['cpu_ms_per_frame']:.1f} ms per processed frame "
+        f"({1000.0 / result['cpu_ms_per_frame']:.1f} frames per CPU second)"
+    )
+
+
+METRICS = (
+    ("processed_fps", "perception.node_fps", "fps", 1),
+    ("dropped", "perception.node_dropped", "frames", 0),
+    ("latency_median_ms", "perception.node_latency_median_ms", "ms", 0),
+    ("latency_p95_ms", "perception.node_latency_p95_ms", "ms", 0),
+    ("rss_start_mb", "perception.node_rss_start_mb", "MB", 0),
+    ("rss_end_mb", "perception.node_rss_end_mb", "MB", 0),
+    ("cpu_ms_per_frame", "perception.node_cpu_ms_per_frame", "ms", 1),
+    ("load", "perception.node_load", "load average", 1),
+)
+"""The metrics rows: the median over the runs of each figure."""
+
+
+@entry_point("benchmark_node_load", DatasetError)
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = ArgumentParser(prog="benchmark_node_load", description=__doc__.splitlines()[0])
     parser.add_argument("--dataset", type=Path, default=Path("data/dataset"))
     parser.add_argument("--templates", type=Path, default=Path("data/perception/templates.npz"))
     parser.add_argument("--rate", type=float, default=30.0)
     parser.add_argument("--seconds", type=float, default=60.0)
-    parser.add_argument("--frames", type=int, default=60, help="distinct failure frames played")
+    parser.add_argument("--repeats", type=positive_int, default=1, help="runs; medians of them")
+    parser.add_argument("--frames", type=positive_int, default=60, help="distinct frames played")
     parser.add_argument("--core", type=int, default=0, help="the core the node is pinned to")
+    parser.add_argument(
+        "--reference-frame",
+        default="base_link",
+        help="the node's ~reference_frame, published as the camera's static transform "
+        "(empty: no tf, the nominal mounting)",
+    )
+    parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
     args = parser.parse_args(argv)
+    if not args.templates.is_file():
+        raise SystemExit(
+            f"benchmark_node_load: no templates at {args.templates} (--templates): train "
+            "them with `python -m rs_exp.perception.dataset_run`"
+        )
     cores = sorted(os.sched_getaffinity(0))
+    if args.core not in cores:
+        raise SystemExit(f"benchmark_node_load: --core {args.core} is not one of {cores}")
     others = [c for c in cores if c != args.core] or cores
     os.sched_setaffinity(0, set(others))
     messages = frames(args.dataset, args.frames)
-    with tempfile.TemporaryDirectory(prefix="node_load_") as folder:
-        graph = Graph(Path(folder), args.templates.resolve(), args.core)
-        try:
-            result = play(messages, args.rate, args.seconds, graph.node.pid)
-        finally:
-            graph.close()
-    print(
-        f"{args.rate:.0f} Hz for {args.seconds:.0f} s into symbol_perception on core {args.core}: "
-        f"sent {result['sent']}, processed {result['processed']} "
-        f"({result['processed_fps']:.1f} fps), dropped {result['dropped']}; latency median "
-        f"{result['latency_median_ms']:.0f} ms, p95 {result['latency_p95_ms']:.0f} ms; "
-        f"RSS {result['rss_start_mb']:.0f} MB at start, {result['rss_end_mb']:.0f} MB at end"
+    results = []
+    for _ in range(args.repeats):
+        results.append(run_once(args, messages))
+        print(line(results[-1], args), flush=True)
+        print(f"  node: {results[-1]['counters']}; stages {results[-1]['stages']}", flush=True)
+    median = {k: float(np.median([r[k] for r in results])) for k in results[0] if k in _NUMBERS}
+    if len(results) > 1:
+        print(f"median of {len(results)} runs: " + line(median, args))
+    update_metrics(
+        args.metrics,
+        [(name, f"{median[key]:.{digits}f}", unit) for key, name, unit, digits in METRICS]
+        + [("perception.node_runs", str(len(results)), "runs")],
     )
     return 0
+
+
+_NUMBERS = {
+    "sent",
+    "send_rate_hz",
+    "processed",
+    "processed_fps",
+    "dropped",
+    "latency_median_ms",
+    "latency_p95_ms",
+    "rss_start_mb",
+    "rss_end_mb",
+    "rss_growth",
+    "cpu_s",
+    "cpu_ms_per_frame",
+    "load",
+}

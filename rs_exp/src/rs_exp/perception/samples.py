@@ -99,20 +99,27 @@ def dataset_samples(
     """``kind`` ("failure" or "training") samples of a recorded dataset, `limit` of them
     spread evenly over it; ``part`` (i, n): only every n-th of those from the i-th on."""
     with Dataset.open(folder, verify=part == (0, 1)) as dataset:
-        positions = dataset.failures() if kind == "failure" else dataset.training()
-        if limit is not None and limit < len(positions):
-            picks = np.unique(np.round(np.linspace(0, len(positions) - 1, limit)).astype(int))
-            positions = [positions[i] for i in picks]
-        positions = positions[part[0] :: part[1]]
-        for position in positions:
-            s = dataset.sample(position)
-            yield (
-                s.rgb,
-                s.depth,
-                Intrinsics.from_camera_info(s.info),
-                concepts_of(s.ground_truth),
-                reference_camera_pose(s.ground_truth),
-            )
+        yield from samples_of(dataset, kind, limit, part)
+
+
+def samples_of(
+    dataset: Dataset, kind: str, limit: int | None = None, part: tuple[int, int] = (0, 1)
+):
+    """`dataset_samples` of a dataset that is already open (a process that reads many
+    parts opens it once)."""
+    positions = dataset.failures() if kind == "failure" else dataset.training()
+    if limit is not None and limit < len(positions):
+        picks = np.unique(np.round(np.linspace(0, len(positions) - 1, limit)).astype(int))
+        positions = [positions[i] for i in picks]
+    for position in positions[part[0] :: part[1]]:
+        s = dataset.sample(position)
+        yield (
+            s.rgb,
+            s.depth,
+            Intrinsics.from_camera_info(s.info),
+            concepts_of(s.ground_truth),
+            reference_camera_pose(s.ground_truth),
+        )
 
 
 def reference_camera_pose(truth) -> np.ndarray:

@@ -1,0 +1,95 @@
+"""A ROS master and the ``symbol_perception`` node in a folder of their own, for the load
+benchmark (`node_load`): started on a free port, the node pinned to one core, and what the
+node's process uses (resident memory, CPU seconds) read from /proc."""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import time
+from pathlib import Path
+
+CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
+
+
+def free_port() -> int:
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+def resident_mb(pid: int) -> float:
+    """VmRSS of a process, MB."""
+    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1]) / 1024.0
+    return float("nan")
+
+
+def cpu_seconds(pid: int) -> float:
+    """User and system CPU seconds of a process (all its threads) so far."""
+    fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / CLOCK_TICKS  # utime, stime
+
+
+class Graph:
+    """A master and the node in their own ROS home, ended by `close`."""
+
+    def __init__(self, folder: Path, templates: Path, core: int, reference_frame: str = "") -> None:
+        port = free_port()
+        self.folder = folder
+        self.env = {
+            **os.environ,
+            "ROS_MASTER_URI": f"http://127.0.0.1:{port}",
+            "ROS_HOME": str(folder),
+            "ROS_LOG_DIR": str(folder / "log"),
+        }
+        os.environ.update(ROS_MASTER_URI=self.env["ROS_MASTER_URI"], ROS_HOME=str(folder))
+        self.processes = [self._spawn(["rosmaster", "--core", "-p", str(port)], "master")]
+        self._wait_for_master()
+        node = ["rosrun", "rs_symbol_grounding", "symbol_perception", f"_templates:={templates}"]
+        node += [f'_reference_frame:="{reference_frame}"', "_input:=images"]
+        self.node = self._spawn(["taskset", "-c", str(core), *node], "node")
+        self.processes.append(self.node)
+
+    @property
+    def node_log(self) -> Path:
+        return self.folder / "node.log"
+
+    def _spawn(self, command: list[str], name: str) -> subprocess.Popen:
+        log = (self.folder / f"{name}.log").open("w")
+        return subprocess.Popen(
+            command, env=self.env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
+        )
+
+    def _wait_for_master(self) -> None:
+        deadline = time.monotonic() + 30.0
+        while time.monotonic() < deadline:
+            if not subprocess.run(
+                ["rosparam", "list"], env=self.env, capture_output=True
+            ).returncode:
+                return
+            time.sleep(0.2)
+        raise SystemExit("benchmark_node_load: the ROS master did not start")
+
+    def stop_node(self) -> str:
+        """Stop the node as roslaunch does (SIGINT), so that it logs its counters and
+        stage times; its log."""
+        if self.node.poll() is None:
+            self.node.send_signal(signal.SIGINT)
+            try:
+                self.node.wait(15.0)
+            except subprocess.TimeoutExpired:
+                self.node.kill()
+        return self.node_log.read_text(errors="replace")
+
+    def close(self) -> None:
+        for process in reversed(self.processes):
+            if process.poll() is None:
+                process.terminate()
+                try:
+                    process.wait(10.0)
+                except subprocess.TimeoutExpired:
+                    process.kill()
