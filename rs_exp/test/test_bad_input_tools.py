@@ -158,7 +158,12 @@ MODULES = [
     ("rs_exp.learned_rules", "learned_rules", ["--attempts", "-4"], "--attempts"),
     ("rs_exp.perception.dataset_run", "perception_dataset_run", ["--failure-limit", "-1"], "limit"),
     ("rs_exp.perception.dataset_run", "perception_dataset_run", ["--dataset", "{none}"], "index"),
+    ("rs_exp.perception.node_load", "benchmark_node_load", ["--templates", "{none}"], "templates"),
+    ("rs_exp.perception.node_load", "benchmark_node_load", ["--rate", "0"], "--rate"),
 ]
+
+
+NODE_LOAD = "rs_exp.perception.node_load"
 
 
 @pytest.mark.parametrize("module, prog, argv, words", MODULES)
@@ -168,7 +173,7 @@ def test_bad_arguments_of_the_module_commands_are_refused(
     main = importlib.import_module(module).main
     out, metrics = tmp_path / "out", tmp_path / "metrics.csv"
     argv = [a.replace("{none}", str(tmp_path / "none")) for a in argv]
-    own = [] if module == "rs_exp.learned_rules" else ["--out", str(out)]
+    own = [] if module in ("rs_exp.learned_rules", NODE_LOAD) else ["--out", str(out)]
     own += ["--metrics", str(metrics)] if "dataset_run" in module else []
     status = run(main, [*argv, *own])
     assert_refused(status, capsys.readouterr(), prog, words, out, metrics)

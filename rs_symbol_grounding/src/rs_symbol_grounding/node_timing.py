@@ -7,7 +7,9 @@ clock.lap("conversion")          # after each stage: the milliseconds since the 
 times.summary()                  # "conversion 1.2, ... ms (median of 300 frames)"
 ```
 The worker logs each frame's laps at debug level and the medians when it stops, so that a
-run under load says where a frame's time went outside perception itself.
+run under load says where a frame's time went outside perception itself; and the CPU
+seconds of the worker thread against those of the whole process, whose other threads
+receive, deserialise and synchronise every message, perceived or not.
 """
 
 from __future__ import annotations
@@ -31,6 +33,7 @@ class FrameClock:
     def __init__(self, times: StageTimes) -> None:
         self._times = times
         self._last = time.perf_counter()
+        self._cpu = time.thread_time()
         self.laps: dict[str, float] = {}
 
     def lap(self, stage: str) -> float:
@@ -44,6 +47,7 @@ class FrameClock:
 
     def done(self) -> None:
         """The frame went through every stage: keep its laps."""
+        self._times.worker_cpu += time.thread_time() - self._cpu
         self._times.keep(self.laps)
 
     def text(self) -> str:
@@ -58,6 +62,9 @@ class StageTimes:
             s: collections.deque(maxlen=KEPT) for s in STAGES
         }
         self.frames = 0
+        self.worker_cpu = 0.0
+        """CPU seconds of the worker thread in the frames it perceived."""
+        self._process_cpu = time.process_time()
 
     def frame(self) -> FrameClock:
         return FrameClock(self)
@@ -75,4 +82,10 @@ class StageTimes:
         if not medians:
             return "no frame perceived"
         parts = ", ".join(f"{k} {v:.1f}" for k, v in medians.items())
-        return f"{parts} ms (medians of the newest {min(self.frames, KEPT)} frames)"
+        process = time.process_time() - self._process_cpu
+        return (
+            f"{parts} ms (medians of the newest {min(self.frames, KEPT)} frames); CPU "
+            f"{1000.0 * process / self.frames:.1f} ms per perceived frame, of which the "
+            f"worker {1000.0 * self.worker_cpu / self.frames:.1f} ms (the rest: receiving "
+            "and synchronising every frame)"
+        )

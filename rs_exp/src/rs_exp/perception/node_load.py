@@ -172,7 +172,7 @@ def _wait_for_node(publishers, timeout: float = 120.0) -> None:
 def node_report(log: str) -> dict[str, str]:
     """The node's closing lines: its counters and its stage medians."""
     found = {}
-    for key, pattern in (("counters", r"frames received.*"), ("stages", r"stage times: (.*)")):
+    for key, pattern in (("counters", r"\d+ frames received.*"), ("stages", r"stage times: (.*)")):
         match = re.findall(pattern, log)
         found[key] = (match[-1] if match else "(not in the node's log)").strip()
     return found
@@ -236,14 +236,16 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
     args = parser.parse_args(argv)
+    if not (args.rate > 0 and args.seconds > 0):
+        parser.error(f"--rate and --seconds must be above 0, not {args.rate}, {args.seconds}")
     if not args.templates.is_file():
-        raise SystemExit(
-            f"benchmark_node_load: no templates at {args.templates} (--templates): train "
-            "them with `python -m rs_exp.perception.dataset_run`"
+        parser.error(
+            f"no templates at {args.templates} (--templates): train them with "
+            "`python -m rs_exp.perception.dataset_run`"
         )
     cores = sorted(os.sched_getaffinity(0))
     if args.core not in cores:
-        raise SystemExit(f"benchmark_node_load: --core {args.core} is not one of {cores}")
+        parser.error(f"--core {args.core} is not one of this process's cores {cores}")
     others = [c for c in cores if c != args.core] or cores
     os.sched_setaffinity(0, set(others))
     messages = frames(args.dataset, args.frames)
