@@ -28,3 +28,19 @@ def test_the_draw_is_seeded_and_half_is_held_out():
     drawn = draw_sentences(grammar, 10, 4)
     assert drawn == draw_sentences(grammar, 10, 4)
     assert [split for split, _ in drawn] == [TUNING] * 5 + [HELD_OUT] * 5
+
+
+def test_the_round_trip_is_the_same_whatever_the_number_of_processes(tmp_path):
+    from rs_speech.round_trip_cli import measure
+
+    tables = []
+    for jobs in (1, 2):
+        rows = measure(
+            tmp_path / str(jobs), sentences=3, seed=4, snr=30.0, progress=False, jobs=jobs
+        )
+        assert dict((name, value) for name, value, _ in rows)["speech.sentences"] == "3"
+        tables.append((tmp_path / str(jobs) / "round_trip.csv").read_text().splitlines())
+    assert tables[0] == tables[1]
+    header, *trials = tables[0]
+    assert header == "condition,split,said,heard,confidence,correct"
+    assert [t.split(",")[0] for t in trials] == ["clean"] * 3 + ["snr30"] * 3

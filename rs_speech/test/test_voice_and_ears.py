@@ -47,6 +47,13 @@ def test_a_spoken_sentence_of_the_grammar_is_heard_back(recogniser, sentence):
     assert heard.confidence >= SPEECH.config.min_confidence
 
 
+def test_a_sentence_is_heard_alike_whatever_was_heard_before(recogniser):
+    sentence = synthesise("there is a distant yellow person", SPEECH.voice)
+    first = recogniser.recognise(sentence, SPEECH.grammar)
+    recogniser.recognise(synthesise("push it", SPEECH.voice), SPEECH.grammar)
+    assert recogniser.recognise(sentence, SPEECH.grammar) == first
+
+
 def test_free_dictation_hears_words_without_a_grammar(recogniser):
     heard = recogniser.recognise(synthesise("take another route", SPEECH.voice))
     assert heard.sentence.split()[:2] == ["take", "another"]

@@ -244,10 +244,13 @@ def prepare_perception(out: Path, progress: bool = True) -> list[tuple[str, obje
 SPEECH_SENTENCES = 200
 QUICK_SPEECH_SENTENCES = 10
 """Sentences of the speech round trip; in noise the decoder takes 3-4 s of one core a
-sentence (clean about 0.6 s), so the quick run hears only a few."""
+sentence (clean about 0.6 s), so the quick run hears only a few; the sentences are heard
+on ``--jobs`` processes."""
 
 
-def prepare_speech(out: Path, sentences: int, seed: int, progress: bool = True) -> list:
+def prepare_speech(
+    out: Path, sentences: int, seed: int, jobs: int | None = None, progress: bool = True
+) -> list:
     """The round trip of the robot's voice and ears (thesis 3.4): espeak-ng speaks sentences
     drawn from the grammar, the recogniser hears them, clean and at 10 dB SNR; the trials
     and confusions into ``out``/speech; its measurements."""
@@ -255,7 +258,7 @@ def prepare_speech(out: Path, sentences: int, seed: int, progress: bool = True) 
 
     print(f"speech: {sentences} sentences spoken and heard, clean and at 10 dB SNR", flush=True)
     started = time.perf_counter()
-    rows = measure(out / "speech", sentences, seed, 10.0, progress=progress)
+    rows = measure(out / "speech", sentences, seed, 10.0, progress=progress, jobs=jobs or None)
     return [*rows, ("speech.wall_s", f"{time.perf_counter() - started:.2f}", "s")]
 
 
@@ -338,7 +341,9 @@ def main(argv: list[str] | None = None) -> int:
         metrics += prepare_perception(out, progress=not args.no_progress)
     if args.speech if args.speech is not None else True:
         sentences = QUICK_SPEECH_SENTENCES if args.quick else SPEECH_SENTENCES
-        metrics += prepare_speech(out, sentences, args.seed, progress=not args.no_progress)
+        metrics += prepare_speech(
+            out, sentences, args.seed, args.jobs, progress=not args.no_progress
+        )
     for name in sorted({v for key in args.figures for v in figure(key).dataset_variants}):
         metrics += prepare_variant(name, args.jobs, progress=not args.no_progress)
     for key in args.figures:

@@ -66,6 +66,7 @@ class Recogniser:
         padded = np.concatenate([pad, samples.astype(np.float64), pad])
         padded += np.random.default_rng(0).normal(0.0, self.noise_floor, padded.size)
         pcm = np.clip(np.round(padded), -32768, 32767).astype(np.int16)
+        self._decoder.reinit_feat()  # the dither starts anew: heard alike whatever came before
         self._decoder.start_utt()
         self._decoder.process_raw(pcm.tobytes(), full_utt=True)
         self._decoder.end_utt()

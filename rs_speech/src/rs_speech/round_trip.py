@@ -2,10 +2,11 @@
 
 Sentences are drawn from the grammar with a seed; the first half is the tuning half (what
 the voice was chosen on), the second is held out. Each is
-synthesised, optionally buried in white noise at a signal-to-noise ratio, and recognised
-in grammar mode. Sentence accuracy is the share heard exactly; the word error rate is the
-word-level edit distance over the words said. The confusions are the aligned word pairs
-that differ (a deletion hears "", an insertion says "").
+synthesised, optionally buried in white noise at a signal-to-noise ratio (seeded by the
+seed and the sentence's number, so any sentence can be heard on its own, in any process),
+and recognised in grammar mode. Sentence accuracy is the share heard exactly; the word
+error rate is the word-level edit distance over the words said. The confusions are the
+aligned word pairs that differ (a deletion hears "", an insertion says "").
 """
 
 from __future__ import annotations
@@ -56,15 +57,28 @@ def run(
     seed: int,
 ) -> list[Trial]:
     """Speak and hear each sentence (with noise at ``snr_db`` dB, if given)."""
-    rng = np.random.default_rng(seed)
-    trials = []
-    for split, said in sentences:
-        audio = synthesise(said, voice)
-        if snr_db is not None:
-            audio = with_noise(audio, snr_db, rng)
-        heard = recogniser.recognise(audio, grammar)
-        trials.append(Trial(split, said, heard.sentence, heard.confidence, snr_db))
-    return trials
+    return [
+        hear(number, split, said, grammar, recogniser, voice, snr_db, seed)
+        for number, (split, said) in enumerate(sentences)
+    ]
+
+
+def hear(
+    number: int,
+    split: str,
+    said: str,
+    grammar: Grammar,
+    recogniser: Recogniser,
+    voice: Voice,
+    snr_db: float | None,
+    seed: int,
+) -> Trial:
+    """Speak and hear sentence ``number`` of a draw; its noise depends on ``seed`` and it."""
+    audio = synthesise(said, voice)
+    if snr_db is not None:
+        audio = with_noise(audio, snr_db, np.random.default_rng((seed, number)))
+    heard = recogniser.recognise(audio, grammar)
+    return Trial(split, said, heard.sentence, heard.confidence, snr_db)
 
 
 def alignment(said: Sequence[str], heard: Sequence[str]) -> list[tuple[str, str]]:

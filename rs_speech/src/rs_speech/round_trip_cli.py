@@ -3,21 +3,28 @@ recogniser hears them in grammar mode, clean and in white noise (`rs_speech.roun
 
 Writes ``<out>/round_trip.csv`` (every trial), ``<out>/confusions.csv`` (said, heard,
 count per condition); `measure` returns the ``speech.*`` rows of the main job's metrics.
+The sentences are heard by ``--jobs`` processes (default: all cores), each with its own
+recogniser; the result does not depend on how many.
 """
 
 from __future__ import annotations
 
 import argparse
 import csv
+import multiprocessing
+import os
 import sys
+from collections.abc import Iterator, Sequence
 from pathlib import Path
+from typing import Any
 
 from tqdm import tqdm
 
 from rs_speech.config import load_speech
 from rs_speech.recognition import Recogniser
-from rs_speech.round_trip import HELD_OUT, Trial, draw_sentences, run, score
-from rs_util.cli import ArgumentParser, InputError, entry_point
+from rs_speech.round_trip import HELD_OUT, Trial, draw_sentences, hear, score
+from rs_util.atomic_files import atomic_output
+from rs_util.cli import ArgumentParser, InputError, entry_point, positive_int
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
@@ -27,6 +34,9 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument("--snr", type=float, default=10.0, help="noise condition, dB (default 10)")
     parser.add_argument("--out", type=Path, default=Path("results/speech"), help="output folder")
     parser.add_argument("--config", type=Path, default=None, help="speech settings (YAML)")
+    parser.add_argument(
+        "--jobs", type=positive_int, default=None, help="processes (default: all cores)"
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser.parse_args(argv)
 
@@ -36,7 +46,9 @@ def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     if args.sentences < 2:
         raise InputError("--sentences must be at least 2")
-    measure(args.out, args.sentences, args.seed, args.snr, args.config, not args.no_progress)
+    measure(
+        args.out, args.sentences, args.seed, args.snr, args.config, not args.no_progress, args.jobs
+    )
     return 0
 
 
@@ -47,16 +59,24 @@ def measure(
     snr: float = 10.0,
     config: Path | None = None,
     progress: bool = True,
+    jobs: int | None = None,
 ) -> list[tuple[str, str, str]]:
     """Run the round trip, clean and at ``snr`` dB, into ``out``; its metrics rows."""
     speech = load_speech(config)
-    recogniser = Recogniser()
     drawn = draw_sentences(speech.grammar, sentences, seed)
     conditions = (("clean", None), (f"snr{snr:g}", snr))
+    tasks = [
+        (number, split, said, noise, seed)
+        for _, noise in conditions
+        for number, (split, said) in enumerate(drawn)
+    ]
+    jobs = min(jobs or len(os.sched_getaffinity(0)), len(tasks))
+    bar = tqdm(total=len(tasks), desc="speech", disable=not progress)
     trials: list[Trial] = []
-    for condition, noise in conditions:
-        bar = tqdm(drawn, desc=f"speech {condition}", disable=not progress)
-        trials += run(bar, speech.grammar, recogniser, speech.voice, noise, seed)
+    for trial in _heard(tasks, config, jobs):
+        trials.append(trial)
+        bar.update()
+    bar.close()
     out.mkdir(parents=True, exist_ok=True)
     _write_trials(out / "round_trip.csv", trials)
     rows = [("speech.sentences", str(sentences), "sentences")]
@@ -77,15 +97,44 @@ def measure(
             f"{every.word_error_rate:.4f} (held out {held.word_error_rate:.4f})",
             flush=True,
         )
-    with open(out / "confusions.csv", "w", newline="", encoding="utf-8") as stream:
+    with atomic_output(out / "confusions.csv", newline="", encoding="utf-8") as stream:
         writer = csv.writer(stream)
         writer.writerow(["condition", "said", "heard", "count"])
         writer.writerows(confusions)
     return rows
 
 
+Task = tuple[int, str, str, "float | None", int]
+"""A sentence to hear: its number in the draw, split, text, noise (dB or None), seed."""
+_worker: dict[str, Any] = {}
+
+
+def _heard(tasks: Sequence[Task], config: Path | None, jobs: int) -> Iterator[Trial]:
+    """The trials of ``tasks`` in their order, heard by ``jobs`` processes."""
+    if jobs <= 1:
+        _start_worker(config)
+        yield from map(_hear, tasks)
+        return
+    context = multiprocessing.get_context("spawn")  # a fresh decoder in a fresh process
+    with context.Pool(jobs, initializer=_start_worker, initargs=(config,)) as pool:
+        yield from pool.imap(_hear, tasks, chunksize=2)
+
+
+def _start_worker(config: Path | None) -> None:
+    _worker["speech"] = load_speech(config)
+    _worker["recogniser"] = Recogniser()
+
+
+def _hear(task: Task) -> Trial:
+    number, split, said, noise, seed = task
+    speech = _worker["speech"]
+    return hear(
+        number, split, said, speech.grammar, _worker["recogniser"], speech.voice, noise, seed
+    )
+
+
 def _write_trials(path: Path, trials: list[Trial]) -> None:
-    with open(path, "w", newline="", encoding="utf-8") as stream:
+    with atomic_output(path, newline="", encoding="utf-8") as stream:
         writer = csv.writer(stream)
         writer.writerow(["condition", "split", "said", "heard", "confidence", "correct"])
         for t in trials:
