@@ -207,3 +207,78 @@ def test_replay_of_one_behaviour_skips_the_others():
     ]
     assert replay(experiences, learner, behaviour="enter_room") == 2
     assert learner.count_ == {("s", "push"): 2}
+
+
+def snapshot(label, attempt):
+    """A colour and depth image of ``label`` in front of the robot, a little noisy."""
+    rng = np.random.default_rng([9, attempt])
+    hue = {"none": (40, 40, 40), "ball": (200, 30, 30), "box": (150, 100, 40)}
+    colour = np.full((24, 32, 3), 180, dtype=np.uint8)
+    colour[6:18, 8:24] = hue.get(label, (30, 30, 200))
+    depth = np.full((24, 32), 4.0, dtype=np.float32)
+    depth[6:18, 8:24] = 1.8 + rng.uniform(-0.05, 0.05)
+    return {"colour": colour, "depth": depth}
+
+
+@pytest.mark.parametrize("preset", ["views", "discovery"])
+def test_a_restarted_non_symbolic_recoverer_learns_its_snapshots_again(tmp_path, preset):
+    # The store keeps the features the recoverer computed (FailureHandler.stored_observation):
+    # a restarted brain learns them again and chooses as the uninterrupted one.
+    from en_behavior.failure_handling import FailureHandler
+    from rs_behavior_recovery import registry
+    from rs_behavior_recovery.non_symbolic.config import preset_config as non_symbolic_preset
+
+    def make():
+        return registry.create("non_symbolic", non_symbolic_preset(preset), random_state=3)
+
+    def run(learner, store, attempts):
+        handler = FailureHandler(learner, observation_key="colour+depth")
+        choices = []
+        for attempt in attempts:
+            label = world(attempt)
+            context = FailureContext(
+                "enter_room", SOLUTIONS, label=label, observation=snapshot(label, attempt)
+            )
+            decision = learner.choose(context)
+            _, reward = world(attempt, decision.solution)
+            learner.learn(context, decision, reward)
+            store.add(
+                Experience(
+                    attempt=attempt,
+                    behaviour="enter_room",
+                    parameters={},
+                    observation=handler.stored_observation(context),
+                    state=label,
+                    solution=decision.solution,
+                    technique="continue",
+                    success=reward > 0,
+                    duration=10.0,
+                    d_o=10.0,
+                    d_a=0.0,
+                    reward=reward,
+                    stamp=float(attempt),
+                )
+            )
+            choices.append(decision.solution)
+        return choices
+
+    expected = run(make(), InMemoryExperienceStore(), range(1, 81))
+    with SqlExperienceStore(tmp_path / "experience.db", robot="amigo") as store:
+        before = run(make(), store, range(1, 41))
+        assert store.experiences()[0].observation.startswith("colour:24x32x3 depth:24x32 ")
+    with SqlExperienceStore(tmp_path / "experience.db", robot="amigo") as store:
+        learner = make()
+        assert replay(store, learner) == 40
+        after = run(learner, store, range(41, 81))
+    assert before + after == expected
+
+
+def test_a_stored_observation_without_features_is_refused_in_one_line():
+    from rs_behavior_recovery import registry
+    from rs_behavior_recovery.non_symbolic.config import preset_config as non_symbolic_preset
+    from rs_behavior_recovery.non_symbolic.errors import SnapshotError
+
+    learner = registry.create("non_symbolic", non_symbolic_preset("views"), random_state=3)
+    old = FailureContext("enter_room", ("push",), observation=("colour:24x32x3", "depth:24x32"))
+    with pytest.raises(SnapshotError, match="holds no hue_depth features"):
+        learner.learn(old, Decision("push"), 0.1)

@@ -155,7 +155,16 @@ def main(argv: list[str] | None = None) -> None:
         timing_origin=config.timing_origin,
     )
     if config.replay_experience:
-        remember(store, recoverer, handler)
+        try:
+            remember(store, recoverer, handler)
+        except ValueError as error:  # a stored observation this recoverer cannot learn from
+            rospy.logfatal(
+                "%s: cannot learn from the stored experience: %s (~replay_experience: false "
+                "starts afresh)",
+                rospy.get_name(),
+                error,
+            )
+            raise SystemExit(2) from error
     writes = RetryingStore(
         store, reporter.store_fault, config.store_retry_first, config.store_retry_max
     )

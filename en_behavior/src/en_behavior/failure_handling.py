@@ -241,6 +241,13 @@ class FailureHandler:
         self.listener.on_decision(attempt)
         return attempt
 
+    def stored_observation(self, context: FailureContext) -> str:
+        """The text an experience keeps of the context's observation: its description,
+        and the words the recoverer needs to learn it again after a restart."""
+        text = self.describe(context.observation)
+        words = self.recoverer.remembered(context) if self.recoverer is not None else ""
+        return f"{text} {words}".strip() if words else text
+
     def close(self, attempt: Attempt, resolved: bool, ended_at: float) -> Experience:
         """The attempt ended at ``ended_at``: reward (4.2), learn, remember (4.4)."""
         if attempt.technique is Technique.CANCEL_AND_REPLACE and attempt.replaced_at is not None:
@@ -257,7 +264,7 @@ class FailureHandler:
             attempt=attempt.number,
             behaviour=context.behaviour,
             parameters=dict(context.parameters),
-            observation=self.describe(context.observation),
+            observation=self.stored_observation(context),
             state=context.label or attempt.decision.state,
             solution=attempt.decision.solution,
             technique=attempt.technique.value,

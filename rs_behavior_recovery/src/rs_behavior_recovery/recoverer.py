@@ -60,6 +60,12 @@ class Recoverer(abc.ABC):
         """What was learned: ``(state, solution, count, mean_reward, std_reward)`` rows."""
         return []
 
+    def remembered(self, context: FailureContext) -> str:
+        """Words for an experience store to keep beside its own text of the context's
+        observation, from which :meth:`learn` learns the context again after a restart
+        (the stored text split at spaces is the replayed observation); empty: none."""
+        return ""
+
 
 def choice_generator(random_state: Any, attempt: int) -> np.random.Generator:
     """The random generator of a live recoverer's choice after ``attempt`` learned attempts.

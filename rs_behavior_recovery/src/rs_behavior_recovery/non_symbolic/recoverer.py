@@ -22,6 +22,11 @@ from rs_behavior_recovery.non_symbolic.config import (
 from rs_behavior_recovery.non_symbolic.discovery import DiscoveryLearner
 from rs_behavior_recovery.non_symbolic.features import as_feature_vector
 from rs_behavior_recovery.non_symbolic.learner import Choice, NonSymbolicLearner
+from rs_behavior_recovery.non_symbolic.remembered import (
+    features_from_words,
+    features_word,
+    is_stored_text,
+)
 from rs_behavior_recovery.non_symbolic.views_learner import ViewsLearner, ViewsLook, explain
 from rs_behavior_recovery.recoverer import (
     Decision,
@@ -202,10 +207,18 @@ class NonSymbolicRecoverer(Recoverer):
             explanation=f"I will {name}, {why}: this looks like {where}.",
         )
 
+    def remembered(self, context: FailureContext) -> str:
+        """The snapshot's features as one word, read back when a store is replayed."""
+        return features_word(self._features(context), self.config.features)
+
     def _features(self, context: FailureContext) -> np.ndarray:
         if self._last is not None and self._last[0] is context:
             return self._last[1]
-        features = as_feature_vector(context.observation, self.config.features)
+        observation = context.observation
+        if is_stored_text(observation):  # a replayed experience's words
+            features = features_from_words(observation, self.config.features)
+        else:
+            features = as_feature_vector(observation, self.config.features)
         self._last = (context, features)
         return features
 
