@@ -21,7 +21,9 @@ catkin_package(INCLUDE_DIRS include LIBRARIES rs_symbol_grounding_core)
 add_library(rs_symbol_grounding_core
   src/core/cloud.cpp
   src/core/segmentation.cpp
+  src/core/grid_growing.cpp
   src/core/features.cpp
+  src/core/mlesac.cpp
   src/core/perception.cpp)
 target_include_directories(rs_symbol_grounding_core PUBLIC include ${PCL_INCLUDE_DIRS})
 target_link_libraries(rs_symbol_grounding_core PUBLIC ${PCL_LIBRARIES})
@@ -45,5 +47,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core test/test_core.cpp)
   if(TARGET test_core)
     target_link_libraries(test_core rs_symbol_grounding_core)
+  endif()
+  catkin_add_gtest(test_mlesac test/test_mlesac.cpp)
+  if(TARGET test_mlesac)
+    target_link_libraries(test_mlesac rs_symbol_grounding_core)
   endif()
 endif()

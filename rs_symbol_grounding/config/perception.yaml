@@ -10,7 +10,8 @@ filter:                        # the cheap stage before region growing (organise
   camera_pitch_deg: 10.0       #   height above the floor and downward pitch
   floor_tolerance: 0.03        # points this close above the reference floor (0: keep it)
 segmentation:                  # integral-image normals and region growing (7.4.1)
-  search: organised            # neighbours in the image (kd_tree: the same ones, slower)
+  search: window               # k nearest in a window of the grid (organised, kd_tree: PCL's)
+  window: 7                    # grid cells on a side of that window (odd)
   smoothness_threshold_deg: 15.0   # PCL's tutorial: 3; the simulator draws the ball in facets
   curvature_threshold: 1.0     # PCL's tutorial
   neighbours: 30               # PCL's tutorial

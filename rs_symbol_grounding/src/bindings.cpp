@@ -108,6 +108,7 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("floor_tolerance", &sg::FilterConfig::floor_tolerance);
 
   py::enum_<sg::NeighbourSearch>(m, "_NeighbourSearch")
+      .value("WINDOW", sg::NeighbourSearch::kWindow)
       .value("ORGANISED", sg::NeighbourSearch::kOrganised)
       .value("KD_TREE", sg::NeighbourSearch::kKdTree);
 
@@ -115,6 +116,7 @@ PYBIND11_MODULE(_core, m) {
   py::class_<Seg>(m, "_SegmentationConfig")
       .def(py::init<>())
       .def_readwrite("search", &Seg::search)
+      .def_readwrite("window", &Seg::window)
       .def_readwrite("smoothness_threshold_deg", &Seg::smoothness_threshold_deg)
       .def_readwrite("curvature_threshold", &Seg::curvature_threshold)
       .def_readwrite("neighbours", &Seg::neighbours)

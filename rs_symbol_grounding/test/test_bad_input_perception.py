@@ -82,6 +82,8 @@ def test_depth_outside_the_filter_range_is_a_problem_for_the_node(value):
 
 CONFIGS = {
     "neighbours_zero": ({"segmentation.neighbours": 0}, "segmentation.neighbours"),
+    "window_one": ({"segmentation.window": 1}, "segmentation.window"),
+    "window_even": ({"segmentation.window": 8}, "segmentation.window' must be odd"),
     "knn_zero": ({"templates.neighbours": 0}, "templates.neighbours"),
     "min_above_max": ({"filter.min_depth": 5.0, "filter.max_depth": 1.0}, "filter.max_depth"),
     "negative_min_depth": ({"filter.min_depth": -1.0}, "filter.min_depth"),

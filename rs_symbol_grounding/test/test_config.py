@@ -47,9 +47,9 @@ def test_the_plain_variant_turns_the_pre_filter_off():
     assert plain.filter.stride == 1 and plain.filter.floor_tolerance == 0.0
     assert plain.filter.max_forward == float("inf")
     # PCL's region growing with a kd-tree; its thresholds are the filtered one's.
-    assert PerceptionConfig().segmentation.search is NeighbourSearch.ORGANISED
+    assert PerceptionConfig().segmentation.search is NeighbourSearch.WINDOW
     assert plain.segmentation.search is NeighbourSearch.KD_TREE
-    assert dataclasses.replace(plain.segmentation, search=NeighbourSearch.ORGANISED) == (
+    assert dataclasses.replace(plain.segmentation, search=NeighbourSearch.WINDOW) == (
         PerceptionConfig().segmentation
     )
 
@@ -57,7 +57,9 @@ def test_the_plain_variant_turns_the_pre_filter_off():
 def test_the_core_receives_the_neighbour_search():
     search = to_core(load_config(overrides={"segmentation.search": "kd_tree"}))
     assert search.segmentation.search == _core._NeighbourSearch.KD_TREE
-    assert to_core(PerceptionConfig()).segmentation.search == _core._NeighbourSearch.ORGANISED
+    assert to_core(PerceptionConfig()).segmentation.search == _core._NeighbourSearch.WINDOW
+    window = to_core(load_config(overrides={"segmentation.window": 9}))
+    assert window.segmentation.window == 9
 
 
 def test_the_core_receives_every_setting():

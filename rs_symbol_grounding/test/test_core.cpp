@@ -87,8 +87,9 @@ TEST(Segmentation, APlaneIsOneRegionWithAPlaneInlierRatioNearOne) {
   EXPECT_LT(f[27], 0.01f);          // no depth extent
 }
 
-TEST(Segmentation, BothSearchesGiveTheSameSurfaces) {
-  // A 0.6 x 0.4 m panel at 2 m before a wall at 3 m: the same normal, a depth jump between.
+TEST(Segmentation, EverySearchGivesTheSameSurfaces) {
+  // A 0.6 x 0.4 m panel at 2 m before a wall at 3 m: the same normal, a depth jump between,
+  // which the window's nearest neighbours do not cross.
   const Frame frame = rayCast(
       [](double x, double y) { return std::abs(x) < 0.15 && std::abs(y) < 0.1 ? 2.0f : 3.0f; });
   auto c = config();
@@ -96,11 +97,15 @@ TEST(Segmentation, BothSearchesGiveTheSameSurfaces) {
   const auto tree = perceive(frame, c);
   c.segmentation.search = sg::NeighbourSearch::kOrganised;
   const auto organised = perceive(frame, c);
+  c.segmentation.search = sg::NeighbourSearch::kWindow;
+  const auto window = perceive(frame, c);
   ASSERT_EQ(tree.size(), 2u);
   ASSERT_EQ(organised.size(), tree.size());
+  ASSERT_EQ(window.size(), tree.size());
   for (std::size_t i = 0; i < tree.size(); ++i) {
     EXPECT_EQ(organised[i].pixels, tree[i].pixels);
     EXPECT_EQ(organised[i].features, tree[i].features);
+    EXPECT_EQ(window[i].pixels, tree[i].pixels);
   }
   const float z0 = tree[0].features[22], z1 = tree[1].features[22];
   EXPECT_NEAR(std::min(z0, z1), 2.0f, 1e-2f);
@@ -142,6 +147,27 @@ TEST(Segmentation, TwoSeparatedBoxesGiveAtLeastTwoRegions) {
     right = right || s.features[20] > 0.0f;
   }
   EXPECT_TRUE(left && right);
+}
+
+TEST(Segmentation, TheWindowSeparatesABoxFromTheBoxBehindIt) {
+  // Two boxes overlapping in the image, the right one 0.3 m behind the left: the faces of
+  // both stay apart, as with PCL's search of the whole image.
+  const double lo1[3] = {-0.5, -0.2, 2.0}, hi1[3] = {0.1, 0.3, 2.4};
+  const double lo2[3] = {-0.1, -0.3, 2.7}, hi2[3] = {0.6, 0.2, 3.1};
+  const Frame frame = rayCast([&](double x, double y) {
+    const float a = boxDepth(x, y, lo1, hi1), b = boxDepth(x, y, lo2, hi2);
+    return std::isnan(a) ? b : a;
+  });
+  auto c = config();
+  c.segmentation.search = sg::NeighbourSearch::kOrganised;
+  const auto organised = perceive(frame, c);
+  const auto window = perceive(frame);
+  ASSERT_EQ(window.size(), organised.size());
+  ASSERT_GE(window.size(), 2u);
+  for (const auto& s : window) {  // every surface lies on one box
+    const float z = s.features[22];
+    EXPECT_TRUE(z < 2.45f || z > 2.65f) << "a surface spans both boxes: centroid z " << z;
+  }
 }
 
 TEST(ReferenceFrame, CentroidsAreInTheFrameOfTheCameraPoseAndTheForwardLimitCutsInIt) {

@@ -38,16 +38,18 @@ struct FilterConfig {
   double floor_tolerance = 0.03;
 };
 
-// How region growing finds each point's k nearest neighbours; both find the same ones.
+// How region growing finds each point's k nearest neighbours.
 enum class NeighbourSearch {
-  kOrganised,  // PCL's OrganizedNeighbor: in the organised cloud's image, no tree to build
-  kKdTree,     // PCL's KdTree (FLANN); also for a cloud that is not organised
+  kWindow,     // the k nearest in 3D among a fixed window of the organised cloud's grid
+  kOrganised,  // PCL's OrganizedNeighbor: the exact k nearest, found in the cloud's image
+  kKdTree,     // PCL's KdTree (FLANN), the same as kOrganised; also for an unorganised cloud
 };
 
 // Region growing (7.4.1). Cluster sizes are in full-resolution pixels: the core
 // divides them by stride^2, so that a setting means the same surface at every stride.
 struct SegmentationConfig {
-  NeighbourSearch search = NeighbourSearch::kOrganised;
+  NeighbourSearch search = NeighbourSearch::kWindow;
+  int window = 7;  // kWindow: side of the square of grid cells around a point searched
   double smoothness_threshold_deg = 15.0;  // PCL tutorial: 3; the ball is drawn in facets
   double curvature_threshold = 1.0;        // PCL tutorial: 1.0
   int neighbours = 30;                     // PCL tutorial: 30 (nearest neighbours only)

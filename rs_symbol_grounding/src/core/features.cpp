@@ -2,7 +2,6 @@
 
 #include <pcl/common/centroid.h>
 #include <pcl/features/normal_3d.h>
-#include <pcl/sample_consensus/mlesac.h>
 #include <pcl/sample_consensus/sac_model_cylinder.h>
 #include <pcl/sample_consensus/sac_model_line.h>
 #include <pcl/sample_consensus/sac_model_plane.h>
@@ -13,6 +12,8 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+
+#include "rs_symbol_grounding/mlesac.hpp"
 
 namespace rs_symbol_grounding {
 
@@ -32,9 +33,10 @@ pcl::Indices evenSubsample(const pcl::Indices& indices, int limit) {
 
 // 7.4.2 item 2: the share of points that MLESAC's best model of this kind explains.
 double inlierRatio(const pcl::SampleConsensusModel<Point>::Ptr& model, double threshold,
-                   int max_iterations, std::size_t points) {
-  pcl::MaximumLikelihoodSampleConsensus<Point> mlesac(model, threshold);
+                   int max_iterations, std::size_t points, const ScaledMlesac::Scale& scale) {
+  ScaledMlesac mlesac(model, threshold);
   mlesac.setMaxIterations(max_iterations);
+  mlesac.setScale(scale);
   if (!mlesac.computeModel()) return 0.0;
   pcl::Indices inliers;
   mlesac.getInliers(inliers);
@@ -54,10 +56,13 @@ void modelRatios(const Cloud::ConstPtr& cloud, const Normals::ConstPtr& normals,
   auto sphere = std::make_shared<pcl::SampleConsensusModelSphere<Point>>(cloud, points);
   sphere->setRadiusLimits(config.min_radius, config.max_radius);
   auto line = std::make_shared<pcl::SampleConsensusModelLine<Point>>(cloud, points);
-  out[0] = inlierRatio(plane, config.plane_threshold, config.max_iterations, n);
-  out[1] = inlierRatio(cylinder, config.cylinder_threshold, config.max_iterations, n);
-  out[2] = inlierRatio(sphere, config.sphere_threshold, config.max_iterations, n);
-  out[3] = inlierRatio(line, config.line_threshold, config.max_iterations, n);
+  // The four models see the same points: their scale is computed once.
+  const auto scale = ScaledMlesac(plane).scaleOfPoints();
+  const int iterations = config.max_iterations;
+  out[0] = inlierRatio(plane, config.plane_threshold, iterations, n, scale);
+  out[1] = inlierRatio(cylinder, config.cylinder_threshold, iterations, n, scale);
+  out[2] = inlierRatio(sphere, config.sphere_threshold, iterations, n, scale);
+  out[3] = inlierRatio(line, config.line_threshold, iterations, n, scale);
 }
 
 // 7.4.2 item 3: 4 bins per channel (0-63, 64-127, 128-191, 192-255), each summing to 1.

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <memory>
 
+#include "rs_symbol_grounding/grid_growing.hpp"
+
 namespace rs_symbol_grounding {
 
 namespace {
@@ -72,6 +74,13 @@ std::vector<pcl::PointIndices> segmentSurfaces(const Cloud::ConstPtr& cloud,
                                                const Normals::Ptr& normals,
                                                const SegmentationConfig& config, int stride,
                                                const Intrinsics& intrinsics) {
+  const int area = stride * stride;
+  const int min_size = std::max(1, config.min_cluster_pixels / area);
+  const int max_size = std::max(min_size, config.max_cluster_pixels / area);
+  if (config.search == NeighbourSearch::kWindow && cloud->isOrganized()) {
+    thread_local GridRegionGrowing grid;  // its buffers kept from frame to frame
+    return grid.segment(*cloud, *normals, config, min_size, max_size);
+  }
   // Region growing sees only points with a position and a normal.
   auto valid = pcl::IndicesPtr(new pcl::Indices);
   valid->reserve(cloud->size());
@@ -81,10 +90,7 @@ std::vector<pcl::PointIndices> segmentSurfaces(const Cloud::ConstPtr& cloud,
     if (std::isfinite(p.z) && std::isfinite(n.normal_x) && std::isfinite(n.curvature))
       valid->push_back(static_cast<pcl::index_t>(i));
   }
-  const int area = stride * stride;
-  const int min_size = std::max(1, config.min_cluster_pixels / area);
   if (static_cast<int>(valid->size()) < min_size) return {};
-  const int max_size = std::max(min_size, config.max_cluster_pixels / area);
 
   // 7.4.1: surfaces from a smoothness and a curvature threshold (PCL's tutorial).
   pcl::RegionGrowing<pcl::PointXYZRGB, pcl::Normal> growing;

@@ -87,13 +87,14 @@ class FilterConfig:
 
 
 class NeighbourSearch(enum.Enum):
-    """How region growing finds the k nearest neighbours (the core's ``NeighbourSearch``);
-    both find the same ones."""
+    """How region growing finds the k nearest neighbours (the core's ``NeighbourSearch``)."""
 
+    WINDOW = "window"
+    """The k nearest in 3D among the ``window`` x ``window`` grid cells around a point."""
     ORGANISED = "organised"
-    """PCL's OrganizedNeighbor: in the organised cloud's image, no tree to build."""
+    """PCL's OrganizedNeighbor: the exact k nearest, found in the organised cloud's image."""
     KD_TREE = "kd_tree"
-    """PCL's KdTree (FLANN)."""
+    """PCL's KdTree (FLANN): the same neighbours as ``ORGANISED``."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -101,6 +102,7 @@ class SegmentationConfig:
     """Integral-image normals and PCL region growing (thesis 7.4.1)."""
 
     search: NeighbourSearch = NeighbourSearch[_SEGMENTATION.search.name]
+    window: int = _SEGMENTATION.window
     smoothness_threshold_deg: float = _SEGMENTATION.smoothness_threshold_deg
     curvature_threshold: float = _SEGMENTATION.curvature_threshold
     neighbours: int = _SEGMENTATION.neighbours
@@ -111,6 +113,9 @@ class SegmentationConfig:
 
     def __post_init__(self) -> None:
         _at_least(self, "neighbours", 1)
+        _at_least(self, "window", 3)
+        if self.window % 2 == 0:
+            raise ValueError(f"'segmentation.window' must be odd, got {self.window}")
         _at_least(self, "min_cluster_pixels", 1)
         _above(self, "smoothness_threshold_deg", 0.0)
         _above(self, "curvature_threshold", 0.0)

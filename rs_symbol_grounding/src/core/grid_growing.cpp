@@ -1,0 +1,141 @@
+#include "rs_symbol_grounding/grid_growing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace rs_symbol_grounding {
+
+namespace {
+
+// The bits of a non-negative float order as the float does.
+std::uint32_t orderedBits(float value) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
+}  // namespace
+
+void GridRegionGrowing::prepare(const Cloud& cloud, const Normals& normals, int half) {
+  half_ = half;
+  width_ = static_cast<int>(cloud.width);
+  const int height = static_cast<int>(cloud.height);
+  padded_width_ = width_ + 2 * half;
+  const std::size_t cells = static_cast<std::size_t>(padded_width_) * (height + 2 * half);
+  const float inf = std::numeric_limits<float>::infinity();
+  x_.assign(cells, inf);
+  y_.assign(cells, inf);
+  z_.assign(cells, inf);
+  labels_.assign(cells, -2);
+  seeds_.clear();
+  // Region growing sees only points with a position and a normal.
+  for (int row = 0; row < height; ++row) {
+    for (int col = 0; col < width_; ++col) {
+      const int i = row * width_ + col;
+      const auto& p = cloud[i];
+      const auto& n = normals[i];
+      if (!std::isfinite(p.z) || !std::isfinite(n.normal_x) || !std::isfinite(n.curvature))
+        continue;
+      const int cell = (row + half) * padded_width_ + col + half;
+      x_[cell] = p.x;
+      y_[cell] = p.y;
+      z_[cell] = p.z;
+      labels_[cell] = -1;
+      const float curvature = std::max(0.0f, n.curvature);
+      seeds_.push_back(static_cast<std::uint64_t>(orderedBits(curvature)) << 32 |
+                       static_cast<std::uint32_t>(i));
+    }
+  }
+  offsets_.clear();
+  for (int dr = -half; dr <= half; ++dr)
+    for (int dc = -half; dc <= half; ++dc) offsets_.push_back(dr * padded_width_ + dc);
+  distances_.resize(offsets_.size());
+  queue_.reserve(seeds_.size());
+}
+
+int GridRegionGrowing::grow(int seed, int label, const Normals& normals, float cos_threshold,
+                            float curvature, int neighbours) {
+  const auto index = [this](int cell) {
+    return (cell / padded_width_ - half_) * width_ + cell % padded_width_ - half_;
+  };
+  const float inf = std::numeric_limits<float>::infinity();
+  const std::size_t window = offsets_.size();
+  queue_.clear();
+  queue_.push_back(seed);
+  labels_[seed] = label;
+  int size = 1;
+  for (std::size_t head = 0; head < queue_.size(); ++head) {
+    const int current = queue_[head];
+    const float x = x_[current], y = y_[current], z = z_[current];
+    int finite = 0;
+    bool open = false;  // a cell of the window not yet in a region
+    for (std::size_t j = 0; j < window; ++j) {
+      const int cell = current + offsets_[j];
+      const float dx = x_[cell] - x, dy = y_[cell] - y, dz = z_[cell] - z;
+      distances_[j] = dx * dx + dy * dy + dz * dz;
+      finite += distances_[j] < inf;
+      open |= labels_[cell] == -1;
+    }
+    if (!open) continue;
+    const Eigen::Vector3f normal = normals[index(current)].getNormalVector3fMap();
+    for (std::size_t j = 0; j < window; ++j) {
+      const int cell = current + offsets_[j];
+      if (labels_[cell] != -1) continue;
+      const auto& n = normals[index(cell)];
+      if (std::abs(normal.dot(n.getNormalVector3fMap())) < cos_threshold) continue;
+      // One of the k nearest: fewer than k cells of the window are nearer.
+      if (finite > neighbours) {
+        const float d = distances_[j];
+        int nearer = 0;
+        for (std::size_t m = 0; m < window; ++m) nearer += distances_[m] < d;
+        if (nearer >= neighbours) continue;
+      }
+      labels_[cell] = label;
+      ++size;
+      if (n.curvature <= curvature) queue_.push_back(cell);
+    }
+  }
+  return size;
+}
+
+std::vector<pcl::PointIndices> GridRegionGrowing::segment(const Cloud& cloud,
+                                                          const Normals& normals,
+                                                          const SegmentationConfig& config,
+                                                          int min_size, int max_size) {
+  prepare(cloud, normals, std::max(1, config.window / 2));
+  std::sort(seeds_.begin(), seeds_.end());
+  const float cos_threshold =
+      static_cast<float>(std::cos(config.smoothness_threshold_deg / 180.0 * M_PI));
+  const float curvature = static_cast<float>(config.curvature_threshold);
+  sizes_.clear();
+  for (const auto seed : seeds_) {
+    const int i = static_cast<int>(seed & 0xffffffffu);
+    const int cell = (i / width_ + half_) * padded_width_ + i % width_ + half_;
+    if (labels_[cell] != -1) continue;
+    const int label = static_cast<int>(sizes_.size());
+    sizes_.push_back(grow(cell, label, normals, cos_threshold, curvature, config.neighbours));
+  }
+  // The regions of a size within the limits, in the order grown, indices ascending.
+  std::vector<int> region_of(sizes_.size(), -1);
+  std::vector<pcl::PointIndices> regions;
+  for (std::size_t label = 0; label < sizes_.size(); ++label) {
+    if (sizes_[label] < min_size || sizes_[label] > max_size) continue;
+    region_of[label] = static_cast<int>(regions.size());
+    regions.emplace_back();
+    regions.back().indices.reserve(sizes_[label]);
+  }
+  if (regions.empty()) return regions;
+  const int height = static_cast<int>(cloud.height);
+  for (int row = 0; row < height; ++row) {
+    const int* labels = &labels_[(row + half_) * padded_width_ + half_];
+    for (int col = 0; col < width_; ++col) {
+      if (labels[col] < 0 || region_of[labels[col]] < 0) continue;
+      regions[region_of[labels[col]]].indices.push_back(row * width_ + col);
+    }
+  }
+  return regions;
+}
+
+}  // namespace rs_symbol_grounding
