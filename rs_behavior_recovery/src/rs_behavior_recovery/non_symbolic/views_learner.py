@@ -135,7 +135,9 @@ class ViewsLearner:
     def add_action(self) -> int:
         """Append an action (a behaviour declared a new solution) in every view."""
         self.scores_.add_action()
-        return [learner.add_action() for learner in self.learners_][0]
+        indices = {learner.add_action() for learner in self.learners_}
+        (index,) = indices  # every view has the same actions
+        return index
 
 
 def explain(
