@@ -28,6 +28,19 @@ def test_the_curve_does_not_depend_on_the_number_of_jobs():
         assert a.performance.shape == (BLOCK_RUNS + 30, 200)
 
 
+def test_a_scenario_file_edited_between_two_calls_is_read_anew(tmp_path):
+    import yaml
+
+    from rs_exp.scenario import SCENARIO_DIR
+
+    data = yaml.safe_load((SCENARIO_DIR / "scenario1.yaml").read_text())
+    path = tmp_path / "mine.yaml"
+    for attempts in (7, 4):
+        path.write_text(yaml.safe_dump({**data, "attempts": attempts}))
+        spec = CurveSpec(str(path), Method(), runs=3, seed=1)
+        assert run_curve(spec, jobs=1, progress=False).performance.shape == (3, attempts)
+
+
 def test_different_seeds_give_different_runs():
     a = run_curve(CurveSpec("scenario1", Method(), runs=30, seed=1), jobs=1, progress=False)
     b = run_curve(CurveSpec("scenario1", Method(), runs=30, seed=2), jobs=1, progress=False)

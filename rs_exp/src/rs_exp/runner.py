@@ -69,6 +69,11 @@ def run_curves(
     """
     if jobs is not None and jobs < 1:
         raise InputError(f"jobs must be at least 1, got {jobs}")
+    # Every call reads the scenario and reward files anew, once, before the workers fork:
+    # an edited file counts from the next call on, and never only for some of the blocks.
+    _scenario.cache_clear()
+    _rewards.cache_clear()
+    _rewards(rewards)
     sizes = [(spec.runs, _attempts(spec)) for spec in specs]
     for spec, (runs, attempts) in zip(specs, sizes, strict=True):
         if runs < 1 or attempts < 1:
