@@ -27,7 +27,8 @@ from rs_util.cli import ArgumentParser, entry_point, positive_int
 
 GRID450 = "grid450"
 HUE_DEPTH = "hue_depth"
-KINDS = (GRID450, HUE_DEPTH)
+HUE_DEPTH_DOORWAY = "hue_depth_doorway"
+KINDS = (GRID450, HUE_DEPTH, HUE_DEPTH_DOORWAY)
 """The feature sets (``rs_behavior_recovery.non_symbolic.features.FeatureSet``)."""
 _dataset = None
 _kind = GRID450

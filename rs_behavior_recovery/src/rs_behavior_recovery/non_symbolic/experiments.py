@@ -43,6 +43,7 @@ def batch_learner(
             config.radius,
             n_runs,
             random_state=random_state,
+            blocks=config.features.hue_depth_blocks,
         )
     if config.rule is ValueRule.DISCOVERED_STATES:
         return DiscoveryBatch(

@@ -1,8 +1,10 @@
 """The low-level feature vector of a failure snapshot (thesis 5.1, SPEC 6).
 
-Two feature sets (``features.kind``): ``grid450``, the thesis's grid histograms described
-here, and ``hue_depth``, the heading-invariant hue x depth histogram of what is near
-(:mod:`.hue_depth`). Both take the same snapshot and refuse the same bad input.
+Three feature sets (``features.kind``): ``grid450``, the thesis's grid histograms described
+here; ``hue_depth``, the heading-invariant hue x depth histogram of what is near
+(:mod:`.hue_depth`); and ``hue_depth_doorway``, that histogram followed by the same of
+what stands in front of the doorway (:mod:`.doorway`). All take the same snapshot and
+refuse the same bad input.
 
 The colour image (``H x W x 3`` ``uint8`` RGB) and the depth image (``H x W`` float,
 metres) are split into a 3 x 3 grid of equal areas (figure 5.1): pixel row ``y``
@@ -36,7 +38,12 @@ import functools
 import numpy as np
 
 from rs_behavior_recovery.non_symbolic.errors import SnapshotError
-from rs_behavior_recovery.non_symbolic.hue_depth import HueDepthConfig, hue_depth_features
+from rs_behavior_recovery.non_symbolic.doorway import DoorwayConfig
+from rs_behavior_recovery.non_symbolic.hue_depth import (
+    HueDepthConfig,
+    hue_depth_doorway_features,
+    hue_depth_features,
+)
 
 
 class FeatureSet(enum.Enum):
@@ -46,6 +53,8 @@ class FeatureSet(enum.Enum):
     """Thesis 5.1, SPEC 6: 3 x 3 areas x (depth + R, G, B histograms), 450 values."""
     HUE_DEPTH = "hue_depth"
     """Hue x depth of the pixels nearer than 3 m, wherever they are (40 values)."""
+    HUE_DEPTH_DOORWAY = "hue_depth_doorway"
+    """``hue_depth``, then the same of the near pixels in front of the doorway (80 values)."""
 
 
 class EmptyArea(enum.Enum):
@@ -73,7 +82,9 @@ class FeatureConfig:
     """Upper edge of the last depth bin, metres; farther finite depths join the last bin."""
     empty_area: EmptyArea = EmptyArea.ZEROS
     hue_depth: HueDepthConfig = dataclasses.field(default_factory=HueDepthConfig)
-    """The layout of ``kind: hue_depth``."""
+    """The layout of ``kind: hue_depth`` (and of each half of ``hue_depth_doorway``)."""
+    doorway: DoorwayConfig = dataclasses.field(default_factory=DoorwayConfig)
+    """How ``kind: hue_depth_doorway`` finds the doorway and what stands in front of it."""
 
     def __post_init__(self) -> None:
         if self.grid < 1 or self.depth_bins < 1 or not 1 <= self.colour_bins <= 256:
@@ -91,9 +102,16 @@ class FeatureConfig:
         return self.depth_bins + 3 * self.colour_bins
 
     @property
+    def hue_depth_blocks(self) -> int:
+        """Hue x depth vectors one after the other in the features (the views' input)."""
+        return 2 if self.kind is FeatureSet.HUE_DEPTH_DOORWAY else 1
+
+    @property
     def n_features(self) -> int:
         if self.kind is FeatureSet.HUE_DEPTH:
             return self.hue_depth.n_features
+        if self.kind is FeatureSet.HUE_DEPTH_DOORWAY:
+            return 2 * self.hue_depth.n_features
         return self.grid * self.grid * self.area_size
 
 
@@ -108,6 +126,8 @@ def snapshot_features(
     colour, depth = _validated(colour, depth, config)
     if config.kind is FeatureSet.HUE_DEPTH:
         return hue_depth_features(colour, depth, config.hue_depth)
+    if config.kind is FeatureSet.HUE_DEPTH_DOORWAY:
+        return hue_depth_doorway_features(colour, depth, config.hue_depth, config.doorway)
     height, width = depth.shape
     n_areas, c = config.grid**2, config.colour_bins
     area = _area_map(height, width, config.grid)
@@ -241,7 +261,7 @@ def _validated(
             raise SnapshotError(
                 "the depth image holds negative depths", "depth", depth.shape, depth.dtype
             )
-    if config.kind is FeatureSet.HUE_DEPTH and not np.isfinite(depth).any():
+    if config.kind is not FeatureSet.GRID450 and not np.isfinite(depth).any():
         raise SnapshotError(
             "the depth image has no finite depth pixel (is the sensor working?)",
             "depth",

@@ -18,6 +18,10 @@ compare small counts, such as a distant ball's pixels, on the scale of large one
 share is of all pixels, so the size of what is near counts. ``stride`` looks at every
 ``stride``-th pixel row and column only (2: a quarter of the pixels, the same
 histogram up to sampling). Input errors are those of :func:`features.validated`.
+
+:func:`hue_depth_doorway_features` (``features.kind: hue_depth_doorway``) appends a
+second such vector of only the near pixels that stand in front of the doorway
+(:mod:`.doorway`): the distractors beside it, as near as the blocking concept, drop out.
 """
 
 from __future__ import annotations
@@ -26,6 +30,8 @@ import dataclasses
 import functools
 
 import numpy as np
+
+from rs_behavior_recovery.non_symbolic.doorway import DoorwayConfig, find_doorway, in_front_mask
 
 
 @dataclasses.dataclass(frozen=True)
@@ -67,19 +73,45 @@ def hue_depth_features(
     """The ``float64`` hue x depth vector of an already validated snapshot."""
     step = config.stride
     depth = depth[::step, ::step]
-    looked_at = depth.size
     with np.errstate(invalid="ignore"):
         near = np.isfinite(depth) & (depth < config.near_max)
-    rgb = colour[::step, ::step][near]  # (P, 3) of the near pixels only
+    return _histogram(colour[::step, ::step], depth, near, config)
+
+
+def hue_depth_doorway_features(
+    colour: np.ndarray,
+    depth: np.ndarray,
+    config: HueDepthConfig = HueDepthConfig(),
+    doorway: DoorwayConfig = DoorwayConfig(),
+) -> np.ndarray:
+    """Two hue x depth vectors of an already validated snapshot, one after the other: of
+    every near pixel (:func:`hue_depth_features`) and of the near pixels that stand in
+    front of the doorway (:func:`.doorway.in_front_mask`; all zero when none is found)."""
+    step = config.stride
+    depth = depth[::step, ::step]
+    colour = colour[::step, ::step]
+    with np.errstate(invalid="ignore"):
+        near = np.isfinite(depth) & (depth < config.near_max)
+    in_front = in_front_mask(depth, near, find_doorway(depth, doorway), doorway)
+    return np.concatenate(
+        [_histogram(colour, depth, near, config), _histogram(colour, depth, in_front, config)]
+    )
+
+
+def _histogram(
+    colour: np.ndarray, depth: np.ndarray, mask: np.ndarray, config: HueDepthConfig
+) -> np.ndarray:
+    """The square-rooted share of the ``mask`` pixels in each (colour class, depth bin)."""
+    rgb = colour[mask]  # (P, 3) of the masked pixels only
     # The colour class from a table over 5 bits per channel (32768 colours).
     code = (rgb[:, 0] >> 3).astype(np.int32) << 10
     code |= (rgb[:, 1] >> 3).astype(np.int32) << 5
     code |= rgb[:, 2] >> 3
     cls = _class_table(config.hue_bins, config.grey_saturation)[code]
-    scaled = depth[near] * (config.depth_bins / config.near_max)
+    scaled = depth[mask] * (config.depth_bins / config.near_max)
     depth_bin = np.minimum(scaled.astype(np.int32), config.depth_bins - 1)
     counts = np.bincount(cls * config.depth_bins + depth_bin, minlength=config.n_features)
-    return np.sqrt(counts / looked_at)
+    return np.sqrt(counts / depth.size)
 
 
 @functools.lru_cache(maxsize=4)

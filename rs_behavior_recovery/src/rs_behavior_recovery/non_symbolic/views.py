@@ -47,15 +47,42 @@ class View(enum.Enum):
     HUE = "hue"
     NEAR = "near"
     NEAR_HUE = "near_hue"
+    DOOR = "door"
+    DOOR_HUE = "door_hue"
+    DOOR_NEAR_HUE = "door_near_hue"
+    DOOR_DEPTH = "door_depth"
+
+    @property
+    def block(self) -> int:
+        """Which hue x depth vector of the features the view reads: 0 the whole snapshot,
+        1 what stands in front of the doorway (``features.kind: hue_depth_doorway``)."""
+        return 1 if self.value.startswith("door") else 0
+
+    @property
+    def of_block(self) -> View:
+        """The same view of its block's vector (``door_hue`` -> ``hue``)."""
+        return {View.DOOR: View.JOINT}.get(self, View(self.value.removeprefix("door_")))
 
 
-def view_features(features: np.ndarray, view: View, depth_bins: int) -> np.ndarray:
-    """The ``view`` of hue x depth vectors ``(n, classes * depth_bins)``."""
+def view_features(
+    features: np.ndarray, view: View, depth_bins: int, blocks: int = 1
+) -> np.ndarray:
+    """The ``view`` of ``blocks`` hue x depth vectors ``(n, blocks * classes * depth_bins)``,
+    one after the other (:attr:`View.block` says which one the view reads)."""
     features = np.asarray(features, dtype=np.float64)
-    if features.ndim != 2 or features.shape[1] % depth_bins:
+    if features.ndim != 2 or features.shape[1] % (depth_bins * blocks):
         raise ValueError(
-            f"expected hue x depth vectors (n, classes x {depth_bins}), got {features.shape}"
+            f"expected {blocks} hue x depth vector(s) (n, {blocks} x classes x {depth_bins}), "
+            f"got {features.shape}"
         )
+    if view.block >= blocks:
+        raise ValueError(
+            f"views: {view.value!r} needs the doorway's half of the features "
+            "(features.kind: hue_depth_doorway)"
+        )
+    size = features.shape[1] // blocks
+    features = features[:, view.block * size : (view.block + 1) * size]
+    view = view.of_block
     grid = features.reshape(features.shape[0], -1, depth_bins)  # (n, classes, depth bins)
     if view is View.JOINT:
         return features
@@ -69,9 +96,11 @@ def view_features(features: np.ndarray, view: View, depth_bins: int) -> np.ndarr
     return near.reshape(features.shape[0], -1)
 
 
-def view_matrices(features: np.ndarray, views: Sequence[View], depth_bins: int) -> list[np.ndarray]:
+def view_matrices(
+    features: np.ndarray, views: Sequence[View], depth_bins: int, blocks: int = 1
+) -> list[np.ndarray]:
     """Each view of hue x depth vectors ``(n, F)``, in the order of ``views``."""
-    return [view_features(features, view, depth_bins) for view in views]
+    return [view_features(features, view, depth_bins, blocks) for view in views]
 
 
 def view_radii(views: Sequence[tuple[View, float]], radius: float) -> list[float]:
@@ -177,11 +206,12 @@ class ViewsBatch:
         n_runs: int = 1,
         n_actions: int = len(SOLUTIONS),
         random_state: Any = None,
+        blocks: int = 1,
     ) -> None:
         if not views:
             raise ValueError("views: need at least one view")
         self.views = tuple(View(view) for view, _ in views)
-        matrices = view_matrices(features, self.views, depth_bins)
+        matrices = view_matrices(features, self.views, depth_bins, blocks)
         radii = view_radii(views, radius)
         # The views' own generators are never drawn from: this batch explores.
         self.batches_ = [
