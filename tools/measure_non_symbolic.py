@@ -16,14 +16,18 @@ For a situation-feature matrix (default: the main job's
   (``rs_exp.batches.run_non_symbolic_batch``), final means and the own share of their late
   selections;
 - **purity per feature set**: the 1-NN and 20-NN same-state shares of every feature set
-  whose file the workspace holds (``grid450``; ``hue_depth``, heading-invariant), on
+  whose file the workspace holds (``grid450``; ``hue_depth``, heading-invariant;
+  ``hue_depth_doorway``, also what stands in front of the doorway, and its views), on
   scenario 1 (type), scenario 2 (type, colour) and all 2340 by the decisive (type, colour);
 - with ``--curves``, figures 5.3 (scenarios 1 and 3) and 5.4 at ``--runs`` runs through the
   experiment runner, with the seeds ``reproduce`` uses: final means and Welch's p of
   dynamic k against each fixed k, and of non-symbolic against ground truth; then every
-  method (``non_symbolic/discovery``, the faithful ``non_symbolic/dynamic``, fixed k,
-  ground truth and the oracle) on the incremental scenario and scenarios 1-3, on the same
-  seeds, with Welch's p of ``non_symbolic/discovery`` against each.
+  method (``non_symbolic/views``, ``non_symbolic/discovery``, the faithful
+  ``non_symbolic/dynamic``, fixed k, ground truth and the oracle) on the incremental
+  scenario and scenarios 1-3, on the same seeds, with Welch's p of ``non_symbolic/views``
+  against each;
+- with ``--ablation``, what the views recoverer's features and rule each add (incremental,
+  scenario 3).
 
 Two diagnostics: ``--ideal SIGMA`` replaces the features by ideal ones (the one-hot of the
 blocking type plus Gaussian noise of SIGMA per value: every state one tight cluster), which
@@ -48,6 +52,7 @@ import numpy as np
 from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
 from rs_behavior_recovery.non_symbolic.features import N_FEATURES
 from rs_behavior_recovery.non_symbolic.situations import SituationDistances
+from rs_behavior_recovery.non_symbolic.views import View, view_features
 from rs_exp import workspace
 from rs_exp.batches import run_non_symbolic_batch
 from rs_exp.dataset import DatasetIndex
@@ -192,7 +197,9 @@ def curves(features: str, runs: int, seed: int, jobs: int, extra: str = "") -> N
         )
 
 
-FEATURE_SETS = ("grid450", "hue_depth")
+FEATURE_SETS = ("grid450", "hue_depth", "hue_depth_doorway")
+VIEW_PURITY = ("hue", "near_hue", "door_hue", "door_near_hue")
+"""Views of ``hue_depth_doorway`` whose purity is printed as well (``non_symbolic/views``)."""
 
 
 def decisive_label(situation) -> str:
@@ -209,20 +216,31 @@ def feature_set_purity(variant: str | None) -> None:
             print(f"purity {kind}: no {path} (rosrun rs_exp situation_features --features {kind})")
             continue
         matrix = np.load(path)
-        distances = SituationDistances(matrix, matrix.shape[1])
-        cells = []
-        for name, scenario, label in (
-            ("scenario1", "scenario1", None),
-            ("scenario2", "scenario2", None),
-            ("all/decisive", "scenario3", decisive_label),
-        ):
-            one = nearest_same_state(distances, scenario, label)
-            twenty = nearest_same_state(distances, scenario, label, n=20)
-            cells.append(f"{name} {one:.3f} / {twenty:.3f}")
-        print(f"purity {kind} ({matrix.shape[1]} values), 1-NN / 20-NN: " + ", ".join(cells))
+        print(f"purity {kind} ({matrix.shape[1]} values), 1-NN / 20-NN: {purity(matrix)}")
+        if kind == "hue_depth_doorway":
+            for name in VIEW_PURITY:
+                view = view_features(matrix, View(name), 4, blocks=2)
+                print(f"  view {name} ({view.shape[1]} values): {purity(view)}")
+
+
+def purity(matrix: np.ndarray) -> str:
+    """The 1-NN and 20-NN same-state shares of a feature matrix on scenarios 1, 2 and all
+    2340 situations by the decisive (type, colour)."""
+    distances = SituationDistances(matrix, matrix.shape[1])
+    cells = []
+    for name, scenario, label in (
+        ("scenario1", "scenario1", None),
+        ("scenario2", "scenario2", None),
+        ("all/decisive", "scenario3", decisive_label),
+    ):
+        one = nearest_same_state(distances, scenario, label)
+        twenty = nearest_same_state(distances, scenario, label, n=20)
+        cells.append(f"{name} {one:.3f} / {twenty:.3f}")
+    return ", ".join(cells)
 
 
 EVERY_METHOD = (
+    "non_symbolic/views",
     "non_symbolic/discovery",
     "non_symbolic/dynamic",
     "non_symbolic/k10",
@@ -250,10 +268,41 @@ def every_method(runs: int, seed: int, jobs: int) -> None:
             test = welch_t_test(ours.final_means, curve.final_means)
             print(
                 f"  {method:<22} {curve.final_mean:.3f} (share of oracle "
-                f"{curve.final_mean / oracle:.2f}); discovery - it "
+                f"{curve.final_mean / oracle:.2f}); views - it "
                 f"{test.mean_a - test.mean_b:+.3f}, p {test.p_value:.3g}"
             )
         print(f"  share of oracle of {EVERY_METHOD[0]}: {ours.final_mean / oracle:.2f}")
+
+
+ABLATION = (
+    ("both: views", "non_symbolic/views"),
+    ("new features, appendix A", "non_symbolic/dynamic,features.kind=hue_depth_doorway"),
+    (
+        "old features, the views rule",
+        "non_symbolic/views,features.kind=hue_depth,views=hue+near_hue",
+    ),
+    ("neither: the faithful dynamic k", "non_symbolic/dynamic"),
+)
+"""What each part of ``non_symbolic/views`` adds: its features (``hue_depth_doorway``) and
+its rule (views of discovered states), each with the other part replaced by the one
+before it (appendix A; the whole-snapshot ``hue_depth`` vector and its views)."""
+
+
+def ablation(runs: int, seed: int, jobs: int) -> None:
+    """The ablation rows on the incremental scenario and scenario 3, on the same seeds."""
+    scenarios = ("incremental", "scenario3")
+    specs = [
+        CurveSpec(s, Method.parse(m), runs=runs, seed=seed) for s in scenarios for _, m in ABLATION
+    ]
+    done = iter(run_curves(specs, jobs=jobs, progress=False))
+    for scenario in scenarios:
+        curves_here = [next(done) for _ in ABLATION]
+        print(f"ablation {scenario} ({runs} runs):")
+        for (name, method), curve in zip(ABLATION, curves_here, strict=True):
+            test = welch_t_test(curves_here[0].final_means, curve.final_means)
+            print(
+                f"  {name:<34} {curve.final_mean:.3f}  ({method}; views - it p {test.p_value:.3g})"
+            )
 
 
 @entry_point("measure_non_symbolic")
@@ -277,6 +326,9 @@ def main(argv: list[str] | None = None) -> int:
         help="overrides appended to every non-symbolic curve, e.g. ,window=16",
     )
     parser.add_argument("--curves", action="store_true", help="also run figures 5.3 and 5.4")
+    parser.add_argument(
+        "--ablation", action="store_true", help="also the ablation of non_symbolic/views"
+    )
     parser.add_argument(
         "--ideal",
         type=float,
@@ -348,6 +400,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.curves:
         curves(features, args.runs, args.seed, args.jobs, args.extra)
         every_method(args.runs, args.seed, args.jobs)
+    if args.ablation:
+        ablation(args.runs, args.seed, args.jobs)
     return 0
 
 

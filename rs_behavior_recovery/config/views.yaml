@@ -5,10 +5,11 @@
 # sets is here with its tuned value (a test keeps the two equal); other keys and their
 # defaults: non_symbolic.yaml.
 rule: views             # discovered states in every view; the least log-loss view decides
-views: hue+near_hue     # views of the hue x depth vector, '+'-separated, each name[:radius]
+views: hue+door_near_hue:0.08  # views of the hue x depth vectors, '+'-separated, name[:radius]
 radius: 0.06            # a view's snapshot farther than this from all it remembers: a new state
 exploration:
   scheme: egreedy
   epsilon: 0.02
 features:
-  kind: hue_depth       # heading-invariant: (8 hues + 2 greys) x 4 depth bins, 40 values
+  kind: hue_depth_doorway  # (8 hues + 2 greys) x 4 depth bins of what is near, then of
+                           # what stands in front of the doorway: 80 values

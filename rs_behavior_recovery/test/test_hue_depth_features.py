@@ -75,15 +75,19 @@ def test_missing_depth_is_no_reading():
         (lambda c, d: (c, (d * 1000).astype(np.uint16)), "float32"),
     ],
 )
-def test_bad_snapshots_are_refused_in_one_line(change, message):
+@pytest.mark.parametrize("kind", ["hue_depth", "hue_depth_doorway"])
+def test_bad_snapshots_are_refused_in_one_line(change, message, kind):
     colour, depth = change(*scene())
     with pytest.raises(SnapshotError, match=message) as error:
-        snapshot_features(colour, depth, HUE_DEPTH)
+        snapshot_features(colour, depth, FeatureConfig(kind))
     assert "\n" not in str(error.value)
 
 
 def test_a_ready_vector_must_have_the_feature_set_s_length():
     as_feature_vector(np.zeros(40), HUE_DEPTH)
+    as_feature_vector(np.zeros(80), FeatureConfig("hue_depth_doorway"))
+    with pytest.raises(SnapshotError, match="80 numbers"):
+        as_feature_vector(np.zeros(40), FeatureConfig("hue_depth_doorway"))
     with pytest.raises(SnapshotError, match="40 numbers"):
         as_feature_vector(np.zeros(450), HUE_DEPTH)
     with pytest.raises(SnapshotError, match="NaN or infinite"):
@@ -93,6 +97,9 @@ def test_a_ready_vector_must_have_the_feature_set_s_length():
 def test_the_preset_and_the_yaml_name_the_feature_set():
     config = load_non_symbolic_config(preset_config("discovery"))
     assert config.features.kind is FeatureSet.HUE_DEPTH
+    views = load_non_symbolic_config(preset_config("views"))
+    assert views.features.kind is FeatureSet.HUE_DEPTH_DOORWAY
+    assert views.features.n_features == 80 and views.features.hue_depth_blocks == 2
     assert load_non_symbolic_config({"features.kind": "grid450"}).features.n_features == 450
     with pytest.raises(ValueError, match="near_max"):
         HueDepthConfig(near_max=0.0)

@@ -18,13 +18,15 @@ def reward_of(action, best, rng):
 
 
 def situations(per_state=40, seed=0):
-    """Four states, each one colour class, its pixels in one of four depth bins at random."""
+    """Four states, each one colour class, its pixels in one of four depth bins at random;
+    the whole snapshot and what stands in front of the doorway alike (hue_depth_doorway)."""
     rng = np.random.default_rng(seed)
     state = np.repeat(np.arange(4), per_state)
     depth = rng.integers(0, 4, state.size)
     shares = np.zeros((state.size, 10, 4))
     shares[np.arange(state.size), state, depth] = 0.2 + 0.001 * rng.random(state.size)
-    return np.sqrt(shares).reshape(state.size, 40), state
+    vectors = np.sqrt(shares).reshape(state.size, 40)
+    return np.concatenate([vectors, vectors], axis=1), state
 
 
 def test_a_view_sums_shares_of_the_hue_x_depth_grid():
@@ -38,6 +40,23 @@ def test_a_view_sums_shares_of_the_hue_x_depth_grid():
     assert np.allclose(view_features(features, View.NEAR_HUE, 4) ** 2, shares[:, :, :3].sum(2))
     with pytest.raises(ValueError, match="hue x depth"):
         view_features(np.zeros((2, 41)), View.HUE, 4)
+
+
+def test_the_door_views_read_the_second_half_of_the_doorway_features():
+    whole = np.sqrt(np.arange(40, dtype=float).reshape(1, 10, 4) / 1000.0).reshape(1, 40)
+    door = np.sqrt(np.arange(40, 0, -1, dtype=float).reshape(1, 10, 4) / 1000.0).reshape(1, 40)
+    features = np.concatenate([whole, door], axis=1)
+    for name in ("joint", "depth", "hue", "near", "near_hue"):
+        view = View(name)
+        assert np.allclose(
+            view_features(features, view, 4, blocks=2), view_features(whole, view, 4)
+        )
+        door_view = View("door" if name == "joint" else f"door_{name}")
+        assert np.allclose(
+            view_features(features, door_view, 4, blocks=2), view_features(door, view, 4)
+        )
+    with pytest.raises(ValueError, match="hue_depth_doorway"):
+        view_features(whole, View.DOOR_HUE, 4)
 
 
 def late_hits(config, runs=200, attempts=120, seed=5):

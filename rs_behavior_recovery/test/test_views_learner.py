@@ -32,13 +32,15 @@ def reward_of(action, best, rng):
 
 
 def situations(per_state=40, seed=0):
-    """Four states, each one colour class, its pixels in one of four depth bins at random."""
+    """Four states, each one colour class, its pixels in one of four depth bins at random;
+    the whole snapshot and what stands in front of the doorway alike (hue_depth_doorway)."""
     rng = np.random.default_rng(seed)
     state = np.repeat(np.arange(4), per_state)
     depth = rng.integers(0, 4, state.size)
     shares = np.zeros((state.size, 10, 4))
     shares[np.arange(state.size), state, depth] = 0.2 + 0.01 * rng.random(state.size)
-    return np.sqrt(shares).reshape(state.size, 40), state
+    vectors = np.sqrt(shares).reshape(state.size, 40)
+    return np.concatenate([vectors, vectors], axis=1), state
 
 
 def config_of(views):

@@ -298,29 +298,38 @@ DISCOVERY_METHOD = "non_symbolic/discovery"
 """The non-symbolic recoverer beyond the thesis: heading-invariant features, discovered
 states (docs/non_symbolic.md)."""
 
+VIEWS_METHOD = "non_symbolic/views"
+"""The tuned non-symbolic recoverer: discovered states in views of what is near and of what
+stands in front of the doorway (docs/non_symbolic.md)."""
+
 DISCOVERY = FigureSpec(
     key="discovery",
-    title="Non-symbolic recovery with discovered states, beside the faithful one and the oracle",
+    title="Non-symbolic recovery with discovered states and views, beside the faithful one "
+    "and the oracle",
     scenarios=("incremental", "scenario1", "scenario2", "scenario3"),
     methods=_methods(
+        VIEWS_METHOD,
         DISCOVERY_METHOD,
-        "non_symbolic/views",
         "non_symbolic/dynamic",
         "ground_truth/egreedy",
         ORACLE_METHOD,
     ),
-    reference=DISCOVERY_METHOD,
+    reference=VIEWS_METHOD,
     note=(
         "`non_symbolic/discovery` sees what `non_symbolic/dynamic` sees, the recorded "
         "snapshots alone, but describes each by a heading-invariant hue x depth histogram "
         "of what is nearer than 3 m (40 values) and learns per failure state it discovers "
         "itself: a snapshot joins the state of its nearest remembered snapshot within a "
         "radius, or opens a new one, and each state keeps the action values of chapter 4 "
-        "(ε-greedy, 0.02). `non_symbolic/views` discovers states in two views of the same "
-        "histogram, hue alone and hue nearer than 2.25 m, and decides by the view of the "
-        "least predictive log-loss. Figures 5.3 and 5.4 keep the faithful recoverer; the design, "
-        "its ablation and how far it stands from the oracle are in docs/non_symbolic.md. "
-        "Features: `rosrun rs_exp situation_features --features hue_depth`."
+        "(ε-greedy, 0.02). `non_symbolic/views`, the tuned recoverer, adds the same "
+        "histogram of only what stands in front of the doorway (the opening found in the "
+        "depth image, each near pixel's offset along the wall from its centre; 80 values in "
+        "all), discovers states in two views, the colours of the whole snapshot and the "
+        "colours nearer than 2.25 m in front of the doorway, and decides by the view of the "
+        "least predictive log-loss. Figures 5.3 and 5.4 keep the faithful recoverer; the "
+        "design, its ablation and how far it stands from the oracle are in "
+        "docs/non_symbolic.md. Features: `rosrun rs_exp situation_features --features "
+        "hue_depth` and `--features hue_depth_doorway`."
     ),
 )
 

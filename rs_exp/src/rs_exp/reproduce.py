@@ -158,12 +158,12 @@ def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[s
             raise SystemExit("reproduce: the dataset could not be generated")
     # The generation run's measurements (size, time, frames per second) go with the dataset.
     measured = [(r["name"], r["value"], r["unit"]) for r in read_rows(generation)]
-    # The heading-invariant feature set of non_symbolic/discovery, beside the thesis's.
-    if not situation_features.is_current(folder, kind=situation_features.HUE_DEPTH):
-        hue_depth = situation_features.ensure(
-            folder, jobs=jobs, progress=progress, kind=situation_features.HUE_DEPTH
-        )
-        print(f"features: {hue_depth}", flush=True)
+    # The heading-invariant feature sets of non_symbolic/discovery and /views, beside the
+    # thesis's.
+    for kind in (situation_features.HUE_DEPTH, situation_features.HUE_DEPTH_DOORWAY):
+        if not situation_features.is_current(folder, kind=kind):
+            built = situation_features.ensure(folder, jobs=jobs, progress=progress, kind=kind)
+            print(f"features: {built}", flush=True)
     if situation_features.is_current(folder):
         return measured
     start = time.perf_counter()

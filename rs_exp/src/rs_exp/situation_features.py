@@ -7,7 +7,8 @@ compare. The features are computed by the recoverer's own ``snapshot_features``,
 the robot runs on its live camera images. ``--variant facing`` does the same for the dataset
 variant ``data/dataset_facing``, into ``situation_features_facing.npy``; ``--features
 hue_depth`` computes the heading-invariant feature set instead, into
-``situation_features_hue_depth.npy``.
+``situation_features_hue_depth.npy`` (``--features hue_depth_doorway``: into
+``situation_features_hue_depth_doorway.npy``).
 """
 
 from __future__ import annotations
@@ -130,7 +131,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         "--features",
         choices=KINDS,
         default=GRID450,
-        help="feature set: grid450 (thesis 5.1) or hue_depth (heading-invariant)",
+        help="feature set: grid450 (thesis 5.1), hue_depth (heading-invariant) or "
+        "hue_depth_doorway (hue_depth and the same of what stands in front of the doorway)",
     )
     parser.add_argument(
         "--jobs", type=positive_int, default=None, help="worker processes (default: all cores)"

@@ -65,9 +65,12 @@ class NonSymbolicConfig:
     of any state (0: the state's own alone)."""
     views: str = "hue+near_hue"
     """``rule: views``: the views of the hue x depth vector, ``+``-separated (joint,
-    depth, hue, near, near_hue), each optionally ``view:radius``; the first wins ties."""
+    depth, hue, near, near_hue; with ``features.kind: hue_depth_doorway`` also door,
+    door_depth, door_hue, door_near_hue of what stands in front of the doorway), each
+    optionally ``view:radius``; the first wins ties."""
     features: FeatureConfig = dataclasses.field(default_factory=FeatureConfig)
-    """The feature set (grid450: the histograms of 5.1, 450 values; or hue_depth)."""
+    """The feature set (grid450: the histograms of 5.1, 450 values; hue_depth; or
+    hue_depth_doorway)."""
     prefix: int = 128
     """Robot: how many nearest experiences are ordered first; more only when needed."""
     situation_features: str = ""
@@ -139,13 +142,14 @@ DISCOVERY = {
 epsilon-greedy (0.02) per state (docs/non_symbolic.md; ``config/discovery.yaml``)."""
 VIEWS = {
     **{key: value for key, value in DISCOVERY.items() if key != "pool_k"},
+    "features.kind": "hue_depth_doorway",
     "rule": ValueRule.VIEWS.value,
-    "views": "hue+near_hue",
+    "views": "hue+door_near_hue:0.08",
     "radius": 0.06,
 }
-"""``views``: discovered states in the hue and near-hue views of the hue x depth
-features (radius 0.06), the least predictive log-loss deciding (:mod:`.views`);
-``config/views.yaml``, the robot's default."""
+"""``views``: discovered states in the hue view of the whole snapshot (radius 0.06) and
+the near-hue view of what stands in front of the doorway (0.08), the least predictive
+log-loss deciding (:mod:`.views`); ``config/views.yaml``, the robot's default."""
 PRESETS: dict[str, dict] = {
     "dynamic": {"selection": SelectionMode.DYNAMIC.value},
     "all": {"selection": SelectionMode.ALL.value},

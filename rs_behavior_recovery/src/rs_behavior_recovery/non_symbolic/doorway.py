@@ -1,24 +1,28 @@
 """Where the doorway is in a depth image, and which near pixels stand in front of it.
 
-A failure snapshot looks at an entrance: a wall at a few metres with a door opening in
-it. Through the opening the room's far side lies beyond the sensor's range (no reading)
-or farther than the wall. Within a band of image rows above the floor and below the
-door's top (``band_top`` to ``band_bottom``, fractions of the height; only a person is that tall), a column is
+A failure snapshot looks at an entrance: a wall a few metres away with a door opening in
+it, through which the room's far side lies beyond the sensor's range (no reading). Within
+a band of image rows above the floor and below the door's top (``band_top`` to
+``band_bottom``, fractions of the height; only a person reaches that high), a column is,
+by the distance along each pixel's ray (the depth and the camera's field of view),
 
-- a **hole** where most of its band pixels have no reading or lie at ``hole_depth`` or
+- **hole** where most of its band pixels have no reading or lie ``hole_depth`` or
   farther;
-- **wall** where most lie between ``wall_min`` and ``hole_depth``;
-- **near** otherwise (something stands in front of the wall).
+- **wall** where most lie between ``wall_min`` and ``hole_depth``; a wall column nearer
+  than ``edge_max`` beside an opening is a door **edge** (a farther one is where the wall
+  passes out of the sensor's range, and the sky beside the wall's end has none);
+- **near** otherwise: something stands in front of the wall.
 
-The doorway is the run of non-wall columns, bounded by wall columns on both sides, that
-holds the most hole columns (a run that reaches the image border counts only when no
-bounded run is found; the sky beside the wall's end is such a run). Its two bounding
-wall columns give the door's edges as points seen from above (the column's bearing and
-the wall's median band depth, with the camera's horizontal field of view), so the door's
-centre and the wall's direction are known in the camera's frame whatever the robot's
-heading and position. A near pixel's **lateral offset** is its distance along the wall
-from the door's centre; :func:`in_front_mask` keeps the near pixels within
-``half_width`` of it. No doorway found: nothing is in front of one.
+The opening is the run of non-wall columns next to at least one edge that sees through
+most (else the widest: a person may hide all of it), cut to its first and last hole
+column. Seen from above, in the camera's frame (x right, z ahead), two edges in view give
+the door's centre and the wall's direction; one edge gives the centre half a
+``door_width`` from it along the wall (the direction fitted through every edge-like wall
+column); none (both hidden by what stands in front) gives the point where the opening's
+middle ray meets that wall line. :func:`in_front_mask` keeps the near pixels whose offset
+along the wall from the door's centre is at most ``half_width``: the robot's heading and
+position do not move them, the distractors beside the door (0.7 m out) drop out. No
+opening found: nothing stands in front of one.
 """
 
 from __future__ import annotations
@@ -99,7 +103,8 @@ def find_doorway(depth: np.ndarray, config: DoorwayConfig = DoorwayConfig()) -> 
     y_per_z = (np.arange(top, bottom) - (height - 1) / 2.0) / focal
     # The distance along each pixel's ray (square pixels), not the depth along the axis:
     # the wall's near side comes closer in depth as the robot turns, not in range.
-    band = depth[top:bottom] * np.sqrt(1.0 + x_per_z[None, :] ** 2 + y_per_z[:, None] ** 2)
+    band_z = depth[top:bottom]
+    band = band_z * np.sqrt(1.0 + x_per_z[None, :] ** 2 + y_per_z[:, None] ** 2)
     with np.errstate(invalid="ignore"):
         hole = ~(band < config.hole_depth)  # NaN or far
         near = band < config.wall_min
@@ -110,14 +115,14 @@ def find_doorway(depth: np.ndarray, config: DoorwayConfig = DoorwayConfig()) -> 
     is_hole = ~is_wall & (n_hole >= n_near)
     wall_pixels = ~(hole | near)
     with np.errstate(invalid="ignore", divide="ignore"):
-        column_depth = np.where(wall_pixels, band, 0.0).sum(axis=0) / n_wall  # NaN: no wall
-    is_edge = is_wall & (column_depth < config.edge_max)
+        column_range = np.where(wall_pixels, band, 0.0).sum(axis=0) / n_wall  # NaN: no wall
+        z = np.where(wall_pixels, band_z, 0.0).sum(axis=0) / n_wall
+    is_edge = is_wall & (column_range < config.edge_max)
     opening = _opening(is_wall, is_hole, is_edge)
     if opening is None:
         return None
     start, stop = opening
-    # (x, z) per column seen from above, z from the range (at the band's middle row).
-    z = column_depth / np.sqrt(1.0 + x_per_z**2)
+    # (x, z) of each column's wall, seen from above.
     points = np.stack([z * x_per_z, z], axis=1)
     left, right = start > 0 and is_edge[start - 1], stop < width and is_edge[stop]
     columns = (start, stop - 1)
@@ -181,7 +186,9 @@ def in_front_mask(
     x_per_z = (np.arange(width) - (width - 1) / 2.0) / focal
     z = np.where(near, depth, 0.0)
     x = z * x_per_z[None, :]
-    lateral = (x - doorway.centre[0]) * doorway.along[0] + (z - doorway.centre[1]) * doorway.along[1]
+    lateral = (x - doorway.centre[0]) * doorway.along[0] + (z - doorway.centre[1]) * doorway.along[
+        1
+    ]
     return near & (np.abs(lateral) <= config.half_width)
 
 

@@ -37,8 +37,8 @@ import functools
 
 import numpy as np
 
-from rs_behavior_recovery.non_symbolic.errors import SnapshotError
 from rs_behavior_recovery.non_symbolic.doorway import DoorwayConfig
+from rs_behavior_recovery.non_symbolic.errors import SnapshotError
 from rs_behavior_recovery.non_symbolic.hue_depth import (
     HueDepthConfig,
     hue_depth_doorway_features,

@@ -82,7 +82,7 @@ def hue_depth_doorway_features(
     colour: np.ndarray,
     depth: np.ndarray,
     config: HueDepthConfig = HueDepthConfig(),
-    doorway: DoorwayConfig = DoorwayConfig(),
+    doorway: DoorwayConfig | None = None,
 ) -> np.ndarray:
     """Two hue x depth vectors of an already validated snapshot, one after the other: of
     every near pixel (:func:`hue_depth_features`) and of the near pixels that stand in
@@ -92,6 +92,7 @@ def hue_depth_doorway_features(
     colour = colour[::step, ::step]
     with np.errstate(invalid="ignore"):
         near = np.isfinite(depth) & (depth < config.near_max)
+    doorway = doorway or DoorwayConfig()
     in_front = in_front_mask(depth, near, find_doorway(depth, doorway), doorway)
     return np.concatenate(
         [_histogram(colour, depth, near, config), _histogram(colour, depth, in_front, config)]

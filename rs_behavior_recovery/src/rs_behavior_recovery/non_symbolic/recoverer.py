@@ -63,6 +63,7 @@ class NonSymbolicRecoverer(Recoverer):
                 n_features=self.config.features.n_features,
                 n_actions=len(self.actions_),
                 random_state=random_state,
+                blocks=self.config.features.hue_depth_blocks,
             )
         if self.config.rule is ValueRule.DISCOVERED_STATES:
             self.discovery_ = DiscoveryLearner(

@@ -9,7 +9,11 @@ the same vector, each coarser or narrower, generalise where the finer one splits
 - ``hue``: the colour classes summed over the depth bins;
 - ``near``: the hue x depth bins of the nearer three quarters of ``near_max`` (2.25 m),
   where the blocking object stands, without the distractors behind it;
-- ``near_hue``: the colour classes of ``near``, summed over its depth bins.
+- ``near_hue``: the colour classes of ``near``, summed over its depth bins;
+- ``door``, ``door_depth``, ``door_hue``, ``door_near``, ``door_near_hue``: the same views
+  of the second hue x depth vector of ``features.kind: hue_depth_doorway``, the near
+  pixels that stand in front of the doorway (:mod:`.doorway`), without the distractors
+  beside it that lie as near as the blocking concept.
 
 A view sums shares, so each is the square root of the summed squares of the vector's
 values. Every view discovers its states and keeps their action values as
@@ -48,9 +52,10 @@ class View(enum.Enum):
     NEAR = "near"
     NEAR_HUE = "near_hue"
     DOOR = "door"
-    DOOR_HUE = "door_hue"
-    DOOR_NEAR_HUE = "door_near_hue"
     DOOR_DEPTH = "door_depth"
+    DOOR_HUE = "door_hue"
+    DOOR_NEAR = "door_near"
+    DOOR_NEAR_HUE = "door_near_hue"
 
     @property
     def block(self) -> int:
@@ -64,9 +69,7 @@ class View(enum.Enum):
         return {View.DOOR: View.JOINT}.get(self, View(self.value.removeprefix("door_")))
 
 
-def view_features(
-    features: np.ndarray, view: View, depth_bins: int, blocks: int = 1
-) -> np.ndarray:
+def view_features(features: np.ndarray, view: View, depth_bins: int, blocks: int = 1) -> np.ndarray:
     """The ``view`` of ``blocks`` hue x depth vectors ``(n, blocks * classes * depth_bins)``,
     one after the other (:attr:`View.block` says which one the view reads)."""
     features = np.asarray(features, dtype=np.float64)

@@ -59,14 +59,17 @@ class ViewsLearner:
         n_features: int,
         n_actions: int,
         random_state: Any = None,
+        blocks: int = 1,
     ) -> None:
         if not views:
             raise ValueError("views: need at least one view")
         self.views = tuple(View(view) for view, _ in views)
         self.radii = view_radii(views, radius)
         self.depth_bins = depth_bins
+        self.blocks = blocks
         sizes = [
-            m.shape[1] for m in view_matrices(np.zeros((1, n_features)), self.views, depth_bins)
+            m.shape[1]
+            for m in view_matrices(np.zeros((1, n_features)), self.views, depth_bins, blocks)
         ]
         self.learners_ = [
             DiscoveryLearner(exploration, r, size, n_actions, random_state)
@@ -85,7 +88,9 @@ class ViewsLearner:
 
     def look(self, features: np.ndarray) -> ViewsLook:
         """The snapshot's state in every view, and the deciding view."""
-        vectors = [m[0] for m in view_matrices(features[None], self.views, self.depth_bins)]
+        vectors = [
+            m[0] for m in view_matrices(features[None], self.views, self.depth_bins, self.blocks)
+        ]
         found = [
             learner.state_of(vector)
             for learner, vector in zip(self.learners_, vectors, strict=True)
