@@ -68,11 +68,15 @@ class RosRecoveryReporter(RecoveryListener):
             attempt=experience.attempt,
             behaviour=experience.behaviour,
             observation=experience.observation,
+            state=experience.state,
             solution=experience.solution,
             technique=experience.technique,
             success=experience.success,
             duration=experience.duration,
+            d_o=experience.d_o,
+            d_a=experience.d_a,
             reward=experience.reward,
+            advised=experience.advised,
         )
         message.header.stamp = rospy.Time.from_sec(experience.stamp)
         message.parameters = [
