@@ -37,7 +37,6 @@ import numpy as np
 
 from rs_util.concepts import sentence_of
 
-from .config import PerceptionConfig
 from .messages import (
     DepthFrameError,
     Frame,
@@ -250,7 +249,7 @@ class SymbolPerceptionNode:
                 self.config.max_age,
             )
             return False
-        problem = usable_depth(frame.depth, self.perception.config)
+        problem = depth_problem(frame.depth, self.perception.config)
         if problem is not None:
             return self._unreadable(problem)
         clock.lap("checks")
@@ -326,17 +325,6 @@ class SymbolPerceptionNode:
                 f"{frame.header.stamp.to_sec():.3f}: {error}"
             ) from None
         return transform_matrix(stamped.transform)
-
-
-def usable_depth(depth: np.ndarray, config: PerceptionConfig) -> DepthProblem | None:
-    """`depth_problem`, in one pass over the image for the usual frame that has a pixel
-    within the filter's depth range."""
-    limits = config.filter
-    lower = depth > 0.0 if limits.min_depth <= 0.0 else depth >= limits.min_depth
-    upper = depth <= limits.max_depth if np.isfinite(limits.max_depth) else depth < np.inf
-    if np.logical_and(lower, upper, out=lower).any():
-        return None
-    return depth_problem(depth, config)
 
 
 def wait_for_new_file(path, timeout: float) -> None:

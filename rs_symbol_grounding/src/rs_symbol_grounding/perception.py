@@ -80,13 +80,18 @@ class DepthImageError(ValueError):
 def depth_problem(depth: np.ndarray, config: PerceptionConfig | None = None) -> DepthProblem | None:
     """Why ``depth`` (metres) holds no pixel perception can use with ``config``, or None."""
     depth = np.asarray(depth)
+    limits = (config or PerceptionConfig()).filter
+    # The usual frame has a pixel in range: one pass finds it (NaN compares false).
+    lower = depth > 0.0 if limits.min_depth <= 0.0 else depth >= limits.min_depth
+    upper = depth <= limits.max_depth if np.isfinite(limits.max_depth) else depth < np.inf
+    if np.logical_and(lower, upper, out=lower).any():
+        return None
     finite = np.isfinite(depth)
     if not finite.any():
         return DepthProblem.NOT_FINITE
     values = depth[finite]
     if not (values > 0).any():
         return DepthProblem.NOT_POSITIVE
-    limits = (config or PerceptionConfig()).filter
     if not ((values >= limits.min_depth) & (values <= limits.max_depth)).any():
         return DepthProblem.OUT_OF_RANGE
     return None

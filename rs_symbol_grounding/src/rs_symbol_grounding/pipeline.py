@@ -27,7 +27,7 @@ import numpy as np
 from rs_util.concepts import Concept, Facet
 
 from .config import PerceptionConfig, load_config
-from .perception import FEATURE_NAMES, Surface, segment
+from .perception import FEATURE_NAMES, DepthImageError, DepthProblem, Surface, segment
 from .templates import PROPERTIES, ConceptTemplates
 
 Sample = tuple[np.ndarray, np.ndarray, Any, Any, np.ndarray | None]
@@ -77,9 +77,12 @@ def frame_surfaces(
 ) -> list[Surface]:
     """`segment`, except that a frame that sees nothing (no finite depth: the camera looked
     past the concept in the empty place) has no surfaces rather than being an error."""
-    if not np.isfinite(np.asarray(depth)).any():
-        return []
-    return segment(depth, rgb, intrinsics, config, camera_pose)
+    try:
+        return segment(depth, rgb, intrinsics, config, camera_pose)
+    except DepthImageError as error:
+        if error.problem is DepthProblem.NOT_FINITE:
+            return []
+        raise
 
 
 def train(
