@@ -55,6 +55,9 @@ IMAGE_BUFFER = 2**24
 colour is 0.9 MB), so that each read takes every message waiting and the subscriber's
 queue keeps the newest. With rospy's default of 64 kB it reads one message at a time and
 the others wait in the socket, each frame older than the last."""
+CAMERA_TRANSPORT = {"buff_size": IMAGE_BUFFER, "tcp_nodelay": True}
+"""How the camera topics are read: whole frames, and no Nagle delay of a frame's last
+segment."""
 
 
 class InputKind(enum.Enum):
@@ -164,13 +167,12 @@ class SymbolPerceptionNode:
             self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         if self.config.input is InputKind.IMAGES:
             topics = [
-                message_filters.Subscriber(
-                    "camera/rgb/image_raw", Image, queue_size=2, buff_size=IMAGE_BUFFER
-                ),
-                message_filters.Subscriber(
-                    "camera/depth/image_raw", Image, queue_size=2, buff_size=IMAGE_BUFFER
-                ),
-                message_filters.Subscriber("camera/rgb/camera_info", CameraInfo, queue_size=2),
+                message_filters.Subscriber(topic, kind, queue_size=2, **CAMERA_TRANSPORT)
+                for topic, kind in (
+                    ("camera/rgb/image_raw", Image),
+                    ("camera/depth/image_raw", Image),
+                    ("camera/rgb/camera_info", CameraInfo),
+                )
             ]
             self.sync = message_filters.ApproximateTimeSynchronizer(
                 topics, queue_size=5, slop=self.config.sync_slop
@@ -184,6 +186,7 @@ class SymbolPerceptionNode:
                 self._on_cloud,
                 queue_size=1,
                 buff_size=4 * IMAGE_BUFFER,
+                tcp_nodelay=True,
             )
         self.worker = threading.Thread(target=self._work, name="symbol_perception", daemon=True)
         self.worker.start()

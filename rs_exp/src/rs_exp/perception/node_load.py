@@ -115,7 +115,9 @@ def play(messages, rate: float, seconds: float, node_pid: int, reference_frame: 
             if msg.header.stamp.to_sec() in sent:
                 latencies.append(1000.0 * (now - msg.header.stamp.to_sec()))
 
-    rospy.Subscriber("symbols", SymbolicRepresentation, on_symbols, queue_size=100)
+    rospy.Subscriber(
+        "symbols", SymbolicRepresentation, on_symbols, queue_size=100, tcp_nodelay=True
+    )
     topics = ("camera/rgb/image_raw", "camera/depth/image_raw", "camera/rgb/camera_info")
     kinds = (Image, Image, CameraInfo)
     publishers = [rospy.Publisher(t, k, queue_size=2) for t, k in zip(topics, kinds, strict=True)]
