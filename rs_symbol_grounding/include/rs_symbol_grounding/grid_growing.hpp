@@ -4,6 +4,7 @@
 
 #include <pcl/PointIndices.h>
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
@@ -29,16 +30,22 @@ class GridRegionGrowing {
 
  private:
   void prepare(const Cloud& cloud, const Normals& normals, int half);
-  int grow(int seed, int label, const Normals& normals, float cos_threshold, float curvature,
-           int neighbours);
+  int grow(int seed, int label, float cos_threshold, float curvature, int neighbours);
+
+  // A cell of the padded grid: an absent point is infinitely far.
+  struct GridPoint {
+    Eigen::Vector3f position, normal;
+    float curvature = 0.0f;
+  };
+  static constexpr std::size_t kBlock = 8;  // distances compared a block at a time
 
   int width_ = 0, padded_width_ = 0, half_ = 0;
-  std::vector<float> x_, y_, z_;      // positions on the padded grid, +inf if absent
+  std::vector<GridPoint> points_;     // the padded grid
   std::vector<int> labels_;           // -2 absent, -1 not yet in a region
   std::vector<int> offsets_;          // of the window's cells on the padded grid
   std::vector<float> distances_;      // squared, of the window's cells
   std::vector<int> queue_;            // padded cells, breadth first
-  std::vector<std::uint64_t> seeds_;  // curvature bits << 32 | cloud index
+  std::vector<std::uint64_t> seeds_;  // curvature bits << 32 | padded cell
   std::vector<int> sizes_;            // of every region grown, in label order
 };
 

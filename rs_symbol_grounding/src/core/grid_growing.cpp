@@ -24,10 +24,9 @@ void GridRegionGrowing::prepare(const Cloud& cloud, const Normals& normals, int 
   const int height = static_cast<int>(cloud.height);
   padded_width_ = width_ + 2 * half;
   const std::size_t cells = static_cast<std::size_t>(padded_width_) * (height + 2 * half);
-  const float inf = std::numeric_limits<float>::infinity();
-  x_.assign(cells, inf);
-  y_.assign(cells, inf);
-  z_.assign(cells, inf);
+  GridPoint absent;
+  absent.position.setConstant(std::numeric_limits<float>::infinity());
+  points_.assign(cells, absent);
   labels_.assign(cells, -2);
   seeds_.clear();
   // Region growing sees only points with a position and a normal.
@@ -39,62 +38,55 @@ void GridRegionGrowing::prepare(const Cloud& cloud, const Normals& normals, int 
       if (!std::isfinite(p.z) || !std::isfinite(n.normal_x) || !std::isfinite(n.curvature))
         continue;
       const int cell = (row + half) * padded_width_ + col + half;
-      x_[cell] = p.x;
-      y_[cell] = p.y;
-      z_[cell] = p.z;
+      points_[cell] = {p.getVector3fMap(), n.getNormalVector3fMap(), n.curvature};
       labels_[cell] = -1;
       const float curvature = std::max(0.0f, n.curvature);
       seeds_.push_back(static_cast<std::uint64_t>(orderedBits(curvature)) << 32 |
-                       static_cast<std::uint32_t>(i));
+                       static_cast<std::uint32_t>(cell));
     }
   }
   offsets_.clear();
   for (int dr = -half; dr <= half; ++dr)
     for (int dc = -half; dc <= half; ++dc) offsets_.push_back(dr * padded_width_ + dc);
-  distances_.resize(offsets_.size());
+  // Whole blocks of kBlock distances, the cells past the window's infinitely far.
+  distances_.assign((offsets_.size() + kBlock - 1) / kBlock * kBlock,
+                    std::numeric_limits<float>::infinity());
   queue_.reserve(seeds_.size());
 }
 
-int GridRegionGrowing::grow(int seed, int label, const Normals& normals, float cos_threshold,
-                            float curvature, int neighbours) {
-  const auto index = [this](int cell) {
-    return (cell / padded_width_ - half_) * width_ + cell % padded_width_ - half_;
-  };
+int GridRegionGrowing::grow(int seed, int label, float cos_threshold, float curvature,
+                            int neighbours) {
   const float inf = std::numeric_limits<float>::infinity();
-  const std::size_t window = offsets_.size();
+  const std::size_t window = offsets_.size(), blocks = distances_.size();
+  float* const distances = distances_.data();
   queue_.clear();
   queue_.push_back(seed);
   labels_[seed] = label;
   int size = 1;
   for (std::size_t head = 0; head < queue_.size(); ++head) {
     const int current = queue_[head];
-    const float x = x_[current], y = y_[current], z = z_[current];
+    const GridPoint& point = points_[current];
     int finite = 0;
-    bool open = false;  // a cell of the window not yet in a region
     for (std::size_t j = 0; j < window; ++j) {
-      const int cell = current + offsets_[j];
-      const float dx = x_[cell] - x, dy = y_[cell] - y, dz = z_[cell] - z;
-      distances_[j] = dx * dx + dy * dy + dz * dz;
-      finite += distances_[j] < inf;
-      open |= labels_[cell] == -1;
+      distances[j] = (points_[current + offsets_[j]].position - point.position).squaredNorm();
+      finite += distances[j] < inf;
     }
-    if (!open) continue;
-    const Eigen::Vector3f normal = normals[index(current)].getNormalVector3fMap();
     for (std::size_t j = 0; j < window; ++j) {
       const int cell = current + offsets_[j];
       if (labels_[cell] != -1) continue;
-      const auto& n = normals[index(cell)];
-      if (std::abs(normal.dot(n.getNormalVector3fMap())) < cos_threshold) continue;
+      const GridPoint& other = points_[cell];
+      if (std::abs(point.normal.dot(other.normal)) < cos_threshold) continue;
       // One of the k nearest: fewer than k cells of the window are nearer.
       if (finite > neighbours) {
-        const float d = distances_[j];
+        const float d = distances[j];
         int nearer = 0;
-        for (std::size_t m = 0; m < window; ++m) nearer += distances_[m] < d;
+        for (std::size_t m = 0; m < blocks; m += kBlock)
+          for (std::size_t q = 0; q < kBlock; ++q) nearer += distances[m + q] < d;
         if (nearer >= neighbours) continue;
       }
       labels_[cell] = label;
       ++size;
-      if (n.curvature <= curvature) queue_.push_back(cell);
+      if (other.curvature <= curvature) queue_.push_back(cell);
     }
   }
   return size;
@@ -111,11 +103,10 @@ std::vector<pcl::PointIndices> GridRegionGrowing::segment(const Cloud& cloud,
   const float curvature = static_cast<float>(config.curvature_threshold);
   sizes_.clear();
   for (const auto seed : seeds_) {
-    const int i = static_cast<int>(seed & 0xffffffffu);
-    const int cell = (i / width_ + half_) * padded_width_ + i % width_ + half_;
+    const int cell = static_cast<int>(seed & 0xffffffffu);
     if (labels_[cell] != -1) continue;
     const int label = static_cast<int>(sizes_.size());
-    sizes_.push_back(grow(cell, label, normals, cos_threshold, curvature, config.neighbours));
+    sizes_.push_back(grow(cell, label, cos_threshold, curvature, config.neighbours));
   }
   // The regions of a size within the limits, in the order grown, indices ascending.
   std::vector<int> region_of(sizes_.size(), -1);
