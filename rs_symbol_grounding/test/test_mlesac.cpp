@@ -1,4 +1,4 @@
-// ScaledMlesac against PCL's MaximumLikelihoodSampleConsensus: the same models, bit for bit.
+// ScaledMlesac and CylinderModel against PCL's MLESAC and cylinder: the same, bit for bit.
 #include <gtest/gtest.h>
 #include <pcl/features/normal_3d.h>
 #include <pcl/sample_consensus/sac_model_cylinder.h>
@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <type_traits>
 
 #include "rs_symbol_grounding/mlesac.hpp"
 
@@ -73,20 +74,48 @@ TEST(Mlesac, EachModelGivesPclsInliersAndCoefficientsBitForBit) {
   using Plane = pcl::SampleConsensusModelPlane<Point>;
   using Sphere = pcl::SampleConsensusModelSphere<Point>;
   using Line = pcl::SampleConsensusModelLine<Point>;
-  using Cylinder = pcl::SampleConsensusModelCylinder<Point, pcl::Normal>;
+  using Cylinder = rs_symbol_grounding::CylinderModel;
   expectTheSame(std::make_shared<Plane>(s.cloud, s.indices),
                 std::make_shared<Plane>(s.cloud, s.indices));
   expectTheSame(std::make_shared<Sphere>(s.cloud, s.indices),
                 std::make_shared<Sphere>(s.cloud, s.indices));
   expectTheSame(std::make_shared<Line>(s.cloud, s.indices),
                 std::make_shared<Line>(s.cloud, s.indices));
-  const auto cylinder = [&s] {
-    auto c = std::make_shared<Cylinder>(s.cloud, s.indices);
+  const auto cylinder = [&s](auto* type) {
+    using Model = std::remove_pointer_t<decltype(type)>;
+    auto c = std::make_shared<Model>(s.cloud, s.indices);
     c->setInputNormals(s.normals);
     c->setRadiusLimits(0.05, 1.0);
     return c;
   };
-  expectTheSame(cylinder(), cylinder());
+  using PclCylinder = pcl::SampleConsensusModelCylinder<Point, pcl::Normal>;
+  // PCL's MLESAC with PCL's cylinder against ScaledMlesac with CylinderModel.
+  expectTheSame(cylinder(static_cast<PclCylinder*>(nullptr)),
+                cylinder(static_cast<Cylinder*>(nullptr)));
+}
+
+TEST(Mlesac, TheCylinderModelGivesPclsDistancesWithoutTheAngle) {
+  const Surface s = sphereCap();
+  using Cylinder = pcl::SampleConsensusModelCylinder<Point, pcl::Normal>;
+  Cylinder reference(s.cloud, s.indices);
+  rs_symbol_grounding::CylinderModel model(s.cloud, s.indices);
+  for (auto* m : std::initializer_list<Cylinder*>{&reference, &model}) {
+    m->setInputNormals(s.normals);
+    m->setRadiusLimits(0.05, 1.0);
+  }
+  Eigen::VectorXf axis(7);
+  axis << 0.1f, -0.05f, 2.0f, 0.3f, 1.0f, 0.2f, 0.25f;  // point, direction, radius
+  std::vector<double> expected, distances;
+  reference.getDistancesToModel(axis, expected);
+  model.getDistancesToModel(axis, distances);
+  ASSERT_EQ(distances.size(), s.indices.size());
+  EXPECT_EQ(distances, expected);
+  // With a weight on the angle it is PCL's model itself.
+  reference.setNormalDistanceWeight(0.3);
+  model.setNormalDistanceWeight(0.3);
+  reference.getDistancesToModel(axis, expected);
+  model.getDistancesToModel(axis, distances);
+  EXPECT_EQ(distances, expected);
 }
 
 int main(int argc, char** argv) {

@@ -3,6 +3,7 @@
 
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/mlesac.h>
+#include <pcl/sample_consensus/sac_model_cylinder.h>
 
 #include <vector>
 
@@ -34,6 +35,20 @@ class ScaledMlesac : public pcl::MaximumLikelihoodSampleConsensus<pcl::PointXYZR
  private:
   Scale scale_;
   std::vector<double> distances_, exponentials_, inlier_probabilities_;
+};
+
+// PCL's cylinder model. Its distance of a point is the weighted sum of the distance to
+// the surface and the angle between the point's normal and the surface's; with the weight
+// of the angle 0 (PCL's default, and the one used here) PCL still computes the angle (an
+// acos per point and sample) and multiplies it by 0. This model leaves it out: the same
+// distances, bit for bit; with another weight it is PCL's.
+class CylinderModel : public pcl::SampleConsensusModelCylinder<pcl::PointXYZRGB, pcl::Normal> {
+ public:
+  using Base = pcl::SampleConsensusModelCylinder<pcl::PointXYZRGB, pcl::Normal>;
+  using Base::Base;
+
+  void getDistancesToModel(const Eigen::VectorXf& model_coefficients,
+                           std::vector<double>& distances) const override;
 };
 
 }  // namespace rs_symbol_grounding

@@ -2,7 +2,6 @@
 
 #include <pcl/common/centroid.h>
 #include <pcl/features/normal_3d.h>
-#include <pcl/sample_consensus/sac_model_cylinder.h>
 #include <pcl/sample_consensus/sac_model_line.h>
 #include <pcl/sample_consensus/sac_model_plane.h>
 #include <pcl/sample_consensus/sac_model_sphere.h>
@@ -49,8 +48,7 @@ void modelRatios(const Cloud::ConstPtr& cloud, const Normals::ConstPtr& normals,
   // gives the same ratios on every run.
   const std::size_t n = points.size();
   auto plane = std::make_shared<pcl::SampleConsensusModelPlane<Point>>(cloud, points);
-  auto cylinder =
-      std::make_shared<pcl::SampleConsensusModelCylinder<Point, pcl::Normal>>(cloud, points);
+  auto cylinder = std::make_shared<CylinderModel>(cloud, points);
   cylinder->setInputNormals(normals);
   cylinder->setRadiusLimits(config.min_radius, config.max_radius);
   auto sphere = std::make_shared<pcl::SampleConsensusModelSphere<Point>>(cloud, points);

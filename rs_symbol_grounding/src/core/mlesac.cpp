@@ -94,4 +94,23 @@ bool ScaledMlesac::computeModel(int /*debug_verbosity_level*/) {
   return true;
 }
 
+void CylinderModel::getDistancesToModel(const Eigen::VectorXf& model_coefficients,
+                                        std::vector<double>& distances) const {
+  if (normal_distance_weight_ != 0.0) {
+    Base::getDistancesToModel(model_coefficients, distances);
+    return;
+  }
+  // pcl/sample_consensus/impl/sac_model_cylinder.hpp (PCL 1.13) without the angle.
+  if (!isModelValid(model_coefficients)) {
+    distances.clear();
+    return;
+  }
+  distances.resize(indices_->size());
+  for (std::size_t i = 0; i < indices_->size(); ++i) {
+    const auto& p = (*input_)[(*indices_)[i]];
+    const Eigen::Vector4f pt(p.x, p.y, p.z, 0.0f);
+    distances[i] = std::abs(pointToLineDistance(pt, model_coefficients) - model_coefficients[6]);
+  }
+}
+
 }  // namespace rs_symbol_grounding
