@@ -21,7 +21,7 @@ the door's centre and the wall's direction; one edge gives the centre half a
 column); none (both hidden by what stands in front) gives the point where the opening's
 middle ray meets that wall line. :func:`in_front_mask` keeps the near pixels whose offset
 along the wall from the door's centre is at most ``half_width``: the robot's heading and
-position do not move them, the distractors beside the door (0.7 m out) drop out. No
+position do not move them, the distractors beside the door (0.7 m out) mostly drop out. No
 opening found: nothing stands in front of one.
 """
 
@@ -53,8 +53,10 @@ class DoorwayConfig:
     """Metres: the opening's width, to place its centre when only one edge is in view."""
     fit_columns: int = 40
     """Wall columns beside a lone edge that give the wall's direction."""
-    half_width: float = 0.5
-    """Metres along the wall either side of the door's centre that count as in front."""
+    half_width: float = 0.35
+    """Metres along the wall either side of the door's centre that count as in front: the
+    blocking concept stands within 0.25 m of it, a distractor beside it 0.45-0.95 m out
+    (0.35 measured best against 0.25 and 0.5)."""
     horizontal_fov: float = 58.6
     """Degrees: the camera's horizontal field of view (a pixel column's bearing)."""
 
