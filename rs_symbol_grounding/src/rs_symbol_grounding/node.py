@@ -53,8 +53,9 @@ from .pipeline import SymbolPerception
 IMAGE_BUFFER = 2**24
 """Bytes rospy reads from a camera topic's socket at once: more than a frame (640 x 480
 colour is 0.9 MB), so that each read takes every message waiting and the subscriber's
-queue keeps the newest. With rospy's default of 64 kB it reads one message at a time and
-the others wait in the socket, each frame older than the last."""
+queue keeps the newest. With rospy's default of 64 kB a read completes at most one
+message, the queue has nothing to drop and the others wait in the socket, each frame
+older than the last."""
 CAMERA_TRANSPORT = {"buff_size": IMAGE_BUFFER, "tcp_nodelay": True}
 """How the camera topics are read: whole frames, and no Nagle delay of a frame's last
 segment."""

@@ -23,8 +23,8 @@ STAGES: tuple[str, ...] = ("waiting", "conversion", "checks", "transform", "perc
 """A frame's stages in the node: ``waiting`` from its stamp until the worker took it (ROS
 time: the transport, the synchroniser and the mailbox), then the worker's own."""
 
-KEPT = 10000
-"""Frames whose laps are kept for the medians (the newest)."""
+KEPT = 3000
+"""Frames whose laps are kept for the medians (the newest: two minutes at 25 Hz, under 1 MB)."""
 
 
 class FrameClock:
