@@ -1,6 +1,7 @@
 """A ROS master and the ``symbol_perception`` node in a folder of their own, for the load
 benchmark (`node_load`): started on a free port, the node pinned to one core, and what the
-node's process uses (resident memory, CPU seconds) read from /proc."""
+node's process uses (resident memory, CPU seconds) read from /proc, and the camera's
+static transform the node looks up."""
 
 from __future__ import annotations
 
@@ -10,6 +11,8 @@ import socket
 import subprocess
 import time
 from pathlib import Path
+
+import numpy as np
 
 CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
 
@@ -32,6 +35,36 @@ def cpu_seconds(pid: int) -> float:
     """User and system CPU seconds of a process (all its threads) so far."""
     fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
     return (int(fields[11]) + int(fields[12])) / CLOCK_TICKS  # utime, stime
+
+
+def publish_camera_transform(reference_frame: str, camera_frame: str):
+    """The camera's nominal mounting as the static transform reference -> optical frame."""
+    import rospy
+    import tf2_ros
+    from geometry_msgs.msg import TransformStamped
+
+    from rs_symbol_grounding.perception import nominal_camera_pose
+
+    pose = nominal_camera_pose()
+    message = TransformStamped()
+    message.header.stamp = rospy.Time.now()
+    message.header.frame_id, message.child_frame_id = reference_frame, camera_frame
+    t, q = message.transform.translation, message.transform.rotation
+    t.x, t.y, t.z = (float(v) for v in pose[:3, 3])
+    q.x, q.y, q.z, q.w = quaternion(pose[:3, :3])
+    broadcaster = tf2_ros.StaticTransformBroadcaster()
+    broadcaster.sendTransform(message)
+    return broadcaster
+
+
+def quaternion(rotation: np.ndarray) -> tuple[float, float, float, float]:
+    """(x, y, z, w) of a rotation matrix (the largest of w, x, y, z first, for precision)."""
+    r = np.asarray(rotation, dtype=float)
+    w = np.sqrt(max(0.0, 1.0 + r[0, 0] + r[1, 1] + r[2, 2])) / 2.0
+    x = np.copysign(np.sqrt(max(0.0, 1.0 + r[0, 0] - r[1, 1] - r[2, 2])) / 2.0, r[2, 1] - r[1, 2])
+    y = np.copysign(np.sqrt(max(0.0, 1.0 - r[0, 0] + r[1, 1] - r[2, 2])) / 2.0, r[0, 2] - r[2, 0])
+    z = np.copysign(np.sqrt(max(0.0, 1.0 - r[0, 0] - r[1, 1] + r[2, 2])) / 2.0, r[1, 0] - r[0, 1])
+    return float(x), float(y), float(z), float(w)
 
 
 class Graph:

@@ -20,6 +20,7 @@ A benchmark, not a test: the figures depend on the machine and what else runs on
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import re
 import tempfile
@@ -30,7 +31,12 @@ from pathlib import Path
 import numpy as np
 
 from rs_exp.dataset.errors import DatasetError
-from rs_exp.perception.node_graph import Graph, cpu_seconds, resident_mb
+from rs_exp.perception.node_graph import (
+    Graph,
+    cpu_seconds,
+    publish_camera_transform,
+    resident_mb,
+)
 from rs_exp.perception.samples import dataset_samples
 from rs_exp.results_io import update_metrics
 from rs_util.cli import ArgumentParser, entry_point, positive_int
@@ -66,36 +72,6 @@ class _Info:
         self.P = [k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0]
 
 
-def _publish_camera_transform(reference_frame: str):
-    """The camera's nominal mounting as the static transform reference -> optical frame."""
-    import rospy
-    import tf2_ros
-    from geometry_msgs.msg import TransformStamped
-
-    from rs_symbol_grounding.perception import nominal_camera_pose
-
-    pose = nominal_camera_pose()
-    message = TransformStamped()
-    message.header.stamp = rospy.Time.now()
-    message.header.frame_id, message.child_frame_id = reference_frame, CAMERA_FRAME
-    t, q = message.transform.translation, message.transform.rotation
-    t.x, t.y, t.z = (float(v) for v in pose[:3, 3])
-    q.x, q.y, q.z, q.w = quaternion(pose[:3, :3])
-    broadcaster = tf2_ros.StaticTransformBroadcaster()
-    broadcaster.sendTransform(message)
-    return broadcaster
-
-
-def quaternion(rotation: np.ndarray) -> tuple[float, float, float, float]:
-    """(x, y, z, w) of a rotation matrix (the largest of w, x, y, z first, for precision)."""
-    r = np.asarray(rotation, dtype=float)
-    w = np.sqrt(max(0.0, 1.0 + r[0, 0] + r[1, 1] + r[2, 2])) / 2.0
-    x = np.copysign(np.sqrt(max(0.0, 1.0 + r[0, 0] - r[1, 1] - r[2, 2])) / 2.0, r[2, 1] - r[1, 2])
-    y = np.copysign(np.sqrt(max(0.0, 1.0 - r[0, 0] + r[1, 1] - r[2, 2])) / 2.0, r[0, 2] - r[2, 0])
-    z = np.copysign(np.sqrt(max(0.0, 1.0 - r[0, 0] - r[1, 1] + r[2, 2])) / 2.0, r[1, 0] - r[0, 1])
-    return float(x), float(y), float(z), float(w)
-
-
 def play(messages, rate: float, seconds: float, node_pid: int, reference_frame: str) -> dict:
     """Publish at `rate` Hz; latencies of the symbols of the frames sent after the warm-up."""
     import rospy
@@ -104,7 +80,9 @@ def play(messages, rate: float, seconds: float, node_pid: int, reference_frame: 
     from rs_msgs.msg import SymbolicRepresentation
 
     rospy.init_node("node_load", anonymous=True, disable_signals=True)
-    broadcaster = _publish_camera_transform(reference_frame) if reference_frame else None
+    broadcaster = (
+        publish_camera_transform(reference_frame, CAMERA_FRAME) if reference_frame else None
+    )
     sent: set[float] = set()
     latencies: list[float] = []
     lock = threading.Lock()
@@ -193,6 +171,33 @@ def run_once(args, messages) -> dict:
     return result
 
 
+def run_in_child(args, messages) -> dict:
+    """`run_once` in a forked process: rospy joins one master once per process, and each
+    run has a master of its own."""
+    context = multiprocessing.get_context("fork")
+    receiver, sender = context.Pipe(duplex=False)
+    process = context.Process(target=_child, args=(args, messages, sender), daemon=True)
+    process.start()
+    sender.close()
+    try:
+        result = receiver.recv() if receiver.poll(args.seconds + 600.0) else None
+    except EOFError:
+        result = None
+    process.join(30.0)
+    if not isinstance(result, dict):
+        raise SystemExit(f"benchmark_node_load: {result or 'a run ended without a result'}")
+    return result
+
+
+def _child(args, messages, sender) -> None:
+    try:
+        sender.send(run_once(args, messages))
+    except SystemExit as error:
+        sender.send(str(error).removeprefix("benchmark_node_load: "))
+    except Exception as error:  # the parent reports it in one line
+        sender.send(f"{type(error).__name__}: {error}")
+
+
 def line(result: dict, args) -> str:
     return (
         f"{args.rate:.0f} Hz for {args.seconds:.0f} s into symbol_perception on core "
@@ -253,7 +258,7 @@ def main(argv: list[str] | None = None) -> int:
     messages = frames(args.dataset, args.frames)
     results = []
     for _ in range(args.repeats):
-        results.append(run_once(args, messages))
+        results.append(run_in_child(args, messages))
         print(line(results[-1], args), flush=True)
         print(f"  node: {results[-1]['counters']}; stages {results[-1]['stages']}", flush=True)
     median = {k: float(np.median([r[k] for r in results])) for k in results[0] if k in _NUMBERS}
