@@ -19,25 +19,31 @@ std::uint32_t orderedBits(float value) {
 }  // namespace
 
 void GridRegionGrowing::prepare(const Cloud& cloud, const Normals& normals, int half) {
-  half_ = half;
-  width_ = static_cast<int>(cloud.width);
   const int height = static_cast<int>(cloud.height);
-  padded_width_ = width_ + 2 * half;
-  const std::size_t cells = static_cast<std::size_t>(padded_width_) * (height + 2 * half);
+  const std::size_t cells = static_cast<std::size_t>(cloud.width + 2 * half) * (height + 2 * half);
   GridPoint absent;
   absent.position.setConstant(std::numeric_limits<float>::infinity());
-  points_.assign(cells, absent);
-  labels_.assign(cells, -2);
+  // The padding stays absent from frame to frame; every cell inside is written below.
+  if (half != half_ || static_cast<int>(cloud.width) != width_ || points_.size() != cells) {
+    points_.assign(cells, absent);
+    labels_.assign(cells, -2);
+  }
+  half_ = half;
+  width_ = static_cast<int>(cloud.width);
+  padded_width_ = width_ + 2 * half;
   seeds_.clear();
   // Region growing sees only points with a position and a normal.
   for (int row = 0; row < height; ++row) {
     for (int col = 0; col < width_; ++col) {
       const int i = row * width_ + col;
+      const int cell = (row + half) * padded_width_ + col + half;
       const auto& p = cloud[i];
       const auto& n = normals[i];
-      if (!std::isfinite(p.z) || !std::isfinite(n.normal_x) || !std::isfinite(n.curvature))
+      if (!std::isfinite(p.z) || !std::isfinite(n.normal_x) || !std::isfinite(n.curvature)) {
+        points_[cell].position = absent.position;
+        labels_[cell] = -2;
         continue;
-      const int cell = (row + half) * padded_width_ + col + half;
+      }
       points_[cell] = {p.getVector3fMap(), n.getNormalVector3fMap(), n.curvature};
       labels_[cell] = -1;
       const float curvature = std::max(0.0f, n.curvature);
