@@ -280,5 +280,5 @@ def test_a_stored_observation_without_features_is_refused_in_one_line():
 
     learner = registry.create("non_symbolic", non_symbolic_preset("views"), random_state=3)
     old = FailureContext("enter_room", ("push",), observation=("colour:24x32x3", "depth:24x32"))
-    with pytest.raises(SnapshotError, match="holds no hue_depth features"):
+    with pytest.raises(SnapshotError, match="holds no hue_depth_doorway features"):
         learner.learn(old, Decision("push"), 0.1)
