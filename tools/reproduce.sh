@@ -32,4 +32,6 @@ echo "benchmarks -> $METRICS"
 "$PYTHON" tools/crash_test.py --metrics "$METRICS"
 nice -n 5 "$PYTHON" tools/brain_crash_test.py --metrics "$METRICS" || echo "brain crash test: a check failed (figures above)"
 "$PYTHON" tools/benchmark_perception.py --dataset "$ROOT/data/dataset" --metrics "$METRICS"
+"$PYTHON" tools/benchmark_node_load.py --dataset "$ROOT/data/dataset" \
+  --templates "$ROOT/data/perception/templates.npz" --repeats 3 --metrics "$METRICS"
 "$PYTHON" -c "import sys; from rs_exp.report import write_report; print('report:', write_report(sys.argv[1]))" "$RESULTS"

@@ -63,8 +63,13 @@ TARGETS: tuple[Target, ...] = (
     ),
     Target(
         ("perception.training_s", "perception.evaluation_s"),
-        "3060 frames: at most 600 s",
-        high=600.0,
+        "3060 frames on all cores (2): at most 60 s",
+        high=60.0,
+    ),
+    Target(("perception.node_fps",), "30 Hz input for 60 s, one core: at least 25", low=25.0),
+    Target(("perception.node_latency_p95_ms",), "stamp to symbols: at most 100 ms", high=100.0),
+    Target(
+        ("perception.node_rss_growth",), "resident memory, end / start - 1: within 10 %", high=0.1
     ),
     Target(("non_symbolic.decision_ms",), "10,000 experiences: at most 2 ms", high=2.0),
     Target(

@@ -219,6 +219,7 @@ METRICS = (
     ("latency_p95_ms", "perception.node_latency_p95_ms", "ms", 0),
     ("rss_start_mb", "perception.node_rss_start_mb", "MB", 0),
     ("rss_end_mb", "perception.node_rss_end_mb", "MB", 0),
+    ("rss_growth", "perception.node_rss_growth", "fraction", 3),
     ("cpu_ms_per_frame", "perception.node_cpu_ms_per_frame", "ms", 1),
     ("load", "perception.node_load", "load average", 1),
 )
