@@ -13,7 +13,7 @@ namespace rs_symbol_grounding {
 struct StageTimes {
   double conversion = 0.0;      // images to the filtered organised cloud
   double normals = 0.0;         // integral-image normals
-  double region_growing = 0.0;  // PCL region growing
+  double region_growing = 0.0;  // region growing (7.4.1)
   double features = 0.0;        // the 28 features of every surface, MLESAC included
 };
 

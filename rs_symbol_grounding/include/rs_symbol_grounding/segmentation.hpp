@@ -22,10 +22,11 @@ Normals::Ptr estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationCon
 void estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationConfig& config, int stride,
                      Normals& normals);
 
-// PCL's RegionGrowing over the points with a finite position and normal, their
-// neighbours found as config.search says (in the image: intrinsics and stride project a
-// point to its grid pixel). Cluster sizes are config's pixels divided by
-// stride^2. Returns the surfaces as indices into cloud.
+// Region growing over the points with a finite position and normal, their neighbours
+// found as config.search says: the grid's window (GridRegionGrowing, an organised cloud),
+// or PCL's RegionGrowing with OrganizedNeighbor (intrinsics and stride project a point to
+// its grid pixel) or a kd-tree. Cluster sizes are config's pixels divided by stride^2.
+// Returns the surfaces as indices into cloud.
 std::vector<pcl::PointIndices> segmentSurfaces(const Cloud::ConstPtr& cloud,
                                                const Normals::Ptr& normals,
                                                const SegmentationConfig& config, int stride,

@@ -99,7 +99,7 @@ class NeighbourSearch(enum.Enum):
 
 @dataclasses.dataclass(frozen=True)
 class SegmentationConfig:
-    """Integral-image normals and PCL region growing (thesis 7.4.1)."""
+    """Integral-image normals and region growing (thesis 7.4.1)."""
 
     search: NeighbourSearch = NeighbourSearch[_SEGMENTATION.search.name]
     window: int = _SEGMENTATION.window
