@@ -78,7 +78,7 @@ def test_the_report_checks_each_measurement_against_its_target(tmp_path):
     assert "| perception.exact_match | 0.832 | thesis 7.7: 0.71 | yes |" in targets
     assert (
         "| perception.ms_per_frame | 120.500 | one 640 x 480 frame, one core: at most "
-        "100 ms | **no** |" in targets
+        "33 ms | **no** |" in targets
     )
     assert (
         "| perception.benchmark_exact_match | 0.820 | at least the plain pipeline's | "

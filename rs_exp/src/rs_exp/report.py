@@ -52,9 +52,7 @@ class Target:
 
 TARGETS: tuple[Target, ...] = (
     Target(("perception.exact_match",), "thesis 7.7: 0.71", low=0.71),
-    Target(
-        ("perception.ms_per_frame",), "one 640 x 480 frame, one core: at most 100 ms", high=100.0
-    ),
+    Target(("perception.ms_per_frame",), "one 640 x 480 frame, one core: at most 33 ms", high=33.0),
     Target(("perception.speedup_vs_plain_region_growing",), "at least 3", low=3.0),
     Target(
         ("perception.benchmark_exact_match",),

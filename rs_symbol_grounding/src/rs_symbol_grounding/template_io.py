@@ -7,6 +7,7 @@ import os
 
 import numpy as np
 
+from rs_util.atomic_files import atomic_output
 from rs_util.input_files import parse_json
 
 FORMAT = "rs_symbol_grounding.templates/1"
@@ -49,7 +50,7 @@ def save_templates(templates, path: str | os.PathLike) -> None:
             arrays[f"property/{c}/{name}/weights"] = weights
             arrays[f"property/{c}/{name}/x"] = x
             arrays[f"property/{c}/{name}/values"] = np.asarray(values, dtype=str)
-    with open(path, "wb") as stream:
+    with atomic_output(path, "wb") as stream:  # a node reading the file sees it whole
         np.savez_compressed(stream, **arrays)
 
 

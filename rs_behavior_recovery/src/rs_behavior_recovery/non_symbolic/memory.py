@@ -19,6 +19,7 @@ import os
 import numpy as np
 
 from rs_behavior_recovery.non_symbolic.selection import SortedExperience
+from rs_util.atomic_files import atomic_output
 
 
 class ExperienceMemory:
@@ -138,9 +139,12 @@ class ExperienceMemory:
 
     def save(self, path: str | os.PathLike[str]) -> None:
         """Write the experience to an ``.npz`` file: ``features``, ``actions``, ``rewards``."""
-        np.savez_compressed(
-            path, features=self.features(), actions=self.actions, rewards=self.rewards
-        )
+        path = os.fspath(path)
+        path = path if path.endswith(".npz") else f"{path}.npz"  # as numpy names it
+        with atomic_output(path, "wb") as stream:
+            np.savez_compressed(
+                stream, features=self.features(), actions=self.actions, rewards=self.rewards
+            )
 
     @classmethod
     def load(cls, path: str | os.PathLike[str], n_actions: int = 1) -> ExperienceMemory:

@@ -42,6 +42,7 @@ from rs_symbol_grounding.pipeline import (
     observation,
     training_features,
 )
+from rs_util.atomic_files import atomic_output
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int
 
 
@@ -202,11 +203,13 @@ def main(argv: list[str] | None = None) -> int:
         if pool is not None:
             pool.close()
     args.out.mkdir(parents=True, exist_ok=True)
+    # Each file whole or not at all (the main job reuses them when they are there);
+    # perceived.json, which says the run is complete, last.
     perception.save(args.out / "templates.npz")
-    (args.out / "evaluation.json").write_text(json.dumps(evaluation_dict(result), indent=1))
-    (args.out / "perceived.json").write_text(
-        json.dumps([[c.to_text() for c in scene] for scene in result.perceived])
-    )
+    with atomic_output(args.out / "evaluation.json", encoding="utf-8") as stream:
+        stream.write(json.dumps(evaluation_dict(result), indent=1))
+    with atomic_output(args.out / "perceived.json", encoding="utf-8") as stream:
+        stream.write(json.dumps([[c.to_text() for c in scene] for scene in result.perceived]))
     print(f"exact match {result.exact_match:.3f} ({result.exact}/{result.samples})")
     print(
         "  properties of same-type pairs: "
