@@ -7,6 +7,10 @@
 rule: views             # discovered states in every view; the least log-loss view decides
 views: hue+door_near_hue:0.08  # views of the hue x depth vectors, '+'-separated, name[:radius]
 radius: 0.06            # a view's snapshot farther than this from all it remembers: a new state
+kin: true               # a young state tries its kin's best first (the state in the other view,
+                        # else the one it was opened beside) and takes the kin's record once
+kin_tries: 3            # its own best agrees with a kin's best tried this often
+kin_rate: 0.75          # and successful at least this share of the time
 exploration:
   scheme: egreedy
   epsilon: 0.02

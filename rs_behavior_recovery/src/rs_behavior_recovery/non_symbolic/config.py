@@ -23,7 +23,7 @@ from rs_behavior_recovery.non_symbolic.selection import (
     ExperienceSelector,
     SelectionMode,
 )
-from rs_behavior_recovery.non_symbolic.views import View
+from rs_behavior_recovery.non_symbolic.views import KinConfig, View
 
 
 class ValueRule(enum.Enum):
@@ -68,6 +68,16 @@ class NonSymbolicConfig:
     depth, hue, near, near_hue; with ``features.kind: hue_depth_doorway`` also door,
     door_depth, door_hue, door_near_hue of what stands in front of the doorway), each
     optionally ``view:radius``; the first wins ties."""
+    kin: bool = False
+    """``rule: views``: a young discovered state takes its kin's guidance (the same
+    snapshot's state in another view, else the state it was opened beside): the kin's best
+    first among its untried solutions, and the kin's record for those it has not tried
+    once its own best agrees (docs/non_symbolic.md)."""
+    kin_tries: int = 3
+    """``kin``: tries of the kin's best solution before its record is taken."""
+    kin_rate: float = 0.75
+    """``kin``: the least success rate of the kin's best solution for its record to be
+    taken."""
     features: FeatureConfig = dataclasses.field(default_factory=FeatureConfig)
     """The feature set (grid450: the histograms of 5.1, 450 values; hue_depth; or
     hue_depth_doorway)."""
@@ -86,6 +96,10 @@ class NonSymbolicConfig:
         self.view_list()  # validates the views
         if self.pool_k < 0:
             raise ValueError(f"pool_k must be >= 0, got {self.pool_k}")
+        if self.kin_tries < 1:
+            raise ValueError(f"kin_tries must be >= 1, got {self.kin_tries}")
+        if not 0 <= self.kin_rate <= 1:
+            raise ValueError(f"kin_rate must lie in [0, 1], got {self.kin_rate}")
         if self.prefix < 1:
             raise ValueError(f"prefix must be >= 1, got {self.prefix}")
 
@@ -108,6 +122,10 @@ class NonSymbolicConfig:
         if not views:
             raise ValueError(f"views: name at least one view (known: {known})")
         return tuple(views)
+
+    def kin_config(self) -> KinConfig | None:
+        """The kin's guidance of ``rule: views`` (None: off)."""
+        return KinConfig(self.kin_tries, self.kin_rate) if self.kin else None
 
     def selector(self) -> ExperienceSelector:
         """The experience selection these settings describe."""
@@ -146,10 +164,14 @@ VIEWS = {
     "rule": ValueRule.VIEWS.value,
     "views": "hue+door_near_hue:0.08",
     "radius": 0.06,
+    "kin": True,
+    "kin_tries": 3,
+    "kin_rate": 0.75,
 }
 """``views``: discovered states in the hue view of the whole snapshot (radius 0.06) and
 the near-hue view of what stands in front of the doorway (0.08), the least predictive
-log-loss deciding (:mod:`.views`); ``config/views.yaml``, the robot's default."""
+log-loss deciding (:mod:`.views`), a young state guided by its kin (:mod:`.kin`);
+``config/views.yaml``, the robot's default."""
 PRESETS: dict[str, dict] = {
     "dynamic": {"selection": SelectionMode.DYNAMIC.value},
     "all": {"selection": SelectionMode.ALL.value},

@@ -25,6 +25,7 @@ import numpy as np
 from rs_behavior_recovery.ground_truth.action_values import ArmStatistics
 from rs_behavior_recovery.ground_truth.batch import GroundTruthBatch
 from rs_behavior_recovery.ground_truth.exploration import Exploration, Selection
+from rs_behavior_recovery.non_symbolic.kin import StateParents, nearest_states
 from rs_behavior_recovery.non_symbolic.memory import ExperienceMemory
 from rs_behavior_recovery.non_symbolic.situations import SituationDistances
 from rs_behavior_recovery.solutions import SOLUTIONS
@@ -97,6 +98,10 @@ class DiscoveryBatch:
         self.state_ = np.zeros((n_runs, 256), dtype=np.int64)
         self.n_states_ = np.zeros(n_runs, dtype=np.int64)
         self.last_state_: np.ndarray | None = None
+        self.parents_ = StateParents(n_runs)
+        self.last_parent_ = np.full(n_runs, -1, dtype=np.int64)
+        """Each run's parent of its last state (:mod:`.kin`): the nearest snapshot's state
+        when the state is new, else the one recorded when it was."""
 
     @property
     def rng_(self) -> np.random.Generator:
@@ -121,9 +126,9 @@ class DiscoveryBatch:
         distance = np.take_along_axis(
             self.distances.rows(situations), self.situation_[:, : self.n_], axis=1
         )
-        state, _ = discovered_states(
-            distance, self.state_[:, : self.n_], self.n_states_, self.radius
-        )
+        stored = self.state_[:, : self.n_]
+        state, new = discovered_states(distance, stored, self.n_states_, self.radius)
+        self.last_parent_ = np.where(new, nearest_states(distance, stored), self.parents_.of(state))
         self.last_state_ = state
         values = self.values_
         values.table_.ensure_states(int(state.max(initial=-1)) + 1)
@@ -137,6 +142,14 @@ class DiscoveryBatch:
                 ),
             )
         return arms
+
+    def parent_arms(self) -> tuple[np.ndarray, ArmStatistics]:
+        """Whether each run's last state has a parent, and the parent's action values."""
+        parent, state = self.last_parent_, self.last_state_
+        if state is None:
+            raise RuntimeError("parent_arms follows a decision")
+        has = parent >= 0
+        return has, self.values_.table_.arms(np.where(has, parent, state))
 
     def learn(
         self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
@@ -154,6 +167,7 @@ class DiscoveryBatch:
         self.action_[:, self.n_] = actions
         self.reward_[:, self.n_] = rewards
         self.n_ += 1
+        self.parents_.record(state, self.last_parent_, state >= self.n_states_)
         self.n_states_ = np.maximum(self.n_states_, state + 1)
         self.values_.learn(state, actions, rewards)
         self.last_state_ = None
@@ -178,6 +192,7 @@ class DiscoveryLearner:
         self.values_ = GroundTruthBatch(exploration, 1, n_actions, random_state)
         self.state_ = np.zeros(1024, dtype=np.int64)
         self.n_states_ = 0
+        self.parents_ = StateParents(1)
 
     @property
     def attempts(self) -> int:
@@ -185,15 +200,27 @@ class DiscoveryLearner:
 
     def state_of(self, features: np.ndarray) -> tuple[int, bool, float]:
         """The discovered state of a snapshot, whether it is new, and the nearest distance."""
+        state, new, distance, _ = self.place(features)
+        return state, new, distance
+
+    def place(self, features: np.ndarray) -> tuple[int, bool, float, int]:
+        """:meth:`state_of`, and the state's parent (:mod:`.kin`; -1: none)."""
         n = self.memory_.n_
         if n == 0:
-            return self.n_states_, True, np.inf
+            return self.n_states_, True, np.inf, -1
         index, experience = self.memory_.nearest(features, 1)
         distance = experience.distance[:, :1]
-        state, new = discovered_states(
-            distance, self.state_[index[:1]][None], np.array([self.n_states_]), self.radius
-        )
-        return int(state[0]), bool(new[0]), float(distance[0, 0])
+        stored = self.state_[index[:1]][None]
+        state, new = discovered_states(distance, stored, np.array([self.n_states_]), self.radius)
+        parent = nearest_states(distance, stored) if new[0] else self.parents_.of(state)
+        return int(state[0]), bool(new[0]), float(distance[0, 0]), int(parent[0])
+
+    def parent_arms(self, state: int, parent: int) -> tuple[np.ndarray, ArmStatistics]:
+        """Whether ``state`` has a ``parent`` (:meth:`place`), and the parent's values."""
+        table = self.values_.table_
+        table.ensure_states(max(state, parent) + 1)
+        has = np.array([parent >= 0])
+        return has, table.arms(np.array([parent if parent >= 0 else state]))
 
     def arms(self, features: np.ndarray, state: int) -> ArmStatistics:
         """The action values of ``state``, pooled with the ``pool_k`` nearest snapshots."""
@@ -219,13 +246,18 @@ class DiscoveryLearner:
         mask = None if available is None else np.asarray(available, dtype=bool)[None]
         return values.exploration.select(arms, values.attempts_, rng, mask)
 
-    def learn(self, features: np.ndarray, state: int, action: int, reward: float) -> None:
-        """Store the snapshot in ``state`` and credit the state's ``action``."""
+    def learn(
+        self, features: np.ndarray, state: int, action: int, reward: float, parent: int = -1
+    ) -> None:
+        """Store the snapshot in ``state`` (a new one with ``parent``, :meth:`place`) and
+        credit the state's ``action``."""
         n = self.memory_.n_
         if n == self.state_.size:
             self.state_ = np.concatenate([self.state_, np.zeros_like(self.state_)])
         self.memory_.add(features, action, reward)
         self.state_[n] = state
+        new = np.array([state >= self.n_states_])
+        self.parents_.record(np.array([state]), np.array([parent]), new)
         self.n_states_ = max(self.n_states_, state + 1)
         self.values_.learn(np.array([state]), np.array([action]), np.array([reward]))
 

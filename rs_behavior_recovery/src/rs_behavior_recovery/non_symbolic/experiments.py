@@ -44,6 +44,7 @@ def batch_learner(
             n_runs,
             random_state=random_state,
             blocks=config.features.hue_depth_blocks,
+            kin=config.kin_config(),
         )
     if config.rule is ValueRule.DISCOVERED_STATES:
         return DiscoveryBatch(

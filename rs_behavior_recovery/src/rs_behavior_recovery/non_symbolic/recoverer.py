@@ -64,6 +64,7 @@ class NonSymbolicRecoverer(Recoverer):
                 n_actions=len(self.actions_),
                 random_state=random_state,
                 blocks=self.config.features.hue_depth_blocks,
+                kin=self.config.kin_config(),
             )
         if self.config.rule is ValueRule.DISCOVERED_STATES:
             self.discovery_ = DiscoveryLearner(
@@ -158,7 +159,7 @@ class NonSymbolicRecoverer(Recoverer):
         self._look = (context, look)
         rng = choice_generator(self.random_state, learner.attempts)
         arms = learner.arms(look)
-        selection = learner.choose(arms, available, rng)
+        selection = learner.choose(arms, available, rng, look)
         action = int(selection.action[0])
         name = self.actions_[action].replace("_", " ")
         view = learner.views[look.view].value

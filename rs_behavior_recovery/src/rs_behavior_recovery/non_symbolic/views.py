@@ -30,6 +30,7 @@ and :func:`chosen_arms`, so the two paths decide alike.
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 from collections.abc import Sequence
 from typing import Any
@@ -39,6 +40,7 @@ import numpy as np
 from rs_behavior_recovery.ground_truth.action_values import ArmStatistics
 from rs_behavior_recovery.ground_truth.exploration import Exploration, Selection
 from rs_behavior_recovery.non_symbolic.discovery import DiscoveryBatch
+from rs_behavior_recovery.non_symbolic.kin import kin_source, preferred, with_kin
 from rs_behavior_recovery.non_symbolic.situations import SituationDistances
 from rs_behavior_recovery.solutions import SOLUTIONS
 
@@ -196,6 +198,16 @@ def chosen_arms(arms: Sequence[ArmStatistics], best: np.ndarray) -> ArmStatistic
     )
 
 
+@dataclasses.dataclass(frozen=True)
+class KinConfig:
+    """How a young state takes its kin's guidance (:mod:`.kin`)."""
+
+    tries: int = 3
+    """Tries of the source's best solution before its record is taken."""
+    rate: float = 0.75
+    """The least success rate of the source's best solution for its record to be taken."""
+
+
 class ViewsBatch:
     """Discovered states in every view; each run decides by its best-predicting view."""
 
@@ -210,6 +222,7 @@ class ViewsBatch:
         n_actions: int = len(SOLUTIONS),
         random_state: Any = None,
         blocks: int = 1,
+        kin: KinConfig | None = None,
     ) -> None:
         if not views:
             raise ValueError("views: need at least one view")
@@ -224,6 +237,7 @@ class ViewsBatch:
             for matrix, r in zip(matrices, radii, strict=True)
         ]
         self.exploration = exploration
+        self.kin = kin
         self.rng_ = np.random.default_rng(random_state)
         self.scores_ = ViewScores(n_runs, len(views), n_actions)
         self.arms_: list[ArmStatistics] = []
@@ -239,9 +253,16 @@ class ViewsBatch:
     def decide(self, situations: np.ndarray, available: np.ndarray | None = None) -> Selection:
         """A solution per run, by the action values of its least-loss view."""
         self.arms_ = [batch.state_arms(situations) for batch in self.batches_]
-        arms = chosen_arms(self.arms_, self.scores_.best())
+        view = self.scores_.best()
+        arms = chosen_arms(self.arms_, view)
         attempts = self.batches_[0].values_.attempts_
-        return self.exploration.select(arms, attempts, self.rng_, available)
+        if self.kin is None:
+            return self.exploration.select(arms, attempts, self.rng_, available)
+        parents = [batch.parent_arms() for batch in self.batches_]
+        source, has = kin_source(self.arms_, [a for _, a in parents], [h for h, _ in parents], view)
+        arms = with_kin(arms, source, has, self.kin.tries, self.kin.rate)
+        selection = self.exploration.select(arms, attempts, self.rng_, available)
+        return preferred(selection, arms, source, has, available)
 
     def learn(
         self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray

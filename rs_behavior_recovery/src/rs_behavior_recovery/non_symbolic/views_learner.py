@@ -20,8 +20,10 @@ import numpy as np
 from rs_behavior_recovery.ground_truth.action_values import ArmStatistics
 from rs_behavior_recovery.ground_truth.exploration import Exploration, Reason, Selection
 from rs_behavior_recovery.non_symbolic.discovery import DiscoveryLearner
+from rs_behavior_recovery.non_symbolic.kin import kin_source, preferred, with_kin
 from rs_behavior_recovery.non_symbolic.memory import ExperienceMemory
 from rs_behavior_recovery.non_symbolic.views import (
+    KinConfig,
     View,
     ViewScores,
     chosen_arms,
@@ -45,6 +47,8 @@ class ViewsLook:
     """(V,) the nearest remembered snapshot in each view (infinite when none)."""
     view: int
     """The view of the least running log-loss (ties: the first)."""
+    parents: np.ndarray
+    """(V,) each view's parent of the snapshot's state (:mod:`.kin`; -1: none)."""
 
 
 class ViewsLearner:
@@ -60,6 +64,7 @@ class ViewsLearner:
         n_actions: int,
         random_state: Any = None,
         blocks: int = 1,
+        kin: KinConfig | None = None,
     ) -> None:
         if not views:
             raise ValueError("views: need at least one view")
@@ -67,6 +72,7 @@ class ViewsLearner:
         self.radii = view_radii(views, radius)
         self.depth_bins = depth_bins
         self.blocks = blocks
+        self.kin = kin
         sizes = [
             m.shape[1]
             for m in view_matrices(np.zeros((1, n_features)), self.views, depth_bins, blocks)
@@ -92,33 +98,64 @@ class ViewsLearner:
             m[0] for m in view_matrices(features[None], self.views, self.depth_bins, self.blocks)
         ]
         found = [
-            learner.state_of(vector)
-            for learner, vector in zip(self.learners_, vectors, strict=True)
+            learner.place(vector) for learner, vector in zip(self.learners_, vectors, strict=True)
         ]
         return ViewsLook(
             vectors,
-            np.array([state for state, _, _ in found], dtype=np.int64),
-            np.array([new for _, new, _ in found], dtype=bool),
-            np.array([distance for _, _, distance in found]),
+            np.array([state for state, _, _, _ in found], dtype=np.int64),
+            np.array([new for _, new, _, _ in found], dtype=bool),
+            np.array([distance for _, _, distance, _ in found]),
             int(self.scores_.best()[0]),
+            np.array([parent for _, _, _, parent in found], dtype=np.int64),
         )
 
     def arms(self, look: ViewsLook) -> ArmStatistics:
-        """The action values of the deciding view's state, (1, A)."""
-        arms = [
+        """The action values of the deciding view's state, (1, A), with its kin's record
+        where that applies (:mod:`.kin`)."""
+        every = self._every_arms(look)
+        arms = chosen_arms(every, np.array([look.view]))
+        if self.kin is None:
+            return arms
+        source, has = self._source(look, every)
+        return with_kin(arms, source, has, self.kin.tries, self.kin.rate)
+
+    def choose(
+        self,
+        arms: ArmStatistics,
+        available: np.ndarray | None,
+        rng: np.random.Generator,
+        look: ViewsLook | None = None,
+    ) -> Selection:
+        """The exploration scheme's choice among ``arms`` (as the batch: the first view's
+        attempts), the kin's best first among the untried ones (with ``look``)."""
+        selection = self.learners_[0].choose(arms, available, rng)
+        if self.kin is None or look is None:
+            return selection
+        source, has = self._source(look, self._every_arms(look))
+        mask = None if available is None else np.asarray(available, dtype=bool)[None]
+        return preferred(selection, arms, source, has, mask)
+
+    def _every_arms(self, look: ViewsLook) -> list[ArmStatistics]:
+        return [
             learner.arms(vector, int(state))
             for learner, vector, state in zip(
                 self.learners_, look.vectors, look.states, strict=True
             )
         ]
-        return chosen_arms(arms, np.array([look.view]))
 
-    def choose(
-        self, arms: ArmStatistics, available: np.ndarray | None, rng: np.random.Generator
-    ) -> Selection:
-        """The exploration scheme's choice among ``arms`` (as the batch: the first view's
-        attempts)."""
-        return self.learners_[0].choose(arms, available, rng)
+    def _source(
+        self, look: ViewsLook, every: list[ArmStatistics]
+    ) -> tuple[ArmStatistics, np.ndarray]:
+        """The kin of the deciding view's state (:func:`~.kin.kin_source`)."""
+        parents = [
+            learner.parent_arms(int(state), int(parent))
+            for learner, state, parent in zip(
+                self.learners_, look.states, look.parents, strict=True
+            )
+        ]
+        return kin_source(
+            every, [a for _, a in parents], [h for h, _ in parents], np.array([look.view])
+        )
 
     def record(self, look: ViewsLook, action: int) -> tuple[int, int]:
         """Successes and tries of ``action`` in the deciding view's state."""
@@ -134,8 +171,10 @@ class ViewsLearner:
             np.array([action]),
             success_of(np.array([reward])),
         )
-        for learner, vector, state in zip(self.learners_, look.vectors, look.states, strict=True):
-            learner.learn(vector, int(state), action, reward)
+        for v, learner in enumerate(self.learners_):
+            learner.learn(
+                look.vectors[v], int(look.states[v]), action, reward, int(look.parents[v])
+            )
 
     def add_action(self) -> int:
         """Append an action (a behaviour declared a new solution) in every view."""
@@ -169,6 +208,10 @@ def explain(
     detail = ""
     if tries and reason is Reason.GREEDY:
         detail = f" (mean reward {float(arms.mean[0, action]):.2f}, the best there)"
+    elif reason is Reason.GREEDY:  # only the kin's record makes an untried one greedy
+        detail = (
+            f" (mean reward {float(arms.mean[0, action]):.2f} in a kindred state, the best there)"
+        )
     elif tries and reason is Reason.UPPER_BOUND:
         bound = float(selection.score[0])
         detail = (
