@@ -21,7 +21,8 @@ values. Every view discovers its states and keeps their action values as
 before it is seen: the success probability (reward above 0) of the chosen solution in
 its state, ``(successes + 1) / (tries + 2)`` (a Beta(1, 1) prior). Its running log-loss
 on these predictions is a proper score; each decision uses the action values of the
-view of the least loss so far (ties: the first listed). :class:`ViewsBatch` runs ``R``
+view of the least loss so far (ties: the first listed); with ``kin``, a young state there
+is guided by its kin (:mod:`.kin`). :class:`ViewsBatch` runs ``R``
 runs of an experiment; the robot's learner (:mod:`.views_learner`) is ``R = 1``. Both
 compute the views by :func:`view_matrices`, find states by
 :func:`~.discovery.discovered_states` and score and pick the views by :class:`ViewScores`
