@@ -1,6 +1,7 @@
 """A young discovered state guided by its kin (non_symbolic/kin.py)."""
 
 import numpy as np
+import pytest
 
 from rs_behavior_recovery.ground_truth.action_values import ArmStatistics
 from rs_behavior_recovery.ground_truth.exploration import Reason, Selection
@@ -14,6 +15,11 @@ from rs_behavior_recovery.non_symbolic.kin import (
     success_rate,
     with_kin,
 )
+from rs_behavior_recovery.non_symbolic.recoverer import NonSymbolicRecoverer
+from rs_behavior_recovery.recoverer import FailureContext, choice_generator
+from rs_behavior_recovery.solutions import SOLUTIONS
+
+OPTIONS = [solution.value for solution in SOLUTIONS]
 
 
 def arms_of(*rows):
@@ -21,6 +27,19 @@ def arms_of(*rows):
     count = np.array([[s + f for s, f in row] for row in rows])
     total = np.array([[0.1 * s for s, _ in row] for row in rows])
     return ArmStatistics(count, total, total * 0.1)
+
+
+def fragmented_situations(per_state=100, seed=0):
+    """Four states, each one colour class whose pixels are shared between two depth bins
+    at random: a radius of 0.06 splits each into many fragments in the joint view."""
+    rng = np.random.default_rng(seed)
+    state = np.repeat(np.arange(4), per_state)
+    near = rng.random(state.size)
+    shares = np.zeros((state.size, 10, 4))
+    shares[np.arange(state.size), state, 0] = 0.2 * near
+    shares[np.arange(state.size), state, 1] = 0.2 * (1 - near)
+    vectors = np.sqrt(shares).reshape(state.size, 40)
+    return np.concatenate([vectors, vectors], axis=1), state
 
 
 def test_the_settled_best_and_the_success_rate_come_from_the_sums():
@@ -69,17 +88,10 @@ def test_the_kin_best_comes_first_among_the_untried():
 
 
 def test_kin_lifts_a_fragmented_view_over_many_runs():
-    """Four states, each one colour class whose pixels are shared between two depth bins
-    at random: a radius of 0.06 splits each state into many fragments, and the nearest
-    remembered snapshot of a new fragment is of its own state."""
-    rng = np.random.default_rng(0)
-    state = np.repeat(np.arange(4), 100)
-    near = rng.random(state.size)
-    shares = np.zeros((state.size, 10, 4))
-    shares[np.arange(state.size), state, 0] = 0.2 * near
-    shares[np.arange(state.size), state, 1] = 0.2 * (1 - near)
-    vectors = np.sqrt(shares).reshape(state.size, 40)
-    features = np.concatenate([vectors, vectors], axis=1)
+    """The joint view alone splits each state into many fragments
+    (:func:`fragmented_situations`); the nearest remembered snapshot of a new fragment is
+    of its own state."""
+    features, state = fragmented_situations()
     best = np.array([1, 2, 0, 1])
     finals = {}
     for kin in (False, True):
@@ -96,3 +108,32 @@ def test_kin_lifts_a_fragmented_view_over_many_runs():
             hits.append(good)
         finals[kin] = float(np.mean(hits[-40:]))
     assert finals[True] > finals[False] + 0.02, finals
+
+
+@pytest.mark.parametrize("views", ["joint", "joint+door_near"])
+def test_the_robot_and_the_experiments_take_the_kin_alike(views):
+    features, state = fragmented_situations(per_state=30, seed=2)
+    best = np.array([1, 2, 0, 1])
+    taken = {}
+    for kin in (True, False):
+        settings = {**preset_config("views"), "views": views, "kin": kin}
+        config = load_non_symbolic_config(settings)
+        batch = batch_learner(config, 1, 7, features)
+        robot = NonSymbolicRecoverer(config, random_state=7)
+        rng = np.random.default_rng(3)
+        actions = []
+        for attempt, situation in enumerate(rng.integers(0, len(features), 120)):
+            batch.rng_ = choice_generator(7, attempt)  # the robot's generator per attempt
+            action = int(batch.choose(None, np.array([situation]))[0])
+            context = FailureContext("enter_room", OPTIONS, observation=features[situation])
+            decision = robot.choose(context)
+            assert decision.solution == OPTIONS[action], f"attempt {attempt}"
+            good = action == best[state[situation]]
+            p = 0.9 if good else 0.5 if action == 3 else 0.0
+            reward = 0.1 if rng.random() < p else 0.0
+            batch.learn(None, np.array([situation]), np.array([action]), np.array([reward]))
+            robot.learn(context, decision, reward)
+            actions.append(action)
+        np.testing.assert_array_equal(robot.views_.scores_.loss_, batch.loss_)
+        taken[kin] = np.array(actions)
+    assert (taken[True] != taken[False]).sum() >= 5  # the kin decided some of them
