@@ -57,6 +57,8 @@ def test_reproduce_writes_the_summary_metrics_and_report_of_a_figure(tmp_path):
     with open(tmp_path / "metrics.csv", newline="") as stream:
         metrics = {r["name"]: r for r in csv.DictReader(stream)}
     assert metrics["scenario1.n_states"]["value"] == "4"
+    # One figure is not the whole job: its time does not replace the whole job's.
+    assert "reproduce.figures_wall_s" in metrics and "reproduce.wall_s" not in metrics
     report = (tmp_path / "REPORT.md").read_text()
     assert "![fig4.1](fig4.1.png)" in report and (tmp_path / "fig4.1.png").stat().st_size > 0
 

@@ -390,10 +390,13 @@ def main(argv: list[str] | None = None) -> int:
             print("demo: failed; see its log above", flush=True)
     for name in sorted({s for key in args.figures for s in figure(key).scenarios}):
         metrics.append((f"{name}.n_states", load_scenario(name).n_states, "states"))
+    # A run of some figures into the results of a whole one keeps the whole one's time.
+    whole = set(args.figures) >= {f.key for f in FIGURES}
+    wall = "reproduce.wall_s" if whole else "reproduce.figures_wall_s"
     metrics += [
         ("reproduce.runs_per_curve", runs, "runs"),
         ("reproduce.seed", args.seed, ""),
-        ("reproduce.wall_s", f"{time.perf_counter() - total:.2f}", "s"),
+        (wall, f"{time.perf_counter() - total:.2f}", "s"),
     ]
     update_metrics(out / "metrics.csv", metrics)
     write_share(out)
