@@ -22,6 +22,7 @@ from refusals import assert_refused, run
 
 from rs_exp.dataset.cli import main as generate_dataset
 from rs_exp.experiment import main as run_experiment
+from rs_exp.live.measure import main as measure_live_demo
 from rs_exp.perception.benchmark import main as benchmark_perception
 from rs_exp.reproduce import main as reproduce
 from rs_exp.scenario import SCENARIO_DIR
@@ -276,6 +277,7 @@ OTHER_COMMANDS = {
     "features_jobs_zero": (situation_features, ["--jobs", "0"], "--jobs"),
     "benchmark_training_zero": (benchmark_perception, ["--training", "0"], "--training"),
     "benchmark_failures_negative": (benchmark_perception, ["--failures", "-1"], "--failures"),
+    "live_demo_unknown_recoverer": (measure_live_demo, ["--recoverer", "oracle"], "--recoverer"),
 }
 
 
@@ -283,13 +285,18 @@ OTHER_COMMANDS = {
 def test_bad_arguments_of_the_other_commands_are_refused_in_one_line(tmp_path, capsys, case):
     main, argv, words = OTHER_COMMANDS[case]
     prog = main.__module__.rpartition(".")[2]
-    prog = {"cli": "generate_dataset", "benchmark": "benchmark_perception"}.get(prog, prog)
+    prog = {
+        "cli": "generate_dataset",
+        "benchmark": "benchmark_perception",
+        "measure": "measure_live_demo",
+    }.get(prog, prog)
     out, metrics = tmp_path / "out", tmp_path / "metrics.csv"
     extra = {
         reproduce: ["--out", str(out), "--no-progress"],
         generate_dataset: ["--out", str(out), "--metrics", str(metrics)],
         situation_features: ["--out", str(out)],
         benchmark_perception: ["--metrics", str(metrics)],
+        measure_live_demo: ["--out", str(out), "--metrics", str(metrics)],
     }[main]
     status = run(main, [*extra, *argv])
     assert_refused(status, capsys.readouterr(), prog, words, out, metrics)

@@ -28,6 +28,9 @@ from pathlib import Path
 from rs_exp.results_io import update_metrics
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int
 
+RECOVERERS = ("ground_truth", "symbolic", "non_symbolic")
+"""What arena.launch's ``recoverer`` takes."""
+
 
 @dataclass(frozen=True)
 class Run:
@@ -76,6 +79,7 @@ def run_demo(
     frames: int = 0,
     timeout: float = 1800.0,
     scenario: str = "scenario1",
+    recoverer: str = "ground_truth",
 ) -> Run:
     """One `arena.launch`: it ends by itself after the brain's last attempt.
 
@@ -100,6 +104,7 @@ def run_demo(
         f"seed:={seed}",
         f"attempts:={attempts}",
         f"scenario:={scenario}",
+        f"recoverer:={recoverer}",
         f"record:={record}",
         "output:=log",
     ]
@@ -165,7 +170,15 @@ def main(argv: list[str] | None = None) -> int:
         help="records (run_N.jsonl) and frames/",
     )
     parser.add_argument("--frames", type=positive_int, default=4, help="failures to save as PNGs")
+    parser.add_argument(
+        "--recoverer",
+        choices=RECOVERERS,
+        default="ground_truth",
+        help="arena.launch's recoverer (default ground_truth; another one's rows are "
+        "demo.<recoverer>.*)",
+    )
     args = parser.parse_args(argv)
+    prefix = "demo." if args.recoverer == "ground_truth" else f"demo.{args.recoverer}."
     runs = []
     for n in range(args.runs):
         frames_dir = args.out / "frames" if n == 0 else None
@@ -175,6 +188,7 @@ def main(argv: list[str] | None = None) -> int:
             args.out / f"run_{n + 1}.jsonl",
             frames_dir,
             args.frames if n == 0 else 0,
+            recoverer=args.recoverer,
         )
         print(f"run {n + 1}: {len(run.attempts)} attempts in {run.wall_s:.1f} s")
         runs.append(run)
@@ -182,15 +196,15 @@ def main(argv: list[str] | None = None) -> int:
     window = min(20, len(first.attempts))
     repeatable = all(run.sequence() == first.sequence() for run in runs[1:])
     metrics = [
-        ("demo.best_rate_first20", round(first.best_rate(0, window), 4), "fraction"),
+        (f"{prefix}best_rate_first20", round(first.best_rate(0, window), 4), "fraction"),
         (
-            "demo.best_rate_last20",
+            f"{prefix}best_rate_last20",
             round(first.best_rate(len(first.attempts) - window, None), 4),
             "fraction",
         ),
-        ("demo.attempts", len(first.attempts), "attempts"),
-        ("demo.wall_s", round(first.wall_s, 1), "s"),
-        ("demo.repeatable", int(repeatable), "bool"),
+        (f"{prefix}attempts", len(first.attempts), "attempts"),
+        (f"{prefix}wall_s", round(first.wall_s, 1), "s"),
+        (f"{prefix}repeatable", int(repeatable), "bool"),
     ]
     update_metrics(args.metrics, metrics)
     for name, value, unit in metrics:
