@@ -121,6 +121,8 @@ def remember(store, recoverer, handler: FailureHandler) -> None:
 
 
 def main(argv: list[str] | None = None) -> None:
+    if hasattr(sys.stdout, "reconfigure"):  # every log line in the file, whatever ends it
+        sys.stdout.reconfigure(line_buffering=True)
     rospy.init_node("brain", argv=argv if argv is not None else sys.argv)
     try:
         config = read_config()
