@@ -90,3 +90,19 @@ def test_a_password_in_a_long_url_stays_masked():
     url = "postgresql://rs:secret@host/" + "d" * 500
     line = one_line(OSError(f"no store at {url}"))
     assert "secret" not in line and "rs:***@host" in line
+
+
+def test_a_node_entry_point_writes_its_output_line_by_line(monkeypatch):
+    import io
+
+    stream = io.TextIOWrapper(io.BytesIO(), encoding="utf-8")
+    monkeypatch.setattr("sys.stdout", stream)
+    lines = []
+
+    @entry_point("node", report=lines.append)
+    def node():
+        return 0
+
+    assert not stream.line_buffering
+    assert node([]) == 0
+    assert stream.line_buffering

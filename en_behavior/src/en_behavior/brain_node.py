@@ -48,6 +48,7 @@ from rs_behavior_recovery import registry
 from rs_behavior_recovery.recoverer import Recoverer
 from rs_msgs.msg import SolutionStatistics
 from rs_msgs.srv import GetStatistics, GetStatisticsResponse
+from rs_util.cli import line_buffered_stdout
 
 DELIVERY_GRACE = 1.0
 """Wall seconds between the last publish and the shutdown with ``~exit_when_done``."""
@@ -121,8 +122,7 @@ def remember(store, recoverer, handler: FailureHandler) -> None:
 
 
 def main(argv: list[str] | None = None) -> None:
-    if hasattr(sys.stdout, "reconfigure"):  # every log line in the file, whatever ends it
-        sys.stdout.reconfigure(line_buffering=True)
+    line_buffered_stdout()
     rospy.init_node("brain", argv=argv if argv is not None else sys.argv)
     try:
         config = read_config()

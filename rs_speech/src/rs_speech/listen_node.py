@@ -20,6 +20,7 @@ from rs_speech.audio import SAMPLE_RATE, AudioError, check, from_bytes, read_wav
 from rs_speech.config import Speech, load_speech
 from rs_speech.recognition import Recogniser
 from rs_speech.understanding import Meaning, Understood, understand
+from rs_util.cli import line_buffered_stdout
 from rs_util.concepts import Concept
 from rs_util.config import ConfigError, flatten, load_config
 
@@ -139,6 +140,8 @@ def main(argv: list[str] | None = None) -> None:
     import sys
 
     import rospy
+
+    line_buffered_stdout()
     from std_msgs.msg import String
 
     from rs_msgs.msg import AudioChunk, Heard

@@ -21,6 +21,7 @@ from rs_speech.audio import AudioError, write_wav
 from rs_speech.config import load_speech
 from rs_speech.sound_card import SoundCardError, has_card, play
 from rs_speech.synthesis import SynthesisError, Voice, synthesise
+from rs_util.cli import line_buffered_stdout
 from rs_util.config import ConfigError, flatten, load_config
 
 
@@ -110,6 +111,8 @@ def main(argv: list[str] | None = None) -> None:
     import sys
 
     import rospy
+
+    line_buffered_stdout()
     from std_msgs.msg import String
 
     from rs_msgs.msg import Spoken

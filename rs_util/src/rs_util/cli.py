@@ -51,6 +51,15 @@ INPUT_ERRORS: tuple[type[BaseException], ...] = (ValueError, OSError, RecursionE
 """What counts as bad input everywhere; a program adds its own (a store's, a dataset's)."""
 
 
+def line_buffered_stdout() -> None:
+    """Write standard output line by line: a node's log file (roslaunch's ``output=log``)
+    then holds every line even when roslaunch ends the node with SIGTERM, which leaves no
+    time to flush a buffer. Every node calls it first (:func:`entry_point` with a
+    ``report`` does)."""
+    if hasattr(sys.stdout, "reconfigure"):
+        sys.stdout.reconfigure(line_buffering=True)
+
+
 def entry_point(
     prog: str,
     *errors: type[BaseException],
@@ -58,7 +67,8 @@ def entry_point(
 ) -> Callable[[Callable[..., int | None]], Callable[..., int]]:
     """Wrap ``main(argv)`` (or ``main()``) so that the errors of bad input
     (:data:`INPUT_ERRORS` and ``errors``) print one line (to stderr, or to ``report``) and
-    return :data:`EXIT_BAD_INPUT`."""
+    return :data:`EXIT_BAD_INPUT`. With a ``report`` (a node's), standard output is
+    line-buffered first (:func:`line_buffered_stdout`)."""
 
     def wrap(main: Callable[..., int | None]) -> Callable[..., int]:
         takes_argv = bool(inspect.signature(main).parameters)
@@ -68,6 +78,8 @@ def entry_point(
             args = list(sys.argv[1:] if argv is None else argv)
             debug = DEBUG_FLAG in args or os.environ.get(DEBUG_VARIABLE, "") not in ("", "0")
             args = [arg for arg in args if arg != DEBUG_FLAG]
+            if report is not None:
+                line_buffered_stdout()
             try:
                 return (main(args) if takes_argv else main()) or 0
             except (*INPUT_ERRORS, *errors) as error:

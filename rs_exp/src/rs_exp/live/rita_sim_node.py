@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import json
 import math
-import sys
 import threading
 import time
 from collections.abc import Callable
@@ -447,10 +446,6 @@ def _dotted(tree: dict[str, Any], prefix: str = "") -> dict[str, Any]:
 @entry_point("rita_sim", report=rospy.logfatal)
 def main() -> None:
     """A bad parameter is one line in the log, and exit status 2."""
-    if hasattr(sys.stdout, "reconfigure"):
-        # Each line reaches the log file (output:=log) at once: roslaunch may end the node
-        # with SIGTERM, which leaves no time to flush a buffer (the shutdown line included).
-        sys.stdout.reconfigure(line_buffering=True)
     rospy.init_node("rita_sim")
     config, sim = _parameters()
     for key, value in flatten(config).items():
