@@ -2,31 +2,11 @@
 
 import numpy as np
 import pytest
+from views_doubles import reward_of, situations
 
 from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
 from rs_behavior_recovery.non_symbolic.experiments import batch_learner
 from rs_behavior_recovery.non_symbolic.views import View, ViewsBatch, view_features
-from rs_behavior_recovery.solutions import SOLUTIONS, Solution
-
-SAFE = SOLUTIONS.index(Solution.ALTERNATIVE_ROUTE)
-
-
-def reward_of(action, best, rng):
-    """SPEC 2 in a few lines: the best succeeds with 0.9, the safe option with 0.5."""
-    p = 0.9 if action == best else 0.5 if action == SAFE else 0.0
-    return 1.0 / 10.0 if rng.random() < p else 0.0
-
-
-def situations(per_state=40, seed=0):
-    """Four states, each one colour class, its pixels in one of four depth bins at random;
-    the whole snapshot and what stands in front of the doorway alike (hue_depth_doorway)."""
-    rng = np.random.default_rng(seed)
-    state = np.repeat(np.arange(4), per_state)
-    depth = rng.integers(0, 4, state.size)
-    shares = np.zeros((state.size, 10, 4))
-    shares[np.arange(state.size), state, depth] = 0.2 + 0.001 * rng.random(state.size)
-    vectors = np.sqrt(shares).reshape(state.size, 40)
-    return np.concatenate([vectors, vectors], axis=1), state
 
 
 def test_a_view_sums_shares_of_the_hue_x_depth_grid():
@@ -60,7 +40,7 @@ def test_the_door_views_read_the_second_half_of_the_doorway_features():
 
 
 def late_hits(config, runs=200, attempts=120, seed=5):
-    features, state = situations(seed=seed)
+    features, state = situations(seed=seed, jitter=0.001)
     rng = np.random.default_rng(seed + 1)
     best = rng.integers(0, 4, (runs, 4))
     batch = batch_learner(config, runs, seed + 2, features)

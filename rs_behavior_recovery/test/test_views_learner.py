@@ -6,16 +6,16 @@ import re
 import numpy as np
 import pytest
 import yaml
+from views_doubles import reward_of, situations
 
 from rs_behavior_recovery import registry
 from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
 from rs_behavior_recovery.non_symbolic.experiments import batch_learner
 from rs_behavior_recovery.non_symbolic.recoverer import NonSymbolicRecoverer
 from rs_behavior_recovery.recoverer import FailureContext, choice_generator
-from rs_behavior_recovery.solutions import SOLUTIONS, Solution
+from rs_behavior_recovery.solutions import SOLUTIONS
 
 OPTIONS = tuple(solution.value for solution in SOLUTIONS)
-SAFE = SOLUTIONS.index(Solution.ALTERNATIVE_ROUTE)
 CONFIG_FILE = pathlib.Path(__file__).resolve().parents[1] / "config" / "views.yaml"
 EXPLANATION = re.compile(
     r"I will (?P<solution>[a-z ]+?)(, because| to explore, a random choice:) in view "
@@ -23,24 +23,6 @@ EXPLANATION = re.compile(
     r"snapshot (?P<distance>[\d.]+) away|nothing I remember within [\d.]+)\), where "
     r"(it worked (?P<successes>\d+) of (?P<tries>\d+) times|I have not tried it yet)"
 )
-
-
-def reward_of(action, best, rng):
-    """SPEC 2 in a few lines: the best succeeds with 0.9, the safe option with 0.5."""
-    p = 0.9 if action == best else 0.5 if action == SAFE else 0.0
-    return 1.0 / 10.0 if rng.random() < p else 0.0
-
-
-def situations(per_state=40, seed=0):
-    """Four states, each one colour class, its pixels in one of four depth bins at random;
-    the whole snapshot and what stands in front of the doorway alike (hue_depth_doorway)."""
-    rng = np.random.default_rng(seed)
-    state = np.repeat(np.arange(4), per_state)
-    depth = rng.integers(0, 4, state.size)
-    shares = np.zeros((state.size, 10, 4))
-    shares[np.arange(state.size), state, depth] = 0.2 + 0.01 * rng.random(state.size)
-    vectors = np.sqrt(shares).reshape(state.size, 40)
-    return np.concatenate([vectors, vectors], axis=1), state
 
 
 def config_of(views):

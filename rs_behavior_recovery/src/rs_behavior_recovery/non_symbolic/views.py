@@ -114,6 +114,15 @@ def view_radii(views: Sequence[tuple[View, float]], radius: float) -> list[float
     return [view_radius if view_radius > 0 else radius for _, view_radius in views]
 
 
+def view_set(
+    views: Sequence[tuple[View, float]], radius: float
+) -> tuple[tuple[View, ...], list[float]]:
+    """The views of a configuration and their radii (`view_radii`); at least one."""
+    if not views:
+        raise ValueError("views: need at least one view")
+    return tuple(View(view) for view, _ in views), view_radii(views, radius)
+
+
 def success_of(rewards: np.ndarray) -> np.ndarray:
     """1.0 where an outcome succeeded (reward above 0), else 0.0."""
     return (np.asarray(rewards) > 0).astype(np.float64)
@@ -225,11 +234,8 @@ class ViewsBatch:
         blocks: int = 1,
         kin: KinConfig | None = None,
     ) -> None:
-        if not views:
-            raise ValueError("views: need at least one view")
-        self.views = tuple(View(view) for view, _ in views)
+        self.views, radii = view_set(views, radius)
         matrices = view_matrices(features, self.views, depth_bins, blocks)
-        radii = view_radii(views, radius)
         # The views' own generators are never drawn from: this batch explores.
         self.batches_ = [
             DiscoveryBatch(

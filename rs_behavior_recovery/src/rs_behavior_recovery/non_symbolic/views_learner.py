@@ -29,7 +29,7 @@ from rs_behavior_recovery.non_symbolic.views import (
     chosen_arms,
     success_of,
     view_matrices,
-    view_radii,
+    view_set,
 )
 
 
@@ -66,10 +66,7 @@ class ViewsLearner:
         blocks: int = 1,
         kin: KinConfig | None = None,
     ) -> None:
-        if not views:
-            raise ValueError("views: need at least one view")
-        self.views = tuple(View(view) for view, _ in views)
-        self.radii = view_radii(views, radius)
+        self.views, self.radii = view_set(views, radius)
         self.depth_bins = depth_bins
         self.blocks = blocks
         self.kin = kin
