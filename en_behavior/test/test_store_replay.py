@@ -60,6 +60,25 @@ def world(attempt, solution=None, seed=5):
     return state, (1.0 / (10.0 + rng.uniform(-2.5, 2.5)) if rng.random() < p else 0.0)
 
 
+def remembered(attempt, observation, state, solution, reward):
+    """The experience the brain stores of a continue-technique attempt of 10 s."""
+    return Experience(
+        attempt=attempt,
+        behaviour="enter_room",
+        parameters={},
+        observation=observation,
+        state=state,
+        solution=solution,
+        technique="continue",
+        success=reward > 0,
+        duration=10.0,
+        d_o=10.0,
+        d_a=0.0,
+        reward=reward,
+        stamp=float(attempt),
+    )
+
+
 def live(learner, store, attempts):
     """The brain's loop: choose, act, learn, remember; returns the choices."""
     choices = []
@@ -77,23 +96,7 @@ def live(learner, store, attempts):
         decision = learner.choose(context)
         _, reward = world(attempt, decision.solution)
         learner.learn(context, decision, reward)
-        store.add(
-            Experience(
-                attempt=attempt,
-                behaviour="enter_room",
-                parameters={},
-                observation=observation,
-                state=context.label,
-                solution=decision.solution,
-                technique="continue",
-                success=reward > 0,
-                duration=10.0,
-                d_o=10.0,
-                d_a=0.0,
-                reward=reward,
-                stamp=float(attempt),
-            )
-        )
+        store.add(remembered(attempt, observation, context.label, decision.solution, reward))
         choices.append(decision.solution)
     return choices
 
@@ -242,23 +245,8 @@ def test_a_restarted_non_symbolic_recoverer_learns_its_snapshots_again(tmp_path,
             decision = learner.choose(context)
             _, reward = world(attempt, decision.solution)
             learner.learn(context, decision, reward)
-            store.add(
-                Experience(
-                    attempt=attempt,
-                    behaviour="enter_room",
-                    parameters={},
-                    observation=handler.stored_observation(context),
-                    state=label,
-                    solution=decision.solution,
-                    technique="continue",
-                    success=reward > 0,
-                    duration=10.0,
-                    d_o=10.0,
-                    d_a=0.0,
-                    reward=reward,
-                    stamp=float(attempt),
-                )
-            )
+            observation = handler.stored_observation(context)
+            store.add(remembered(attempt, observation, label, decision.solution, reward))
             choices.append(decision.solution)
         return choices
 
