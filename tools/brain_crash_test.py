@@ -37,7 +37,6 @@ import os
 import re
 import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -46,17 +45,13 @@ from pathlib import Path
 
 import numpy as np
 
+from rs_util.network import free_port
+
 ROOT = Path(__file__).resolve().parents[1]
 ROBOT = "crash_brain"
 ID_RUN = 2**24
 """Ids one brain process issues at most (``en_behavior.remote.ID_RUN``)."""
 LIFE = "=== a new life of the brain\n"
-
-
-def free_port() -> int:
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        return probe.getsockname()[1]
 
 
 class Graph:

@@ -18,7 +18,6 @@ from __future__ import annotations
 import json
 import os
 import signal
-import socket
 import subprocess
 import sys
 import time
@@ -27,6 +26,7 @@ from pathlib import Path
 
 from rs_exp.results_io import update_metrics
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int
+from rs_util.network import free_port
 
 RECOVERERS = ("ground_truth", "symbolic", "non_symbolic")
 """What arena.launch's ``recoverer`` takes."""
@@ -90,7 +90,7 @@ def run_demo(
     # roslaunch runs its nodes in ROS_HOME: the node must get absolute paths.
     record = record.resolve()
     frames_dir = frames_dir.resolve() if frames_dir is not None else None
-    port = _free_port()
+    port = free_port()
     env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}")
     record.parent.mkdir(parents=True, exist_ok=True)
     if record.exists():
@@ -148,12 +148,6 @@ def _experiences(record: Path) -> int:
     if not record.exists():
         return 0
     return record.read_text(encoding="utf-8").count('"kind": "experience"')
-
-
-def _free_port() -> int:
-    with socket.socket() as probe:
-        probe.bind(("localhost", 0))
-        return probe.getsockname()[1]
 
 
 @entry_point("measure_live_demo")
