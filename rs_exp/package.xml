@@ -12,16 +12,16 @@
   <depend>rs_util</depend>
   <depend>rs_behavior_recovery</depend>
   <depend>en_behavior</depend>
+  <!-- The simulator: the dataset renders in it, the live demo runs it. -->
+  <depend>en_sim</depend>
   <!-- The experiments of perception (training, evaluation, figure 7.4 (c), the benchmark)
        and symbol_perception in the launch files. -->
   <exec_depend>rs_symbol_grounding</exec_depend>
   <!-- The speech round trip of the report. -->
   <exec_depend>rs_speech</exec_depend>
-  <!-- The live demo's rita_sim node. -->
+  <!-- The dataset world and the replay (dataset_world, replay_perception.launch). -->
   <exec_depend>geometry_msgs</exec_depend>
-  <exec_depend>nav_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>
-  <exec_depend>std_srvs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
   <!-- The live demo's measurement runs arena.launch. -->

@@ -6,9 +6,7 @@ setup(
         packages=[
             "rs_exp",
             "rs_exp.dataset",
-            "rs_exp.live",
             "rs_exp.perception",
-            "rs_exp.sim",
             "rs_exp.sweep",
         ],
         package_dir={"": "src"},

@@ -42,8 +42,10 @@
 
   <param name="use_sim_time" value="true"/>
 
-  <node name="rita_sim" pkg="rs_exp" type="rita_sim" required="true" output="$(arg output)">
-    <rosparam command="load" file="$(find rs_exp)/config/arena.yaml"/>
+  <node name="rita_sim" pkg="en_sim" type="rita_sim" required="true" output="$(arg output)">
+    <rosparam command="load" file="$(find en_sim)/config/rita_sim.yaml"/>
+    <!-- The failures of the scenario's seeded draw, as in the batch experiments. -->
+    <param name="episode/failures" value="rs_exp.arena_failures:ScenarioFailures"/>
     <param name="episode/scenario" value="$(arg scenario)"/>
     <param name="episode/seed" value="$(arg seed)"/>
     <param name="episode/attempts" value="$(arg attempts)"/>

@@ -22,7 +22,7 @@ from refusals import assert_refused, run
 
 from rs_exp.dataset.cli import main as generate_dataset
 from rs_exp.experiment import main as run_experiment
-from rs_exp.live.measure import main as measure_live_demo
+from rs_exp.live_demo import main as measure_live_demo
 from rs_exp.perception.benchmark import main as benchmark_perception
 from rs_exp.reproduce import main as reproduce
 from rs_exp.scenario import SCENARIO_DIR
@@ -288,7 +288,7 @@ def test_bad_arguments_of_the_other_commands_are_refused_in_one_line(tmp_path, c
     prog = {
         "cli": "generate_dataset",
         "benchmark": "benchmark_perception",
-        "measure": "measure_live_demo",
+        "live_demo": "measure_live_demo",
     }.get(prog, prog)
     out, metrics = tmp_path / "out", tmp_path / "metrics.csv"
     extra = {

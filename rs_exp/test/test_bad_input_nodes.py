@@ -57,10 +57,16 @@ NODES = {
         "key 'situations' is given twice",
     ),
     "rita_sim_bad_parameter": (
-        "rs_exp/nodes/rita_sim",
+        "en_sim/nodes/rita_sim",
         lambda t: ["_seed:=many"],
         "rita_sim: error:",
         "'seed'",
+    ),
+    "rita_sim_unknown_failure_plan": (
+        "en_sim/nodes/rita_sim",
+        lambda t: ["_episode/failures:=rs_exp.no_such_module:Plan"],
+        "rita_sim: error:",
+        "episode.failures: cannot import 'rs_exp.no_such_module'",
     ),
     "symbol_perception_bad_settings": (
         "rs_symbol_grounding/nodes/symbol_perception",

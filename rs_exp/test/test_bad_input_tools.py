@@ -152,8 +152,8 @@ def test_the_dissimilarity_plot_refuses_bad_files_in_one_line(tmp_path, capsys, 
 
 
 MODULES = [
-    ("rs_exp.sim.snapshot", "sim_snapshot", ["--seed", "-1"], "--seed"),
-    ("rs_exp.sim.snapshot", "sim_snapshot", ["--frames", "x"], "--frames"),
+    ("en_sim.snapshot", "sim_snapshot", ["--seed", "-1"], "--seed"),
+    ("en_sim.snapshot", "sim_snapshot", ["--frames", "x"], "--frames"),
     ("rs_exp.learned_rules", "learned_rules", ["--runs", "0"], "--runs"),
     ("rs_exp.learned_rules", "learned_rules", ["--attempts", "-4"], "--attempts"),
     ("rs_exp.perception.dataset_run", "perception_dataset_run", ["--failure-limit", "-1"], "limit"),

@@ -13,6 +13,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without devel/setup.bash
 
+from en_sim import Simulator  # noqa: E402
 from rs_exp.dataset import Dataset  # noqa: E402
 from rs_exp.dataset.cli import is_current, main  # noqa: E402
 from rs_exp.dataset.generate import (  # noqa: E402
@@ -28,7 +29,6 @@ from rs_exp.dataset.render import (  # noqa: E402
     render_sample,
     render_visible,
 )
-from rs_exp.sim import Simulator  # noqa: E402
 from rs_exp.situations import redraw_poses  # noqa: E402
 
 

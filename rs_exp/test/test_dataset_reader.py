@@ -10,11 +10,11 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without devel/setup.bash
 
+from en_sim import Simulator  # noqa: E402
+from en_sim.cloud import point_cloud  # noqa: E402
 from rs_exp.dataset import Dataset, SampleKind, rebuild_cloud  # noqa: E402
 from rs_exp.dataset.generate import GenerationOptions, generate, plan_bags  # noqa: E402
 from rs_exp.dataset.render import dataset_config, render_sample  # noqa: E402
-from rs_exp.sim import Simulator  # noqa: E402
-from rs_exp.sim.cloud import point_cloud  # noqa: E402
 
 FAILURES, TRAINING = 8, 4
 CENTRE_HEIGHT = {"box": 0.25, "ball": 0.2, "person": 1.16}

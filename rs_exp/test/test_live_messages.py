@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from geometry_msgs.msg import Twist, Vector3
 
-from rs_exp.live import messages
-from rs_exp.sim import Pose2D
-from rs_exp.sim.camera import CameraInfo
-from rs_exp.sim.cloud import POINT_XYZRGB
+from en_sim import Pose2D
+from en_sim.camera import CameraInfo
+from en_sim.cloud import POINT_XYZRGB
+from en_sim.live import messages
 
 
 def test_depth_is_32fc1_metres_with_nan_kept():

@@ -8,9 +8,9 @@ import math
 
 import pytest
 
-from rs_exp.live.config import load_config
-from rs_exp.live.world import ArenaWorld, FailureNotice, Report, Said
-from rs_exp.world_behaviours import BehaviourState, WorldBehaviour, behaviour_of, command_of
+from en_sim.live.config import load_config
+from en_sim.live.world import ArenaWorld, FailureNotice, Report, Said
+from en_sim.world_behaviours import BehaviourState, WorldBehaviour, behaviour_of, command_of
 
 SEED = 3
 FINISHED, FAILED = BehaviourState.FINISHED, BehaviourState.FAILED
@@ -22,12 +22,17 @@ def send(world, id, behaviour, command, parameters):
 
 
 def make_world(**overrides):
-    values = {"episode.seed": SEED, "episode.attempts": 40, **overrides}
+    values = {
+        "episode.failures": "rs_exp.arena_failures:ScenarioFailures",
+        "episode.seed": SEED,
+        "episode.attempts": 40,
+        **overrides,
+    }
     return ArenaWorld(load_config(values)).setup()
 
 
 def first_attempt_with(world, label):
-    labels = [world.runs.labels[s] for s in world.runs.state[0]]
+    labels = [world.failures[attempt].label for attempt in range(len(world.failures))]
     return labels.index(label)
 
 
@@ -244,7 +249,7 @@ def test_the_node_fails_a_start_it_cannot_read_and_logs_every_bad_command(monkey
 
     import rospy
 
-    from rs_exp.live.rita_sim_node import RitaSimNode
+    from en_sim.live.rita_sim_node import RitaSimNode
     from rs_msgs.msg import BehaviourCommand
 
     node, sent, logged = RitaSimNode.__new__(RitaSimNode), [], []

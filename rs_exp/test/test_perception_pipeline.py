@@ -1,4 +1,4 @@
-"""Training and evaluation end to end on frames rendered by the simulator (rs_exp.sim).
+"""Training and evaluation end to end on frames rendered by the simulator (en_sim).
 
 72 training renders (one per configuration) and 13 failure situations spread over the
 2340, cached under /tmp between runs: about 20 s of rendering the first time.

@@ -10,6 +10,8 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without devel/setup.bash
 
+from en_sim.world_behaviours import Command as Verb  # noqa: E402
+from en_sim.world_behaviours import WorldBehaviour  # noqa: E402
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution  # noqa: E402
 from rs_exp import replay_world  # noqa: E402
 from rs_exp.replay_world import (  # noqa: E402
@@ -25,8 +27,6 @@ from rs_exp.replay_world import (  # noqa: E402
 )
 from rs_exp.reward import RewardModel  # noqa: E402
 from rs_exp.scenario import load_scenario  # noqa: E402
-from rs_exp.world_behaviours import Command as Verb  # noqa: E402
-from rs_exp.world_behaviours import WorldBehaviour  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -316,9 +316,9 @@ def test_the_perception_is_the_recorded_sample_and_its_symbols_at_one_stamp(data
 def test_the_replayed_tf_tree_puts_the_camera_where_the_ground_truth_saw_it(dataset):
     """base_link's concepts (ground truth) are where the entrance frame says they are: the
     planned slot of each concept, within the placement noise, in the entrance's frame."""
+    from en_sim import Layout
+    from en_sim.config import SimConfig
     from rs_exp.dataset.frames import sample_transforms
-    from rs_exp.sim import Layout
-    from rs_exp.sim.config import SimConfig
 
     config = SimConfig()
     layout = Layout(config.arena, config.layout)

@@ -10,8 +10,8 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without devel/setup.bash
 
-from rs_exp.sim import Entrance, Layout, SimConfig, Simulator, load_config  # noqa: E402
-from rs_exp.sim.situation_scene import scene_from_situation  # noqa: E402
+from en_sim import Entrance, Layout, SimConfig, Simulator, load_config  # noqa: E402
+from en_sim.situation_scene import scene_from_situation  # noqa: E402
 from rs_exp.situations import Layout as PlannedLayout  # noqa: E402
 from rs_exp.situations import build_situations  # noqa: E402
 

@@ -24,19 +24,22 @@ TABLE = ROOT / "tools" / "dependencies.txt"
 PACKAGES = (
     "rs_util",
     "rs_msgs",
+    "en_description",
     "rs_behavior_recovery",
     "rs_symbol_grounding",
     "rs_speech",
     "en_behavior",
+    "en_sim",
     "rs_exp",
 )
 # The layer order: a package may use those of lower layers only (same layer: declared).
 LAYERS = (
     ("rs_util",),
-    ("rs_msgs",),
+    ("rs_msgs", "en_description"),
     ("rs_behavior_recovery", "rs_symbol_grounding"),
     ("rs_speech",),
     ("en_behavior",),
+    ("en_sim",),
     ("rs_exp",),
 )
 LAYER = {package: level for level, layer in enumerate(LAYERS) for package in layer}
@@ -61,6 +64,8 @@ DECLARATIONS = (
     "build_export_depend",
     *sorted(set().union(*SATISFIES.values())),
 )
+# A package's data files found by name (rs_util.files): a use of that package.
+PACKAGE_FILES = re.compile(r"""\bpackage_(?:path|dir)\(\s*["']([a-z_]+)["']""")
 FOLDER_SCOPE = dict(
     src="exec", nodes="exec", scripts="exec", launch="exec", include="build", test="test"
 )
@@ -138,6 +143,9 @@ def python_uses(package):
                 yield "py", module, scope, f"{place}:{line}"
         for program, line in commands(tree):
             yield "exe", program, scope, f"{place}:{line}"
+        for match in PACKAGE_FILES.finditer(text):
+            line = text.count("\n", 0, match.start()) + 1
+            yield "ros", match[1], scope, f"{place}:{line}"
         for module in LOADED_BY_NAME:
             lines = [n for n, source in enumerate(text.splitlines(), 1) if module in source]
             if lines:
@@ -265,7 +273,7 @@ def test_an_upward_import_inside_a_function_fails_naming_the_packages_and_the_li
     assert upward == ["rs_util imports rs_exp, a layer above it (rs_util/src/rs_util/late.py:5)"]
 
 
-def test_the_metapackage_runs_exactly_the_six_packages():
+def test_the_metapackage_runs_exactly_the_packages_of_the_workspace():
     assert declared("rs_stack") == {("buildtool_depend", "catkin")} | {
         ("exec_depend", package) for package in PACKAGES
     }
@@ -276,11 +284,11 @@ def test_a_module_missing_from_the_table_fails_naming_the_package_and_the_module
     lines = TABLE.read_text().splitlines(keepends=True)
     table.write_text("".join(line for line in lines if not line.startswith("py    std_srvs ")))
     assert len(read_table(table)) == len(read_table()) - 1
-    problems, _upward = check("rs_exp", table)
-    place = "rs_exp/src/rs_exp/live/rita_sim_node.py:"
+    problems, _upward = check("en_sim", table)
+    place = "src/en_sim/live/rita_sim_node.py:"
     unnamed = "which tools/dependencies.txt does not name: setup would not install it"
     assert any(
-        problem.startswith(f"rs_exp imports std_srvs ({place}") and problem.endswith(unnamed)
+        problem.startswith(f"en_sim imports std_srvs (en_sim/{place}") and problem.endswith(unnamed)
         for problem in problems
     ), "\n".join(problems)
 

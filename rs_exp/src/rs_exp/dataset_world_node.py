@@ -23,11 +23,11 @@ from sensor_msgs.msg import CameraInfo, Image
 from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
 
+from en_sim.perception_answer import PerceptionAnswer
 from rs_exp.dataset import Dataset
 from rs_exp.dataset.errors import DatasetError
 from rs_exp.dataset.topics import ReplayTopic
 from rs_exp.dataset_world_config import DatasetWorldConfig, flatten, load_config
-from rs_exp.perception_answer import PerceptionAnswer
 from rs_exp.replay_world import (
     FAILURE_REASON,
     Command,

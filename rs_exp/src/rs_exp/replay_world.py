@@ -40,16 +40,16 @@ from typing import Protocol
 
 import numpy as np
 
-from rs_behavior_recovery.solutions import SOLUTIONS, Solution
-from rs_exp.reward import RewardModel
-from rs_exp.scenario import Scenario
-from rs_exp.world_behaviours import (
+from en_sim.world_behaviours import (
     BehaviourState,
     WorldBehaviour,
     behaviour_of,
     command_of,
 )
-from rs_exp.world_behaviours import Command as Verb
+from en_sim.world_behaviours import Command as Verb
+from rs_behavior_recovery.solutions import SOLUTIONS, Solution
+from rs_exp.reward import RewardModel
+from rs_exp.scenario import Scenario
 
 FAILURE_REASON = "the entrance is blocked"
 REASONS = {
@@ -366,9 +366,9 @@ def perception_messages(
     situation alone."""
     import genpy
 
+    from en_sim.live.messages import symbolic_representation
     from rs_exp.dataset.frames import sample_transforms
     from rs_exp.dataset.replay import replay_messages
-    from rs_exp.live.messages import symbolic_representation
 
     if dataset is None:
         concepts = _situations()[attempt.shown].concepts

@@ -215,7 +215,7 @@ GALLERIES: tuple[tuple[str, str, str], ...] = (
     (
         "Live demo in the simulator",
         "live_demo/frames/attempt_00[12]_*.png",
-        "The first failures of the live demo run (`python -m rs_exp.live.measure`): the robot's "
+        "The first failures of the live demo run (`python -m rs_exp.live_demo`): the robot's "
         "colour view, a top view and a side view, as thesis figure 7.4 (a), (b), (d). The "
         "`demo.*` metrics above are that run's.",
     ),

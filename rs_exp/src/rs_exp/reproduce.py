@@ -380,7 +380,7 @@ def main(argv: list[str] | None = None) -> int:
             )
         print(f"  wall time {wall:.1f} s", flush=True)
     if args.demo if args.demo is not None else not args.quick:
-        from rs_exp.live.measure import main as measure_demo
+        from rs_exp.live_demo import main as measure_demo
 
         print("demo: 100 attempts of scenario 1 in the simulator, twice", flush=True)
         if (

@@ -55,7 +55,7 @@ ORIENTATION_NOISE = 0.5
 class Layout:
     """Nominal concept positions in the robot's nominal frame (x ahead, y left), metres.
 
-    The same numbers as the simulator's ``layout`` block (``rs_exp/urdf/simulator.yaml``).
+    The same numbers as the simulator's ``layout`` block (``en_sim/config/simulator.yaml``).
     """
 
     nearby: float = 1.8

@@ -108,7 +108,7 @@ class Intrinsics:
 
     @classmethod
     def from_camera_info(cls, info) -> Intrinsics:
-        """From anything with a row-major 3 x 3 ``K`` (sensor_msgs/CameraInfo, rs_exp.sim)."""
+        """From anything with a row-major 3 x 3 ``K`` (sensor_msgs/CameraInfo, en_sim)."""
         k = list(info.K)
         return cls(fx=float(k[0]), fy=float(k[4]), cx=float(k[2]), cy=float(k[5]))
 

@@ -1,5 +1,5 @@
 """The dataset of thesis 3.8 and 7.1 (SPEC 8, 9): 2340 failure situations and 720 training
-samples, rendered by `rs_exp.sim`, stored as rosbags with an index, read without a master.
+samples, rendered by `en_sim`, stored as rosbags with an index, read without a master.
 
 - `plan`: what is rendered (seeded); `render`: one sample with the simulator (ROS-free);
 - `encoding`, `messages`, `topics`, `bag_writer`: the bags; `index`: ``index.json``;

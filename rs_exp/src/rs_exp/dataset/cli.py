@@ -16,8 +16,8 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from en_sim.config import SimConfig
 from rs_exp.results_io import update_metrics
-from rs_exp.sim.config import SimConfig
 from rs_exp.situations import SITUATION_SEED, PoseNoise
 from rs_util.cli import ArgumentParser, entry_point
 from rs_util.config import ConfigError, parse_overrides

@@ -2,14 +2,14 @@
 
 The bags store no cloud: an organised cloud is a pure function of what they store, exactly
 as a ROS depth_image_proc ``point_cloud_xyzrgb`` nodelet makes it from the same topics
-(`rs_exp.cloud`). Only numpy: no simulator needed.
+(`en_sim.organised_cloud`). Only numpy: no simulator needed.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from rs_exp.cloud import POINT_XYZRGB, OrganisedCloud, back_project
+from en_sim.organised_cloud import POINT_XYZRGB, OrganisedCloud, back_project
 
 __all__ = ["POINT_XYZRGB", "OrganisedCloud", "rebuild_cloud"]
 

@@ -12,37 +12,38 @@ so that symbol perception looks up what it would look up on the robot.
 from __future__ import annotations
 
 import functools
-import math
 
 from geometry_msgs.msg import TransformStamped
 from tf2_msgs.msg import TFMessage
 
-from rs_exp.sim import Entrance, Layout, Pose2D
-from rs_exp.sim.config import SimConfig
+from en_sim import Entrance, Layout, Pose2D
+from en_sim.config import SimConfig
+from en_sim.frames import ENTRANCE_FRAME, ROBOT_FRAME, WORLD_FRAME, on_floor, stand_frame
 
 from .plan import ENTRANCES, Place
 from .truth import GroundTruth, Pose3D
 
-WORLD_FRAME = "odom"
-ROBOT_FRAME = "base_link"
-ENTRANCE_FRAME = "entrance"
+__all__ = [
+    "ENTRANCE_FRAME",
+    "ROBOT_FRAME",
+    "WORLD_FRAME",
+    "entrance_pose",
+    "place_frame",
+    "sample_transforms",
+]
 
 
 def place_frame(place: str, layout: Layout | None = None) -> Pose2D:
     """The stand frame of a sample's place in the world: an entrance's stand pose, or the
     origin for the empty place."""
-    if Place(place) is Place.EMPTY:
-        return Pose2D(0.0, 0.0, 0.0)
-    return (layout or _layout()).stand_pose(Entrance(ENTRANCES.index(Place(place))))
+    entrance = None if Place(place) is Place.EMPTY else Entrance(ENTRANCES.index(Place(place)))
+    return stand_frame(entrance, layout or _layout())
 
 
 def entrance_pose(place: str, layout: Layout | None = None) -> Pose3D:
     """`place_frame` as the pose of the ``entrance`` frame in ``odom``: on the floor, turned
     about z."""
-    stand = place_frame(place, layout)
-    return Pose3D(
-        (stand.x, stand.y, 0.0), (0.0, 0.0, math.sin(stand.yaw / 2.0), math.cos(stand.yaw / 2.0))
-    )
+    return Pose3D(*on_floor(place_frame(place, layout)))
 
 
 def sample_transforms(truth: GroundTruth, stamp) -> TFMessage:

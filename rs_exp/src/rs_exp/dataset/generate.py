@@ -213,7 +213,7 @@ def _start_worker(overrides: dict, progress_queue) -> None:
     """Once per worker process (and again when the settings change, as they may on a
     long-lived cluster worker): one simulator, one pybullet connection."""
     global _simulator, _simulator_overrides, _progress_queue
-    from rs_exp.sim import Simulator
+    from en_sim import Simulator
 
     from .render import dataset_config
 

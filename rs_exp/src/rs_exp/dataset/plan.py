@@ -74,7 +74,7 @@ class Place(enum.StrEnum):
 
 
 ENTRANCES = (Place.WEST, Place.SOUTH, Place.EAST)
-"""In the order of `rs_exp.sim.Entrance`."""
+"""In the order of `en_sim.Entrance`."""
 
 
 @dataclasses.dataclass(frozen=True)

@@ -17,8 +17,8 @@ import dataclasses
 import numpy as np
 import pybullet as pb
 
-from rs_exp.sim import ArenaMode, CameraInfo, Entrance, Simulator, load_config, scene_from_situation
-from rs_exp.sim.config import SimConfig
+from en_sim import ArenaMode, CameraInfo, Entrance, Simulator, load_config, scene_from_situation
+from en_sim.config import SimConfig
 from rs_exp.situations import THESIS_NOISE, PoseNoise, redraw_poses
 
 from .plan import DEFAULT_VISIBILITY, ENTRANCES, Place, PlannedSample, Visibility

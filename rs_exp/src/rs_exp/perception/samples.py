@@ -6,7 +6,7 @@ keeps them in a cache folder (one .npz per sample), so that a second run costs n
 rendering. Both yield the ``(rgb, depth, intrinsics, ground_truth, camera_pose)`` samples
 of `rs_symbol_grounding.pipeline`. The camera pose is the camera's optical frame in the
 sample's reference frame, the frame its labels are positions in: for a failure the stand
-frame of its entrance (`rs_exp.sim.Layout.stand_pose`), for a training sample the empty
+frame of its entrance (`en_sim.Layout.stand_pose`), for a training sample the empty
 place's origin. A robot knows that pose from its localisation (tf); here it comes from the
 ground truth:
 
@@ -71,8 +71,8 @@ def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple
                 yield cached
                 continue
             if sim is None:
+                from en_sim import Simulator
                 from rs_exp.dataset.render import dataset_config
-                from rs_exp.sim import Simulator
 
                 sim = Simulator(dataset_config(), seed=0).setup()
             from rs_exp.dataset.render import render_visible

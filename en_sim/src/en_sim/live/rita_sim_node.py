@@ -1,0 +1,460 @@
+"""The `rita_sim` node: RITA in the pybullet arena, and the executor of the brain's behaviours.
+
+Thin ROS glue over `ArenaWorld` (ROS-free). One loop in the main thread owns pybullet:
+subscribers and services only queue what arrived, under a lock; each loop step moves the
+queue into the world, advances it (`ArenaWorld.tick`), publishes what came out, the
+sensors that are due and `/clock`. Topics, parameters and the lock-step are described in
+docs/live_demo.md.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import threading
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import rospy
+import tf2_ros
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud2
+from std_msgs.msg import String
+from std_srvs.srv import Trigger, TriggerResponse
+
+from en_sim import Entrance
+from en_sim import load_config as load_sim_config
+from en_sim.frames import ENTRANCE_FRAME, WORLD_FRAME, on_floor, stand_frame
+from en_sim.perception_answer import PerceptionAnswer
+from en_sim.world_behaviours import BehaviourState, Command, behaviour_of, command_of
+from rs_msgs.msg import (
+    BehaviourCommand,
+    BehaviourStatus,
+    Experience,
+    FailureEvent,
+    KeyValue,
+    SymbolicRepresentation,
+)
+from rs_util.cli import entry_point
+
+from . import messages
+from .config import LiveConfig, flatten, load_config
+from .world import ArenaWorld, FailureNotice, Report, Said
+
+FRAME_DELIVERY = 0.3
+"""Wall seconds a failure's camera frame is given to reach its subscribers before the
+failure's status is published (simulated time stands still meanwhile)."""
+_FRAMES = ("laser_link", "top_camera_rgb_optical_frame", "lower_camera_rgb_optical_frame")
+_CAMERA_TOPICS = (
+    "camera/rgb/image_raw",
+    "camera/depth/image_raw",
+    "camera/rgb/camera_info",
+    "camera/depth/camera_info",
+    "camera/depth/points",
+)
+
+
+class _Schedule:
+    """When a periodic stream is due, in simulated time (0 Hz: never)."""
+
+    def __init__(self, rate: float) -> None:
+        self.period = 1.0 / rate if rate > 0 else math.inf
+        self.next = 0.0
+
+    def due(self, now: float) -> bool:
+        if now + 1e-9 < self.next:
+            return False
+        self.next = max(self.next + self.period, now) if math.isfinite(self.period) else math.inf
+        return True
+
+
+class RitaSimNode:
+    def __init__(self, config: LiveConfig, sim_overrides: dict[str, Any]) -> None:
+        self.config = config
+        self.world = ArenaWorld(config, load_sim_config(overrides=sim_overrides))
+        self.lock = threading.Lock()
+        self.inbox: list[Callable[[], None]] = []
+        rates = config.rates
+        self.schedules = {
+            name: _Schedule(getattr(rates, name))
+            for name in ("clock", "odom", "joint_states", "scan", "camera")
+        }
+        self.record = Path(config.record) if config.record else None
+        self._recorded: set[int] = set()  # attempt numbers already in the record
+
+    # -- middleware ---------------------------------------------------------------------
+    def setup(self) -> None:
+        self.world.setup()
+        p = rospy.Publisher
+        self.clock = p("/clock", Clock, queue_size=10)
+        self.odom = p("odom", Odometry, queue_size=10)
+        self.joints = p("joint_states", JointState, queue_size=10)
+        self.scan = p("scan", LaserScan, queue_size=10)
+        self.rgb = p("camera/rgb/image_raw", Image, queue_size=2)
+        self.depth = p("camera/depth/image_raw", Image, queue_size=2)
+        self.rgb_info = p("camera/rgb/camera_info", CameraInfo, queue_size=2)
+        self.depth_info = p("camera/depth/camera_info", CameraInfo, queue_size=2)
+        self.points = p("camera/depth/points", PointCloud2, queue_size=2)
+        self.status = p("behaviour/status", BehaviourStatus, queue_size=100)
+        self.failure = p("failure", FailureEvent, queue_size=100)
+        self.truth = p("world/truth", String, queue_size=1000)
+        self.label = p("ground_truth/label", String, queue_size=10, latch=True)
+        # What the symbolic recoverer sees until symbol perception runs: the scene's truth.
+        self.symbols = p("symbols", SymbolicRepresentation, queue_size=10)
+        self.say = p("say", String, queue_size=100)
+        self.answer = PerceptionAnswer()
+        self._pose_stamp: float | None = None
+        if not self.config.truth_symbols:
+            rospy.Subscriber("symbols", SymbolicRepresentation, self.answer.received, queue_size=10)
+        self.tf = tf2_ros.TransformBroadcaster()
+        self.static_tf = tf2_ros.StaticTransformBroadcaster()
+        self.commands = rospy.Subscriber(
+            "behaviour/command", BehaviourCommand, self._queue(self._command), queue_size=1000
+        )
+        rospy.Subscriber("cmd_vel", rospy.AnyMsg, self._queue(self._cmd_vel), queue_size=10)
+        rospy.Subscriber("say", String, self._queue(self._heard), queue_size=100)
+        if self.record:
+            self.record.parent.mkdir(parents=True, exist_ok=True)
+            self.record.write_text("")
+            rospy.Subscriber("recovery/experience", Experience, self._experience, queue_size=1000)
+        rospy.Service("~save_frames", Trigger, self._in_loop(self._save_frames))
+        rospy.Service("~render", Trigger, self._in_loop(self._render))
+        frames = self.world.sensor_frames(_FRAMES)
+        self.static_tf.sendTransform(
+            [messages.transform("base_link", link, *frames[link], 0.0) for link in _FRAMES]
+        )
+
+    def _queue(self, handler: Callable[[Any], None]) -> Callable[[Any], None]:
+        def cache(message: Any) -> None:
+            with self.lock:
+                self.inbox.append(lambda: handler(message))
+
+        return cache
+
+    def _in_loop(self, work: Callable[[], str]) -> Callable[[Any], TriggerResponse]:
+        """A service handler that has the loop do `work` (pybullet is the loop's) and waits."""
+
+        def serve(_request: Any) -> TriggerResponse:
+            done, answer = threading.Event(), {}
+
+            def job() -> None:
+                try:
+                    answer["message"], answer["success"] = work(), True
+                except Exception as error:  # reported to the caller, the node goes on
+                    answer["message"], answer["success"] = f"{type(error).__name__}: {error}", False
+                done.set()
+
+            with self.lock:
+                self.inbox.append(job)
+            if not done.wait(timeout=30.0):
+                return TriggerResponse(success=False, message="the simulation loop is not running")
+            return TriggerResponse(**answer)
+
+        return serve
+
+    # -- inputs (run by the loop) -------------------------------------------------------
+    def _command(self, message: BehaviourCommand) -> None:
+        parameters = {p.key: p.value for p in message.parameters}
+        command: Command | None = None
+        try:
+            command = command_of(message.command)
+            self.world.command(message.id, behaviour_of(message.behaviour), command, parameters)
+        except ValueError as error:
+            rospy.logerr(
+                "rita_sim: cannot %s %s %d: %s",
+                message.command,
+                message.behaviour,
+                message.id,
+                error,
+            )
+            if command is Command.START:  # the brain waits for the behaviour's end
+                failed = BehaviourState.FAILED.value
+                status = BehaviourStatus(
+                    id=message.id, behaviour=message.behaviour, state=failed, reason=str(error)
+                )
+                self._publish_status(status, self.world.now)
+
+    def _cmd_vel(self, raw: rospy.AnyMsg) -> None:
+        kind = raw._connection_header.get("type", "?")
+        sender = raw._connection_header.get("callerid", "?")
+        if kind != "geometry_msgs/Twist":
+            rospy.logerr_throttle(
+                5.0,
+                f"rita_sim: cmd_vel must be geometry_msgs/Twist; ignored a {kind} from {sender}",
+            )
+            return
+        try:
+            linear, angular = messages.twist_values(Twist().deserialize(raw._buff))
+            if not self.world.drive_manual(linear, angular):
+                rospy.logwarn_throttle(5.0, "rita_sim: cmd_vel ignored while a behaviour drives")
+        except Exception as error:  # a broken message must not stop the simulator
+            rospy.logerr_throttle(2.0, f"rita_sim: ignored a cmd_vel from {sender}: {error}")
+
+    def _heard(self, message: String) -> None:
+        if message._connection_header.get("callerid") == rospy.get_name():
+            return  # our own `ask` was heard when it was said
+        moved = self.world.hear(message.data)
+        if moved:
+            rospy.loginfo("rita_sim: %s stepped aside after %r", ", ".join(moved), message.data)
+
+    def _experience(self, message: Experience) -> None:  # subscriber thread: file only
+        self._append(
+            {
+                "kind": "experience",
+                "attempt": message.attempt,
+                "solution": message.solution,
+                "success": message.success,
+                "duration": round(message.duration, 4),
+                "reward": message.reward,
+                "stamp": message.header.stamp.to_sec(),
+            }
+        )
+
+    # -- the loop -----------------------------------------------------------------------
+    def wait_for_peers(self, timeout: float = 60.0) -> None:
+        """Hold time still until a brain (and `~truth_subscribers` test nodes) listen.
+
+        Counted here, on the publishers' side: a subscriber may count its connection a second
+        before the publisher does, and what is published meanwhile does not reach it. Test
+        nodes listen to `world/truth` and `failure`, as the brain does to `failure`."""
+        needed = rospy.get_param("~truth_subscribers", 0)
+        deadline = time.monotonic() + timeout
+        self.clock.publish(Clock(clock=messages.stamp(self.world.now)))
+        while not rospy.is_shutdown() and time.monotonic() < deadline:
+            if (
+                self.status.get_num_connections()
+                and self.commands.get_num_connections()
+                and self.truth.get_num_connections() >= needed
+                and (not needed or self.failure.get_num_connections() >= needed + 1)
+            ):
+                time.sleep(0.5)  # let the remaining subscriptions settle
+                return
+            time.sleep(0.05)
+        rospy.logwarn("rita_sim: starting although not every peer is connected")
+
+    def spin(self) -> None:
+        self.wait_for_peers()
+        pacing = self.config.pacing
+        while not rospy.is_shutdown():
+            began = time.monotonic()
+            with self.lock:
+                inbox, self.inbox = self.inbox, []
+            for job in inbox:
+                job()
+            busy = self.world.busy
+            dt = self.world.tick()
+            self._publish_outbox()
+            self._publish_sensors()
+            self.clock.publish(Clock(clock=messages.stamp(self.world.now)))
+            wall = (
+                pacing.idle_wall
+                if not busy
+                else (dt / pacing.max_speed if pacing.max_speed else 0.0)
+            )
+            time.sleep(max(0.0, wall - (time.monotonic() - began)))
+
+    def close(self) -> None:
+        """After the loop (ROS shut down): record the last episode, disconnect pybullet."""
+        self._write_episodes(final=True)
+        self.world.close()
+        rospy.loginfo(
+            "rita_sim: shut down after %d episodes; pybullet disconnected", self.world.next_attempt
+        )
+
+    def _publish_outbox(self) -> None:
+        items = self.world.take_outbox()
+        if self.config.rates.camera_on_failure and self.config.truth_symbols:
+            # The failure's frame before its status and event: a brain that decides on the
+            # camera images (the non-symbolic recoverer) has them when it hears of it.
+            if any(isinstance(item, FailureNotice) for item in items):
+                if self._publish_camera().startswith("published"):
+                    time.sleep(FRAME_DELIVERY)  # simulated time stands still meanwhile
+        for item in items:
+            if isinstance(item, Report):
+                self._publish_report(item)
+            elif isinstance(item, FailureNotice):
+                self._publish_failure(item)
+            elif isinstance(item, Said):
+                self.say.publish(String(data=item.sentence))
+        self._write_episodes()
+
+    def _publish_report(self, report: Report) -> None:
+        message = BehaviourStatus(
+            id=report.id,
+            behaviour=report.behaviour.value,
+            state=report.state.value,
+            reason=report.reason,
+            label=report.label,
+        )
+        self._publish_status(message, report.stamp)
+
+    def _publish_status(self, message: BehaviourStatus, stamp: float) -> None:
+        message.header.stamp = messages.stamp(stamp)
+        self.status.publish(message)
+
+    def _publish_failure(self, notice: FailureNotice) -> None:
+        episode = self.world.episode
+        self.truth.publish(
+            String(
+                data=json.dumps(
+                    {
+                        "stamp": notice.stamp,
+                        "attempt": notice.attempt,
+                        "label": notice.label,
+                        "best": notice.best,
+                        "situation": episode.situation,
+                        "entrance": episode.entrance,
+                    }
+                )
+            )
+        )
+        self.label.publish(String(data=notice.label))
+        if self.config.truth_symbols:
+            self.symbols.publish(
+                messages.symbolic_representation(
+                    self.world.failures[episode.attempt - 1].concepts, notice.stamp
+                )
+            )
+        else:
+            self._perceive_failure(notice)
+        event = FailureEvent(
+            behaviour_id=notice.id,
+            behaviour=notice.behaviour.value,
+            reason=notice.reason,
+            label=notice.label,
+            parameters=[KeyValue(k, v) for k, v in notice.parameters.items()],
+        )
+        event.header.stamp = messages.stamp(notice.stamp)
+        self.failure.publish(event)
+        if self.config.frames_dir and notice.attempt <= self.config.frames_at_failures:
+            self.world.sim.save_frames(self.config.frames_dir, f"attempt_{notice.attempt:03d}")
+
+    def _perceive_failure(self, notice: FailureNotice) -> None:
+        """The failure's camera frame to symbol perception; simulated time stands still
+        (the loop waits here) until its symbols come, so the brain decides on them."""
+        self.answer.expect(messages.stamp(self.world.now))
+        self._publish_pose()  # tf at the frame's stamp: time stands still until the answer
+        self._publish_camera()
+        if not self.answer.wait(self.config.perception_timeout):
+            rospy.logwarn(
+                "rita_sim: no symbols for the frame of attempt %d within %.1f s "
+                "(is symbol_perception running?)",
+                notice.attempt,
+                self.config.perception_timeout,
+            )
+
+    def _publish_pose(self) -> None:
+        """tf now, once per stamp: ``odom -> base_link`` and ``odom -> entrance``, the stand
+        frame of the entrance the robot tries to enter, which the ground truth's locations
+        are in (`en_sim.frames`)."""
+        now = self.world.now
+        if now == self._pose_stamp:
+            return
+        self._pose_stamp = now
+        transforms = [messages.odom_transform(self.world.sim.odometry(), now)]
+        episode = self.world.episode
+        if episode is not None:
+            stand = stand_frame(Entrance[episode.entrance.upper()], self.world.layout)
+            position, orientation = on_floor(stand)
+            transforms.append(
+                messages.transform(WORLD_FRAME, ENTRANCE_FRAME, position, orientation, now)
+            )
+        self.tf.sendTransform(transforms)
+
+    def _publish_sensors(self) -> None:
+        world, now = self.world, self.world.now
+        if self.schedules["odom"].due(now):
+            pose, (v, omega) = world.sim.odometry(), world.velocity()
+            self.odom.publish(messages.odometry(pose, v, omega, now))
+            self._publish_pose()
+        if self.schedules["joint_states"].due(now):
+            self.joints.publish(messages.joint_state(world.sim.joint_states(), now))
+        if self.schedules["scan"].due(now) and self.scan.get_num_connections():
+            self.scan.publish(messages.laser_scan(world.scan(), now))
+        if self.schedules["camera"].due(now):
+            self._publish_camera()
+
+    def _publish_camera(self) -> str:
+        """Render the top camera if anyone listens (simulated time stands still meanwhile)."""
+        publishers = (self.rgb, self.depth, self.rgb_info, self.depth_info, self.points)
+        if not any(p.get_num_connections() for p in publishers):
+            return "nobody subscribes to the camera topics"
+        now, frame = self.world.now, self.world.sim.render("top")
+        optical = frame.info.frame_id
+        self.rgb.publish(messages.image(frame.rgb, "rgb8", optical, now))
+        self.depth.publish(messages.image(frame.depth.astype("float32"), "32FC1", optical, now))
+        info = messages.camera_info(frame.info, now)
+        self.rgb_info.publish(info)
+        self.depth_info.publish(info)
+        if self.points.get_num_connections():
+            cloud = self.world.sim.point_cloud(frame).to_structured()
+            self.points.publish(messages.point_cloud2(cloud, optical, now))
+        return f"published a frame at {now:.2f} s"
+
+    def _render(self) -> str:
+        return self._publish_camera()
+
+    def _save_frames(self) -> str:
+        directory = self.config.frames_dir or "frames"
+        attempt = self.world.episode.attempt if self.world.episode else 0
+        prefix = f"attempt_{attempt:03d}_t{self.world.now:.1f}"
+        paths = self.world.sim.save_frames(directory, prefix)
+        return " ".join(str(path) for path in paths.values())
+
+    # -- the record ---------------------------------------------------------------------
+    def _write_episodes(self, final: bool = False) -> None:
+        """Record every episode whose outcome is known, the current one as soon as it has
+        one (a measurement may stop the launch right after the brain's last attempt)."""
+        if not self.record:
+            return
+        episodes = list(self.world.finished_episodes)
+        current = self.world.episode
+        if current is not None and (final or current.success is not None):
+            episodes.append(current)
+        for episode in episodes:
+            if episode.attempt not in self._recorded:
+                self._append({"kind": "attempt", **episode.as_dict()})
+                self._recorded.add(episode.attempt)
+
+    def _append(self, record: dict[str, Any]) -> None:
+        with self.lock, open(self.record, "a", encoding="utf-8") as stream:
+            stream.write(json.dumps(record) + "\n")
+
+
+def _parameters() -> tuple[LiveConfig, dict[str, Any]]:
+    """The private parameters as a `LiveConfig` and the simulator's overrides (`~sim/...`)."""
+    values = dict(rospy.get_param("~", {}))
+    values.pop("truth_subscribers", None)
+    sim = _dotted(values.pop("sim", {}) or {})
+    return load_config(values), sim
+
+
+def _dotted(tree: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for key, value in tree.items():
+        if isinstance(value, dict):
+            out.update(_dotted(value, f"{prefix}{key}."))
+        else:
+            out[prefix + key] = value
+    return out
+
+
+@entry_point("rita_sim", report=rospy.logfatal)
+def main() -> None:
+    """A bad parameter is one line in the log, and exit status 2."""
+    rospy.init_node("rita_sim")
+    config, sim = _parameters()
+    for key, value in flatten(config).items():
+        rospy.loginfo("rita_sim: %s = %r", key, value)
+    for key, value in sim.items():
+        rospy.loginfo("rita_sim: sim.%s = %r", key, value)
+    node = RitaSimNode(config, sim)
+    node.setup()
+    try:
+        node.spin()
+    finally:
+        node.close()
