@@ -17,9 +17,10 @@ import sys
 import time
 from pathlib import Path
 
+from rs_exp import workspace
 from rs_exp.figures import FIG_4_1
 from rs_exp.report import write_report
-from rs_exp.reproduce import FULL_RUNS, default_results_dir, figure_specs
+from rs_exp.reproduce import FULL_RUNS, figure_specs
 from rs_exp.results_io import update_metrics
 from rs_exp.runner import available_cores, run_curves
 from rs_util.cli import ArgumentParser, entry_point, positive_int
@@ -59,7 +60,7 @@ def main(argv: list[str] | None = None) -> int:
         f"figure 4.1, {len(specs)} curves x {args.runs} runs x 200 attempts on {cores} "
         f"process(es): median {median:.2f} s ({verdict} the {TARGET_S:.0f} s target)"
     )
-    out = args.out or default_results_dir()
+    out = args.out or workspace.results_dir()
     update_metrics(
         out / "metrics.csv",
         [

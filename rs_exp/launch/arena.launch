@@ -36,7 +36,10 @@
   <arg name="speech" default="false"/>
   <arg name="non_symbolic_config" default="views.yaml"/>
   <arg name="non_symbolic_file" value="$(eval arg('non_symbolic_config') if '/' in arg('non_symbolic_config') else find('rs_behavior_recovery') + '/config/' + arg('non_symbolic_config'))"/>
-  <arg name="templates" default="$(find rs_exp)/../data/perception/templates.npz"/>
+  <!-- The folder of the main job's data/ (rs_exp.workspace): $RS_WORKSPACE, else the source
+       space; from an install space set RS_WORKSPACE, or this argument, or the paths below. -->
+  <arg name="workspace" default="$(eval optenv('RS_WORKSPACE') or find('rs_exp') + '/..')"/>
+  <arg name="templates" default="$(arg workspace)/data/perception/templates.npz"/>
   <!-- Test nodes that must listen to world/truth before simulated time starts. -->
   <arg name="truth_subscribers" default="0"/>
 

@@ -5,8 +5,11 @@
        sees. Templates: the main job's (data/perception), or train them with
        `python -m rs_exp.perception.dataset_run`.
        roslaunch rs_exp replay_perception.launch scenario:=scenario3 attempts:=200 -->
-  <arg name="dataset" default="$(find rs_exp)/../data/dataset"/>
-  <arg name="templates" default="$(find rs_exp)/../data/perception/templates.npz"/>
+  <!-- The folder of the main job's data/ (rs_exp.workspace): $RS_WORKSPACE, else the source
+       space; from an install space set RS_WORKSPACE, or this argument, or the paths below. -->
+  <arg name="workspace" default="$(eval optenv('RS_WORKSPACE') or find('rs_exp') + '/..')"/>
+  <arg name="dataset" default="$(arg workspace)/data/dataset"/>
+  <arg name="templates" default="$(arg workspace)/data/perception/templates.npz"/>
   <arg name="wait_for_templates" default="0.0"/>
   <arg name="wait_for_dataset" default="0.0"/>
   <arg name="scenario" default="scenario1"/>

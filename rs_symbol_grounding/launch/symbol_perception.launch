@@ -2,7 +2,10 @@
   <!-- Symbol perception on RITA's top camera: the templates of
        `python -m rs_exp.perception.dataset_run` (the main job writes them to
        data/perception), properties judged in `reference_frame`. -->
-  <arg name="templates" default="$(find rs_symbol_grounding)/../data/perception/templates.npz"/>
+  <!-- The folder of the main job's data/: $RS_WORKSPACE, else the source space; from an
+       install space set RS_WORKSPACE, or this argument, or templates. -->
+  <arg name="workspace" default="$(eval optenv('RS_WORKSPACE') or find('rs_symbol_grounding') + '/..')"/>
+  <arg name="templates" default="$(arg workspace)/data/perception/templates.npz"/>
   <arg name="input" default="images"/>             <!-- images | cloud -->
   <arg name="reference_frame" default="base_link"/>
   <arg name="camera" default="camera"/>

@@ -3,7 +3,7 @@
 For every figure of :data:`rs_exp.figures.FIGURES` (or those named by ``--figures``) it runs
 all curves (1000 runs each, the thesis's 3.7; ``--quick``: 100 runs, a smoke check that
 finishes well within 3 minutes) and writes into the results folder (default
-``<workspace>/results``):
+``<workspace>/results``, :mod:`rs_exp.workspace`):
 
 - ``<figure>.png``: one panel per scenario, one curve per method, 95% bands;
 - ``<figure>/<scenario>__<method>.csv``: ``attempt,mean,ci_low,ci_high`` per curve;
@@ -44,14 +44,6 @@ from rs_util.stats import welch_t_test
 
 FULL_RUNS = 1000
 QUICK_RUNS = 100
-
-
-def default_results_dir() -> Path:
-    """``<workspace>/results``: the source space holding this package, else ``./results``."""
-    root = Path(__file__).resolve().parents[3]
-    if (root / "rs_exp").is_dir():
-        return root / "results"
-    return Path.cwd() / "results"
 
 
 def figure_specs(spec: FigureSpec, runs: int, seed: int) -> list[CurveSpec]:
@@ -324,7 +316,7 @@ def main(argv: list[str] | None = None) -> int:
             figure(key)
         except ValueError as error:
             raise InputError(f"--figures: {error}") from None
-    out = args.out or default_results_dir()
+    out = args.out or workspace.results_dir()
     out.mkdir(parents=True, exist_ok=True)
     runs = args.runs or (QUICK_RUNS if args.quick else FULL_RUNS)
     total = time.perf_counter()

@@ -17,9 +17,10 @@ from pathlib import Path
 import numpy as np
 
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
+from rs_util.files import package_path
 from rs_util.input_files import InputFileError, load_yaml
 
-DEFAULT_PATH = Path(__file__).resolve().parents[2] / "config" / "rewards.yaml"
+DEFAULT_PATH = package_path("rs_exp", "config", "rewards.yaml")
 """``rs_exp/config/rewards.yaml``: the table of thesis 3.8.1."""
 FIELDS = ("d", "alpha", "p")
 """A solution's row: base duration, noise half width, success probability."""

@@ -30,9 +30,10 @@ from rs_exp.reward import RewardModel
 from rs_exp.scene_formulas import SceneFormula
 from rs_exp.situations import Situation, build_situations
 from rs_util.concepts import NOTHING, Colour, ConceptType
+from rs_util.files import package_path
 from rs_util.input_files import InputFileError, load_yaml
 
-SCENARIO_DIR = Path(__file__).resolve().parents[2] / "scenarios"
+SCENARIO_DIR = package_path("rs_exp", "scenarios")
 """Where scenario names are looked up: ``rs_exp/scenarios``."""
 
 

@@ -1,8 +1,11 @@
 """Where the main job keeps what it generates: ``data/`` and ``results/`` of the workspace.
 
-Both folders are ignored by git. Everything the experiments derive from the dataset (the
-non-symbolic features of every situation, the perceived symbols) is cached under
-``data/`` beside the dataset it came from, so that a second run of the main job reuses it.
+The workspace is the catkin source space this code runs from (also from its devel space;
+both folders are ignored by git there). An install space holds no generated data: from it
+the workspace is the current directory. ``RS_WORKSPACE`` names another folder in either case.
+Everything the experiments derive from the dataset (the non-symbolic features of every
+situation, the perceived symbols) is cached under ``data/`` beside the dataset it came from,
+so that a second run of the main job reuses it.
 """
 
 from __future__ import annotations
@@ -10,13 +13,18 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from rs_util.files import source_space
+
+WORKSPACE_VARIABLE = "RS_WORKSPACE"
+"""The folder of ``data/`` and ``results/`` when it is not the default."""
+
 
 def workspace_root() -> Path:
-    """The catkin source space holding this package (``RS_WORKSPACE`` overrides it)."""
-    if os.environ.get("RS_WORKSPACE"):
-        return Path(os.environ["RS_WORKSPACE"])
-    root = Path(__file__).resolve().parents[3]
-    return root if (root / "rs_exp").is_dir() else Path.cwd()
+    """``$RS_WORKSPACE``, else the source space holding this package, else (run from an install
+    space) the current directory."""
+    if os.environ.get(WORKSPACE_VARIABLE):
+        return Path(os.environ[WORKSPACE_VARIABLE])
+    return source_space() or Path.cwd()
 
 
 def data_dir() -> Path:

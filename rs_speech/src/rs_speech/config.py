@@ -14,9 +14,10 @@ from rs_speech.commands import Command, read_commands
 from rs_speech.grammar import Grammar
 from rs_speech.synthesis import Voice
 from rs_util.config import ConfigError, load_config
+from rs_util.files import package_path
 from rs_util.input_files import InputFileError, load_yaml
 
-CONFIG = Path(__file__).resolve().parents[2] / "config" / "speech.yaml"
+CONFIG = package_path("rs_speech", "config", "speech.yaml")
 
 
 @dataclasses.dataclass(frozen=True)

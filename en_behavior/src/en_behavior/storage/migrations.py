@@ -1,8 +1,8 @@
 """The versioned schema: finding the Alembic scripts, checking a database's revision, upgrading.
 
-The scripts live in ``en_behavior/migrations`` beside ``src/``; an installed package
-finds them under ``share/en_behavior/migrations`` of a ``CMAKE_PREFIX_PATH`` entry, and
-``RS_EXPERIENCE_MIGRATIONS`` overrides both. A store upgrades its database to the newest
+The scripts are the package's ``migrations`` folder (``rs_util.files``: beside ``src/`` in
+the source and devel space, ``share/en_behavior/migrations`` in an install space);
+``RS_EXPERIENCE_MIGRATIONS`` overrides it. A store upgrades its database to the newest
 revision when it opens it, inside the caller's transaction, so that a crash during an
 upgrade leaves the old schema, not half of the new one.
 """
@@ -22,6 +22,7 @@ from alembic.runtime.migration import MigrationContext
 from alembic.script import ScriptDirectory
 
 from en_behavior.storage.errors import ForeignDatabaseError, NewerSchemaError, StoreError
+from rs_util.files import PackageNotFoundError, package_path
 
 MIGRATIONS_VARIABLE = "RS_EXPERIENCE_MIGRATIONS"
 VERSION_TABLE = "alembic_version"
@@ -36,15 +37,19 @@ def migrations_directory() -> Path:
     candidates = []
     if os.environ.get(MIGRATIONS_VARIABLE):
         candidates.append(Path(os.environ[MIGRATIONS_VARIABLE]))
-    candidates.append(Path(__file__).resolve().parents[3] / "migrations")  # source, devel
-    for prefix in filter(None, os.environ.get("CMAKE_PREFIX_PATH", "").split(os.pathsep)):
-        candidates.append(Path(prefix) / "share" / "en_behavior" / "migrations")  # install
+    try:
+        candidates.append(package_path("en_behavior", "migrations"))
+    except PackageNotFoundError as error:
+        missing = f"; {error}"
+    else:
+        missing = ""
     for candidate in candidates:
         if (candidate / "env.py").is_file():
             return candidate
     raise StoreError(
         "cannot find the experience store migrations; looked in "
-        + ", ".join(str(candidate) for candidate in candidates)
+        + ", ".join([str(candidate) for candidate in candidates] or ["no folder"])
+        + missing
     )
 
 

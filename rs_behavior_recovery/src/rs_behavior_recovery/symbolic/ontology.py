@@ -22,9 +22,10 @@ from typing import Any
 
 from rs_behavior_recovery.symbolic.errors import OntologyError
 from rs_util.concepts import ENGLISH, NOTHING, WORDS, Facet, SentenceForms, Side
+from rs_util.files import package_path
 from rs_util.input_files import InputFileError, load_yaml
 
-CONFIG_DIR = Path(__file__).resolve().parents[3] / "config"
+CONFIG_DIR = package_path("rs_behavior_recovery", "config")
 """The package's ``config`` folder, where the default data files live."""
 
 
