@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(rs_exp)
 
-find_package(catkin REQUIRED COMPONENTS rospy std_msgs rs_msgs)
+find_package(catkin REQUIRED COMPONENTS rospy std_msgs rs_msgs rs_util)
 catkin_python_setup()
 catkin_package(CATKIN_DEPENDS rospy std_msgs rs_msgs)
 
@@ -19,8 +19,7 @@ list(APPEND NODES scripts/benchmark_perception)
 list(APPEND NODES nodes/save_frames)
 # The dataset world: scenario failures replayed from the dataset bags (docs/dataset.md).
 list(APPEND NODES nodes/dataset_world)
-if(NODES)
-  catkin_install_python(PROGRAMS ${NODES} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endif()
+rs_util_install_python(PROGRAMS ${NODES} DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
+# What the code finds through rs_util.files: launch files, rewards, scenarios and sweeps.
+install(DIRECTORY launch config scenarios sweeps DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,11 +1,11 @@
 cmake_minimum_required(VERSION 3.0.2)
 project(rs_speech)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS rs_util)
 catkin_python_setup()
 catkin_package()
 
 # The speak and listen nodes, and the round trip of voice and ears (ROS-free).
-catkin_install_python(PROGRAMS nodes/speak nodes/listen scripts/speech_round_trip
+rs_util_install_python(PROGRAMS nodes/speak nodes/listen scripts/speech_round_trip
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION} OPTIONAL)
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

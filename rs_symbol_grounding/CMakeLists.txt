@@ -10,7 +10,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS rs_util)
 find_package(PCL 1.10 REQUIRED COMPONENTS common features search kdtree segmentation sample_consensus)
 find_package(pybind11 CONFIG REQUIRED)
 
@@ -41,7 +41,7 @@ install(TARGETS rs_symbol_grounding_core
 install(TARGETS _core LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS nodes/symbol_perception DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+rs_util_install_python(PROGRAMS nodes/symbol_perception DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_core test/test_core.cpp)

@@ -3,4 +3,5 @@ project(rs_util)
 
 find_package(catkin REQUIRED)
 catkin_python_setup()
-catkin_package()
+# rs_util_install_python for the packages' nodes and scripts (cmake/rs_util-extras.cmake).
+catkin_package(CFG_EXTRAS rs_util-extras.cmake)
