@@ -21,6 +21,7 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -80,18 +81,23 @@ def run_demo(
     timeout: float = 1800.0,
     scenario: str = "scenario1",
     recoverer: str = "ground_truth",
+    env: Mapping[str, str] | None = None,
 ) -> Run:
     """One `arena.launch`: it ends by itself after the brain's last attempt.
 
     The brain exits after its `attempts` attempts (arena.launch's `exit_when_done`) and the
     launch with it; `timeout` guards against a launch that does not end. `wall_s` is from the
-    launch to the record's last experience (polled every 0.5 s), without the shutdown.
+    launch to the record's last experience (polled every 0.5 s), without the shutdown. `env`
+    is the environment of the launch (default: this process's; another one may have sourced
+    another workspace).
     """
     # roslaunch runs its nodes in ROS_HOME: the node must get absolute paths.
     record = record.resolve()
     frames_dir = frames_dir.resolve() if frames_dir is not None else None
     port = free_port()
-    env = dict(os.environ, ROS_MASTER_URI=f"http://localhost:{port}")
+    environment = dict(
+        os.environ if env is None else env, ROS_MASTER_URI=f"http://localhost:{port}"
+    )
     record.parent.mkdir(parents=True, exist_ok=True)
     if record.exists():
         record.unlink()
@@ -113,7 +119,7 @@ def run_demo(
     began = time.monotonic()
     process = subprocess.Popen(
         command,
-        env=env,
+        env=environment,
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
         start_new_session=True,
