@@ -27,10 +27,10 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 for package in ("rs_behavior_recovery", "rs_util"):
     sys.path.insert(0, str(ROOT / package / "src"))
 
+from rs_behavior_recovery.methods import method_config  # noqa: E402
 from rs_behavior_recovery.non_symbolic import NonSymbolicRecoverer, snapshot_features  # noqa: E402
 from rs_behavior_recovery.non_symbolic.config import (  # noqa: E402
     load_non_symbolic_config,
-    preset_config,
 )
 from rs_behavior_recovery.non_symbolic.features import FeatureConfig  # noqa: E402
 from rs_behavior_recovery.recoverer import Decision, FailureContext  # noqa: E402
@@ -87,7 +87,7 @@ def main(argv: list[str] | None = None) -> int:
     rng = np.random.default_rng(args.seed)
     scenes = state_scenes(args.states, rng)
     best = rng.integers(0, len(OPTIONS), args.states)
-    config = load_non_symbolic_config(preset_config(args.preset))
+    config = load_non_symbolic_config(method_config(f"non_symbolic/{args.preset}"))
     features = config.features
     recoverer = NonSymbolicRecoverer(config, random_state=args.seed)
     for _ in range(args.experiences):

@@ -25,9 +25,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 for package in ("rs_behavior_recovery", "rs_util"):
     sys.path.insert(0, str(ROOT / package / "src"))
 
+from rs_behavior_recovery.methods import method_config  # noqa: E402
 from rs_behavior_recovery.recoverer import FailureContext  # noqa: E402
 from rs_behavior_recovery.solutions import SOLUTIONS  # noqa: E402
-from rs_behavior_recovery.symbolic.config import preset_config  # noqa: E402
 from rs_behavior_recovery.symbolic.recoverer import create_symbolic  # noqa: E402
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int  # noqa: E402
 
@@ -55,9 +55,9 @@ def random_scene(rng: np.random.Generator) -> list[dict]:
 
 LEARNERS = {
     "symbolic": {},
-    "symbolic.calibrated": preset_config("calibrated"),
+    "symbolic.calibrated": method_config("symbolic/calibrated"),
     "symbolic.calibrated8": {
-        **preset_config("calibrated"),
+        **method_config("symbolic/calibrated"),
         "representations": "representations.yaml",
     },
 }

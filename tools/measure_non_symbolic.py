@@ -49,7 +49,8 @@ from pathlib import Path
 
 import numpy as np
 
-from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
+from rs_behavior_recovery.methods import method_config
+from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config
 from rs_behavior_recovery.non_symbolic.features import N_FEATURES
 from rs_behavior_recovery.non_symbolic.situations import SituationDistances
 from rs_behavior_recovery.non_symbolic.views import View, view_features
@@ -112,7 +113,7 @@ def incremental_runs(
             situation,
             failures.best,
             failures.state,
-            load_non_symbolic_config(preset_config(preset)),
+            load_non_symbolic_config(method_config(f"non_symbolic/{preset}")),
             seed,
         )
         for preset in presets

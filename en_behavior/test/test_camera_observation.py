@@ -8,7 +8,7 @@ from en_behavior.failure_handling import FailureHandler, describe_observation
 from en_behavior.memory import Memory
 from en_behavior.ros_perception import CONVERTERS, camera_image
 from rs_behavior_recovery import registry
-from rs_behavior_recovery.non_symbolic.config import preset_config
+from rs_behavior_recovery.methods import method_config
 from rs_behavior_recovery.recoverer import FailureContext
 from rs_behavior_recovery.solutions import SOLUTIONS
 
@@ -48,7 +48,7 @@ def test_colour_plus_depth_is_one_observation_when_both_are_recent():
     assert set(observation) == {"colour", "depth"}
     assert describe_observation(observation) == "colour:6x8x3 depth:6x8"
     # ... which the non-symbolic recoverer of the live robot (views) describes and decides on.
-    recoverer = registry.create("non_symbolic", preset_config("views"), random_state=1)
+    recoverer = registry.create("non_symbolic", method_config("non_symbolic/views"), random_state=1)
     options = [solution.value for solution in SOLUTIONS]
     decision = recoverer.choose(FailureContext("enter_room", options, observation=observation))
     assert decision.solution in options and "a new state 0" in decision.explanation

@@ -12,8 +12,8 @@ import pytest
 from en_behavior.experience import Experience, InMemoryExperienceStore
 from en_behavior.storage import SqlExperienceStore, context_from_experience, replay
 from rs_behavior_recovery.ground_truth import GroundTruthRecoverer
+from rs_behavior_recovery.methods import method_config
 from rs_behavior_recovery.recoverer import Decision, FailureContext, Recoverer
-from rs_behavior_recovery.symbolic.config import preset_config
 
 SOLUTIONS = ("continue", "push", "ask", "alternative_route")
 STATES = {"none": "continue", "ball": "push", "box": "alternative_route", "person": "ask"}
@@ -139,7 +139,7 @@ def test_a_restarted_recoverer_makes_exactly_the_choices_of_an_uninterrupted_one
                 "ground_truth", {"exploration": {"scheme": "ie"}}, random_state=3
             )
         if name == "symbolic_calibrated":
-            return registry.create("symbolic", preset_config("calibrated"), random_state=3)
+            return registry.create("symbolic", method_config("symbolic/calibrated"), random_state=3)
         return registry.create(name, random_state=3)
 
     uninterrupted = InMemoryExperienceStore()
@@ -229,10 +229,12 @@ def test_a_restarted_non_symbolic_recoverer_learns_its_snapshots_again(tmp_path,
     # a restarted brain learns them again and chooses as the uninterrupted one.
     from en_behavior.failure_handling import FailureHandler
     from rs_behavior_recovery import registry
-    from rs_behavior_recovery.non_symbolic.config import preset_config as non_symbolic_preset
+    from rs_behavior_recovery.methods import method_config
 
     def make():
-        return registry.create("non_symbolic", non_symbolic_preset(preset), random_state=3)
+        return registry.create(
+            "non_symbolic", method_config(f"non_symbolic/{preset}"), random_state=3
+        )
 
     def run(learner, store, attempts):
         handler = FailureHandler(learner, observation_key="colour+depth")
@@ -263,10 +265,10 @@ def test_a_restarted_non_symbolic_recoverer_learns_its_snapshots_again(tmp_path,
 
 def test_a_stored_observation_without_features_is_refused_in_one_line():
     from rs_behavior_recovery import registry
-    from rs_behavior_recovery.non_symbolic.config import preset_config as non_symbolic_preset
+    from rs_behavior_recovery.methods import method_config
     from rs_behavior_recovery.non_symbolic.errors import SnapshotError
 
-    learner = registry.create("non_symbolic", non_symbolic_preset("views"), random_state=3)
+    learner = registry.create("non_symbolic", method_config("non_symbolic/views"), random_state=3)
     old = FailureContext("enter_room", ("push",), observation=("colour:24x32x3", "depth:24x32"))
     with pytest.raises(SnapshotError, match="holds no hue_depth_doorway features"):
         learner.learn(old, Decision("push"), 0.1)

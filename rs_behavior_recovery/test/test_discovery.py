@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from rs_behavior_recovery import registry
-from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
+from rs_behavior_recovery.methods import method_config
+from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config
 from rs_behavior_recovery.non_symbolic.discovery import discovered_states
 from rs_behavior_recovery.non_symbolic.experiments import batch_learner
 from rs_behavior_recovery.non_symbolic.recoverer import NonSymbolicRecoverer
@@ -13,7 +14,7 @@ from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 
 OPTIONS = tuple(solution.value for solution in SOLUTIONS)
 SAFE = SOLUTIONS.index(Solution.ALTERNATIVE_ROUTE)
-CONFIG = load_non_symbolic_config(preset_config("discovery"))
+CONFIG = load_non_symbolic_config(method_config("non_symbolic/discovery"))
 
 
 def reward_of(action, best, rng):
@@ -61,8 +62,8 @@ def test_the_robot_and_the_experiments_decide_alike_for_one_seed():
 
 def test_a_restarted_robot_replays_its_experience_into_the_same_states():
     features, state = situations(seed=3)
-    robot = registry.create("non_symbolic", preset_config("discovery"), random_state=5)
-    again = registry.create("non_symbolic", preset_config("discovery"), random_state=5)
+    robot = registry.create("non_symbolic", method_config("non_symbolic/discovery"), random_state=5)
+    again = registry.create("non_symbolic", method_config("non_symbolic/discovery"), random_state=5)
     rng = np.random.default_rng(4)
     for situation in rng.integers(0, len(features), 40):
         context = FailureContext("enter_room", OPTIONS, observation=features[situation])

@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
+from rs_behavior_recovery.methods import method_config
 from rs_behavior_recovery.non_symbolic import SnapshotError, snapshot_features
-from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
+from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config
 from rs_behavior_recovery.non_symbolic.features import FeatureConfig, FeatureSet, as_feature_vector
 from rs_behavior_recovery.non_symbolic.hue_depth import HueDepthConfig
 
@@ -95,9 +96,9 @@ def test_a_ready_vector_must_have_the_feature_set_s_length():
 
 
 def test_the_preset_and_the_yaml_name_the_feature_set():
-    config = load_non_symbolic_config(preset_config("discovery"))
+    config = load_non_symbolic_config(method_config("non_symbolic/discovery"))
     assert config.features.kind is FeatureSet.HUE_DEPTH
-    views = load_non_symbolic_config(preset_config("views"))
+    views = load_non_symbolic_config(method_config("non_symbolic/views"))
     assert views.features.kind is FeatureSet.HUE_DEPTH_DOORWAY
     assert views.features.n_features == 80 and views.features.hue_depth_blocks == 2
     assert load_non_symbolic_config({"features.kind": "grid450"}).features.n_features == 450

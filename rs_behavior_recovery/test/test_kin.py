@@ -6,7 +6,8 @@ import pytest
 from rs_behavior_recovery.ground_truth.action_values import ArmStatistics
 from rs_behavior_recovery.ground_truth.exploration import Reason, Selection
 from rs_behavior_recovery.ground_truth.exploration.base import code
-from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
+from rs_behavior_recovery.methods import method_config
+from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config
 from rs_behavior_recovery.non_symbolic.experiments import batch_learner
 from rs_behavior_recovery.non_symbolic.kin import (
     kin_source,
@@ -95,7 +96,12 @@ def test_kin_lifts_a_fragmented_view_over_many_runs():
     best = np.array([1, 2, 0, 1])
     finals = {}
     for kin in (False, True):
-        settings = {**preset_config("views"), "views": "joint", "radius": 0.06, "kin": kin}
+        settings = {
+            **method_config("non_symbolic/views"),
+            "views": "joint",
+            "radius": 0.06,
+            "kin": kin,
+        }
         batch = batch_learner(load_non_symbolic_config(settings), 300, 3, features)
         draws = np.random.default_rng(4)
         hits = []
@@ -116,7 +122,7 @@ def test_the_robot_and_the_experiments_take_the_kin_alike(views):
     best = np.array([1, 2, 0, 1])
     taken = {}
     for kin in (True, False):
-        settings = {**preset_config("views"), "views": views, "kin": kin}
+        settings = {**method_config("non_symbolic/views"), "views": views, "kin": kin}
         config = load_non_symbolic_config(settings)
         batch = batch_learner(config, 1, 7, features)
         robot = NonSymbolicRecoverer(config, random_state=7)

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from rs_behavior_recovery import registry
+from rs_behavior_recovery.methods import method_config
 from rs_behavior_recovery.recoverer import FailureContext
 from rs_behavior_recovery.symbolic import bayes
 from rs_behavior_recovery.symbolic.calibrated import CalibratedBatch, ExploreBy
@@ -15,7 +16,6 @@ from rs_behavior_recovery.symbolic.config import (
     SymbolicLearner,
     build,
     load_symbolic_config,
-    preset_config,
 )
 from rs_behavior_recovery.symbolic.ontology import Ontology
 from rs_behavior_recovery.symbolic.representations import load_representations
@@ -27,7 +27,7 @@ NAMES = [r.name for r in REPRESENTATIONS]
 OPTIONS = ("continue", "push", "ask", "alternative_route")
 CONTINUE, PUSH, ASK, ROUTE = range(4)
 COLOURS = ("red", "green", "blue", "yellow")
-CALIBRATED = load_symbolic_config(preset_config("calibrated"))
+CALIBRATED = load_symbolic_config(method_config("symbolic/calibrated"))
 
 
 def blocking(kind, colour):
@@ -152,7 +152,7 @@ def test_each_way_of_exploring_settles_on_the_solution_that_works(explore_by):
 
 
 def recoverer_that_learned(seed=0, attempts=80):
-    recoverer = registry.create("symbolic", preset_config("calibrated"), random_state=seed)
+    recoverer = registry.create("symbolic", method_config("symbolic/calibrated"), random_state=seed)
     assert isinstance(recoverer, CalibratedRecoverer)
     rng = np.random.default_rng(seed)
     for _ in range(attempts):
@@ -188,7 +188,7 @@ def test_the_explanation_says_the_counts_that_decided():
 
 
 def test_a_first_explanation_says_the_solution_was_not_tried_yet():
-    recoverer = registry.create("symbolic", preset_config("calibrated"), random_state=0)
+    recoverer = registry.create("symbolic", method_config("symbolic/calibrated"), random_state=0)
     decision = recoverer.choose(FailureContext("enter_room", OPTIONS, observation=[]))
     assert decision.explanation.endswith("yet when there is nothing (representation original).")
     assert decision.state == "original:nothing"

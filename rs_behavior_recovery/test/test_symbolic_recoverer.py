@@ -3,11 +3,11 @@
 import pytest
 import yaml
 
+from rs_behavior_recovery.methods import method_config
 from rs_behavior_recovery.recoverer import FailureContext
 from rs_behavior_recovery.symbolic.config import (
     SymbolicConfig,
     load_symbolic_config,
-    preset_config,
 )
 from rs_behavior_recovery.symbolic.errors import RepresentationError, SentenceError
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
@@ -103,8 +103,8 @@ def test_an_exploration_step_says_so():
 
 
 def test_the_experiment_presets_name_plain_and_dynamic_settings():
-    assert preset_config("bayes") == {"use": ["original"]}
-    assert preset_config("dynamic, epsilon=0.05") == {"epsilon": 0.05}
-    assert load_symbolic_config(preset_config("bayes")).use == ("original",)
+    assert method_config("symbolic/bayes") == {"use": ["original"]}
+    assert method_config("symbolic/dynamic, epsilon=0.05") == {"epsilon": 0.05}
+    assert load_symbolic_config(method_config("symbolic/bayes")).use == ("original",)
     with pytest.raises(ValueError, match="unknown symbolic preset 'greedy'"):
-        preset_config("greedy")
+        method_config("symbolic/greedy")

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from views_doubles import reward_of, situations
 
-from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
+from rs_behavior_recovery.methods import method_config
+from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config
 from rs_behavior_recovery.non_symbolic.experiments import batch_learner
 from rs_behavior_recovery.non_symbolic.views import View, ViewsBatch, view_features
 
@@ -58,9 +59,11 @@ def late_hits(config, runs=200, attempts=120, seed=5):
 def test_the_coarser_view_wins_where_depth_only_fragments_the_states():
     # 200 seeded runs of 120 attempts: the joint view opens up to 16 states for the 4,
     # the hue view 4; the views learner decides by the hue view and learns faster.
-    joint, _ = late_hits(load_non_symbolic_config({**preset_config("views"), "views": "joint"}))
+    joint, _ = late_hits(
+        load_non_symbolic_config({**method_config("non_symbolic/views"), "views": "joint"})
+    )
     views, batch = late_hits(
-        load_non_symbolic_config({**preset_config("views"), "views": "joint+hue"})
+        load_non_symbolic_config({**method_config("non_symbolic/views"), "views": "joint+hue"})
     )
     assert isinstance(batch, ViewsBatch)
     assert views > 0.8 and views > joint + 0.03, (views, joint)

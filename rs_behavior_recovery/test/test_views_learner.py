@@ -9,7 +9,8 @@ import yaml
 from views_doubles import reward_of, situations
 
 from rs_behavior_recovery import registry
-from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config, preset_config
+from rs_behavior_recovery.methods import method_config
+from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config
 from rs_behavior_recovery.non_symbolic.experiments import batch_learner
 from rs_behavior_recovery.non_symbolic.recoverer import NonSymbolicRecoverer
 from rs_behavior_recovery.recoverer import FailureContext, choice_generator
@@ -26,7 +27,7 @@ EXPLANATION = re.compile(
 
 
 def config_of(views):
-    return load_non_symbolic_config({**preset_config("views"), "views": views})
+    return load_non_symbolic_config({**method_config("non_symbolic/views"), "views": views})
 
 
 @pytest.mark.parametrize("views", ["hue+near_hue", "near_hue+hue", "joint+depth+hue"])
@@ -57,7 +58,7 @@ def test_the_robot_and_the_experiments_decide_alike_for_one_seed(views):
 
 def test_the_explanation_names_the_view_its_state_and_the_counts_that_decided():
     features, state = situations(seed=3)
-    robot = registry.create("non_symbolic", preset_config("views"), random_state=4)
+    robot = registry.create("non_symbolic", method_config("non_symbolic/views"), random_state=4)
     rng = np.random.default_rng(5)
     seen = set()
     for situation in rng.integers(0, len(features), 120):
@@ -87,8 +88,8 @@ def test_the_explanation_names_the_view_its_state_and_the_counts_that_decided():
 
 def test_a_restarted_robot_replays_its_experience_into_the_same_choices():
     features, _ = situations(seed=6)
-    robot = registry.create("non_symbolic", preset_config("views"), random_state=5)
-    again = registry.create("non_symbolic", preset_config("views"), random_state=5)
+    robot = registry.create("non_symbolic", method_config("non_symbolic/views"), random_state=5)
+    again = registry.create("non_symbolic", method_config("non_symbolic/views"), random_state=5)
     rng = np.random.default_rng(7)
     for situation in rng.integers(0, len(features), 60):
         context = FailureContext("enter_room", OPTIONS, observation=features[situation])
@@ -109,7 +110,7 @@ def test_a_snapshot_and_a_new_solution_name_work_on_the_robot():
     colour = np.zeros((48, 64, 3), dtype=np.uint8)
     colour[..., 0] = 200
     depth = np.full((48, 64), 1.5, dtype=np.float32)
-    robot = registry.create("non_symbolic", preset_config("views"), random_state=1)
+    robot = registry.create("non_symbolic", method_config("non_symbolic/views"), random_state=1)
     options = (*OPTIONS, "wait")
     context = FailureContext("enter_room", options, observation={"colour": colour, "depth": depth})
     decision = robot.choose(context)
@@ -129,7 +130,7 @@ def dotted(mapping, prefix=""):
 
 
 def test_views_yaml_holds_the_tuned_preset():
-    preset = preset_config("views")
+    preset = method_config("non_symbolic/views")
     written = dotted(yaml.safe_load(CONFIG_FILE.read_text()))
     assert {key: written.get(key) for key in preset} == preset
     assert load_non_symbolic_config(CONFIG_FILE) == load_non_symbolic_config(preset)

@@ -161,7 +161,7 @@ RUN_ARGUMENTS = {
     "unknown_scenario": (["--scenario", "scenario9"], "no such scenario file"),
     "missing_scenario_file": (["--scenario", "/nonexistent/s.yaml"], "no such scenario"),
     "unknown_recoverer": (["--recoverer", "wizard"], "unknown recoverer 'wizard'"),
-    "unknown_preset": (["--exploration", "greedy"], "unknown exploration preset"),
+    "unknown_preset": (["--exploration", "greedy"], "unknown ground_truth preset 'greedy'"),
     "bad_override_value": (["--exploration", "egreedy,epsilon=lots"], "epsilon"),
     "override_out_of_range": (["--exploration", "egreedy,epsilon=7"], "epsilon"),
     "unknown_override": (["--exploration", "egreedy,zeta=1"], "unknown key 'zeta'"),

@@ -11,6 +11,7 @@ import functools
 import numpy as np
 import pytest
 
+from rs_behavior_recovery.methods import method_config
 from rs_behavior_recovery.non_symbolic import (
     NonSymbolicConfig,
     SituationDistances,
@@ -20,7 +21,6 @@ from rs_behavior_recovery.non_symbolic import (
     load_situation_distances,
     snapshot_features,
 )
-from rs_behavior_recovery.non_symbolic.config import preset_config
 from rs_exp.batches import run_non_symbolic_batch
 from rs_exp.methods import Method
 from rs_exp.runner import CurveSpec, first_block_seeds, run_curve
@@ -136,7 +136,7 @@ def test_dynamic_selection_beats_k_equal_n_in_the_incremental_scenario():
     f = failures("incremental", 60, 3)
     final = {}
     for preset in ("dynamic", "all"):
-        config = load_non_symbolic_config(preset_config(preset))
+        config = load_non_symbolic_config(method_config(f"non_symbolic/{preset}"))
         result = run_non_symbolic_batch(
             stand_in_features(), f.situation, f.best, f.state, config, seed=3
         )
@@ -168,7 +168,7 @@ def test_the_first_ten_decisions_use_all_experience():
 def test_fixed_k_presets_select_at_most_k_experiences():
     f = failures("scenario1", 10, 5)
     for preset, k in (("k10", 10), ("k50", 50)):
-        config = load_non_symbolic_config(preset_config(preset))
+        config = load_non_symbolic_config(method_config(f"non_symbolic/{preset}"))
         result = run_non_symbolic_batch(
             stand_in_features(), f.situation, f.best, config=config, seed=5
         )
@@ -177,14 +177,17 @@ def test_fixed_k_presets_select_at_most_k_experiences():
 
 
 def test_presets_name_the_selections_of_figure_5_4_and_take_overrides():
-    assert preset_config("dynamic") == {"selection": "dynamic"}
-    assert preset_config("k50") == {"selection": "fixed", "k": 50}
-    assert preset_config("all,epsilon=0.1") == {"selection": "all", "exploration.epsilon": 0.1}
-    assert preset_config("ie") == {"exploration.scheme": "ie"}
-    assert preset_config("naive25,window=16")["window"] == 16
-    assert load_non_symbolic_config(preset_config("egreedy")) == NonSymbolicConfig()
-    with pytest.raises(ValueError, match="unknown non-symbolic preset"):
-        preset_config("nearest")
+    assert method_config("non_symbolic/dynamic") == {"selection": "dynamic"}
+    assert method_config("non_symbolic/k50") == {"selection": "fixed", "k": 50}
+    assert method_config("non_symbolic/all,epsilon=0.1") == {
+        "selection": "all",
+        "exploration.epsilon": 0.1,
+    }
+    assert method_config("non_symbolic/ie") == {"exploration.scheme": "ie"}
+    assert method_config("non_symbolic/naive25,window=16")["window"] == 16
+    assert load_non_symbolic_config(method_config("non_symbolic/egreedy")) == NonSymbolicConfig()
+    with pytest.raises(ValueError, match="unknown non_symbolic preset 'nearest'"):
+        method_config("non_symbolic/nearest")
 
 
 def test_the_experiment_runner_drives_it_through_a_method(tmp_path):
@@ -201,6 +204,6 @@ def test_the_batch_path_and_the_runner_make_the_same_decisions(tmp_path):
     method = Method("non_symbolic", f"dynamic,situation_features={path}")
     curve = run_curve(CurveSpec("incremental", method, runs=10, seed=2), jobs=1, progress=False)
     f = load_scenario("incremental").draw_runs(10, np.random.default_rng(first_block_seeds(2)[0]))
-    config = load_non_symbolic_config(preset_config("dynamic"))
+    config = load_non_symbolic_config(method_config("non_symbolic/dynamic"))
     result = run_non_symbolic_batch(stand_in_features(), f.situation, f.best, f.state, config, 2)
     assert np.array_equal(result.performance, curve.performance)

@@ -5,7 +5,7 @@ import csv
 import numpy as np
 
 from rs_exp import experiment
-from rs_exp.methods import Method, exploration_config
+from rs_exp.methods import Method
 from rs_exp.runner import BLOCK_RUNS, CurveSpec, run_curve, run_curves
 
 
@@ -48,9 +48,18 @@ def test_different_seeds_give_different_runs():
 
 
 def test_exploration_presets_name_the_thesis_settings_and_take_overrides():
-    assert exploration_config("naive100") == {"scheme": "naive", "n": 100}
-    assert exploration_config("egreedy,epsilon=0.1") == {"scheme": "egreedy", "epsilon": 0.1}
-    assert exploration_config("ie,quantile=z") == {"scheme": "ie", "quantile": "z"}
+    def config(text):
+        return Method.parse(text).config()
+
+    assert config("ground_truth/naive100") == {"exploration.scheme": "naive", "exploration.n": 100}
+    assert config("ground_truth/egreedy,epsilon=0.1") == {
+        "exploration.scheme": "egreedy",
+        "exploration.epsilon": 0.1,
+    }
+    assert config("ground_truth/ie,quantile=z") == {
+        "exploration.scheme": "ie",
+        "exploration.quantile": "z",
+    }
 
 
 def test_the_cli_writes_a_csv_per_curve_a_plot_and_a_summary(tmp_path):

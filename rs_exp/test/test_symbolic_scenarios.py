@@ -6,11 +6,11 @@ custom 0.985 and scenario 3 0.54 for dynamic representations (final means).
 
 import numpy as np
 
+from rs_behavior_recovery.methods import method_config
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_behavior_recovery.symbolic.config import (
     SymbolicConfig,
     load_symbolic_config,
-    preset_config,
 )
 from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
 from rs_exp import runner, scenario, situations
@@ -21,7 +21,7 @@ from rs_util.concepts import Concept
 SCENES = [s.concepts for s in situations.build_situations()]
 DYNAMIC = SymbolicConfig()
 BAYES = SymbolicConfig(use=("original",))
-CALIBRATED = load_symbolic_config(preset_config("calibrated"))
+CALIBRATED = load_symbolic_config(method_config("symbolic/calibrated"))
 
 
 def final_means(name, config, runs, seed=0):

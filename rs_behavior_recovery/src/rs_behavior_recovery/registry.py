@@ -1,21 +1,26 @@
-"""Recoverers by name: ``create("ground_truth", config, random_state)``.
+"""Recoverers by name: the built-in plug-ins, and any other by ``package.module:ATTRIBUTE``.
 
-The brain node and the experiments build recoverers only through :func:`create`, so a
-new recoverer is one enum member and one factory here. ``config`` is a mapping with
-nested or dotted keys (e.g. ``{"exploration": {"scheme": "egreedy", "epsilon": 0.05}}``)
-that overrides the defaults of the recoverer's typed config schema.
+``find("symbolic")`` is the :class:`~rs_behavior_recovery.plugins.RecovererPlugin` that
+``rs_behavior_recovery/symbolic/plugin.py`` declares; ``find("my_lab.recoverers:TOY")``
+imports ``my_lab.recoverers`` and takes its ``TOY``, a plug-in no file of this workspace
+names. ``create(name, config, random_state)`` is the robot's recoverer of a plug-in, with
+``config`` (nested or dotted keys, e.g. ``{"exploration": {"scheme": "egreedy"}}``) over
+the defaults of its config schema. Method strings (a name and a preset) are read in
+:mod:`rs_behavior_recovery.methods`.
 """
 
 from __future__ import annotations
 
 import enum
-from collections.abc import Callable, Mapping
+import importlib
+from collections.abc import Mapping
 
+from rs_behavior_recovery.plugins import RecovererPlugin
 from rs_behavior_recovery.recoverer import Recoverer
 
 
 class RecovererName(enum.Enum):
-    """The recoverers of the thesis."""
+    """The built-in recoverers of the thesis."""
 
     GROUND_TRUTH = "ground_truth"
     """Learns per ground-truth failure label (chapter 4)."""
@@ -25,51 +30,65 @@ class RecovererName(enum.Enum):
     """Uses the rewards of the most similar snapshots it remembers (chapter 5)."""
 
 
-Factory = Callable[[Mapping | None, int | None], Recoverer]
-
-
-def _ground_truth(config: Mapping | None, random_state: int | None) -> Recoverer:
-    from rs_behavior_recovery.ground_truth.recoverer import create_ground_truth
-
-    return create_ground_truth(config, random_state)
-
-
-def _symbolic(config: Mapping | None, random_state: int | None) -> Recoverer:
-    from rs_behavior_recovery.symbolic.recoverer import create_symbolic
-
-    return create_symbolic(config, random_state)
-
-
-def _non_symbolic(config: Mapping | None, random_state: int | None) -> Recoverer:
-    from rs_behavior_recovery.non_symbolic.recoverer import create_non_symbolic
-
-    return create_non_symbolic(config, random_state)
-
-
-FACTORIES: dict[RecovererName, Factory] = {
-    RecovererName.GROUND_TRUTH: _ground_truth,
-    RecovererName.SYMBOLIC: _symbolic,
-    RecovererName.NON_SYMBOLIC: _non_symbolic,
+BUILTIN: dict[RecovererName, str] = {
+    RecovererName.GROUND_TRUTH: "rs_behavior_recovery.ground_truth.plugin:PLUGIN",
+    RecovererName.SYMBOLIC: "rs_behavior_recovery.symbolic.plugin:PLUGIN",
+    RecovererName.NON_SYMBOLIC: "rs_behavior_recovery.non_symbolic.plugin:PLUGIN",
 }
+"""Where each built-in plug-in is declared, imported only when asked for."""
 
 
-def names() -> list[str]:
-    """Names :func:`create` accepts."""
-    return [name.value for name in FACTORIES]
+def names(extra: Mapping[str, str] | None = None) -> list[str]:
+    """The names :func:`find` knows besides ``module:attribute``."""
+    return [*(name.value for name in BUILTIN), *(extra or {})]
 
 
-def create(
-    name: str | RecovererName, config: Mapping | None = None, random_state: int | None = None
-) -> Recoverer:
-    """The recoverer called ``name`` configured by ``config`` and seeded by ``random_state``.
+def find(name: str, extra: Mapping[str, str] | None = None) -> RecovererPlugin:
+    """The plug-in called ``name``: a built-in, one of ``extra`` (name -> ``module:attribute``,
+    e.g. the experiments' oracle) or ``package.module:ATTRIBUTE``.
+
+    Raises ``ValueError`` naming ``name`` for an unknown name, a module that cannot be
+    imported, a missing attribute or one that is no plug-in.
+    """
+    builtin = {member.value: where for member, where in BUILTIN.items()}
+    where = builtin.get(name) or (extra or {}).get(name)
+    if where is None and ":" not in name:
+        known = ", ".join(names(extra))
+        raise ValueError(
+            f"unknown recoverer {name!r} (known: {known}, or package.module:ATTRIBUTE of a "
+            "RecovererPlugin)"
+        )
+    return load_plugin(where or name, name)
+
+
+def load_plugin(reference: str, name: str = "") -> RecovererPlugin:
+    """The :class:`RecovererPlugin` at ``reference``, ``package.module:ATTRIBUTE``."""
+    name = name or reference
+    module_name, _, attribute = reference.partition(":")
+    if not module_name or not attribute:
+        raise ValueError(f"recoverer {name!r}: expected package.module:ATTRIBUTE")
+    try:
+        module = importlib.import_module(module_name)
+    except Exception as error:  # any failure of a plug-in's module is this name's fault
+        raise ValueError(
+            f"recoverer {name!r}: cannot import module {module_name!r} "
+            f"({type(error).__name__}: {error})"
+        ) from error
+    plugin = getattr(module, attribute, None)
+    if plugin is None:
+        raise ValueError(f"recoverer {name!r}: module {module_name!r} has no {attribute!r}")
+    if not isinstance(plugin, RecovererPlugin):
+        raise ValueError(
+            f"recoverer {name!r}: {reference} is a {type(plugin).__name__}, not a RecovererPlugin"
+        )
+    return plugin
+
+
+def create(name: str, config: Mapping | None = None, random_state: int | None = None) -> Recoverer:
+    """The robot's recoverer of the plug-in ``name`` configured by ``config`` (over its
+    schema's defaults, not a preset's) and seeded by ``random_state``.
 
     Raises ``ValueError`` for an unknown name and ``rs_util.config.ConfigError`` for a bad
     config key or value.
     """
-    try:
-        key = RecovererName(name)
-    except ValueError:
-        raise ValueError(f"unknown recoverer {name!r}; known: {', '.join(names())}") from None
-    if key not in FACTORIES:
-        raise ValueError(f"recoverer {key.value!r} is not available yet")
-    return FACTORIES[key](config, random_state)
+    return find(name).recoverer(config, random_state)

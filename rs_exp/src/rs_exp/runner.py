@@ -21,8 +21,9 @@ from collections.abc import Callable
 import numpy as np
 from tqdm import tqdm
 
+from rs_behavior_recovery.plugins import BatchLearner
 from rs_exp.curve import Curve
-from rs_exp.learners import BatchLearner, make_batch_learner
+from rs_exp.learners import make_batch_learner
 from rs_exp.memory_budget import check_memory
 from rs_exp.methods import Method
 from rs_exp.reward import RewardModel

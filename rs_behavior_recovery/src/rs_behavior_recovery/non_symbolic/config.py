@@ -1,7 +1,7 @@
 """Settings of the non-symbolic recoverer (``config/non_symbolic.yaml`` holds the defaults).
 
 The same keys serve the YAML file, the ROS parameters of the brain node and the presets
-of an experiment method (``non_symbolic/k50``, ``non_symbolic/dynamic,epsilon=0.1``).
+of a method (``non_symbolic/k50``, ``non_symbolic/dynamic,epsilon=0.1``; :mod:`.plugin`).
 """
 
 from __future__ import annotations
@@ -9,7 +9,6 @@ from __future__ import annotations
 import dataclasses
 import enum
 import os
-import re
 from collections.abc import Mapping
 
 from rs_behavior_recovery.ground_truth.exploration import (
@@ -179,38 +178,12 @@ PRESETS: dict[str, dict] = {
     "discovery": DISCOVERY,
     "views": VIEWS,
 }
-"""Selection presets of figure 5.4: ``dynamic``, ``all`` or ``kN`` (k = N, every
-experience) and ``k<number>`` (fixed); and ``discovery``, the recoverer beyond the thesis."""
-_FIXED = re.compile(r"k(\d+)$")
+"""Named presets of a method (``non_symbolic/<name>``): the selections of figure 5.4,
+``dynamic``, ``all`` or ``kN`` (k = N, every experience); and ``discovery`` and ``views``,
+the recoverers beyond the thesis. ``k<number>`` is :func:`fixed_selection`; the
+exploration schemes name presets too (``non_symbolic/ie``: dynamic selection with it)."""
 
 
-def preset_config(preset: str) -> dict:
-    """The config mapping of a method preset, e.g. ``k50`` or ``dynamic,epsilon=0.1``.
-
-    The head is a selection preset (``dynamic``, ``all``, ``k10``, ``k50``) or an
-    exploration scheme (``egreedy``, ``ie``, ``naive<N>``: dynamic selection with it).
-    Overrides are ``key=value`` with the keys of :class:`NonSymbolicConfig`; the keys of
-    :class:`ExplorationConfig` (``epsilon``, ``scheme``, ...) may be written bare.
-    """
-    from rs_util.config import parse_overrides
-
-    head, *overrides = [part.strip() for part in preset.split(",")]
-    fixed, naive = _FIXED.match(head), re.match(r"naive(\d+)$", head)
-    if head in PRESETS:
-        config: dict = dict(PRESETS[head])
-    elif fixed:
-        config = {"selection": SelectionMode.FIXED.value, "k": int(fixed[1])}
-    elif naive:
-        config = {
-            "exploration.scheme": ExplorationScheme.NAIVE.value,
-            "exploration.n": int(naive[1]),
-        }
-    elif head in {scheme.value for scheme in ExplorationScheme}:
-        config = {"exploration.scheme": head}
-    else:
-        raise ValueError(
-            f"unknown non-symbolic preset {head!r} (known: dynamic, all, discovery, views, "
-            "k<N>, or an exploration scheme: egreedy, ie, naive<N>)"
-        )
-    where = "non-symbolic override"
-    return {**config, **parse_overrides(overrides, NonSymbolicConfig, where, bare=["exploration"])}
+def fixed_selection(k: int) -> dict:
+    """``k<number>``: the ``k`` most similar experiences (fixed selection, figure 5.4)."""
+    return {"selection": SelectionMode.FIXED.value, "k": k}

@@ -103,17 +103,6 @@ PRESETS: dict[str, dict] = {
         "representations": "representations_calibrated.yaml",
     },
 }
-"""Named settings for experiment method names (``symbolic/dynamic``, ``symbolic/bayes``):
-all representations of 6.3.4 (equation 6.9), or the original one alone (6.2); or all
+"""Named presets of a method (``symbolic/dynamic``, ``symbolic/bayes``; :mod:`.plugin`): all
+representations of 6.3.4 (equation 6.9), or the original one alone (6.2); or all
 representations read by the calibrated learner (``symbolic/calibrated``)."""
-
-
-def preset_config(preset: str) -> dict:
-    """The config mapping of a preset with ``key=value`` overrides: ``dynamic,epsilon=0.05``
-    (the keys of :class:`SymbolicConfig`)."""
-    from rs_util.config import parse_overrides
-
-    head, *overrides = [part.strip() for part in preset.split(",")]
-    if head not in PRESETS:
-        raise ValueError(f"unknown symbolic preset {head!r} (known: {', '.join(PRESETS)})")
-    return {**PRESETS[head], **parse_overrides(overrides, SymbolicConfig, "symbolic override")}

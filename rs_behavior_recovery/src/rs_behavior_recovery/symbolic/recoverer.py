@@ -114,7 +114,11 @@ def create_symbolic(config: Mapping | None = None, random_state: Any = None) -> 
     """A :class:`SymbolicRecoverer` from a (nested or dotted) config mapping, or with
     ``learner: calibrated`` a
     :class:`~rs_behavior_recovery.symbolic.calibrated_recoverer.CalibratedRecoverer`."""
-    settings = load_symbolic_config(config)
+    return symbolic_recoverer(load_symbolic_config(config), random_state)
+
+
+def symbolic_recoverer(settings: SymbolicConfig, random_state: Any = None) -> Recoverer:
+    """The recoverer of the learner ``settings.learner`` names (see :func:`create_symbolic`)."""
     if settings.learner is SymbolicLearner.CALIBRATED:
         from rs_behavior_recovery.symbolic.calibrated_recoverer import CalibratedRecoverer
 
