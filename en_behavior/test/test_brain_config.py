@@ -14,7 +14,7 @@ def test_the_defaults_are_the_thesis_experiment():
         ["push", "ask"],
         ["alternative_route"],
     )
-    assert [s.topic for s in config.perception_sources] == ["failure", "symbols"]
+    assert (config.perception, config.observation_key) == ([], "")  # the recoverer's
     assert config.timing_origin is TimingOrigin.FAILURE
 
 

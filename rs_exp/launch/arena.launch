@@ -5,21 +5,20 @@
        The brain is required and, with exit_when_done (default), exits after its last
        attempt: the launch then shuts down and returns (exit_when_done:=false keeps it up
        serving recovery/statistics until Ctrl-C).
-       With perception:=true the symbols come from symbol_perception on the top camera
-       (templates of the main job) instead of the scene's ground truth:
+       recoverer is a method, a recoverer with an optional preset and overrides, as the
+       experiments write it (rs_behavior_recovery.methods); what the brain observes for it
+       (the symbols, or the top camera's colour and depth images) is what its plug-in
+       declares. With perception:=true the symbols come from symbol_perception on the top
+       camera (templates of the main job) instead of the scene's ground truth:
        roslaunch rs_exp arena.launch recoverer:=symbolic perception:=true
        and with the calibrated symbolic learner:
-       roslaunch rs_exp arena.launch recoverer:=symbolic learner:=calibrated perception:=true
-       With recoverer:=non_symbolic the brain reads the top camera's colour and depth
-       images at each failure and describes them itself, with the settings of
-       non_symbolic_config: a file of rs_behavior_recovery/config by name, or a path
-       (default views.yaml: discovered states in several views of the hue x depth
-       features; discovery.yaml: discovered states in one; non_symbolic.yaml: the
-       thesis's chapter 5), e.g.
-       roslaunch rs_exp arena.launch recoverer:=non_symbolic non_symbolic_config:=discovery.yaml -->
+       roslaunch rs_exp arena.launch recoverer:=symbolic/calibrated perception:=true
+       recoverer:=non_symbolic runs its robot preset, views (discovered states in several
+       views of the hue x depth features, config/views.yaml); another preset or override
+       is named in the method, e.g.
+       roslaunch rs_exp arena.launch recoverer:=non_symbolic/discovery
+       roslaunch rs_exp arena.launch recoverer:=non_symbolic/views,radius=0.05 -->
   <arg name="recoverer" default="ground_truth"/>
-  <!-- The symbolic recoverer's learner: naive_bayes (chapter 6) or calibrated. -->
-  <arg name="learner" default="naive_bayes"/>
   <arg name="seed" default="1"/>
   <arg name="attempts" default="100"/>
   <arg name="exit_when_done" default="true"/>
@@ -34,8 +33,6 @@
        files under ~/.ros/speech) and the people in the arena hear its ask as sound,
        through the speech recogniser, instead of as text. -->
   <arg name="speech" default="false"/>
-  <arg name="non_symbolic_config" default="views.yaml"/>
-  <arg name="non_symbolic_file" value="$(eval arg('non_symbolic_config') if '/' in arg('non_symbolic_config') else find('rs_behavior_recovery') + '/config/' + arg('non_symbolic_config'))"/>
   <!-- The folder of the main job's data/ (rs_exp.workspace): $RS_WORKSPACE, else the source
        space; from an install space set RS_WORKSPACE, or this argument, or the paths below. -->
   <arg name="workspace" default="$(eval optenv('RS_WORKSPACE') or find('rs_exp') + '/..')"/>
@@ -75,20 +72,5 @@
     <param name="attempts" value="$(arg attempts)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
     <param name="rate" value="$(arg rate)"/>
-    <!-- learner:=calibrated: the symbolic recoverer's calibrated learner and its
-         representations (the preset symbolic/calibrated, docs/symbolic.md). -->
-    <param if="$(eval arg('learner') == 'calibrated' and arg('recoverer') == 'symbolic')"
-           name="recoverer_config/learner" value="calibrated"/>
-    <param if="$(eval arg('learner') == 'calibrated' and arg('recoverer') == 'symbolic')"
-           name="recoverer_config/representations" value="representations_calibrated.yaml"/>
-    <rosparam if="$(eval arg('recoverer') == 'non_symbolic')" command="load"
-              file="$(arg non_symbolic_file)" ns="recoverer_config"/>
-    <rosparam if="$(eval arg('recoverer') == 'non_symbolic')">
-      observation_key: colour+depth
-      perception:
-        - {topic: failure, type: rs_msgs/FailureEvent, key: failure}
-        - {topic: camera/rgb/image_raw, type: sensor_msgs/Image, key: colour}
-        - {topic: camera/depth/image_raw, type: sensor_msgs/Image, key: depth}
-    </rosparam>
   </node>
 </launch>

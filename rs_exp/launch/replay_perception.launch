@@ -3,7 +3,8 @@
        images and tf tree go to symbol_perception, whose symbols (read in the entrance's
        frame, as the ground truth's locations are) are all the brain's symbolic recoverer
        sees. Templates: the main job's (data/perception), or train them with
-       `python -m rs_exp.perception.dataset_run`.
+       `python -m rs_exp.perception.dataset_run`. recoverer is a method of a recoverer of
+       symbols, e.g. symbolic/calibrated (the calibrated learner, docs/symbolic.md).
        roslaunch rs_exp replay_perception.launch scenario:=scenario3 attempts:=200 -->
   <!-- The folder of the main job's data/ (rs_exp.workspace): $RS_WORKSPACE, else the source
        space; from an install space set RS_WORKSPACE, or this argument, or the paths below. -->
@@ -19,8 +20,7 @@
   <arg name="truth_subscribers" default="0"/>
   <arg name="subscriber_timeout" default="30.0"/>
   <arg name="output" default="screen"/>
-  <!-- The symbolic recoverer's learner: naive_bayes (chapter 6) or calibrated. -->
-  <arg name="learner" default="naive_bayes"/>
+  <arg name="recoverer" default="symbolic"/>
 
   <param name="use_sim_time" value="true"/>
 
@@ -46,14 +46,8 @@
   </node>
 
   <node name="brain" pkg="en_behavior" type="brain" required="true" output="$(arg output)">
-    <param name="recoverer" value="symbolic"/>
+    <param name="recoverer" value="$(arg recoverer)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="attempts" value="$(arg attempts)"/>
-    <!-- learner:=calibrated: the symbolic recoverer's calibrated learner and its
-         representations (the preset symbolic/calibrated, docs/symbolic.md). -->
-    <param if="$(eval arg('learner') == 'calibrated')" name="recoverer_config/learner"
-           value="calibrated"/>
-    <param if="$(eval arg('learner') == 'calibrated')" name="recoverer_config/representations"
-           value="representations_calibrated.yaml"/>
   </node>
 </launch>

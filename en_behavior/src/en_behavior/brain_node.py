@@ -1,9 +1,10 @@
 """The ``brain`` node: the behaviour architecture and failure recovery on ROS (appendix B.3).
 
-``rosrun en_behavior brain``. Reads its private parameters into a validated
-:class:`~en_behavior.config.BrainConfig` (logging every value), builds the recoverer
-with ``rs_behavior_recovery.registry.create``, and ticks the top-level behaviour at
-``~rate`` Hz of ROS time (simulated time when ``use_sim_time`` is set):
+``rosrun en_behavior brain _recoverer:=symbolic/calibrated``. Reads its private parameters
+into a validated :class:`~en_behavior.config.BrainConfig`, builds the recoverer of the
+method ``~recoverer`` names with what its plug-in observes
+(:mod:`en_behavior.brain_recoverer`), logs every value of both, and ticks the top-level
+behaviour at ``~rate`` Hz of ROS time (simulated time when ``use_sim_time`` is set):
 
 * sensor integration: perception topics (``failure``, ``symbols``, ...) into memory, and
   what people say on ``heard`` (a scene as symbols, a command as the next recovery);
@@ -32,8 +33,9 @@ import rospy
 
 from en_behavior import remote
 from en_behavior.brain import Brain
+from en_behavior.brain_recoverer import BrainRecoverer, make_brain_recoverer
 from en_behavior.clock import Clock
-from en_behavior.config import BrainConfig, ConfigError, flatten, load_config
+from en_behavior.config import ConfigError, flatten, load_config
 from en_behavior.experience import ExperienceStore, describe
 from en_behavior.failure_handling import FailureHandler
 from en_behavior.memory import Memory
@@ -44,7 +46,6 @@ from en_behavior.ros_reporter import RosRecoveryReporter
 from en_behavior.storage import StoreError, open_store, replay
 from en_behavior.storage.retrying import RetryingStore
 from en_behavior.task import attempt_budget, build_task
-from rs_behavior_recovery import registry
 from rs_behavior_recovery.recoverer import Recoverer
 from rs_msgs.msg import SolutionStatistics
 from rs_msgs.srv import GetStatistics, GetStatisticsResponse
@@ -99,12 +100,15 @@ def sleep(seconds: float) -> None:
         rospy.logwarn("%s: ROS time moved backwards; ticking on", rospy.get_name())
 
 
-def read_config() -> BrainConfig:
-    """The private parameters as a validated config; every value is logged."""
-    config = load_config(rospy.get_param("~", {}), where=rospy.get_name())
-    for key, value in flatten(config).items():
+def read_config() -> BrainRecoverer:
+    """The private parameters as a validated config and the recoverer they name; every
+    value of both is logged."""
+    built = make_brain_recoverer(load_config(rospy.get_param("~", {}), where=rospy.get_name()))
+    for key, value in flatten(built.config).items():
         rospy.loginfo("%s: %s = %r", rospy.get_name(), key, value)
-    return config
+    for line in built.settings_lines():
+        rospy.loginfo("%s: %s", rospy.get_name(), line)
+    return built
 
 
 def remember(store, recoverer, handler: FailureHandler) -> None:
@@ -125,10 +129,8 @@ def main(argv: list[str] | None = None) -> None:
     line_buffered_stdout()
     rospy.init_node("brain", argv=argv if argv is not None else sys.argv)
     try:
-        config = read_config()
-        recoverer = registry.create(
-            config.recoverer, config.recoverer_overrides(), random_state=config.seed
-        )
+        built = read_config()
+        config, recoverer = built.config, built.recoverer
         store = open_store(config.experience_store, robot=config.robot_name or None)
         claim_robot = getattr(store, "claim_robot", None)
         if claim_robot is not None:  # one live brain per robot name and store

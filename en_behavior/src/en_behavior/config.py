@@ -2,10 +2,12 @@
 
 The same dotted keys serve a YAML file and the brain node's private ROS parameters
 (``~rate``, ``~task/entrances``, ``~exploration/scheme``, ...). The defaults are the
-thesis's experiment: the ground-truth recoverer (chapter 4) with the registry's
-default exploration (ε-greedy, ε = 0.05, thesis 4.6), a top-level behaviour that enters
-the room through one of three entrances and declares push and ask (Halt and resume) and
-alternative_route (Cancel and replace) besides Continue (thesis 3.6.1, 4.1).
+thesis's experiment: the ground-truth recoverer (chapter 4) with its default exploration
+(ε-greedy, ε = 0.05, thesis 4.6), a top-level behaviour that enters the room through one
+of three entrances and declares push and ask (Halt and resume) and alternative_route
+(Cancel and replace) besides Continue (thesis 3.6.1, 4.1). What the brain observes for
+its recoverer (``perception``, ``observation_key``) is, unless set, what the recoverer's
+plug-in declares (:meth:`BrainConfig.with_robot_inputs`).
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from en_behavior.reward import TimingOrigin
+from rs_behavior_recovery.plugins import RobotInputs
 from rs_util.config import ConfigError, flatten
 from rs_util.config import load_config as _load
 
@@ -30,10 +33,8 @@ class PerceptionSource:
     """Name of the observations in the memory."""
 
 
-DEFAULT_PERCEPTION = (
-    {"topic": "failure", "type": "rs_msgs/FailureEvent", "key": "failure"},
-    {"topic": "symbols", "type": "rs_msgs/SymbolicRepresentation", "key": "symbols"},
-)
+FAILURE_SOURCE = {"topic": "failure", "type": "rs_msgs/FailureEvent", "key": "failure"}
+"""The failure events, which the brain reads whatever its recoverer."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -63,11 +64,13 @@ class BrainConfig:
     """Everything the brain node reads."""
 
     recoverer: str = "ground_truth"
-    """A name known to ``rs_behavior_recovery.registry``."""
+    """A method (``rs_behavior_recovery.methods``): a recoverer's name, optionally with a
+    preset and overrides (``symbolic/calibrated``, ``non_symbolic/views,radius=0.05``), or
+    ``package.module:ATTRIBUTE`` of a plug-in; without a preset, its robot preset."""
     exploration: dict = dataclasses.field(default_factory=dict)
-    """Exploration overrides for the recoverer, e.g. ``{"epsilon": 0.1}``; empty: its defaults."""
+    """Exploration overrides for the recoverer, e.g. ``{"epsilon": 0.1}``, over its preset."""
     recoverer_config: dict = dataclasses.field(default_factory=dict)
-    """Other overrides of the recoverer's config schema."""
+    """Other overrides of the recoverer's config schema, over its preset."""
     seed: int = 0
     """Seeds the recoverer and the choice of entrances."""
     rate: float = 10.0
@@ -80,12 +83,11 @@ class BrainConfig:
     timing_origin: TimingOrigin = TimingOrigin.FAILURE
     """Where d_o starts (docs/architecture.md)."""
     task: TaskConfig = dataclasses.field(default_factory=TaskConfig)
-    perception: list = dataclasses.field(
-        default_factory=lambda: [dict(source) for source in DEFAULT_PERCEPTION]
-    )
-    """Perception topics: a list of ``{topic, type, key}``."""
-    observation_key: str = "symbols"
-    """Memory name of the observation handed to the recoverer."""
+    perception: list = dataclasses.field(default_factory=list)
+    """Perception topics: a list of ``{topic, type, key}``; empty: the failure events and
+    the topics the recoverer's plug-in reads."""
+    observation_key: str = ""
+    """Memory name of the observation handed to the recoverer; empty: its plug-in's."""
     failure_key: str = "failure"
     """Memory name of failure events (their label is used when a status has none)."""
     max_observation_age: float = 5.0
@@ -156,8 +158,21 @@ class BrainConfig:
             sources.append(PerceptionSource(entry["topic"], entry["type"], entry["key"]))
         return tuple(sources)
 
+    def with_robot_inputs(self, inputs: RobotInputs) -> BrainConfig:
+        """This config with what the recoverer's plug-in observes where it names nothing:
+        the plug-in's observation key, and the failure events with the plug-in's topics."""
+        perception = self.perception or [
+            dict(FAILURE_SOURCE),
+            *(dataclasses.asdict(source) for source in inputs.perception),
+        ]
+        return dataclasses.replace(
+            self,
+            perception=perception,
+            observation_key=self.observation_key or inputs.observation_key,
+        )
+
     def recoverer_overrides(self) -> dict[str, Any]:
-        """The config handed to ``registry.create`` with the recoverer's name."""
+        """The overrides of the recoverer's preset: ``recoverer_config`` and ``exploration``."""
         overrides = dict(self.recoverer_config)
         if self.exploration:
             overrides["exploration"] = dict(self.exploration)

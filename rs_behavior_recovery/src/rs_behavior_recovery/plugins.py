@@ -172,7 +172,7 @@ class RecovererPlugin:
     def load_config(self, *sources: ConfigMapping | None) -> Any:
         """The schema's defaults overridden by each source in turn (nested or dotted keys):
         a preset's mapping, then the overrides of the robot's parameters."""
-        config = load_config(self.schema)
+        config: Any = load_config(self.schema)
         for source in sources:
             config = merge(config, source)
         return config
