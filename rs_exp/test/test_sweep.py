@@ -131,7 +131,10 @@ def test_a_local_cluster_of_one_worker_gives_the_serial_curves_bit_for_bit(tmp_p
     ("change", "expected"),
     [
         ("methods: [ground_truth/egreedy, 3]", "'methods[1]' must be a method name"),
-        ("methods: [ground_truth/bogus]", "'methods[0]' 'ground_truth/bogus': unknown ground_truth preset"),
+        (
+            "methods: [ground_truth/bogus]",
+            "'methods[0]' 'ground_truth/bogus': unknown ground_truth preset",
+        ),
         ("parameters: {epsilon: [0.1], delta: [1]}", "'methods[0]'"),
         ("parameters: {epsilon: []}", "'parameters.epsilon' must be a non-empty list"),
         ("scenarios: [nowhere]", "'scenarios[0]' 'nowhere'"),

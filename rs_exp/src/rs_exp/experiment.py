@@ -38,13 +38,20 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
         default=["scenario1"],
         help="scenario names (rs_exp/scenarios) or YAML paths; one panel each",
     )
-    parser.add_argument("--recoverer", default="ground_truth", help="recoverer name")
+    parser.add_argument(
+        "--recoverer",
+        default="ground_truth",
+        help="recoverer: ground_truth, symbolic, non_symbolic, oracle, or "
+        "package.module:ATTRIBUTE of a plug-in (rs_behavior_recovery.plugins)",
+    )
     parser.add_argument(
         "--exploration",
         nargs="+",
-        default=["egreedy"],
-        help="exploration presets: naive<N>, egreedy, ie, with optional "
-        "overrides, e.g. egreedy,epsilon=0.1 or ie,quantile=z",
+        default=[""],
+        metavar="PRESET",
+        help="the recoverer's presets, one curve each (default: its default preset), with "
+        "optional overrides: for ground_truth naive<N>, egreedy, ie, e.g. egreedy,epsilon=0.1 "
+        "or ie,quantile=z; for symbolic e.g. dynamic, bayes+sp, calibrated",
     )
     parser.add_argument(
         "--runs", type=positive_int, default=1000, help="independent runs per curve"
