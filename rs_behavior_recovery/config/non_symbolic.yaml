@@ -1,8 +1,8 @@
 # The non-symbolic recoverer (thesis chapter 5, appendix A): the defaults of
 # rs_behavior_recovery.non_symbolic.config.NonSymbolicConfig. The same keys work as ROS
 # parameters (dotted: exploration.epsilon), as the config mapping of
-# rs_behavior_recovery.registry.create("non_symbolic", config), and as recoverer options
-# of an experiment method (non_symbolic,selection=fixed,k=50/egreedy).
+# rs_behavior_recovery.registry.create("non_symbolic", config), and as overrides of a
+# method (non_symbolic/egreedy,selection=fixed,k=50).
 exploration:
   scheme: egreedy       # thesis 4.6: epsilon-greedy for the non-symbolic recoverer
   epsilon: 0.05         # probability of a random choice

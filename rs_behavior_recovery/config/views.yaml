@@ -1,9 +1,8 @@
 # The non-symbolic recoverer of several views (docs/non_symbolic.md): the preset
-# non_symbolic/views of the experiments, as settings for the brain node. The live
-# default: roslaunch rs_exp arena.launch recoverer:=non_symbolic loads this file into
-# ~recoverer_config (non_symbolic_config:=discovery.yaml: one view). Every key the preset
-# sets is here with its tuned value (a test keeps the two equal); other keys and their
-# defaults: non_symbolic.yaml.
+# non_symbolic/views, as a settings file (e.g. for ~recoverer_config). It is the robot's
+# preset: roslaunch rs_exp arena.launch recoverer:=non_symbolic runs it
+# (recoverer:=non_symbolic/discovery: one view). Every key the preset sets is here with its
+# tuned value (a test keeps the two equal); other keys and their defaults: non_symbolic.yaml.
 rule: views             # discovered states in every view; the least log-loss view decides
 views: hue+door_near_hue:0.08  # views of the hue x depth vectors, '+'-separated, name[:radius]
 radius: 0.06            # a view's snapshot farther than this from all it remembers: a new state
