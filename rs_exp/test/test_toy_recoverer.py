@@ -87,15 +87,19 @@ BY_PATH = f"{Path(__file__).stem}:TOY"
 
 
 def best_is(solution: Solution, scenario: str, runs: int, attempts: int, seed: int):
-    """1 where ``solution`` is the best of the failures a curve with ``seed`` draws."""
-    from rs_exp.runner import first_block_seeds
+    """1 where ``solution`` is the best of the failures a curve with ``seed`` draws, block
+    by block as the runner seeds them."""
+    from rs_exp.runner import BLOCK_RUNS
     from rs_exp.scenario import load_scenario
 
-    failure_seed, _, _ = first_block_seeds(seed)
-    failures = load_scenario(scenario).draw_runs(
-        runs, np.random.default_rng(failure_seed), attempts
-    )
-    return failures.best == SOLUTIONS.index(solution)
+    blocks = np.random.SeedSequence(seed).spawn(-(-runs // BLOCK_RUNS))
+    best = []
+    for i, block in enumerate(blocks):
+        failure_seed = block.spawn(3)[0]
+        size = min(BLOCK_RUNS, runs - i * BLOCK_RUNS)
+        rng = np.random.default_rng(failure_seed)
+        best.append(load_scenario(scenario).draw_runs(size, rng, attempts).best)
+    return np.concatenate(best) == SOLUTIONS.index(solution)
 
 
 def with_this_folder(env: dict[str, str]) -> dict[str, str]:
@@ -109,8 +113,9 @@ def test_the_runner_plays_the_toy_and_its_curve_is_where_its_choice_is_best():
     method = Method.parse(f"{IN_PROCESS}/asker")
     assert method.config() == {"solution": "ask"}
     assert (method.perceives, method.needs_dataset, method.dataset) == (False, False, None)
-    curve = run_curve(CurveSpec("scenario1", method, runs=40, attempts=30, seed=4), jobs=1)
-    expected = best_is(Solution.ASK, "scenario1", 40, 30, 4)
+    # Two blocks, two worker processes: the toy reaches them by its name.
+    curve = run_curve(CurveSpec("scenario1", method, runs=300, attempts=30, seed=4), jobs=2)
+    expected = best_is(Solution.ASK, "scenario1", 300, 30, 4)
     assert curve.method == f"{IN_PROCESS}/asker"
     assert np.array_equal(curve.performance, expected)
     assert 0 < expected.mean() < 1  # ask is the best of some failures, not of all
