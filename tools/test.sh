@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets the workspace up (tools/setup.sh) and runs every test:
-#   - pytest for the ROS-free modules of each package, mypy on rs_util and rs_behavior_recovery,
+#   - pytest for the ROS-free modules of each package, mypy (tools/typecheck.sh),
 #   - the C++ unit tests and rostests registered with catkin (make run_tests),
 #   - the cross-package rostests in tests/, each launched with its own roscore by rostest.
 # The fleet tests of the experience store get a PostgreSQL server of their own

@@ -154,8 +154,8 @@ class Behaviour:
 
     def fail(self, reason: str, label: str | None = None, stamp: float | None = None) -> None:
         """End badly with ``reason`` (``failed(reason)``); running sub-behaviours are cancelled."""
-        self._end(BehaviourState.FAILED, stamp)
-        self.failure = Failure(reason=reason, stamp=self.ended_at, label=label)
+        ended_at = self._end(BehaviourState.FAILED, stamp)
+        self.failure = Failure(reason=reason, stamp=ended_at, label=label)
 
     # -- sub-behaviours ------------------------------------------------------------------
     def start_child(self, child: Behaviour) -> Behaviour:
@@ -182,12 +182,14 @@ class Behaviour:
         assert self.clock is not None
         return self.clock.now()
 
-    def _end(self, state: BehaviourState, stamp: float | None) -> None:
+    def _end(self, state: BehaviourState, stamp: float | None) -> float:
+        """End in ``state``; returns when (``ended_at``)."""
         if not self.state.is_active:
             raise RuntimeError(f"{self!r} cannot become {state.value}: it is not active")
         self._cancel_children()
         self.state = state
         self.ended_at = self.now() if stamp is None else stamp
+        return self.ended_at
 
     def _cancel_children(self) -> None:
         for child in self._children:

@@ -48,7 +48,7 @@ from en_behavior.storage.retrying import RetryingStore
 from en_behavior.task import attempt_budget, build_task
 from rs_behavior_recovery.recoverer import Recoverer
 from rs_msgs.msg import SolutionStatistics
-from rs_msgs.srv import GetStatistics, GetStatisticsResponse
+from rs_msgs.srv import GetStatistics, GetStatisticsRequest, GetStatisticsResponse
 from rs_util.cli import line_buffered_stdout
 
 DELIVERY_GRACE = 1.0
@@ -73,7 +73,7 @@ class StatisticsService:
     def setup(self) -> None:
         rospy.Service("recovery/statistics", GetStatistics, self.handle)
 
-    def handle(self, request) -> GetStatisticsResponse:
+    def handle(self, request: GetStatisticsRequest) -> GetStatisticsResponse:
         behaviour = request.behaviour or None
         summary = self.store.summary(behaviour)
         with self.lock:  # the recoverer's tables change during ticks
@@ -111,7 +111,7 @@ def read_config() -> BrainRecoverer:
     return built
 
 
-def remember(store, recoverer, handler: FailureHandler) -> None:
+def remember(store: ExperienceStore, recoverer: Recoverer, handler: FailureHandler) -> None:
     """Teach the recoverer what the store holds and number new attempts after it."""
     replayed = replay(store, recoverer)
     last_attempt = getattr(store, "last_attempt", None)

@@ -14,6 +14,7 @@ import threading
 from collections.abc import Callable
 from typing import Any
 
+import numpy as np
 import roslib.message
 import rospy
 
@@ -32,7 +33,7 @@ class FailureReport:
 
     behaviour_id: int
     behaviour: str
-    parameters: dict
+    parameters: dict[str, str]
     reason: str
     label: str
 
@@ -71,7 +72,7 @@ def _facet(kind: str) -> Facet | None:
     return facet
 
 
-def camera_image(message: Any) -> Any:
+def camera_image(message: Any) -> np.ndarray:
     """A ``sensor_msgs/Image`` as an array: colour (``rgb8``, ``bgr8``, ...) as H x W x 3
     ``uint8`` RGB, depth (``32FC1`` metres, ``16UC1`` millimetres) as H x W ``float32``
     metres with NaN where there is no return (what the non-symbolic recoverer reads)."""
@@ -124,7 +125,7 @@ class PerceptionCache:
         for key, value, stamp in pending:
             memory.add(key, value, stamp)
 
-    def _callback(self, message: Any, args: tuple[PerceptionSource, Callable]) -> None:
+    def _callback(self, message: Any, args: tuple[PerceptionSource, Callable[[Any], Any]]) -> None:
         source, convert = args
         try:
             value = convert(message)

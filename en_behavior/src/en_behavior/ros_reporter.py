@@ -41,6 +41,7 @@ class RosRecoveryReporter(RecoveryListener):
         self._say = rospy.Publisher("say", String, queue_size=100)
 
     def on_decision(self, attempt: Attempt) -> None:
+        assert self._decisions is not None and self._say is not None, "setup() first"
         context, decision = attempt.context, attempt.decision
         message = RecoveryDecision(
             attempt=attempt.number,
@@ -64,6 +65,7 @@ class RosRecoveryReporter(RecoveryListener):
         )
 
     def on_experience(self, attempt: Attempt, experience: Experience) -> None:
+        assert self._experiences is not None, "setup() first"
         message = ExperienceMsg(
             attempt=experience.attempt,
             behaviour=experience.behaviour,
@@ -95,6 +97,7 @@ class RosRecoveryReporter(RecoveryListener):
         )
 
     def on_give_up(self, behaviour: Behaviour, failure: Failure, why: str) -> None:
+        assert self._say is not None, "setup() first"
         self._say.publish(
             String(data=f"I give up on {behaviour.name.replace('_', ' ')}: {failure.reason}.")
         )

@@ -16,14 +16,18 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Iterable
-from typing import Any
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
+import numpy.typing as npt
 
 from rs_util.concepts import Concept, Facet
 
 from .config import PerceptionConfig
 from .perception import DepthImageError, DepthProblem, Intrinsics, depth_problem
+
+if TYPE_CHECKING:
+    from rs_msgs.msg import SymbolicRepresentation
 
 
 class FrameError(ValueError):
@@ -94,6 +98,7 @@ def frame_from_cloud(cloud_msg: Any, info_msg: Any | None) -> Frame:
             f"point cloud has no field {', '.join(missing)} (fields: "
             f"{', '.join(sorted(fields)) or 'none'})"
         )
+    assert colour is not None  # else "rgb" is missing
     for name in ("x", "y", "z", colour):
         if fields[name].datatype != 7 or fields[name].count not in (0, 1):  # FLOAT32
             raise FrameError(
@@ -108,7 +113,7 @@ def frame_from_cloud(cloud_msg: Any, info_msg: Any | None) -> Frame:
             f"point cloud has {len(cloud_msg.data)} bytes of data, but "
             f"{height} rows of {row_step} bytes ({width} points of {step})"
         )
-    order = ">" if cloud_msg.is_bigendian else "<"
+    order: Literal[">", "<"] = ">" if cloud_msg.is_bigendian else "<"
     rows = np.frombuffer(cloud_msg.data, dtype=np.uint8, count=height * row_step)
     rows = rows.reshape(height, row_step)[:, : width * step].reshape(height, width, step)
 
@@ -188,7 +193,7 @@ def representation_msg(
     sentence: str,
     poses: Iterable[Any] | None = None,
     confidences: Iterable[float] | None = None,
-):
+) -> SymbolicRepresentation:
     """An ``rs_msgs/SymbolicRepresentation`` of perceived concepts, with ``header``
     (stamp of the frame, frame of the poses) and the sentence they read as; each
     concept's pose is its centroid (x, y, z) in that frame when given."""
@@ -219,7 +224,7 @@ def transform_matrix(transform: Any) -> np.ndarray:
     return homogeneous((t.x, t.y, t.z), (q.x, q.y, q.z, q.w))
 
 
-def homogeneous(translation, quaternion) -> np.ndarray:
+def homogeneous(translation: Iterable[float], quaternion: Iterable[float]) -> np.ndarray:
     """The 4 x 4 transform of a translation (x, y, z) and a quaternion (x, y, z, w),
     normalised; a zero or non-finite quaternion is a `FrameError`."""
     x, y, z, w = (float(v) for v in quaternion)
@@ -237,7 +242,7 @@ def homogeneous(translation, quaternion) -> np.ndarray:
     return matrix
 
 
-def _pixels(msg: Any, what: str, channels: int, dtype) -> np.ndarray:
+def _pixels(msg: Any, what: str, channels: int, dtype: npt.DTypeLike) -> np.ndarray:
     height, width, step = int(msg.height), int(msg.width), int(msg.step)
     if height * width == 0:
         raise FrameError(f"{what} image is empty ({width}x{height})")
@@ -250,14 +255,14 @@ def _pixels(msg: Any, what: str, channels: int, dtype) -> np.ndarray:
         )
     data = np.frombuffer(msg.data, dtype=np.uint8, count=height * step)
     rows = data.reshape(height, step)[:, :row]
-    order = ">" if msg.is_bigendian else "<"
+    order: Literal[">", "<"] = ">" if msg.is_bigendian else "<"
     values = np.ascontiguousarray(rows).view(
         np.dtype(dtype).newbyteorder(order) if itemsize > 1 else dtype
     )
     return values.reshape(height, width, channels).astype(dtype, copy=False)
 
 
-def _check_info_size(info_msg: Any, shape: tuple[int, int]) -> None:
+def _check_info_size(info_msg: Any, shape: tuple[int, ...]) -> None:
     width, height = int(info_msg.width), int(info_msg.height)
     if (width, height) != (0, 0) and (height, width) != tuple(shape):
         raise FrameError(

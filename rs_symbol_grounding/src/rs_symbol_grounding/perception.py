@@ -22,7 +22,8 @@ from __future__ import annotations
 import dataclasses
 import enum
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from typing import Protocol, TypeVar
 
 import numpy as np
 
@@ -97,6 +98,14 @@ def depth_problem(depth: np.ndarray, config: PerceptionConfig | None = None) -> 
     return None
 
 
+class CameraInfoLike(Protocol):
+    """What carries a camera's intrinsics: sensor_msgs/CameraInfo, en_sim's CameraInfo."""
+
+    @property
+    def K(self) -> Sequence[float]:  # noqa: N802 (CameraInfo's field)
+        """The row-major 3 x 3 camera matrix."""
+
+
 @dataclasses.dataclass(frozen=True)
 class Intrinsics:
     """Pinhole intrinsics of the depth-registered colour camera."""
@@ -107,13 +116,13 @@ class Intrinsics:
     cy: float
 
     @classmethod
-    def from_camera_info(cls, info) -> Intrinsics:
+    def from_camera_info(cls, info: CameraInfoLike) -> Intrinsics:
         """From anything with a row-major 3 x 3 ``K`` (sensor_msgs/CameraInfo, en_sim)."""
         k = list(info.K)
         return cls(fx=float(k[0]), fy=float(k[4]), cx=float(k[2]), cy=float(k[5]))
 
     @classmethod
-    def coerce(cls, value) -> Intrinsics:
+    def coerce(cls, value: Intrinsics | CameraInfoLike | Sequence[float]) -> Intrinsics:
         """An `Intrinsics`, a CameraInfo, or a sequence (fx, fy, cx, cy)."""
         if isinstance(value, Intrinsics):
             return value
@@ -142,7 +151,7 @@ def segment(
 ) -> list[Surface]:
     """Filter, region growing and the features of each surface (7.4.1, 7.4.2), centroids
     in the reference frame of `camera_pose` (the nominal mounting when None)."""
-    features, pixels = _run(depth, rgb, intrinsics, config, camera_pose)
+    features, pixels = _run(_core._perceive, depth, rgb, intrinsics, config, camera_pose)
     return [Surface(p, f) for p, f in zip(pixels, features, strict=True)]
 
 
@@ -154,7 +163,7 @@ def extract_features(
     camera_pose: np.ndarray | None = None,
 ) -> np.ndarray:
     """The (n_surfaces, 28) feature matrix of one frame: what the templates see."""
-    return _run(depth, rgb, intrinsics, config, camera_pose)[0]
+    return _run(_core._perceive, depth, rgb, intrinsics, config, camera_pose)[0]
 
 
 def segment_timed(
@@ -166,7 +175,9 @@ def segment_timed(
 ) -> tuple[list[Surface], dict[str, float]]:
     """`segment`, and the milliseconds of the core's stages (``conversion``, ``normals``,
     ``region_growing``, ``features``): the benchmark's profile."""
-    features, pixels, times = _run(depth, rgb, intrinsics, config, camera_pose, timed=True)
+    features, pixels, times = _run(
+        _core._perceive_timed, depth, rgb, intrinsics, config, camera_pose
+    )
     return [Surface(p, f) for p, f in zip(pixels, features, strict=True)], dict(times)
 
 
@@ -176,7 +187,18 @@ def nominal_camera_pose(config: PerceptionConfig | None = None) -> np.ndarray:
     return _core._nominal_camera_pose(filter=to_core(config or PerceptionConfig()).filter)
 
 
-def _run(depth, rgb, intrinsics, config, camera_pose=None, timed=False):
+_Result = TypeVar("_Result")
+
+
+def _run(
+    perceive: Callable[..., _Result],
+    depth: np.ndarray,
+    rgb: np.ndarray,
+    intrinsics: Intrinsics | Sequence[float],
+    config: PerceptionConfig | None,
+    camera_pose: np.ndarray | None,
+) -> _Result:
+    """``perceive`` (``_core._perceive`` or ``_core._perceive_timed``) on checked input."""
     depth, rgb = _checked(depth, rgb)
     core = to_core(config or PerceptionConfig())
     pose = (
@@ -188,11 +210,10 @@ def _run(depth, rgb, intrinsics, config, camera_pose=None, timed=False):
     core_intrinsics = _core._Intrinsics()
     core_intrinsics.fx, core_intrinsics.fy = k.fx, k.fy
     core_intrinsics.cx, core_intrinsics.cy = k.cx, k.cy
-    perceive = _core._perceive_timed if timed else _core._perceive
     return perceive(depth=depth, rgb=rgb, intrinsics=core_intrinsics, config=core, camera_pose=pose)
 
 
-def _checked_pose(camera_pose) -> np.ndarray:
+def _checked_pose(camera_pose: np.ndarray) -> np.ndarray:
     pose = np.asarray(camera_pose, dtype=float)
     if pose.shape != (4, 4) or not np.all(np.isfinite(pose)):
         raise ValueError(f"camera_pose must be a finite 4 x 4 transform, not of shape {pose.shape}")
@@ -209,7 +230,7 @@ def _checked_pose(camera_pose) -> np.ndarray:
     return pose
 
 
-def _checked(depth, rgb) -> tuple[np.ndarray, np.ndarray]:
+def _checked(depth: np.ndarray, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     depth = np.asarray(depth)
     rgb = np.asarray(rgb)
     if depth.size == 0:

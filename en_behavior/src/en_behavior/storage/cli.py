@@ -20,6 +20,7 @@ from pathlib import Path
 from en_behavior.storage.csv_io import read_csv, write_csv
 from en_behavior.storage.errors import StoreError
 from en_behavior.storage.location import Backend, parse_location
+from en_behavior.storage.records import Record
 from en_behavior.storage.sql_store import SqlExperienceStore
 from rs_util.atomic_files import atomic_output
 from rs_util.cli import ArgumentParser, entry_point
@@ -94,7 +95,7 @@ def export(store: SqlExperienceStore, args: argparse.Namespace) -> None:
     print(f"wrote {count} experiences to {args.file}")
 
 
-def read_import(path: Path) -> list:
+def read_import(path: Path) -> list[Record]:
     """The records of an import file, every row checked (before any store is opened)."""
     check_size(path, MAX_IMPORT_BYTES)
     with path.open(newline="", encoding="utf-8") as stream:

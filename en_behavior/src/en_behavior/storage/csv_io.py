@@ -11,7 +11,7 @@ import csv
 import math
 import os
 from collections.abc import Iterable
-from typing import TextIO
+from typing import IO, Any
 
 from en_behavior.experience import Experience
 from en_behavior.storage.records import FIELDS, Record, decode_parameters, encode_parameters
@@ -27,7 +27,7 @@ MAX_ATTEMPT = 2**31 - 1
 _BOOLEANS = {"true": True, "false": False, "1": True, "0": False}
 
 
-def write_csv(stream: TextIO, records: Iterable[Record]) -> int:
+def write_csv(stream: IO[str], records: Iterable[Record]) -> int:
     """Write ``records`` with a header; returns how many rows."""
     writer = csv.writer(stream, lineterminator="\n")
     writer.writerow(COLUMNS)
@@ -45,7 +45,7 @@ def write_csv(stream: TextIO, records: Iterable[Record]) -> int:
     return count
 
 
-def read_csv(stream: TextIO, where: str | os.PathLike = "<csv>") -> list[Record]:
+def read_csv(stream: IO[str], where: str | os.PathLike = "<csv>") -> list[Record]:
     """The records of a CSV file written by :func:`write_csv`, every row checked before
     any is returned (a store gets all of them or none); ``ValueError`` names the line and
     the column of a bad row."""
@@ -73,7 +73,8 @@ def read_csv(stream: TextIO, where: str | os.PathLike = "<csv>") -> list[Record]
     return records
 
 
-def _record(row: dict[str, str]) -> Record:
+def _record(row: dict[str | Any, str | Any]) -> Record:
+    # csv.DictReader's row: the cells of a row longer than the header are a list under None.
     if None in row:
         raise ValueError(f"{len(COLUMNS) + len(row[None])} columns, expected {len(COLUMNS)}")
     short = [name for name in COLUMNS if row.get(name) is None and name not in OPTIONAL]
@@ -117,7 +118,7 @@ def _experience(row: dict[str, str]) -> Experience:
     except ValueError as error:
         raise ValueError(f"column 'parameters': {error}") from None
     return Experience(
-        attempt=numbers["attempt"],
+        attempt=int(numbers["attempt"]),
         behaviour=row["behaviour"],
         parameters=parameters,
         observation=row["observation"],

@@ -13,6 +13,7 @@ failing on a lock upgrade.
 from __future__ import annotations
 
 import enum
+import sqlite3
 
 import sqlalchemy as sa
 from sqlalchemy import event
@@ -45,7 +46,7 @@ def sqlite_engine(
     )
 
     @event.listens_for(engine, "connect")
-    def _configure(dbapi_connection, _record) -> None:
+    def _configure(dbapi_connection: sqlite3.Connection, _record: object) -> None:
         dbapi_connection.isolation_level = None  # SQLAlchemy emits BEGIN itself
         cursor = dbapi_connection.cursor()
         try:
@@ -62,7 +63,7 @@ def sqlite_engine(
             cursor.close()
 
     @event.listens_for(engine, "begin")
-    def _begin(connection) -> None:
+    def _begin(connection: sa.engine.Connection) -> None:
         writes = connection.get_execution_options().get("rs_write", False)
         connection.exec_driver_sql("BEGIN IMMEDIATE" if writes else "BEGIN")
 

@@ -207,7 +207,7 @@ class SqlExperienceStore(ExperienceStore):
     def __enter__(self) -> SqlExperienceStore:
         return self
 
-    def __exit__(self, *exc_info) -> None:
+    def __exit__(self, *exc_info: object) -> None:
         self.close()
 
     def __repr__(self) -> str:
