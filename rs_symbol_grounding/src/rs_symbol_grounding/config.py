@@ -45,14 +45,14 @@ _SECTIONS = {
 }
 
 
-def _at_least(section: Any, name: str, least: float) -> None:
+def _at_least(section: object, name: str, least: float) -> None:
     value = getattr(section, name)
     if not value >= least:
         key = f"{_SECTIONS[type(section).__name__]}.{name}"
         raise ValueError(f"'{key}' must be at least {least}, got {value}")
 
 
-def _above(section: Any, name: str, bound: float) -> None:
+def _above(section: object, name: str, bound: float) -> None:
     value = getattr(section, name)
     if not value > bound:
         key = f"{_SECTIONS[type(section).__name__]}.{name}"

@@ -13,6 +13,7 @@ vote.predict(q)                              # the label most neighbours of q's 
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
 
 class NeighbourVote:
@@ -21,7 +22,7 @@ class NeighbourVote:
     def __init__(self, k: int = 3) -> None:
         self.k = k
 
-    def fit(self, x: np.ndarray, values) -> NeighbourVote:
+    def fit(self, x: np.ndarray, values: npt.ArrayLike) -> NeighbourVote:
         x = np.asarray(x, dtype=float)
         if x.ndim != 2 or len(x) == 0:
             raise ValueError(f"training rows must be a non-empty n x d matrix, not {x.shape}")

@@ -31,11 +31,13 @@ import enum
 import gc
 import threading
 import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from rs_util.concepts import sentence_of
+from rs_util.concepts import Concept, sentence_of
 
 from .messages import (
     DepthFrameError,
@@ -139,14 +141,20 @@ class Counters:
 class SymbolPerceptionNode:
     """`SymbolPerception` on a camera's topics (py_trees' shape: configure, `setup`, run)."""
 
-    def __init__(self, config: NodeConfig, perception: SymbolPerception, sentence) -> None:
+    def __init__(
+        self,
+        config: NodeConfig,
+        perception: SymbolPerception,
+        sentence: Callable[[Sequence[Concept]], str],
+    ) -> None:
         self.config = config
         self.perception = perception
         self.sentence = sentence
         """Concepts -> the sentence they read as."""
         self.mailbox = LatestFrame()
         self.counters = Counters()
-        self._info = None
+        self._info: Any = None
+        """The newest camera info (``~input: cloud``)."""
         self._info_lock = threading.Lock()
         self.warned: set[DepthProblem] = set()
         """The depth problems already warned about (once each)."""
@@ -230,7 +238,7 @@ class SymbolPerceptionNode:
                     error,
                 )
 
-    def process(self, item: tuple) -> bool:
+    def process(self, item: tuple[Any, ...]) -> bool:
         """Perceive one mailbox item and publish its symbols; False if it was stale or its
         depth unreadable."""
         import rospy
@@ -288,7 +296,7 @@ class SymbolPerceptionNode:
             )
         return False
 
-    def frame(self, item: tuple) -> Frame:
+    def frame(self, item: tuple[Any, ...]) -> Frame:
         if item[0] == "images":
             _, rgb, depth, info = item
             return frame_from_images(rgb, depth, info)
@@ -331,7 +339,7 @@ class SymbolPerceptionNode:
         return transform_matrix(stamped.transform)
 
 
-def wait_for_new_file(path, timeout: float) -> None:
+def wait_for_new_file(path: Path, timeout: float) -> None:
     """Until ``path`` is a file written after now - 1 s, or ``timeout`` wall seconds."""
     import rospy
 
@@ -364,7 +372,6 @@ def main(argv: list[str] | None = None) -> int:
 
 def _main(argv: list[str]) -> None:
     import sys
-    from pathlib import Path
 
     import rospy
 

@@ -58,7 +58,7 @@ class StageTimes:
     """Per stage the milliseconds of the newest `KEPT` frames."""
 
     def __init__(self) -> None:
-        self._laps: dict[str, collections.deque] = {
+        self._laps: dict[str, collections.deque[float]] = {
             s: collections.deque(maxlen=KEPT) for s in STAGES
         }
         self.frames = 0
@@ -75,7 +75,7 @@ class StageTimes:
             self._laps.setdefault(stage, collections.deque(maxlen=KEPT)).append(ms)
 
     def medians(self) -> dict[str, float]:
-        return {s: float(np.median(v)) for s, v in self._laps.items() if v}
+        return {s: float(np.median(list(v))) for s, v in self._laps.items() if v}
 
     def summary(self) -> str:
         medians = self.medians()

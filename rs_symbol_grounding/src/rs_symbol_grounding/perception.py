@@ -122,7 +122,7 @@ class Intrinsics:
         return cls(fx=float(k[0]), fy=float(k[4]), cx=float(k[2]), cy=float(k[5]))
 
     @classmethod
-    def coerce(cls, value: Intrinsics | CameraInfoLike | Sequence[float]) -> Intrinsics:
+    def coerce(cls, value: IntrinsicsLike) -> Intrinsics:
         """An `Intrinsics`, a CameraInfo, or a sequence (fx, fy, cx, cy)."""
         if isinstance(value, Intrinsics):
             return value
@@ -130,6 +130,10 @@ class Intrinsics:
             return cls.from_camera_info(value)
         fx, fy, cx, cy = (float(v) for v in value)
         return cls(fx, fy, cx, cy)
+
+
+IntrinsicsLike = Intrinsics | CameraInfoLike | Sequence[float]
+"""What `Intrinsics.coerce` takes: intrinsics, a camera info, or (fx, fy, cx, cy)."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -145,7 +149,7 @@ class Surface:
 def segment(
     depth: np.ndarray,
     rgb: np.ndarray,
-    intrinsics: Intrinsics | Sequence[float],
+    intrinsics: IntrinsicsLike,
     config: PerceptionConfig | None = None,
     camera_pose: np.ndarray | None = None,
 ) -> list[Surface]:
@@ -158,7 +162,7 @@ def segment(
 def extract_features(
     depth: np.ndarray,
     rgb: np.ndarray,
-    intrinsics: Intrinsics | Sequence[float],
+    intrinsics: IntrinsicsLike,
     config: PerceptionConfig | None = None,
     camera_pose: np.ndarray | None = None,
 ) -> np.ndarray:
@@ -169,7 +173,7 @@ def extract_features(
 def segment_timed(
     depth: np.ndarray,
     rgb: np.ndarray,
-    intrinsics: Intrinsics | Sequence[float],
+    intrinsics: IntrinsicsLike,
     config: PerceptionConfig | None = None,
     camera_pose: np.ndarray | None = None,
 ) -> tuple[list[Surface], dict[str, float]]:
@@ -194,7 +198,7 @@ def _run(
     perceive: Callable[..., _Result],
     depth: np.ndarray,
     rgb: np.ndarray,
-    intrinsics: Intrinsics | Sequence[float],
+    intrinsics: IntrinsicsLike,
     config: PerceptionConfig | None,
     camera_pose: np.ndarray | None,
 ) -> _Result:

@@ -19,18 +19,26 @@ from __future__ import annotations
 
 import dataclasses
 import os
-from collections.abc import Iterable
-from typing import Any
+from collections.abc import Iterable, Iterator, Sequence
+from typing import Any, cast
 
 import numpy as np
 
 from rs_util.concepts import Concept, Facet
 
 from .config import PerceptionConfig, load_config
-from .perception import FEATURE_NAMES, DepthImageError, DepthProblem, Surface, segment
+from .perception import (
+    FEATURE_NAMES,
+    DepthImageError,
+    DepthProblem,
+    IntrinsicsLike,
+    Surface,
+    segment,
+)
 from .templates import PROPERTIES, ConceptTemplates
 
-Sample = tuple[np.ndarray, np.ndarray, Any, Any, np.ndarray | None]
+_PosedSample = tuple[np.ndarray, np.ndarray, IntrinsicsLike, Any, np.ndarray | None]
+Sample = _PosedSample | tuple[np.ndarray, np.ndarray, IntrinsicsLike, Any]
 """(rgb H x W x 3 uint8, depth H x W float32 metres, intrinsics, ground truth, camera pose
 4 x 4 or None); a 4-tuple has no camera pose."""
 
@@ -38,12 +46,16 @@ Sample = tuple[np.ndarray, np.ndarray, Any, Any, np.ndarray | None]
 class SymbolPerception:
     """Segmentation and features (the PCL core) with learned concept templates."""
 
-    def __init__(self, templates: ConceptTemplates, config: PerceptionConfig | None = None):
+    def __init__(self, templates: ConceptTemplates, config: PerceptionConfig | None = None) -> None:
         self.templates = templates
         self.config = config or PerceptionConfig()
 
     def surfaces(
-        self, rgb: np.ndarray, depth: np.ndarray, intrinsics, camera_pose: np.ndarray | None = None
+        self,
+        rgb: np.ndarray,
+        depth: np.ndarray,
+        intrinsics: IntrinsicsLike,
+        camera_pose: np.ndarray | None = None,
     ) -> list[Surface]:
         """The frame's surfaces, centroids in the reference frame of `camera_pose` (the
         optical frame's 4 x 4 pose in it; None: the nominal mounting); none for a frame
@@ -51,14 +63,18 @@ class SymbolPerception:
         return frame_surfaces(rgb, depth, intrinsics, self.config, camera_pose)
 
     def perceive(
-        self, rgb: np.ndarray, depth: np.ndarray, intrinsics, camera_pose: np.ndarray | None = None
+        self,
+        rgb: np.ndarray,
+        depth: np.ndarray,
+        intrinsics: IntrinsicsLike,
+        camera_pose: np.ndarray | None = None,
     ) -> list[Concept]:
         """The concepts in one frame with their colour, location and distance (7.6);
         location and distance are judged in the reference frame of `camera_pose`."""
         surfaces = self.surfaces(rgb, depth, intrinsics, camera_pose)
         return self.classify([s.features for s in surfaces])
 
-    def classify(self, features) -> list[Concept]:
+    def classify(self, features: Sequence[np.ndarray] | np.ndarray) -> list[Concept]:
         """The concepts of one frame's feature vectors (a list or an n x 28 matrix), sorted."""
         matrix = np.asarray(features, dtype=float).reshape(-1, len(FEATURE_NAMES))
         return sorted(d.concept for d in self.templates.classify(matrix))
@@ -68,12 +84,18 @@ class SymbolPerception:
         self.templates.save(path)
 
     @classmethod
-    def load(cls, path: str | os.PathLike, config: PerceptionConfig | None = None):
+    def load(
+        cls, path: str | os.PathLike, config: PerceptionConfig | None = None
+    ) -> SymbolPerception:
         return cls(ConceptTemplates.load(path), config)
 
 
 def frame_surfaces(
-    rgb, depth, intrinsics, config: PerceptionConfig, camera_pose: np.ndarray | None = None
+    rgb: np.ndarray,
+    depth: np.ndarray,
+    intrinsics: IntrinsicsLike,
+    config: PerceptionConfig,
+    camera_pose: np.ndarray | None = None,
 ) -> list[Surface]:
     """`segment`, except that a frame that sees nothing (no finite depth: the camera looked
     past the concept in the empty place) has no surfaces rather than being an error."""
@@ -143,7 +165,11 @@ def fit(
 
 
 def training_features(
-    rgb, depth, intrinsics, config: PerceptionConfig, camera_pose: np.ndarray | None = None
+    rgb: np.ndarray,
+    depth: np.ndarray,
+    intrinsics: IntrinsicsLike,
+    config: PerceptionConfig,
+    camera_pose: np.ndarray | None = None,
 ) -> np.ndarray:
     """The (n, 28) features of one frame."""
     surfaces = frame_surfaces(rgb, depth, intrinsics, config, camera_pose)
@@ -168,7 +194,7 @@ class Evaluation:
     symbol perception use."""
 
     @classmethod
-    def for_classes(cls, classes) -> Evaluation:
+    def for_classes(cls, classes: Iterable[str]) -> Evaluation:
         """An empty evaluation with a confusion matrix for each concept class."""
         return cls(concept_confusion={c: np.zeros((2, 2), dtype=int) for c in classes})
 
@@ -210,12 +236,14 @@ def evaluate(perception: SymbolPerception, samples: Iterable[Sample]) -> Evaluat
     return result
 
 
-def _with_pose(sample) -> tuple:
+def _with_pose(sample: Sample) -> _PosedSample:
     """A sample as a 5-tuple: a 4-tuple has no camera pose (the nominal mounting)."""
-    return tuple(sample) if len(sample) == 5 else (*sample, None)
+    return cast(_PosedSample, tuple(sample) if len(sample) == 5 else (*sample, None))
 
 
-def _pairs(truth, predicted):
+def _pairs(
+    truth: Iterable[Concept], predicted: Iterable[Concept]
+) -> Iterator[tuple[Concept, Concept]]:
     """Same-type pairs, each truth with the unused prediction agreeing on most properties."""
     unused = list(predicted)
     for t in truth:

@@ -4,17 +4,23 @@ from __future__ import annotations
 
 import json
 import os
+from typing import TYPE_CHECKING, TypeVar
 
 import numpy as np
 
 from rs_util.atomic_files import atomic_output
 from rs_util.input_files import parse_json
 
+if TYPE_CHECKING:
+    from .templates import ConceptTemplates
+
+_Templates = TypeVar("_Templates", bound="ConceptTemplates")
+
 FORMAT = "rs_symbol_grounding.templates/1"
 """Written into every file; `load_templates` refuses any other."""
 
 
-def save_templates(templates, path: str | os.PathLike) -> None:
+def save_templates(templates: ConceptTemplates, path: str | os.PathLike) -> None:
     templates._check_fitted()
     header = {
         "format": FORMAT,
@@ -54,7 +60,7 @@ def save_templates(templates, path: str | os.PathLike) -> None:
         np.savez_compressed(stream, **arrays)
 
 
-def load_templates(cls, path: str | os.PathLike):
+def load_templates(cls: type[_Templates], path: str | os.PathLike) -> _Templates:
     with np.load(path, allow_pickle=False) as data:
         header = parse_json(str(data["header"]), f"{path} header")
         if header.get("format") != FORMAT:

@@ -12,8 +12,10 @@ its one concept (7.1: a single concept in the empty place).
 from __future__ import annotations
 
 import dataclasses
+import os
 import time
 from collections.abc import Mapping, Sequence
+from typing import Literal, overload
 
 import numpy as np
 from sklearn.cluster import KMeans
@@ -48,6 +50,20 @@ class Detection:
 
 class ConceptTemplates:
     """Prototype templates of concepts and kNN classifiers of their properties."""
+
+    # What fit (or load) learns.
+    classes_: tuple[str, ...]
+    mean_: np.ndarray
+    scale_: np.ndarray
+    weights_: np.ndarray
+    """(n_classes, 28) feature weights of eq. 7.1."""
+    prototypes_: list[np.ndarray]
+    prototype_sigma_: list[np.ndarray]
+    count_mean_: np.ndarray
+    count_std_: np.ndarray
+    property_names_: tuple[str, ...]
+    property_data_: dict[tuple[str, str], tuple[np.ndarray, np.ndarray, np.ndarray]]
+    """Per (concept, property): the feature weights, the weighted training rows, their values."""
 
     def __init__(
         self,
@@ -174,7 +190,17 @@ class ConceptTemplates:
         match = self._match(np.asarray(features, dtype=float).reshape(-1, len(FEATURE_NAMES)))
         return [self.classes_[m] if m >= 0 else None for m in match]
 
-    def _match(self, features: np.ndarray, scores: bool = False):
+    @overload
+    def _match(self, features: np.ndarray) -> np.ndarray: ...
+
+    @overload
+    def _match(
+        self, features: np.ndarray, scores: Literal[True]
+    ) -> tuple[np.ndarray, np.ndarray]: ...
+
+    def _match(
+        self, features: np.ndarray, scores: bool = False
+    ) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
         """Per surface the class of the closest prototype in standard deviations, or -1
         when even that is farther than match_sigma (background, 7.3 and 7.6); with
         `scores`, also that distance."""
@@ -207,14 +233,14 @@ class ConceptTemplates:
             raise RuntimeError("ConceptTemplates is not fitted: call fit() or load() first")
 
     # -- persistence -----------------------------------------------------------------------
-    def save(self, path) -> None:
+    def save(self, path: str | os.PathLike) -> None:
         """An .npz file of the learned state with a versioned JSON header."""
         from .template_io import save_templates
 
         save_templates(self, path)
 
     @classmethod
-    def load(cls, path) -> ConceptTemplates:
+    def load(cls, path: str | os.PathLike) -> ConceptTemplates:
         from .template_io import load_templates
 
         return load_templates(cls, path)
@@ -266,7 +292,11 @@ def _instances(centroids: np.ndarray, rows: np.ndarray, radius: float) -> list[n
     return [np.array(sorted(g)) for g in groups]
 
 
-def _validated(observations, concepts, properties):
+def _validated(
+    observations: Sequence[np.ndarray],
+    concepts: Sequence[str],
+    properties: Sequence[Mapping[str, str]] | None,
+) -> tuple[list[np.ndarray], list[str], list[dict[str, str]]]:
     if len(observations) != len(concepts):
         raise ValueError(f"{len(observations)} observations but {len(concepts)} concepts")
     if properties is None:

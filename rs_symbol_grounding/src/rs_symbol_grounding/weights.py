@@ -25,7 +25,10 @@ GRID_POINTS = 256
 
 
 def overlap_weights(
-    features: np.ndarray, labels: Sequence[str], classes: Sequence[str], bandwidth: float
+    features: np.ndarray,
+    labels: np.ndarray | Sequence[str],
+    classes: Sequence[str],
+    bandwidth: float,
 ) -> np.ndarray:
     """(n_classes, n_features) weights of eq. 7.1 for the rows of `features` labelled
     `labels`; a class with no rows gets weight 1 (nothing overlaps it)."""
