@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import threading
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -23,6 +24,10 @@ from rs_speech.understanding import Meaning, Understood, understand
 from rs_util.cli import line_buffered_stdout
 from rs_util.concepts import Concept
 from rs_util.config import ConfigError, flatten, load_config
+
+if TYPE_CHECKING:
+    from rs_msgs.msg import Concept as ConceptMsg
+    from rs_msgs.msg import ConceptProperty, Heard
 
 
 @dataclasses.dataclass(frozen=True)
@@ -107,7 +112,7 @@ class Listener:
         return understand(heard, self.speech.ontology, self.speech.commands, self.min_confidence)
 
 
-def heard_message(understood: Understood, speaker: str):
+def heard_message(understood: Understood, speaker: str) -> Heard:
     """An `rs_msgs/Heard` of what was understood."""
     import rospy
 
@@ -128,7 +133,9 @@ def heard_message(understood: Understood, speaker: str):
     return message
 
 
-def _concept_message(concept: Concept, kind, prop):
+def _concept_message(
+    concept: Concept, kind: type[ConceptMsg], prop: type[ConceptProperty]
+) -> ConceptMsg:
     words = concept.to_text()
     message = kind(type=words.pop("type"), confidence=1.0)
     message.pose.orientation.w = 1.0

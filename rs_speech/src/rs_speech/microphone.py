@@ -2,18 +2,26 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Iterator
+from types import ModuleType
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from rs_speech.audio import SAMPLE_RATE, AudioError, from_bytes
 from rs_speech.sound_card import SoundCardError, has_card, record
+from rs_speech.understanding import Understood
+
+if TYPE_CHECKING:
+    from rs_speech.listen_node import Listener
 
 FRAME = SAMPLE_RATE // 10
 """0.1 s frames."""
 
 
-def utterances(frames, threshold: float = 500.0, pause: int = 5):
+def utterances(
+    frames: Iterable[np.ndarray], threshold: float = 500.0, pause: int = 5
+) -> Iterator[np.ndarray]:
     """The runs of frames louder than ``threshold`` (RMS), each ended by ``pause`` quiet
     frames, with one quiet frame before and after."""
     speech: list[np.ndarray] = []
@@ -35,7 +43,12 @@ def utterances(frames, threshold: float = 500.0, pause: int = 5):
         previous = frame
 
 
-def listen_on(device: str, listener, report: Callable, rospy) -> None:
+def listen_on(
+    device: str,
+    listener: Listener,
+    report: Callable[[Understood | None, str], None],
+    rospy: ModuleType,
+) -> None:
     """Hear the microphone ``device`` until shutdown; a missing card is logged once."""
     name = rospy.get_name()
     if not has_card(capture=True):
@@ -47,7 +60,8 @@ def listen_on(device: str, listener, report: Callable, rospy) -> None:
         rospy.logerr("%s: ~microphone: %s", name, error)
         return
     assert process.stdout is not None
-    frames = iter(lambda: process.stdout.read(2 * FRAME), b"")
+    read = process.stdout.read
+    frames = iter(lambda: read(2 * FRAME), b"")
     for audio in utterances(from_bytes(data) for data in frames):
         if rospy.is_shutdown():
             break

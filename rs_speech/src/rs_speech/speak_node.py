@@ -15,6 +15,7 @@ import enum
 import os
 import queue
 import threading
+from collections.abc import Callable
 from pathlib import Path
 
 from rs_speech.audio import AudioError, write_wav
@@ -60,7 +61,9 @@ def _check(key: str, value: object) -> None:
 class Speaker:
     """Queue and worker: synthesise, then play or write, then report."""
 
-    def __init__(self, config: SpeakConfig, voice: Voice, publish) -> None:
+    def __init__(
+        self, config: SpeakConfig, voice: Voice, publish: Callable[[str, str, bool, str], None]
+    ) -> None:
         self.config = config
         self.voice = voice
         self.publish = publish
