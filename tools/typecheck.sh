@@ -21,7 +21,8 @@ else
   echo "== stubtest rs_symbol_grounding._core: skipped, the module is not built (tools/setup.sh)"
 fi
 
-echo "== mypy rs_util rs_behavior_recovery rs_symbol_grounding rs_speech en_behavior"
+echo "== mypy rs_util rs_behavior_recovery rs_symbol_grounding rs_speech en_behavior en_sim"
 mypy --config-file pyproject.toml "$@" \
   rs_util/src/rs_util rs_behavior_recovery/src/rs_behavior_recovery \
-  rs_symbol_grounding/src/rs_symbol_grounding rs_speech/src/rs_speech en_behavior/src/en_behavior
+  rs_symbol_grounding/src/rs_symbol_grounding rs_speech/src/rs_speech en_behavior/src/en_behavior \
+  en_sim/src/en_sim

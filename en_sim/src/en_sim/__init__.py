@@ -7,6 +7,8 @@ geometry of figure 3.5 (`Layout`), sensor data (`RgbdFrame`, `CameraInfo`, `Poin
 configuration (`SimConfig`, `load_config`). See docs/simulator.md.
 """
 
+from typing import TYPE_CHECKING
+
 from .config import DATA_DIR, SimConfig, load_config
 from .layout import Entrance, Layout
 from .types import (
@@ -34,9 +36,15 @@ _LAZY = {
     "Simulator": ".simulator",
     "scene_from_situation": ".situation_scene",
 }
+if TYPE_CHECKING:
+    from .camera import CameraInfo, RgbdFrame, metric_depth
+    from .cloud import POINT_XYZRGB, PointCloud, point_cloud
+    from .laser import LaserScan
+    from .simulator import Simulator
+    from .situation_scene import scene_from_situation
 
 
-def __getattr__(name: str):
+def __getattr__(name: str) -> object:
     if name in _LAZY:
         import importlib
 

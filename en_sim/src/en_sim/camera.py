@@ -14,6 +14,7 @@ the images and `CameraInfo` agree exactly.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 import pybullet as pb
@@ -122,7 +123,9 @@ class RgbdCamera:
                 np.float32
             )
         depth[~((depth >= c.min_depth) & (depth <= c.max_depth))] = np.nan
-        return RgbdFrame(rgb, depth, labels, self.info, tuple(position), tuple(orientation), stamp)
+        # As tuples (the caller's may be lists); a 3-vector and a quaternion still.
+        position, orientation = cast(Vec3, tuple(position)), cast(Quat, tuple(orientation))
+        return RgbdFrame(rgb, depth, labels, self.info, position, orientation, stamp)
 
 
 def metric_depth(buffer: np.ndarray, near: float, far: float) -> np.ndarray:

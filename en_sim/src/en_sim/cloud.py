@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from en_sim.organised_cloud import POINT_XYZRGB, back_project
 from en_sim.organised_cloud import OrganisedCloud as PointCloud
 
@@ -10,7 +12,7 @@ from .camera import CameraInfo, RgbdFrame
 __all__ = ["POINT_XYZRGB", "PointCloud", "frame_cloud", "point_cloud"]
 
 
-def point_cloud(depth, rgb, info: CameraInfo) -> PointCloud:
+def point_cloud(depth: np.ndarray, rgb: np.ndarray, info: CameraInfo) -> PointCloud:
     """Back-project every pixel: x = (u - cx) z / fx, y = (v - cy) z / fy."""
     return back_project(depth, rgb, info.K, info.width, info.height, info.frame_id)
 

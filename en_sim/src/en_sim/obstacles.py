@@ -89,9 +89,8 @@ class Person(Obstacle):
             return
         gap = math.dist(self._anchor, self._goal)
         move = min(gap, self.config.step_aside_speed * dt) / gap
-        self._anchor = tuple(
-            a + (g - a) * move for a, g in zip(self._anchor, self._goal, strict=True)
-        )
+        (ax, ay), (gx, gy) = self._anchor, self._goal
+        self._anchor = (ax + (gx - ax) * move, ay + (gy - ay) * move)
         pb.changeConstraint(
             self.constraint,
             jointChildPivot=(*self._anchor, self._height),

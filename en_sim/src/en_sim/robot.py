@@ -135,12 +135,11 @@ class Rita:
     def joint_states(self) -> dict[str, tuple[float, float]]:
         """Position and velocity of each moving joint (wheels and lift), by name."""
         moving = (self.LEFT_WHEEL, self.RIGHT_WHEEL, self.LIFT)
-        return {
-            name: tuple(
-                pb.getJointState(self.body, self._joints[name], physicsClientId=self.client)[:2]
-            )
+        states = {
+            name: pb.getJointState(self.body, self._joints[name], physicsClientId=self.client)
             for name in moving
         }
+        return {name: (state[0], state[1]) for name, state in states.items()}
 
     def odometry(self) -> Pose2D:
         """The pose dead-reckoned from the wheels, starting at the last `reset` pose."""

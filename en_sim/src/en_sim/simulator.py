@@ -66,7 +66,7 @@ class Simulator:
     def __enter__(self) -> Simulator:
         return self.setup()
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
     # -- world --------------------------------------------------------------------------

@@ -16,7 +16,7 @@ from typing import Protocol
 from rs_util.concepts import Concept
 
 from .layout import Entrance, Layout
-from .types import ArenaMode, Pose2D, Scene, SceneObject
+from .types import ArenaMode, Colour, ObjectType, Pose2D, Scene, SceneObject, parse_enum
 
 
 class PoseLike(Protocol):
@@ -50,12 +50,18 @@ def scene_from_situation(
         world = stand.compose(local)
         concept = placed.concept
         objects.append(
-            SceneObject(_name(concept.type), _name(concept.colour), world.x, world.y, world.yaw)
+            SceneObject(
+                parse_enum(ObjectType, _name(concept.type)),
+                parse_enum(Colour, _name(concept.colour)),
+                world.x,
+                world.y,
+                world.yaw,
+            )
         )
     robot = stand.compose(Pose2D(situation.robot.x, situation.robot.y, situation.robot.yaw))
     return Scene(tuple(objects), robot, mode)
 
 
 def _name(value: object) -> str:
-    """An enum's value or a plain string; the scene's enums validate it."""
+    """An enum's value or a plain string, for the scene's enums (`parse_enum`)."""
     return str(getattr(value, "value", value))

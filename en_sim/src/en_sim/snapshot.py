@@ -22,11 +22,23 @@ from rs_util.cli import ArgumentParser, entry_point, non_negative_int
 from .config import load_config
 from .layout import Entrance
 from .simulator import Simulator
-from .types import ArenaMode, Distance, Location, Pose2D, Scene, SceneObject, parse_enum
+from .types import (
+    ArenaMode,
+    Colour,
+    Distance,
+    Location,
+    ObjectType,
+    Pose2D,
+    Scene,
+    SceneObject,
+    parse_enum,
+)
 from .views import save_png
 
 
-def concept_scene(sim: Simulator, specs: Sequence[str], entrance: Entrance, mode: ArenaMode):
+def concept_scene(
+    sim: Simulator, specs: Sequence[str], entrance: Entrance, mode: ArenaMode
+) -> Scene:
     """The scene of `type:colour:location:distance` specs at their nominal positions."""
     stand = sim.layout.stand_pose(entrance) if mode is ArenaMode.ARENA else Pose2D(0.0, 0.0)
     objects = []
@@ -38,7 +50,11 @@ def concept_scene(sim: Simulator, specs: Sequence[str], entrance: Entrance, mode
         pose = sim.layout.concept_position(
             parse_enum(Location, location), parse_enum(Distance, distance), stand
         )
-        objects.append(SceneObject(kind, colour, pose.x, pose.y, pose.yaw))
+        objects.append(
+            SceneObject(
+                parse_enum(ObjectType, kind), parse_enum(Colour, colour), pose.x, pose.y, pose.yaw
+            )
+        )
     return Scene(tuple(objects), stand, mode)
 
 

@@ -11,6 +11,7 @@ from __future__ import annotations
 import enum
 import math
 from dataclasses import dataclass, field
+from typing import TypeVar
 
 # The vocabulary is the concepts' own (rs_util.concepts); re-exported for scene descriptions.
 from rs_util.concepts import Colour, ConceptType, Distance, Location  # noqa: F401
@@ -35,7 +36,10 @@ class ArenaMode(enum.StrEnum):
     invisible ground plane)."""
 
 
-def parse_enum(kind: type[enum.Enum], value: object) -> enum.Enum:
+_Enum = TypeVar("_Enum", bound=enum.Enum)
+
+
+def parse_enum(kind: type[_Enum], value: object) -> _Enum:
     """`kind(value)`, or an `UnknownNameError` naming the value and the known names."""
     if isinstance(value, kind):
         return value

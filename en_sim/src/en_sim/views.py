@@ -8,6 +8,7 @@ and from the robot's right-hand side.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
@@ -19,7 +20,9 @@ OVERVIEW_SIZE = (640, 480)
 """Width and height of the overview pictures."""
 
 
-def top_view(client: int, robot: Pose2D, ahead: float, size=OVERVIEW_SIZE) -> np.ndarray:
+def top_view(
+    client: int, robot: Pose2D, ahead: float, size: tuple[int, int] = OVERVIEW_SIZE
+) -> np.ndarray:
     """Looking straight down on the stretch from behind the robot to `ahead` metres on."""
     centre = robot.compose(Pose2D(ahead / 2.0, 0.0))
     height, span = 20.0, ahead + 2.0
@@ -29,7 +32,9 @@ def top_view(client: int, robot: Pose2D, ahead: float, size=OVERVIEW_SIZE) -> np
     return _render(client, (centre.x, centre.y, height), (centre.x, centre.y, 0.0), up, fov, size)
 
 
-def side_view(client: int, robot: Pose2D, ahead: float, size=OVERVIEW_SIZE) -> np.ndarray:
+def side_view(
+    client: int, robot: Pose2D, ahead: float, size: tuple[int, int] = OVERVIEW_SIZE
+) -> np.ndarray:
     """Looking across the stretch from the robot's right, at about eye height."""
     centre = robot.compose(Pose2D(ahead / 2.0, 0.0))
     distance = 3.0 * ahead  # far off, so that the perspective flattens out
@@ -49,7 +54,14 @@ def save_png(path: str | Path, rgb: np.ndarray) -> Path:
     return path
 
 
-def _render(client, eye, target, up, fov, size) -> np.ndarray:
+def _render(
+    client: int,
+    eye: Sequence[float],
+    target: Sequence[float],
+    up: Sequence[float],
+    fov: float,
+    size: tuple[int, int],
+) -> np.ndarray:
     width, height = size
     view = pb.computeViewMatrix(eye, target, up, physicsClientId=client)
     projection = pb.computeProjectionMatrixFOV(

@@ -161,6 +161,10 @@ class Push(LiveBehaviour):
     it roll clear before `enter_room` resumes. A box or a held person stop the shove."""
 
     kind = WorldBehaviour.PUSH
+    stopped: float | None
+    """When the shove ended (None: still shoving)."""
+    backing: float | None
+    """How far the shove went, once backing off (None: not yet)."""
 
     def start(self, body: Body) -> None:
         super().start(body)
@@ -183,6 +187,7 @@ class Push(LiveBehaviour):
         recovery = body.config.recovery
         travelled = self._travelled(body)
         if self.backing is not None:
+            assert self.stopped is not None  # backing off follows the shove's end
             if self.backing - travelled >= recovery.push_back_off - 1e-3:
                 return Ending(True)
             if body.now - self.stopped > recovery.push_settle + recovery.push_timeout:
@@ -206,6 +211,8 @@ class Ask(LiveBehaviour):
     spoken (`ask_speech_time`), as a listener would."""
 
     kind = WorldBehaviour.ASK
+    heard: float | None
+    """When the people heard the sentence (None: still being spoken)."""
 
     def start(self, body: Body) -> None:
         super().start(body)

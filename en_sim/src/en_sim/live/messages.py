@@ -8,6 +8,8 @@ colour image `rgb8`, the cloud an organised `PointCloud2` in PCL's XYZRGB layout
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable, Sequence
+from typing import TYPE_CHECKING, Any
 
 import genpy
 import numpy as np
@@ -18,6 +20,10 @@ from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud
 from en_sim import LaserScan as SimScan
 from en_sim import Pose2D
 from en_sim.camera import CameraInfo as SimCameraInfo
+
+if TYPE_CHECKING:
+    import rs_util.concepts
+    from rs_msgs.msg import SymbolicRepresentation
 
 
 def stamp(seconds: float) -> genpy.Time:
@@ -44,7 +50,9 @@ def odometry(
     return message
 
 
-def transform(parent: str, child: str, xyz, quaternion, now: float) -> TransformStamped:
+def transform(
+    parent: str, child: str, xyz: Iterable[float], quaternion: Iterable[float], now: float
+) -> TransformStamped:
     message = TransformStamped(child_frame_id=child)
     message.header.stamp, message.header.frame_id = stamp(now), parent
     t, r = message.transform.translation, message.transform.rotation
@@ -130,7 +138,7 @@ def point_cloud2(cloud: np.ndarray, frame: str, now: float) -> PointCloud2:
     return message
 
 
-def twist_values(message) -> tuple[float, float]:
+def twist_values(message: Any) -> tuple[float, float]:
     """(v, omega) of a geometry_msgs/Twist; ValueError if not finite or not planar."""
     linear, angular = message.linear, message.angular
     values = (linear.x, linear.y, linear.z, angular.x, angular.y, angular.z)
@@ -139,7 +147,9 @@ def twist_values(message) -> tuple[float, float]:
     return float(linear.x), float(angular.z)
 
 
-def symbolic_representation(concepts, seconds: float, frame_id: str = "base_link"):
+def symbolic_representation(
+    concepts: Sequence[rs_util.concepts.Concept], seconds: float, frame_id: str = "base_link"
+) -> SymbolicRepresentation:
     """The ground-truth symbols of a scene as ``rs_msgs/SymbolicRepresentation`` (SPEC 7):
     one concept per object with its colour, location and distance, and the sentence."""
     from rs_msgs.msg import Concept, ConceptProperty, SymbolicRepresentation

@@ -99,7 +99,9 @@ class PathFollower:
         return (start[0] + t * (end[0] - start[0]), start[1] + t * (end[1] - start[1]))
 
 
-def _along(start, end, point) -> float:
+def _along(
+    start: tuple[float, float], end: tuple[float, float], point: tuple[float, float]
+) -> float:
     """Signed distance of `point`'s projection from `start` along the segment's direction."""
     dx, dy = end[0] - start[0], end[1] - start[1]
     norm = math.hypot(dx, dy)

@@ -139,7 +139,8 @@ class RitaSimNode:
         """A service handler that has the loop do `work` (pybullet is the loop's) and waits."""
 
         def serve(_request: Any) -> TriggerResponse:
-            done, answer = threading.Event(), {}
+            done = threading.Event()
+            answer: dict[str, str | bool] = {}
 
             def job() -> None:
                 try:
@@ -298,6 +299,7 @@ class RitaSimNode:
 
     def _publish_failure(self, notice: FailureNotice) -> None:
         episode = self.world.episode
+        assert episode is not None  # a failure happens in an episode
         self.truth.publish(
             String(
                 data=json.dumps(
@@ -421,6 +423,7 @@ class RitaSimNode:
                 self._recorded.add(episode.attempt)
 
     def _append(self, record: dict[str, Any]) -> None:
+        assert self.record is not None  # only a node with ~record writes one
         with self.lock, open(self.record, "a", encoding="utf-8") as stream:
             stream.write(json.dumps(record) + "\n")
 

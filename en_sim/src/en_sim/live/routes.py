@@ -17,7 +17,7 @@ from en_sim import Entrance, Layout, Pose2D
 Point = tuple[float, float]
 
 # The corners between neighbouring entrances, as signs of (x, y): all lie south.
-_CORNERS = {
+_CORNERS: dict[tuple[Entrance, Entrance], list[tuple[int, int] | None]] = {
     (Entrance.WEST, Entrance.SOUTH): [(-1, -1)],
     (Entrance.SOUTH, Entrance.EAST): [(1, -1)],
     (Entrance.WEST, Entrance.EAST): [(-1, -1), None, (1, -1)],
@@ -57,7 +57,8 @@ def detour_path(
     if here == there:
         raise ValueError("an alternative route needs another entrance")
     reach = layout.arena.room_size / 2.0 + layout.arena.wall_thickness + margin
-    key = tuple(sorted((Entrance(here), Entrance(there))))
+    first, second = sorted((Entrance(here), Entrance(there)))
+    key = (first, second)
     south = layout.stand_pose(Entrance.SOUTH)
     corners = [
         (south.x, south.y) if corner is None else (corner[0] * reach, corner[1] * reach)

@@ -25,8 +25,10 @@ import numpy as np
 import pybullet as pb
 
 from en_sim import (
+    Colour,
     Entrance,
     LaserScan,
+    ObjectType,
     Pose2D,
     Scene,
     SceneObject,
@@ -41,7 +43,7 @@ from .config import LiveConfig
 from .failures import FailurePlan, load_failure_plan
 from .hearing import SpokenHearing, is_request_to_step_aside
 
-_COLOURS = ("red", "green", "blue", "yellow")
+_COLOURS = (Colour.RED, Colour.GREEN, Colour.BLUE, Colour.YELLOW)
 
 
 @dataclass(frozen=True)
@@ -177,7 +179,11 @@ class ArenaWorld:
             self.now += self.config.pacing.idle_step
             return self.config.pacing.idle_step
         period = self.config.drive.control_period
-        v, omega = driver.behaviour.command(self) if driver else self.manual[:2]
+        if driver:
+            v, omega = driver.behaviour.command(self)
+        else:
+            assert self.manual is not None  # busy without a behaviour: driven by cmd_vel
+            v, omega = self.manual[:2]
         self.sim.drive(v, omega)
         self.sim.run(period)
         self.now += period
@@ -300,7 +306,7 @@ class ArenaWorld:
             block = self.layout.blocking_position(entrance)
             objects.append(
                 SceneObject(
-                    "person",
+                    ObjectType.PERSON,
                     _COLOURS[int(rng.integers(4))],
                     block.x,
                     block.y,
@@ -314,7 +320,7 @@ class ArenaWorld:
                 block = self.layout.blocking_position(other)
                 objects.append(
                     SceneObject(
-                        "box",
+                        ObjectType.BOX,
                         _COLOURS[int(rng.integers(4))],
                         block.x,
                         block.y,
@@ -342,6 +348,7 @@ class ArenaWorld:
             episode is not None and episode.failed_at is None and isinstance(behaviour, EnterRoom)
         )
         if first_failure and not finished:
+            assert episode is not None
             episode.failed_at = self.now
             self.outbox.append(
                 FailureNotice(
