@@ -11,6 +11,7 @@ Duck-typed (`SituationLike`), so the simulator does not depend on the planner's 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import Protocol
 
 from rs_util.concepts import Concept
@@ -19,20 +20,32 @@ from .layout import Entrance, Layout
 from .types import ArenaMode, Colour, ObjectType, Pose2D, Scene, SceneObject, parse_enum
 
 
+# Read-only members, so that frozen dataclasses (rs_exp.situations) are of these kinds.
 class PoseLike(Protocol):
-    x: float
-    y: float
-    yaw: float
+    @property
+    def x(self) -> float: ...
+
+    @property
+    def y(self) -> float: ...
+
+    @property
+    def yaw(self) -> float: ...
 
 
 class PlacedLike(Protocol):
-    concept: Concept
-    pose: PoseLike
+    @property
+    def concept(self) -> Concept: ...
+
+    @property
+    def pose(self) -> PoseLike: ...
 
 
 class SituationLike(Protocol):
-    placed: tuple[PlacedLike, ...]
-    robot: PoseLike
+    @property
+    def placed(self) -> Sequence[PlacedLike]: ...
+
+    @property
+    def robot(self) -> PoseLike: ...
 
 
 def scene_from_situation(
