@@ -46,11 +46,15 @@ class Need(enum.Enum):
 class BatchLearner(Protocol):
     """What the experiment runner drives: arrays in, arrays out, one row per run."""
 
-    def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
+    def choose(self, states: np.ndarray | None, situations: np.ndarray) -> np.ndarray:
         """The chosen solution index per run (``states`` may be None: not known)."""
 
     def learn(
-        self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
+        self,
+        states: np.ndarray | None,
+        situations: np.ndarray,
+        actions: np.ndarray,
+        rewards: np.ndarray,
     ) -> None:
         """Credit each run's action with its reward."""
 

@@ -29,15 +29,20 @@ class GroundTruthBatchLearner:
         self.situation_states = situation_states
         batch.table_.ensure_states(n_states)
 
-    def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
+    def choose(self, states: np.ndarray | None, situations: np.ndarray) -> np.ndarray:
         return self.batch.choose(self._states(states, situations)).action
 
     def learn(
-        self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
+        self,
+        states: np.ndarray | None,
+        situations: np.ndarray,
+        actions: np.ndarray,
+        rewards: np.ndarray,
     ) -> None:
         self.batch.learn(self._states(states, situations), actions, rewards)
 
-    def _states(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
+    def _states(self, states: np.ndarray | None, situations: np.ndarray) -> np.ndarray:
         if self.situation_states is None:
+            assert states is not None, "the ground-truth recoverer is told the states"
             return states
         return self.situation_states[situations]

@@ -71,11 +71,15 @@ class NonSymbolicBatch:
         self._rows = np.arange(n_runs)[:, None]
 
     # -- the runner's interface (rs_exp.learners.BatchLearner) ---------------------------
-    def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
+    def choose(self, states: np.ndarray | None, situations: np.ndarray) -> np.ndarray:
         return self.decide(situations, states).selection.action
 
     def learn(
-        self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
+        self,
+        states: np.ndarray | None,
+        situations: np.ndarray,
+        actions: np.ndarray,
+        rewards: np.ndarray,
     ) -> None:
         """Store each run's experience (4.4); one attempt passes."""
         learns = self.exploration.learns(self.attempts_)

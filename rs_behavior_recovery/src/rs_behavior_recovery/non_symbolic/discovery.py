@@ -112,7 +112,7 @@ class DiscoveryBatch:
         self.values_.rng_ = rng
 
     # -- the runner's interface (rs_exp.learners.BatchLearner) ---------------------------
-    def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
+    def choose(self, states: np.ndarray | None, situations: np.ndarray) -> np.ndarray:
         return self.decide(situations).action
 
     def decide(self, situations: np.ndarray, available: np.ndarray | None = None) -> Selection:
@@ -152,7 +152,11 @@ class DiscoveryBatch:
         return has, self.values_.table_.arms(np.where(has, parent, state))
 
     def learn(
-        self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
+        self,
+        states: np.ndarray | None,
+        situations: np.ndarray,
+        actions: np.ndarray,
+        rewards: np.ndarray,
     ) -> None:
         """Store each run's snapshot in its discovered state and credit the state's action."""
         state = self.last_state_

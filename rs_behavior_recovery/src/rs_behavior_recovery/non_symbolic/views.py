@@ -254,7 +254,7 @@ class ViewsBatch:
         """Each run's running log-loss per view, (R, V)."""
         return self.scores_.loss_
 
-    def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
+    def choose(self, states: np.ndarray | None, situations: np.ndarray) -> np.ndarray:
         return self.decide(situations).action
 
     def decide(self, situations: np.ndarray, available: np.ndarray | None = None) -> Selection:
@@ -272,7 +272,11 @@ class ViewsBatch:
         return preferred(selection, arms, source, has, available)
 
     def learn(
-        self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
+        self,
+        states: np.ndarray | None,
+        situations: np.ndarray,
+        actions: np.ndarray,
+        rewards: np.ndarray,
     ) -> None:
         """Score every view's prediction of the outcomes, then let every view learn them."""
         if not self.arms_:

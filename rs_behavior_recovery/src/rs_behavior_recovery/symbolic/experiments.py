@@ -42,11 +42,15 @@ class SymbolicBatchLearner:
             [self.batch_.add_scene(to_concepts(s, ontology)) for s in scenes], dtype=np.int64
         )
 
-    def choose(self, states: np.ndarray, situations: np.ndarray) -> np.ndarray:
+    def choose(self, states: np.ndarray | None, situations: np.ndarray) -> np.ndarray:
         return self.batch_.choose(self.scene_of_[situations]).action
 
     def learn(
-        self, states: np.ndarray, situations: np.ndarray, actions: np.ndarray, rewards: np.ndarray
+        self,
+        states: np.ndarray | None,
+        situations: np.ndarray,
+        actions: np.ndarray,
+        rewards: np.ndarray,
     ) -> None:
         self.batch_.learn(self.scene_of_[situations], actions, rewards)
 
