@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Type-checks the Python of the packages below with Debian's mypy (mypy 1.0, package mypy)
+# Type-checks the Python of every package with Debian's mypy (mypy 1.0, package mypy)
 # and the [tool.mypy] settings of pyproject.toml; exits non-zero on any error. Debian's mypy
 # runs on /usr/bin/python3, which sees Debian's numpy (typed) and the untyped libraries that
 # pyproject.toml lets through by name (scipy, yaml, rospy, the ROS message packages, ...).
@@ -21,8 +21,11 @@ else
   echo "== stubtest rs_symbol_grounding._core: skipped, the module is not built (tools/setup.sh)"
 fi
 
-echo "== mypy rs_util rs_behavior_recovery rs_symbol_grounding rs_speech en_behavior en_sim"
-mypy --config-file pyproject.toml "$@" \
-  rs_util/src/rs_util rs_behavior_recovery/src/rs_behavior_recovery \
-  rs_symbol_grounding/src/rs_symbol_grounding rs_speech/src/rs_speech en_behavior/src/en_behavior \
-  en_sim/src/en_sim
+# Every package's Python, its nodes included (scripts without .py only call their main()).
+PACKAGES=(rs_util rs_behavior_recovery rs_symbol_grounding rs_speech en_behavior en_sim rs_exp)
+SOURCES=()
+for package in "${PACKAGES[@]}"; do
+  SOURCES+=("$package/src/$package")
+done
+echo "== mypy ${PACKAGES[*]}"
+mypy --config-file pyproject.toml "$@" "${SOURCES[@]}"

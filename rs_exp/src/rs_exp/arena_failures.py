@@ -25,9 +25,11 @@ class ScenarioFailures:
         )
 
     def __len__(self) -> int:
+        assert self.runs.state is not None  # a scenario's draw has the states
         return int(self.runs.state.shape[1])
 
     def __getitem__(self, attempt: int) -> StagedFailure:
+        assert self.runs.state is not None  # a scenario's draw has the states
         index = int(self.runs.situation[0, attempt])
         situation = self.situations[index]
         return StagedFailure(

@@ -10,12 +10,12 @@ with the simulated rewards of 3.8.1 (SPEC 2) unless a reward model is given.
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
 
-from rs_behavior_recovery.non_symbolic.batch import NonSymbolicBatch
+from rs_behavior_recovery.non_symbolic.batch import BatchChoice, NonSymbolicBatch
 from rs_behavior_recovery.non_symbolic.config import NonSymbolicConfig
 from rs_behavior_recovery.non_symbolic.experiments import batch_learner
 from rs_behavior_recovery.non_symbolic.situations import SituationDistances
@@ -58,6 +58,7 @@ def run_symbolic_batch(
         raise ValueError(f"observations {situation.shape} and best {best.shape} differ in shape")
 
     def fresh(random_state: np.random.SeedSequence) -> SymbolicBatchLearner:
+        assert scenes is not None  # given, or made of the observations above
         return SymbolicBatchLearner(scenes, len(best), config, random_state)
 
     return run_batch(fresh, FailureSequence(None, best, situation, ()), seed, reward_model)
@@ -98,14 +99,19 @@ def run_non_symbolic_batch(
     ``state`` (R, T), the ground-truth state of each failure, is only used to measure the
     own share of the selections (-1 without it).
     """
-    config = config if config is not None else NonSymbolicConfig()
+    settings = config if config is not None else NonSymbolicConfig()
     situation, best = np.asarray(situation), np.asarray(best)
     if situation.shape != best.shape or situation.ndim != 2:
         raise ValueError(f"situation {situation.shape} and best {best.shape} must be (R, T)")
     learners: list[NonSymbolicBatch] = []
 
     def fresh(random_state: np.random.SeedSequence) -> NonSymbolicBatch:
-        learner = batch_learner(config, len(best), random_state, features)
+        learner = batch_learner(settings, len(best), random_state, features)
+        if not isinstance(learner, NonSymbolicBatch):  # no selections to measure
+            raise ValueError(
+                f"run_non_symbolic_batch measures the selections of rule neighbours, "
+                f"not rule {settings.rule.value}"
+            )
         learner.record = True  # every decision's selection, for k and the own share
         learners.append(learner)
         return learner
@@ -114,7 +120,7 @@ def run_non_symbolic_batch(
     performance = run_batch(fresh, failures, seed, reward_model)
     history = learners[0].history_
 
-    def per_attempt(value) -> np.ndarray:
+    def per_attempt(value: Callable[[BatchChoice], np.ndarray]) -> np.ndarray:
         return (
             np.array([value(choice) for choice in history], dtype=np.int64)
             .reshape(len(history), len(best))

@@ -24,6 +24,7 @@ from std_msgs.msg import String
 from tf2_msgs.msg import TFMessage
 
 from en_sim.perception_answer import PerceptionAnswer
+from en_sim.world_behaviours import BehaviourState
 from rs_exp.dataset import Dataset
 from rs_exp.dataset.errors import DatasetError
 from rs_exp.dataset.topics import ReplayTopic
@@ -32,6 +33,7 @@ from rs_exp.replay_world import (
     FAILURE_REASON,
     Command,
     Outcome,
+    PlannedAttempt,
     ReplayWorld,
     perception_messages,
     plan_attempts,
@@ -134,7 +136,7 @@ class RosOutput:
     """`WorldOutput` as ROS messages."""
 
     def __init__(
-        self, dataset, settle: float, truth_symbols: bool, perception_timeout: float
+        self, dataset: Dataset | None, settle: float, truth_symbols: bool, perception_timeout: float
     ) -> None:
         self.dataset, self.settle, self.truth_symbols = dataset, settle, truth_symbols
         self.perception_timeout = perception_timeout
@@ -155,7 +157,7 @@ class RosOutput:
         truth = self.truth_symbols or self.dataset is None
         return self.perception["symbols" if truth else ReplayTopic.RGB.value]
 
-    def perceive(self, attempt, stamp):
+    def perceive(self, attempt: PlannedAttempt, stamp: float) -> None:
         perceiving = not self.truth_symbols
         self.answer.expect(rospy.Time.from_sec(stamp))
         for name, message in perception_messages(
@@ -176,7 +178,7 @@ class RosOutput:
             )
         time.sleep(self.settle)
 
-    def failure(self, command, attempt, stamp):
+    def failure(self, command: Command, attempt: PlannedAttempt, stamp: float) -> None:
         truth = None if self.dataset is None else self.dataset.entries[attempt.position].truth
         self.truth.publish(String(data=json.dumps(truth_record(attempt, stamp, truth))))
         event = FailureEvent(
@@ -189,7 +191,14 @@ class RosOutput:
         event.header.stamp = rospy.Time.from_sec(stamp)
         self.failure_pub.publish(event)
 
-    def status(self, command, state, stamp, reason="", label=""):
+    def status(
+        self,
+        command: Command,
+        state: BehaviourState,
+        stamp: float,
+        reason: str = "",
+        label: str = "",
+    ) -> None:
         message = BehaviourStatus(
             id=command.id,
             behaviour=command.behaviour.value,
@@ -205,7 +214,8 @@ class CommandInbox:
     """The brain's commands as the subscriber received them; the clock loop takes them."""
 
     def __init__(self) -> None:
-        self.lock, self.commands = threading.Lock(), []
+        self.lock = threading.Lock()
+        self.commands: list[Command] = []
 
     def received(self, message: BehaviourCommand) -> None:
         try:

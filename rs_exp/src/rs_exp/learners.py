@@ -12,6 +12,8 @@ from __future__ import annotations
 import functools
 from typing import Any
 
+import numpy as np
+
 from rs_behavior_recovery.plugins import BatchInputs, BatchLearner, Need
 from rs_exp import workspace
 from rs_exp.methods import Method
@@ -21,9 +23,10 @@ from rs_exp.situations import build_situations
 
 
 def make_batch_learner(
-    method: Method, n_runs: int, random_state, scenario: Scenario
+    method: Method, n_runs: int, random_state: int | np.random.SeedSequence, scenario: Scenario
 ) -> BatchLearner:
-    """The batch learner of ``method`` for ``n_runs`` runs of ``scenario``."""
+    """The batch learner of ``method`` for ``n_runs`` runs of ``scenario``, all of its
+    randomness from ``random_state`` (a seed or a ``SeedSequence``)."""
     plugin = method.plugin
     return plugin.batch(method.config(), n_runs, random_state, batch_inputs(method, scenario))
 

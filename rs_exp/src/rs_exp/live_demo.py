@@ -24,6 +24,7 @@ import time
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from rs_exp.results_io import update_metrics
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int
@@ -35,25 +36,26 @@ RECOVERERS = ("ground_truth", "symbolic", "non_symbolic")
 
 @dataclass(frozen=True)
 class Run:
-    attempts: list[dict]
+    attempts: list[dict[str, Any]]
     """Per attempt, in order: the world's record joined with the brain's experience."""
     wall_s: float
 
-    def sequence(self) -> list[tuple]:
+    def sequence(self) -> list[tuple[Any, ...]]:
         """What must repeat: situation, entrance, label, the decision and its outcome."""
         return [
             (a["situation"], a["entrance"], a["label"], a["solution"], a["success"])
             for a in self.attempts
         ]
 
-    def best_rate(self, first: int, last: int) -> float:
+    def best_rate(self, first: int, last: int | None) -> float:
         chosen = [a["solution"] == a["best"] for a in self.attempts[first:last]]
         return sum(chosen) / len(chosen) if chosen else float("nan")
 
 
-def read_record(path: Path) -> list[dict]:
+def read_record(path: Path) -> list[dict[str, Any]]:
     """Join the record's `attempt` and `experience` lines by attempt number."""
-    worlds, experiences = {}, {}
+    worlds: dict[int, dict[str, Any]] = {}
+    experiences: dict[int, dict[str, Any]] = {}
     for line in path.read_text(encoding="utf-8").splitlines():
         item = json.loads(line)
         (worlds if item.pop("kind") == "attempt" else experiences)[item["attempt"]] = item

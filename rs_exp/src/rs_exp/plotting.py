@@ -9,12 +9,13 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.axes import Axes  # noqa: E402
 
 from rs_exp.curve import Curve  # noqa: E402
 from rs_util.atomic_files import atomic_output  # noqa: E402
 
 
-def plot_panel(axes, curves: Sequence[Curve], title: str = "") -> None:
+def plot_panel(axes: Axes, curves: Sequence[Curve], title: str = "") -> None:
     """One panel: a mean line with a shaded 95% band per method."""
     for curve in curves:
         interval = curve.interval()

@@ -36,7 +36,7 @@ import functools
 import heapq
 import itertools
 from collections.abc import Callable, Sequence
-from typing import Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
@@ -50,6 +50,11 @@ from en_sim.world_behaviours import Command as Verb
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
 from rs_exp.reward import RewardModel
 from rs_exp.scenario import Scenario
+
+if TYPE_CHECKING:
+    from rs_behavior_recovery.symbolic.ontology import Ontology
+    from rs_exp.dataset import Dataset, GroundTruth, IndexEntry
+    from rs_exp.situations import Situation
 
 FAILURE_REASON = "the entrance is blocked"
 REASONS = {
@@ -84,13 +89,14 @@ class PlannedAttempt:
 
 
 def plan_attempts(
-    scenario: Scenario, entries: Sequence | None, seed: int, attempts: int
+    scenario: Scenario, entries: Sequence[IndexEntry] | None, seed: int, attempts: int
 ) -> list[PlannedAttempt]:
     """The ``attempts`` failures of one run of ``scenario`` on a dataset with ``entries``
     (its index entries: ``kind``, ``index``; ``None``: no recordings, every situation is
     shown as planned). The draw is ``draw_runs(1, default_rng(seed))``; substitutes for
     situations a small dataset lacks come from ``default_rng([seed, 2])``."""
     runs = scenario.draw_runs(1, np.random.default_rng(seed), attempts=attempts)
+    assert runs.state is not None  # a scenario's draw has the states
     labels = {s.index: scenario.label_of(s) for s in scenario.pool}
     if entries is None:
         held = {index: index for index in labels}
@@ -218,7 +224,7 @@ class ReplayWorld:
         self.now = start
         self.next_attempt = 0
         self.pending: _Pending | None = None
-        self._events: list = []
+        self._events: list[tuple[float, int, Callable[[float], None]]] = []
         self._order = itertools.count()
 
     @property
@@ -260,9 +266,10 @@ class ReplayWorld:
             if pending.enter_id != command.id:  # not the instance that failed
                 return False
             if pending.chosen is not None and pending.success:
+                resumed: _Pending = pending  # (its type, for the closure)
                 self.at(
                     max(self.now, pending.started + pending.duration),
-                    lambda due: self._resolve(pending, command, due, BehaviourState.FINISHED),
+                    lambda due: self._resolve(resumed, command, due, BehaviourState.FINISHED),
                 )
         elif kind not in (Verb.HALT, Verb.CANCEL):  # known once the next behaviour starts
             return False
@@ -302,7 +309,8 @@ class ReplayWorld:
         self.output.status(command, BehaviourState.FAILED, stamp, FAILURE_REASON, attempt.label)
 
     def _choose(self, solution: Solution, command: Command) -> None:
-        pending = self.pending
+        assert self.pending is not None  # a solution is chosen for the failure pending
+        pending: _Pending = self.pending
         chosen, best = SOLUTIONS.index(solution), SOLUTIONS.index(pending.attempt.best)
         success, duration = self.rewards.sample(np.array([chosen]), np.array([best]), self.rng)
         pending.chosen, pending.started = solution, self.now
@@ -355,8 +363,8 @@ class ReplayWorld:
 
 
 def perception_messages(
-    dataset, attempt: PlannedAttempt, seconds: float, truth_symbols: bool = True
-) -> dict[str, object]:
+    dataset: Dataset | None, attempt: PlannedAttempt, seconds: float, truth_symbols: bool = True
+) -> dict[str, Any]:
     """What the robot perceives in ``attempt`` at simulated time ``seconds``: the symbols
     (``symbols``, from the ground-truth concepts; left out without ``truth_symbols``, when
     symbol perception reads them from the images), the tf tree of the sample
@@ -374,7 +382,7 @@ def perception_messages(
         concepts = _situations()[attempt.shown].concepts
         return {"symbols": symbolic_representation(concepts, seconds)}
     sample = dataset.sample(attempt.position)
-    messages: dict[str, object] = {}
+    messages: dict[str, Any] = {}
     if truth_symbols:
         messages["symbols"] = symbolic_representation(sample.ground_truth.concepts, seconds)
     stamp = genpy.Time.from_sec(seconds)
@@ -384,7 +392,9 @@ def perception_messages(
     return messages
 
 
-def truth_record(attempt: PlannedAttempt, stamp: float, truth=None) -> dict:
+def truth_record(
+    attempt: PlannedAttempt, stamp: float, truth: GroundTruth | None = None
+) -> dict[str, Any]:
     """What the brain should have chosen, for test nodes (``world/truth``, JSON), with what
     the replayed sample shows (its ``GroundTruth``): the sentence and every word that names
     something of its concepts (type, colour, location, distance and what each of them *is
@@ -411,14 +421,14 @@ def truth_record(attempt: PlannedAttempt, stamp: float, truth=None) -> dict:
 
 
 @functools.cache
-def _situations():
+def _situations() -> tuple[Situation, ...]:
     from rs_exp.situations import build_situations
 
     return build_situations()
 
 
 @functools.cache
-def _ontology():
+def _ontology() -> Ontology:
     from rs_behavior_recovery.symbolic.ontology import Ontology
 
     return Ontology.from_file()

@@ -149,7 +149,9 @@ def prepare_dataset(out: Path, jobs: int | None, progress: bool) -> list[tuple[s
         if generate_dataset(argv) != 0:
             raise SystemExit("reproduce: the dataset could not be generated")
     # The generation run's measurements (size, time, frames per second) go with the dataset.
-    measured = [(r["name"], r["value"], r["unit"]) for r in read_rows(generation)]
+    measured: list[tuple[str, object, str]] = [
+        (r["name"], r["value"], r["unit"]) for r in read_rows(generation)
+    ]
     # The heading-invariant feature sets of non_symbolic/discovery and /views, beside the
     # thesis's.
     for kind in (situation_features.HUE_DEPTH, situation_features.HUE_DEPTH_DOORWAY):
@@ -384,11 +386,11 @@ def main(argv: list[str] | None = None) -> int:
         metrics.append((f"{name}.n_states", load_scenario(name).n_states, "states"))
     # A run of some figures into the results of a whole one keeps the whole one's time.
     whole = set(args.figures) >= {f.key for f in FIGURES}
-    wall = "reproduce.wall_s" if whole else "reproduce.figures_wall_s"
+    wall_name = "reproduce.wall_s" if whole else "reproduce.figures_wall_s"
     metrics += [
         ("reproduce.runs_per_curve", runs, "runs"),
         ("reproduce.seed", args.seed, ""),
-        (wall, f"{time.perf_counter() - total:.2f}", "s"),
+        (wall_name, f"{time.perf_counter() - total:.2f}", "s"),
     ]
     update_metrics(out / "metrics.csv", metrics)
     write_share(out)

@@ -80,7 +80,8 @@ class RewardModel:
                     f"{path}: field 'solutions.{solution.value}' needs 0 <= p <= 1 and alpha < d"
                 )
         column = [[values[s, key] for s in SOLUTIONS] for key in FIELDS]
-        return cls(*(np.array(c) for c in column), safe=SOLUTIONS.index(safe))
+        duration, noise, success = (np.array(c) for c in column)
+        return cls(duration, noise, success, safe=SOLUTIONS.index(safe))
 
     def with_overrides(
         self, overrides: Mapping[Solution, Mapping[str, float]], where: str = "rewards"

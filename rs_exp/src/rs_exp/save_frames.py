@@ -16,7 +16,9 @@ from rs_exp.situations import build_situations
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int
 
 
-def save_situation(out: Path, index: int, entrance: Entrance, shadows: bool = True) -> dict:
+def save_situation(
+    out: Path, index: int, entrance: Entrance, shadows: bool = True
+) -> dict[str, Path]:
     situations = build_situations()
     if not 0 <= index < len(situations):
         raise ValueError(f"--situation must be in 0..{len(situations) - 1}, not {index}")

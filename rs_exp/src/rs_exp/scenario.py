@@ -136,6 +136,7 @@ class BestSolution:
         if self.rule is BestRule.BY_TYPE:
             return self.solutions[blocking.type.value]
         if self.rule is BestRule.BY_COLOUR:
+            assert blocking.colour is not None  # every concept of a situation has a colour
             return self.solutions[blocking.colour.value]
         return self.choices[0]
 
@@ -230,7 +231,9 @@ class Scenario:
     @functools.cached_property
     def _arrays(self) -> dict[str, np.ndarray]:
         index = {label: i for i, label in enumerate(self.labels)}
-        keys = [(kind, colour) for kind in ConceptType for colour in Colour]
+        keys: list[tuple[ConceptType, Colour | None]] = [
+            (kind, colour) for kind in ConceptType for colour in Colour
+        ]
         state, key, fixed = [], [], []
         best_of: dict[tuple, int] = {}  # the rules are evaluated once per distinct scene
         for situation in self.pool:
@@ -302,6 +305,7 @@ def labelled(situation: Situation, labelling: Labelling) -> str:
         return situation.label
     if blocking is None:
         return NOTHING
+    assert blocking.colour is not None  # every concept of a situation has a colour
     if labelling is StateLabel.BLOCKING_TYPE:
         return blocking.type.value
     if labelling is StateLabel.BLOCKING_COLOUR:

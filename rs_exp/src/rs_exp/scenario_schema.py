@@ -5,7 +5,7 @@ from __future__ import annotations
 import enum
 import re
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from rs_behavior_recovery.solutions import Solution
 from rs_exp import reward
@@ -180,9 +180,12 @@ def _when_rules(block: list, where: str) -> BestSolution:
     return BestSolution(BestRule.WHEN, nothing=otherwise, when=tuple(rules))
 
 
+_Enum = TypeVar("_Enum", bound=enum.Enum)
+
+
 def _enum_or_formula(
-    kind: type[enum.Enum], value: Any, where: str, field: str, selects: bool = False
-):
+    kind: type[_Enum], value: Any, where: str, field: str, selects: bool = False
+) -> _Enum | SceneFormula:
     """A member of ``kind`` by value, or else a formula (a name of formulas.yaml or a text)."""
     try:
         return kind(value)
@@ -227,7 +230,7 @@ def _rewards(block: Any, where: str) -> dict[Solution, dict[str, float]]:
     return overrides
 
 
-def _enum(kind: type[enum.Enum], value: Any, where: str, field: str):
+def _enum(kind: type[_Enum], value: Any, where: str, field: str) -> _Enum:
     try:
         return kind(value)
     except ValueError:

@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import dataclasses
 import functools
-from collections.abc import Sequence
-from typing import Any
+from collections.abc import Callable, Sequence
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -64,7 +64,11 @@ class SceneFormula:
         return np.array([_memo(memo, tuple(s), self.holds) for s in scenes], dtype=bool)
 
 
-def _memo(memo: dict, key: tuple, compute) -> Any:
+_Key = TypeVar("_Key")
+_Value = TypeVar("_Value")
+
+
+def _memo(memo: dict[_Key, _Value], key: _Key, compute: Callable[[_Key], _Value]) -> _Value:
     if key not in memo:
         memo[key] = compute(key)
     return memo[key]

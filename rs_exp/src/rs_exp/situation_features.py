@@ -18,6 +18,7 @@ import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from tqdm import tqdm
@@ -26,12 +27,15 @@ from rs_exp import workspace
 from rs_exp.dataset.errors import DatasetError
 from rs_util.cli import ArgumentParser, entry_point, positive_int
 
+if TYPE_CHECKING:
+    from rs_exp.dataset import Dataset
+
 GRID450 = "grid450"
 HUE_DEPTH = "hue_depth"
 HUE_DEPTH_DOORWAY = "hue_depth_doorway"
 KINDS = (GRID450, HUE_DEPTH, HUE_DEPTH_DOORWAY)
 """The feature sets (``rs_behavior_recovery.non_symbolic.features.FeatureSet``)."""
-_dataset = None
+_dataset: Dataset | None = None
 _kind = GRID450
 
 
@@ -44,10 +48,16 @@ def _open(folder: str, kind: str = GRID450) -> None:
 
 
 def _features(position: int) -> tuple[int, np.ndarray]:
-    from rs_behavior_recovery.non_symbolic.features import FeatureConfig, snapshot_features
+    from rs_behavior_recovery.non_symbolic.features import (
+        FeatureConfig,
+        FeatureSet,
+        snapshot_features,
+    )
 
+    assert _dataset is not None, "the dataset is opened when the process starts"
     sample = _dataset.sample(position)
-    return sample.entry.index, snapshot_features(sample.rgb, sample.depth, FeatureConfig(_kind))
+    features = snapshot_features(sample.rgb, sample.depth, FeatureConfig(FeatureSet(_kind)))
+    return sample.entry.index, features
 
 
 def build(

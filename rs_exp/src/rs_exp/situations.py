@@ -230,11 +230,12 @@ def distractor_sets(blocking: ConceptType | None) -> tuple[tuple[Placement, ...]
     """
     free = [kind for kind in ConceptType if kind != blocking]
     others = [position for position in POSITIONS if position != BLOCKING_POSITION]
+    palette = [c for c in Colour]  # (listed: mypy 1.0 reads a StrEnum class iterated as str)
     sets = []
     for k in range(1, len(free) + 1):
         for kinds in itertools.combinations(free, k):
             for positions in itertools.permutations(others, k):
-                for colours in itertools.product(Colour, repeat=k):
+                for colours in itertools.product(palette, repeat=k):
                     sets.append(tuple(zip(kinds, colours, positions, strict=True)))
     return tuple(sets)
 
@@ -243,6 +244,7 @@ def _placed(
     concept: Concept, layout: Layout, noise: PoseNoise, rng: np.random.Generator
 ) -> PlacedConcept:
     """``concept`` about the nominal position of its location and distance."""
+    assert concept.distance is not None and concept.location is not None  # placed by both
     nominal = layout.nominal(concept.distance, concept.location)
     return PlacedConcept(concept, noise.concept(*nominal, rng))
 

@@ -13,6 +13,7 @@ import argparse
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from tqdm import tqdm
 
@@ -262,7 +263,7 @@ def metrics(result: GenerationResult, prefix: str = "dataset") -> list[tuple[str
     ]
 
 
-def _overrides(items: Sequence[str], option: str, schema: type | None = None) -> dict:
+def _overrides(items: Sequence[str], option: str, schema: type | None = None) -> dict[str, Any]:
     """The KEY=VALUE items of a repeatable option (`UsageError` if one is malformed)."""
     try:
         return parse_overrides(items, schema, option)

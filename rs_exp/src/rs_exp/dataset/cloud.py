@@ -7,6 +7,8 @@ as a ROS depth_image_proc ``point_cloud_xyzrgb`` nodelet makes it from the same 
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from en_sim.organised_cloud import POINT_XYZRGB, OrganisedCloud, back_project
@@ -14,7 +16,9 @@ from en_sim.organised_cloud import POINT_XYZRGB, OrganisedCloud, back_project
 __all__ = ["POINT_XYZRGB", "OrganisedCloud", "rebuild_cloud"]
 
 
-def rebuild_cloud(depth: np.ndarray, rgb: np.ndarray, info, frame_id: str = "") -> OrganisedCloud:
+def rebuild_cloud(
+    depth: np.ndarray, rgb: np.ndarray, info: Any, frame_id: str = ""
+) -> OrganisedCloud:
     """The organised cloud of a sample; ``info`` is a sensor_msgs/CameraInfo (or anything
     with its ``K``, ``width``, ``height``); the frame is ``frame_id`` or the info's."""
     frame = (

@@ -12,6 +12,7 @@ so that symbol perception looks up what it would look up on the robot.
 from __future__ import annotations
 
 import functools
+from typing import TYPE_CHECKING
 
 from geometry_msgs.msg import TransformStamped
 from tf2_msgs.msg import TFMessage
@@ -22,6 +23,9 @@ from en_sim.frames import ENTRANCE_FRAME, ROBOT_FRAME, WORLD_FRAME, on_floor, st
 
 from .plan import ENTRANCES, Place
 from .truth import GroundTruth, Pose3D
+
+if TYPE_CHECKING:
+    import genpy
 
 __all__ = [
     "ENTRANCE_FRAME",
@@ -46,7 +50,7 @@ def entrance_pose(place: str, layout: Layout | None = None) -> Pose3D:
     return Pose3D(*on_floor(place_frame(place, layout)))
 
 
-def sample_transforms(truth: GroundTruth, stamp) -> TFMessage:
+def sample_transforms(truth: GroundTruth, stamp: genpy.Time) -> TFMessage:
     """The three transforms of a sample at ``stamp`` (a genpy/rospy Time)."""
     entrance = entrance_pose(truth.place)
     return TFMessage(
@@ -58,7 +62,7 @@ def sample_transforms(truth: GroundTruth, stamp) -> TFMessage:
     )
 
 
-def _stamped(parent: str, child: str, pose: Pose3D, stamp) -> TransformStamped:
+def _stamped(parent: str, child: str, pose: Pose3D, stamp: genpy.Time) -> TransformStamped:
     message = TransformStamped(child_frame_id=child)
     message.header.frame_id, message.header.stamp = parent, stamp
     t, r = message.transform.translation, message.transform.rotation

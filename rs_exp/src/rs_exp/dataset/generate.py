@@ -21,9 +21,13 @@ from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from concurrent.futures.process import BrokenProcessPool
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 from rs_exp.situations import SITUATION_SEED, THESIS_NOISE, PoseNoise
 from rs_util.input_files import load_json
+
+if TYPE_CHECKING:
+    from en_sim import Simulator
 
 from . import encoding
 from .bag_reader import bag_entries, open_dataset_bag
@@ -136,7 +140,7 @@ def generate(options: GenerationOptions, progress: Progress | None = None) -> Ge
 
 
 def _kept_bags(
-    out: Path, plans: Sequence[BagPlan], record: dict
+    out: Path, plans: Sequence[BagPlan], record: dict[str, Any]
 ) -> list[tuple[BagEntry, list[IndexEntry]]]:
     """The bags of an earlier run with the same record that hold what their plan says."""
     try:
@@ -165,7 +169,7 @@ def _kept_bags(
     return kept
 
 
-def same_record(stored: Mapping, record: dict) -> bool:
+def same_record(stored: Mapping[str, Any], record: dict[str, Any]) -> bool:
     """Whether a stored generator record (``.generation.json``, the index's) is ``record``."""
     return json.loads(json.dumps(dict(stored))) == json.loads(json.dumps(record))
 
@@ -179,13 +183,13 @@ def is_current(options: GenerationOptions) -> bool:
         return False
 
 
-def _write_json(path: Path, data: dict) -> None:
+def _write_json(path: Path, data: dict[str, Any]) -> None:
     temporary = path.with_name(f"{path.name}.partial")
     temporary.write_text(json.dumps(data, sort_keys=True) + "\n", encoding="utf-8")
     os.replace(temporary, path)
 
 
-def generator_record(options: GenerationOptions) -> dict:
+def generator_record(options: GenerationOptions) -> dict[str, Any]:
     """How the dataset was made, as the index records it."""
     from .render import RENDER_OVERRIDES
 
@@ -204,12 +208,12 @@ def generator_record(options: GenerationOptions) -> dict:
 
 
 # -- workers ----------------------------------------------------------------------------
-_simulator = None
+_simulator: Simulator | None = None
 _simulator_overrides: dict | None = None
-_progress_queue = None
+_progress_queue: multiprocessing.Queue[int] | None = None
 
 
-def _start_worker(overrides: dict, progress_queue) -> None:
+def _start_worker(overrides: dict, progress_queue: multiprocessing.Queue[int] | None) -> None:
     """Once per worker process (and again when the settings change, as they may on a
     long-lived cluster worker): one simulator, one pybullet connection."""
     global _simulator, _simulator_overrides, _progress_queue
@@ -239,6 +243,7 @@ def _write_bag(
 
     path = out / plan.name
     entries = []
+    assert _simulator is not None, "the worker's simulator is made when the worker starts"
     with atomic_bag(path) as bag:
         for planned in plan.samples:
             rendered = render_visible(_simulator, planned, noise, visibility)
@@ -263,7 +268,7 @@ class WorkerDiedError(RuntimeError):
 
 def _in_processes(
     plans: Sequence[BagPlan], out: Path, options: GenerationOptions, progress: Progress | None
-):
+) -> list[tuple[BagEntry, list[IndexEntry]]]:
     """Each bag in a worker; unlike multiprocessing.Pool, the executor notices a worker
     that dies (its task would otherwise never end)."""
     context = multiprocessing.get_context("spawn")

@@ -6,6 +6,8 @@ frame, so that a synchroniser pairs them and the reader finds them by stamp.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING, Any
+
 import numpy as np
 import rospy
 from geometry_msgs.msg import Point, Pose, Quaternion
@@ -22,14 +24,17 @@ from . import encoding
 from .topics import BagTopic
 from .truth import ConceptTruth, GroundTruth, Pose3D
 
+if TYPE_CHECKING:
+    from en_sim import CameraInfo as SimCameraInfo
+
 
 def header(stamp: float, frame_id: str) -> Header:
     return Header(stamp=rospy.Time.from_sec(stamp), frame_id=frame_id)
 
 
 def bag_messages(
-    rgb: np.ndarray, depth: np.ndarray, info, truth: GroundTruth, stamp: float
-) -> dict[BagTopic, object]:
+    rgb: np.ndarray, depth: np.ndarray, info: SimCameraInfo, truth: GroundTruth, stamp: float
+) -> dict[BagTopic, Any]:
     """The messages of one sample in a bag (`BagTopic`), colour and depth PNG-encoded.
 
     ``info`` is anything with sensor_msgs/CameraInfo's fields (the simulator's CameraInfo).
@@ -49,7 +54,8 @@ def bag_messages(
     }
 
 
-def camera_info_msg(info, head: Header) -> CameraInfoMsg:
+def camera_info_msg(info: Any, head: Header) -> CameraInfoMsg:
+    """A sensor_msgs/CameraInfo of anything with its fields (the simulator's CameraInfo)."""
     return CameraInfoMsg(
         header=head,
         width=info.width,

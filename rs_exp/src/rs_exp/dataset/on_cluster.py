@@ -15,6 +15,7 @@ import tempfile
 import threading
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from rs_exp.cluster import LOCAL, engine_of, run_tasks
 from rs_exp.situations import PoseNoise
@@ -22,6 +23,9 @@ from rs_exp.situations import PoseNoise
 from .bag_writer import partial_path
 from .index import BagEntry, IndexEntry
 from .plan import BagPlan, Visibility
+
+if TYPE_CHECKING:
+    from .generate import GenerationOptions, Progress
 
 _render_lock = threading.Lock()
 """One simulator per worker process: its threads render one after another."""
@@ -48,7 +52,10 @@ def render_bag(task: BagTask) -> tuple[bytes, list[IndexEntry]]:
 
 
 def render_on_cluster(
-    plans: Sequence[BagPlan], out: Path, options, progress=None
+    plans: Sequence[BagPlan],
+    out: Path,
+    options: GenerationOptions,
+    progress: Progress | None = None,
 ) -> list[tuple[BagEntry, list[IndexEntry]]]:
     """Every bag of ``plans`` rendered on the cluster of ``options.scheduler`` (``local``: a
     local cluster of ``options.jobs`` workers) and written into ``out`` as it arrives."""

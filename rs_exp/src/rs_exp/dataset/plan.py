@@ -26,6 +26,7 @@ import dataclasses
 import enum
 import itertools
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -39,6 +40,9 @@ from rs_exp.situations import (
     build_situations,
 )
 from rs_util.concepts import Colour, Concept, ConceptType, Distance, Location
+
+if TYPE_CHECKING:
+    from .truth import GroundTruth
 
 TRAINING_REPETITIONS = 10
 """Samples per (type, colour, location, distance) in the training place (SPEC 8)."""
@@ -97,12 +101,12 @@ class Visibility:
     def to_dict(self) -> dict[str, int]:
         return dataclasses.asdict(self)
 
-    def least_shown(self, truth) -> int:
+    def least_shown(self, truth: GroundTruth) -> int:
         """Pixels of the concept of ``truth`` (a `GroundTruth`) that shows least; no
         concepts: no limit."""
         return min((c.pixels for c in truth.placed), default=np.iinfo(np.int64).max)
 
-    def shows(self, truth) -> bool:
+    def shows(self, truth: GroundTruth) -> bool:
         return self.least_shown(truth) >= self.min_pixels
 
 
@@ -138,18 +142,18 @@ class BagPlan:
 def failure_samples(
     seed: int = SITUATION_SEED,
     noise: PoseNoise = THESIS_NOISE,
-    entrances: Sequence[Place] = ENTRANCES,
+    entrances: Sequence[Place | str] = ENTRANCES,
 ) -> tuple[PlannedSample, ...]:
     """The 2340 failure situations, situation ``i`` at entrance ``i mod 3`` (or at
     ``entrances[i mod len(entrances)]``)."""
-    entrances = tuple(Place(place) for place in entrances)
-    if not entrances or Place.EMPTY in entrances:
+    places = tuple(Place(place) for place in entrances)
+    if not places or Place.EMPTY in places:
         raise ValueError(f"failures need one or more entrances of {[p.value for p in ENTRANCES]}")
     return tuple(
         PlannedSample(
             SampleKind.FAILURE,
             situation,
-            entrances[situation.index % len(entrances)],
+            places[situation.index % len(places)],
             FAILURE_STAMP_START + situation.index * STAMP_PERIOD,
             _noise_seed(seed, SampleKind.FAILURE, situation.index),
         )
@@ -165,7 +169,14 @@ def training_samples(
     layout = layout or Layout()
     rng = np.random.default_rng([seed, 7, 1])  # thesis 7.1: independent of the situations
     samples = []
-    grid = itertools.product(ConceptType, Colour, Location, Distance, range(TRAINING_REPETITIONS))
+    # (members listed: mypy 1.0 reads a StrEnum class iterated as str)
+    grid = itertools.product(
+        [t for t in ConceptType],
+        [c for c in Colour],
+        [loc for loc in Location],
+        [d for d in Distance],
+        range(TRAINING_REPETITIONS),
+    )
     for number, (kind, colour, location, distance, _) in enumerate(grid):
         x, y = layout.nominal(distance, location)
         placed = PlacedConcept(Concept(kind, colour, location, distance), noise.concept(x, y, rng))

@@ -21,6 +21,7 @@ import os
 from collections import Counter
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import rospy
@@ -173,12 +174,13 @@ class Dataset:
     def __enter__(self) -> Dataset:
         return self
 
-    def __exit__(self, *exc) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.close()
 
-    def _messages(self, entry: IndexEntry) -> dict[BagTopic, object]:
+    def _messages(self, entry: IndexEntry) -> dict[BagTopic, Any]:
+        """The sample's messages by topic (genpy's, untyped)."""
         stamp = rospy.Time(nsecs=entry.stamp_ns)
-        found: dict[BagTopic, object] = {}
+        found: dict[BagTopic, Any] = {}
         for topic, msg, _ in self._bags[entry.bag].read_messages(
             topics=[t.value for t in BagTopic], start_time=stamp, end_time=stamp
         ):

@@ -13,6 +13,8 @@ draws the noise again (`Visibility`) and the ground truth counts the redraws.
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Iterable
+from typing import cast
 
 import numpy as np
 import pybullet as pb
@@ -22,7 +24,7 @@ from en_sim.config import SimConfig
 from rs_exp.situations import THESIS_NOISE, PoseNoise, redraw_poses
 
 from .plan import DEFAULT_VISIBILITY, ENTRANCES, Place, PlannedSample, Visibility
-from .truth import ConceptTruth, GroundTruth, Pose3D
+from .truth import ConceptTruth, GroundTruth, Pose3D, Quat, Vec3
 
 RENDER_OVERRIDES = {"camera.shadows": False}
 """The dataset's changes to the simulator's defaults. Shadows double the render time and
@@ -106,5 +108,9 @@ def render_sample(sim: Simulator, planned: PlannedSample, redraws: int = 0) -> R
     return RenderedSample(planned, frame.rgb, frame.depth, frame.info, truth)
 
 
-def _pose(position, orientation) -> Pose3D:
-    return Pose3D(tuple(float(v) for v in position), tuple(float(v) for v in orientation))
+def _pose(position: Iterable[float], orientation: Iterable[float]) -> Pose3D:
+    # pybullet's 3-vector and quaternion
+    return Pose3D(
+        cast(Vec3, tuple(float(v) for v in position)),
+        cast(Quat, tuple(float(v) for v in orientation)),
+    )

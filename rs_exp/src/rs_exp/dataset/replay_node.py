@@ -19,7 +19,7 @@ from rs_msgs.msg import GroundTruth
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int
 
 from .errors import DatasetError
-from .reader import Dataset
+from .reader import Dataset, Sample
 from .replay import replay_messages
 from .topics import ReplayTopic
 
@@ -41,7 +41,7 @@ class SampleReplayer:
             for topic in ReplayTopic
         }
 
-    def publish(self, sample, keep_stamp: bool = False) -> None:
+    def publish(self, sample: Sample, keep_stamp: bool = False) -> None:
         messages = replay_messages(sample, None if keep_stamp else rospy.Time.now())
         for topic, message in messages.items():
             self.publishers[topic].publish(message)

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Mapping
-from typing import Any
+from typing import Any, cast
 
 from rs_util.concepts import Concept, Facet, label_of, sentence_of
 
@@ -33,7 +33,10 @@ class Pose3D:
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any]) -> Pose3D:
-        return cls(tuple(map(float, data["position"])), tuple(map(float, data["orientation"])))
+        return cls(
+            cast(Vec3, tuple(map(float, data["position"]))),
+            cast(Quat, tuple(map(float, data["orientation"]))),
+        )
 
 
 @dataclasses.dataclass(frozen=True)

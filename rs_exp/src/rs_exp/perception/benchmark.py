@@ -22,6 +22,7 @@ import numpy as np
 from rs_exp.dataset.errors import DatasetError
 from rs_exp.perception.profile import median_profile, profile_table
 from rs_exp.perception.samples import (
+    PerceptionSample,
     dataset_samples,
     failure_plan,
     rendered_samples,
@@ -46,8 +47,12 @@ class VariantResult:
 
 
 def run_variant(
-    name: str, config: PerceptionConfig, training: list, failures: list, profile: bool = False
-):
+    name: str,
+    config: PerceptionConfig,
+    training: list[PerceptionSample],
+    failures: list[PerceptionSample],
+    profile: bool = False,
+) -> VariantResult:
     perception = train(training, config)
     evaluation = Evaluation.for_classes(perception.templates.classes_)
     times = []

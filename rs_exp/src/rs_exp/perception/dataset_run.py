@@ -24,7 +24,10 @@ import json
 import multiprocessing
 import os
 import time
+from collections.abc import Iterator
+from multiprocessing.pool import Pool
 from pathlib import Path
+from typing import Any
 
 from tqdm import tqdm
 
@@ -44,9 +47,10 @@ from rs_symbol_grounding.pipeline import (
 )
 from rs_util.atomic_files import atomic_output
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int
+from rs_util.concepts import Concept
 
 
-def evaluation_dict(result: Evaluation) -> dict:
+def evaluation_dict(result: Evaluation) -> dict[str, Any]:
     return {
         "samples": result.samples,
         "exact": result.exact,
@@ -78,13 +82,18 @@ def _open_dataset(folder: Path) -> None:
     _dataset = Dataset.open(folder, verify=False)
 
 
-def _features_of_part(task) -> tuple[str, int, list, float, float]:
+_Task = tuple[str, int, int, int | None, PerceptionConfig]
+"""(kind, part i, of n parts, limit, config): which samples a process perceives."""
+
+
+def _features_of_part(task: _Task) -> tuple[str, int, list[Any], float, float]:
     """Part i of n of a kind of sample: per sample its observation (training; None if it
     does not show one concept) or its truth and features (failure), in order; and the CPU
     seconds of reading and of perceiving."""
     kind, i, n, limit, config = task
     assert _dataset is not None, "the dataset is opened when the process starts"
-    items, reading, perceiving = [], 0.0, 0.0
+    items: list[Any] = []  # Observation | None, or (truth, features)
+    reading, perceiving = 0.0, 0.0
     samples = samples_of(_dataset, kind, limit, (i, n))
     while True:
         started = time.process_time()
@@ -106,7 +115,7 @@ def run(
     config: PerceptionConfig,
     folder: Path,
     limits: tuple[int | None, int | None],
-    pool,
+    pool: Pool | None,
     jobs: int,
     progress: bool = False,
 ) -> tuple[SymbolPerception, Evaluation, Timing]:
@@ -117,13 +126,14 @@ def run(
     n = jobs * PARTS_PER_JOB
     tasks = [(TRAINING, i, n, limits[0], config) for i in range(n)]
     tasks += [(FAILURE, i, n, limits[1], config) for i in range(n)]
+    results: Iterator[tuple[str, int, list[Any], float, float]]
     if pool is None:
         _open_dataset(folder)
         results = map(_features_of_part, tasks)
     else:
         results = pool.imap_unordered(_features_of_part, tasks)
-    parts: dict[str, dict[int, list]] = {TRAINING: {}, FAILURE: {}}
-    perceived: dict[int, list] = {}
+    parts: dict[str, dict[int, list[Any]]] = {TRAINING: {}, FAILURE: {}}
+    perceived: dict[int, list[list[Concept]]] = {}
     perception = None
     total = _count(folder, limits[1])
     with tqdm(total=total, unit="frame", desc="perception", disable=not progress) as bar:
@@ -149,7 +159,7 @@ def run(
     return perception, result, timing
 
 
-def _in_order(parts: dict[int, list], n: int):
+def _in_order(parts: dict[int, list[Any]], n: int) -> Iterator[Any]:
     """The items of parts 0..n-1 (each every n-th) back in sample order."""
     total = sum(len(p) for p in parts.values())
     return (parts[i % n][i // n] for i in range(total))

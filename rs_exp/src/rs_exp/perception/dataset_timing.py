@@ -16,6 +16,7 @@ import contextlib
 import dataclasses
 import os
 import time
+from collections.abc import Iterator
 
 
 @dataclasses.dataclass
@@ -43,7 +44,7 @@ class Timing:
         self._add("surfaces", perceiving)
 
     @contextlib.contextmanager
-    def main(self, stage: str):
+    def main(self, stage: str) -> Iterator[None]:
         """Time a stage of the main process; the end of ``fit`` ends the training."""
         cpu = time.process_time()
         yield

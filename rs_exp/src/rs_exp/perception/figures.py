@@ -14,29 +14,31 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Any
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.axes import Axes  # noqa: E402
 
 from rs_exp.dataset import Dataset  # noqa: E402
 from rs_exp.perception.samples import reference_camera_pose  # noqa: E402
 from rs_symbol_grounding.config import load_config  # noqa: E402
-from rs_symbol_grounding.perception import FEATURE_NAMES  # noqa: E402
+from rs_symbol_grounding.perception import FEATURE_NAMES, IntrinsicsLike  # noqa: E402
 from rs_symbol_grounding.pipeline import SymbolPerception  # noqa: E402
 from rs_util.cli import ArgumentParser, entry_point, positive_int  # noqa: E402
 from rs_util.concepts import sentence_of  # noqa: E402
 from rs_util.input_files import load_json  # noqa: E402
 
-CLASS_COLOURS = {
+CLASS_COLOURS: dict[str | None, tuple[float, float, float]] = {
     "ball": (0.95, 0.35, 0.10),
     "box": (0.20, 0.55, 0.95),
     "person": (0.20, 0.80, 0.30),
 }
 """The colour of the surfaces of each concept type; a surface that matches a type but no
-perceived concept of it is drawn paler, background surfaces grey."""
+perceived concept of it is drawn paler, background surfaces grey (a class of None)."""
 BACKGROUND = (0.55, 0.55, 0.55)
 
 
@@ -44,8 +46,8 @@ def draw_segments(
     perception: SymbolPerception,
     rgb: np.ndarray,
     depth: np.ndarray,
-    intrinsics,
-    camera_pose=None,
+    intrinsics: IntrinsicsLike,
+    camera_pose: np.ndarray | None = None,
     truth: str | None = None,
     title: str = "",
 ) -> plt.Figure:
@@ -61,7 +63,7 @@ def draw_segments(
     image = np.repeat(grey[:, :, None], 3, axis=2)
     in_detection = {i for d in detections for i in d.surfaces}
     for i, (surface, kind) in enumerate(zip(surfaces, classes, strict=True)):
-        colour = np.array(CLASS_COLOURS.get(kind, BACKGROUND))
+        colour: np.ndarray = np.array(CLASS_COLOURS.get(kind, BACKGROUND))
         if kind is not None and i not in in_detection:
             colour = 0.5 * colour + 0.5
         rows, cols = np.divmod(surface.pixels, width)
@@ -98,7 +100,7 @@ def draw_segments(
     return figure
 
 
-def draw_confusion(evaluation: dict) -> plt.Figure:
+def draw_confusion(evaluation: dict[str, Any]) -> plt.Figure:
     """Per concept type its presence matrix, per property its value matrix (7.7), from
     `dataset_run`'s evaluation.json."""
     concepts = evaluation["concept_confusion"]
@@ -128,7 +130,9 @@ def draw_confusion(evaluation: dict) -> plt.Figure:
     return figure
 
 
-def _matrix(axis, counts: np.ndarray, rows: list[str], columns: list[str], title: str) -> None:
+def _matrix(
+    axis: Axes, counts: np.ndarray, rows: list[str], columns: list[str], title: str
+) -> None:
     shares = counts / np.maximum(counts.sum(axis=1, keepdims=True), 1)
     axis.imshow(shares, cmap="Blues", vmin=0.0, vmax=1.0)
     for (i, j), n in np.ndenumerate(counts):

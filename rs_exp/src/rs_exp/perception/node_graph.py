@@ -10,6 +10,7 @@ import signal
 import subprocess
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -32,8 +33,9 @@ def cpu_seconds(pid: int) -> float:
     return (int(fields[11]) + int(fields[12])) / CLOCK_TICKS  # utime, stime
 
 
-def publish_camera_transform(reference_frame: str, camera_frame: str):
-    """The camera's nominal mounting as the static transform reference -> optical frame."""
+def publish_camera_transform(reference_frame: str, camera_frame: str) -> Any:
+    """The camera's nominal mounting as the static transform reference -> optical frame;
+    returns the tf2_ros broadcaster, which must be kept for as long as it is published."""
     import rospy
     import tf2_ros
     from geometry_msgs.msg import TransformStamped

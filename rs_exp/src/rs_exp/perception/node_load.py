@@ -20,13 +20,17 @@ A benchmark, not a test: the figures depend on the machine and what else runs on
 
 from __future__ import annotations
 
+import argparse
 import multiprocessing
 import os
 import re
 import tempfile
 import threading
 import time
+from collections.abc import Sequence
+from multiprocessing.connection import Connection
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -41,12 +45,19 @@ from rs_exp.perception.samples import dataset_samples
 from rs_exp.results_io import update_metrics
 from rs_util.cli import ArgumentParser, entry_point, positive_int
 
+if TYPE_CHECKING:
+    from rs_symbol_grounding.perception import Intrinsics
+
 WARM_UP_S = 3.0
 """Seconds of input before the measurement starts (templates loaded, caches warm)."""
 CAMERA_FRAME = "camera_rgb_optical_frame"
 
 
-def frames(dataset: Path, count: int, stamp_frame: str = CAMERA_FRAME):
+Frame = tuple[Any, Any, Any]
+"""A frame's colour Image, depth Image and CameraInfo messages (genpy's, untyped)."""
+
+
+def frames(dataset: Path, count: int, stamp_frame: str = CAMERA_FRAME) -> list[Frame]:
     """`count` failure frames as (rgb Image, depth Image, CameraInfo) messages, unstamped."""
     from rs_exp.dataset.messages import camera_info_msg, depth_image_msg, header, rgb_image_msg
 
@@ -64,7 +75,7 @@ def frames(dataset: Path, count: int, stamp_frame: str = CAMERA_FRAME):
 class _Info:
     """What `camera_info_msg` reads of a camera info, from intrinsics."""
 
-    def __init__(self, shape, k) -> None:
+    def __init__(self, shape: tuple[int, ...], k: Intrinsics) -> None:
         self.height, self.width = shape[:2]
         self.distortion_model, self.D = "plumb_bob", [0.0] * 5
         self.K = [k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0]
@@ -72,7 +83,9 @@ class _Info:
         self.P = [k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0]
 
 
-def play(messages, rate: float, seconds: float, node_pid: int, reference_frame: str) -> dict:
+def play(
+    messages: Sequence[Frame], rate: float, seconds: float, node_pid: int, reference_frame: str
+) -> dict[str, Any]:
     """Publish at `rate` Hz; latencies of the symbols of the frames sent after the warm-up."""
     import rospy
     from sensor_msgs.msg import CameraInfo, Image
@@ -87,7 +100,7 @@ def play(messages, rate: float, seconds: float, node_pid: int, reference_frame: 
     latencies: list[float] = []
     lock = threading.Lock()
 
-    def on_symbols(msg) -> None:
+    def on_symbols(msg: Any) -> None:
         now = time.time()
         with lock:
             if msg.header.stamp.to_sec() in sent:
@@ -117,6 +130,7 @@ def play(messages, rate: float, seconds: float, node_pid: int, reference_frame: 
                 sent.add(stamp.to_sec())
         i += 1
         time.sleep(max(0.0, start + i * period - time.monotonic()))
+    assert rss_start is not None and cpu_start is not None  # measured after the warm-up
     sending = time.monotonic() - began
     cpu = cpu_seconds(node_pid) - cpu_start
     time.sleep(1.0)  # the last frames' symbols
@@ -140,7 +154,7 @@ def play(messages, rate: float, seconds: float, node_pid: int, reference_frame: 
     }
 
 
-def _wait_for_node(publishers, timeout: float = 120.0) -> None:
+def _wait_for_node(publishers: Sequence[Any], timeout: float = 120.0) -> None:
     deadline = time.monotonic() + timeout
     while any(p.get_num_connections() == 0 for p in publishers):
         if time.monotonic() > deadline:
@@ -158,7 +172,7 @@ def node_report(log: str) -> dict[str, str]:
     return found
 
 
-def run_once(args, messages) -> dict:
+def run_once(args: argparse.Namespace, messages: Sequence[Frame]) -> dict[str, Any]:
     load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory(prefix="node_load_") as folder:
         graph = Graph(Path(folder), args.templates.resolve(), args.core, args.reference_frame)
@@ -171,7 +185,7 @@ def run_once(args, messages) -> dict:
     return result
 
 
-def run_in_child(args, messages) -> dict:
+def run_in_child(args: argparse.Namespace, messages: Sequence[Frame]) -> dict[str, Any]:
     """`run_once` in a forked process: rospy joins one master once per process, and each
     run has a master of its own."""
     context = multiprocessing.get_context("fork")
@@ -189,7 +203,7 @@ def run_in_child(args, messages) -> dict:
     return result
 
 
-def _child(args, messages, sender) -> None:
+def _child(args: argparse.Namespace, messages: Sequence[Frame], sender: Connection) -> None:
     try:
         sender.send(run_once(args, messages))
     except SystemExit as error:
@@ -198,7 +212,7 @@ def _child(args, messages, sender) -> None:
         sender.send(f"{type(error).__name__}: {error}")
 
 
-def line(result: dict, args) -> str:
+def line(result: dict[str, Any], args: argparse.Namespace) -> str:
     return (
         f"{args.rate:.0f} Hz for {args.seconds:.0f} s into symbol_perception on core "
         f"{args.core} (load {result['load']:.1f}): sent {result['sent']:.0f} "

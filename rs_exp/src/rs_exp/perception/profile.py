@@ -9,11 +9,16 @@ with ``--profile``; the medians are over the frames, per variant.
 from __future__ import annotations
 
 import time
+from collections.abc import Iterable
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from rs_symbol_grounding.perception import segment_timed
+from rs_symbol_grounding.perception import IntrinsicsLike, segment_timed
 from rs_symbol_grounding.pipeline import SymbolPerception
+
+if TYPE_CHECKING:
+    from rs_exp.perception.samples import PerceptionSample
 
 STAGES: tuple[str, ...] = (
     "conversion",
@@ -28,7 +33,13 @@ STAGES: tuple[str, ...] = (
 """The profile's rows: the core's four stages, the templates' two, the rest, the sum."""
 
 
-def frame_profile(perception: SymbolPerception, rgb, depth, intrinsics, camera_pose) -> dict:
+def frame_profile(
+    perception: SymbolPerception,
+    rgb: np.ndarray,
+    depth: np.ndarray,
+    intrinsics: IntrinsicsLike,
+    camera_pose: np.ndarray | None,
+) -> dict[str, float]:
     """The milliseconds of each stage of perceiving one frame (`STAGES`)."""
     start = time.perf_counter()
     times = dict.fromkeys(STAGES, 0.0)
@@ -42,7 +53,9 @@ def frame_profile(perception: SymbolPerception, rgb, depth, intrinsics, camera_p
     return times
 
 
-def median_profile(perception: SymbolPerception, frames) -> dict[str, float]:
+def median_profile(
+    perception: SymbolPerception, frames: Iterable[PerceptionSample]
+) -> dict[str, float]:
     """Per stage the median over the frames (samples ``(rgb, depth, k, truth, pose)``)."""
     rows = [frame_profile(perception, rgb, d, k, pose) for rgb, d, k, _, pose in frames]
     return {s: float(np.median([r[s] for r in rows])) for s in STAGES}

@@ -19,16 +19,17 @@ from __future__ import annotations
 
 import json
 import os
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 
 import numpy as np
 
-from rs_exp.dataset import Dataset
+from rs_exp.dataset import Dataset, GroundTruth, Pose3D
 from rs_exp.dataset.frames import entrance_pose
 from rs_exp.dataset.plan import (
     DEFAULT_VISIBILITY,
     TRAINING_REPETITIONS,
+    PlannedSample,
     failure_samples,
     spread,
     training_samples,
@@ -40,8 +41,11 @@ from rs_util.concepts import Concept
 
 DEFAULT_CACHE = Path(os.environ.get("RS_SYMBOL_GROUNDING_CACHE", "/tmp/rs_symbol_grounding_cache"))
 
+PerceptionSample = tuple[np.ndarray, np.ndarray, Intrinsics, list[Concept], np.ndarray]
+"""(rgb, depth, intrinsics, concepts, camera pose): a sample of `rs_symbol_grounding.pipeline`."""
 
-def training_plan(per_configuration: int | None = None):
+
+def training_plan(per_configuration: int | None = None) -> tuple[PlannedSample, ...]:
     """The dataset's 720 planned training samples, or the first `per_configuration` of each
     of the 72 configurations (type x colour x location x distance)."""
     plan = training_samples()
@@ -50,12 +54,14 @@ def training_plan(per_configuration: int | None = None):
     return tuple(p for i, p in enumerate(plan) if i % TRAINING_REPETITIONS < per_configuration)
 
 
-def failure_plan(limit: int | None = None):
+def failure_plan(limit: int | None = None) -> tuple[PlannedSample, ...]:
     """The 2340 planned failure situations, or `limit` of them spread evenly."""
     return spread(failure_samples(), limit)
 
 
-def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple]:
+def rendered_samples(
+    plan: Iterable[PlannedSample], cache: Path | None = DEFAULT_CACHE
+) -> Iterator[PerceptionSample]:
     """Render each planned sample as the dataset generator does (its settings and its
     visibility rule, `rs_exp.dataset.render.render_visible`), or read it from the cache."""
     sim = None
@@ -95,7 +101,7 @@ def rendered_samples(plan, cache: Path | None = DEFAULT_CACHE) -> Iterator[tuple
 
 def dataset_samples(
     folder: str | os.PathLike, kind: str, limit: int | None = None, part: tuple[int, int] = (0, 1)
-):
+) -> Iterator[PerceptionSample]:
     """``kind`` ("failure" or "training") samples of a recorded dataset, `limit` of them
     spread evenly over it; ``part`` (i, n): only every n-th of those from the i-th on."""
     with Dataset.open(folder, verify=part == (0, 1)) as dataset:
@@ -104,7 +110,7 @@ def dataset_samples(
 
 def samples_of(
     dataset: Dataset, kind: str, limit: int | None = None, part: tuple[int, int] = (0, 1)
-):
+) -> Iterator[PerceptionSample]:
     """`dataset_samples` of a dataset that is already open (a process that reads many
     parts opens it once)."""
     positions = dataset.failures() if kind == "failure" else dataset.training()
@@ -122,7 +128,7 @@ def samples_of(
         )
 
 
-def reference_camera_pose(truth) -> np.ndarray:
+def reference_camera_pose(truth: GroundTruth) -> np.ndarray:
     """The 4 x 4 pose of a sample's optical frame in its reference frame (x forward, y left,
     z up, on the floor): the stand frame of the failure's entrance, or the empty place's
     origin for a training sample (``place`` "empty"; `rs_exp.dataset.frames.place_frame`)."""
@@ -132,13 +138,13 @@ def reference_camera_pose(truth) -> np.ndarray:
     )
 
 
-def pose_matrix(pose) -> np.ndarray:
+def pose_matrix(pose: Pose3D) -> np.ndarray:
     """The 4 x 4 homogeneous transform of a pose with ``position`` and a quaternion
     ``orientation`` (x, y, z, w)."""
     return homogeneous(pose.position, pose.orientation)
 
 
-def _write(path: Path, sample) -> None:
+def _write(path: Path, sample: PerceptionSample) -> None:
     rgb, depth, k, truth, camera_pose = sample
     path.parent.mkdir(parents=True, exist_ok=True)
     partial = path.with_suffix(".partial.npz")
@@ -153,7 +159,7 @@ def _write(path: Path, sample) -> None:
     partial.replace(path)  # atomic: a cached file is always whole
 
 
-def _read(path: Path):
+def _read(path: Path) -> PerceptionSample | None:
     """A cached sample, or None for a file of an older layout (without the camera pose)."""
     with np.load(path, allow_pickle=False) as data:
         if "camera_pose" not in data:

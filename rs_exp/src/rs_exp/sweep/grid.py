@@ -26,9 +26,9 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import os
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeGuard, TypeVar
 
 import yaml
 
@@ -144,7 +144,14 @@ def parse_grid(data: Any, path: Path) -> Grid:
     return grid
 
 
-def _method_axis(entry: Any, index: int, shared: tuple, fail) -> MethodAxis:
+_Fail = Callable[[str, str], GridError]
+"""The error of a field and what is wrong with it."""
+_T = TypeVar("_T")
+
+
+def _method_axis(
+    entry: Any, index: int, shared: tuple[tuple[str, tuple[Any, ...]], ...], fail: _Fail
+) -> MethodAxis:
     field = f"methods[{index}]"
     if isinstance(entry, Mapping):
         unknown = [key for key in entry if key not in ("method", "parameters")]
@@ -165,7 +172,7 @@ def _method_axis(entry: Any, index: int, shared: tuple, fail) -> MethodAxis:
     return axis
 
 
-def _parameters(value: Any, field: str, fail) -> tuple[tuple[str, tuple[Any, ...]], ...]:
+def _parameters(value: Any, field: str, fail: _Fail) -> tuple[tuple[str, tuple[Any, ...]], ...]:
     if not isinstance(value, Mapping):
         raise fail(field, f"must map override keys to lists of values, got {value!r}")
     out = []
@@ -179,13 +186,13 @@ def _parameters(value: Any, field: str, fail) -> tuple[tuple[str, tuple[Any, ...
     return tuple(out)
 
 
-def _positive(value: Any, field: str, fail) -> int:
+def _positive(value: Any, field: str, fail: _Fail) -> int:
     if isinstance(value, bool) or not isinstance(value, int) or value < 1:
         raise fail(field, f"must be a positive integer, got {value!r}")
     return value
 
 
-def _list_of(value: Any, kind: type) -> bool:
+def _list_of(value: Any, kind: type[_T]) -> TypeGuard[list[_T]]:
     return (
         isinstance(value, list)
         and bool(value)

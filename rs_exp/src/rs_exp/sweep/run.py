@@ -63,7 +63,9 @@ def run_sweep(
             save_cell(folder, cells[index], result)
             performance[index] = result
             bar.update(1)
-    rows = [row(grid, cell, performance[i]) for i, cell in enumerate(cells)]
+    done = {i: stored for i, stored in performance.items() if stored is not None}
+    assert len(done) == len(cells), "every cell was stored or has run"
+    rows = [row(grid, cell, done[i]) for i, cell in enumerate(cells)]
     write_table(folder / TABLE_NAME, grid, rows)
     plots = save_plots(folder, grid.swept, rows)
     return SweepResult(
