@@ -6,6 +6,7 @@ import pytest
 import yaml
 
 from en_sim.live.config import ConfigError, LiveConfig, flatten, load_config
+from rs_util.config import dotted_keys
 
 RITA_SIM_YAML = Path(__file__).resolve().parents[1] / "config" / "rita_sim.yaml"
 
@@ -15,7 +16,7 @@ def test_rita_sim_yaml_lists_every_key_with_its_default():
     values.pop("sim")  # the simulator's own overrides
     listed = flatten(load_config(values))
     assert listed == flatten(LiveConfig())
-    assert set(_dotted(values)) == set(listed)
+    assert set(dotted_keys(values)) == set(listed)
 
 
 def test_dotted_and_nested_keys_agree():
@@ -39,13 +40,3 @@ def test_dotted_and_nested_keys_agree():
 def test_a_bad_value_is_rejected_naming_its_key(values, key):
     with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
         load_config(values)
-
-
-def _dotted(tree, prefix=""):
-    out = {}
-    for key, value in tree.items():
-        if isinstance(value, dict):
-            out.update(_dotted(value, f"{prefix}{key}."))
-        else:
-            out[prefix + key] = value
-    return out

@@ -15,6 +15,7 @@ from rs_behavior_recovery.non_symbolic.experiments import batch_learner
 from rs_behavior_recovery.non_symbolic.recoverer import NonSymbolicRecoverer
 from rs_behavior_recovery.recoverer import FailureContext, choice_generator
 from rs_behavior_recovery.solutions import SOLUTIONS
+from rs_util.config import dotted_keys
 
 OPTIONS = tuple(solution.value for solution in SOLUTIONS)
 CONFIG_FILE = pathlib.Path(__file__).resolve().parents[1] / "config" / "views.yaml"
@@ -121,16 +122,8 @@ def test_a_snapshot_and_a_new_solution_name_work_on_the_robot():
     assert {row[1] for row in robot.statistics()} == {decision.solution, "wait"}
 
 
-def dotted(mapping, prefix=""):
-    out = {}
-    for key, value in mapping.items():
-        name = f"{prefix}{key}"
-        out.update(dotted(value, f"{name}.") if isinstance(value, dict) else {name: value})
-    return out
-
-
 def test_views_yaml_holds_the_tuned_preset():
     preset = method_config("non_symbolic/views")
-    written = dotted(yaml.safe_load(CONFIG_FILE.read_text()))
+    written = dotted_keys(yaml.safe_load(CONFIG_FILE.read_text()))
     assert {key: written.get(key) for key in preset} == preset
     assert load_non_symbolic_config(CONFIG_FILE) == load_non_symbolic_config(preset)

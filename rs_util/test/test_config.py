@@ -5,7 +5,7 @@ import enum
 
 import pytest
 
-from rs_util.config import ConfigError, flatten, load_config, merge, to_dict
+from rs_util.config import ConfigError, dotted_keys, flatten, load_config, merge, to_dict
 
 
 class Mode(enum.Enum):
@@ -100,6 +100,14 @@ def test_nan_is_not_a_number_for_a_setting():
 
 def test_flatten_lists_every_setting_by_its_dotted_key():
     assert flatten(Outer()) == {"inner.rate": 0.5, "inner.mode": "fast", "count": 3}
+
+
+def test_nested_settings_read_as_dotted_keys_load_as_the_same_config():
+    nested = {"inner": {"rate": 2.0, "mode": "slow"}, "count": 4}
+    assert dotted_keys(nested) == {"inner.rate": 2.0, "inner.mode": "slow", "count": 4}
+    assert load_config(Outer, dotted_keys(nested)) == load_config(Outer, nested)
+    assert dotted_keys({"sim": {"camera": {"fps": 5}}}, "rita.") == {"rita.sim.camera.fps": 5}
+    assert dotted_keys({"exploration": {}}) == {"exploration": {}}
 
 
 def test_flatten_masks_a_password_in_a_url_it_lists():

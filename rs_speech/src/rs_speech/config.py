@@ -13,7 +13,7 @@ from rs_behavior_recovery.symbolic.ontology import Ontology
 from rs_speech.commands import Command, read_commands
 from rs_speech.grammar import Grammar
 from rs_speech.synthesis import Voice
-from rs_util.config import ConfigError, load_config
+from rs_util.config import ConfigError, dotted_keys, load_config
 from rs_util.files import package_path
 from rs_util.input_files import InputFileError, load_yaml
 
@@ -79,7 +79,7 @@ def load_speech(
         raise ConfigError(f"{path}: {error}") from None
     config = load_config(SpeechConfig, data, str(path), _check)
     if overrides:
-        config = load_config(SpeechConfig, {**_flat(data), **overrides}, "parameters", _check)
+        config = load_config(SpeechConfig, {**dotted_keys(data), **overrides}, "parameters", _check)
     try:
         voice = Voice(config.voice.name, config.voice.rate, config.voice.pitch)
     except ValueError as error:
@@ -87,13 +87,3 @@ def load_speech(
     ontology = Ontology.from_file(config.grammar.ontology or None)
     grammar = Grammar.from_ontology(ontology, commands, config.grammar.max_phrases)
     return Speech(config, voice, ontology, commands, grammar)
-
-
-def _flat(data: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
-    flat: dict[str, Any] = {}
-    for key, value in data.items():
-        if isinstance(value, Mapping):
-            flat.update(_flat(value, f"{prefix}{key}."))
-        else:
-            flat[f"{prefix}{key}"] = value
-    return flat

@@ -128,16 +128,24 @@ def flatten(config: Any) -> dict[str, Any]:
     """Every setting of a config dataclass as ``{dotted key: value}`` (enums as their
     values), in field order: what a node logs of what it read, so a URL's password in a
     text value is masked (``user:***@host``)."""
+    return {
+        key: mask_secrets(value) if isinstance(value, str) else value
+        for key, value in dotted_keys(to_dict(config)).items()
+    }
+
+
+def dotted_keys(tree: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """Nested mappings as one mapping of dotted keys, in their order:
+    ``{"drive": {"speed": 1}}`` -> ``{"drive.speed": 1}`` (an empty mapping stays a value).
+    `load_config` and `merge` read either form; this is the way back from nested to dotted,
+    for sources laid over each other or a node's parameters logged one key a line."""
     out: dict[str, Any] = {}
-
-    def walk(prefix: str, value: Any) -> None:
-        if isinstance(value, dict) and value:
-            for key, inner in value.items():
-                walk(f"{prefix}.{key}" if prefix else key, inner)
+    for key, value in tree.items():
+        name = f"{prefix}{key}"
+        if isinstance(value, Mapping) and value:
+            out.update(dotted_keys(value, f"{name}."))
         else:
-            out[prefix] = mask_secrets(value) if isinstance(value, str) else value
-
-    walk("", to_dict(config))
+            out[name] = value
     return out
 
 

@@ -40,6 +40,7 @@ from rs_msgs.msg import (
     SymbolicRepresentation,
 )
 from rs_util.cli import entry_point
+from rs_util.config import dotted_keys
 
 from . import messages
 from .config import LiveConfig, flatten, load_config
@@ -432,18 +433,8 @@ def _parameters() -> tuple[LiveConfig, dict[str, Any]]:
     """The private parameters as a `LiveConfig` and the simulator's overrides (`~sim/...`)."""
     values = dict(rospy.get_param("~", {}))
     values.pop("truth_subscribers", None)
-    sim = _dotted(values.pop("sim", {}) or {})
+    sim = dotted_keys(values.pop("sim", {}) or {})
     return load_config(values), sim
-
-
-def _dotted(tree: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for key, value in tree.items():
-        if isinstance(value, dict):
-            out.update(_dotted(value, f"{prefix}{key}."))
-        else:
-            out[prefix + key] = value
-    return out
 
 
 @entry_point("rita_sim", report=rospy.logfatal)
