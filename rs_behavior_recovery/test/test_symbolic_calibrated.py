@@ -17,11 +17,12 @@ from rs_behavior_recovery.symbolic.config import (
     build,
     load_symbolic_config,
 )
-from rs_behavior_recovery.symbolic.ontology import Ontology
+from rs_behavior_recovery.symbolic.files import ONTOLOGY_FILE
 from rs_behavior_recovery.symbolic.representations import load_representations
 from rs_util.concepts import Concept
+from rs_util.ontology import Ontology
 
-ONTOLOGY = Ontology.from_file()
+ONTOLOGY = Ontology.from_file(ONTOLOGY_FILE)
 REPRESENTATIONS = load_representations(ontology=ONTOLOGY)
 NAMES = [r.name for r in REPRESENTATIONS]
 OPTIONS = ("continue", "push", "ask", "alternative_route")

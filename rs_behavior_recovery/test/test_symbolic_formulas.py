@@ -3,6 +3,7 @@
 import pytest
 
 from rs_behavior_recovery.symbolic.errors import FormulaError
+from rs_behavior_recovery.symbolic.files import ONTOLOGY_FILE
 from rs_behavior_recovery.symbolic.formulas import (
     And,
     Exists,
@@ -12,10 +13,10 @@ from rs_behavior_recovery.symbolic.formulas import (
     load_formulas,
     parse_formula,
 )
-from rs_behavior_recovery.symbolic.ontology import Ontology
-from rs_behavior_recovery.symbolic.sentence import parse_sentence
+from rs_util.ontology import Ontology
+from rs_util.sentence import parse_sentence
 
-ONTOLOGY = Ontology.from_file()
+ONTOLOGY = Ontology.from_file(ONTOLOGY_FILE)
 
 
 def scene(sentence):

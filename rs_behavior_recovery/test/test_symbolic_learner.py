@@ -3,12 +3,13 @@
 import numpy as np
 import pytest
 
+from rs_behavior_recovery.symbolic.files import ONTOLOGY_FILE
 from rs_behavior_recovery.symbolic.learner import SymbolicBatch
-from rs_behavior_recovery.symbolic.ontology import Ontology
 from rs_behavior_recovery.symbolic.representations import load_representations
 from rs_util.concepts import Concept, Facet
+from rs_util.ontology import Ontology
 
-ONTOLOGY = Ontology.from_file()
+ONTOLOGY = Ontology.from_file(ONTOLOGY_FILE)
 REPRESENTATIONS = load_representations(ontology=ONTOLOGY)
 
 

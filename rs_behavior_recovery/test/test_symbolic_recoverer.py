@@ -9,9 +9,10 @@ from rs_behavior_recovery.symbolic.config import (
     SymbolicConfig,
     load_symbolic_config,
 )
-from rs_behavior_recovery.symbolic.errors import RepresentationError, SentenceError
-from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
+from rs_behavior_recovery.symbolic.errors import RepresentationError
+from rs_behavior_recovery.symbolic.files import CONFIG_DIR
 from rs_behavior_recovery.symbolic.recoverer import SymbolicRecoverer, create_symbolic
+from rs_util.sentence import SentenceError
 
 OPTIONS = ("continue", "push", "ask", "alternative_route")
 PERSON = [

@@ -2,16 +2,17 @@
 
 import pytest
 
-from rs_behavior_recovery.symbolic.errors import OntologyError, RepresentationError
-from rs_behavior_recovery.symbolic.ontology import Ontology
+from rs_behavior_recovery.symbolic.errors import RepresentationError
+from rs_behavior_recovery.symbolic.files import ONTOLOGY_FILE
 from rs_behavior_recovery.symbolic.representations import (
     RepresentationKind,
     build_representation,
     load_representations,
 )
-from rs_behavior_recovery.symbolic.sentence import parse_sentence
+from rs_util.ontology import Ontology, OntologyError
+from rs_util.sentence import parse_sentence
 
-ONTOLOGY = Ontology.from_file()
+ONTOLOGY = Ontology.from_file(ONTOLOGY_FILE)
 SCENE = parse_sentence(
     "There is a red ball nearby on the left, a distant person in the "
     "middle and a green box nearby in the middle.",

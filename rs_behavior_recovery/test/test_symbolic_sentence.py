@@ -5,14 +5,13 @@ import itertools
 
 import pytest
 
-from rs_behavior_recovery.symbolic.concepts import symbols, to_concepts, words_of_symbol
-from rs_behavior_recovery.symbolic.errors import OntologyError, SentenceError
+from rs_behavior_recovery.symbolic.files import ONTOLOGY_FILE
 from rs_behavior_recovery.symbolic.formulas import parse_formula
-from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Ontology
-from rs_behavior_recovery.symbolic.sentence import parse_sentence
-from rs_util.concepts import NOTHING, Concept, Facet, VocabularyError, sentence_of
+from rs_util.concepts import NOTHING, Concept, Facet, VocabularyError, sentence_of, symbols_of
+from rs_util.ontology import Ontology, OntologyError
+from rs_util.sentence import SentenceError, parse_sentence, to_concepts
 
-ONTOLOGY = Ontology.from_file()
+ONTOLOGY = Ontology.from_file(ONTOLOGY_FILE)
 THESIS = "There is a red ball nearby on the left and a distant person in the middle."
 
 
@@ -45,7 +44,7 @@ def test_an_observation_string_joins_distance_colour_location_and_type():
 
 
 def test_an_empty_observation_is_the_single_symbol_nothing():
-    assert symbols([]) == (NOTHING,)
+    assert symbols_of([]) == (NOTHING,)
     assert to_concepts([NOTHING], ONTOLOGY) == []
     assert to_concepts("There is nothing.", ONTOLOGY) == []
 
@@ -134,17 +133,17 @@ def test_an_unknown_word_in_an_observation_string_is_named():
 
 
 def test_a_generalised_symbol_reads_as_the_ontology_words_of_its_facets():
-    assert words_of_symbol("distant-side-thing", ONTOLOGY) == {
+    assert ONTOLOGY.words_of_symbol("distant-side-thing") == {
         Facet.DISTANCE: "distant",
         Facet.LOCATION: "side",
         Facet.TYPE: "thing",
     }
     with pytest.raises(VocabularyError, match="unknown word 'purple'"):
-        words_of_symbol("purple-thing", ONTOLOGY)
+        ONTOLOGY.words_of_symbol("purple-thing")
 
 
 def ontology_with(tmp_path, old, new):
-    text = (CONFIG_DIR / "ontology.yaml").read_text()
+    text = ONTOLOGY_FILE.read_text()
     assert old in text
     path = tmp_path / "ontology.yaml"
     path.write_text(text.replace(old, new))

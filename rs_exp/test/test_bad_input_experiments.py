@@ -195,9 +195,9 @@ DATA_FILES = {
 
 
 def ontology_with_phrase(word: str, phrase: str) -> str:
-    from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
+    from rs_behavior_recovery.symbolic.files import ONTOLOGY_FILE
 
-    data = yaml.safe_load((CONFIG_DIR / "ontology.yaml").read_text())
+    data = yaml.safe_load(ONTOLOGY_FILE.read_text())
     data["sentence"]["phrases"] = {word: phrase}
     return yaml.safe_dump(data)
 

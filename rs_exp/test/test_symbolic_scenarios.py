@@ -12,7 +12,7 @@ from rs_behavior_recovery.symbolic.config import (
     SymbolicConfig,
     load_symbolic_config,
 )
-from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
+from rs_behavior_recovery.symbolic.files import CONFIG_DIR
 from rs_exp import runner, scenario, situations
 from rs_exp.batches import run_symbolic_batch
 from rs_exp.methods import Method

@@ -4,12 +4,11 @@ parses, and a synonym added to a copy of the ontology file is in it."""
 import numpy as np
 import pytest
 
-from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
-from rs_behavior_recovery.symbolic.sentence import parse_sentence
 from rs_speech.commands import Command, normalise, read_commands
-from rs_speech.config import load_speech
+from rs_speech.config import ONTOLOGY_FILE, load_speech
 from rs_speech.recognition import Recognition
 from rs_speech.understanding import Meaning, understand
+from rs_util.sentence import parse_sentence
 
 SPEECH = load_speech()
 
@@ -46,7 +45,7 @@ def test_the_thesis_sentence_is_a_sentence_of_the_grammar():
 
 
 def test_a_synonym_added_to_a_copy_of_the_ontology_file_is_in_the_grammar(tmp_path):
-    text = (CONFIG_DIR / "ontology.yaml").read_text()
+    text = ONTOLOGY_FILE.read_text()
     ontology = tmp_path / "ontology.yaml"
     ontology.write_text(text.replace("  synonyms: {}\n", "  synonyms: {person: [human]}\n"))
     settings = tmp_path / "speech.yaml"

@@ -169,7 +169,7 @@ LOOKUPS = """
 import json
 from en_behavior.storage.migrations import migrations_directory
 from en_sim.config import DATA_DIR, DEFAULTS_FILE
-from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR
+from rs_behavior_recovery.symbolic.files import CONFIG_DIR
 from rs_exp.reward import DEFAULT_PATH
 from rs_exp.scenario import SCENARIO_DIR
 from rs_speech.config import CONFIG

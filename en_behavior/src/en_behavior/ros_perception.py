@@ -20,8 +20,7 @@ import rospy
 
 from en_behavior.config import PerceptionSource
 from en_behavior.memory import Memory
-from rs_behavior_recovery.symbolic.concepts import symbols as observation_strings
-from rs_util.concepts import PROPERTIES, Concept, Facet
+from rs_util.concepts import PROPERTIES, Concept, Facet, symbols_of
 
 _IGNORED_KINDS: set[str] = set()
 """``rs_msgs/ConceptProperty`` kinds that are no property facet, each logged once."""
@@ -59,7 +58,7 @@ def symbols(message: Any) -> tuple[str, ...]:
             if (facet := _facet(p.kind)) is not None
         }
         concepts.append(Concept.from_text({"type": concept.type, **words}))
-    return observation_strings(concepts)
+    return symbols_of(concepts)
 
 
 def _facet(kind: str) -> Facet | None:

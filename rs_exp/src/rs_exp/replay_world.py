@@ -48,11 +48,11 @@ from en_sim.world_behaviours import (
 )
 from en_sim.world_behaviours import Command as Verb
 from rs_behavior_recovery.solutions import SOLUTIONS, Solution
+from rs_exp import scene_formulas
 from rs_exp.reward import RewardModel
 from rs_exp.scenario import Scenario
 
 if TYPE_CHECKING:
-    from rs_behavior_recovery.symbolic.ontology import Ontology
     from rs_exp.dataset import Dataset, GroundTruth, IndexEntry
     from rs_exp.situations import Situation
 
@@ -400,7 +400,7 @@ def truth_record(
     something of its concepts (type, colour, location, distance and what each of them *is
     a* in the symbolic recoverer's ontology)."""
     concepts = truth.concepts if truth is not None else ()
-    ontology = _ontology()
+    ontology = scene_formulas.ontology()
     return {
         "stamp": stamp,
         "attempt": attempt.number,
@@ -425,10 +425,3 @@ def _situations() -> tuple[Situation, ...]:
     from rs_exp.situations import build_situations
 
     return build_situations()
-
-
-@functools.cache
-def _ontology() -> Ontology:
-    from rs_behavior_recovery.symbolic.ontology import Ontology
-
-    return Ontology.from_file()

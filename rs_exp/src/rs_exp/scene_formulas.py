@@ -4,7 +4,8 @@ A scenario field that takes a formula (``situations``, ``state``, ``decisive``,
 ``best[i].when``) holds either the name of a formula of the symbolic package's
 ``config/formulas.yaml`` (``nearby_middle``) or a formula's text
 (``∃x(Person(x) ∧ Middle(x))``), parsed and evaluated by
-`rs_behavior_recovery.symbolic.formulas` over the ontology of ``config/ontology.yaml``.
+`rs_behavior_recovery.symbolic.formulas` over the ontology of ``config/ontology.yaml``
+(`rs_util.ontology`).
 An error is one line naming the file, the field and the character offset.
 """
 
@@ -18,15 +19,16 @@ from typing import Any, TypeVar
 import numpy as np
 
 from rs_behavior_recovery.symbolic.errors import FormulaError, SymbolicError
+from rs_behavior_recovery.symbolic.files import ONTOLOGY_FILE
 from rs_behavior_recovery.symbolic.formulas import Formula, load_formulas, parse_formula
-from rs_behavior_recovery.symbolic.ontology import Ontology
 from rs_util.concepts import Concept, label_of
+from rs_util.ontology import Ontology
 
 
 @functools.cache
 def ontology() -> Ontology:
     """The ontology the formulas' predicates name (``config/ontology.yaml``)."""
-    return Ontology.from_file()
+    return Ontology.from_file(ONTOLOGY_FILE)
 
 
 @functools.cache

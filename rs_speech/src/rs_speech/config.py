@@ -9,15 +9,17 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from rs_behavior_recovery.symbolic.ontology import Ontology
 from rs_speech.commands import Command, read_commands
 from rs_speech.grammar import Grammar
 from rs_speech.synthesis import Voice
 from rs_util.config import ConfigError, dotted_keys, load_config
 from rs_util.files import package_path
 from rs_util.input_files import InputFileError, load_yaml
+from rs_util.ontology import Ontology
 
 CONFIG = package_path("rs_speech", "config", "speech.yaml")
+ONTOLOGY_FILE = package_path("rs_behavior_recovery", "config", "ontology.yaml")
+"""The ontology of the words the robot understands: the symbolic recoverer's."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -84,6 +86,6 @@ def load_speech(
         voice = Voice(config.voice.name, config.voice.rate, config.voice.pitch)
     except ValueError as error:
         raise ConfigError(f"voice: {error}") from None
-    ontology = Ontology.from_file(config.grammar.ontology or None)
+    ontology = Ontology.from_file(config.grammar.ontology or ONTOLOGY_FILE)
     grammar = Grammar.from_ontology(ontology, commands, config.grammar.max_phrases)
     return Speech(config, voice, ontology, commands, grammar)

@@ -1,7 +1,7 @@
 """The grammar of what the robot understands, made from the ontology (thesis 3.4, 6.1).
 
 Two kinds of utterance: a scene sentence as the symbolic recoverer reads it
-(`rs_behavior_recovery.symbolic.sentence`: "there is a red ball nearby on the left and a
+(`rs_util.sentence`: "there is a red ball nearby on the left and a
 distant person in the middle") and a recovery command ("push it"). The nouns and property
 words are the leaves of the ontology's trees and their synonyms, each property on the
 sides of the noun its facet allows, read as the ontology's phrases ("on the left"), with
@@ -18,9 +18,9 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 
-from rs_behavior_recovery.symbolic.ontology import Ontology
 from rs_speech.commands import Command
 from rs_util.concepts import NOTHING, SENTENCE_ORDER, Facet, Side, subject
+from rs_util.ontology import Ontology
 
 SCENE_START = ("there is", "there are")
 

@@ -6,12 +6,11 @@ import dataclasses
 import enum
 from collections.abc import Mapping
 
-from rs_behavior_recovery.symbolic.errors import OntologyError, SentenceError
-from rs_behavior_recovery.symbolic.ontology import Ontology
-from rs_behavior_recovery.symbolic.sentence import parse_sentence
 from rs_speech.commands import Command, normalise
 from rs_speech.recognition import Recognition
 from rs_util.concepts import Concept, VocabularyError
+from rs_util.ontology import Ontology, OntologyError
+from rs_util.sentence import SentenceError, parse_sentence
 
 
 class Meaning(enum.Enum):

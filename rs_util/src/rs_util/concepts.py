@@ -10,7 +10,8 @@ unknown (``None``). A concept reads as text in three ways, each what is stored a
   ground-truth labels of the dataset (index.json, bags) and of scenario 3's states; a
   scene's label sorts and joins them (`label_of`);
 - its ``observation``, ``distance-colour-location-type`` (``nearby-red-middle-ball``): the
-  symbolic recoverer's observation strings (SPEC 7), kept in the experience store;
+  symbolic recoverer's observation strings (SPEC 7), kept in the experience store; a
+  scene's observation is its concepts' strings, each once (`symbols_of`);
 - its ``phrase`` in a sentence, ``a red ball nearby in the middle`` (`sentence_of`).
 
 The two word orders stay as they are: files and stores hold them, and the learners break
@@ -267,6 +268,23 @@ def label_of(concepts: Iterable[Concept]) -> str:
     """The label of a scene: its concepts' labels sorted and joined by spaces, or
     ``nothing``."""
     return " ".join(sorted(concept.label for concept in concepts)) or NOTHING
+
+
+def symbols_of(concepts: Iterable[Concept]) -> tuple[str, ...]:
+    """The observation of a scene (6.2: ``O``, SPEC 7): its concepts' observation strings,
+    each once, ``("nothing",)`` for an empty scene, so that "nothing is in the way" carries
+    evidence too."""
+    return unique_symbols(concept.observation for concept in concepts)
+
+
+def unique_symbols(symbols: Iterable[str]) -> tuple[str, ...]:
+    """Each symbol once, in order of first appearance; ``(nothing,)`` if there is none."""
+    return tuple(dict.fromkeys(symbols)) or (NOTHING,)
+
+
+def scene_key(concepts: Iterable[Concept]) -> tuple[str, ...]:
+    """A hashable key of a scene, independent of the order of its concepts."""
+    return tuple(sorted(concept.observation for concept in concepts))
 
 
 def sentence_of(concepts: Sequence[Concept]) -> str:

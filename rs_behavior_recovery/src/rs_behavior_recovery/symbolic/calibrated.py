@@ -34,9 +34,8 @@ from scipy.special import betaincinv
 
 from rs_behavior_recovery.ground_truth.exploration.base import greedy
 from rs_behavior_recovery.solutions import SOLUTIONS
-from rs_behavior_recovery.symbolic.concepts import scene_key
 from rs_behavior_recovery.symbolic.representations import Representation
-from rs_util.concepts import Concept
+from rs_util.concepts import Concept, scene_key
 
 
 class ExploreBy(enum.Enum):

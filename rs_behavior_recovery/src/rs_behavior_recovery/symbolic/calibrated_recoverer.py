@@ -22,9 +22,9 @@ from rs_behavior_recovery.recoverer import (
 )
 from rs_behavior_recovery.solutions import SOLUTIONS
 from rs_behavior_recovery.symbolic.calibrated import CalibratedBatch
-from rs_behavior_recovery.symbolic.concepts import to_concepts
 from rs_behavior_recovery.symbolic.config import SymbolicConfig, build
 from rs_behavior_recovery.symbolic.explanation import cell_name, explain_evidence
+from rs_util.sentence import to_concepts
 
 
 class CalibratedRecoverer(Recoverer):

@@ -10,9 +10,10 @@ from pathlib import Path
 
 from rs_behavior_recovery.symbolic.calibrated import ExploreBy
 from rs_behavior_recovery.symbolic.errors import RepresentationError
+from rs_behavior_recovery.symbolic.files import CONFIG_DIR
 from rs_behavior_recovery.symbolic.formulas import load_formulas
-from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Ontology
 from rs_behavior_recovery.symbolic.representations import Representation, load_representations
+from rs_util.ontology import Ontology
 
 
 class SymbolicLearner(enum.Enum):

@@ -1,27 +1,14 @@
-"""The errors of the symbolic representation: each names what it could not read and where."""
+"""The errors of the symbolic representation: each names what it could not read and where.
+
+The ontology's and the sentences' own (`rs_util.ontology.OntologyError`,
+`rs_util.sentence.SentenceError`) are the vocabulary's, read in rs_util.
+"""
 
 from __future__ import annotations
 
 
 class SymbolicError(ValueError):
-    """Base of every error of the symbolic recoverer's inputs (data files, sentences)."""
-
-
-class OntologyError(SymbolicError):
-    """The ontology data file is malformed, or a word is not in the ontology."""
-
-
-class SentenceError(SymbolicError):
-    """A sentence does not follow the grammar of docs/symbolic.md.
-
-    ``word`` is the offending word (``None`` at the end of the sentence) and ``index`` its
-    position among the sentence's words, counted from 0.
-    """
-
-    def __init__(self, message: str, word: str | None = None, index: int | None = None) -> None:
-        super().__init__(message)
-        self.word = word
-        self.index = index
+    """Base of the errors of the symbolic recoverer's own data files (formulas, representations)."""
 
 
 class FormulaError(SymbolicError):

@@ -14,9 +14,9 @@ from typing import Any
 import numpy as np
 
 from rs_behavior_recovery.symbolic.calibrated import CalibratedBatch
-from rs_behavior_recovery.symbolic.concepts import to_concepts
 from rs_behavior_recovery.symbolic.config import SymbolicConfig, SymbolicLearner, build
 from rs_behavior_recovery.symbolic.learner import SymbolicBatch
+from rs_util.sentence import to_concepts
 
 
 class SymbolicBatchLearner:

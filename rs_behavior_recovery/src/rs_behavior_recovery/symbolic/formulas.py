@@ -24,9 +24,10 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from rs_behavior_recovery.symbolic.errors import FormulaError
-from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Ontology
+from rs_behavior_recovery.symbolic.files import CONFIG_DIR
 from rs_util.concepts import Concept, Facet, subject
 from rs_util.input_files import InputFileError, load_yaml
+from rs_util.ontology import Ontology
 
 _TOKEN = re.compile(r"\s*(?:(?P<ident>[A-Za-z_][A-Za-z_0-9]*)|(?P<sym>[∃∀∧∨¬()&|~!.]))")
 _KEYWORDS = {

@@ -19,9 +19,8 @@ import numpy as np
 from rs_behavior_recovery.ground_truth.exploration.base import greedy, random_choice
 from rs_behavior_recovery.solutions import SOLUTIONS
 from rs_behavior_recovery.symbolic import bayes
-from rs_behavior_recovery.symbolic.concepts import scene_key
 from rs_behavior_recovery.symbolic.representations import Representation
-from rs_util.concepts import Concept
+from rs_util.concepts import Concept, scene_key
 
 PADDING = 0
 """Row of the count arrays that stands for "no symbol" in a padded scene; always zero."""

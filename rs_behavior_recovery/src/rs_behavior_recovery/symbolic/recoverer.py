@@ -16,7 +16,6 @@ from rs_behavior_recovery.recoverer import (
     choice_generator,
 )
 from rs_behavior_recovery.solutions import SOLUTIONS
-from rs_behavior_recovery.symbolic.concepts import to_concepts
 from rs_behavior_recovery.symbolic.config import (
     SymbolicConfig,
     SymbolicLearner,
@@ -25,6 +24,7 @@ from rs_behavior_recovery.symbolic.config import (
 )
 from rs_behavior_recovery.symbolic.explanation import explain, state_name
 from rs_behavior_recovery.symbolic.learner import SymbolicBatch
+from rs_util.sentence import to_concepts
 
 
 @dataclasses.dataclass(frozen=True)

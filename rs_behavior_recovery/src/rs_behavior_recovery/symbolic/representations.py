@@ -16,19 +16,21 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from rs_behavior_recovery.symbolic.concepts import (
-    NOTHING,
-    Concept,
-    symbols,
-    unique_symbols,
-    words_of_symbol,
-)
 from rs_behavior_recovery.symbolic.errors import FormulaError, RepresentationError
+from rs_behavior_recovery.symbolic.files import CONFIG_DIR, ONTOLOGY_FILE
 from rs_behavior_recovery.symbolic.formulas import Formula, describe, load_formulas, parse_formula
-from rs_behavior_recovery.symbolic.ontology import CONFIG_DIR, Ontology
-from rs_behavior_recovery.symbolic.sentence import clause
-from rs_util.concepts import PROPERTIES, Facet, symbol_of
+from rs_util.concepts import (
+    NOTHING,
+    PROPERTIES,
+    Concept,
+    Facet,
+    symbol_of,
+    symbols_of,
+    unique_symbols,
+)
 from rs_util.input_files import InputFileError, load_yaml
+from rs_util.ontology import Ontology
+from rs_util.sentence import clause
 
 
 class RepresentationKind(enum.Enum):
@@ -61,7 +63,7 @@ class Representation(abc.ABC):
         """What ``symbol`` says, as a clause: ``a red ball is nearby on the left``."""
         if symbol == NOTHING:
             return "there is nothing"
-        return clause(words_of_symbol(symbol, self.ontology), self.ontology)
+        return clause(self.ontology.words_of_symbol(symbol), self.ontology)
 
     def __repr__(self) -> str:
         return f"{type(self).__name__}({self.name!r})"
@@ -71,7 +73,7 @@ class Original(Representation):
     kind = RepresentationKind.ORIGINAL
 
     def transform(self, concepts: Sequence[Concept]) -> tuple[str, ...]:
-        return symbols(concepts)
+        return symbols_of(concepts)
 
 
 class OntologyGeneralisation(Representation):
@@ -114,7 +116,7 @@ class FormulaSelection(Representation):
         self.formula = formula
 
     def transform(self, concepts: Sequence[Concept]) -> tuple[str, ...]:
-        return symbols(c for c in concepts if self.formula.satisfied_by(c))
+        return symbols_of(c for c in concepts if self.formula.satisfied_by(c))
 
     def describe(self, symbol: str) -> str:
         if symbol == NOTHING:
@@ -150,7 +152,7 @@ def load_representations(
     Entries name a ``kind`` (see :class:`RepresentationKind`) and its fields; a ``formula``
     is a name in the formulas file (default ``config/formulas.yaml``) or a formula's text.
     """
-    ontology = ontology if ontology is not None else Ontology.from_file()
+    ontology = ontology if ontology is not None else Ontology.from_file(ONTOLOGY_FILE)
     if formulas is None or isinstance(formulas, (str, os.PathLike)):
         formulas = load_formulas(formulas, ontology)
     path = Path(path) if path is not None else CONFIG_DIR / "representations.yaml"

@@ -3,12 +3,13 @@
 One tree for the concept level (``Thing -> {Object -> {Box, Ball}, Person}``) and one per
 property (colour, location, distance). The words of the symbolic representation are the
 node names in lower case; the ontology generalisations of 6.3.1 replace a word by its
-ancestor at a given depth (root = 0). The trees live in ``config/ontology.yaml``; their
-leaves are the words of the concept vocabulary (`rs_util.concepts`), which is what a concept
-is seen as, and the inner nodes are the generalisations. How a word reads in a sentence is
-the vocabulary's (`rs_util.concepts.ENGLISH`); the file adds the forms of the inner nodes
-and the synonyms a person may say for any word ("human" for ``person``), which a sentence
-reads as that word.
+ancestor at a given depth (root = 0). The trees live in a data file (the symbolic
+recoverer's ``config/ontology.yaml`` of rs_behavior_recovery); their leaves are the words of
+the concept vocabulary (`rs_util.concepts`), which is what a concept is seen as, and the
+inner nodes are the generalisations. How a word reads in a sentence is the vocabulary's
+(`rs_util.concepts.ENGLISH`); the file adds the forms of the inner nodes and the synonyms a
+person may say for any word ("human" for ``person``), which a sentence reads as that word.
+Sentences are read with it by `rs_util.sentence`.
 """
 
 from __future__ import annotations
@@ -20,13 +21,12 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from rs_behavior_recovery.symbolic.errors import OntologyError
-from rs_util.concepts import ENGLISH, NOTHING, WORDS, Facet, SentenceForms, Side
-from rs_util.files import package_path
+from rs_util.concepts import ENGLISH, NOTHING, WORDS, Facet, SentenceForms, Side, read_symbol
 from rs_util.input_files import InputFileError, load_yaml
 
-CONFIG_DIR = package_path("rs_behavior_recovery", "config")
-"""The package's ``config`` folder, where the default data files live."""
+
+class OntologyError(ValueError):
+    """The ontology data file is malformed, or a word is not in the ontology."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -68,9 +68,10 @@ class Ontology:
 
     # -- loading ---------------------------------------------------------------------------
     @classmethod
-    def from_file(cls, path: str | os.PathLike | None = None) -> Ontology:
-        """The ontology of a data file (default: ``config/ontology.yaml``)."""
-        path = Path(path) if path is not None else CONFIG_DIR / "ontology.yaml"
+    def from_file(cls, path: str | os.PathLike) -> Ontology:
+        """The ontology of a data file, e.g. the symbolic recoverer's ``config/ontology.yaml``
+        (found with `rs_util.files.package_path`)."""
+        path = Path(path)
         try:
             data = load_yaml(path)
         except InputFileError as error:
@@ -159,6 +160,12 @@ class Ontology:
     def position(self, word: str) -> Side:
         """Where a sentence puts a property ``word`` relative to the noun."""
         return self.forms.side(word, self.facet(word))
+
+    def words_of_symbol(self, symbol: str) -> dict[Facet, str]:
+        """The words by facet of a symbol that may hold inner nodes (``distant-side-thing``)."""
+        return read_symbol(
+            symbol, lambda word: self.nodes[word].facet if word in self.nodes else None
+        )
 
     def _path(self, word: str) -> tuple[str, ...]:
         path = [word]

@@ -1,5 +1,5 @@
 """Sentences about a scene, as the robot hears them (thesis 3.6: "There is a red ball nearby
-on the left and a distant person in the middle.").
+on the left and a distant person in the middle."), and observations read as concepts.
 
 The grammar (words are case-insensitive; docs/symbolic.md explains it)::
 
@@ -14,18 +14,55 @@ The nouns and property words are the vocabulary's (`rs_util.concepts`), as are t
 the noun a property may take and the phrases of several words ("on the left"); the
 ontology adds its inner nodes, which explanations say (`clause`) but no concept is seen as.
 A concept gives each property at most once. `rs_util.concepts.sentence_of` writes the
-sentences: ``There is A, B and C.``, each property on its preferred side.
+sentences: ``There is A, B and C.``, each property on its preferred side. `to_concepts`
+reads whatever an observation is: a sentence, observation strings or words by facet.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from typing import Any
 
-from rs_behavior_recovery.symbolic.errors import SentenceError
-from rs_behavior_recovery.symbolic.ontology import Ontology
 from rs_util.concepts import NOTHING, WORDS, Concept, Facet, Side, subject
+from rs_util.ontology import Ontology, OntologyError
 
 _ARTICLES = ("a", "an")
+
+
+class SentenceError(ValueError):
+    """A sentence does not follow the grammar above (docs/symbolic.md).
+
+    ``word`` is the offending word (``None`` at the end of the sentence) and ``index`` its
+    position among the sentence's words, counted from 0.
+    """
+
+    def __init__(self, message: str, word: str | None = None, index: int | None = None) -> None:
+        super().__init__(message)
+        self.word = word
+        self.index = index
+
+
+def to_concepts(observation: Any, ontology: Ontology) -> list[Concept]:
+    """The concepts of an observation (thesis 6.2, SPEC 7): ``None``, a sentence, or a list
+    of concepts, mappings or strings.
+
+    A string in the list is an observation string (``nothing`` stands for no concept); a
+    mapping holds the words by facet name (`Concept.from_text`); a single string is a
+    sentence (`parse_sentence`).
+    """
+    if observation is None:
+        return []
+    if isinstance(observation, str):
+        return parse_sentence(observation, ontology)
+    concepts = []
+    for item in observation:
+        if isinstance(item, Concept):
+            concepts.append(item)
+        elif isinstance(item, Mapping) or (isinstance(item, str) and item.lower() != NOTHING):
+            concepts.append(Concept.from_text(item))
+        elif not isinstance(item, str):
+            raise OntologyError(f"cannot read {item!r} as a concept")
+    return concepts
 
 
 def clause(words: Mapping[Facet, str], ontology: Ontology) -> str:
