@@ -2,6 +2,9 @@ cmake_minimum_required(VERSION 3.0.2)
 project(rs_msgs)
 
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs)
+# The conversions beside the messages (src/rs_msgs): catkin merges them with the generated
+# rs_msgs.msg and rs_msgs.srv, so both import from the devel and the install space.
+catkin_python_setup()
 
 add_message_files(FILES
   KeyValue.msg

@@ -21,5 +21,4 @@
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
   <test_depend>geometry_msgs</test_depend>
-  <test_depend>std_msgs</test_depend>
 </package>

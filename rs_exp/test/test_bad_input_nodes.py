@@ -2,7 +2,8 @@
 
 A real ROS master runs on a free port; each node is started as ``rosrun`` would start it,
 on this interpreter, and must end by itself with status 2, its log holding exactly one
-FATAL line ``<node>: error: ...`` that names the field, and no traceback.
+FATAL line ``<node>: error: ...`` that names the field, and no traceback. Every node starts
+with `rs_msgs.node.start_node`, which reads, logs and refuses its parameters.
 """
 
 from __future__ import annotations
@@ -67,6 +68,57 @@ NODES = {
         lambda t: ["_episode/failures:=rs_exp.no_such_module:Plan"],
         "rita_sim: error:",
         "episode.failures: cannot import 'rs_exp.no_such_module'",
+    ),
+    "symbol_perception_bad_parameter": (
+        "rs_symbol_grounding/nodes/symbol_perception",
+        lambda t: ["_max_age:=soon"],
+        "symbol_perception: error:",
+        "'max_age' must be a number",
+    ),
+    "symbol_perception_no_templates": (
+        "rs_symbol_grounding/nodes/symbol_perception",
+        lambda t: ["_templates:=" + str(t / "missing.npz")],
+        "symbol_perception: error:",
+        "no templates at",
+    ),
+    "listen_bad_parameter": (
+        "rs_speech/nodes/listen",
+        lambda t: ["_max_seconds:=1000.0"],
+        "listen: error:",
+        "'max_seconds' must be 0.5-600 s",
+    ),
+    "listen_bad_settings": (
+        "rs_speech/nodes/listen",
+        lambda t: [
+            "_config:="
+            + write(t, "speech.yaml", "commands: {push it: push}\nmin_confidence: 2.0\n")
+        ],
+        "listen: error:",
+        "'min_confidence' must be within [0, 1]",
+    ),
+    "speak_bad_parameter": (
+        "rs_speech/nodes/speak",
+        lambda t: ["_queue_size:=0"],
+        "speak: error:",
+        "'queue_size' must be at least 1",
+    ),
+    "speak_bad_output": (
+        "rs_speech/nodes/speak",
+        lambda t: ["_output:=radio"],
+        "speak: error:",
+        "'output' is 'radio', expected one of auto, sound_card, files",
+    ),
+    "brain_bad_parameter": (
+        "en_behavior/nodes/brain",
+        lambda t: ["_rate:=fast"],
+        "brain: error:",
+        "'rate' must be a number",
+    ),
+    "dataset_world_bad_parameter": (
+        "rs_exp/nodes/dataset_world",
+        lambda t: ["_speed:=0.0"],
+        "dataset_world: error:",
+        "'speed' must be positive",
     ),
     "symbol_perception_bad_settings": (
         "rs_symbol_grounding/nodes/symbol_perception",

@@ -11,11 +11,13 @@ from en_sim import Pose2D
 from en_sim.camera import CameraInfo
 from en_sim.cloud import POINT_XYZRGB
 from en_sim.live import messages
+from rs_msgs.camera import camera_info_msg, image_msg
+from rs_msgs.concepts import representation_msg
 
 
 def test_depth_is_32fc1_metres_with_nan_kept():
     depth = np.array([[1.5, np.nan], [0.5, 4.0]], dtype=np.float32)
-    message = messages.image(depth, "32FC1", "cam", 2.5)
+    message = image_msg(depth, "32FC1", messages.header("cam", 2.5))
     assert (message.encoding, message.step, message.header.stamp.to_sec()) == ("32FC1", 8, 2.5)
     back = np.frombuffer(message.data, dtype=np.float32).reshape(2, 2)
     assert back[0, 0] == 1.5 and math.isnan(back[0, 1])
@@ -47,7 +49,7 @@ def test_camera_info_keeps_the_intrinsics():
     info = CameraInfo(
         640, 480, k, (0,) * 5, (1, 0, 0, 0, 1, 0, 0, 0, 1), p, "top_camera_rgb_optical_frame"
     )
-    message = messages.camera_info(info, 0.0)
+    message = camera_info_msg(info, messages.header(info.frame_id, 0.0))
     assert message.K[0] == 570.3 and message.header.frame_id == "top_camera_rgb_optical_frame"
 
 
@@ -62,7 +64,7 @@ def test_the_ground_truth_symbols_read_back_as_the_observation_strings_of_the_sc
     from rs_exp.situations import build_situations
 
     situation = next(s for s in build_situations() if len(s.concepts) == 2)
-    message = messages.symbolic_representation(situation.concepts, 12.5)
+    message = representation_msg(situation.concepts, messages.header("base_link", 12.5))
     assert message.header.stamp.to_sec() == 12.5
     assert message.sentence.startswith("There is ") and " and " in message.sentence
     # SPEC 7's observation strings: distance-colour-location-type.
@@ -73,5 +75,5 @@ def test_the_ground_truth_symbols_read_back_as_the_observation_strings_of_the_sc
 def test_an_empty_scene_reads_as_nothing():
     from en_behavior.ros_perception import symbols
 
-    message = messages.symbolic_representation((), 1.0)
+    message = representation_msg((), messages.header("base_link", 1.0))
     assert message.sentence == "There is nothing." and symbols(message) == ("nothing",)

@@ -12,11 +12,9 @@ from rs_symbol_grounding.messages import (
     FrameError,
     frame_from_cloud,
     frame_from_images,
-    representation_msg,
     transform_matrix,
 )
 from rs_symbol_grounding.node import LatestFrame
-from rs_util.concepts import Concept
 
 H, W = 6, 8
 
@@ -164,23 +162,6 @@ def test_a_bad_cloud_is_named_before_a_missing_camera_info(scene):
         frame_from_cloud(cloud_msg(xyz[:0], rgb[:0]), None)
     with pytest.raises(FrameError, match="no camera info received yet"):
         frame_from_cloud(cloud_msg(xyz, rgb), None)
-
-
-def test_a_representation_message_carries_concepts_stamp_and_sentence():
-    from std_msgs.msg import Header
-
-    concepts = [Concept("ball", "red", "left", "nearby")]
-    message = representation_msg(
-        concepts, Header(frame_id="entrance"), "There is a ball.", poses=[(1.0, 0.5, 0.2)]
-    )
-    (concept,) = message.concepts
-    assert concept.type == "ball" and message.header.frame_id == "entrance"
-    assert {(p.kind, p.value) for p in concept.properties} == {
-        ("colour", "red"),
-        ("location", "left"),
-        ("distance", "nearby"),
-    }
-    assert (concept.pose.position.y, concept.pose.orientation.w) == (0.5, 1.0)
 
 
 def test_the_mailbox_keeps_only_the_newest_frame_and_counts_the_dropped():

@@ -24,9 +24,9 @@ with exit status 0 (a launch's required node: the launch ends). See docs/archite
 
 from __future__ import annotations
 
-import sys
 import threading
 import time
+from typing import Any
 
 import numpy as np
 import rospy
@@ -35,7 +35,7 @@ from en_behavior import remote
 from en_behavior.brain import Brain
 from en_behavior.brain_recoverer import BrainRecoverer, make_brain_recoverer
 from en_behavior.clock import Clock
-from en_behavior.config import ConfigError, flatten, load_config
+from en_behavior.config import ConfigError, load_config
 from en_behavior.experience import ExperienceStore, describe
 from en_behavior.failure_handling import FailureHandler
 from en_behavior.memory import Memory
@@ -48,8 +48,9 @@ from en_behavior.storage.retrying import RetryingStore
 from en_behavior.task import attempt_budget, build_task
 from rs_behavior_recovery.recoverer import Recoverer
 from rs_msgs.msg import SolutionStatistics
+from rs_msgs.node import start_node
 from rs_msgs.srv import GetStatistics, GetStatisticsRequest, GetStatisticsResponse
-from rs_util.cli import line_buffered_stdout
+from rs_util.config import flatten
 
 DELIVERY_GRACE = 1.0
 """Wall seconds between the last publish and the shutdown with ``~exit_when_done``."""
@@ -100,15 +101,16 @@ def sleep(seconds: float) -> None:
         rospy.logwarn("%s: ROS time moved backwards; ticking on", rospy.get_name())
 
 
-def read_config() -> BrainRecoverer:
-    """The private parameters as a validated config and the recoverer they name; every
-    value of both is logged."""
-    built = make_brain_recoverer(load_config(rospy.get_param("~", {}), where=rospy.get_name()))
-    for key, value in flatten(built.config).items():
-        rospy.loginfo("%s: %s = %r", rospy.get_name(), key, value)
-    for line in built.settings_lines():
-        rospy.loginfo("%s: %s", rospy.get_name(), line)
-    return built
+def read_config(parameters: dict[str, Any], where: str) -> BrainRecoverer:
+    """The private parameters as a validated config and the recoverer they name."""
+    return make_brain_recoverer(load_config(parameters, where=where))
+
+
+def settings(built: BrainRecoverer) -> dict[str, Any]:
+    """What the brain logs at start: every value of its config and, under ``recoverer.``,
+    of the recoverer's settings, by dotted key."""
+    recoverer = {f"recoverer.{key}": value for key, value in flatten(built.settings).items()}
+    return {**flatten(built.config), **recoverer}
 
 
 def remember(store: ExperienceStore, recoverer: Recoverer, handler: FailureHandler) -> None:
@@ -126,10 +128,8 @@ def remember(store: ExperienceStore, recoverer: Recoverer, handler: FailureHandl
 
 
 def main(argv: list[str] | None = None) -> None:
-    line_buffered_stdout()
-    rospy.init_node("brain", argv=argv if argv is not None else sys.argv)
+    built = start_node("brain", read_config, argv, settings=settings)
     try:
-        built = read_config()
         config, recoverer = built.config, built.recoverer
         store = open_store(config.experience_store, robot=config.robot_name or None)
         claim_robot = getattr(store, "claim_robot", None)

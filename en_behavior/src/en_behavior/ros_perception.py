@@ -20,7 +20,8 @@ import rospy
 
 from en_behavior.config import PerceptionSource
 from en_behavior.memory import Memory
-from rs_util.concepts import PROPERTIES, Concept, Facet, symbols_of
+from rs_msgs.concepts import PROPERTY_KINDS, concepts_of
+from rs_util.concepts import symbols_of
 
 _IGNORED_KINDS: set[str] = set()
 """``rs_msgs/ConceptProperty`` kinds that are no property facet, each logged once."""
@@ -49,26 +50,17 @@ def failure_report(message: Any) -> FailureReport:
 
 def symbols(message: Any) -> tuple[str, ...]:
     """An ``rs_msgs/SymbolicRepresentation`` as its observation strings (SPEC 7), e.g.
-    ``("nearby-red-middle-ball",)``; ``("nothing",)`` when no concept was seen."""
-    concepts = []
-    for concept in message.concepts:
-        words = {
-            facet.value: p.value
-            for p in concept.properties
-            if (facet := _facet(p.kind)) is not None
-        }
-        concepts.append(Concept.from_text({"type": concept.type, **words}))
-    return symbols_of(concepts)
+    ``("nearby-red-middle-ball",)``; ``("nothing",)`` when no concept was seen. A property
+    of a kind that is no facet is ignored (logged once)."""
+    return symbols_of(concepts_of(message, other_kind=_ignored))
 
 
-def _facet(kind: str) -> Facet | None:
-    """The property facet a ``ConceptProperty`` kind names; None (logged once) for others."""
-    facet = next((facet for facet in PROPERTIES if facet.value == kind), None)
-    if facet is None and kind not in _IGNORED_KINDS:
+def _ignored(kind: str) -> None:
+    """Log once that ``ConceptProperty`` kind ``kind`` names no property facet."""
+    if kind not in _IGNORED_KINDS:
         _IGNORED_KINDS.add(kind)
-        known = ", ".join(f.value for f in PROPERTIES)
+        known = ", ".join(PROPERTY_KINDS)
         rospy.logwarn("symbols: ignored the concept property kind %r (known: %s)", kind, known)
-    return facet
 
 
 def camera_image(message: Any) -> np.ndarray:

@@ -61,10 +61,13 @@ _POSITIVE = ("speed", "clock_rate")
 """Time must move: a step is ``speed / clock_rate`` simulated seconds."""
 
 
-def load_config(values: dict[str, Any] | None = None) -> DatasetWorldConfig:
+def load_config(
+    values: dict[str, Any] | None = None, where: str = "dataset_world"
+) -> DatasetWorldConfig:
     """A `DatasetWorldConfig` with ``values`` over the defaults; an unknown key, a value of
-    the wrong type or a negative or infinite number is a `ConfigError` naming its key."""
-    return merge(DatasetWorldConfig(), values, where="dataset_world", check=_check)
+    the wrong type or a negative or infinite number is a `ConfigError` naming its key (and
+    ``where``, the node's name)."""
+    return merge(DatasetWorldConfig(), values, where=where, check=_check)
 
 
 def _check(key: str, value: Any) -> None:

@@ -28,7 +28,7 @@ from en_sim.world_behaviours import BehaviourState
 from rs_exp.dataset import Dataset
 from rs_exp.dataset.errors import DatasetError
 from rs_exp.dataset.topics import ReplayTopic
-from rs_exp.dataset_world_config import DatasetWorldConfig, flatten, load_config
+from rs_exp.dataset_world_config import DatasetWorldConfig, load_config
 from rs_exp.replay_world import (
     FAILURE_REASON,
     Command,
@@ -49,6 +49,7 @@ from rs_msgs.msg import (
     KeyValue,
     SymbolicRepresentation,
 )
+from rs_msgs.node import start_node
 from rs_util.cli import entry_point
 
 CLASSES = {
@@ -65,10 +66,7 @@ CLASSES = {
 @entry_point("dataset_world", DatasetError, report=rospy.logfatal)
 def main() -> None:
     """A bad parameter, scenario or dataset is one line in the log, and exit status 2."""
-    rospy.init_node("dataset_world")
-    config = load_config(rospy.get_param("~", {}))
-    for key, value in flatten(config).items():
-        rospy.loginfo("dataset_world: %s = %r", key, value)
+    config = start_node("dataset_world", load_config)
     folder, scenario = Path(config.dataset), load_scenario(config.scenario)
     if config.dataset and config.wait_for_dataset > 0:
         wait_for_index(folder, config.wait_for_dataset)

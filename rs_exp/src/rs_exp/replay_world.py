@@ -374,17 +374,19 @@ def perception_messages(
     situation alone."""
     import genpy
 
-    from en_sim.live.messages import symbolic_representation
+    from en_sim.live.messages import header
     from rs_exp.dataset.frames import sample_transforms
     from rs_exp.dataset.replay import replay_messages
+    from rs_msgs.concepts import representation_msg
 
     if dataset is None:
         concepts = _situations()[attempt.shown].concepts
-        return {"symbols": symbolic_representation(concepts, seconds)}
+        return {"symbols": representation_msg(concepts, header("base_link", seconds))}
     sample = dataset.sample(attempt.position)
     messages: dict[str, Any] = {}
     if truth_symbols:
-        messages["symbols"] = symbolic_representation(sample.ground_truth.concepts, seconds)
+        concepts = sample.ground_truth.concepts
+        messages["symbols"] = representation_msg(concepts, header("base_link", seconds))
     stamp = genpy.Time.from_sec(seconds)
     messages["/tf"] = sample_transforms(sample.ground_truth, stamp)
     for topic, message in replay_messages(sample, stamp).items():

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import threading
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -21,13 +21,10 @@ from rs_speech.audio import SAMPLE_RATE, AudioError, check, from_bytes, read_wav
 from rs_speech.config import Speech, load_speech
 from rs_speech.recognition import Recogniser
 from rs_speech.understanding import Meaning, Understood, understand
-from rs_util.cli import line_buffered_stdout
-from rs_util.concepts import Concept
-from rs_util.config import ConfigError, flatten, load_config
+from rs_util.config import ConfigError, load_config
 
 if TYPE_CHECKING:
-    from rs_msgs.msg import Concept as ConceptMsg
-    from rs_msgs.msg import ConceptProperty, Heard
+    from rs_msgs.msg import Heard
 
 
 @dataclasses.dataclass(frozen=True)
@@ -116,15 +113,15 @@ def heard_message(understood: Understood, speaker: str) -> Heard:
     """An `rs_msgs/Heard` of what was understood."""
     import rospy
 
-    from rs_msgs.msg import Concept as ConceptMsg
-    from rs_msgs.msg import ConceptProperty, Heard
+    from rs_msgs.concepts import concept_msg
+    from rs_msgs.msg import Heard
 
     message = Heard(
         text=understood.sentence,
         confidence=understood.confidence,
         meaning=understood.meaning.value,
         speaker=speaker,
-        concepts=[_concept_message(c, ConceptMsg, ConceptProperty) for c in understood.concepts],
+        concepts=[concept_msg(concept) for concept in understood.concepts],
         command=understood.command.value if understood.command else "",
         reason=understood.reason,
     )
@@ -133,36 +130,25 @@ def heard_message(understood: Understood, speaker: str) -> Heard:
     return message
 
 
-def _concept_message(
-    concept: Concept, kind: type[ConceptMsg], prop: type[ConceptProperty]
-) -> ConceptMsg:
-    words = concept.to_text()
-    message = kind(type=words.pop("type"), confidence=1.0)
-    message.pose.orientation.w = 1.0
-    message.properties = [prop(kind=k, value=v) for k, v in words.items()]
-    return message
+def read_config(parameters: dict[str, Any], where: str) -> ListenConfig:
+    """The node's private parameters as its settings."""
+    return load_config(ListenConfig, parameters, where=where, check=_check)
 
 
 def main(argv: list[str] | None = None) -> None:
-    import sys
-
+    """The node; a bad parameter or speech settings file is one FATAL line, and exit 2."""
     import rospy
-
-    line_buffered_stdout()
     from std_msgs.msg import String
 
     from rs_msgs.msg import AudioChunk, Heard
+    from rs_msgs.node import refuse, start_node
 
-    rospy.init_node("listen", argv=argv if argv is not None else sys.argv)
+    config = start_node("listen", read_config, argv)
     name = rospy.get_name()
     try:
-        config = load_config(ListenConfig, rospy.get_param("~", {}), where=name, check=_check)
         speech = load_speech(config.config or None)
-    except (ConfigError, OSError, ValueError) as error:
-        rospy.logfatal("%s: %s", name, error)
-        raise SystemExit(1) from None
-    for key, value in flatten(config).items():
-        rospy.loginfo("%s: %s = %r", name, key, value)
+    except (ConfigError, OSError, ValueError) as error:  # ~config: the settings file
+        refuse("listen", error)
     listener = Listener(config, speech, Recogniser(max_seconds=config.max_seconds))
     publisher = rospy.Publisher("heard", Heard, queue_size=10, latch=True)
     say = rospy.Publisher("say", String, queue_size=10)

@@ -17,13 +17,13 @@ import queue
 import threading
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 from rs_speech.audio import AudioError, write_wav
 from rs_speech.config import load_speech
 from rs_speech.sound_card import SoundCardError, has_card, play
 from rs_speech.synthesis import SynthesisError, Voice, synthesise
-from rs_util.cli import line_buffered_stdout
-from rs_util.config import ConfigError, flatten, load_config
+from rs_util.config import ConfigError, load_config
 
 
 class Output(enum.Enum):
@@ -110,20 +110,22 @@ class Speaker:
         return text, str(path), False, ""
 
 
+def read_config(parameters: dict[str, Any], where: str) -> SpeakConfig:
+    """The node's private parameters as its settings."""
+    return load_config(SpeakConfig, parameters, where=where, check=_check)
+
+
 def main(argv: list[str] | None = None) -> None:
-    import sys
-
+    """The node; a bad parameter or speech settings file is one FATAL line, and exit 2."""
     import rospy
-
-    line_buffered_stdout()
     from std_msgs.msg import String
 
     from rs_msgs.msg import Spoken
+    from rs_msgs.node import refuse, start_node
 
-    rospy.init_node("speak", argv=argv if argv is not None else sys.argv)
+    config = start_node("speak", read_config, argv)
     name = rospy.get_name()
-    try:
-        config = load_config(SpeakConfig, rospy.get_param("~", {}), where=name, check=_check)
+    try:  # ~config: the settings file
         speech = load_speech(config.config or None)
         voice = dataclasses.replace(
             speech.voice,
@@ -131,10 +133,7 @@ def main(argv: list[str] | None = None) -> None:
             rate=config.voice_rate or speech.voice.rate,
         )
     except (ConfigError, OSError, ValueError) as error:
-        rospy.logfatal("%s: %s", name, error)
-        raise SystemExit(1) from None
-    for key, value in flatten(config).items():
-        rospy.loginfo("%s: %s = %r", name, key, value)
+        refuse("speak", error)
     done = rospy.Publisher("speech/done", Spoken, queue_size=100)
 
     def publish(text: str, wav: str, played: bool, error: str) -> None:

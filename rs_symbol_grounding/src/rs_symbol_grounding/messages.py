@@ -1,9 +1,10 @@
-"""Camera messages into perception's arrays, and perceived concepts into rs_msgs (no rospy).
+"""Camera messages into perception's arrays (no rospy); the perceived concepts go out as
+`rs_msgs.concepts.representation_msg` says.
 
 ```python
 frame = frame_from_images(rgb_msg, depth_msg, info_msg)   # or frame_from_cloud(cloud, info)
 concepts = perception.perceive(frame.rgb, frame.depth, frame.intrinsics, camera_pose=T)
-publisher.publish(representation_msg(concepts, frame.header, sentence))
+publisher.publish(representation_msg(concepts, frame.header))
 ```
 What a camera driver publishes: colour ``rgb8``/``bgr8`` (``rgba8``/``bgra8``), depth
 ``16UC1`` millimetres (0: no return) or ``32FC1`` metres (NaN or 0: no return), and an
@@ -16,18 +17,13 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Iterable
-from typing import TYPE_CHECKING, Any, Literal
+from typing import Any, Literal
 
 import numpy as np
 import numpy.typing as npt
 
-from rs_util.concepts import Concept, Facet
-
 from .config import PerceptionConfig
 from .perception import DepthImageError, DepthProblem, Intrinsics, depth_problem
-
-if TYPE_CHECKING:
-    from rs_msgs.msg import SymbolicRepresentation
 
 
 class FrameError(ValueError):
@@ -185,37 +181,6 @@ def intrinsics_of(info_msg: Any) -> Intrinsics:
     if k.size != 9 or not np.isfinite(k).all() or k[0] <= 0 or k[4] <= 0:
         raise FrameError(f"camera info has no calibration (K = {k.tolist()})")
     return Intrinsics.from_camera_info(info_msg)
-
-
-def representation_msg(
-    concepts: Iterable[Concept],
-    header: Any,
-    sentence: str,
-    poses: Iterable[Any] | None = None,
-    confidences: Iterable[float] | None = None,
-) -> SymbolicRepresentation:
-    """An ``rs_msgs/SymbolicRepresentation`` of perceived concepts, with ``header``
-    (stamp of the frame, frame of the poses) and the sentence they read as; each
-    concept's pose is its centroid (x, y, z) in that frame when given."""
-    from rs_msgs.msg import Concept as ConceptMsg
-    from rs_msgs.msg import ConceptProperty, SymbolicRepresentation
-
-    message = SymbolicRepresentation(header=header, sentence=sentence)
-    concepts = list(concepts)
-    poses = list(poses) if poses is not None else [None] * len(concepts)
-    confidences = list(confidences) if confidences is not None else [1.0] * len(concepts)
-    for concept, position, confidence in zip(concepts, poses, confidences, strict=True):
-        words = concept.to_text()
-        item = ConceptMsg(
-            type=words.pop(Facet.TYPE.value),
-            confidence=float(confidence),
-            properties=[ConceptProperty(kind, value) for kind, value in words.items()],
-        )
-        if position is not None:
-            item.pose.position.x, item.pose.position.y, item.pose.position.z = map(float, position)
-        item.pose.orientation.w = 1.0
-        message.concepts.append(item)
-    return message
 
 
 def transform_matrix(transform: Any) -> np.ndarray:

@@ -21,7 +21,8 @@ is logged as an error naming the problem; the node goes on with the next frame. 
 without usable depth (every pixel NaN or infinite, none above 0 m, or none within the
 filter's depth range: -3 m, +inf, 1e30 m) is dropped, not published as an empty scene, with
 one warning per reason (``unreadable`` counts them). Parameters (``NodeConfig``) are logged
-at start.
+at start (`rs_msgs.node.start_node`); a bad one, a bad settings file or ``~templates``
+naming no file is one FATAL line, and exit status 2.
 """
 
 from __future__ import annotations
@@ -37,7 +38,9 @@ from typing import Any
 
 import numpy as np
 
+from rs_msgs.concepts import representation_msg
 from rs_util.concepts import Concept, sentence_of
+from rs_util.config import load_config
 
 from .messages import (
     DepthFrameError,
@@ -45,7 +48,6 @@ from .messages import (
     FrameError,
     frame_from_cloud,
     frame_from_images,
-    representation_msg,
     transform_matrix,
 )
 from .node_timing import StageTimes
@@ -350,15 +352,9 @@ def wait_for_new_file(path: Path, timeout: float) -> None:
         time.sleep(0.2)
 
 
-def read_config() -> NodeConfig:
-    import rospy
-
-    from rs_util.config import flatten, load_config
-
-    config = load_config(NodeConfig, rospy.get_param("~", {}), where=rospy.get_name())
-    for key, value in flatten(config).items():
-        rospy.loginfo("%s: %s = %r", rospy.get_name(), key, value)
-    return config
+def read_config(parameters: dict[str, Any], where: str) -> NodeConfig:
+    """The node's private parameters as its settings (`rs_msgs.node.start_node` logs them)."""
+    return load_config(NodeConfig, parameters, where=where)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -375,21 +371,20 @@ def _main(argv: list[str]) -> None:
 
     import rospy
 
+    from rs_msgs.node import refuse, start_node
+
     from .config import load_config as load_perception_config
 
-    rospy.init_node("symbol_perception", argv=[sys.argv[0], *argv])
-    config = read_config()
+    config = start_node("symbol_perception", read_config, [sys.argv[0], *argv])
     templates = Path(config.templates)
     if config.wait_for_templates > 0:
         wait_for_new_file(templates, config.wait_for_templates)
     if not templates.is_file():
-        rospy.logfatal(
-            "%s: no templates at %s (~templates): train them with "
+        refuse(
+            "symbol_perception",
+            f"no templates at {templates.resolve()} (~templates): train them with "
             "`python -m rs_exp.perception.dataset_run`",
-            rospy.get_name(),
-            templates.resolve(),
         )
-        raise SystemExit(1)
     perception = SymbolPerception.load(templates, load_perception_config(config.config or None))
     node = SymbolPerceptionNode(config, perception, sentence_of)
     node.setup()

@@ -1,33 +1,36 @@
 """Simulator data as ROS messages: conversions only, no `rospy` (genpy time stamps).
 
 Depth images are `32FC1` in metres with NaN where nothing valid is seen (REP 118), the
-colour image `rgb8`, the cloud an organised `PointCloud2` in PCL's XYZRGB layout
-(x, y, z, rgb float32 each, rgb packed 0x00RRGGBB), in the camera's optical frame.
+colour image `rgb8` (both `rs_msgs.camera`, as the dataset records them), the cloud an
+organised `PointCloud2` in PCL's XYZRGB layout (x, y, z, rgb float32 each, rgb packed
+0x00RRGGBB), in the camera's optical frame. The scene's symbols are
+`rs_msgs.concepts.representation_msg`'s.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
-from typing import TYPE_CHECKING, Any
+from collections.abc import Iterable
+from typing import Any
 
 import genpy
 import numpy as np
 from geometry_msgs.msg import Quaternion, TransformStamped
 from nav_msgs.msg import Odometry
-from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud2, PointField
+from sensor_msgs.msg import JointState, LaserScan, PointCloud2, PointField
+from std_msgs.msg import Header
 
 from en_sim import LaserScan as SimScan
 from en_sim import Pose2D
-from en_sim.camera import CameraInfo as SimCameraInfo
-
-if TYPE_CHECKING:
-    import rs_util.concepts
-    from rs_msgs.msg import SymbolicRepresentation
 
 
 def stamp(seconds: float) -> genpy.Time:
     return genpy.Time.from_sec(max(0.0, seconds))
+
+
+def header(frame: str, now: float) -> Header:
+    """A header at simulated time ``now`` in ``frame``."""
+    return Header(stamp=stamp(now), frame_id=frame)
 
 
 def yaw_quaternion(yaw: float) -> Quaternion:
@@ -87,36 +90,6 @@ def laser_scan(scan: SimScan, now: float) -> LaserScan:
     return message
 
 
-def image(array: np.ndarray, encoding: str, frame: str, now: float) -> Image:
-    """`rgb8` (H x W x 3 uint8) or `32FC1` (H x W float32) as sensor_msgs/Image."""
-    array = np.ascontiguousarray(array)
-    channels = 1 if array.ndim == 2 else array.shape[2]
-    message = Image(
-        height=array.shape[0],
-        width=array.shape[1],
-        encoding=encoding,
-        is_bigendian=0,
-        step=array.shape[1] * channels * array.itemsize,
-        data=array.tobytes(),
-    )
-    message.header.stamp, message.header.frame_id = stamp(now), frame
-    return message
-
-
-def camera_info(info: SimCameraInfo, now: float) -> CameraInfo:
-    message = CameraInfo(
-        height=info.height,
-        width=info.width,
-        distortion_model=info.distortion_model,
-        D=list(info.D),
-        K=list(info.K),
-        R=list(info.R),
-        P=list(info.P),
-    )
-    message.header.stamp, message.header.frame_id = stamp(now), info.frame_id
-    return message
-
-
 def point_cloud2(cloud: np.ndarray, frame: str, now: float) -> PointCloud2:
     """An organised H x W structured array with float32 x, y, z, rgb as PointCloud2."""
     fields = [
@@ -145,27 +118,3 @@ def twist_values(message: Any) -> tuple[float, float]:
     if not all(math.isfinite(v) for v in values):
         raise ValueError(f"cmd_vel has a value that is not finite: {values}")
     return float(linear.x), float(angular.z)
-
-
-def symbolic_representation(
-    concepts: Sequence[rs_util.concepts.Concept], seconds: float, frame_id: str = "base_link"
-) -> SymbolicRepresentation:
-    """The ground-truth symbols of a scene as ``rs_msgs/SymbolicRepresentation`` (SPEC 7):
-    one concept per object with its colour, location and distance, and the sentence."""
-    from rs_msgs.msg import Concept, ConceptProperty, SymbolicRepresentation
-    from rs_util.concepts import Facet, sentence_of
-
-    message = SymbolicRepresentation(sentence=sentence_of(concepts))
-    message.header.stamp = stamp(seconds)
-    message.header.frame_id = frame_id
-    for concept in concepts:
-        words = concept.to_text()
-        message.concepts.append(
-            Concept(
-                type=words.pop(Facet.TYPE.value),
-                confidence=1.0,
-                properties=[ConceptProperty(kind, value) for kind, value in words.items()],
-            )
-        )
-        message.concepts[-1].pose.orientation.w = 1.0
-    return message

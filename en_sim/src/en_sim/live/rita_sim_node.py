@@ -26,11 +26,13 @@ from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud
 from std_msgs.msg import String
 from std_srvs.srv import Trigger, TriggerResponse
 
-from en_sim import Entrance
+from en_sim import Entrance, SimConfig
 from en_sim import load_config as load_sim_config
 from en_sim.frames import ENTRANCE_FRAME, WORLD_FRAME, on_floor, stand_frame
 from en_sim.perception_answer import PerceptionAnswer
 from en_sim.world_behaviours import BehaviourState, Command, behaviour_of, command_of
+from rs_msgs.camera import camera_info_msg, image_msg
+from rs_msgs.concepts import representation_msg
 from rs_msgs.msg import (
     BehaviourCommand,
     BehaviourStatus,
@@ -39,11 +41,12 @@ from rs_msgs.msg import (
     KeyValue,
     SymbolicRepresentation,
 )
+from rs_msgs.node import start_node
 from rs_util.cli import entry_point
-from rs_util.config import dotted_keys
+from rs_util.config import dotted_keys, flatten
 
 from . import messages
-from .config import LiveConfig, flatten, load_config
+from .config import LiveConfig, load_config
 from .world import ArenaWorld, FailureNotice, Report, Said
 
 FRAME_DELIVERY = 0.3
@@ -74,9 +77,9 @@ class _Schedule:
 
 
 class RitaSimNode:
-    def __init__(self, config: LiveConfig, sim_overrides: dict[str, Any]) -> None:
+    def __init__(self, config: LiveConfig, sim: SimConfig) -> None:
         self.config = config
-        self.world = ArenaWorld(config, load_sim_config(overrides=sim_overrides))
+        self.world = ArenaWorld(config, sim)
         self.lock = threading.Lock()
         self.inbox: list[Callable[[], None]] = []
         rates = config.rates
@@ -317,11 +320,10 @@ class RitaSimNode:
         )
         self.label.publish(String(data=notice.label))
         if self.config.truth_symbols:
-            self.symbols.publish(
-                messages.symbolic_representation(
-                    self.world.failures[episode.attempt - 1].concepts, notice.stamp
-                )
-            )
+            # The ground truth's symbols, in base_link as perception's would be.
+            concepts = self.world.failures[episode.attempt - 1].concepts
+            head = messages.header("base_link", notice.stamp)
+            self.symbols.publish(representation_msg(concepts, head))
         else:
             self._perceive_failure(notice)
         event = FailureEvent(
@@ -388,9 +390,10 @@ class RitaSimNode:
             return "nobody subscribes to the camera topics"
         now, frame = self.world.now, self.world.sim.render("top")
         optical = frame.info.frame_id
-        self.rgb.publish(messages.image(frame.rgb, "rgb8", optical, now))
-        self.depth.publish(messages.image(frame.depth.astype("float32"), "32FC1", optical, now))
-        info = messages.camera_info(frame.info, now)
+        self.rgb.publish(image_msg(frame.rgb, "rgb8", messages.header(optical, now)))
+        depth = frame.depth.astype("float32")
+        self.depth.publish(image_msg(depth, "32FC1", messages.header(optical, now)))
+        info = camera_info_msg(frame.info, messages.header(optical, now))
         self.rgb_info.publish(info)
         self.depth_info.publish(info)
         if self.points.get_num_connections():
@@ -429,23 +432,24 @@ class RitaSimNode:
             stream.write(json.dumps(record) + "\n")
 
 
-def _parameters() -> tuple[LiveConfig, dict[str, Any]]:
-    """The private parameters as a `LiveConfig` and the simulator's overrides (`~sim/...`)."""
-    values = dict(rospy.get_param("~", {}))
-    values.pop("truth_subscribers", None)
-    sim = dotted_keys(values.pop("sim", {}) or {})
-    return load_config(values), sim
+def read_parameters(parameters: dict[str, Any], where: str) -> tuple[LiveConfig, SimConfig]:
+    """The private parameters as a `LiveConfig` and the simulator's settings with the
+    overrides of ``~sim/...`` (``~truth_subscribers`` is the test nodes', read later)."""
+    parameters.pop("truth_subscribers", None)
+    sim = dotted_keys(parameters.pop("sim", {}) or {})
+    return load_config(parameters), load_sim_config(overrides=sim)
+
+
+def settings(parameters: tuple[LiveConfig, SimConfig]) -> dict[str, Any]:
+    """What the node logs: every setting by its dotted key, the simulator's under ``sim.``."""
+    live, sim = parameters
+    return {**flatten(live), **{f"sim.{key}": value for key, value in flatten(sim).items()}}
 
 
 @entry_point("rita_sim", report=rospy.logfatal)
 def main() -> None:
     """A bad parameter is one line in the log, and exit status 2."""
-    rospy.init_node("rita_sim")
-    config, sim = _parameters()
-    for key, value in flatten(config).items():
-        rospy.loginfo("rita_sim: %s = %r", key, value)
-    for key, value in sim.items():
-        rospy.loginfo("rita_sim: sim.%s = %r", key, value)
+    config, sim = start_node("rita_sim", read_parameters, settings=settings)
     node = RitaSimNode(config, sim)
     node.setup()
     try:

@@ -11,14 +11,12 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import rospy
 from geometry_msgs.msg import Point, Pose, Quaternion
-from sensor_msgs.msg import CameraInfo as CameraInfoMsg
 from sensor_msgs.msg import CompressedImage, Image
 from std_msgs.msg import Header
 
-from rs_msgs.msg import Concept as ConceptMsg
-from rs_msgs.msg import ConceptProperty
+from rs_msgs.camera import camera_info_msg, image_msg
+from rs_msgs.concepts import concept_msg, concept_of
 from rs_msgs.msg import GroundTruth as GroundTruthMsg
-from rs_util.concepts import Concept, Facet
 
 from . import encoding
 from .topics import BagTopic
@@ -40,7 +38,7 @@ def bag_messages(
     ``info`` is anything with sensor_msgs/CameraInfo's fields (the simulator's CameraInfo).
     """
     head = header(stamp, info.frame_id)
-    camera = camera_info_msg(info, head)
+    camera = camera_info_msg(info, head)  # info: anything with sensor_msgs/CameraInfo's fields
     return {
         BagTopic.RGB: CompressedImage(
             header=head, format=encoding.RGB_FORMAT, data=encoding.encode_rgb(rgb)
@@ -54,62 +52,20 @@ def bag_messages(
     }
 
 
-def camera_info_msg(info: Any, head: Header) -> CameraInfoMsg:
-    """A sensor_msgs/CameraInfo of anything with its fields (the simulator's CameraInfo)."""
-    return CameraInfoMsg(
-        header=head,
-        width=info.width,
-        height=info.height,
-        distortion_model=info.distortion_model,
-        D=list(info.D),
-        K=list(info.K),
-        R=list(info.R),
-        P=list(info.P),
-    )
-
-
 def rgb_image_msg(rgb: np.ndarray, head: Header) -> Image:
     """sensor_msgs/Image rgb8."""
-    rgb = np.ascontiguousarray(rgb, dtype=np.uint8)
-    return Image(
-        header=head,
-        height=rgb.shape[0],
-        width=rgb.shape[1],
-        encoding="rgb8",
-        is_bigendian=0,
-        step=rgb.shape[1] * 3,
-        data=rgb.tobytes(),
-    )
+    return image_msg(np.ascontiguousarray(rgb, dtype=np.uint8), "rgb8", head)
 
 
 def depth_image_msg(millimetres: np.ndarray, head: Header) -> Image:
     """sensor_msgs/Image 16UC1 (millimetres, 0 without a return), little-endian."""
-    mm = np.ascontiguousarray(millimetres, dtype="<u2")
-    return Image(
-        header=head,
-        height=mm.shape[0],
-        width=mm.shape[1],
-        encoding="16UC1",
-        is_bigendian=0,
-        step=mm.shape[1] * 2,
-        data=mm.tobytes(),
-    )
+    return image_msg(np.ascontiguousarray(millimetres, dtype="<u2"), "16UC1", head)
 
 
 def truth_msg(truth: GroundTruth, head: Header) -> GroundTruthMsg:
-    """Each concept's words as text (`rs_util.concepts.Concept.to_text`): the type, then a
-    ConceptProperty per property facet (colour, location, distance)."""
-    concepts = []
-    for placed in truth.placed:
-        words = placed.concept.to_text()
-        concepts.append(
-            ConceptMsg(
-                type=words.pop(Facet.TYPE.value),
-                confidence=1.0,
-                pose=_pose_msg(placed.pose),
-                properties=[ConceptProperty(kind=k, value=v) for k, v in words.items()],
-            )
-        )
+    """Each concept as `rs_msgs.concepts.concept_msg` writes it (the type, then a
+    ConceptProperty per property facet: colour, location, distance), at its exact pose."""
+    concepts = [concept_msg(placed.concept, _pose_msg(placed.pose)) for placed in truth.placed]
     return GroundTruthMsg(
         header=head,
         kind=truth.kind,
@@ -130,8 +86,7 @@ def truth_from_msg(msg: GroundTruthMsg) -> GroundTruth:
     """The plain ground truth of a message (its label and sentence follow from the concepts)."""
     concepts = []
     for concept, pixels in zip(msg.concepts, msg.pixels, strict=True):
-        words = {"type": concept.type, **{p.kind: p.value for p in concept.properties}}
-        concepts.append(ConceptTruth(Concept.from_text(words), _pose(concept.pose), int(pixels)))
+        concepts.append(ConceptTruth(concept_of(concept), _pose(concept.pose), int(pixels)))
     return GroundTruth(
         msg.kind,
         int(msg.index),

@@ -10,8 +10,10 @@ from __future__ import annotations
 
 import rospy
 
+from rs_msgs.camera import camera_info_msg
+
 from . import encoding
-from .messages import camera_info_msg, depth_image_msg, header, rgb_image_msg, truth_msg
+from .messages import depth_image_msg, header, rgb_image_msg, truth_msg
 from .reader import Sample
 from .topics import ReplayTopic
 

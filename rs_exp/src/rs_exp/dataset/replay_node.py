@@ -16,6 +16,7 @@ import rospy
 from sensor_msgs.msg import CameraInfo, Image
 
 from rs_msgs.msg import GroundTruth
+from rs_msgs.node import start_node
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int
 
 from .errors import DatasetError
@@ -63,7 +64,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         "--keep-stamp", action="store_true", help="the dataset's stamp instead of the current time"
     )
     args = parser.parse_args(rospy.myargv(sys.argv[1:] if argv is None else list(argv)))
-    rospy.init_node("dataset_replay")
+    # Its settings are its arguments, logged one a line as every node's are.
+    start_node("dataset_replay", lambda _parameters, _where: args, settings=vars)
     with Dataset.open(args.dataset, verify=False) as dataset:
         position = next(
             (

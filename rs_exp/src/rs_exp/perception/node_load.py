@@ -59,7 +59,8 @@ Frame = tuple[Any, Any, Any]
 
 def frames(dataset: Path, count: int, stamp_frame: str = CAMERA_FRAME) -> list[Frame]:
     """`count` failure frames as (rgb Image, depth Image, CameraInfo) messages, unstamped."""
-    from rs_exp.dataset.messages import camera_info_msg, depth_image_msg, header, rgb_image_msg
+    from rs_exp.dataset.messages import depth_image_msg, header, rgb_image_msg
+    from rs_msgs.camera import camera_info_msg
 
     messages = []
     for rgb, depth, k, _, _ in dataset_samples(dataset, "failure", count):
