@@ -1,5 +1,10 @@
 """The conversions beside the messages, imported as the nodes import them (devel space)."""
 
+import os
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
 from std_msgs.msg import Header
@@ -63,3 +68,18 @@ def test_an_image_keeps_its_bytes_and_a_camera_info_its_calibration():
 
     info = camera_info_msg(Info, Header(frame_id="cam"))
     assert info.K[0] == 570.3 and info.header.frame_id == "cam" and info.width == 640
+
+
+def test_a_process_that_finds_the_sources_first_still_imports_the_generated_messages():
+    # A spawned worker inherits catkin's sys.path, which puts rs_msgs/src in front.
+    sources = str(Path(__file__).resolve().parents[1] / "src")
+    path = os.pathsep.join([sources, os.environ.get("PYTHONPATH", "")])
+    code = "import rs_msgs.concepts, rs_msgs.msg; print(rs_msgs.msg.SymbolicRepresentation._type)"
+    done = subprocess.run(
+        [sys.executable, "-c", code],
+        env={**os.environ, "PYTHONPATH": path},
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert done.stdout.strip() == "rs_msgs/SymbolicRepresentation", done.stderr

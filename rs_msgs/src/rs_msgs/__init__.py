@@ -6,3 +6,10 @@ catkin) and, beside them, the edge between them and the Python types of the pack
 - `rs_msgs.camera`: images and camera calibrations as ``sensor_msgs`` messages;
 - `rs_msgs.node`: a node's start, its private parameters read into its typed settings.
 """
+
+from pkgutil import extend_path
+
+# In the devel space the generated modules lie in another folder than these sources; a
+# process that finds the sources first (a spawned worker inherits catkin's sys.path, which
+# puts them in front) still finds rs_msgs.msg and rs_msgs.srv there.
+__path__ = extend_path(__path__, __name__)
