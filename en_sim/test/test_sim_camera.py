@@ -10,6 +10,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without 
 
 from en_sim import (  # noqa: E402
     ArenaMode,
+    Concept,
     Pose2D,
     Scene,
     SceneObject,
@@ -23,7 +24,7 @@ NOISELESS = load_config(overrides={"camera.depth_noise_k": 0.0})
 
 def box_ahead(distance: float) -> Scene:
     """The empty place with a box whose front face is `distance` m ahead of the robot."""
-    box = SceneObject("box", "green", distance + 0.25, 0.0, 0.0)
+    box = SceneObject(Concept("box", "green"), Pose2D(distance + 0.25, 0.0, 0.0))
     return Scene((box,), Pose2D(0.0, 0.0, 0.0), ArenaMode.EMPTY)
 
 

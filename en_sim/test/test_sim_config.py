@@ -8,7 +8,16 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without devel/setup.bash
 
-from en_sim import DATA_DIR, Scene, SceneObject, SimConfig, Simulator, load_config  # noqa: E402
+from en_sim import (  # noqa: E402
+    DATA_DIR,
+    Concept,
+    Pose2D,
+    Scene,
+    SceneObject,
+    SimConfig,
+    Simulator,
+    load_config,
+)
 from en_sim.config import DEFAULTS_FILE  # noqa: E402
 
 
@@ -46,7 +55,7 @@ def test_the_models_can_be_loaded_from_another_folder(tmp_path):
     config = load_config(overrides={"data_dir": str(tmp_path / "share")})
     assert config.data_path == tmp_path / "share"
     with Simulator(config) as sim:
-        sim.build(Scene((SceneObject("ball", "red", 2.0, 0.0),), mode="empty"))
+        sim.build(Scene((SceneObject(Concept("ball", "red"), Pose2D(2.0, 0.0)),), mode="empty"))
         assert set(sim.object_poses()) == {"ball"}
     missing = load_config(overrides={"data_dir": str(tmp_path / "nowhere")})
     with Simulator(missing) as sim, pytest.raises(Exception, match="URDF"):

@@ -8,7 +8,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without devel/setup.bash
 
-from en_sim import ArenaMode, Entrance, Pose2D, Scene, SceneObject, Simulator  # noqa: E402
+from en_sim import ArenaMode, Concept, Entrance, Pose2D, Scene, SceneObject, Simulator  # noqa: E402
 
 
 def moved(before: Pose2D, after: Pose2D) -> float:
@@ -17,7 +17,11 @@ def moved(before: Pose2D, after: Pose2D) -> float:
 
 def push(kind: str) -> tuple[float, float]:
     """Drive 2 m at 0.4 m/s into an object 1 m ahead; (object's, robot's) displacement."""
-    scene = Scene((SceneObject(kind, "red", 1.0, 0.0),), Pose2D(0.0, 0.0, 0.0), ArenaMode.EMPTY)
+    scene = Scene(
+        (SceneObject(Concept(kind, "red"), Pose2D(1.0, 0.0)),),
+        Pose2D(0.0, 0.0, 0.0),
+        ArenaMode.EMPTY,
+    )
     with Simulator() as sim:
         sim.build(scene)
         sim.run(0.5)  # settle on the floor
@@ -43,7 +47,7 @@ def test_a_person_stands_still_until_asked_and_then_steps_out_of_the_passage():
     with Simulator() as sim:
         stand = sim.layout.stand_pose(Entrance.SOUTH)
         block = sim.layout.blocking_position(Entrance.SOUTH)
-        sim.build(Scene((SceneObject("person", "blue", block.x, block.y, block.yaw),), stand))
+        sim.build(Scene((SceneObject(Concept("person", "blue"), block),), stand))
         sim.run(2.0)
         waited = sim.object_poses()["person"]
         assert moved(block, waited) < 0.01
@@ -59,7 +63,7 @@ def test_a_person_stands_still_until_asked_and_then_steps_out_of_the_passage():
 
 def test_asking_anything_but_a_person_to_step_aside_is_an_error():
     with Simulator() as sim:
-        sim.build(Scene((SceneObject("box", "red", 2.0, 0.0),), mode="empty"))
+        sim.build(Scene((SceneObject(Concept("box", "red"), Pose2D(2.0, 0.0)),), mode="empty"))
         with pytest.raises(KeyError, match="box"):
             sim.step_aside("box")
 
@@ -94,7 +98,7 @@ def test_the_table_top_with_the_cameras_moves_up_and_down():
 
 def test_the_laser_sees_a_box_straight_ahead_at_its_distance():
     with Simulator() as sim:
-        sim.build(Scene((SceneObject("box", "red", 2.25, 0.0),), mode="empty"))
+        sim.build(Scene((SceneObject(Concept("box", "red"), Pose2D(2.25, 0.0)),), mode="empty"))
         scan = sim.laser_scan()
     ahead = scan.ranges[len(scan.ranges) // 2]
     assert ahead == pytest.approx(2.0 - 0.24, abs=0.01)  # box face minus the laser's offset
@@ -118,7 +122,7 @@ def test_the_same_commands_give_the_same_trajectory_bit_for_bit():
     poses = []
     for _ in range(2):
         with Simulator() as sim:
-            sim.build(Scene((SceneObject("ball", "red", 1.0, 0.1),), mode="empty"))
+            sim.build(Scene((SceneObject(Concept("ball", "red"), Pose2D(1.0, 0.1)),), mode="empty"))
             sim.drive(0.5, 0.2, duration=3.0)
             poses.append((sim.robot_pose(), sim.object_poses()["ball"], sim.odometry()))
     assert poses[0] == poses[1]

@@ -11,6 +11,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))  # without 
 from en_sim import (  # noqa: E402
     ArenaMode,
     Colour,
+    Concept,
     Distance,
     Entrance,
     Layout,
@@ -20,9 +21,9 @@ from en_sim import (  # noqa: E402
     SceneObject,
     SimConfig,
     Simulator,
-    UnknownNameError,
     load_config,
 )
+from rs_util.concepts import VocabularyError  # noqa: E402
 
 FAST = load_config(overrides={"camera.shadows": False})
 """Shadows change colours only; these tests look at geometry."""
@@ -70,7 +71,7 @@ def test_every_object_alone_at_any_noisy_position_is_seen_where_its_pose_project
                 stand = LAYOUT.stand_pose(entrance) if mode is ArenaMode.ARENA else Pose2D(0, 0)
                 pose = jitter(rng, LAYOUT.concept_position(location, distance, stand))
                 colour = list(Colour)[rng.integers(4)]
-                obstacle = SceneObject(kind, colour, pose.x, pose.y, pose.yaw)
+                obstacle = SceneObject(Concept(kind, colour), pose)
                 sim.build(Scene((obstacle,), jitter(rng, stand), mode))
                 seen = seen_where_projected(
                     sim.render(), kind, sim.object_poses()[kind], sim.obstacles[kind].body
@@ -98,7 +99,7 @@ def test_every_object_of_a_full_scene_is_seen_where_its_pose_projects(entrance):
             ):
                 distance = list(Distance)[rng.integers(2)]
                 pose = jitter(rng, LAYOUT.concept_position(location, distance, stand))
-                objects.append(SceneObject(kind, colour, pose.x, pose.y, pose.yaw))
+                objects.append(SceneObject(Concept(kind, colour), pose))
             sim.build(Scene(tuple(objects), jitter(rng, stand, yaw_noise=0.1)))
             frame, poses = sim.render(), sim.object_poses()
             for name, pose in poses.items():
@@ -106,7 +107,9 @@ def test_every_object_of_a_full_scene_is_seen_where_its_pose_projects(entrance):
 
 
 def test_the_empty_place_shows_only_the_objects():
-    scene = Scene((SceneObject("ball", "blue", 2.0, 0.0),), Pose2D(0.0, 0.0, 0.0), "empty")
+    scene = Scene(
+        (SceneObject(Concept("ball", "blue"), Pose2D(2.0, 0.0)),), Pose2D(0.0, 0.0, 0.0), "empty"
+    )
     with Simulator() as sim:
         sim.build(scene)
         frame = sim.render()
@@ -147,23 +150,41 @@ def test_the_blocking_position_lies_nearby_in_the_middle_between_robot_and_entra
 
 
 @pytest.mark.parametrize(
-    "kind, colour, named", [("chair", "red", "chair"), ("ball", "purple", "purple")]
+    "kind, colour, named",
+    [("chair", "red", "chair"), ("ball", "purple", "purple"), ("ball", None, "needs a colour")],
 )
-def test_a_scene_naming_an_unknown_type_or_colour_raises_an_error_naming_it(kind, colour, named):
-    with pytest.raises(UnknownNameError, match=named) as error:
-        SceneObject(kind, colour, 1.0, 0.0)
+def test_a_scene_object_of_an_unknown_word_or_without_a_colour_is_refused_naming_it(
+    kind, colour, named
+):
+    with pytest.raises(VocabularyError, match=named) as error:
+        SceneObject(Concept(kind, colour), Pose2D(1.0, 0.0))
     assert "known:" in str(error.value)
 
 
+def test_a_scene_object_is_its_concept_at_its_pose():
+    ball = Concept("ball", "red", "left", "nearby")
+    placed = SceneObject(ball, Pose2D(1.0, 0.5, 0.1))
+    assert (placed.type, placed.colour, placed.name) == ("ball", "red", "ball")
+    assert placed.concept.label == "nearby-left-red-ball" and placed.pose.y == 0.5
+    with pytest.raises(ValueError, match="unknown arena mode 'upstairs'"):
+        Scene((placed,), mode="upstairs")
+
+
 def test_scene_object_names_must_be_unique():
-    ball = SceneObject("ball", "red", 1.0, 0.0)
+    ball = SceneObject(Concept("ball", "red"), Pose2D(1.0, 0.0))
     with pytest.raises(ValueError, match="ball"):
         Scene((ball, ball))
 
 
 def test_overlapping_objects_are_reported_with_their_depth():
-    apart = (SceneObject("box", "red", 2.0, 0.0), SceneObject("ball", "blue", 2.0, 1.0))
-    into = (SceneObject("box", "red", 2.0, 0.0), SceneObject("ball", "blue", 2.0, 0.35))
+    apart = (
+        SceneObject(Concept("box", "red"), Pose2D(2.0, 0.0)),
+        SceneObject(Concept("ball", "blue"), Pose2D(2.0, 1.0)),
+    )
+    into = (
+        SceneObject(Concept("box", "red"), Pose2D(2.0, 0.0)),
+        SceneObject(Concept("ball", "blue"), Pose2D(2.0, 0.35)),
+    )
     with Simulator() as sim:
         sim.build(Scene(apart, mode="empty"))
         assert sim.overlaps() == []

@@ -16,13 +16,13 @@ from en_sim import (  # noqa: E402
     Colour,
     Entrance,
     Simulator,
-    UnknownNameError,
     load_config,
     point_cloud,
 )
 from en_sim.snapshot import concept_scene, main  # noqa: E402
+from rs_util.concepts import VocabularyError  # noqa: E402
 
-CONCEPTS = ["person:blue:middle:nearby", "ball:red:left:nearby", "box:yellow:right:distant"]
+CONCEPTS = ["nearby-middle-blue-person", "nearby-left-red-ball", "distant-right-yellow-box"]
 
 
 def test_the_snapshot_command_writes_the_pictures_of_figure_7_4(tmp_path, capsys):
@@ -51,9 +51,11 @@ def test_in_the_colour_view_each_object_looks_nearest_to_its_own_of_the_four_col
         assert min(gaps, key=gaps.get) == colour
 
 
-def test_a_concept_spec_with_an_unknown_name_is_rejected_naming_it():
-    with Simulator() as sim, pytest.raises(UnknownNameError, match="upstairs"):
-        concept_scene(sim, ["ball:red:upstairs:nearby"], Entrance.WEST, ArenaMode.ARENA)
+def test_a_concept_with_an_unknown_word_or_without_its_position_is_rejected_naming_it():
+    with Simulator() as sim, pytest.raises(VocabularyError, match="upstairs"):
+        concept_scene(sim, ["nearby-upstairs-red-ball"], Entrance.WEST, ArenaMode.ARENA)
+    with Simulator() as sim, pytest.raises(VocabularyError, match="needs a distance"):
+        concept_scene(sim, ["middle-red-ball"], Entrance.WEST, ArenaMode.ARENA)
 
 
 def test_the_point_cloud_is_organised_with_nan_where_there_is_no_depth():

@@ -37,9 +37,8 @@ def test_a_situations_poses_are_kept_relative_to_the_entrance_stand_pose(entranc
     scene = scene_from_situation(situation, LAYOUT, entrance)
     stand = LAYOUT.stand_pose(entrance)
     for planned, placed in zip(situation.placed, scene.objects, strict=True):
-        assert placed.type.value == planned.concept.type.value
-        assert placed.colour.value == planned.concept.colour.value
-        dx, dy = placed.x - stand.x, placed.y - stand.y
+        assert placed.concept == planned.concept  # with its location and distance
+        dx, dy = placed.pose.x - stand.x, placed.pose.y - stand.y
         c, s = math.cos(stand.yaw), math.sin(stand.yaw)
         assert (c * dx + s * dy, -s * dx + c * dy) == pytest.approx(
             (planned.pose.x, planned.pose.y), abs=1e-9

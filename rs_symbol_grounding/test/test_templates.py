@@ -59,8 +59,8 @@ def test_new_observations_are_classified_with_their_properties():
     rng = np.random.default_rng(5)
     for concept in CLASSES:
         (detection,) = templates.classify(observation(concept, "blue", rng))
-        assert detection.type == concept
-        assert detection.properties["colour"] == "blue"
+        assert detection.concept.type == concept
+        assert detection.concept.colour == "blue"
 
 
 def test_surfaces_far_from_every_prototype_are_background():
@@ -74,7 +74,7 @@ def test_a_concept_needs_about_its_expected_number_of_matching_surfaces():
     templates = ConceptTemplates(presence_sigma=0.0, random_state=0).fit(*training_set())
     person = observation("person", "red", np.random.default_rng(2))
     assert templates.classify(person[:1]) == []  # 1 of the 3 surfaces a person shows
-    assert [d.type for d in templates.classify(person)] == ["person"]
+    assert [d.concept.type for d in templates.classify(person)] == ["person"]
 
 
 def test_saved_templates_load_and_classify_the_same(tmp_path):
@@ -117,9 +117,9 @@ def test_a_surface_among_the_parts_of_another_concept_is_taken_for_a_part_of_it(
     ball_like_part = observation("ball", "red", rng)
     ball_like_part[:, 20:23] = person[0, 20:23]  # it stands where the person stands
     frame = np.concatenate([person, ball_like_part])
-    assert [d.type for d in templates.classify(frame)] == ["person"]
+    assert [d.concept.type for d in templates.classify(frame)] == ["person"]
     templates.vote_radius = 0.0  # without the vote the part is a ball of its own
-    assert [d.type for d in templates.classify(frame)] == ["ball", "person"]
+    assert [d.concept.type for d in templates.classify(frame)] == ["ball", "person"]
 
 
 def test_a_frame_holds_at_most_max_instances_of_a_type():

@@ -1,7 +1,7 @@
 """A ROS-free pybullet simulator of RITA in the three-entrance arena (thesis 3.5).
 
-Public API: `Simulator` (the facade), the scene vocabulary (`Scene`, `SceneObject`,
-`Pose2D`, `ObjectType`, `Colour`, `Location`, `Distance`, `ArenaMode`, `Entrance`), the
+Public API: `Simulator` (the facade), the scene (`Scene`, `SceneObject`: a `Concept` at a
+`Pose2D`; `ObjectType`, `Colour`, `Location`, `Distance`, `ArenaMode`, `Entrance`), the
 geometry of figure 3.5 (`Layout`), sensor data (`RgbdFrame`, `CameraInfo`, `PointCloud`,
 `LaserScan`), `scene_from_situation` for the planned dataset situations, and the
 configuration (`SimConfig`, `load_config`). See docs/simulator.md.
@@ -14,13 +14,13 @@ from .layout import Entrance, Layout
 from .types import (
     ArenaMode,
     Colour,
+    Concept,
     Distance,
     Location,
     ObjectType,
     Pose2D,
     Scene,
     SceneObject,
-    UnknownNameError,
 )
 
 # What needs pybullet is imported on first use, so that the geometry, the scene vocabulary
@@ -60,6 +60,7 @@ __all__ = [
     "ArenaMode",
     "CameraInfo",
     "Colour",
+    "Concept",
     "Distance",
     "Entrance",
     "LaserScan",
@@ -73,7 +74,6 @@ __all__ = [
     "SceneObject",
     "SimConfig",
     "Simulator",
-    "UnknownNameError",
     "load_config",
     "metric_depth",
     "point_cloud",

@@ -51,8 +51,8 @@ class Person(Obstacle):
         super().__init__(client, body, spec)
         self.config = config
         self._height = pb.getDynamicsInfo(body, -1, physicsClientId=client)[3][2]
-        self._orientation = quat_from_yaw(spec.yaw)
-        self._anchor = (spec.x, spec.y)
+        self._orientation = quat_from_yaw(spec.pose.yaw)
+        self._anchor = (spec.pose.x, spec.pose.y)
         self._goal = self._anchor
         self.constraint = pb.createConstraint(
             body,
@@ -62,7 +62,7 @@ class Person(Obstacle):
             pb.JOINT_FIXED,
             (0, 0, 0),
             (0, 0, 0),
-            (spec.x, spec.y, self._height),
+            (spec.pose.x, spec.pose.y, self._height),
             childFrameOrientation=self._orientation,
             physicsClientId=client,
         )

@@ -5,7 +5,7 @@ Shaped like a py_trees behaviour: `__init__` only configures, `setup()` connects
 pybullet (headless, TinyRenderer), `close()` disconnects; it is also a context manager.
 
     with Simulator(seed=1) as sim:
-        sim.build(Scene(objects=(SceneObject("ball", "red", x, y),), robot=pose))
+        sim.build(Scene((SceneObject(Concept("ball", "red"), Pose2D(x, y)),), robot=pose))
         frame = sim.render()              # rgb, depth, labels, camera info, pose
         cloud = sim.point_cloud(frame)
         sim.drive(0.3, 0.0, duration=2.0)

@@ -17,7 +17,7 @@ from typing import Protocol
 from rs_util.concepts import Concept
 
 from .layout import Entrance, Layout
-from .types import ArenaMode, Colour, ObjectType, Pose2D, Scene, SceneObject, parse_enum
+from .types import ArenaMode, Pose2D, Scene, SceneObject
 
 
 # Read-only members, so that frozen dataclasses (rs_exp.situations) are of these kinds.
@@ -60,21 +60,6 @@ def scene_from_situation(
     objects = []
     for placed in situation.placed:
         local = Pose2D(placed.pose.x, placed.pose.y, placed.pose.yaw + math.pi)
-        world = stand.compose(local)
-        concept = placed.concept
-        objects.append(
-            SceneObject(
-                parse_enum(ObjectType, _name(concept.type)),
-                parse_enum(Colour, _name(concept.colour)),
-                world.x,
-                world.y,
-                world.yaw,
-            )
-        )
+        objects.append(SceneObject(placed.concept, stand.compose(local)))
     robot = stand.compose(Pose2D(situation.robot.x, situation.robot.y, situation.robot.yaw))
     return Scene(tuple(objects), robot, mode)
-
-
-def _name(value: object) -> str:
-    """An enum's value or a plain string, for the scene's enums (`parse_enum`)."""
-    return str(getattr(value, "value", value))

@@ -1,11 +1,13 @@
 """Pictures of one situation (figure 7.4) and the render time, from the command line.
 
     python -m en_sim.snapshot --out /tmp/sim_frames --entrance south \\
-        person:blue:middle:nearby ball:red:left:nearby box:yellow:right:distant
+        nearby-middle-blue-person nearby-left-red-ball distant-right-yellow-box
 
-Each concept is `type:colour:location:distance`, placed at its figure 3.5 position without
-noise. Writes `<prefix>_colour.png` (the top camera), `<prefix>_top.png`, `<prefix>_side.png`
-and `<prefix>_depth.png`, and prints the median render time of the top camera.
+Each concept is its label or observation string (`rs_util.concepts.Concept.from_text`:
+``nearby-middle-blue-person``, ``nearby-blue-middle-person``), with a colour, a location and
+a distance, placed at its figure 3.5 position without noise. Writes `<prefix>_colour.png`
+(the top camera), `<prefix>_top.png`, `<prefix>_side.png` and `<prefix>_depth.png`, and
+prints the median render time of the top camera.
 """
 
 from __future__ import annotations
@@ -18,43 +20,28 @@ from pathlib import Path
 import numpy as np
 
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int
+from rs_util.concepts import Concept, Distance, Facet, Location, word_of
 
 from .config import load_config
 from .layout import Entrance
 from .simulator import Simulator
-from .types import (
-    ArenaMode,
-    Colour,
-    Distance,
-    Location,
-    ObjectType,
-    Pose2D,
-    Scene,
-    SceneObject,
-    parse_enum,
-)
+from .types import ArenaMode, Pose2D, Scene, SceneObject
 from .views import save_png
 
 
 def concept_scene(
-    sim: Simulator, specs: Sequence[str], entrance: Entrance, mode: ArenaMode
+    sim: Simulator, labels: Sequence[str], entrance: Entrance, mode: ArenaMode
 ) -> Scene:
-    """The scene of `type:colour:location:distance` specs at their nominal positions."""
+    """The scene of concepts given by their labels (or observation strings) at their
+    nominal positions; each needs its location and distance (`VocabularyError` if not)."""
     stand = sim.layout.stand_pose(entrance) if mode is ArenaMode.ARENA else Pose2D(0.0, 0.0)
     objects = []
-    for spec in specs:
-        parts = spec.split(":")
-        if len(parts) != 4:
-            raise ValueError(f"concept {spec!r} is not type:colour:location:distance")
-        kind, colour, location, distance = parts
-        pose = sim.layout.concept_position(
-            parse_enum(Location, location), parse_enum(Distance, distance), stand
-        )
-        objects.append(
-            SceneObject(
-                parse_enum(ObjectType, kind), parse_enum(Colour, colour), pose.x, pose.y, pose.yaw
-            )
-        )
+    for label in labels:
+        concept = Concept.from_text(label)
+        location = Location(word_of(Facet.LOCATION, concept.location))  # it needs one
+        distance = Distance(word_of(Facet.DISTANCE, concept.distance))
+        pose = sim.layout.concept_position(location, distance, stand)
+        objects.append(SceneObject(concept, pose))
     return Scene(tuple(objects), stand, mode)
 
 
@@ -78,7 +65,9 @@ def depth_picture(depth: np.ndarray, max_depth: float) -> np.ndarray:
 @entry_point("sim_snapshot")
 def main(argv: Sequence[str] | None = None) -> int:
     parser = ArgumentParser(prog="sim_snapshot", description=__doc__.split("\n\n")[0])
-    parser.add_argument("concepts", nargs="*", help="type:colour:location:distance")
+    parser.add_argument(
+        "concepts", nargs="*", help="labels such as nearby-middle-blue-person (or observations)"
+    )
     parser.add_argument("--out", type=Path, default=Path("/tmp/sim_frames"))
     parser.add_argument("--prefix", default="situation")
     parser.add_argument("--entrance", default="south", choices=[e.name.lower() for e in Entrance])

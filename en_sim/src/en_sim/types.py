@@ -1,25 +1,21 @@
-"""The vocabulary of a simulated scene: object types, colours, positions and the scene itself.
+"""A simulated scene: its obstacles, each a concept at a pose, and where the robot stands.
 
 A scene is plain data (no pybullet): which obstacles stand where, where the robot stands,
 and whether it is the three-entrance arena or the empty training place (thesis 3.6, 7.1).
-Strings are accepted wherever an enum is expected and converted once, in `__post_init__`,
-so that a misspelt name fails where the scene is made, naming the culprit.
+An obstacle is a concept of the vocabulary (`rs_util.concepts.Concept`, which reads the
+words once and names a misspelt one) plus its pose; the simulator needs its type and colour.
 """
 
 from __future__ import annotations
 
 import enum
 import math
+import typing
 from dataclasses import dataclass, field
-from typing import TypeVar
 
 # The vocabulary is the concepts' own (rs_util.concepts); re-exported for scene descriptions.
-from rs_util.concepts import Colour, ConceptType, Distance, Location  # noqa: F401
-
-
-class UnknownNameError(ValueError):
-    """A scene names an object type, colour or other enum value the simulator lacks."""
-
+from rs_util import concepts
+from rs_util.concepts import Colour, Concept, ConceptType, Distance, Location  # noqa: F401
 
 ObjectType = ConceptType
 """The three concepts that may block an entrance: a box is too heavy to push, a ball rolls
@@ -34,24 +30,6 @@ class ArenaMode(enum.StrEnum):
     EMPTY = "empty"
     """The training place of thesis 7.1: no visible floor or walls (objects still rest on an
     invisible ground plane)."""
-
-
-_Enum = TypeVar("_Enum", bound=enum.Enum)
-
-
-def parse_enum(kind: type[_Enum], value: object) -> _Enum:
-    """`kind(value)`, or an `UnknownNameError` naming the value and the known names."""
-    if isinstance(value, kind):
-        return value
-    try:
-        return kind(str(getattr(value, "value", value)).lower())
-    except ValueError:
-        known = ", ".join(member.value for member in kind)
-        raise UnknownNameError(f"unknown {_kind_name(kind)} {value!r} (known: {known})") from None
-
-
-def _kind_name(kind: type[enum.Enum]) -> str:
-    return {"ConceptType": "object type"}.get(kind.__name__, kind.__name__.lower())
 
 
 @dataclass(frozen=True)
@@ -78,28 +56,32 @@ def _wrap(angle: float) -> float:
 
 @dataclass(frozen=True)
 class SceneObject:
-    """One obstacle: its type, colour and pose (world frame, on the floor).
+    """One obstacle: a concept and its pose (world frame, on the floor).
 
-    `name` identifies it in the simulator (`"ball"`, `"person"`, ...); it defaults to the
-    type's name, which is unique in the thesis's scenes (at most one concept per type).
+    The concept must have a colour (the simulator paints it); its location and distance,
+    when known, say where it stands for the robot. `name` identifies it in the simulator
+    (`"ball"`, `"person"`, ...); it defaults to the type's name, which is unique in the
+    thesis's scenes (at most one concept per type).
     """
 
-    type: ObjectType
-    colour: Colour
-    x: float
-    y: float
-    yaw: float = 0.0
+    concept: Concept
+    pose: Pose2D
     name: str = ""
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "type", parse_enum(ObjectType, self.type))
-        object.__setattr__(self, "colour", parse_enum(Colour, self.colour))
+        if not isinstance(self.concept, Concept):
+            raise TypeError(f"a scene object is a Concept at a pose, not {self.concept!r}")
+        concepts.word_of(concepts.Facet.COLOUR, self.concept.colour)  # it needs a colour
         if not self.name:
-            object.__setattr__(self, "name", self.type.value)
+            object.__setattr__(self, "name", self.concept.type.value)
 
     @property
-    def pose(self) -> Pose2D:
-        return Pose2D(self.x, self.y, self.yaw)
+    def type(self) -> ObjectType:
+        return self.concept.type
+
+    @property
+    def colour(self) -> Colour:
+        return typing.cast(Colour, self.concept.colour)  # __post_init__ made sure of one
 
 
 @dataclass(frozen=True)
@@ -112,8 +94,16 @@ class Scene:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "objects", tuple(self.objects))
-        object.__setattr__(self, "mode", parse_enum(ArenaMode, self.mode))
+        object.__setattr__(self, "mode", _arena_mode(self.mode))
         names = [obj.name for obj in self.objects]
         duplicates = sorted({name for name in names if names.count(name) > 1})
         if duplicates:
             raise ValueError(f"scene object names must be unique, repeated: {duplicates}")
+
+
+def _arena_mode(value: object) -> ArenaMode:
+    try:
+        return ArenaMode(str(getattr(value, "value", value)).lower())
+    except ValueError:
+        known = ", ".join(mode.value for mode in ArenaMode)
+        raise ValueError(f"unknown arena mode {value!r} (known: {known})") from None

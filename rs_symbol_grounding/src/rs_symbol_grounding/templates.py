@@ -36,16 +36,11 @@ told apart by these two alone."""
 
 @dataclasses.dataclass(frozen=True)
 class Detection:
-    """One concept found in a frame: its type, properties and the surfaces that show it."""
+    """One concept found in a frame: what it is perceived as and the surfaces that show it."""
 
-    type: str
-    properties: Mapping[str, str]
+    concept: concepts.Concept
+    """Its type (the template that matched) and its properties (7.6.1's votes)."""
     surfaces: tuple[int, ...]
-
-    @property
-    def concept(self) -> concepts.Concept:
-        """What it is perceived as: the type and properties as a concept."""
-        return concepts.Concept.from_text({"type": self.type, **self.properties})
 
 
 class ConceptTemplates:
@@ -178,11 +173,12 @@ class ConceptTemplates:
         detections = []
         for c, group in kept:
             props = {name: self._vote(c, name, z[group]) for name in self.property_names_}
-            detections.append(Detection(c, props, tuple(int(g) for g in group)))
+            concept = concepts.Concept.from_text({"type": c, **props})
+            detections.append(Detection(concept, tuple(int(g) for g in group)))
         if times is not None:
             times["template_matching"] = 1000.0 * (matched - start)
             times["property_knn"] = 1000.0 * (time.perf_counter() - matched)
-        return sorted(detections, key=lambda d: (d.type, d.surfaces))
+        return sorted(detections, key=lambda d: (d.concept.type, d.surfaces))
 
     def surface_classes(self, features: np.ndarray) -> list[str | None]:
         """The concept each surface matches, None for background (figure 7.4 (c))."""

@@ -26,6 +26,7 @@ import pybullet as pb
 
 from en_sim import (
     Colour,
+    Concept,
     Entrance,
     LaserScan,
     ObjectType,
@@ -306,11 +307,8 @@ class ArenaWorld:
             block = self.layout.blocking_position(entrance)
             objects.append(
                 SceneObject(
-                    ObjectType.PERSON,
-                    _COLOURS[int(rng.integers(4))],
-                    block.x,
-                    block.y,
-                    block.yaw,
+                    Concept(ObjectType.PERSON, _COLOURS[int(rng.integers(4))]),
+                    block,
                     name="passer_by",
                 )
             )
@@ -320,11 +318,8 @@ class ArenaWorld:
                 block = self.layout.blocking_position(other)
                 objects.append(
                     SceneObject(
-                        ObjectType.BOX,
-                        _COLOURS[int(rng.integers(4))],
-                        block.x,
-                        block.y,
-                        block.yaw,
+                        Concept(ObjectType.BOX, _COLOURS[int(rng.integers(4))]),
+                        block,
                         name=f"box_{other.name.lower()}",
                     )
                 )

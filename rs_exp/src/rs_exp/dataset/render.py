@@ -87,11 +87,12 @@ def render_sample(sim: Simulator, planned: PlannedSample, redraws: int = 0) -> R
     base = sim.link_pose("base_link")
     to_base = pb.invertTransform(*base)
     concepts = []
-    for concept, placed in zip(planned.situation.concepts, scene.objects, strict=True):
-        world = ((placed.x, placed.y, 0.0), pb.getQuaternionFromEuler((0.0, 0.0, placed.yaw)))
+    for placed in scene.objects:  # each a concept of the situation at its world pose
+        at = placed.pose
+        world = ((at.x, at.y, 0.0), pb.getQuaternionFromEuler((0.0, 0.0, at.yaw)))
         pose = _pose(*pb.multiplyTransforms(*to_base, *world))
         pixels = int(np.count_nonzero(frame.labels == sim.obstacles[placed.name].body))
-        concepts.append(ConceptTruth(concept, pose, pixels))
+        concepts.append(ConceptTruth(placed.concept, pose, pixels))
     camera = _pose(*pb.multiplyTransforms(*to_base, frame.position, frame.orientation))
     overlap = max((depth for a, b, depth in sim.overlaps() if "rita" not in (a, b)), default=0.0)
     truth = GroundTruth(

@@ -76,10 +76,10 @@ def draw_segments(
     for detection in detections:
         pixels = np.concatenate([surfaces[i].pixels for i in detection.surfaces])
         rows, cols = np.divmod(pixels, width)
-        p = detection.properties
+        c = detection.concept
         where = (float(np.median(cols)), float(np.percentile(rows, 25)))  # inside the concept
         right.annotate(
-            f"{p.get('colour')} {detection.type}\n{p.get('distance')}, {p.get('location')}",
+            f"{c.colour} {c.type}\n{c.distance}, {c.location}",
             where,
             ha="center",
             va="center",
