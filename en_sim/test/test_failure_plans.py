@@ -43,6 +43,10 @@ class BallEveryTime:
         return StagedFailure(situation, 7, "ball", "push", (ball,))
 
 
+def not_a_plan(scenario: str, seed: int, attempts: int) -> int:
+    return attempts
+
+
 def test_a_plan_named_module_and_callable_gets_the_episode_settings():
     plan = load_failure_plan(PLAN, "any scenario", seed=3, attempts=2)
     assert isinstance(plan, BallEveryTime) and len(plan) == 2 and plan.scenario == "any scenario"
@@ -62,6 +66,9 @@ def test_no_name_stages_no_failure():
         ("en_sim.no_such_module:Plan", "cannot import 'en_sim.no_such_module'"),
         (f"{__name__}:NoSuchPlan", "has no 'NoSuchPlan'"),
         (f"{__name__}:PLAN", "is not callable"),
+        ("en_sim:Pose2D", "makes no plan"),
+        (f"{__name__}:not_a_plan", "made a int, not a plan"),
+        ("..relative:Plan", "cannot import '..relative'"),
     ],
 )
 def test_a_plan_that_cannot_be_loaded_is_refused_naming_the_key(name, words):
@@ -89,3 +96,42 @@ def test_the_world_stages_the_plans_failure_and_reports_its_truth():
         assert world.episode.situation == 7 and "ball" in world.sim.object_poses()
     finally:
         world.close()
+
+
+def test_random_plan_names_load_a_plan_or_are_refused_in_one_line():
+    import numpy as np
+
+    rng = np.random.default_rng(5)
+    pieces = [
+        "",
+        ":",
+        ".",
+        "en_sim",
+        "live",
+        "failures",
+        "NoFailures",
+        "os",
+        "path",
+        "x",
+        "rs_exp",
+        "\x00",
+        " ",
+        "é",
+        __name__,
+        "BallEveryTime",
+        "PLAN",
+        "..",
+        "-",
+    ]
+    loaded = refused = 0
+    for _ in range(1000):
+        name = "".join(str(rng.choice(pieces)) for _ in range(int(rng.integers(0, 5))))
+        try:
+            plan = load_failure_plan(name, "scenario1", 1, 3)
+        except ConfigError as error:
+            assert str(error).startswith("episode.failures: ") and "\n" not in str(error)
+            refused += 1
+        else:
+            assert len(plan) >= 0
+            loaded += 1
+    assert loaded and refused

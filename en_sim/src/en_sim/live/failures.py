@@ -58,8 +58,8 @@ class NoFailures:
 def load_failure_plan(name: str, scenario: str, seed: int, attempts: int) -> FailurePlan:
     """The plan that ``name`` (``module:callable``, empty: none) makes for an episode.
 
-    Raises `ConfigError` naming ``episode.failures`` when the name cannot be loaded, and
-    passes on what the plan itself refuses (e.g. an unknown scenario).
+    Raises `ConfigError` naming ``episode.failures`` when the name cannot be loaded or
+    makes no plan, and passes on what the plan itself refuses (e.g. an unknown scenario).
     """
     if not name:
         return NoFailures()
@@ -68,10 +68,16 @@ def load_failure_plan(name: str, scenario: str, seed: int, attempts: int) -> Fai
         raise ConfigError(f"episode.failures: {name!r} is not of the form module:callable")
     try:
         factory = getattr(importlib.import_module(module_name), attribute)
-    except ImportError as error:
+    except (ImportError, TypeError, ValueError) as error:  # e.g. a relative or empty name
         raise ConfigError(f"episode.failures: cannot import {module_name!r}: {error}") from None
     except AttributeError:
         raise ConfigError(f"episode.failures: {module_name!r} has no {attribute!r}") from None
     if not callable(factory):
         raise ConfigError(f"episode.failures: {name!r} is not callable")
-    return factory(scenario=scenario, seed=seed, attempts=attempts)
+    try:
+        plan = factory(scenario=scenario, seed=seed, attempts=attempts)
+    except TypeError as error:  # not a plan's maker: it takes other arguments
+        raise ConfigError(f"episode.failures: {name!r} makes no plan: {error}") from None
+    if not (hasattr(plan, "__len__") and hasattr(plan, "__getitem__")):
+        raise ConfigError(f"episode.failures: {name!r} made a {type(plan).__name__}, not a plan")
+    return plan
