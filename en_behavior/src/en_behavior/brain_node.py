@@ -13,8 +13,11 @@ behaviour at ``~rate`` Hz of ROS time (simulated time when ``use_sim_time`` is s
   ``rs_msgs/BehaviourStatus`` reports arrive on ``behaviour/status``.
 
 The brain claims its robot name on the store (a second live brain of that name is
-refused) and keeps an experience the store refuses, retrying with a growing delay and
-saying so, instead of exiting (``en_behavior.storage.retrying``).
+refused) and keeps an experience the store refuses, in memory and in a journal fsynced
+beside the store (or in ``~store_journal_fallback``), retrying with a growing delay and
+saying so, instead of exiting (``en_behavior.storage.retrying``). At start it stores what
+a killed brain left in the journal before it learns; an SQLite store that is gone (its
+claim files remain) is refused, unless ``~new_store`` is set.
 
 Publishes ``recovery/decision``, ``recovery/experience`` and ``say``; serves
 ``recovery/statistics`` (``rs_msgs/GetStatistics``). After ``~attempts`` attempts it logs a
@@ -43,8 +46,18 @@ from en_behavior.ros_executor import TopicExecutor
 from en_behavior.ros_hearing import HearingCache
 from en_behavior.ros_perception import PerceptionCache
 from en_behavior.ros_reporter import RosRecoveryReporter
-from en_behavior.storage import StoreError, open_store, replay
+from en_behavior.storage import (
+    Backend,
+    Location,
+    StoreError,
+    default_robot_name,
+    open_store,
+    parse_location,
+    replay,
+)
+from en_behavior.storage.journal import ExperienceJournal
 from en_behavior.storage.retrying import RetryingStore
+from en_behavior.storage.robot_claim import refuse_gone_store
 from en_behavior.task import attempt_budget, build_task
 from rs_behavior_recovery.recoverer import Recoverer
 from rs_msgs.msg import SolutionStatistics
@@ -127,11 +140,26 @@ def remember(store: ExperienceStore, recoverer: Recoverer, handler: FailureHandl
         )
 
 
+def open_journal(location: Location, robot: str, fallback: str) -> ExperienceJournal | None:
+    """The journal of refused writes to the store at ``location``; None for a store in
+    memory, which refuses none."""
+    if location.backend is Backend.MEMORY or (
+        location.backend is Backend.SQLITE and location.path is None
+    ):
+        return None
+    return ExperienceJournal.for_store(location, robot, fallback or None)
+
+
 def main(argv: list[str] | None = None) -> None:
     built = start_node("brain", read_config, argv, settings=settings)
     try:
         config, recoverer = built.config, built.recoverer
-        store = open_store(config.experience_store, robot=config.robot_name or None)
+        location = parse_location(config.experience_store)
+        robot = config.robot_name or default_robot_name()
+        journal = open_journal(location, robot, config.store_journal_fallback)
+        if not config.new_store:  # never an empty store in place of one that is gone
+            refuse_gone_store(location, journal.files if journal is not None else [])
+        store = open_store(location.url or config.experience_store, robot=robot)
         claim_robot = getattr(store, "claim_robot", None)
         if claim_robot is not None:  # one live brain per robot name and store
             claim_robot()
@@ -158,9 +186,25 @@ def main(argv: list[str] | None = None) -> None:
         observation_wait=config.observation_wait,
         timing_origin=config.timing_origin,
     )
+    writes = RetryingStore(
+        store, reporter.store_fault, config.store_retry_first, config.store_retry_max, journal
+    )
+    handler.store = writes
+    try:
+        recovered = writes.recover()  # what a killed brain kept, before anything new
+    except OSError as error:
+        rospy.logfatal("%s: cannot read the journal %s: %s", rospy.get_name(), journal, error)
+        raise SystemExit(2) from error
+    if recovered:
+        rospy.loginfo(
+            "%s: %d experiences from the journal; %d still wait for the store",
+            rospy.get_name(),
+            recovered,
+            writes.waiting,
+        )
     if config.replay_experience:
         try:
-            remember(store, recoverer, handler)
+            remember(writes, recoverer, handler)
         except ValueError as error:  # a stored observation this recoverer cannot learn from
             rospy.logfatal(
                 "%s: cannot learn from the stored experience: %s (~replay_experience: false "
@@ -169,10 +213,6 @@ def main(argv: list[str] | None = None) -> None:
                 error,
             )
             raise SystemExit(2) from error
-    writes = RetryingStore(
-        store, reporter.store_fault, config.store_retry_first, config.store_retry_max
-    )
-    handler.store = writes
     executor = TopicExecutor()
     perception = PerceptionCache(config.perception_sources)
     heard_key = "symbols" if "+" in config.observation_key else config.observation_key

@@ -111,6 +111,12 @@ class BrainConfig:
     again; the experience is kept in memory meanwhile."""
     store_retry_max: float = 30.0
     """The delay doubles at every refusal up to this many seconds."""
+    store_journal_fallback: str = ""
+    """A second folder for the journal of refused experiences, used when the store's own
+    disk cannot take them (full); empty: none (``en_behavior.storage.journal``)."""
+    new_store: bool = False
+    """Start a new, empty SQLite store where one is gone (its claim files are still
+    there); false: such a store is refused at start."""
     hearing_topic: str = "heard"
     """What people say (``rs_msgs/Heard`` from rs_speech's listen node): a scene enters the
     memory under ``observation_key`` with its speaker as source, a command is the next

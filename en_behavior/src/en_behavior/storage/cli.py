@@ -4,6 +4,7 @@
     experience --db postgresql://rs_robot@127.0.0.1:5433/rs_experience stats --robot amigo
     experience --db-file /tmp/rs_experience_pg/url export fleet.csv
     experience import old_robot.csv            # the store named by RS_EXPERIENCE_URL
+    experience --db ~/.ros/experience.db init   # a new, empty store where one is gone
 
 The store is ``--db URL_OR_PATH``, else the URL in ``--db-file FILE`` (its first line;
 keep a password there, readable by you only), else ``RS_EXPERIENCE_URL``. Passwords are
@@ -58,6 +59,11 @@ def parser() -> argparse.ArgumentParser:
         "import", help="add the experiences of a CSV file (rows already stored are skipped)"
     )
     imported.add_argument("file", metavar="FILE.csv", type=Path)
+    commands.add_parser(
+        "init",
+        help="start a new, empty store on purpose (where a brain refuses to, because one "
+        "was there and is gone)",
+    )
     return main_parser
 
 
@@ -113,7 +119,11 @@ def import_(store: SqlExperienceStore, args: argparse.Namespace) -> None:
     )
 
 
-COMMANDS = {"stats": stats, "export": export, "import": import_}
+def init(store: SqlExperienceStore, args: argparse.Namespace) -> None:
+    print(f"the experience store {store.location} is ready; it holds {len(store)} experiences")
+
+
+COMMANDS = {"stats": stats, "export": export, "import": import_, "init": init}
 
 
 @entry_point("experience", StoreError)
@@ -127,7 +137,10 @@ def main(argv: list[str] | None = None) -> int:
             f"--db {location}: a store in memory holds nothing to look at and keeps nothing "
             "imported: give a database"
         )
-    if args.command != "import" and location.path is not None and not location.path.exists():
+    exists = location.path is not None and location.path.exists()
+    if args.command == "init" and exists:
+        raise StoreError(f"there is a store at {location.path} already: init starts none over it")
+    if args.command in ("stats", "export") and location.path is not None and not exists:
         raise StoreError(f"there is no store at {location.path}")
     if args.command == "import":  # all rows checked before a store is opened or created
         args.records = read_import(args.file)

@@ -31,3 +31,8 @@ class StoreReplacedError(StoreError):
 
 class RobotBusyError(StoreError):
     """Another live brain writes to this store under the same robot name."""
+
+
+class StoreGoneError(StoreError):
+    """An SQLite store that was there (its robots' claim files, or a journal, are beside
+    it) is missing: opening would start an empty store in its place without a word."""

@@ -10,12 +10,16 @@ stale claim), because the operating system or the database server drops it:
   which holds the holder's host, pid and start time;
 * PostgreSQL: a session advisory lock keyed by the schema and robot name, on a connection
   kept open for the claim's life; the holder is found in ``pg_stat_activity``.
+
+The SQLite claim files stay after their holders, so they also tell that a store was
+there: :func:`refuse_gone_store` refuses to start a new, empty store where one is missing.
 """
 
 from __future__ import annotations
 
 import datetime
 import fcntl
+import glob
 import os
 import re
 import socket
@@ -25,7 +29,7 @@ from pathlib import Path
 import sqlalchemy as sa
 from sqlalchemy.pool import NullPool
 
-from en_behavior.storage.errors import RobotBusyError
+from en_behavior.storage.errors import RobotBusyError, StoreGoneError
 from en_behavior.storage.location import Backend, Location
 
 CLAIM_NAMESPACE = 0x7273  # "rs": the first key of the advisory lock; the second: the name's
@@ -42,6 +46,26 @@ def lock_file(database: Path, robot: str) -> Path:
     """The claim's file beside ``database``: the name made safe, plus its checksum."""
     safe = re.sub(r"[^A-Za-z0-9_.-]", "_", robot)[:40]
     return database.with_name(f"{database.name}.robot-{safe}-{zlib.crc32(robot.encode()):08x}.lock")
+
+
+def claim_files(database: Path) -> list[Path]:
+    """The claim files of every robot that wrote to ``database``, sorted."""
+    return sorted(database.parent.glob(f"{glob.escape(database.name)}.robot-*.lock"))
+
+
+def refuse_gone_store(location: Location, evidence: list[Path] | None = None) -> None:
+    """``StoreGoneError`` if the SQLite store at ``location`` is missing although claim
+    files (or the files in ``evidence``, such as a journal) beside it show it was there."""
+    database = location.path
+    if database is None or database.exists():
+        return
+    found = claim_files(database) + [path for path in evidence or () if path.exists()]
+    if found:
+        raise StoreGoneError(
+            f"the experience store {database} is gone, but {found[0]} shows that it was "
+            f"there: put the file back, or start a new store on purpose with "
+            f"'experience --db {database} init' (or the brain's ~new_store: true)"
+        )
 
 
 class RobotClaim:
