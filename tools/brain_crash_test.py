@@ -57,9 +57,17 @@ LIFE = "=== a new life of the brain\n"
 class Graph:
     """The master, the world and the brain, in ``folder``."""
 
-    def __init__(self, folder: Path, seed: int, speed: float) -> None:
+    def __init__(
+        self,
+        folder: Path,
+        seed: int,
+        speed: float,
+        store: Path | None = None,
+        brain_parameters: tuple[str, ...] = (),
+    ) -> None:
         self.folder, self.seed = folder, seed
-        self.store, self.journal = folder / "experience.db", folder / "journal.jsonl"
+        self.store, self.journal = store or folder / "experience.db", folder / "journal.jsonl"
+        self.brain_parameters = brain_parameters
         port = free_port()
         self.env = {
             **os.environ,
@@ -102,7 +110,7 @@ class Graph:
         self.brain = self._spawn(
             ["rosrun", "en_behavior", "brain", f"_experience_store:={self.store}"]
             + [f"_robot_name:={ROBOT}", f"_seed:={self.seed + self.lives}"]
-            + [f"_attempts:={attempts}", "_exit_when_done:=true"],
+            + [f"_attempts:={attempts}", "_exit_when_done:=true", *self.brain_parameters],
             "brain",
         )
 
