@@ -42,7 +42,9 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from brain_crash_test import LIFE, ROOT, Graph, check, stored  # noqa: E402
+from brain_crash_test import LIFE, ROBOT, ROOT, Graph, check, key, outcomes, stored  # noqa: E402
+from en_behavior.storage import parse_location  # noqa: E402
+from en_behavior.storage.journal import ExperienceJournal  # noqa: E402
 
 FAULTS = ("disk-full", "deleted")
 STORE_DISK = "4m"
@@ -95,31 +97,40 @@ def wait_for_stores(graph: Graph, more: int, timeout: float = 180.0) -> None:
         time.sleep(0.5)
 
 
-def last_attempt(graph: Graph) -> int:
-    """The highest attempt in the store or in the brain's journal (both places)."""
-    from en_behavior.storage import parse_location
-    from en_behavior.storage.journal import ExperienceJournal
+def journal_of(graph: Graph, second_only: bool = False) -> ExperienceJournal:
+    """The brain's journal (both places, or only the second)."""
+    journal = ExperienceJournal.for_store(
+        parse_location(graph.store), ROBOT, graph.folder / "second"
+    )
+    if second_only:
+        journal.files = journal.files[1:]
+    return journal
 
-    second = graph.folder / "second"
-    journal = ExperienceJournal.for_store(parse_location(graph.store), "crash_brain", second)
+
+def last_attempt(graph: Graph) -> int:
+    """The highest attempt in the store or in the brain's journal."""
     attempts = [e.attempt for e in stored(graph)]
-    attempts += [entry.experience.attempt for entry in journal.read().entries]
+    attempts += [entry.experience.attempt for entry in journal_of(graph).read().entries]
     return max(attempts, default=0)
 
 
 class Run:
     """The kills of one fault, and the end of every life (a kill or a refusal)."""
 
-    def __init__(self, graph: Graph, fault: str, seed: int, between: tuple[float, float]) -> None:
+    def __init__(self, graph: Graph, fault: str, seed: int, lasting: tuple[float, float]) -> None:
         self.graph, self.fault = graph, fault
         self.rng = np.random.default_rng(seed)
-        self.between = between
+        self.lasting = lasting
         self.ends: list[float] = []
         self.kills = 0
         self.refusals: list[bool] = []
+        self.second_place: list[int] = []
+        self.faults: list[tuple[float, float]] = []
+        """Wall times from each fault's start until the store takes writes again."""
+        """Experiences in the journal's second place at each first kill on a full disk."""
 
     def pause(self) -> None:
-        time.sleep(float(self.rng.uniform(*self.between)))
+        time.sleep(float(self.rng.uniform(*self.lasting)))
 
     def kill(self) -> None:
         if self.graph.brain is not None and self.graph.brain.poll() is not None:
@@ -148,13 +159,16 @@ class Run:
         time.sleep(float(self.rng.uniform(0.0, 2.0)))
         if self.fault == "disk-full":
             filler = fill(graph.store.parent)
+            began = time.time()
             self.pause()
             self.kill()
+            self.second_place.append(len(journal_of(graph, second_only=True).read().entries))
             graph.start_brain(attempts=10**6)  # on the full disk
             self.pause()
             self.kill()
             filler.unlink()
         else:
+            began = time.time()
             backup = graph.folder / "backup.db"
             os.link(graph.store, backup)
             graph.store.unlink()
@@ -163,8 +177,24 @@ class Run:
             self.refused_start()
             os.link(backup, graph.store)  # put back
             backup.unlink()
+        self.faults.append((began, time.time()))
         attempts = 10**6 if final is None else last_attempt(graph) + final
         graph.start_brain(attempts=attempts)
+
+
+def fault_figures(graph: Graph, faults: list[tuple[float, float]]) -> dict[str, int]:
+    """Outcomes the world reported while the store refused writes, and how many of them
+    are stored (the rest: heard by no brain, see ``check``)."""
+    keys = {key(e.stamp) for e in stored(graph)}
+    during = [
+        o
+        for o in outcomes(graph)
+        if not o["abandoned"] and any(start <= o["wall"] < end for start, end in faults)
+    ]
+    return {
+        "reported_during_faults": len(during),
+        "stored_of_those": sum(1 for o in during if key(o["failed_at"]) in keys),
+    }
 
 
 def journal_figures(graph: Graph) -> dict[str, int]:
@@ -183,7 +213,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0, help="seed of the moments")
     parser.add_argument("--last", type=int, default=5, help="attempts of the last life")
     parser.add_argument("--speed", type=float, default=10.0, help="simulated s per wall s")
-    parser.add_argument("--between", type=float, nargs=2, default=(3.0, 8.0), metavar="S")
+    parser.add_argument(
+        "--lasting",
+        type=float,
+        nargs=2,
+        default=(10.0, 25.0),
+        metavar="S",
+        help="wall s from a fault (or a restart in it) to the kill (default 10 25)",
+    )
     parser.add_argument("--in-flight", type=float, default=0.5, help="wall s (default 0.5)")
     parser.add_argument("--metrics", type=Path, default=ROOT / "results" / "metrics.csv")
     parser.add_argument("--keep", action="store_true", help="keep the folder of the run")
@@ -206,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
                 "_store_retry_max:=2.0",
             ),
         )
-        run = Run(graph, args.fault, args.seed, tuple(args.between))
+        run = Run(graph, args.fault, args.seed, tuple(args.lasting))
         try:
             graph.start_brain(attempts=10**6)
             for n in range(args.cycles):
@@ -219,16 +256,18 @@ def main(argv: list[str] | None = None) -> int:
         finally:
             graph.stop()
         result = check(graph, run.ends, args.in_flight)
-        figures = journal_figures(graph)
+        figures = {**fault_figures(graph, run.faults), **journal_figures(graph)}
     wall = time.monotonic() - started
     ok = all(run.refusals) and not (result["false"] or result["duplicates"] or result["lost"])
     ok = ok and figures["not_journaled"] == 0
     name = args.fault.replace("-", "_")
     print(f"brain.{name}_kills = {run.kills} SIGKILLs in {wall:.0f} s ({graph.lives} lives)")
-    for key, value in {**result, **figures}.items():
-        print(f"  {key}: {value if isinstance(value, int) else len(value)} {value or ''}")
+    for figure, value in {**result, **figures}.items():
+        print(f"  {figure}: {value if isinstance(value, int) else len(value)} {value or ''}")
     if run.refusals:
         print(f"  gone store refused: {sum(run.refusals)} of {len(run.refusals)} starts")
+    if run.second_place:
+        print(f"  in the second place at the first kill of each full disk: {run.second_place}")
     print(f"brain store-fault test ({args.fault}):", "PASSED" if ok else "FAILED", folder)
     if not args.keep:
         shutil.rmtree(folder, ignore_errors=True)
@@ -244,7 +283,8 @@ def main(argv: list[str] | None = None) -> int:
             (f"brain.{name}_false_experiences", len(result["false"]), "attempts"),
             (f"brain.{name}_duplicates", len(result["duplicates"]), "attempts"),
             (f"brain.{name}_lost", len(result["lost"]), "attempts"),
-            (f"brain.{name}_from_journal", figures["from_journal"], "attempts"),
+            (f"brain.{name}_reported_in_fault", figures["reported_during_faults"], "attempts"),
+            (f"brain.{name}_stored_of_fault", figures["stored_of_those"], "attempts"),
         ],
     )
     return 0 if ok else 1

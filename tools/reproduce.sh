@@ -31,6 +31,10 @@ echo "benchmarks -> $METRICS"
 "$PYTHON" tools/benchmark_store.py --metrics "$METRICS"
 "$PYTHON" tools/crash_test.py --metrics "$METRICS"
 nice -n 5 "$PYTHON" tools/brain_crash_test.py --metrics "$METRICS" || echo "brain crash test: a check failed (figures above)"
+for fault in disk-full deleted; do
+  nice -n 5 "$PYTHON" tools/brain_store_fault_test.py --fault "$fault" --metrics "$METRICS" ||
+    echo "brain store-fault test ($fault): a check failed (figures above)"
+done
 "$PYTHON" tools/benchmark_perception.py --dataset "$ROOT/data/dataset" --metrics "$METRICS"
 "$PYTHON" tools/benchmark_node_load.py --dataset "$ROOT/data/dataset" \
   --templates "$ROOT/data/perception/templates.npz" --repeats 3 --metrics "$METRICS"

@@ -98,6 +98,16 @@ TARGETS: tuple[Target, ...] = (
         high=0.0,
     ),
     Target(("brain.crash_lost",), "20 kills of the brain: none it heard lost", high=0.0),
+    Target(
+        ("brain.disk_full_lost", "brain.deleted_lost"),
+        "kills of the brain while its store's disk is full or the store deleted: none lost",
+        high=0.0,
+    ),
+    Target(
+        ("brain.disk_full_false_experiences", "brain.deleted_false_experiences"),
+        "the same kills: none false",
+        high=0.0,
+    ),
     Target(("symbolic.calibrated.decision_ms",), "at most 2 ms", high=2.0),
     Target(("speech.clean.held_out_sentence_accuracy",), "at least 0.9", low=0.9),
     Target(("speech.clean.held_out_wer",), "at most 0.05", high=0.05),
