@@ -245,16 +245,21 @@ def crash(graph: Graph, kills: int, seed: int, last: int, low: float, high: floa
     return moments
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--kills", type=int, default=20, help="SIGKILLs (default 20)")
+def add_run_arguments(parser: argparse.ArgumentParser) -> None:
+    """The options of a run of kills: seed, the last life, speed, in flight, output."""
     parser.add_argument("--seed", type=int, default=0, help="seed of the kill moments")
     parser.add_argument("--last", type=int, default=5, help="attempts of the last life")
     parser.add_argument("--speed", type=float, default=10.0, help="simulated s per wall s")
-    parser.add_argument("--between", type=float, nargs=2, default=(3.0, 12.0), metavar="S")
     parser.add_argument("--in-flight", type=float, default=0.5, help="wall s (default 0.5)")
     parser.add_argument("--metrics", type=Path, default=ROOT / "results" / "metrics.csv")
     parser.add_argument("--keep", action="store_true", help="keep the folder of the run")
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--kills", type=int, default=20, help="SIGKILLs (default 20)")
+    parser.add_argument("--between", type=float, nargs=2, default=(3.0, 12.0), metavar="S")
+    add_run_arguments(parser)
     args = parser.parse_args(argv)
     folder = Path(tempfile.mkdtemp(prefix="rs_brain_crash_"))
     started = time.monotonic()

@@ -42,7 +42,17 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from brain_crash_test import LIFE, ROBOT, ROOT, Graph, check, key, outcomes, stored  # noqa: E402
+from brain_crash_test import (
+    LIFE,
+    ROBOT,
+    ROOT,
+    Graph,
+    add_run_arguments,
+    check,
+    key,
+    outcomes,
+    stored,
+)  # noqa: E402
 from en_behavior.storage import parse_location  # noqa: E402
 from en_behavior.storage.journal import ExperienceJournal  # noqa: E402
 
@@ -210,9 +220,6 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--fault", choices=FAULTS, required=True)
     parser.add_argument("--cycles", type=int, default=3, help="faults (default 3)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the moments")
-    parser.add_argument("--last", type=int, default=5, help="attempts of the last life")
-    parser.add_argument("--speed", type=float, default=10.0, help="simulated s per wall s")
     parser.add_argument(
         "--lasting",
         type=float,
@@ -221,9 +228,7 @@ def main(argv: list[str] | None = None) -> int:
         metavar="S",
         help="wall s from a fault (or a restart in it) to the kill (default 10 25)",
     )
-    parser.add_argument("--in-flight", type=float, default=0.5, help="wall s (default 0.5)")
-    parser.add_argument("--metrics", type=Path, default=ROOT / "results" / "metrics.csv")
-    parser.add_argument("--keep", action="store_true", help="keep the folder of the run")
+    add_run_arguments(parser)
     args = parser.parse_args(argv)
     folder = Path(tempfile.mkdtemp(prefix="rs_brain_fault_"))
     started = time.monotonic()
