@@ -33,7 +33,8 @@ if TYPE_CHECKING:
 GRID450 = "grid450"
 HUE_DEPTH = "hue_depth"
 HUE_DEPTH_DOORWAY = "hue_depth_doorway"
-KINDS = (GRID450, HUE_DEPTH, HUE_DEPTH_DOORWAY)
+OBJECTS = "objects"
+KINDS = (GRID450, HUE_DEPTH, HUE_DEPTH_DOORWAY, OBJECTS)
 """The feature sets (``rs_behavior_recovery.non_symbolic.features.FeatureSet``)."""
 _dataset: Dataset | None = None
 _kind = GRID450

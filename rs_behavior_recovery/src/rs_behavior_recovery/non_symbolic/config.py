@@ -16,7 +16,9 @@ from rs_behavior_recovery.ground_truth.exploration import (
     ExplorationScheme,
     make_exploration,
 )
+from rs_behavior_recovery.non_symbolic.evidence import StateRule
 from rs_behavior_recovery.non_symbolic.features import FeatureConfig
+from rs_behavior_recovery.non_symbolic.object_sets import ObjectView, SetWeights
 from rs_behavior_recovery.non_symbolic.selection import (
     Criteria,
     ExperienceSelector,
@@ -34,6 +36,8 @@ class ValueRule(enum.Enum):
     """The rewards of the failure's discovered state (:mod:`.discovery`)."""
     VIEWS = "views"
     """Discovered states in several views, the best-predicting one deciding (:mod:`.views`)."""
+    OBJECTS = "objects"
+    """Discovered states on segment sets in views of the scene (:mod:`.objects_batch`)."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -77,6 +81,18 @@ class NonSymbolicConfig:
     kin_rate: float = 0.75
     """``kin``: the least success rate of the kin's best solution for its record to be
     taken."""
+    object_views: str = "scene+door"
+    """``rule: objects``: the views of the segment sets, ``+``-separated (scene: every
+    segment; door: those in front of the doorway); the first wins ties."""
+    state_rule: StateRule = StateRule.EVIDENCE
+    """``rule: objects``: a failure's state by the evidence of every stored snapshot
+    (:mod:`.evidence`) or by the nearest within ``radius``."""
+    bandwidth: float = 0.3
+    """``state_rule: evidence``: the kernel's width, in matching-distance units."""
+    concentration: float = 1.5
+    """``state_rule: evidence``: a new state's evidence (the process's alpha)."""
+    set_weights: SetWeights = dataclasses.field(default_factory=SetWeights)
+    """``rule: objects``: how a segment's descriptor counts in the matching."""
     features: FeatureConfig = dataclasses.field(default_factory=FeatureConfig)
     """The feature set (grid450: the histograms of 5.1, 450 values; hue_depth; or
     hue_depth_doorway)."""
@@ -88,6 +104,10 @@ class NonSymbolicConfig:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "rule", ValueRule(self.rule))
+        object.__setattr__(self, "state_rule", StateRule(self.state_rule))
+        self.object_view_list()  # validates the object views
+        if not self.bandwidth > 0 or not self.concentration > 0:
+            raise ValueError("need bandwidth > 0 and concentration > 0")
         self.selector()  # validates the selection values
         make_exploration(self.exploration)
         if not self.radius > 0:
@@ -121,6 +141,17 @@ class NonSymbolicConfig:
         if not views:
             raise ValueError(f"views: name at least one view (known: {known})")
         return tuple(views)
+
+    def object_view_list(self) -> tuple[ObjectView, ...]:
+        """The views of ``rule: objects``."""
+        known = ", ".join(view.value for view in ObjectView)
+        names = [part.strip() for part in self.object_views.split("+") if part.strip()]
+        for name in names:
+            if name not in {view.value for view in ObjectView}:
+                raise ValueError(f"object_views: unknown view {name!r} (known: {known})")
+        if not names:
+            raise ValueError(f"object_views: name at least one view (known: {known})")
+        return tuple(ObjectView(name) for name in names)
 
     def kin_config(self) -> KinConfig | None:
         """The kin's guidance of ``rule: views`` (None: off)."""
@@ -171,12 +202,25 @@ VIEWS = {
 the near-hue view of what stands in front of the doorway (0.08), the least predictive
 log-loss deciding (:mod:`.views`), a young state guided by its kin (:mod:`.kin`);
 ``config/views.yaml``, the robot's default."""
+OBJECTS = {
+    "features.kind": "objects",
+    "rule": ValueRule.OBJECTS.value,
+    "object_views": "scene+door",
+    "state_rule": StateRule.EVIDENCE.value,
+    "exploration.scheme": ExplorationScheme.EGREEDY.value,
+    "exploration.epsilon": 0.02,
+}
+"""``objects``: the snapshot's segments (:mod:`.objects`) compared as sets
+(:mod:`.object_sets`) in the whole scene and in front of the doorway, states discovered
+on evidence (:mod:`.evidence`), the least predictive log-loss deciding
+(:mod:`.objects_batch`)."""
 PRESETS: dict[str, dict] = {
     "dynamic": {"selection": SelectionMode.DYNAMIC.value},
     "all": {"selection": SelectionMode.ALL.value},
     "kN": {"selection": SelectionMode.ALL.value},
     "discovery": DISCOVERY,
     "views": VIEWS,
+    "objects": OBJECTS,
 }
 """Named presets of a method (``non_symbolic/<name>``): the selections of figure 5.4,
 ``dynamic``, ``all`` or ``kN`` (k = N, every experience); and ``discovery`` and ``views``,

@@ -20,6 +20,7 @@ from rs_behavior_recovery.non_symbolic.situations import (
     SituationDistances,
     load_situation_distances,
 )
+from rs_behavior_recovery.non_symbolic.objects_batch import ObjectsBatch
 from rs_behavior_recovery.non_symbolic.views import ViewsBatch
 
 
@@ -28,12 +29,27 @@ def batch_learner(
     n_runs: int,
     random_state: Any = None,
     distances: SituationDistances | np.ndarray | None = None,
-) -> NonSymbolicBatch | DiscoveryBatch | ViewsBatch:
+) -> NonSymbolicBatch | DiscoveryBatch | ViewsBatch | ObjectsBatch:
     """A batch learner; without ``distances``, from ``config.situation_features``."""
     if distances is None:
         distances = load_situation_distances(config.situation_features, config.features.n_features)
     elif not isinstance(distances, SituationDistances):
         distances = SituationDistances(distances, config.features.n_features)
+    if config.rule is ValueRule.OBJECTS:
+        return ObjectsBatch(
+            distances.features,
+            config.object_view_list(),
+            config.features.objects,
+            config.set_weights,
+            make_exploration(config.exploration),
+            config.state_rule,
+            config.radius,
+            config.bandwidth,
+            config.concentration,
+            n_runs,
+            random_state=random_state,
+            kin=config.kin_config(),
+        )
     if config.rule is ValueRule.VIEWS:
         return ViewsBatch(
             distances.features,

@@ -39,6 +39,7 @@ import numpy as np
 
 from rs_behavior_recovery.non_symbolic.doorway import DoorwayConfig
 from rs_behavior_recovery.non_symbolic.errors import SnapshotError
+from rs_behavior_recovery.non_symbolic.objects import ObjectsConfig, object_features
 from rs_behavior_recovery.non_symbolic.hue_depth import (
     HueDepthConfig,
     hue_depth_doorway_features,
@@ -55,6 +56,8 @@ class FeatureSet(enum.Enum):
     """Hue x depth of the pixels nearer than 3 m, wherever they are (40 values)."""
     HUE_DEPTH_DOORWAY = "hue_depth_doorway"
     """``hue_depth``, then the same of the near pixels in front of the doorway (80 values)."""
+    OBJECTS = "objects"
+    """The snapshot's segments, each described alone (:mod:`.objects`, 60 values)."""
 
 
 class EmptyArea(enum.Enum):
@@ -85,6 +88,8 @@ class FeatureConfig:
     """The layout of ``kind: hue_depth`` (and of each half of ``hue_depth_doorway``)."""
     doorway: DoorwayConfig = dataclasses.field(default_factory=DoorwayConfig)
     """How ``kind: hue_depth_doorway`` finds the doorway and what stands in front of it."""
+    objects: ObjectsConfig = dataclasses.field(default_factory=ObjectsConfig)
+    """How ``kind: objects`` segments the snapshot and describes its segments."""
 
     def __post_init__(self) -> None:
         if self.grid < 1 or self.depth_bins < 1 or not 1 <= self.colour_bins <= 256:
@@ -112,6 +117,8 @@ class FeatureConfig:
             return self.hue_depth.n_features
         if self.kind is FeatureSet.HUE_DEPTH_DOORWAY:
             return 2 * self.hue_depth.n_features
+        if self.kind is FeatureSet.OBJECTS:
+            return self.objects.n_features
         return self.grid * self.grid * self.area_size
 
 
@@ -128,6 +135,8 @@ def snapshot_features(
         return hue_depth_features(colour, depth, config.hue_depth)
     if config.kind is FeatureSet.HUE_DEPTH_DOORWAY:
         return hue_depth_doorway_features(colour, depth, config.hue_depth, config.doorway)
+    if config.kind is FeatureSet.OBJECTS:
+        return object_features(colour, depth, config.objects, config.doorway)
     height, width = depth.shape
     n_areas, c = config.grid**2, config.colour_bins
     area = _area_map(height, width, config.grid)
