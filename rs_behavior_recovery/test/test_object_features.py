@@ -79,7 +79,7 @@ def test_the_set_distance_is_the_optimal_assignment_with_unmatched_segments():
         cost[: a.shape[0], b.shape[0] :] = missing
         cost[a.shape[0] :, : b.shape[0]] = missing
         rows, cols = linear_sum_assignment(cost)
-        assert got[q, n] == pytest.approx(cost[rows, cols].sum())
+        assert got[q, n] == pytest.approx(cost[rows, cols].sum(), abs=1e-6)
 
 
 def test_a_distractor_on_the_side_costs_one_segment_and_the_door_view_drops_it():

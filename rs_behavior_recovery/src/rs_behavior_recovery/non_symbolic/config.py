@@ -81,15 +81,16 @@ class NonSymbolicConfig:
     kin_rate: float = 0.75
     """``kin``: the least success rate of the kin's best solution for its record to be
     taken."""
-    object_views: str = "scene+door"
+    object_views: str = "scene+front+front_shape"
     """``rule: objects``: the views of the segment sets, ``+``-separated (scene: every
-    segment; door: those in front of the doorway); the first wins ties."""
+    segment; door: those in front of the doorway; front: the one of them nearest the robot;
+    front_shape: that one without its colour); the first wins ties."""
     state_rule: StateRule = StateRule.EVIDENCE
     """``rule: objects``: a failure's state by the evidence of every stored snapshot
     (:mod:`.evidence`) or by the nearest within ``radius``."""
-    bandwidth: float = 0.3
+    bandwidth: float = 0.4
     """``state_rule: evidence``: the kernel's width, in matching-distance units."""
-    concentration: float = 1.5
+    concentration: float = 0.5
     """``state_rule: evidence``: a new state's evidence (the process's alpha)."""
     set_weights: SetWeights = dataclasses.field(default_factory=SetWeights)
     """``rule: objects``: how a segment's descriptor counts in the matching."""
@@ -205,7 +206,7 @@ log-loss deciding (:mod:`.views`), a young state guided by its kin (:mod:`.kin`)
 OBJECTS = {
     "features.kind": "objects",
     "rule": ValueRule.OBJECTS.value,
-    "object_views": "scene+door",
+    "object_views": "scene+front+front_shape",
     "state_rule": StateRule.EVIDENCE.value,
     "exploration.scheme": ExplorationScheme.EGREEDY.value,
     "exploration.epsilon": 0.02,

@@ -11,20 +11,20 @@ cost of matching their segments one to one (:func:`set_distance_rows`):
 - a segment left unmatched costs ``missing``.
 
 With ``S`` slots on each side, absent slots count as dummies, so the least cost over the
-``S!`` pairings of the slots is the optimal assignment (what ``scipy.optimize.
+pairings of the slots (a dynamic programme over subsets) is the optimal assignment (what ``scipy.optimize.
 linear_sum_assignment`` finds on the padded cost matrix), computed for every stored
 snapshot at once. A distractor on the side is one segment among the others: it adds at
 most ``missing`` when unmatched, and nothing where both snapshots hold it.
 
 A view (:class:`ObjectView`) may keep only the segments in front of the doorway (their
-offset along the wall at most ``door_half_width``); the others are left out of both sets.
+offset along the wall at most ``door_half_width``), or only the one of them nearest the
+robot; the others are left out of both sets.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import enum
-import itertools
 
 import numpy as np
 
@@ -39,6 +39,12 @@ class ObjectView(enum.Enum):
     """Every segment."""
     DOOR = "door"
     """The segments in front of the doorway (``door_half_width``)."""
+    FRONT = "front"
+    """The segment in front of the doorway nearest the robot (what blocks it, else what
+    stands behind it), by its colour, size, shape and distance out from the wall (not its
+    offset along it)."""
+    FRONT_SHAPE = "front_shape"
+    """``front`` without its colour."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -47,9 +53,9 @@ class SetWeights:
 
     colour: float = 1.0
     """Per unit of the square-rooted hue distribution (two hues apart: sqrt(2))."""
-    size: float = 1.0
+    size: float = 2.0
     """Per metre of width and height, and per square-rooted m^2 of area."""
-    shape: float = 1.0
+    shape: float = 2.0
     """Per unit of the bounding box's fill."""
     position: float = 1.0
     """Per metre of offset along the wall and out from it."""
@@ -75,14 +81,19 @@ def segment_points(
     h = config.hue_bins
     present = slots[:, :, 0] > 0.5
     lateral = slots[:, :, h + 5]
-    if view is ObjectView.DOOR:
+    if view is not ObjectView.SCENE:
         present &= np.abs(lateral) <= weights.door_half_width
+    front = view in (ObjectView.FRONT, ObjectView.FRONT_SHAPE)
+    if front:  # the one nearest the robot: the largest distance out from the wall
+        out = np.where(present, slots[:, :, h + 6], -np.inf)
+        nearest = np.argmax(out, axis=1)
+        present &= np.arange(config.max_segments)[None, :] == nearest[:, None]
     scale = np.concatenate(
         [
-            np.full(h, weights.colour),
+            np.full(h, 0.0 if view is ObjectView.FRONT_SHAPE else weights.colour),
             np.full(3, weights.size),
             [weights.shape],
-            np.full(2, weights.position),
+            [0.0 if front else weights.position, weights.position],
         ]
     )
     points = slots[:, :, 1:] * scale
@@ -100,19 +111,38 @@ def set_distance_rows(
 
     ``query`` (q, S, D), ``query_present`` (q, S); ``points`` (n, S, D), ``present`` (n, S).
     """
-    slots = points.shape[1]
-    # Pair costs (q, n, S, S): matched, capped at leaving both unmatched; one absent: the
-    # present one unmatched; both absent: nothing.
-    diff = query[:, None, :, None, :] - points[None, :, None, :, :]
-    matched = np.minimum(np.sqrt(np.einsum("qnijd,qnijd->qnij", diff, diff)), 2.0 * missing)
-    a = query_present[:, None, :, None]
-    b = present[None, :, None, :]
-    cost = np.where(a & b, matched, np.where(a | b, missing, 0.0))
-    best = np.full(cost.shape[:2], np.inf)
-    rows = np.arange(slots)
-    for pairing in itertools.permutations(range(slots)):
-        best = np.minimum(best, cost[:, :, rows, list(pairing)].sum(axis=2))
-    return best
+    q, slots, dims = query.shape
+    n = points.shape[0]
+    # Squared pair distances by one product (|a|^2 + |b|^2 - 2 a.b), (q, S, n, S).
+    flat = points.reshape(n * slots, dims)
+    squared = (
+        np.einsum("qsd,qsd->qs", query, query)[:, :, None]
+        + np.einsum("md,md->m", flat, flat)[None, None, :]
+        - 2.0 * query @ flat.T
+    ).reshape(q, slots, n, slots)
+    # Pair costs (S query, S stored, q, n): matched, capped at leaving both unmatched; one
+    # absent: the present one unmatched; both absent: nothing.
+    matched = np.minimum(np.sqrt(np.maximum(squared, 0.0)), 2.0 * missing)
+    a = query_present[:, :, None, None]
+    b = present[None, None, :, :]
+    cost = np.where(a & b, matched, missing * (a ^ b)).transpose(1, 3, 0, 2).copy()
+    # The least-cost pairing of the slots: a dynamic programme over the stored slots
+    # already taken (the query's slots in order), 2^S subsets instead of S! pairings.
+    best: dict[int, np.ndarray] = {0: np.zeros((q, n))}
+    for i in range(slots):
+        step: dict[int, np.ndarray] = {}
+        for taken, total in best.items():
+            for j in range(slots):
+                if taken >> j & 1:
+                    continue
+                value = total + cost[i, j]
+                key = taken | 1 << j
+                if key in step:
+                    np.minimum(step[key], value, out=step[key])
+                else:
+                    step[key] = value
+        best = step
+    return best[(1 << slots) - 1]
 
 
 class SetDistances:
