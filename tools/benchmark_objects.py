@@ -42,7 +42,9 @@ from rs_behavior_recovery.non_symbolic.object_sets import (
 OBJECTS = FeatureConfig("objects")
 
 
-def entrance(height: int = 480, width: int = 640, yaw: float = 0.2) -> tuple[np.ndarray, np.ndarray]:
+def entrance(
+    height: int = 480, width: int = 640, yaw: float = 0.2
+) -> tuple[np.ndarray, np.ndarray]:
     """A wall 3.8 m away with a 1 m opening, a red box 1.8 m away in front of it and a
     blue one 0.85 m beside it, the floor in the bottom rows."""
     t = (np.arange(width) - (width - 1) / 2.0) / column_focal(width, DoorwayConfig())
@@ -82,7 +84,9 @@ def time_decide(stored: np.ndarray, query: np.ndarray, repeats: int, decisions: 
     ]
     n_states = 13
     states = rng.integers(0, n_states, size=(1, stored.shape[0]))
-    exploration = make_exploration(ExplorationConfig(scheme=ExplorationScheme.EGREEDY, epsilon=0.02))
+    exploration = make_exploration(
+        ExplorationConfig(scheme=ExplorationScheme.EGREEDY, epsilon=0.02)
+    )
     table = rng.random((n_states + 1, 4))
     medians = []
     for _ in range(repeats):
@@ -125,7 +129,10 @@ def main(argv: list[str] | None = None) -> int:
     stored = pool[rng.integers(0, pool.shape[0], size=args.experiences)]
     stored = stored + np.where(stored != 0, rng.normal(0, 0.02, stored.shape), 0.0)
     decide = time_decide(stored, pool[0], args.repeats, args.decisions)
-    print(f"describe one {frames[0][1].shape[1]}x{frames[0][1].shape[0]} snapshot: {describe:.2f} ms median")
+    print(
+        f"describe one {frames[0][1].shape[1]}x{frames[0][1].shape[0]} snapshot: "
+        f"{describe:.2f} ms median"
+    )
     print(f"one decision with {args.experiences} stored experiences: {decide:.2f} ms median")
     return 0
 

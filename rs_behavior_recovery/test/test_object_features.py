@@ -108,3 +108,17 @@ def test_evidence_joins_the_state_with_the_most_near_snapshots_not_the_nearest_o
     # No experience: the first state.
     state, new = evidence_states(np.zeros((2, 0)), np.zeros((2, 0), int), np.zeros(2, int), 0.3, 1)
     assert state.tolist() == [0, 0] and new.all()
+
+
+def test_sets_of_one_segment_take_the_short_way_to_the_same_distance():
+    rng = np.random.default_rng(5)
+    points, present = random_sets(rng, 40)
+    first = np.argmax(present, axis=1)
+    one = present & (np.arange(4)[None] == first[:, None])
+    points = np.where(one[:, :, None], points, 0.0)
+    short = set_distance_rows(points[:6], one[:6], points, one, 0.9)
+    # The full programme: one more stored set of four segments sends every row through it.
+    many = np.concatenate([one, np.ones((1, 4), bool)])
+    full = set_distance_rows(points[:6], one[:6], np.concatenate([points, points[:1]]), many, 0.9)
+    full = full[:, :40]
+    np.testing.assert_allclose(short, full, atol=1e-6)

@@ -81,14 +81,15 @@ class NonSymbolicConfig:
     kin_rate: float = 0.75
     """``kin``: the least success rate of the kin's best solution for its record to be
     taken."""
-    object_views: str = "scene+front+front_shape"
+    object_views: str = "scene+front+front_shape:0.18"
     """``rule: objects``: the views of the segment sets, ``+``-separated (scene: every
     segment; door: those in front of the doorway; front: the one of them nearest the robot;
-    front_shape: that one without its colour); the first wins ties."""
+    front_shape: that one without its colour), each optionally ``view:bandwidth``; the
+    first wins ties."""
     state_rule: StateRule = StateRule.EVIDENCE
     """``rule: objects``: a failure's state by the evidence of every stored snapshot
     (:mod:`.evidence`) or by the nearest within ``radius``."""
-    bandwidth: float = 0.4
+    bandwidth: float = 0.3
     """``state_rule: evidence``: the kernel's width, in matching-distance units."""
     concentration: float = 0.5
     """``state_rule: evidence``: a new state's evidence (the process's alpha)."""
@@ -143,16 +144,28 @@ class NonSymbolicConfig:
             raise ValueError(f"views: name at least one view (known: {known})")
         return tuple(views)
 
-    def object_view_list(self) -> tuple[ObjectView, ...]:
-        """The views of ``rule: objects``."""
+    def object_view_list(self) -> tuple[tuple[ObjectView, float], ...]:
+        """The views of ``rule: objects`` and their bandwidths (0: ``bandwidth``)."""
         known = ", ".join(view.value for view in ObjectView)
-        names = [part.strip() for part in self.object_views.split("+") if part.strip()]
-        for name in names:
+        views = []
+        for part in (part.strip() for part in self.object_views.split("+")):
+            if not part:
+                continue
+            name, _, width = part.partition(":")
             if name not in {view.value for view in ObjectView}:
                 raise ValueError(f"object_views: unknown view {name!r} (known: {known})")
-        if not names:
+            try:
+                value = float(width) if width else 0.0
+            except ValueError:
+                raise ValueError(
+                    f"object_views: bandwidth of {name!r} is not a number: {width!r}"
+                ) from None
+            if value < 0:
+                raise ValueError(f"object_views: bandwidth of {name!r} must be positive")
+            views.append((ObjectView(name), value))
+        if not views:
             raise ValueError(f"object_views: name at least one view (known: {known})")
-        return tuple(ObjectView(name) for name in names)
+        return tuple(views)
 
     def kin_config(self) -> KinConfig | None:
         """The kin's guidance of ``rule: views`` (None: off)."""
@@ -206,15 +219,19 @@ log-loss deciding (:mod:`.views`), a young state guided by its kin (:mod:`.kin`)
 OBJECTS = {
     "features.kind": "objects",
     "rule": ValueRule.OBJECTS.value,
-    "object_views": "scene+front+front_shape",
+    "object_views": "scene+front+front_shape:0.18",
+    "bandwidth": 0.3,
+    "concentration": 0.5,
+    "kin": True,
     "state_rule": StateRule.EVIDENCE.value,
     "exploration.scheme": ExplorationScheme.EGREEDY.value,
     "exploration.epsilon": 0.02,
 }
 """``objects``: the snapshot's segments (:mod:`.objects`) compared as sets
-(:mod:`.object_sets`) in the whole scene and in front of the doorway, states discovered
+(:mod:`.object_sets`) in the whole scene and by the segment in front of the doorway
+nearest the robot (with and without its colour; bandwidth 0.18 there), states discovered
 on evidence (:mod:`.evidence`), the least predictive log-loss deciding
-(:mod:`.objects_batch`)."""
+(:mod:`.objects_batch`), a young state guided by its kin (:mod:`.kin`)."""
 PRESETS: dict[str, dict] = {
     "dynamic": {"selection": SelectionMode.DYNAMIC.value},
     "all": {"selection": SelectionMode.ALL.value},

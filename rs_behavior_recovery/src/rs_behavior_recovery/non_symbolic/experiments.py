@@ -16,11 +16,11 @@ from rs_behavior_recovery.ground_truth.exploration import make_exploration
 from rs_behavior_recovery.non_symbolic.batch import NonSymbolicBatch
 from rs_behavior_recovery.non_symbolic.config import NonSymbolicConfig, ValueRule
 from rs_behavior_recovery.non_symbolic.discovery import DiscoveryBatch
+from rs_behavior_recovery.non_symbolic.objects_batch import ObjectsBatch
 from rs_behavior_recovery.non_symbolic.situations import (
     SituationDistances,
     load_situation_distances,
 )
-from rs_behavior_recovery.non_symbolic.objects_batch import ObjectsBatch
 from rs_behavior_recovery.non_symbolic.views import ViewsBatch
 
 

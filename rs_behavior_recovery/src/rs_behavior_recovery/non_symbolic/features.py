@@ -39,12 +39,12 @@ import numpy as np
 
 from rs_behavior_recovery.non_symbolic.doorway import DoorwayConfig
 from rs_behavior_recovery.non_symbolic.errors import SnapshotError
-from rs_behavior_recovery.non_symbolic.objects import ObjectsConfig, object_features
 from rs_behavior_recovery.non_symbolic.hue_depth import (
     HueDepthConfig,
     hue_depth_doorway_features,
     hue_depth_features,
 )
+from rs_behavior_recovery.non_symbolic.objects import ObjectsConfig, object_features
 
 
 class FeatureSet(enum.Enum):

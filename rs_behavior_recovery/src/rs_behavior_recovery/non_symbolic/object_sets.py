@@ -11,9 +11,9 @@ cost of matching their segments one to one (:func:`set_distance_rows`):
 - a segment left unmatched costs ``missing``.
 
 With ``S`` slots on each side, absent slots count as dummies, so the least cost over the
-pairings of the slots (a dynamic programme over subsets) is the optimal assignment (what ``scipy.optimize.
-linear_sum_assignment`` finds on the padded cost matrix), computed for every stored
-snapshot at once. A distractor on the side is one segment among the others: it adds at
+pairings of the slots (a dynamic programme over subsets) is the optimal assignment (what
+``scipy.optimize.linear_sum_assignment`` finds on the padded cost matrix), computed for
+every stored snapshot at once. A distractor on the side is one segment among the others: it adds at
 most ``missing`` when unmatched, and nothing where both snapshots hold it.
 
 A view (:class:`ObjectView`) may keep only the segments in front of the doorway (their
@@ -111,6 +111,8 @@ def set_distance_rows(
 
     ``query`` (q, S, D), ``query_present`` (q, S); ``points`` (n, S, D), ``present`` (n, S).
     """
+    if query_present.sum(axis=1).max(initial=0) <= 1 and present.sum(axis=1).max(initial=0) <= 1:
+        return _single_distance_rows(query, query_present, points, present, missing)
     q, slots, dims = query.shape
     n = points.shape[0]
     # Squared pair distances by one product (|a|^2 + |b|^2 - 2 a.b), (q, S, n, S).
@@ -143,6 +145,25 @@ def set_distance_rows(
                     step[key] = value
         best = step
     return best[(1 << slots) - 1]
+
+
+def _single_distance_rows(
+    query: np.ndarray,
+    query_present: np.ndarray,
+    points: np.ndarray,
+    present: np.ndarray,
+    missing: float,
+) -> np.ndarray:
+    """:func:`set_distance_rows` where every set holds at most one segment (a ``front``
+    view): the pair's distance capped at ``2 * missing``, ``missing`` when one is absent."""
+    # Absent slots are all zero, so a set's one point is the sum of its slots.
+    a, b = query.sum(axis=1), points.sum(axis=1)
+    has_a, has_b = query_present.any(axis=1)[:, None], present.any(axis=1)[None, :]
+    squared = (
+        np.einsum("qd,qd->q", a, a)[:, None] + np.einsum("nd,nd->n", b, b)[None, :] - 2.0 * a @ b.T
+    )
+    matched = np.minimum(np.sqrt(np.maximum(squared, 0.0)), 2.0 * missing)
+    return np.where(has_a & has_b, matched, missing * (has_a ^ has_b))
 
 
 class SetDistances:

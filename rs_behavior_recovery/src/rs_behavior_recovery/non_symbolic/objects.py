@@ -38,8 +38,8 @@ import numpy as np
 from scipy import ndimage
 
 from rs_behavior_recovery.non_symbolic.doorway import (
-    DoorwayConfig,
     Doorway,
+    DoorwayConfig,
     column_focal,
     find_doorway,
 )

@@ -71,7 +71,7 @@ class ObjectsBatch(ViewsBatch):
     def __init__(
         self,
         features: np.ndarray,
-        views: tuple[ObjectView, ...],
+        views: tuple[tuple[ObjectView, float], ...],
         objects: ObjectsConfig,
         weights: SetWeights,
         exploration: Exploration,
@@ -86,19 +86,19 @@ class ObjectsBatch(ViewsBatch):
     ) -> None:
         if not views:
             raise ValueError("object_views: need at least one view")
-        self.views = views  # type: ignore[assignment]
+        self.views = tuple(view for view, _ in views)  # type: ignore[assignment]
         self.batches_ = [
             EvidenceBatch(
                 object_distances(features, objects, weights, view),
                 exploration,
                 state_rule,
                 radius,
-                bandwidth,
+                width if width > 0 else bandwidth,
                 concentration,
                 n_runs,
                 n_actions,
             )
-            for view in views
+            for view, width in views
         ]
         self.exploration = exploration
         self.kin = kin
