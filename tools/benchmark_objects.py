@@ -40,6 +40,8 @@ from rs_behavior_recovery.non_symbolic.object_sets import (
 )
 
 OBJECTS = FeatureConfig("objects")
+CLOCK = time.perf_counter
+"""Wall time; ``--cpu``: the process's CPU time (on a machine shared with other jobs)."""
 
 
 def entrance(
@@ -68,9 +70,9 @@ def time_describe(frames: list[tuple[np.ndarray, np.ndarray]], repeats: int) -> 
         times = []
         for _ in range(max(1, 60 // len(frames))):
             for colour, depth in frames:
-                start = time.perf_counter()
+                start = CLOCK()
                 snapshot_features(colour, depth, OBJECTS)
-                times.append(time.perf_counter() - start)
+                times.append(CLOCK() - start)
         medians.append(float(np.median(times)))
     return float(np.median(medians)) * 1e3
 
@@ -92,7 +94,7 @@ def time_decide(stored: np.ndarray, query: np.ndarray, repeats: int, decisions: 
     for _ in range(repeats):
         times = []
         for _ in range(decisions):
-            start = time.perf_counter()
+            start = CLOCK()
             found = []
             for points, present in views:
                 distance = set_distance_rows(
@@ -102,7 +104,7 @@ def time_decide(stored: np.ndarray, query: np.ndarray, repeats: int, decisions: 
             state = int(found[0][0][0])
             arms = ArmStatistics(np.ones((1, 4), np.int64), table[state][None], table[state][None])
             exploration.select(arms, np.array([stored.shape[0]]), rng)
-            times.append(time.perf_counter() - start)
+            times.append(CLOCK() - start)
         medians.append(float(np.median(times)))
     return float(np.median(medians)) * 1e3
 
@@ -114,7 +116,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--experiences", type=int, default=10_000)
     parser.add_argument("--frames", type=Path, help="an .npz of rgb<i> and d<i> frames")
     parser.add_argument("--features", type=Path, help="stored segment vectors (n, 60) .npy")
+    parser.add_argument("--cpu", action="store_true", help="time by process CPU time")
     args = parser.parse_args(argv)
+    global CLOCK
+    CLOCK = time.process_time if args.cpu else time.perf_counter
     if args.frames:
         data = np.load(args.frames)
         frames = [(data[k], data["d" + k[3:]]) for k in data.files if k.startswith("rgb")]

@@ -8,6 +8,7 @@ from scipy.optimize import linear_sum_assignment
 from test_doorway_features import entrance
 
 from rs_behavior_recovery.non_symbolic import snapshot_features
+from rs_behavior_recovery.non_symbolic.config import OBJECTS as PRESET
 from rs_behavior_recovery.non_symbolic.errors import SnapshotError
 from rs_behavior_recovery.non_symbolic.evidence import evidence_states
 from rs_behavior_recovery.non_symbolic.features import FeatureConfig
@@ -21,6 +22,7 @@ from rs_behavior_recovery.non_symbolic.object_sets import (
 from rs_behavior_recovery.non_symbolic.objects import ObjectsConfig
 
 OBJECTS = FeatureConfig("objects")
+
 SLOTS = OBJECTS.objects
 H = SLOTS.hue_bins
 
@@ -122,3 +124,49 @@ def test_sets_of_one_segment_take_the_short_way_to_the_same_distance():
     full = set_distance_rows(points[:6], one[:6], np.concatenate([points, points[:1]]), many, 0.9)
     full = full[:, :40]
     np.testing.assert_allclose(short, full, atol=1e-6)
+
+
+def one_segment_features(hues, rng, lateral=0.0):
+    """One segment per row, of hue sector ``hues[i]``, a box's size, a little noise."""
+    config = ObjectsConfig()
+    rows = np.zeros((len(hues), config.n_features))
+    for i, hue in enumerate(hues):
+        slot = rows[i, : config.slot_size]
+        slot[0] = 1.0
+        slot[1 + hue] = 1.0
+        slot[1 + H :] = [0.5, 0.5, 0.55, 0.9, lateral, 1.8] + rng.normal(0, 0.02, 6)
+    return rows
+
+
+def test_the_objects_batch_learns_each_state_once_and_decides_by_it():
+    from rs_behavior_recovery.ground_truth.exploration import make_exploration
+    from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config
+    from rs_behavior_recovery.non_symbolic.experiments import batch_learner
+
+    rng = np.random.default_rng(7)
+    hues = np.repeat([0, 2, 5], 40)  # three states of 40 situations each, by colour
+    features = one_segment_features(hues, rng)
+    config = load_non_symbolic_config({**PRESET, "features.kind": "objects"})
+    learner = batch_learner(config, 20, random_state=1, distances=features)
+    assert make_exploration(config.exploration) is not None
+    best_of = {0: 0, 2: 1, 5: 3}
+    runs, attempts = 20, 120
+    hits = np.zeros((runs, attempts))
+    for t in range(attempts):
+        situations = rng.integers(0, hues.size, size=runs)
+        best = np.array([best_of[h] for h in hues[situations]])
+        chosen = learner.choose(None, situations)
+        learner.learn(None, situations, chosen, (chosen == best).astype(float))
+        hits[:, t] = chosen == best
+    assert hits[:, -40:].mean() > 0.9
+    found = [batch.n_states_ for batch in learner.batches_]
+    assert (found[0] == 3).all()  # the scene view: one state per colour
+
+
+def test_bad_object_views_are_refused_in_one_line():
+    from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config
+
+    with pytest.raises(ValueError, match="object_views: unknown view 'sides'"):
+        load_non_symbolic_config({"object_views": "scene+sides"})
+    with pytest.raises(ValueError, match="bandwidth of 'front' is not a number"):
+        load_non_symbolic_config({"object_views": "front:wide"})

@@ -69,7 +69,7 @@ def test_each_recoverer_s_own_presets_and_its_default():
     assert method_config("ground_truth") == {"exploration.scheme": "egreedy"}
     with pytest.raises(ValueError, match="unknown symbolic preset 'egreedy'"):
         method_config("symbolic/egreedy")
-    known = "known: dynamic, all, kN, discovery, views, naive, egreedy, ie, k<N>, naive<N>"
+    known = "known: dynamic, all, kN, discovery, views, objects, naive, egreedy, ie, k<N>, naive<N>"
     with pytest.raises(ValueError, match=known):
         method_config("non_symbolic/nearest")
 
