@@ -7,8 +7,9 @@ work with 10,000 stored experiences.
 
 The snapshot is a rendered entrance (a wall with a door, a box in front of it and one
 beside it, the floor) at 640 x 480, or ``--frames FILE.npz`` with ``rgb<i>`` / ``d<i>``
-arrays (dataset frames). A decision with ``N`` stored experiences is, per view (scene and
-door), the matching distance from the failure's segments to every stored snapshot's
+arrays (dataset frames). A decision with ``N`` stored experiences is, per view of the
+``objects`` preset (scene, front, front_shape), the matching distance from the failure's
+segments to every stored snapshot's
 (:func:`.object_sets.set_distance_rows`) and the state placed on their evidence
 (:func:`.evidence.evidence_states`), then the deciding view's action values and the
 exploration's choice. Each figure is the median of ``--repeats`` medians.
@@ -29,11 +30,12 @@ from rs_behavior_recovery.ground_truth.exploration import (
     ExplorationScheme,
     make_exploration,
 )
+from rs_behavior_recovery.non_symbolic.config import OBJECTS as OBJECTS_PRESET
+from rs_behavior_recovery.non_symbolic.config import load_non_symbolic_config
 from rs_behavior_recovery.non_symbolic.doorway import DoorwayConfig, column_focal
 from rs_behavior_recovery.non_symbolic.evidence import evidence_states
 from rs_behavior_recovery.non_symbolic.features import FeatureConfig, snapshot_features
 from rs_behavior_recovery.non_symbolic.object_sets import (
-    ObjectView,
     SetWeights,
     segment_points,
     set_distance_rows,
@@ -82,7 +84,7 @@ def time_decide(stored: np.ndarray, query: np.ndarray, repeats: int, decisions: 
     weights = SetWeights()
     views = [
         segment_points(np.vstack([query[None], stored]), OBJECTS.objects, weights, view)
-        for view in ObjectView
+        for view, _ in load_non_symbolic_config(OBJECTS_PRESET).object_view_list()
     ]
     n_states = 13
     states = rng.integers(0, n_states, size=(1, stored.shape[0]))
