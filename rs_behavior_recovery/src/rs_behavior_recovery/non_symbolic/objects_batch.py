@@ -86,7 +86,7 @@ class ObjectsBatch(ViewsBatch):
     ) -> None:
         if not views:
             raise ValueError("object_views: need at least one view")
-        self.views = tuple(view for view, _ in views)  # type: ignore[assignment]
+        self.object_views = tuple(view for view, _ in views)
         self.batches_ = [
             EvidenceBatch(
                 object_distances(features, objects, weights, view),
