@@ -26,7 +26,7 @@ import numpy as np
 from rs_exp.learners import make_batch_learner
 from rs_exp.methods import Method
 from rs_exp.reward import RewardModel
-from rs_exp.runner import CurveSpec, first_block_seeds, play, run_curves
+from rs_exp.runner import CurveSpec, first_block_seeds, run_curves
 from rs_exp.scenario import load_scenario
 from rs_util.stats import welch_t_test
 
@@ -60,7 +60,9 @@ def states(args: argparse.Namespace) -> None:
         failures = scenario.draw_runs(args.runs, np.random.default_rng(failure_seed))
         learner = make_batch_learner(method, args.runs, learner_seed, scenario)
         model = scenario.reward_model(RewardModel.from_file(None))
-        performance = play(learner, failures, model, np.random.default_rng(reward_seed))
+        performance, reasons, states_at = play_with_reasons(
+            learner, failures, model, np.random.default_rng(reward_seed)
+        )
         truth = scenario.decisive_state[failures.situation]
         batches = getattr(learner, "batches_", [learner])
         best = learner.scores_.best() if hasattr(learner, "scores_") else np.zeros(args.runs, int)
@@ -77,12 +79,62 @@ def states(args: argparse.Namespace) -> None:
                 pure += counts.max()
             purity.append(pure / n)
         late = performance[:, -20:]
+        kinds = wrong_kinds(performance, reasons, states_at, truth, late=20)
         print(
             f"{name:12s} final {performance[:, -20:].mean():.3f}  discovered states "
             f"{np.mean(found):.1f} (median {np.median(found):.0f}) for {np.mean(true_n):.1f} "
-            f"decisive states met; purity {np.mean(purity):.3f}; late wrong {1 - late.mean():.3f}",
+            f"decisive states met; purity {np.mean(purity):.3f}; late wrong {1 - late.mean():.3f}"
+            f" = {kinds}",
             flush=True,
         )
+
+
+def play_with_reasons(learner, failures, model, rng):
+    """:func:`rs_exp.runner.play` (the same draws in the same order), keeping each
+    decision's reason and each run's discovered state in its deciding view."""
+    performance = np.empty(failures.best.shape, dtype=bool)
+    reasons = np.empty(failures.best.shape, dtype=np.int64)
+    states_at = np.empty(failures.best.shape, dtype=np.int64)
+    runs = np.arange(failures.best.shape[0])
+    for t in range(failures.best.shape[1]):
+        best, situations = failures.best[:, t], failures.situation[:, t]
+        view = learner.scores_.best()
+        selection = learner.decide(situations)
+        chosen = selection.action
+        view_states = np.stack([batch.last_state_ for batch in learner.batches_], axis=1)
+        states_at[:, t] = view_states[runs, view]
+        success, duration = model.sample(chosen, best, rng)
+        learner.learn(None, situations, chosen, model.reward(success, duration))
+        performance[:, t] = chosen == best
+        reasons[:, t] = selection.reason
+    return performance, reasons, states_at
+
+
+def wrong_kinds(performance, reasons, states_at, truth, late):
+    """The late wrong choices by kind, as shares of the late decisions: random (epsilon),
+    untried (a solution new to its discovered state), greedy in a mixed state (the
+    failure's decisive state is not its state's most common one so far) and greedy in
+    its own state."""
+    from rs_behavior_recovery.ground_truth.exploration.base import REASONS, Reason
+
+    names = {i: REASONS[i] for i in range(len(REASONS))}
+    counts = {"random": 0, "untried": 0, "greedy mixed": 0, "greedy own": 0}
+    total = performance[:, -late:].size
+    n_attempts = performance.shape[1]
+    for r in range(performance.shape[0]):
+        for t in range(n_attempts - late, n_attempts):
+            if performance[r, t]:
+                continue
+            reason = names[int(reasons[r, t])]
+            if reason is Reason.RANDOM:
+                counts["random"] += 1
+            elif reason is Reason.UNTRIED:
+                counts["untried"] += 1
+            else:
+                before = truth[r, :t][states_at[r, :t] == states_at[r, t]]
+                own = before.size and np.bincount(before).argmax() == truth[r, t]
+                counts["greedy own" if own else "greedy mixed"] += 1
+    return ", ".join(f"{k} {v / total:.3f}" for k, v in counts.items())
 
 
 def main(argv: list[str] | None = None) -> int:
