@@ -43,6 +43,7 @@ from rs_behavior_recovery.non_symbolic.doorway import (
     column_focal,
     find_doorway,
 )
+from rs_behavior_recovery.non_symbolic.hue_depth import _class_table
 
 SLOT_FIELDS = ("present", "hue", "width", "height", "size", "fill", "lateral", "out")
 """The fields of a segment's slot, in order (``hue`` is ``hue_bins`` values)."""
@@ -140,18 +141,9 @@ def colour_table(hue_bins: int, min_saturation: float) -> np.ndarray:
 
 @functools.lru_cache(maxsize=4)
 def _colour_table(hue_bins: int, min_saturation: float) -> np.ndarray:
-    levels = (np.arange(32) * 8 + 4).astype(np.float64)
-    red, green, blue = (a.ravel() for a in np.meshgrid(levels, levels, levels, indexing="ij"))
-    rgb = np.stack([red, green, blue], axis=1)
-    top, chroma = rgb.max(axis=1), rgb.max(axis=1) - rgb.min(axis=1)
-    safe = np.maximum(chroma, 1e-9)
-    sixths = np.where(
-        top == red,
-        np.mod((green - blue) / safe, 6.0),
-        np.where(top == green, (blue - red) / safe + 2.0, (red - green) / safe + 4.0),
-    )
-    sector = np.minimum((sixths * (hue_bins / 6.0)).astype(np.int64), hue_bins - 1)
-    table = np.where(chroma >= min_saturation * top, sector, -1).astype(np.int8)
+    # The hue x depth features' classes (the same sectors), their two greys as -1.
+    classes = _class_table(hue_bins, min_saturation)
+    table = np.where(classes < hue_bins, classes, -1).astype(np.int8)
     table.setflags(write=False)
     return table
 
