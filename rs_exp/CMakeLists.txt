@@ -15,6 +15,8 @@ list(APPEND NODES scripts/sweep)
 list(APPEND NODES scripts/generate_dataset scripts/situation_features)
 # The perception benchmark: renders its samples when there is no dataset.
 list(APPEND NODES scripts/benchmark_perception)
+# The object stage scored on public labelled Kinect recordings (mOSD), when present.
+list(APPEND NODES scripts/real_depth_perception)
 # Figure 7.4's frames of a dataset situation (pybullet: the build's Python).
 list(APPEND NODES nodes/save_frames)
 # The dataset world: scenario failures replayed from the dataset bags (docs/dataset.md).

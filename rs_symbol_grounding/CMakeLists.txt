@@ -11,7 +11,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 find_package(catkin REQUIRED COMPONENTS rs_util)
-find_package(PCL 1.10 REQUIRED COMPONENTS common features search kdtree segmentation sample_consensus)
+find_package(PCL 1.10 REQUIRED COMPONENTS common features io search kdtree segmentation sample_consensus)
 find_package(pybind11 CONFIG REQUIRED)
 
 catkin_python_setup()
@@ -24,6 +24,8 @@ add_library(rs_symbol_grounding_core
   src/core/grid_growing.cpp
   src/core/features.cpp
   src/core/mlesac.cpp
+  src/core/object_stage.cpp
+  src/core/labelled_pcd.cpp
   src/core/perception.cpp)
 target_include_directories(rs_symbol_grounding_core PUBLIC include ${PCL_INCLUDE_DIRS})
 target_link_libraries(rs_symbol_grounding_core PUBLIC ${PCL_LIBRARIES})

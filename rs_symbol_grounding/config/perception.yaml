@@ -37,3 +37,14 @@ templates:                     # 7.5 and 7.6
   max_instances: 1             # per concept type, the most surfaces first (SPEC 3; 0: any)
   vote_radius: 0.2             # metres: a surface takes the class of most matched ones there
   random_state: 0
+objects:                       # the object stage for real depth (config/kinect.yaml uses it)
+  stage: regions               # regions: region growing over the cloud (the simulator's)
+  support_min_pixels: 20000    # a plane this large (full-resolution pixels) is a support
+  support_angular_deg: 3.0     # neighbouring normals of one supporting plane
+  support_distance: 0.02       # metres between neighbouring offsets of one supporting plane
+  support_max_curvature: 0.01
+  support_margin: 0.01         # metres: points this close to a support's plane are on it
+  cluster_distance: 0.01       # metres between neighbours of one object at 1 m (times z^2)
+  concave_deg: 180.0           # a concave crease sharper than this parts objects (180: none)
+  min_object_pixels: 300       # full-resolution pixels
+  object_surfaces: true        # each object's smooth surfaces (false: the object whole)

@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "rs_symbol_grounding/labelled_pcd.hpp"
 #include "rs_symbol_grounding/perception.hpp"
 
 namespace py = pybind11;
@@ -52,7 +53,8 @@ PoseArray poseArray(const sg::CameraPose& pose) {
 
 py::tuple perceive(const DepthArray& depth, const ColourArray& rgb,
                    const sg::Intrinsics& intrinsics, const sg::PerceptionConfig& config,
-                   const PoseArray& camera_pose, sg::StageTimes* times = nullptr) {
+                   const PoseArray& camera_pose, sg::StageTimes* times = nullptr,
+                   bool with_objects = false) {
   const sg::CameraPose pose = cameraPose(camera_pose);
   std::vector<sg::Surface> surfaces;
   {
@@ -64,10 +66,14 @@ py::tuple perceive(const DepthArray& depth, const ColourArray& rgb,
   py::array_t<float> features({n, static_cast<py::ssize_t>(sg::kFeatureCount)});
   auto out = features.mutable_unchecked<2>();
   py::list pixels;
+  py::array_t<int> objects(n);
+  auto object = objects.mutable_unchecked<1>();
   for (py::ssize_t i = 0; i < n; ++i) {
     for (int k = 0; k < sg::kFeatureCount; ++k) out(i, k) = surfaces[i].features[k];
     pixels.append(py::array_t<int>(surfaces[i].pixels.size(), surfaces[i].pixels.data()));
+    object(i) = surfaces[i].object;
   }
+  if (with_objects) return py::make_tuple(features, pixels, objects);
   return py::make_tuple(features, pixels);
 }
 
@@ -82,6 +88,48 @@ py::tuple perceiveTimed(const DepthArray& depth, const ColourArray& rgb,
   ms["region_growing"] = times.region_growing;
   ms["features"] = times.features;
   return py::make_tuple(result[0], result[1], ms);
+}
+
+py::dict stageTimes(const sg::StageTimes& times) {
+  py::dict ms;
+  ms["conversion"] = times.conversion;
+  ms["normals"] = times.normals;
+  ms["region_growing"] = times.region_growing;
+  ms["features"] = times.features;
+  return ms;
+}
+
+py::tuple perceiveObjects(const DepthArray& depth, const ColourArray& rgb,
+                          const sg::Intrinsics& intrinsics, const sg::PerceptionConfig& config,
+                          const PoseArray& camera_pose) {
+  sg::StageTimes times;
+  const py::tuple result = perceive(depth, rgb, intrinsics, config, camera_pose, &times, true);
+  return py::make_tuple(result[0], result[1], result[2], stageTimes(times));
+}
+
+py::tuple loadLabelledPcd(const std::string& path) {
+  const auto cloud = sg::loadLabelledPcd(path);
+  const auto h = static_cast<py::ssize_t>(cloud->height);
+  const auto w = static_cast<py::ssize_t>(cloud->width);
+  py::array_t<float> xyz({h, w, static_cast<py::ssize_t>(3)});
+  py::array_t<std::uint8_t> rgb({h, w, static_cast<py::ssize_t>(3)});
+  py::array_t<std::uint32_t> labels({h, w});
+  auto p = xyz.mutable_unchecked<3>();
+  auto c = rgb.mutable_unchecked<3>();
+  auto l = labels.mutable_unchecked<2>();
+  for (py::ssize_t r = 0; r < h; ++r) {
+    for (py::ssize_t col = 0; col < w; ++col) {
+      const auto& point = (*cloud)[static_cast<std::size_t>(r * w + col)];
+      p(r, col, 0) = point.x;
+      p(r, col, 1) = point.y;
+      p(r, col, 2) = point.z;
+      c(r, col, 0) = point.r;
+      c(r, col, 1) = point.g;
+      c(r, col, 2) = point.b;
+      l(r, col) = point.label;
+    }
+  }
+  return py::make_tuple(xyz, rgb, labels);
 }
 
 }  // namespace
@@ -137,11 +185,30 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("min_radius", &Feat::min_radius)
       .def_readwrite("max_radius", &Feat::max_radius);
 
+  py::enum_<sg::SurfaceStage>(m, "_SurfaceStage")
+      .value("REGIONS", sg::SurfaceStage::kRegions)
+      .value("OBJECTS", sg::SurfaceStage::kObjects);
+
+  using Obj = sg::ObjectConfig;
+  py::class_<Obj>(m, "_ObjectConfig")
+      .def(py::init<>())
+      .def_readwrite("stage", &Obj::stage)
+      .def_readwrite("support_min_pixels", &Obj::support_min_pixels)
+      .def_readwrite("support_angular_deg", &Obj::support_angular_deg)
+      .def_readwrite("support_distance", &Obj::support_distance)
+      .def_readwrite("support_max_curvature", &Obj::support_max_curvature)
+      .def_readwrite("support_margin", &Obj::support_margin)
+      .def_readwrite("cluster_distance", &Obj::cluster_distance)
+      .def_readwrite("concave_deg", &Obj::concave_deg)
+      .def_readwrite("min_object_pixels", &Obj::min_object_pixels)
+      .def_readwrite("object_surfaces", &Obj::object_surfaces);
+
   py::class_<sg::PerceptionConfig>(m, "_PerceptionConfig")
       .def(py::init<>())
       .def_readwrite("filter", &sg::PerceptionConfig::filter)
       .def_readwrite("segmentation", &sg::PerceptionConfig::segmentation)
-      .def_readwrite("features", &sg::PerceptionConfig::features);
+      .def_readwrite("features", &sg::PerceptionConfig::features)
+      .def_readwrite("objects", &sg::PerceptionConfig::objects);
 
   m.def("_set_pcl_messages", &sg::setPclMessages, arg("on"),
         "PCL's console messages on or off (off: MLESAC's degenerate samples are expected).");
@@ -152,6 +219,13 @@ PYBIND11_MODULE(_core, m) {
   m.def("_perceive_timed", &perceiveTimed, arg("depth"), arg("rgb"), arg("intrinsics"),
         arg("config"), arg("camera_pose"),
         "_perceive, and the milliseconds of its stages: (features, pixels, {stage: ms}).");
+  m.def("_perceive_objects", &perceiveObjects, arg("depth"), arg("rgb"), arg("intrinsics"),
+        arg("config"), arg("camera_pose"),
+        "_perceive_timed with each surface's object (-1 without the object stage):\n"
+        "(features, pixels, objects int32 n, {stage: ms}).");
+  m.def("_load_labelled_pcd", &loadLabelledPcd, arg("path"),
+        "An organised labelled PCD file: (xyz float32 H x W x 3, rgb uint8 H x W x 3,\n"
+        "labels uint32 H x W); ValueError naming the file when it cannot be read.");
   m.def(
       "_perceive",
       [](const DepthArray& depth, const ColourArray& rgb, const sg::Intrinsics& intrinsics,

@@ -69,6 +69,9 @@ TARGETS: tuple[Target, ...] = (
     Target(
         ("perception.node_rss_growth",), "resident memory, end / start - 1: within 10 %", high=0.1
     ),
+    Target(("perception.real_recall",), "mOSD test, IoU >= 0.5: at least 0.8", low=0.8),
+    Target(("perception.real_under_segmentation",), "mOSD test: at most 5 %", high=0.05),
+    Target(("perception.real_ms_per_frame",), "640 x 480 Kinect, one core: 33 ms", high=33.0),
     Target(("non_symbolic.decision_ms",), "10,000 experiences: at most 2 ms", high=2.0),
     Target(
         ("non_symbolic.discovery.decision_ms",),

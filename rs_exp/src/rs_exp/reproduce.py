@@ -235,6 +235,15 @@ def prepare_perception(out: Path, progress: bool = True) -> list[tuple[str, obje
     return [(r["name"], r["value"], r["unit"]) for r in read_rows(measured)]
 
 
+def prepare_real_depth() -> list[tuple[str, object, str]]:
+    """The object stage on the test split of the public labelled Kinect recordings, when
+    they are in ``data/mOSD`` (`rs_exp.perception.real_depth` tells how to fetch them)."""
+    from rs_exp.perception import real_depth
+
+    print("perception: the object stage on mOSD's test frames (real depth)", flush=True)
+    return real_depth.measure(workspace.real_depth_dir(), "test")
+
+
 SPEECH_SENTENCES = 200
 QUICK_SPEECH_SENTENCES = 10
 """Sentences of the speech round trip; in noise the decoder takes 3-4 s of one core a
@@ -333,6 +342,8 @@ def main(argv: list[str] | None = None) -> int:
         and (workspace.perceived_path().is_file() or not args.quick)
     ):
         metrics += prepare_perception(out, progress=not args.no_progress)
+    if (workspace.real_depth_dir() / "test").is_dir():
+        metrics += prepare_real_depth()
     if args.speech if args.speech is not None else True:
         sentences = QUICK_SPEECH_SENTENCES if args.quick else SPEECH_SENTENCES
         metrics += prepare_speech(

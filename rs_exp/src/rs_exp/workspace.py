@@ -64,6 +64,12 @@ def perceived_path() -> Path:
     return perception_dir() / "perceived.json"
 
 
+def real_depth_dir() -> Path:
+    """Public labelled Kinect recordings (mOSD of PCL's data repository, fetched by hand:
+    `rs_exp.perception.real_depth`): ``data/mOSD/{learn,test}``."""
+    return data_dir() / "mOSD"
+
+
 def results_dir() -> Path:
     """``<workspace>/results``: figures, tables and the report."""
     return workspace_root() / "results"

@@ -81,10 +81,33 @@ struct CameraPose {
 // The optical frame in the frame on the floor under the camera of the nominal mounting.
 CameraPose nominalCameraPose(const FilterConfig& filter);
 
+// Which stage turns the filtered cloud into surfaces.
+enum class SurfaceStage {
+  kRegions,  // region growing over the whole cloud (7.4.1): the simulator's pipeline
+  kObjects,  // supporting planes removed, objects clustered, surfaces grown inside each
+};
+
+// The object stage for real depth (object_stage.hpp). Pixel counts are full-resolution
+// pixels, divided by stride^2 as the cluster sizes are. The defaults suit a PrimeSense-class
+// sensor looking at a table from about a metre (config/kinect.yaml gives the reasons).
+struct ObjectConfig {
+  SurfaceStage stage = SurfaceStage::kRegions;
+  int support_min_pixels = 20000;    // a supporting plane covers at least this much image
+  double support_angular_deg = 3.0;  // neighbouring normals of one plane differ by less
+  double support_distance = 0.02;    // metres: neighbouring plane offsets differ by less
+  double support_max_curvature = 0.01;
+  double support_margin = 0.01;    // metres: points this close to a supporting plane are on it
+  double cluster_distance = 0.01;  // metres at 1 m depth between neighbours of one object (z^2)
+  double concave_deg = 180.0;      // neighbours meeting concavely at more are parted (180: never)
+  int min_object_pixels = 300;
+  bool object_surfaces = true;  // the smooth surfaces inside each object, not the object whole
+};
+
 struct PerceptionConfig {
   FilterConfig filter;
   SegmentationConfig segmentation;
   FeatureConfig features;
+  ObjectConfig objects;
 };
 
 }  // namespace rs_symbol_grounding

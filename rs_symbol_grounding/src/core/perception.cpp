@@ -4,6 +4,7 @@
 
 #include <chrono>
 
+#include "rs_symbol_grounding/object_stage.hpp"
 #include "rs_symbol_grounding/segmentation.hpp"
 
 namespace rs_symbol_grounding {
@@ -44,13 +45,21 @@ std::vector<Surface> perceiveSurfaces(const ImageView<float>& depth,
   estimateNormals(cloud, config.segmentation, stride, *normals);
   t.normals = lap(clock);
   // 7.4.1: surfaces by region growing; 7.4.2: one feature vector each.
-  const auto regions = segmentSurfaces(cloud, normals, config.segmentation, stride, intrinsics);
+  // On real depth the object stage instead (object_stage.hpp): supports, objects, surfaces.
+  ObjectSurfaces found;
+  if (config.objects.stage == SurfaceStage::kObjects)
+    found = segmentObjects(cloud, normals, config, intrinsics);
+  else
+    found.surfaces = segmentSurfaces(cloud, normals, config.segmentation, stride, intrinsics);
+  const auto& regions = found.surfaces;
   t.region_growing = lap(clock);
   std::vector<Surface> surfaces;
   surfaces.reserve(regions.size());
-  for (const auto& region : regions) {
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    const auto& region = regions[r];
     if (region.indices.size() < 4) continue;
     Surface surface;
+    if (!found.objects.empty()) surface.object = found.objects[r];
     surface.features = surfaceFeatures(cloud, normals, region, config.features);
     toReference(camera_pose, &surface.features[kCentroidIndex]);
     surface.pixels.reserve(region.indices.size());

@@ -60,10 +60,36 @@ class _FeatureConfig:
     max_radius: float
     def __init__(self) -> None: ...
 
+class _SurfaceStage:
+    REGIONS: ClassVar[_SurfaceStage]
+    OBJECTS: ClassVar[_SurfaceStage]
+    __members__: ClassVar[dict[str, _SurfaceStage]]
+    def __init__(self, value: int) -> None: ...
+    def __int__(self) -> int: ...
+    def __index__(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
+
+class _ObjectConfig:
+    stage: _SurfaceStage
+    support_min_pixels: int
+    support_angular_deg: float
+    support_distance: float
+    support_max_curvature: float
+    support_margin: float
+    cluster_distance: float
+    concave_deg: float
+    min_object_pixels: int
+    object_surfaces: bool
+    def __init__(self) -> None: ...
+
 class _PerceptionConfig:
     filter: _FilterConfig
     segmentation: _SegmentationConfig
     features: _FeatureConfig
+    objects: _ObjectConfig
     def __init__(self) -> None: ...
 
 def _set_pcl_messages(on: bool) -> None: ...
@@ -82,3 +108,11 @@ def _perceive_timed(
     config: _PerceptionConfig,
     camera_pose: np.ndarray,
 ) -> tuple[np.ndarray, list[np.ndarray], dict[str, float]]: ...
+def _perceive_objects(
+    depth: np.ndarray,
+    rgb: np.ndarray,
+    intrinsics: _Intrinsics,
+    config: _PerceptionConfig,
+    camera_pose: np.ndarray,
+) -> tuple[np.ndarray, list[np.ndarray], np.ndarray, dict[str, float]]: ...
+def _load_labelled_pcd(path: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]: ...

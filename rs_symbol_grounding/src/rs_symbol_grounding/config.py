@@ -24,9 +24,11 @@ __all__ = [
     "ConfigError",
     "NeighbourSearch",
     "FeatureConfig",
+    "ObjectConfig",
     "FilterConfig",
     "PerceptionConfig",
     "SegmentationConfig",
+    "SurfaceStage",
     "TemplateConfig",
     "load_config",
     "to_core",
@@ -35,12 +37,14 @@ __all__ = [
 _FILTER = _core._FilterConfig()
 _SEGMENTATION = _core._SegmentationConfig()
 _FEATURES = _core._FeatureConfig()
+_OBJECTS = _core._ObjectConfig()
 
 
 _SECTIONS = {
     "FilterConfig": "filter",
     "SegmentationConfig": "segmentation",
     "FeatureConfig": "features",
+    "ObjectConfig": "objects",
     "TemplateConfig": "templates",
 }
 
@@ -155,6 +159,50 @@ class FeatureConfig:
             )
 
 
+class SurfaceStage(enum.Enum):
+    """Which stage turns the filtered cloud into surfaces (the core's ``SurfaceStage``)."""
+
+    REGIONS = "regions"
+    """Region growing over the whole cloud (7.4.1): the simulator's pipeline, the default."""
+    OBJECTS = "objects"
+    """Real depth: supporting planes removed, objects clustered on the organised cloud, the
+    smooth surfaces inside each object kept (``object_stage.hpp``)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class ObjectConfig:
+    """The object stage for real depth; pixel counts at full resolution (``config.hpp``)."""
+
+    stage: SurfaceStage = SurfaceStage[_OBJECTS.stage.name]
+    support_min_pixels: int = _OBJECTS.support_min_pixels
+    """A plane of at least this many pixels is a support (a floor, a table)."""
+    support_angular_deg: float = _OBJECTS.support_angular_deg
+    support_distance: float = _OBJECTS.support_distance
+    support_max_curvature: float = _OBJECTS.support_max_curvature
+    support_margin: float = _OBJECTS.support_margin
+    """Metres: points this close to a support's plane belong to it (0: only its inliers)."""
+    cluster_distance: float = _OBJECTS.cluster_distance
+    """Metres between neighbouring points of one object at 1 m depth, growing with z^2."""
+    concave_deg: float = _OBJECTS.concave_deg
+    """Neighbours whose normals meet in a concave crease of more than this are parted
+    (LCCP's convexity test: two stacked boxes); 180 never parts them."""
+    min_object_pixels: int = _OBJECTS.min_object_pixels
+    object_surfaces: bool = _OBJECTS.object_surfaces
+    """Each object's smooth surfaces (region growing inside it), else the object whole."""
+
+    def __post_init__(self) -> None:
+        _at_least(self, "support_min_pixels", 3)
+        _above(self, "support_angular_deg", 0.0)
+        _above(self, "support_distance", 0.0)
+        _above(self, "support_max_curvature", 0.0)
+        _at_least(self, "support_margin", 0.0)
+        _above(self, "cluster_distance", 0.0)
+        _above(self, "concave_deg", 0.0)
+        if self.concave_deg > 180.0:
+            raise ValueError(f"'objects.concave_deg' must be at most 180, got {self.concave_deg}")
+        _at_least(self, "min_object_pixels", 1)
+
+
 @dataclasses.dataclass(frozen=True)
 class TemplateConfig:
     """Template creation and classification (thesis 7.5, 7.6)."""
@@ -197,6 +245,7 @@ class PerceptionConfig:
     segmentation: SegmentationConfig = SegmentationConfig()
     features: FeatureConfig = FeatureConfig()
     templates: TemplateConfig = TemplateConfig()
+    objects: ObjectConfig = ObjectConfig()
 
     def plain(self) -> PerceptionConfig:
         """The same settings without the pre-filter: PCL's region growing on the full cloud,
@@ -228,11 +277,13 @@ def load_config(
 def to_core(config: PerceptionConfig) -> _core._PerceptionConfig:
     """The core's config struct of the PCL stages."""
     core = _core._PerceptionConfig()
-    for section in ("filter", "segmentation", "features"):
+    for section in ("filter", "segmentation", "features", "objects"):
         target = getattr(core, section)
         for name, value in dataclasses.asdict(getattr(config, section)).items():
             if isinstance(value, NeighbourSearch):
                 value = _core._NeighbourSearch.__members__[value.name]
+            if isinstance(value, SurfaceStage):
+                value = _core._SurfaceStage.__members__[value.name]
             setattr(target, name, value)
         setattr(core, section, target)  # pybind11 returns copies of nested structs
     return core

@@ -144,6 +144,9 @@ class Surface:
     """Flat indices (row * width + column) of its pixels in the full-resolution image."""
     features: np.ndarray
     """The 28 features (float32), in `FEATURE_NAMES` order."""
+    object: int = -1
+    """The object it belongs to (0, 1, ... in a frame) with ``objects.stage: objects``;
+    -1 from region growing, which knows surfaces only."""
 
 
 def segment(
@@ -155,8 +158,7 @@ def segment(
 ) -> list[Surface]:
     """Filter, region growing and the features of each surface (7.4.1, 7.4.2), centroids
     in the reference frame of `camera_pose` (the nominal mounting when None)."""
-    features, pixels = _run(_core._perceive, depth, rgb, intrinsics, config, camera_pose)
-    return [Surface(p, f) for p, f in zip(pixels, features, strict=True)]
+    return segment_timed(depth, rgb, intrinsics, config, camera_pose)[0]
 
 
 def extract_features(
@@ -178,11 +180,13 @@ def segment_timed(
     camera_pose: np.ndarray | None = None,
 ) -> tuple[list[Surface], dict[str, float]]:
     """`segment`, and the milliseconds of the core's stages (``conversion``, ``normals``,
-    ``region_growing``, ``features``): the benchmark's profile."""
-    features, pixels, times = _run(
-        _core._perceive_timed, depth, rgb, intrinsics, config, camera_pose
+    ``region_growing`` (the whole object stage when it is on), ``features``): the
+    benchmark's profile."""
+    features, pixels, objects, times = _run(
+        _core._perceive_objects, depth, rgb, intrinsics, config, camera_pose
     )
-    return [Surface(p, f) for p, f in zip(pixels, features, strict=True)], dict(times)
+    surfaces = [Surface(p, f, int(o)) for p, f, o in zip(pixels, features, objects, strict=True)]
+    return surfaces, dict(times)
 
 
 def nominal_camera_pose(config: PerceptionConfig | None = None) -> np.ndarray:
@@ -202,7 +206,7 @@ def _run(
     config: PerceptionConfig | None,
     camera_pose: np.ndarray | None,
 ) -> _Result:
-    """``perceive`` (``_core._perceive`` or ``_core._perceive_timed``) on checked input."""
+    """``perceive`` (``_core._perceive`` or ``_perceive_objects``) on checked input."""
     depth, rgb = _checked(depth, rgb)
     core = to_core(config or PerceptionConfig())
     pose = (
