@@ -10,11 +10,15 @@
   <arg name="reference_frame" default="base_link"/>
   <arg name="camera" default="camera"/>
   <arg name="symbols" default="symbols"/>
+  <!-- Perception settings: empty for the simulator's; a real camera's profile, e.g.
+       $(find rs_symbol_grounding)/config/kinect.yaml (the object stage for real depth). -->
+  <arg name="config" default=""/>
 
   <node name="symbol_perception" pkg="rs_symbol_grounding" type="symbol_perception"
         output="screen">
     <param name="templates" value="$(arg templates)"/>
     <param name="input" value="$(arg input)"/>
+    <param name="config" value="$(arg config)"/>
     <param name="reference_frame" value="$(arg reference_frame)"/>
     <remap from="camera" to="$(arg camera)"/>
     <remap from="symbols" to="$(arg symbols)"/>

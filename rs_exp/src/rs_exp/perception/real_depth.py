@@ -121,7 +121,7 @@ def load_split(
     return frames, skipped
 
 
-def perceived_objects(surfaces: Sequence[Surface], shape: tuple[int, int]) -> np.ndarray:
+def perceived_objects(surfaces: Sequence[Surface], shape: tuple[int, ...]) -> np.ndarray:
     """An H x W map: 0 for no object, k + 1 for the k-th perceived object (a surface's
     ``object``; each surface its own object when it has none)."""
     image = np.zeros(shape[0] * shape[1], dtype=np.int64)
@@ -188,9 +188,9 @@ def evaluate(
 
 
 TUNING_GRID: dict[str, tuple[object, ...]] = {
-    "objects.cluster_distance": (0.005, 0.01, 0.02),
-    "objects.support_min_pixels": (10000, 20000, 40000),
-    "objects.support_margin": (0.0, 0.01, 0.02),
+    "objects.concave_deg": (2.0, 3.0, 5.0),
+    "objects.cluster_distance": (0.008, 0.01, 0.012),
+    "objects.support_margin": (0.01, 0.02),
 }
 """The settings `tune` searches, on the learn split alone."""
 
@@ -198,12 +198,12 @@ TUNING_GRID: dict[str, tuple[object, ...]] = {
 def tune(frames: Sequence[LabelledFrame], base: PerceptionConfig, min_part_pixels: int) -> dict:
     """The grid point with the highest recall among those at most 5 % under-segmented
     (else the least under-segmented), and its score."""
-    best: tuple[tuple[bool, float, float], dict, Score] | None = None
+    best: tuple[tuple[bool, float], dict, Score] | None = None
     for values in itertools.product(*TUNING_GRID.values()):
         overrides = dict(zip(TUNING_GRID, values, strict=True))
         config = load_config(overrides=overrides | _as_overrides(base, TUNING_GRID))
         score = evaluate(frames, config, min_part_pixels)
-        key = (score.under <= 0.05, score.recall if score.under <= 0.05 else -score.under, 0.0)
+        key = (score.under <= 0.05, score.recall if score.under <= 0.05 else -score.under)
         print(f"  {overrides}: {_line(score)}")
         if best is None or key > best[0]:
             best = (key, overrides, score)
