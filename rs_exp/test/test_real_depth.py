@@ -26,8 +26,9 @@ def test_each_part_is_found_merged_split_or_missed():
     objects[25:35, 0:3] = 3  # part 40 in three pieces: over-segmented
     objects[25:35, 3:6] = 4
     objects[25:35, 6:10] = 5
-    score = score_frame(objects, labels, stride=1, min_part_pixels=50)  # 50: nothing missed
-    assert (score.parts, score.found, score.under_table, score.over, score.missed) == (4, 1, 1, 1, 1)
+    score = score_frame(objects, labels, stride=1, min_part_pixels=50)  # part 50: missed
+    counts = (score.found, score.under_table, score.over, score.missed)
+    assert score.parts == 4 and counts == (1, 1, 1, 1)
     assert score.recall == 0.25 and score.under == 0.25
 
 
