@@ -14,6 +14,11 @@
   <depend>rs_symbol_grounding</depend>
   <depend>sensor_msgs</depend>
   <exec_depend>roslib</exec_depend>
+  <!-- The recovery layer: serves and calls actions of any type (actionlib), fills their
+       goals, requests and messages from YAML (genpy). -->
+  <exec_depend>actionlib</exec_depend>
+  <exec_depend>actionlib_msgs</exec_depend>
+  <exec_depend>genpy</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <!-- The experience store: SQLAlchemy, its migrations, and the PostgreSQL driver that
        SQLAlchemy loads for a postgresql URL. -->

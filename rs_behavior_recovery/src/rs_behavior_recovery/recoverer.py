@@ -18,6 +18,25 @@ import numpy as np
 
 
 @dataclasses.dataclass(frozen=True)
+class FailureStatus:
+    """How a remote server said a goal failed (an actionlib goal's terminal state)."""
+
+    outcome: str
+    """``aborted``, ``rejected``, ``lost`` or ``timeout``."""
+    text: str = ""
+    """The server's status text, e.g. ``blocked by a person``."""
+    code: int | None = None
+    """The outcome code of the action's result, where its result has one."""
+
+    @property
+    def state(self) -> str:
+        """The failure state this status stands for: ``aborted: blocked by a person``,
+        with `` (code 3)`` where the result has an outcome code."""
+        text = f"{self.outcome}: {self.text}" if self.text else self.outcome
+        return text if self.code is None else f"{text} (code {self.code})"
+
+
+@dataclasses.dataclass(frozen=True)
 class FailureContext:
     """Everything a recoverer may look at when a behaviour fails."""
 
@@ -33,6 +52,8 @@ class FailureContext:
     """The failure's observation for recoverers that recognise it themselves."""
     stamp: float = 0.0
     """Time of the failure in seconds."""
+    status: FailureStatus | None = None
+    """What the failed server said, for a failure of a remote action; None otherwise."""
 
 
 @dataclasses.dataclass(frozen=True)
