@@ -3,6 +3,7 @@ from setuptools import setup
 
 setup(
     **generate_distutils_setup(
-        packages=["en_behavior", "en_behavior.recovery_layer", "en_behavior.storage"], package_dir={"": "src"}
+        packages=["en_behavior", "en_behavior.recovery_layer", "en_behavior.storage"],
+        package_dir={"": "src"},
     )
 )

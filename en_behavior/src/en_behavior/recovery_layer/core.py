@@ -22,7 +22,8 @@ from en_behavior.clock import Clock
 from en_behavior.failure_handling import Attempt, FailureHandler
 from en_behavior.memory import Memory
 from en_behavior.recovery_layer.recoveries import Recovery
-from rs_behavior_recovery.recoverer import FailureContext, FailureStatus
+from rs_behavior_recovery.recoverer import Decision, FailureContext, FailureStatus
+from rs_behavior_recovery.solutions import Technique
 
 
 class GoalOutcome(enum.Enum):
@@ -218,18 +219,32 @@ class RecoveryLayer:
             chosen = decision.solution if decision else "nothing"
             handler.listener.on_error(f"the recoverer chose {chosen!r}, no recovery of the file")
             return None
-        handler.attempts += 1
-        attempt = Attempt(
-            number=handler.attempts,
-            context=context,
-            decision=decision,
-            technique=self.recoveries[decision.solution].technique,
-            reason=f"{self.name.strip('/').replace('_', ' ')} {context.label}",
-            failed_at=stamp,
-            origin=stamp,
-        )
-        handler.listener.on_decision(attempt)
-        return attempt
+        reason = f"{self.name.strip('/').replace('_', ' ')} {context.label}"
+        technique = self.recoveries[decision.solution].technique
+        return begin_attempt(handler, context, decision, technique, reason)
+
+
+def begin_attempt(
+    handler: FailureHandler,
+    context: FailureContext,
+    decision: Decision,
+    technique: Technique,
+    reason: str,
+) -> Attempt:
+    """The next attempt of ``handler`` on ``context``'s failure, ``d_o`` counted from it
+    (thesis 4.2), its decision told to the listener."""
+    handler.attempts += 1
+    attempt = Attempt(
+        number=handler.attempts,
+        context=context,
+        decision=decision,
+        technique=technique,
+        reason=reason,
+        failed_at=context.stamp,
+        origin=context.stamp,
+    )
+    handler.listener.on_decision(attempt)
+    return attempt
 
 
 def _told(text: str, tried: Sequence[str]) -> str:
