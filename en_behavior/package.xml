@@ -19,6 +19,8 @@
   <exec_depend>actionlib</exec_depend>
   <exec_depend>actionlib_msgs</exec_depend>
   <exec_depend>genpy</exec_depend>
+  <!-- A py_trees Fallback that learns the order of its recoveries (learned_fallback). -->
+  <exec_depend>python3-py-trees-pip</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <!-- The experience store: SQLAlchemy, its migrations, and the PostgreSQL driver that
        SQLAlchemy loads for a postgresql URL. -->

@@ -148,7 +148,8 @@ def overhead(folder: Path, goals: int) -> tuple[float, float]:
         }
         for name, client in clients.items():
             if not client.wait_for_server(rospy.Duration(60.0)):
-                raise SystemExit(f"benchmark_recovery_layer: no /bench/{name}")
+                tail = (folder / "processes.log").read_text()[-2000:]
+                raise SystemExit(f"benchmark_recovery_layer: no /bench/{name}:\n{tail}")
         times: dict[str, list[float]] = {name: [] for name in clients}
         goal = MoveBaseGoal()
         goal.target_pose.pose.orientation.w = 1.0
@@ -156,17 +157,18 @@ def overhead(folder: Path, goals: int) -> tuple[float, float]:
             for name, client in clients.items():
                 done = threading.Event()
                 start = time.perf_counter()
-                client.send_goal(goal, done_cb=lambda state, result: done.set())
+                client.send_goal(goal, done_cb=lambda state, result, done=done: done.set())
                 if not done.wait(10.0):
                     raise SystemExit(f"benchmark_recovery_layer: a goal to /bench/{name} hangs")
                 if n >= 20:
                     times[name].append((time.perf_counter() - start) * 1e3)
-        rospy.signal_shutdown("done")
         return statistics.median(times["server"]), statistics.median(times["layer"])
     finally:
         for process in reversed(processes):
             process.terminate()
             process.wait(10)
+        if "rospy" in sys.modules:
+            sys.modules["rospy"].signal_shutdown("done")  # its threads would keep us alive
 
 
 @entry_point("benchmark_recovery_layer")
@@ -194,8 +196,8 @@ def main(argv: list[str] | None = None) -> int:
         replay_seconds, decision = decision_times(Path(folder), args.experiences, args.decisions)
         print(f"replaying {args.experiences} stored experiences: {replay_seconds:.2f} s")
         print(
-            f"recovery_layer.decision_ms = {decision:.3f} ms median over {args.decisions} decisions "
-            f"with {args.experiences} experiences learned"
+            f"recovery_layer.decision_ms = {decision:.3f} ms median over {args.decisions} "
+            f"decisions with {args.experiences} experiences learned"
         )
         metrics.append(("recovery_layer.decision_ms", f"{decision:.3f}", "ms"))
         if not args.skip_ros:
@@ -207,7 +209,8 @@ def main(argv: list[str] | None = None) -> int:
                 f"(over {args.goals} goals each)"
             )
             print(
-                f"recovery_layer.overhead_ms = {added:.2f} ms per goal ({verdict} the {TARGET_MS:g} ms target)"
+                f"recovery_layer.overhead_ms = {added:.2f} ms per goal ({verdict} the "
+                f"{TARGET_MS:g} ms target)"
             )
             metrics.append(("recovery_layer.overhead_ms", f"{added:.2f}", "ms"))
     from rs_exp.results_io import update_metrics

@@ -50,6 +50,7 @@ class LearnedFallback(py_trees.composites.Selector):
         listener: RecoveryListener | None = None,
     ) -> None:
         super().__init__(name, memory=True, children=list(children))
+        self.children: list[Any]
         names = [child.name for child in self.children]
         if len(set(names)) != len(names) or not names:
             raise ValueError(f"{name}: the children need distinct names, got {names}")

@@ -40,6 +40,7 @@ from en_behavior.recovery_layer.ros_actions import (
     ActionTypes,
     RecoveryRunner,
     action_types,
+    low_latency,
 )
 from en_behavior.ros_perception import PerceptionCache
 from en_behavior.ros_reporter import RosRecoveryReporter
@@ -125,7 +126,9 @@ class LayerServer:
         )
 
     def start(self) -> None:
-        self.server.start()
+        self.server.start()  # makes the subscribers
+        actions = self.server.action_server
+        low_latency(self.setup_.config.action, actions.goal_sub, actions.cancel_sub)
 
     def execute(self, goal: Any) -> None:
         config = self.setup_.config

@@ -154,7 +154,8 @@ def _recovery(entry: Any, where: str) -> Recovery:
                 f"{where}: unknown field {key!r} (known: {', '.join(FIELDS[kind])})"
             )
         if isinstance(value, bool) or not isinstance(value, kinds_of):
-            raise RecoveriesError(f"{where}.{key}: {value!r} is no {kinds_of[0].__name__}")
+            what = "number" if float in kinds_of else kinds_of[0].__name__
+            raise RecoveriesError(f"{where}.{key}: {value!r} is no {what}")
     for key in REQUIRED[kind]:
         if not body.get(key):
             raise RecoveriesError(f"{where}: the field {key!r} is missing")

@@ -62,12 +62,27 @@ def action_types(name: str) -> ActionTypes:
         module = importlib.import_module(f"{package}.msg")
     except ImportError:
         raise ValueError(f"unknown action type {name!r} (no message package {package!r})") from None
-    classes = [
-        getattr(module, f"{stem}{part}", None) for part in ("Action", "Goal", "Result", "Feedback")
-    ]
+    parts = ("Action", "Goal", "Result", "Feedback")
+    classes: list[Any] = [getattr(module, f"{stem}{part}", None) for part in parts]
     if any(cls is None for cls in classes):
         raise ValueError(f"unknown action type {name!r} (package {package!r} has no {action})")
     return ActionTypes(name, *classes)
+
+
+ACTION_TOPICS = ("goal", "cancel", "status", "result", "feedback")
+
+
+def low_latency(namespace: str, *subscribers: Any) -> None:
+    """TCP_NODELAY on this node's connections of the action at ``namespace``: without it,
+    Nagle's algorithm holds a small goal or result back for tens of milliseconds, and the
+    layer would add that to every goal. Publishers: the sockets accepted from now on;
+    subscribers (actionlib's, just made): the connections they are about to request."""
+    from rospy.impl.tcpros import get_tcpros_handler
+
+    for topic in ACTION_TOPICS:
+        get_tcpros_handler().set_tcp_nodelay(rospy.resolve_name(f"{namespace}/{topic}"), True)
+    for subscriber in subscribers:
+        subscriber.impl.set_tcp_nodelay(True)
 
 
 def message_class(kind: str, name: str) -> type:
@@ -102,6 +117,8 @@ class ActionCall:
         self.lost_after = lost_after
         self.server_wait = server_wait
         self.client = actionlib.SimpleActionClient(name, types.action)
+        actions = self.client.action_client
+        low_latency(name, actions.status_sub, actions.result_sub, actions.feedback_sub)
 
     def send(
         self,
@@ -166,6 +183,7 @@ class RecoveryRunner:
         self.server_wait = server_wait
         self.payloads: dict[str, Any] = {}
         self.kinds: dict[str, Any] = {}
+        """The action types, service and message classes of the recoveries by name."""
         for recovery in recoveries:
             where = f"recovery {recovery.name}"
             if recovery.kind is RecoveryKind.ACTION:
@@ -173,17 +191,18 @@ class RecoveryRunner:
                 self.kinds[recovery.name] = types
                 self.payloads[recovery.name] = filled(types.goal, dict(recovery.fields), where)
             elif recovery.kind in (RecoveryKind.SERVICE, RecoveryKind.TOPIC):
-                cls = message_class(recovery.kind.value, recovery.type)
+                cls: Any = message_class(recovery.kind.value, recovery.type)
                 self.kinds[recovery.name] = cls
                 request = cls._request_class if recovery.kind is RecoveryKind.SERVICE else cls
                 self.payloads[recovery.name] = filled(request, dict(recovery.fields), where)
         self.handles: dict[str, Any] = {}
+        """The action calls, publishers and service proxies of the recoveries by name."""
         self._say: rospy.Publisher | None = None
 
     def setup(self) -> None:
         self._say = rospy.Publisher("say", String, queue_size=10)
         for recovery in self.recoveries:
-            kind = self.kinds.get(recovery.name)
+            kind: Any = self.kinds.get(recovery.name)
             if recovery.kind is RecoveryKind.ACTION:
                 self.handles[recovery.name] = ActionCall(
                     recovery.target, kind, self.lost_after, self.server_wait
@@ -199,7 +218,8 @@ class RecoveryRunner:
 
     def run(self, recovery: Recovery, cancelled: Callable[[], bool]) -> tuple[RecoveryOutcome, str]:
         """Carry out ``recovery``; a cancellation ends it at once."""
-        handle, payload = self.handles.get(recovery.name), self.payloads.get(recovery.name)
+        handle: Any = self.handles.get(recovery.name)
+        payload = self.payloads.get(recovery.name)
         if recovery.kind is RecoveryKind.ACTION:
             reply = handle.send(payload, recovery.seconds, cancelled)
             if reply.outcome is GoalOutcome.SUCCEEDED:
