@@ -4,7 +4,8 @@ and LOST detection, and the recoveries of a file carried out on ROS.
 An :class:`ActionCall` sends a goal as smach_ros' ``SimpleActionState`` does (a terminal
 state read once, a timeout, preemption passed through) and adds what a client of a
 server that may die needs: a goal whose server sends no status for ``lost_after`` seconds
-is LOST (rospy's action client waits for ever), so every caller gets a terminal outcome.
+is LOST (rospy's action client waits for ever), and so is a goal the server never lists in
+its status (a goal message it did not get): every caller gets a terminal outcome.
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from typing import Any
 import actionlib
 import genpy
 import rospy
+from actionlib.action_client import CommState
 from actionlib_msgs.msg import GoalStatus
 from std_msgs.msg import String
 
@@ -136,7 +138,7 @@ class ActionCall:
         started = heard = time.monotonic()
         status = self.client.action_client.last_status_msg
         ending: GoalOutcome | None = None
-        while not done.wait(POLL):
+        while not done.wait(POLL) and not self._finished():
             now = time.monotonic()
             if self.client.action_client.last_status_msg is not status:
                 status, heard = self.client.action_client.last_status_msg, now
@@ -150,6 +152,12 @@ class ActionCall:
                 self.client.stop_tracking_goal()
                 text = f"no status from {self.name} for {self.lost_after:g} s"
                 return ServerReply(ending or GoalOutcome.LOST, text)
+            if now - started > self.lost_after and self._unacknowledged():
+                # The server is alive but never listed the goal: it did not get it.
+                self.client.cancel_goal()
+                self.client.stop_tracking_goal()
+                text = f"{self.name} did not acknowledge the goal in {self.lost_after:g} s"
+                return ServerReply(ending or GoalOutcome.LOST, text)
         state = self.client.get_state()
         text = self.client.get_goal_status_text()
         result = self.client.get_result()
@@ -161,6 +169,17 @@ class ActionCall:
             None,
         )
         return ServerReply(outcome, text, result, code)
+
+    def _finished(self) -> bool:
+        """Has the goal ended? Asked of its goal handle: rospy's simple client drops the end
+        of a goal whose result came before ``send_goal`` returned ("a goal handle that we're
+        not tracking"), and its done callback never comes."""
+        handle = getattr(self.client, "gh", None)
+        return handle is not None and handle.get_comm_state() == CommState.DONE
+
+    def _unacknowledged(self) -> bool:
+        handle = getattr(self.client, "gh", None)
+        return handle is not None and handle.get_comm_state() == CommState.WAITING_FOR_GOAL_ACK
 
 
 def wait(seconds: float, cancelled: Callable[[], bool]) -> bool:
