@@ -9,11 +9,13 @@ from __future__ import annotations
 
 import dataclasses
 import os
+from collections.abc import Callable
 from pathlib import Path
 
 from rs_exp.figures import FIGURES, ORACLE_METHOD, FigureSpec
 from rs_exp.oracle_share import CSV_NAME, PNG_NAME, share_table
 from rs_exp.results_io import read_rows
+from rs_exp.stages import stage_table
 from rs_util.atomic_files import atomic_output
 
 NOTES = """\
@@ -230,7 +232,7 @@ GALLERIES: tuple[tuple[str, str, str], ...] = (
         "live_demo/frames/attempt_00[12]_*.png",
         "The first failures of the live demo run (`python -m rs_exp.live_demo`): the robot's "
         "colour view, a top view and a side view, as thesis figure 7.4 (a), (b), (d). The "
-        "`demo.*` metrics above are that run's.",
+        "`demo.*` metrics (at the end) are that run's.",
     ),
     (
         "Symbol perception",
@@ -267,7 +269,7 @@ def _speech_section(out: Path) -> list[str]:
         "espeak-ng says sentences drawn from the grammar (made from the ontology; the first "
         "half tuned the voice, the second is held out), "
         "pocketsphinx hears them in grammar mode, clean and with white noise at 10 dB SNR "
-        "(`rs_speech/src/rs_speech/round_trip.py`). The `speech.*` metrics above are its "
+        "(`rs_speech/src/rs_speech/round_trip.py`). The `speech.*` metrics (at the end) are its "
         "sentence accuracy and word error rate; the words confused, most frequent first "
         '("" is a word missed or added):',
         "",
@@ -283,11 +285,17 @@ def _speech_section(out: Path) -> list[str]:
     return lines + [""]
 
 
-def render_report(out: str | os.PathLike) -> str:
-    """The Markdown report of everything in the results folder ``out``."""
-    out = Path(out)
-    summary = read_rows(out / "summary.csv")
-    metrics = read_rows(out / "metrics.csv")
+@dataclasses.dataclass(frozen=True)
+class Results:
+    """What the report is rendered from: the results folder and its tables."""
+
+    out: Path
+    summary: list[dict[str, str]]
+    metrics: list[dict[str, str]]
+
+
+def _opening(results: Results) -> list[str]:
+    """One screen: the share of the oracle at a glance and each thesis claim against ours."""
     lines = [
         "# Reproduction report",
         "",
@@ -295,17 +303,116 @@ def render_report(out: str | os.PathLike) -> str:
         "re-run it to refresh. Numbers in **bold** disagree with the thesis.",
         "",
     ]
-    if metrics:
-        lines += ["## Metrics", "", "| name | value | unit |", "|---|---|---|"]
-        lines += [f"| {m['name']} | {m['value']} | {m['unit']} |" for m in metrics]
-        lines.append("")
-        lines += _targets(metrics)
+    if (results.out / PNG_NAME).is_file():
+        lines += [
+            "Every learner's final mean as a share of the oracle's (section *Share of the "
+            "oracle*):",
+            "",
+            f"![oracle share]({PNG_NAME})",
+            "",
+        ]
+    claims = _claim_rows(results.summary)
+    if claims:
+        agreeing = sum(row.endswith("| yes |") for row in claims)
+        lines += [
+            f"## The thesis's claims against ours: {agreeing} of {len(claims)} agree",
+            "",
+            "| figure | scenario | method | thesis | ours (final mean) | agrees |",
+            "|---|---|---|---|---|---|",
+            *claims,
+            "",
+        ]
+    return lines
+
+
+def _claim_rows(summary: list[dict[str, str]]) -> list[str]:
+    """A table row per thesis claim of a figure in ``summary``, in the figures' order."""
+    rows = []
     for spec in FIGURES:
-        lines += _figure_section(spec, summary, out)
-    lines += _share_section(out)
-    lines += _speech_section(out)
-    lines += _gallery(out)
-    lines.append(NOTES)
+        finals = {
+            (r["scenario"], r["method"]): float(r["final_mean"])
+            for r in summary
+            if r["figure"] == spec.key
+        }
+        for claim in spec.claims:
+            final = finals.get((claim.scenario, claim.method))
+            if final is None:
+                continue
+            agrees = "yes" if claim.agrees(final) else "**no**"
+            ours = f"{final:.3f}" if claim.agrees(final) else f"**{final:.3f}**"
+            rows.append(
+                f"| [{spec.key}](#{_anchor(spec.title)}) | {claim.scenario} | {claim.method} | "
+                f"{claim.thesis} | {ours} | {agrees} |"
+            )
+    return rows
+
+
+def _anchor(title: str) -> str:
+    """The link anchor Markdown renderers give a heading."""
+    kept = "".join(c for c in title.lower() if c.isalnum() or c in " -_")
+    return kept.replace(" ", "-")
+
+
+def _figures(results: Results) -> list[str]:
+    lines: list[str] = []
+    for spec in FIGURES:
+        lines += _figure_section(spec, results.summary, results.out)
+    return lines
+
+
+def _measurements(results: Results) -> list[str]:
+    """The end: the time of each stage of the main job, the measurements against their
+    targets and every metric."""
+    if not results.metrics:
+        return []
+    lines = _stage_section(results.metrics) + _targets(results.metrics)
+    lines += ["## Metrics", "", "| name | value | unit |", "|---|---|---|"]
+    lines += [f"| {m['name']} | {m['value']} | {m['unit']} |" for m in results.metrics]
+    return lines + [""]
+
+
+def _stage_section(metrics: list[dict[str, str]]) -> list[str]:
+    table = stage_table({m["name"]: m["value"] for m in metrics})
+    if not table:
+        return []
+    lines = [
+        "## Stages of the main job",
+        "",
+        "Wall and CPU time of each stage of the last run (`reproduce.stage_*`; the CPU time "
+        "of this process and its workers, so more than the wall time when the stage used "
+        "several cores; the live demo runs beside the other stages, and `demo_wait` is how "
+        "long the job waited for it at the end).",
+        "",
+        "| stage | wall s | CPU s |",
+        "|---|---|---|",
+    ]
+    for stage, wall, cpu in table:
+        lines.append(f"| {stage} | {wall:.1f} | {'' if cpu is None else f'{cpu:.1f}'} |")
+    return lines + [""]
+
+
+Section = Callable[[Results], list[str]]
+
+SECTIONS: tuple[Section, ...] = (
+    _opening,
+    _figures,
+    lambda results: _share_section(results.out),
+    lambda results: _speech_section(results.out),
+    lambda results: _gallery(results.out),
+    lambda results: [NOTES],
+    _measurements,
+)
+"""The report's sections in order: each renders its lines from the results (none when its
+results are missing). The opening screen first, the long tables at the end."""
+
+
+def render_report(out: str | os.PathLike) -> str:
+    """The Markdown report of everything in the results folder ``out``."""
+    out = Path(out)
+    results = Results(out, read_rows(out / "summary.csv"), read_rows(out / "metrics.csv"))
+    lines: list[str] = []
+    for section in SECTIONS:
+        lines += section(results)
     return "\n".join(lines)
 
 
