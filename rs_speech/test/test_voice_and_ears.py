@@ -54,6 +54,20 @@ def test_a_sentence_is_heard_alike_whatever_was_heard_before(recogniser):
     assert recogniser.recognise(sentence, SPEECH.grammar) == first
 
 
+def test_an_utterance_heard_first_is_heard_alike_after_50_others():
+    from rs_speech.audio import with_noise
+
+    utterance = synthesise("there is a red ball nearby on the left", SPEECH.voice)
+    fresh = Recogniser()
+    first = fresh.recognise(utterance, SPEECH.grammar)
+    others = [synthesise(s, SPEECH.voice) for s in ("push it", "go on", "ask the person")]
+    rng = np.random.default_rng(5)
+    for n in range(50):  # loud, quiet and noisy: what the normalisation would carry over
+        other = others[n % len(others)].astype(np.float64) * (0.2 + 1.5 * (n % 2))
+        fresh.recognise(with_noise(other, float(rng.uniform(0.0, 20.0)), rng), SPEECH.grammar)
+    assert fresh.recognise(utterance, SPEECH.grammar) == first
+
+
 def test_free_dictation_hears_words_without_a_grammar(recogniser):
     heard = recogniser.recognise(synthesise("take another route", SPEECH.voice))
     assert heard.sentence.split()[:2] == ["take", "another"]

@@ -4,7 +4,8 @@ Sentences are drawn from the grammar with a seed; the first half is the tuning h
 the voice was chosen on), the second is held out. Each is
 synthesised, optionally buried in white noise at a signal-to-noise ratio (seeded by the
 seed and the sentence's number, so any sentence can be heard on its own, in any process),
-and recognised in grammar mode. Sentence accuracy is the share heard exactly; the word
+and recognised in grammar mode. A sentence is synthesised once per process (`spoken`) and
+heard in every condition from those samples. Sentence accuracy is the share heard exactly; the word
 error rate is the word-level edit distance over the words said. The confusions are the
 aligned word pairs that differ (a deletion hears "", an insertion says "").
 """
@@ -13,11 +14,12 @@ from __future__ import annotations
 
 import collections
 import dataclasses
+import functools
 from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-from rs_speech.audio import with_noise
+from rs_speech.audio import Audio, with_noise
 from rs_speech.grammar import Grammar
 from rs_speech.recognition import Recogniser
 from rs_speech.synthesis import Voice, synthesise
@@ -74,11 +76,20 @@ def hear(
     seed: int,
 ) -> Trial:
     """Speak and hear sentence ``number`` of a draw; its noise depends on ``seed`` and it."""
-    audio = synthesise(said, voice)
+    audio = spoken(said, voice)
     if snr_db is not None:
         audio = with_noise(audio, snr_db, np.random.default_rng((seed, number)))
     heard = recogniser.recognise(audio, grammar)
     return Trial(split, said, heard.sentence, heard.confidence, snr_db)
+
+
+@functools.lru_cache(maxsize=512)
+def spoken(said: str, voice: Voice) -> Audio:
+    """``said`` synthesised by ``voice``, once per process (read-only: every condition
+    hears the same samples)."""
+    audio = synthesise(said, voice)
+    audio.setflags(write=False)
+    return audio
 
 
 def alignment(said: Sequence[str], heard: Sequence[str]) -> list[tuple[str, str]]:

@@ -65,18 +65,17 @@ def measure(
     speech = load_speech(config)
     drawn = draw_sentences(speech.grammar, sentences, seed)
     conditions = (("clean", None), (f"snr{snr:g}", snr))
-    tasks = [
-        (number, split, said, noise, seed)
-        for _, noise in conditions
-        for number, (split, said) in enumerate(drawn)
-    ]
+    # A task is a sentence in every condition: one process synthesises it once.
+    noises = tuple(noise for _, noise in conditions)
+    tasks = [(number, split, said, noises, seed) for number, (split, said) in enumerate(drawn)]
     jobs = min(jobs or len(os.sched_getaffinity(0)), len(tasks))
-    bar = tqdm(total=len(tasks), desc="speech", disable=not progress)
-    trials: list[Trial] = []
-    for trial in _heard(tasks, config, jobs):
-        trials.append(trial)
-        bar.update()
+    bar = tqdm(total=len(tasks) * len(noises), desc="speech", disable=not progress)
+    heard: list[list[Trial]] = []
+    for sentence in _heard(tasks, config, jobs):
+        heard.append(sentence)
+        bar.update(len(sentence))
     bar.close()
+    trials = [sentence[n] for n in range(len(noises)) for sentence in heard]  # by condition
     out.mkdir(parents=True, exist_ok=True)
     _write_trials(out / "round_trip.csv", trials)
     rows = [("speech.sentences", str(sentences), "sentences")]
@@ -104,20 +103,21 @@ def measure(
     return rows
 
 
-Task = tuple[int, str, str, "float | None", int]
-"""A sentence to hear: its number in the draw, split, text, noise (dB or None), seed."""
+Task = tuple[int, str, str, "tuple[float | None, ...]", int]
+"""A sentence to hear: its number in the draw, split, text, noises (dB or None), seed."""
 _worker: dict[str, Any] = {}
 
 
-def _heard(tasks: Sequence[Task], config: Path | None, jobs: int) -> Iterator[Trial]:
-    """The trials of ``tasks`` in their order, heard by ``jobs`` processes."""
+def _heard(tasks: Sequence[Task], config: Path | None, jobs: int) -> Iterator[list[Trial]]:
+    """The trials of each of ``tasks`` (one per noise) in their order, heard by ``jobs``
+    processes."""
     if jobs <= 1:
         _start_worker(config)
         yield from map(_hear, tasks)
         return
     context = multiprocessing.get_context("spawn")  # a fresh decoder in a fresh process
     with context.Pool(jobs, initializer=_start_worker, initargs=(config,)) as pool:
-        yield from pool.imap(_hear, tasks, chunksize=2)
+        yield from pool.imap(_hear, tasks)
 
 
 def _start_worker(config: Path | None) -> None:
@@ -125,12 +125,13 @@ def _start_worker(config: Path | None) -> None:
     _worker["recogniser"] = Recogniser()
 
 
-def _hear(task: Task) -> Trial:
-    number, split, said, noise, seed = task
-    speech = _worker["speech"]
-    return hear(
-        number, split, said, speech.grammar, _worker["recogniser"], speech.voice, noise, seed
-    )
+def _hear(task: Task) -> list[Trial]:
+    number, split, said, noises, seed = task
+    speech, recogniser = _worker["speech"], _worker["recogniser"]
+    return [
+        hear(number, split, said, speech.grammar, recogniser, speech.voice, noise, seed)
+        for noise in noises
+    ]
 
 
 def _write_trials(path: Path, trials: list[Trial]) -> None:
