@@ -59,8 +59,13 @@ def test_reproduce_writes_the_summary_metrics_and_report_of_a_figure(tmp_path):
     assert metrics["scenario1.n_states"]["value"] == "4"
     # One figure is not the whole job: its time does not replace the whole job's.
     assert "reproduce.figures_wall_s" in metrics and "reproduce.wall_s" not in metrics
+    # Every stage is timed, in wall and CPU seconds, and the report shows it.
+    for stage in ("fig4.1", "share_and_report"):
+        assert float(metrics[f"reproduce.stage_{stage}.wall_s"]["value"]) > 0.0
+        assert float(metrics[f"reproduce.stage_{stage}.cpu_s"]["value"]) >= 0.0
     report = (tmp_path / "REPORT.md").read_text()
     assert "![fig4.1](fig4.1.png)" in report and (tmp_path / "fig4.1.png").stat().st_size > 0
+    assert "| fig4.1 | " in report.split("## Stages of the main job")[1]
 
 
 def test_the_report_checks_each_measurement_against_its_target(tmp_path):

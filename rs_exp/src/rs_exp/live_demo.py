@@ -15,6 +15,7 @@ to `--metrics` (only these rows), plus the PNGs of the first `--frames` failures
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
@@ -89,7 +90,8 @@ def run_demo(
 
     The brain exits after its `attempts` attempts (arena.launch's `exit_when_done`) and the
     launch with it; `timeout` guards against a launch that does not end. `wall_s` is from the
-    launch to the record's last experience (polled every 0.5 s), without the shutdown. `env`
+    launch to the record's last experience (looked for every 0.5 s, or at once when the launch
+    ends), without the shutdown. `env`
     is the environment of the launch (default: this process's; another one may have sourced
     another workspace).
     """
@@ -133,7 +135,8 @@ def run_demo(
                 wall = time.monotonic() - began
             if time.monotonic() - began > timeout:
                 raise TimeoutError(f"arena.launch did not end in {timeout:.0f} s")
-            time.sleep(0.5)
+            with contextlib.suppress(subprocess.TimeoutExpired):
+                process.wait(timeout=0.5)  # returns as soon as the launch ends
     finally:
         if process.poll() is None:
             os.killpg(process.pid, signal.SIGINT)  # the launch's own process group only

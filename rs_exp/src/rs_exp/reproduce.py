@@ -25,7 +25,11 @@ from __future__ import annotations
 import argparse
 import csv
 import dataclasses
+import os
+import signal
+import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -38,6 +42,7 @@ from rs_exp.report import write_report
 from rs_exp.results_io import SUMMARY_COLUMNS, merge_rows, read_rows, update_metrics
 from rs_exp.runner import CurveSpec, run_curves
 from rs_exp.scenario import load_scenario
+from rs_exp.stages import StageClock
 from rs_util.atomic_files import atomic_output
 from rs_util.cli import ArgumentParser, InputError, entry_point, non_negative_int, positive_int
 from rs_util.stats import welch_t_test
@@ -265,6 +270,113 @@ def prepare_speech(
     return [*rows, ("speech.wall_s", f"{time.perf_counter() - started:.2f}", "s")]
 
 
+def _run_figure(
+    spec: FigureSpec,
+    out: Path,
+    runs: int,
+    seed: int,
+    jobs: int | None,
+    have_dataset: bool,
+    progress: bool,
+) -> list[tuple[str, object, str]]:
+    """Run one figure of the main job (without the curves whose recorded data is missing);
+    its wall-time row."""
+    perceived = workspace.perceived_path().is_file()
+    missing = [
+        m
+        for m in spec.methods
+        if (m.needs_dataset and not have_dataset) or (m.perceives and not perceived)
+    ]
+    if missing:
+        # Quick mode before any full run: the curves that need recorded data wait for it.
+        spec = dataclasses.replace(spec, methods=tuple(m for m in spec.methods if m not in missing))
+        print(
+            f"{spec.key}: without {', '.join(m.name for m in missing)} in quick mode "
+            "(the full run makes the dataset they need)"
+        )
+        if not spec.methods:
+            return []
+    print(f"{spec.key}: {len(spec.scenarios) * len(spec.methods)} curves x {runs} runs", flush=True)
+    curves, wall = reproduce_figure(spec, out, runs, seed, jobs, progress=progress)
+    for curve in curves:
+        print(
+            f"  {curve.scenario:<12} {curve.method:<40} final {curve.final_mean:.3f}"
+            f"  auc {curve.auc:.3f}"
+        )
+    print(f"  wall time {wall:.1f} s", flush=True)
+    return [(f"{spec.key}.wall_s", f"{wall:.2f}", "s")]
+
+
+def _batch_stages(
+    args: argparse.Namespace, out: Path, runs: int, clock: StageClock
+) -> list[tuple[str, object, str]]:
+    """The stages of the main job but the live demo, each timed on ``clock``; their rows."""
+    metrics: list[tuple[str, object, str]] = []
+    progress = not args.no_progress
+    have_dataset = (workspace.dataset_dir() / "index.json").is_file()
+    if any(figure(key).needs_dataset for key in args.figures) and (have_dataset or not args.quick):
+        with clock.stage("dataset"):
+            metrics += prepare_dataset(out, args.jobs, progress=progress)
+        have_dataset = True
+    if (
+        have_dataset
+        and any(figure(key).needs_perception for key in args.figures)
+        and (workspace.perceived_path().is_file() or not args.quick)
+    ):
+        with clock.stage("perception"):
+            metrics += prepare_perception(out, progress=progress)
+    if (workspace.real_depth_dir() / "test").is_dir():
+        with clock.stage("real_depth"):
+            metrics += prepare_real_depth()
+    if args.speech if args.speech is not None else True:
+        sentences = QUICK_SPEECH_SENTENCES if args.quick else SPEECH_SENTENCES
+        with clock.stage("speech"):
+            metrics += prepare_speech(out, sentences, args.seed, args.jobs, progress=progress)
+    for name in sorted({v for key in args.figures for v in figure(key).dataset_variants}):
+        with clock.stage(f"variant_{name}"):
+            metrics += prepare_variant(name, args.jobs, progress=progress)
+    for key in args.figures:
+        with clock.stage(key):
+            metrics += _run_figure(
+                figure(key), out, runs, args.seed, args.jobs, have_dataset, progress
+            )
+    return metrics
+
+
+class _Demo:
+    """The live demo (100 attempts of scenario 1 in the simulator, twice) in its own process
+    beside the batch stages: its rows go to ``out``/metrics.csv when it ends, its time to
+    ``clock`` as the stage ``demo`` (:meth:`join`, timed as ``demo_wait``, is what the job
+    waited for it)."""
+
+    def __init__(self, out: Path, clock: StageClock) -> None:
+        print("demo: 100 attempts of scenario 1 in the simulator, twice", flush=True)
+        command = [sys.executable, "-m", "rs_exp.live_demo"]
+        command += ["--metrics", str(out / "metrics.csv"), "--out", str(out / "live_demo")]
+        self._started = time.perf_counter()
+        self._clock = clock
+        self._process = subprocess.Popen(command)
+        self._thread = threading.Thread(target=self._wait, name="live demo", daemon=True)
+        self._thread.start()
+
+    def _wait(self) -> None:
+        _, status, usage = os.wait4(self._process.pid, 0)  # its CPU time, its launch's too
+        self._process.returncode = os.waitstatus_to_exitcode(status)
+        wall = time.perf_counter() - self._started
+        self._clock.record_beside("demo", wall, usage.ru_utime + usage.ru_stime)
+        if self._process.returncode != 0:
+            print("demo: failed; see its log above", flush=True)
+
+    def join(self) -> None:
+        self._thread.join()
+
+    def stop(self) -> None:
+        """End the demo early (the job failed): SIGINT, so that it ends its launch."""
+        if self._thread.is_alive():
+            self._process.send_signal(signal.SIGINT)
+            self._thread.join(timeout=60)
+
+
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     parser = ArgumentParser(
         prog="reproduce",
@@ -331,81 +443,36 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     runs = args.runs or (QUICK_RUNS if args.quick else FULL_RUNS)
     total = time.perf_counter()
-    metrics: list[tuple[str, object, str]] = []
-    have_dataset = (workspace.dataset_dir() / "index.json").is_file()
-    if any(figure(key).needs_dataset for key in args.figures) and (have_dataset or not args.quick):
-        metrics += prepare_dataset(out, args.jobs, progress=not args.no_progress)
-        have_dataset = True
-    if (
-        have_dataset
-        and any(figure(key).needs_perception for key in args.figures)
-        and (workspace.perceived_path().is_file() or not args.quick)
-    ):
-        metrics += prepare_perception(out, progress=not args.no_progress)
-    if (workspace.real_depth_dir() / "test").is_dir():
-        metrics += prepare_real_depth()
-    if args.speech if args.speech is not None else True:
-        sentences = QUICK_SPEECH_SENTENCES if args.quick else SPEECH_SENTENCES
-        metrics += prepare_speech(
-            out, sentences, args.seed, args.jobs, progress=not args.no_progress
-        )
-    for name in sorted({v for key in args.figures for v in figure(key).dataset_variants}):
-        metrics += prepare_variant(name, args.jobs, progress=not args.no_progress)
-    for key in args.figures:
-        spec = figure(key)
-        perceived = workspace.perceived_path().is_file()
-        missing = [
-            m
-            for m in spec.methods
-            if (m.needs_dataset and not have_dataset) or (m.perceives and not perceived)
-        ]
-        if missing:
-            # Quick mode before any full run: the curves that need recorded data wait for it.
-            spec = dataclasses.replace(
-                spec, methods=tuple(m for m in spec.methods if m not in missing)
-            )
-            print(
-                f"{spec.key}: without {', '.join(m.name for m in missing)} in quick mode "
-                "(the full run makes the dataset they need)"
-            )
-            if not spec.methods:
-                continue
-        print(
-            f"{spec.key}: {len(spec.scenarios) * len(spec.methods)} curves x {runs} runs",
-            flush=True,
-        )
-        curves, wall = reproduce_figure(
-            spec, out, runs, args.seed, args.jobs, progress=not args.no_progress
-        )
-        metrics.append((f"{spec.key}.wall_s", f"{wall:.2f}", "s"))
-        for curve in curves:
-            print(
-                f"  {curve.scenario:<12} {curve.method:<40} final {curve.final_mean:.3f}"
-                f"  auc {curve.auc:.3f}"
-            )
-        print(f"  wall time {wall:.1f} s", flush=True)
-    if args.demo if args.demo is not None else not args.quick:
-        from rs_exp.live_demo import main as measure_demo
-
-        print("demo: 100 attempts of scenario 1 in the simulator, twice", flush=True)
-        if (
-            measure_demo(["--metrics", str(out / "metrics.csv"), "--out", str(out / "live_demo")])
-            != 0
-        ):
-            print("demo: failed; see its log above", flush=True)
+    clock = StageClock()
+    # The live demo runs its own simulator and brain and reads nothing the batch stages
+    # write: it goes on beside them from the start.
+    demo = _Demo(out, clock) if (args.demo if args.demo is not None else not args.quick) else None
+    try:
+        metrics = _batch_stages(args, out, runs, clock)
+    except BaseException:
+        if demo is not None:
+            demo.stop()
+        raise
+    if demo is not None:
+        with clock.stage("demo_wait"):
+            demo.join()
     for name in sorted({s for key in args.figures for s in figure(key).scenarios}):
         metrics.append((f"{name}.n_states", load_scenario(name).n_states, "states"))
     # A run of some figures into the results of a whole one keeps the whole one's time.
     whole = set(args.figures) >= {f.key for f in FIGURES}
     wall_name = "reproduce.wall_s" if whole else "reproduce.figures_wall_s"
-    metrics += [
+    with clock.stage("share_and_report"):
+        update_metrics(out / "metrics.csv", metrics)
+        write_share(out)
+        write_report(out)
+    metrics = [
         ("reproduce.runs_per_curve", runs, "runs"),
         ("reproduce.seed", args.seed, ""),
         (wall_name, f"{time.perf_counter() - total:.2f}", "s"),
+        *clock.rows(),
     ]
     update_metrics(out / "metrics.csv", metrics)
-    write_share(out)
-    print(f"report: {write_report(out)}")
+    print(f"report: {write_report(out)}")  # again, with the stage times
     return 0
 
 
