@@ -2,6 +2,7 @@
 free dictation without a grammar, and refuses what it cannot use."""
 
 import dataclasses
+import math
 
 import numpy as np
 import pytest
@@ -66,6 +67,12 @@ def test_an_utterance_heard_first_is_heard_alike_after_50_others():
         other = others[n % len(others)].astype(np.float64) * (0.2 + 1.5 * (n % 2))
         fresh.recognise(with_noise(other, float(rng.uniform(0.0, 20.0)), rng), SPEECH.grammar)
     assert fresh.recognise(utterance, SPEECH.grammar) == first
+
+
+def test_without_the_best_path_the_forward_search_hears_the_sentence_without_a_confidence():
+    forward = Recogniser(best_path=False)
+    heard = forward.recognise(synthesise("push it", SPEECH.voice), SPEECH.grammar)
+    assert heard.sentence == "push it" and math.isnan(heard.confidence)
 
 
 def test_free_dictation_hears_words_without_a_grammar(recogniser):

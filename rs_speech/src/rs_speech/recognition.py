@@ -1,6 +1,10 @@
 """Speech recognition with CMUSphinx (thesis 3.4): pocketsphinx 5 and its US English model.
 
-A `Recogniser` loads the speaker-independent acoustic model once. `recognise` decodes one
+A `Recogniser` loads the speaker-independent acoustic model once. By default the sentence
+heard is the best path through the lattice of the utterance and its confidence that path's
+posterior; in grammar mode most of the CPU time of a noisy utterance goes into that lattice
+(pocketsphinx's FSG lattice grows with the noise), so ``best_path=False`` takes the forward
+search's best sentence alone, several times faster, without a confidence. `recognise` decodes one
 utterance in grammar mode (JSGF, `rs_speech.grammar`) or, with no grammar, as free
 dictation with the model's language model. The confidence is the decoder's posterior
 probability of the sentence.
@@ -35,7 +39,8 @@ class Recognition:
 
     sentence: str
     confidence: float
-    """The posterior probability of the sentence, 0-1."""
+    """The posterior probability of the sentence, 0-1 (NaN from a recogniser without the
+    best path: it has no lattice to take it from)."""
     seconds: float
     """How long the audio was."""
 
@@ -43,13 +48,21 @@ class Recognition:
 class Recogniser:
     """pocketsphinx's decoder with one grammar search and the language model."""
 
-    def __init__(self, max_seconds: float = MAX_SECONDS, noise_floor: float = NOISE_FLOOR) -> None:
+    def __init__(
+        self,
+        max_seconds: float = MAX_SECONDS,
+        noise_floor: float = NOISE_FLOOR,
+        best_path: bool = True,
+    ) -> None:
         from pocketsphinx import Decoder  # the model loads here, once
 
         logging.getLogger("pocketsphinx").setLevel(logging.ERROR)
         self.max_seconds = max_seconds
         self.noise_floor = noise_floor
-        self._decoder = Decoder(samprate=SAMPLE_RATE, dither=True, loglevel="FATAL")
+        self.best_path = best_path
+        self._decoder = Decoder(
+            samprate=SAMPLE_RATE, dither=True, bestpath=best_path, loglevel="FATAL"
+        )
         self._dictation = self._decoder.current_search()
         self._grammars: dict[str, str] = {}  # JSGF text -> search name
 
@@ -74,6 +87,8 @@ class Recogniser:
         seconds = samples.size / SAMPLE_RATE
         if hypothesis is None or not hypothesis.hypstr.strip():
             return Recognition("", 0.0, seconds)
+        if not self.best_path:
+            return Recognition(" ".join(hypothesis.hypstr.split()), math.nan, seconds)
         confidence = float(self._decoder.get_prob())
         if not math.isfinite(confidence):
             confidence = 0.0

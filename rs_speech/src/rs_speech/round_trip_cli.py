@@ -37,6 +37,14 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     parser.add_argument(
         "--jobs", type=positive_int, default=None, help="processes (default: all cores)"
     )
+    parser.add_argument(
+        "--best-path",
+        action=argparse.BooleanOptionalAction,
+        default=True,
+        help="hear the lattice's best path, as the listen node does (default); "
+        "--no-best-path: the forward search's sentence, several times faster in noise, "
+        "no confidence",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser.parse_args(argv)
 
@@ -47,7 +55,14 @@ def main(argv: list[str] | None = None) -> int:
     if args.sentences < 2:
         raise InputError("--sentences must be at least 2")
     measure(
-        args.out, args.sentences, args.seed, args.snr, args.config, not args.no_progress, args.jobs
+        args.out,
+        args.sentences,
+        args.seed,
+        args.snr,
+        args.config,
+        not args.no_progress,
+        args.jobs,
+        args.best_path,
     )
     return 0
 
@@ -60,6 +75,7 @@ def measure(
     config: Path | None = None,
     progress: bool = True,
     jobs: int | None = None,
+    best_path: bool = True,
 ) -> list[tuple[str, str, str]]:
     """Run the round trip, clean and at ``snr`` dB, into ``out``; its metrics rows."""
     speech = load_speech(config)
@@ -71,7 +87,7 @@ def measure(
     jobs = min(jobs or len(os.sched_getaffinity(0)), len(tasks))
     bar = tqdm(total=len(tasks) * len(noises), desc="speech", disable=not progress)
     heard: list[list[Trial]] = []
-    for sentence in _heard(tasks, config, jobs):
+    for sentence in _heard(tasks, config, jobs, best_path):
         heard.append(sentence)
         bar.update(len(sentence))
     bar.close()
@@ -108,21 +124,23 @@ Task = tuple[int, str, str, "tuple[float | None, ...]", int]
 _worker: dict[str, Any] = {}
 
 
-def _heard(tasks: Sequence[Task], config: Path | None, jobs: int) -> Iterator[list[Trial]]:
+def _heard(
+    tasks: Sequence[Task], config: Path | None, jobs: int, best_path: bool
+) -> Iterator[list[Trial]]:
     """The trials of each of ``tasks`` (one per noise) in their order, heard by ``jobs``
     processes."""
     if jobs <= 1:
-        _start_worker(config)
+        _start_worker(config, best_path)
         yield from map(_hear, tasks)
         return
     context = multiprocessing.get_context("spawn")  # a fresh decoder in a fresh process
-    with context.Pool(jobs, initializer=_start_worker, initargs=(config,)) as pool:
+    with context.Pool(jobs, initializer=_start_worker, initargs=(config, best_path)) as pool:
         yield from pool.imap(_hear, tasks)
 
 
-def _start_worker(config: Path | None) -> None:
+def _start_worker(config: Path | None, best_path: bool) -> None:
     _worker["speech"] = load_speech(config)
-    _worker["recogniser"] = Recogniser()
+    _worker["recogniser"] = Recogniser(best_path=best_path)
 
 
 def _hear(task: Task) -> list[Trial]:
