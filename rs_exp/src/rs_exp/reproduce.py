@@ -9,11 +9,14 @@ finishes well within 3 minutes) and writes into the results folder (default
 - ``<figure>/<scenario>__<method>.csv``: ``attempt,mean,ci_low,ci_high`` per curve;
 - ``<figure>/welch.csv``: Welch's t-test of per-run final means against the reference;
 - ``summary.csv``: ``figure,scenario,method,final_mean,auc,runs,attempts``;
-- ``metrics.csv``: ``name,value,unit`` (state counts, wall times, the speech round trip);
+- ``metrics.csv``: ``name,value,unit`` (state counts, wall times, the speech round trip,
+  the wall and CPU time of every stage as ``reproduce.stage_<name>.wall_s`` / ``.cpu_s``);
 - ``oracle_share.csv``, ``oracle_share.png``: every learner's final mean as a share of
   the oracle's (:mod:`rs_exp.oracle_share`);
 - ``speech/round_trip.csv``, ``speech/confusions.csv``: the robot's voice heard by its ears;
 - ``REPORT.md``: the figures with each number beside the thesis's.
+
+The live demo (not with ``--quick``) runs in its own process beside the other stages.
 
 Figures that compare recorded sensor data need the RGBD dataset (``data/dataset``) and the
 features of its snapshots: the full run generates both when they are missing (several
