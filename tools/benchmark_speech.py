@@ -6,8 +6,10 @@ Synthesis: espeak-ng says sentences drawn from the grammar, ``--repeats`` times 
 grammar, cut or padded with silence to 3.0 s) heard in grammar mode, pinned to one core
 (the decoder is single-threaded), ``--repeats`` times; the median of the process's CPU time
 (what one core spends; the wall time too, which a loaded machine inflates). Records
-``speech.synthesis_ms`` and ``speech.recognise_3s_ms`` in the metrics CSV. Targets: at most
-300 ms and 1000 ms.
+``speech.synthesis_ms`` and ``speech.recognise_3s_ms`` in the metrics CSV (targets: at most
+300 ms and 1000 ms), and the mean CPU time of the sentences at 10 dB SNR heard with the
+lattice's best path and with the forward search alone (``speech.recognise_snr10_ms``,
+``speech.recognise_snr10_forward_ms``).
 
 Usage: ``tools/benchmark_speech.py [--repeats 5] [--metrics results/metrics.csv]``
 """
@@ -28,7 +30,7 @@ for _package in ("rs_speech", "rs_behavior_recovery", "rs_util", "rs_exp"):
 
 import numpy as np  # noqa: E402
 
-from rs_speech.audio import SAMPLE_RATE  # noqa: E402
+from rs_speech.audio import SAMPLE_RATE, with_noise  # noqa: E402
 from rs_speech.config import load_speech  # noqa: E402
 from rs_speech.recognition import Recogniser  # noqa: E402
 from rs_speech.synthesis import synthesise  # noqa: E402
@@ -69,7 +71,25 @@ def main(argv: list[str] | None = None) -> int:
     hear = lambda: recogniser.recognise(audio, speech.grammar)  # noqa: E731
     recognition = median_ms(hear, args.repeats, time.process_time)
     wall = median_ms(hear, args.repeats)
+    # In noise the lattice of the best path takes most of the time: the sentences at 10 dB
+    # SNR heard with it and with the forward search alone, CPU time per sentence.
+    noisy = [
+        with_noise(synthesise(s, speech.voice), 10.0, np.random.default_rng(n))
+        for n, s in enumerate(sentences)
+    ]
+    noisy_ms = {}
+    for best_path in (True, False):
+        ears = recogniser if best_path else Recogniser(best_path=False)
+        ears.recognise(noisy[0], speech.grammar)  # its grammar compiles once, here
+        started = time.process_time()
+        for utterance in noisy:
+            ears.recognise(utterance, speech.grammar)
+        noisy_ms[best_path] = 1000 * (time.process_time() - started) / len(noisy)
     print(f"synthesis of a sentence: median {synthesis:.1f} ms (target <= {SYNTHESIS_MS:.0f})")
+    print(
+        f"a sentence at 10 dB SNR: {noisy_ms[True]:.1f} ms of CPU with the best path, "
+        f"{noisy_ms[False]:.1f} ms with the forward search alone (mean of {len(noisy)})"
+    )
     print(
         f"recognising a 3 s utterance on one core: median {recognition:.1f} ms of CPU "
         f"(target <= {RECOGNISE_3S_MS:.0f}), {wall:.1f} ms of wall time on this machine's load"
@@ -82,6 +102,8 @@ def main(argv: list[str] | None = None) -> int:
             ("speech.synthesis_ms", f"{synthesis:.2f}", "ms"),
             ("speech.recognise_3s_ms", f"{recognition:.2f}", "ms"),
             ("speech.recognise_3s_wall_ms", f"{wall:.2f}", "ms"),
+            ("speech.recognise_snr10_ms", f"{noisy_ms[True]:.2f}", "ms"),
+            ("speech.recognise_snr10_forward_ms", f"{noisy_ms[False]:.2f}", "ms"),
         ],
     )
     return 0 if synthesis <= SYNTHESIS_MS and recognition <= RECOGNISE_3S_MS else 1
