@@ -24,6 +24,9 @@ class SymbolicLearner(enum.Enum):
     CALIBRATED = "calibrated"
     """Beta evidence per representation cell, the representation of lowest log-loss,
     exploration by posterior uncertainty (:mod:`.calibrated`)."""
+    INDUCED = "induced"
+    """No listed representations: a tree over tests generated from the ontology, grown on
+    marginal likelihood, Thompson sampling in its leaves (:mod:`.induced`)."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -50,6 +53,15 @@ class SymbolicConfig:
     """Calibrated learner: the quantile of ``explore_by: upper_bound``."""
     min_tries: int = 2
     """Calibrated learner: tries of each solution in a cell before the posterior decides."""
+    split_cost: float = 3.0
+    """Induced learner: log marginal-likelihood gain (nats) a split must exceed."""
+    leaf_strength: float = 2.0
+    """Induced learner: weight (in tries) of a leaf's success rate as the prior of a scene's."""
+    max_depth: int = 4
+    """Induced learner: depth of its trees."""
+    refit_every: int = 4
+    """Induced learner: attempts between regrowing the trees (twice, then four times as
+    many later on)."""
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.epsilon <= 1.0:
@@ -60,7 +72,11 @@ class SymbolicConfig:
             raise ValueError(f"upper_quantile must lie in [0.5, 1), got {self.upper_quantile}")
         if self.min_tries < 0:
             raise ValueError(f"min_tries cannot be negative, got {self.min_tries}")
-        if self.learner is SymbolicLearner.CALIBRATED and self.epsilon > 0.0:
+        if not self.leaf_strength > 0.0:
+            raise ValueError(f"leaf_strength must be positive, got {self.leaf_strength}")
+        if self.max_depth < 0 or self.refit_every < 1:
+            raise ValueError("max_depth must be >= 0 and refit_every >= 1")
+        if self.learner is not SymbolicLearner.NAIVE_BAYES and self.epsilon > 0.0:
             raise ValueError(
                 "epsilon is for learner naive_bayes; "
                 "the calibrated learner explores by its posterior"
@@ -103,7 +119,9 @@ PRESETS: dict[str, dict] = {
         "learner": SymbolicLearner.CALIBRATED.value,
         "representations": "representations_calibrated.yaml",
     },
+    "induced": {"learner": SymbolicLearner.INDUCED.value, "prior_strength": 1.0},
 }
 """Named presets of a method (``symbolic/dynamic``, ``symbolic/bayes``; :mod:`.plugin`): all
 representations of 6.3.4 (equation 6.9), or the original one alone (6.2); or all
-representations read by the calibrated learner (``symbolic/calibrated``)."""
+representations read by the calibrated learner (``symbolic/calibrated``); or none listed, the
+tests the induced learner makes of the ontology (``symbolic/induced``)."""

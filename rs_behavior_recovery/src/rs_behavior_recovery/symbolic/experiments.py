@@ -15,13 +15,17 @@ import numpy as np
 
 from rs_behavior_recovery.symbolic.calibrated import CalibratedBatch
 from rs_behavior_recovery.symbolic.config import SymbolicConfig, SymbolicLearner, build
+from rs_behavior_recovery.symbolic.induced import InducedBatch
+from rs_behavior_recovery.symbolic.induced_tests import candidate_tests
 from rs_behavior_recovery.symbolic.learner import SymbolicBatch
+from rs_util.ontology import Ontology
 from rs_util.sentence import to_concepts
 
 
 class SymbolicBatchLearner:
     """The runner's batch-learner interface over :class:`SymbolicBatch` (or, with
-    ``learner: calibrated``, :class:`CalibratedBatch`).
+    ``learner: calibrated``, :class:`CalibratedBatch`; with ``learner: induced``,
+    :class:`InducedBatch`).
 
     ``scenes[i]`` is what the robot sees in dataset situation ``i`` (e.g.
     ``situation.concepts``); the runner's state labels are not used: the symbolic
@@ -37,7 +41,11 @@ class SymbolicBatchLearner:
     ) -> None:
         config = config if config is not None else SymbolicConfig()
         ontology, representations = build(config)
-        self.batch_ = make_batch(config, representations, n_runs, random_state)
+        self.batch_: SymbolicBatch | CalibratedBatch | InducedBatch
+        if config.learner is SymbolicLearner.INDUCED:
+            self.batch_ = make_induced(config, ontology, n_runs, random_state)
+        else:
+            self.batch_ = make_batch(config, representations, n_runs, random_state)
         self.scene_of_ = np.array(
             [self.batch_.add_scene(to_concepts(s, ontology)) for s in scenes], dtype=np.int64
         )
@@ -71,4 +79,20 @@ def make_batch(
         )
     return SymbolicBatch(
         representations, n_runs=n_runs, epsilon=config.epsilon, random_state=random_state
+    )
+
+
+def make_induced(
+    config: SymbolicConfig, ontology: Ontology, n_runs: int, random_state: Any
+) -> InducedBatch:
+    """The induced learner over the tests the ontology allows, for ``n_runs`` runs."""
+    return InducedBatch(
+        candidate_tests(ontology),
+        n_runs=n_runs,
+        prior_strength=config.prior_strength,
+        split_cost=config.split_cost,
+        leaf_strength=config.leaf_strength,
+        max_depth=config.max_depth,
+        refit_every=config.refit_every,
+        random_state=random_state,
     )

@@ -119,6 +119,10 @@ def create_symbolic(config: Mapping | None = None, random_state: Any = None) -> 
 
 def symbolic_recoverer(settings: SymbolicConfig, random_state: Any = None) -> Recoverer:
     """The recoverer of the learner ``settings.learner`` names (see :func:`create_symbolic`)."""
+    if settings.learner is SymbolicLearner.INDUCED:
+        from rs_behavior_recovery.symbolic.induced_recoverer import InducedRecoverer
+
+        return InducedRecoverer(settings, random_state)
     if settings.learner is SymbolicLearner.CALIBRATED:
         from rs_behavior_recovery.symbolic.calibrated_recoverer import CalibratedRecoverer
 
