@@ -65,6 +65,14 @@ class StateLabel(enum.StrEnum):
     """The blocking concept's colour, or 'nothing' (what decides the custom scenario)."""
 
 
+class DecisiveLabel(enum.StrEnum):
+    """A decisive labelling of its own, beside the state labellings."""
+
+    RULE = "rule"
+    """The index of the first ``best`` rule that holds (``otherwise``: one past the last):
+    the branch oracle of a ``best`` list."""
+
+
 class BestRule(enum.StrEnum):
     """How the designated best solution of a situation is determined."""
 
@@ -169,7 +177,7 @@ class Scenario:
     path: str = ""
     rewards: Mapping[Solution, Mapping[str, float]] = dataclasses.field(default_factory=dict)
     """Overrides of the reward table: solution -> {d, alpha, p} (any of them)."""
-    decisive: Labelling | None = None
+    decisive: Labelling | DecisiveLabel | None = None
     """The labelling that decides the best solution, the state the oracle is told;
     ``None``: the scenario's ``state``."""
 
@@ -197,33 +205,39 @@ class Scenario:
         """The state label of ``situation`` under this scenario's labelling."""
         return labelled(situation, self.state)
 
+    def decisive_of(self, situation: Situation) -> str:
+        """The decisive state of ``situation`` (:attr:`decisive`)."""
+        if self.decisive is DecisiveLabel.RULE:
+            rules = self.best.when
+            holds = (i for i, w in enumerate(rules) if w.formula.holds(situation.concepts))
+            return f"rule{next(holds, len(rules))}"
+        return labelled(situation, self.decisive or self.state)
+
     @functools.cached_property
     def decisive_labels(self) -> tuple[str, ...]:
         """The distinct decisive states (:attr:`decisive`), sorted."""
-        labelling = self.decisive or self.state
-        return tuple(sorted({labelled(s, labelling) for s in self.pool}))
+        return tuple(sorted({self.decisive_of(s) for s in self.pool}))
 
     @functools.cached_property
     def decisive_state(self) -> np.ndarray:
         """Decisive state index (into :attr:`decisive_labels`) of every dataset situation,
         by the situation's dataset index; -1 for situations outside the pool."""
-        labelling = self.decisive or self.state
         index = {name: i for i, name in enumerate(self.decisive_labels)}
         table = np.full(len(build_situations()), -1, dtype=np.int64)
         for situation in self.pool:
-            table[situation.index] = index[labelled(situation, labelling)]
+            table[situation.index] = index[self.decisive_of(situation)]
         return table
 
     def undecided_state(self) -> str | None:
         """A decisive state whose situations have different best solutions (None: the
         decisive labelling decides them all, as it must)."""
-        arrays, labelling = self._arrays, self.decisive or self.state
+        arrays = self._arrays
         per_situation = (
             arrays["key"] if self.best.rule is BestRule.RANDOM_PER_RUN else arrays["fixed"]
         )
         seen: dict[str, int] = {}
         for situation, value in zip(self.pool, per_situation, strict=True):
-            name = labelled(situation, labelling)
+            name = self.decisive_of(situation)
             if seen.setdefault(name, int(value)) != value:
                 return name
         return None

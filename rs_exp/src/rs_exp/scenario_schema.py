@@ -12,6 +12,7 @@ from rs_exp import reward
 from rs_exp.scenario import (
     BestRule,
     BestSolution,
+    DecisiveLabel,
     Draw,
     Scenario,
     ScenarioError,
@@ -70,12 +71,13 @@ def parse_scenario(data: Any, path: Path) -> Scenario:
         description=_string(data.get("description", ""), where, "description"),
         path=where,
         rewards=_rewards(data.get("rewards", {}), where),
-        decisive=(
-            None
-            if data.get("decisive") is None
-            else _enum_or_formula(StateLabel, data["decisive"], where, "decisive", selects=True)
-        ),
+        decisive=_decisive(data.get("decisive"), where),
     )
+    if scenario.decisive is DecisiveLabel.RULE and scenario.best.rule is not BestRule.WHEN:
+        raise ScenarioError(
+            f"{where}: field 'decisive' is 'rule', which needs 'best' as a list of "
+            "{when: formula, solution: name} rules"
+        )
     if not scenario.pool:
         raise ScenarioError(f"{where}: field 'situations' selects none of the dataset situations")
     undecided = None if scenario.decisive is None else scenario.undecided_state()
@@ -85,6 +87,15 @@ def parse_scenario(data: Any, path: Path) -> Scenario:
             f"of state {undecided!r} have different ones"
         )
     return scenario
+
+
+def _decisive(value: Any, where: str) -> StateLabel | SceneFormula | DecisiveLabel | None:
+    """``decisive``: a state labelling, or ``rule``, the branch of the ``best`` list."""
+    if value is None:
+        return None
+    if value == DecisiveLabel.RULE.value:
+        return DecisiveLabel.RULE
+    return _enum_or_formula(StateLabel, value, where, "decisive", selects=True)
 
 
 def _best(block: Any, situations: SituationSet | SceneFormula, where: str) -> BestSolution:
