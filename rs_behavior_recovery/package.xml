@@ -11,5 +11,7 @@
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <!-- The peer recoverer peer/vw: Vowpal Wabbit's contextual bandit, from pip. -->
+  <exec_depend>python3-vowpalwabbit-pip</exec_depend>
   <test_depend>python3-pytest</test_depend>
 </package>
