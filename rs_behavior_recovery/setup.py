@@ -6,6 +6,7 @@ PACKAGES = [
     "rs_behavior_recovery.ground_truth",
     "rs_behavior_recovery.ground_truth.exploration",
     "rs_behavior_recovery.non_symbolic",
+    "rs_behavior_recovery.peer",
     "rs_behavior_recovery.symbolic",
 ]
 

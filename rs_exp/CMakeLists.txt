@@ -11,6 +11,8 @@ set(NODES)
 list(APPEND NODES scripts/run_experiment scripts/reproduce)
 # Sweeps over a grid of methods, parameters, scenarios and seeds, on Dask (docs/sweeps.md).
 list(APPEND NODES scripts/sweep)
+# Random-rule scenario files and the benchmark of every method on them.
+list(APPEND NODES scripts/random_rules scripts/rule_benchmark)
 # The dataset generator: it renders with pybullet, so it runs with the build's Python.
 list(APPEND NODES scripts/generate_dataset scripts/situation_features)
 # The perception benchmark: renders its samples when there is no dataset.

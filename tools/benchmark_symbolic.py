@@ -87,13 +87,15 @@ def time_recoverer(name: str, config: dict, args: Any) -> float:
     times_ms = np.array(times) * 1e3
     batch = recoverer.batch_  # type: ignore[attr-defined]
     print(
-        f"{name}: representations: {len(batch.representations)}, stored experiences: "
+        f"{name}: representations: {len(getattr(batch, 'representations', ()))}, "
+        f"stored experiences: "
         f"{args.experiences}, scenes: {len(batch.scenes_)}"
     )
     print(
         f"  decision: median {np.median(times_ms):.3f} ms, 95th percentile "
         f"{np.percentile(times_ms, 95):.3f} ms over {len(times)} decisions; "
-        f"learning: median {np.median(learn_times) * 1e3:.3f} ms"
+        f"learning: median {np.median(learn_times) * 1e3:.3f} ms, 95th percentile "
+        f"{np.percentile(learn_times, 95) * 1e3:.3f} ms"
     )
     return float(np.median(times_ms))
 

@@ -258,6 +258,25 @@ def _gallery(out: Path) -> list[str]:
     return lines
 
 
+def _rule_benchmark_section(out: Path) -> list[str]:
+    """The random-rule benchmark (``rule_benchmark --out <results>/rule_benchmark``), when
+    it was run: its table and its figure."""
+    table = out / "rule_benchmark" / "rule_benchmark.md"
+    if not table.is_file():
+        return []
+    return [
+        "## Random-rule benchmark",
+        "",
+        "Rules nobody wrote a representation for (`rs_exp.random_rules`); the oracle is told "
+        "which branch holds (`decisive: rule`). Made by `rosrun rs_exp rule_benchmark`.",
+        "",
+        table.read_text(encoding="utf-8").rstrip(),
+        "",
+        "![random-rule benchmark](rule_benchmark/rule_benchmark.png)",
+        "",
+    ]
+
+
 def _speech_section(out: Path) -> list[str]:
     """The confusions of the speech round trip (``speech/confusions.csv``)."""
     trials = read_rows(out / "speech" / "round_trip.csv")
@@ -398,6 +417,7 @@ SECTIONS: tuple[Section, ...] = (
     _figures,
     lambda results: _share_section(results.out),
     lambda results: _speech_section(results.out),
+    lambda results: _rule_benchmark_section(results.out),
     lambda results: _gallery(results.out),
     lambda results: [NOTES],
     _measurements,
