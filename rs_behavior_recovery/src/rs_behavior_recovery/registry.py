@@ -28,15 +28,12 @@ class RecovererName(enum.Enum):
     """Interprets the failure's concepts with naive Bayes over representations (chapter 6)."""
     NON_SYMBOLIC = "non_symbolic"
     """Uses the rewards of the most similar snapshots it remembers (chapter 5)."""
-    PEER = "peer"
-    """Vowpal Wabbit's contextual bandit, the off-the-shelf yardstick (experiments only)."""
 
 
 BUILTIN: dict[RecovererName, str] = {
     RecovererName.GROUND_TRUTH: "rs_behavior_recovery.ground_truth.plugin:PLUGIN",
     RecovererName.SYMBOLIC: "rs_behavior_recovery.symbolic.plugin:PLUGIN",
     RecovererName.NON_SYMBOLIC: "rs_behavior_recovery.non_symbolic.plugin:PLUGIN",
-    RecovererName.PEER: "rs_behavior_recovery.peer.plugin:PLUGIN",
 }
 """Where each built-in plug-in is declared, imported only when asked for."""
 

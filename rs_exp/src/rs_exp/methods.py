@@ -17,8 +17,12 @@ from rs_behavior_recovery import methods, registry
 from rs_behavior_recovery.methods import ExperimentOptions
 from rs_behavior_recovery.plugins import Need, RecovererPlugin
 
-EXPERIMENT_PLUGINS = {"oracle": "rs_exp.oracle:ORACLE"}
-"""The recoverers only the experiments have, by name."""
+EXPERIMENT_PLUGINS = {
+    "oracle": "rs_exp.oracle:ORACLE",
+    "peer": "rs_behavior_recovery.peer.plugin:PLUGIN",
+}
+"""The recoverers only the experiments have, by name: the oracle and the peer (``peer/vw``,
+Vowpal Wabbit's contextual bandit)."""
 
 
 @dataclasses.dataclass(frozen=True)
