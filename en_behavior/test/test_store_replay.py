@@ -126,7 +126,8 @@ def test_a_restarted_learner_makes_exactly_the_choices_of_an_uninterrupted_one(t
 
 @pytest.mark.parametrize("stop", [1, 57, 150])
 @pytest.mark.parametrize(
-    "name", ["ground_truth", "ground_truth_ie", "symbolic", "symbolic_calibrated"]
+    "name",
+    ["ground_truth", "ground_truth_ie", "symbolic", "symbolic_calibrated", "symbolic_induced"],
 )
 def test_a_restarted_recoverer_makes_exactly_the_choices_of_an_uninterrupted_one(
     tmp_path, name, stop
@@ -138,8 +139,9 @@ def test_a_restarted_recoverer_makes_exactly_the_choices_of_an_uninterrupted_one
             return registry.create(
                 "ground_truth", {"exploration": {"scheme": "ie"}}, random_state=3
             )
-        if name == "symbolic_calibrated":
-            return registry.create("symbolic", method_config("symbolic/calibrated"), random_state=3)
+        if name in ("symbolic_calibrated", "symbolic_induced"):
+            preset = method_config(name.replace("_", "/"))
+            return registry.create("symbolic", preset, random_state=3)
         return registry.create(name, random_state=3)
 
     uninterrupted = InMemoryExperienceStore()
