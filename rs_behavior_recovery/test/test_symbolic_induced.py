@@ -2,6 +2,7 @@
 with its counts, and the same decisions after a replay of its experiences."""
 
 import numpy as np
+import yaml
 
 from rs_behavior_recovery import registry
 from rs_behavior_recovery.methods import method_config
@@ -65,11 +66,15 @@ def test_a_new_group_in_the_ontology_file_is_a_new_candidate_without_code_or_con
     data["properties"]["colour"] = {
         "Colour": {"Warm": {"Red": None, "Yellow": None}, "Cold": {"Green": None, "Blue": None}}
     }
-    grouped = Ontology.from_mapping(data)
-    names = {p.name for p in facet_predicates(grouped, Facet.COLOUR)}
-    assert {"warm", "cold"} <= names
-    assert "red or yellow" not in names  # the tree names that group now
-    assert "warm" not in {p.name for p in facet_predicates(ONTOLOGY, Facet.COLOUR)}
+    path = tmp_path / "ontology.yaml"
+    path.write_text(yaml.safe_dump(data))
+    config = load_symbolic_config({**method_config("symbolic/induced"), "ontology": str(path)})
+    grouped = registry.find("symbolic").recoverer(config, random_state=0)
+    names = {t.describe() for t in grouped.batch_.tests if len(t.predicates) == 1}
+    assert {"a warm thing is there", "a cold thing is there"} <= names
+    assert "a red or yellow thing is there" not in names  # the tree names that group now
+    plain = registry.find("symbolic").recoverer(INDUCED, random_state=0)
+    assert "a warm thing is there" not in {t.describe() for t in plain.batch_.tests}
 
 
 def test_the_rule_of_a_person_on_the_left_is_found_and_said_with_its_counts():
