@@ -19,4 +19,4 @@ min_tries: 2                  # tries of every solution in a cell before the pos
 split_cost: 3.0               # log marginal-likelihood gain (nats) a split of a leaf must exceed
 leaf_strength: 2.0            # weight, in tries, of a leaf's success rate as a scene's prior
 max_depth: 4                  # depth of its trees
-refit_every: 4                # attempts between regrowing the trees (x2, x4 later on)
+refit_every: 4                # attempts between regrowing the trees (x2, x4, then 1/16 of all)

@@ -135,6 +135,7 @@ class InducedBatch:
         self.reward_sum_ = np.zeros((n_runs, n_actions))
         self.trees_ = [Tree() for _ in range(n_runs)]
         self.learned_ = 0
+        self.next_refit_ = self.refit_every
         self._tables: tuple[np.ndarray, ...] = ()
         self._runs = np.arange(n_runs)
 
@@ -222,17 +223,22 @@ class InducedBatch:
         self.n_failure_[self._runs, actions] += ~success
         self.reward_sum_[self._runs, actions] += np.where(success, rewards, 0.0)
         self.learned_ += 1
-        if self.learned_ % self.refit_step(self.learned_) == 0:
+        if self.learned_ >= self.next_refit_:
             self.refit()
+            self.next_refit_ = self.learned_ + self.refit_step(self.learned_)
 
     def refit_step(self, learned: int) -> int:
         """Attempts between refits: ``refit_every`` at first, twice and four times that
-        later (the structure settles as evidence grows)."""
+        later, and from ``64 * refit_every`` on a sixteenth of the attempts so far (the
+        structure settles as evidence grows; a robot with 10,000 experiences regrows its
+        tree about every 625)."""
         if learned < 8 * self.refit_every:
             return self.refit_every
         if learned < 16 * self.refit_every:
             return 2 * self.refit_every
-        return 4 * self.refit_every
+        if learned < 64 * self.refit_every:
+            return 4 * self.refit_every
+        return learned // 16
 
     def refit(self) -> None:
         """Regrow every run's tree from its counts (step 3)."""
