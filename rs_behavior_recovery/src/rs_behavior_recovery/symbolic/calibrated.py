@@ -71,6 +71,21 @@ class CalibratedChoice:
     """The solution of highest posterior mean value (the greedy choice)."""
 
 
+def smoothed_rate(n_success: np.ndarray, n_failure: np.ndarray) -> np.ndarray:
+    """``(successes + 1) / (tries + 2)``: a success rate that is never 0 or 1."""
+    return (n_success + 1.0) / (n_success + n_failure + 2.0)
+
+
+def success_reward(reward_sum: np.ndarray, n_success: np.ndarray) -> np.ndarray:
+    """Each solution's mean reward on success ``(R, A)``; before its first success the
+    best mean of the others (1 before any success at all)."""
+    known = n_success > 0
+    mean = np.divide(reward_sum, n_success, out=np.zeros(known.shape), where=known)
+    best = np.where(known, mean, -np.inf).max(axis=1)
+    fallback = np.where(known.any(axis=1), best, 1.0)
+    return np.where(known, mean, fallback[:, None])
+
+
 class CalibratedBatch:
     """Beta evidence per representation cell, log-loss choice of representation."""
 
@@ -137,16 +152,11 @@ class CalibratedBatch:
     # -- the model ------------------------------------------------------------------------
     def prior_mean(self) -> np.ndarray:
         """Each solution's smoothed success rate over all cells ``(R, A)``."""
-        return (self.n_success_ + 1.0) / (self.n_success_ + self.n_failure_ + 2.0)
+        return smoothed_rate(self.n_success_, self.n_failure_)
 
     def success_reward(self) -> np.ndarray:
-        """Each solution's mean reward on success ``(R, A)``; before its first success the
-        best mean of the others (1 before any success at all)."""
-        known = self.n_success_ > 0
-        mean = np.divide(self.reward_sum_, self.n_success_, out=np.zeros(known.shape), where=known)
-        best = np.where(known, mean, -np.inf).max(axis=1)
-        fallback = np.where(known.any(axis=1), best, 1.0)
-        return np.where(known, mean, fallback[:, None])
+        """Each solution's mean reward on success ``(R, A)`` (:func:`success_reward`)."""
+        return success_reward(self.reward_sum_, self.n_success_)
 
     def posterior(self, cells: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Beta parameters ``(a, b)`` of every solution's success rate in ``cells`` ``(R, A)``."""

@@ -33,6 +33,7 @@ import numpy as np
 
 from rs_behavior_recovery.ground_truth.exploration.base import greedy
 from rs_behavior_recovery.solutions import SOLUTIONS
+from rs_behavior_recovery.symbolic.calibrated import smoothed_rate, success_reward
 from rs_behavior_recovery.symbolic.induced_tests import CandidateTest
 from rs_util.concepts import Concept, scene_key
 
@@ -169,16 +170,11 @@ class InducedBatch:
     # -- the model --------------------------------------------------------------------------
     def prior_mean(self) -> np.ndarray:
         """Each solution's smoothed success rate over all scenes ``(R, A)``."""
-        return (self.n_success_ + 1.0) / (self.n_success_ + self.n_failure_ + 2.0)
+        return smoothed_rate(self.n_success_, self.n_failure_)
 
     def success_reward(self) -> np.ndarray:
-        """Each solution's mean reward on success ``(R, A)``; before its first success the
-        best mean of the others (1 before any success at all)."""
-        known = self.n_success_ > 0
-        mean = np.divide(self.reward_sum_, self.n_success_, out=np.zeros(known.shape), where=known)
-        best = np.where(known, mean, -np.inf).max(axis=1)
-        fallback = np.where(known.any(axis=1), best, 1.0)
-        return np.where(known, mean, fallback[:, None])
+        """Each solution's mean reward on success ``(R, A)``, as the calibrated learner's."""
+        return success_reward(self.reward_sum_, self.n_success_)
 
     def choose(self, scenes: np.ndarray, available: np.ndarray | None = None) -> InducedChoice:
         """Per run: a Thompson draw in the scene's leaf (step 4)."""
