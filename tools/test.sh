@@ -33,31 +33,75 @@ trap 'bash tools/start_dask.sh stop >/dev/null 2>&1 || true
 eval "$(bash tools/start_postgres.sh --export)"
 eval "$(bash tools/start_dask.sh --export)"
 
-echo "== pytest"
+# Independent parts run side by side, each on its own share of the cores: pytest's test files
+# spread over RS_TEST_JOBS workers (pytest-xdist, a file's tests in one worker, so that a
+# file's shared server or cluster is used by one test at a time), beside mypy and catkin's
+# tests; then the cross-package rostests, RS_TEST_JOBS at a time, each on a master of its own.
+JOBS="${RS_TEST_JOBS:-$(nproc)}"
+[[ "$JOBS" =~ ^[1-9][0-9]*$ ]] || { echo "test.sh: RS_TEST_JOBS must be a positive integer, not '$JOBS'" >&2; exit 2; }
+stage_start() { stage_began=$SECONDS; echo "== $1"; }
+stage_end() { echo "== $1: $((SECONDS - stage_began)) s"; }
+
+stage_start "pytest on $JOBS workers, mypy and catkin run_tests beside it"
 # Exit 5 (nothing collected) is a failure as well; the verdict below says so.
-"$PYTHON" -m pytest -q -p no:cacheprovider --junitxml="$RESULTS/pytest.xml" || status=1
+"$PYTHON" -m pytest -q -p no:cacheprovider -n "$JOBS" --dist loadfile \
+  --junitxml="$RESULTS/pytest.xml" >"$RESULTS/pytest.log" 2>&1 &
+pytest_pid=$!
+{
+  bash tools/typecheck.sh --junit-xml "$RESULTS/mypy.xml" >"$RESULTS/mypy.log" 2>&1
+  echo $? >"$RESULTS/mypy.rc"
+  make -C build -s run_tests >"$RESULTS/run_tests.log" 2>&1
+  echo $? >"$RESULTS/run_tests.rc"
+} &
+beside_pid=$!
+wait "$pytest_pid" || status=1
+tail -n 30 "$RESULTS/pytest.log"
 "$PYTHON" tools/test_results.py junit pytest "$RESULTS/pytest.xml" "$RESULTS" || status=1
-
-bash tools/typecheck.sh --junit-xml "$RESULTS/mypy.xml" || status=1
+wait "$beside_pid" || true
+echo "-- mypy"
+tail -n 20 "$RESULTS/mypy.log"
+[[ "$(cat "$RESULTS/mypy.rc")" == 0 ]] || status=1
 "$PYTHON" tools/test_results.py junit mypy "$RESULTS/mypy.xml" "$RESULTS" || status=1
-
-echo "== catkin run_tests"
-make -C build -s run_tests >"$RESULTS/run_tests.log" 2>&1 || { tail -n 40 "$RESULTS/run_tests.log"; status=1; }
+echo "-- catkin run_tests"
+[[ "$(cat "$RESULTS/run_tests.rc")" == 0 ]] || { tail -n 40 "$RESULTS/run_tests.log"; status=1; }
 "$PYTHON" tools/test_results.py junit gtest_core "$RESULTS/rs_symbol_grounding/gtest-test_core.xml" \
   "$RESULTS" || status=1
+stage_end "pytest, mypy and catkin run_tests"
 
-echo "== rostest tests/"
+stage_start "rostest tests/, $JOBS at a time"
 # A rostest counts as passed only if its test nodes ran tests and no required node died,
-# whatever rostest's own RESULT line says (tools/test_results.py).
-while IFS= read -r launch; do
+# whatever rostest's own RESULT line says (tools/test_results.py). rostest starts each
+# master on a free port of its own, so that runs side by side do not meet.
+rostest_one() {
+  local launch="$1" name
+  name="$(basename "$(dirname "$launch")")_$(basename "$launch" .test)"
+  rostest --results-base-dir="$RESULTS/rostest" --results-filename="$name.xml" "$launch" \
+    >"$RESULTS/$name.log" 2>&1
+  echo $? >"$RESULTS/$name.rc"
+}
+mapfile -t launches < <(find tests -name '*.test' | sort)
+running=()
+for launch in "${launches[@]}"; do
+  while ((${#running[@]} >= JOBS)); do
+    wait -n || true
+    alive=()
+    for pid in "${running[@]}"; do kill -0 "$pid" 2>/dev/null && alive+=("$pid"); done
+    running=("${alive[@]}")
+  done
+  rostest_one "$launch" &
+  running+=($!)
+done
+wait
+for launch in "${launches[@]}"; do
   name="$(basename "$(dirname "$launch")")_$(basename "$launch" .test)"
   echo "-- $launch"
-  rostest --results-base-dir="$RESULTS/rostest" --results-filename="$name.xml" "$launch" \
-    >"$RESULTS/$name.log" 2>&1 || { tail -n 40 "$RESULTS/$name.log"; status=1; }
+  [[ "$(cat "$RESULTS/$name.rc" 2>/dev/null)" == 0 ]] || { tail -n 40 "$RESULTS/$name.log"; status=1; }
   grep -E "SUMMARY|RESULT|TESTS:|ERRORS:|FAILURES:" "$RESULTS/$name.log" | tr '\n' ' '; echo
   "$PYTHON" tools/test_results.py rostest "$name" "$RESULTS/$name.log" "$RESULTS" || status=1
-done < <(find tests -name '*.test' | sort)
+done
+stage_end "rostest tests/"
 
-# One closing line over every junit file written above.
+# The slowest 20 test cases of every runner, then one closing line over every junit file.
+"$PYTHON" tools/test_results.py slowest "$RESULTS" 20
 "$PYTHON" tools/test_results.py summary "$RESULTS" || status=1
 exit $status

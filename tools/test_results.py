@@ -9,6 +9,7 @@ verdict is written as a junit file of its own, so that the closing line counts i
                                                #   --results-filename=NAME.xml ... >LOG 2>&1`
     test_results.py junit NAME JUNIT RESULTS   # after `pytest --junitxml=JUNIT`, a gtest
     test_results.py summary RESULTS            # "tests: N passed, N failed, N skipped"
+    test_results.py slowest RESULTS [N]        # the N (20) slowest test cases, slowest first
 
 The verdict commands exit 1 when they wrote a failure; summary exits 1 when anything failed
 or nothing passed.
@@ -108,12 +109,40 @@ def summary(results: Path) -> tuple[int, int, int]:
     return passed, failed, skipped
 
 
+def slowest(results: Path, count: int) -> list[tuple[float, str]]:
+    """The count slowest test cases below results: (seconds, "file: class::name")."""
+    cases: list[tuple[float, str]] = []
+    for path in sorted(results.rglob("*.xml")):
+        try:
+            root = ET.parse(path).getroot()
+        except ET.ParseError:
+            continue  # summary names it
+        for case in root.iter("testcase"):
+            try:
+                seconds = float(case.get("time", "0"))
+            except ValueError:
+                continue
+            name = f"{case.get('classname', '')}::{case.get('name', '')}"
+            cases.append((seconds, f"{path.relative_to(results)}: {name}"))
+    cases.sort(key=lambda case: (-case[0], case[1]))
+    return cases[:count]
+
+
 def main(argv: list[str]) -> int:
     usage = __doc__.split("\n\n")[2]
     if len(argv) == 2 and argv[0] == "summary":
         passed, failed, skipped = summary(Path(argv[1]))
         print(f"tests: {passed} passed, {failed} failed, {skipped} skipped")
         return 1 if failed or not passed else 0
+    if len(argv) in (2, 3) and argv[0] == "slowest":
+        if len(argv) == 3 and not argv[2].isdigit():
+            print(f"slowest: the count must be a whole number, not {argv[2]!r}", file=sys.stderr)
+            return 2
+        cases = slowest(Path(argv[1]), int(argv[2]) if len(argv) == 3 else 20)
+        print(f"the {len(cases)} slowest test cases:")
+        for seconds, name in cases:
+            print(f"{seconds:8.1f} s  {name}")
+        return 0
     if len(argv) == 4 and argv[0] in ("rostest", "junit"):
         kind, name, source, results = argv[0], argv[1], Path(argv[2]), Path(argv[3])
         if kind == "rostest":

@@ -124,3 +124,28 @@ def test_a_wrong_call_prints_the_usage_and_exits_2():
     run = verdict("rostest", "only-a-name")
     assert run.returncode == 2
     assert "usage:" in run.stderr
+
+
+def test_the_slowest_cases_of_every_runner_are_listed_slowest_first(tmp_path):
+    (tmp_path / "rostest" / "pkg").mkdir(parents=True)
+    (tmp_path / "pytest.xml").write_text(
+        '<testsuite><testcase classname="a" name="quick" time="0.5"/>'
+        '<testcase classname="a" name="slow" time="12.25"/></testsuite>'
+    )
+    (tmp_path / "rostest" / "pkg" / "rosunit-x.xml").write_text(
+        '<testsuite><testcase classname="b" name="middle" time="3"/>'
+        '<testcase classname="b" name="untimed"/></testsuite>'
+    )
+    run = verdict("slowest", str(tmp_path), "2")
+    assert run.returncode == 0
+    lines = run.stdout.splitlines()
+    assert lines[0] == "the 2 slowest test cases:"
+    assert lines[1].split() == ["12.2", "s", "pytest.xml:", "a::slow"]
+    assert lines[2].split() == ["3.0", "s", "rostest/pkg/rosunit-x.xml:", "b::middle"]
+    assert len(lines) == 3
+
+
+def test_a_count_that_is_not_a_number_is_refused_in_one_line(tmp_path):
+    run = verdict("slowest", str(tmp_path), "many")
+    assert run.returncode == 2
+    assert run.stderr.strip() == "slowest: the count must be a whole number, not 'many'"
