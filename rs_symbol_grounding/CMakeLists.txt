@@ -26,7 +26,8 @@ add_library(rs_symbol_grounding_core
   src/core/mlesac.cpp
   src/core/object_stage.cpp
   src/core/labelled_pcd.cpp
-  src/core/perception.cpp)
+  src/core/perception.cpp
+  src/core/validation.cpp)
 target_include_directories(rs_symbol_grounding_core PUBLIC include ${PCL_INCLUDE_DIRS})
 target_link_libraries(rs_symbol_grounding_core PUBLIC ${PCL_LIBRARIES})
 target_compile_definitions(rs_symbol_grounding_core PUBLIC ${PCL_DEFINITIONS})
@@ -53,5 +54,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_mlesac test/test_mlesac.cpp)
   if(TARGET test_mlesac)
     target_link_libraries(test_mlesac rs_symbol_grounding_core)
+  endif()
+  catkin_add_gtest(test_validation test/test_validation.cpp)
+  if(TARGET test_validation)
+    target_link_libraries(test_validation rs_symbol_grounding_core)
   endif()
 endif()

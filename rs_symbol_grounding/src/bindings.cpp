@@ -1,12 +1,14 @@
 // The one pybind11 file: binds the core for rs_symbol_grounding.perception and nothing else.
 // numpy arrays become ImageViews here and feature arrays on the way back; std::invalid_argument
-// from the core reaches Python as ValueError (pybind11's standard translation).
+// from the core reaches Python as ValueError (pybind11's standard translation), a frame too
+// small for the normals' window as its subclass _FrameTooSmallError.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
 #include "rs_symbol_grounding/labelled_pcd.hpp"
 #include "rs_symbol_grounding/perception.hpp"
+#include "rs_symbol_grounding/validation.hpp"
 
 namespace py = pybind11;
 namespace sg = rs_symbol_grounding;
@@ -137,6 +139,7 @@ py::tuple loadLabelledPcd(const std::string& path) {
 PYBIND11_MODULE(_core, m) {
   m.doc() = "Bindings of the rs_symbol_grounding_core library; use rs_symbol_grounding.perception.";
   m.attr("_FEATURE_COUNT") = sg::kFeatureCount;
+  py::register_exception<sg::FrameTooSmall>(m, "_FrameTooSmallError", PyExc_ValueError);
 
   py::class_<sg::Intrinsics>(m, "_Intrinsics")
       .def(py::init<>())

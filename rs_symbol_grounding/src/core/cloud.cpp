@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "rs_symbol_grounding/validation.hpp"
+
 namespace rs_symbol_grounding {
 
 namespace {
@@ -29,9 +31,8 @@ void check(const ImageView<float>& depth, const ImageView<std::uint8_t>& rgb,
   if (rgb.height != depth.height || rgb.width != depth.width)
     throw std::invalid_argument("colour image is " + size(rgb.height, rgb.width) +
                                 " but depth image is " + size(depth.height, depth.width));
-  if (!(intrinsics.fx > 0.0) || !(intrinsics.fy > 0.0))
-    throw std::invalid_argument("focal lengths fx and fy must be positive");
-  if (filter.stride < 1) throw std::invalid_argument("filter stride must be at least 1");
+  checkIntrinsics(intrinsics);
+  checkFilter(filter);
   const std::size_t pixels = static_cast<std::size_t>(depth.height) * depth.width;
   if (std::none_of(depth.data, depth.data + pixels, [](float z) { return std::isfinite(z); }))
     throw std::invalid_argument("depth image has no valid (finite) pixel");
@@ -62,8 +63,8 @@ void cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uint8_t>&
                    const CameraPose& camera_pose, Cloud& cloud) {
   check(depth, rgb, intrinsics, filter);
   const int s = filter.stride;
-  const int rows = (depth.height + s - 1) / s;
-  const int cols = (depth.width + s - 1) / s;
+  const int rows = static_cast<int>((depth.height + s - 1LL) / s);  // no overflow for any stride
+  const int cols = static_cast<int>((depth.width + s - 1LL) / s);
   cloud.resize(static_cast<std::size_t>(rows) * cols);  // keeps its memory between frames
   cloud.width = cols;
   cloud.height = rows;
@@ -94,7 +95,8 @@ void cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uint8_t>&
       p.y = static_cast<float>((v - intrinsics.cy) * z / intrinsics.fy);
       p.z = z;
       const Eigen::Vector4f q(p.x, p.y, p.z, 1.0f);
-      if (forward_row.dot(q) > max_forward ||
+      // A pixel far off the principal point of a tiny focal length has no finite x or y.
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || forward_row.dot(q) > max_forward ||
           (remove_floor && height_row.dot(q) < floor_tolerance)) {
         p.x = p.y = p.z = nan;
         continue;

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "rs_symbol_grounding/mlesac.hpp"
+#include "rs_symbol_grounding/validation.hpp"
 
 namespace rs_symbol_grounding {
 
@@ -109,6 +110,8 @@ FeatureVector surfaceFeatures(const Cloud::ConstPtr& cloud, const Normals::Const
   if (points.size() < 4)
     throw std::invalid_argument("a surface needs at least 4 points, not " +
                                 std::to_string(points.size()));
+  checkFeatures(config);
+  checkSurface(*cloud, *normals, indices);
   FeatureVector f{};
   // 7.4.2 item 1: least-squares plane (the smallest eigenvector of the covariance)
   // and the curvature lambda0 / (lambda0 + lambda1 + lambda2).

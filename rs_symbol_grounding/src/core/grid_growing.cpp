@@ -1,5 +1,7 @@
 #include "rs_symbol_grounding/grid_growing.hpp"
 
+#include <pcl/common/point_tests.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -39,7 +41,7 @@ void GridRegionGrowing::prepare(const Cloud& cloud, const Normals& normals, int 
       const int cell = (row + half) * padded_width_ + col + half;
       const auto& p = cloud[i];
       const auto& n = normals[i];
-      if (!std::isfinite(p.z) || !std::isfinite(n.normal_x) || !std::isfinite(n.curvature)) {
+      if (!pcl::isFinite(p) || !std::isfinite(n.normal_x) || !std::isfinite(n.curvature)) {
         points_[cell].position = absent.position;
         labels_[cell] = -2;
         continue;

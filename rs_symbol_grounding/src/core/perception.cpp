@@ -6,6 +6,7 @@
 
 #include "rs_symbol_grounding/object_stage.hpp"
 #include "rs_symbol_grounding/segmentation.hpp"
+#include "rs_symbol_grounding/validation.hpp"
 
 namespace rs_symbol_grounding {
 
@@ -35,12 +36,17 @@ std::vector<Surface> perceiveSurfaces(const ImageView<float>& depth,
   StageTimes unused;
   StageTimes& t = times != nullptr ? *times : unused;
   auto clock = std::chrono::steady_clock::now();
+  // Bad settings, intrinsics or pose are refused before any stage runs (validation.hpp).
+  checkConfig(config);
+  checkIntrinsics(intrinsics);
+  checkCameraPose(camera_pose);
   // 7.4: the cloud of the overlapping colour and depth frames, through the pre-filter.
   const int stride = config.filter.stride;
   // The cloud and its normals keep their memory from frame to frame (one pair per thread).
   thread_local const Cloud::Ptr cloud(new Cloud);
   thread_local const Normals::Ptr normals(new Normals);
   cloudFromRgbd(depth, rgb, intrinsics, config.filter, camera_pose, *cloud);
+  checkFrameSize(depth.height, depth.width, config.filter, config.segmentation);
   t.conversion = lap(clock);
   estimateNormals(cloud, config.segmentation, stride, *normals);
   t.normals = lap(clock);

@@ -1,5 +1,6 @@
 #include "rs_symbol_grounding/segmentation.hpp"
 
+#include <pcl/common/point_tests.h>
 #include <pcl/features/integral_image_normal.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/search/organized.h>
@@ -8,8 +9,13 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "rs_symbol_grounding/grid_growing.hpp"
+#include "rs_symbol_grounding/validation.hpp"
 
 namespace rs_symbol_grounding {
 
@@ -56,8 +62,21 @@ Normals::Ptr estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationCon
 
 void estimateNormals(const Cloud::ConstPtr& cloud, const SegmentationConfig& config, int stride,
                      Normals& normals) {
+  // PCL's integral images index past a grid smaller than their window.
+  checkSegmentation(config);
+  checkCloudSize(*cloud, config, stride);
+  checkCloudDepth(*cloud, config, stride);
   // One estimator per thread: its integral images keep their memory from frame to frame.
-  thread_local pcl::IntegralImageNormalEstimation<pcl::PointXYZRGB, pcl::Normal> estimation;
+  // A new one for a cloud of another size: PCL's IntegralImage2D keeps the size of the
+  // largest cloud it has seen and reads a smaller one as if it were that large.
+  using Estimation = pcl::IntegralImageNormalEstimation<pcl::PointXYZRGB, pcl::Normal>;
+  thread_local std::optional<Estimation> kept;
+  thread_local std::pair<std::uint32_t, std::uint32_t> kept_size{0, 0};
+  if (!kept || kept_size != std::make_pair(cloud->width, cloud->height)) {
+    kept.emplace();
+    kept_size = {cloud->width, cloud->height};
+  }
+  Estimation& estimation = *kept;
   // Covariance matrix: of the integral-image methods the one that also gives the
   // curvature region growing needs (average 3D gradient leaves it NaN); a depth-dependent
   // window follows the sensor's noise growing with z, and depth jumps end a surface.
@@ -74,9 +93,16 @@ std::vector<pcl::PointIndices> segmentSurfaces(const Cloud::ConstPtr& cloud,
                                                const Normals::Ptr& normals,
                                                const SegmentationConfig& config, int stride,
                                                const Intrinsics& intrinsics) {
-  const int area = stride * stride;
-  const int min_size = std::max(1, config.min_cluster_pixels / area);
-  const int max_size = std::max(min_size, config.max_cluster_pixels / area);
+  checkSegmentation(config);
+  checkIntrinsics(intrinsics);
+  if (stride < 1)
+    throw std::invalid_argument("'stride' must be at least 1, got " + std::to_string(stride));
+  if (normals->size() != cloud->size())
+    throw std::invalid_argument("normals must be as many as the cloud's points");
+  const long long area = static_cast<long long>(stride) * stride;  // no overflow for any stride
+  const int min_size = static_cast<int>(std::max(1LL, config.min_cluster_pixels / area));
+  const int max_size =
+      static_cast<int>(std::max<long long>(min_size, config.max_cluster_pixels / area));
   if (config.search == NeighbourSearch::kWindow && cloud->isOrganized()) {
     thread_local GridRegionGrowing grid;  // its buffers kept from frame to frame
     return grid.segment(*cloud, *normals, config, min_size, max_size);
@@ -87,7 +113,7 @@ std::vector<pcl::PointIndices> segmentSurfaces(const Cloud::ConstPtr& cloud,
   for (std::size_t i = 0; i < cloud->size(); ++i) {
     const auto& p = (*cloud)[i];
     const auto& n = (*normals)[i];
-    if (std::isfinite(p.z) && std::isfinite(n.normal_x) && std::isfinite(n.curvature))
+    if (pcl::isFinite(p) && std::isfinite(n.normal_x) && std::isfinite(n.curvature))
       valid->push_back(static_cast<pcl::index_t>(i));
   }
   if (static_cast<int>(valid->size()) < min_size) return {};

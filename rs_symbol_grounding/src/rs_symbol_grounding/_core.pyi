@@ -7,6 +7,8 @@ import numpy as np
 
 _FEATURE_COUNT: int
 
+class _FrameTooSmallError(ValueError): ...
+
 class _Intrinsics:
     fx: float
     fy: float

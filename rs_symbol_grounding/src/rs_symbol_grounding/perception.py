@@ -13,8 +13,11 @@ or stay in the optical frame (the normal: how the surface faces the camera).
 Bad input raises `ValueError` naming the problem: an empty image, images of different
 sizes, a depth image that is not float32 H x W, a colour image that is not uint8 H x W x 3,
 a depth image without one valid pixel (`DepthImageError`: every pixel NaN or infinite, or
-none above 0 m), and a camera pose that is not a rigid transform (a rotation and a
-translation, last row ``0 0 0 1``).
+none above 0 m), a frame with fewer rows or columns than the normals' window
+(`FrameTooSmallError`: a single row or column, a single pixel), a setting or intrinsics out of
+range, and a camera pose that is not a rigid transform (a rotation and a translation, last
+row ``0 0 0 1``). The core checks the frame, the settings and the pose again itself
+(``validation.hpp``), so that no input reaches a stage that cannot work on it.
 """
 
 from __future__ import annotations
@@ -96,6 +99,12 @@ def depth_problem(depth: np.ndarray, config: PerceptionConfig | None = None) -> 
     if not ((values >= limits.min_depth) & (values <= limits.max_depth)).any():
         return DepthProblem.OUT_OF_RANGE
     return None
+
+
+FrameTooSmallError = _core._FrameTooSmallError
+"""A `ValueError`: the frame has fewer rows or columns than the integral-image normals need
+(``2 * (normal_smoothing / stride) * stride + 1`` pixels a side), so no surface can have a
+normal; the message names the size, the least size and the two settings."""
 
 
 class CameraInfoLike(Protocol):
