@@ -20,7 +20,9 @@ A frame perception cannot read (wrong encoding or fields, mismatched sizes, no t
 is logged as an error naming the problem; the node goes on with the next frame. A frame
 without usable depth (every pixel NaN or infinite, none above 0 m, or none within the
 filter's depth range: -3 m, +inf, 1e30 m) is dropped, not published as an empty scene, with
-one warning per reason (``unreadable`` counts them). Parameters (``NodeConfig``) are logged
+one warning per reason (``unreadable`` counts them); so is a frame with fewer rows or columns
+than the normals' window (a single pixel, row or column), with one warning per frame size
+(``too_small``). Parameters (``NodeConfig``) are logged
 at start (`rs_msgs.node.start_node`); a bad one, a bad settings file or ``~templates``
 naming no file is one FATAL line, and exit status 2.
 """
@@ -51,7 +53,7 @@ from .messages import (
     transform_matrix,
 )
 from .node_timing import StageTimes
-from .perception import DepthImageError, DepthProblem, depth_problem
+from .perception import DepthImageError, DepthProblem, FrameTooSmallError, depth_problem
 from .pipeline import SymbolPerception
 
 IMAGE_BUFFER = 2**24
@@ -138,6 +140,8 @@ class Counters:
     errors: int = 0
     unreadable: int = 0
     """Frames dropped for their depth (`DepthProblem`)."""
+    too_small: int = 0
+    """Frames dropped for fewer rows or columns than the normals' window (`FrameTooSmallError`)."""
 
 
 class SymbolPerceptionNode:
@@ -160,6 +164,8 @@ class SymbolPerceptionNode:
         self._info_lock = threading.Lock()
         self.warned: set[DepthProblem] = set()
         """The depth problems already warned about (once each)."""
+        self.warned_sizes: set[tuple[int, int]] = set()
+        """The sizes of frames too small already warned about (once each)."""
         self.times = StageTimes()
         """The milliseconds of each frame's stages (`node_timing`)."""
 
@@ -269,9 +275,12 @@ class SymbolPerceptionNode:
         clock.lap("checks")
         camera_pose = self.camera_pose(frame)
         clock.lap("transform")
-        concepts = self.perception.perceive(
-            frame.rgb, frame.depth, frame.intrinsics, camera_pose=camera_pose
-        )
+        try:
+            concepts = self.perception.perceive(
+                frame.rgb, frame.depth, frame.intrinsics, camera_pose=camera_pose
+            )
+        except FrameTooSmallError as error:
+            return self._too_small(frame.depth.shape, error)
         clock.lap("perception")
         header = type(frame.header)(
             stamp=frame.header.stamp, frame_id=self.config.reference_frame or frame.header.frame_id
@@ -295,6 +304,22 @@ class SymbolPerceptionNode:
                 "dropped without a word (counted as unreadable)",
                 rospy.get_name(),
                 problem.value,
+            )
+        return False
+
+    def _too_small(self, size: tuple[int, ...], error: FrameTooSmallError) -> bool:
+        """Count a frame dropped for its size; warn the first time of each size."""
+        import rospy
+
+        self.counters.too_small += 1
+        key = (int(size[0]), int(size[1]))
+        if key not in self.warned_sizes:
+            self.warned_sizes.add(key)
+            rospy.logwarn(
+                "%s: dropped a frame too small to perceive: %s; further frames of this size are "
+                "dropped without a word (counted as too_small)",
+                rospy.get_name(),
+                error,
             )
         return False
 
