@@ -2,6 +2,7 @@
 # Sets the workspace up (tools/setup.sh) and runs every test:
 #   - pytest for the ROS-free modules of each package, mypy (tools/typecheck.sh),
 #   - the C++ unit tests and rostests registered with catkin (make run_tests),
+#   - each libFuzzer target of the perception core briefly (tools/fuzz.sh),
 #   - the cross-package rostests in tests/, each launched with its own roscore by rostest.
 # The fleet tests of the experience store get a PostgreSQL server of their own
 # (tools/start_postgres.sh, loopback only), the cluster tests a Dask cluster of their own
@@ -35,14 +36,14 @@ eval "$(bash tools/start_dask.sh --export)"
 
 # Independent parts run side by side, each on its own share of the cores: pytest's test files
 # spread over RS_TEST_JOBS workers (pytest-xdist, a file's tests in one worker, so that a
-# file's shared server or cluster is used by one test at a time), beside mypy and catkin's
-# tests; then the cross-package rostests, RS_TEST_JOBS at a time, each on a master of its own.
+# file's shared server or cluster is used by one test at a time), beside mypy, catkin's
+# tests and a short run of each fuzz target; then the cross-package rostests, RS_TEST_JOBS at a time, each on a master of its own.
 JOBS="${RS_TEST_JOBS:-$(nproc)}"
 [[ "$JOBS" =~ ^[1-9][0-9]*$ ]] || { echo "test.sh: RS_TEST_JOBS must be a positive integer, not '$JOBS'" >&2; exit 2; }
 stage_start() { stage_began=$SECONDS; echo "== $1"; }
 stage_end() { echo "== $1: $((SECONDS - stage_began)) s"; }
 
-stage_start "pytest on $JOBS workers, mypy and catkin run_tests beside it"
+stage_start "pytest on $JOBS workers; mypy, catkin run_tests and fuzzing beside it"
 # Exit 5 (nothing collected) is a failure as well; the verdict below says so.
 "$PYTHON" -m pytest -q -p no:cacheprovider -n "$JOBS" --dist loadfile \
   --junitxml="$RESULTS/pytest.xml" >"$RESULTS/pytest.log" 2>&1 &
@@ -52,6 +53,9 @@ pytest_pid=$!
   echo $? >"$RESULTS/mypy.rc"
   make -C build -s run_tests >"$RESULTS/run_tests.log" 2>&1
   echo $? >"$RESULTS/run_tests.rc"
+  # Each fuzz target of the perception core for 10 s (tools/fuzz.sh builds them first).
+  bash tools/fuzz.sh all 10 --junit-xml "$RESULTS/fuzz.xml" >"$RESULTS/fuzz.log" 2>&1
+  echo $? >"$RESULTS/fuzz.rc"
 } &
 beside_pid=$!
 wait "$pytest_pid" || status=1
@@ -66,7 +70,11 @@ echo "-- catkin run_tests"
 [[ "$(cat "$RESULTS/run_tests.rc")" == 0 ]] || { tail -n 40 "$RESULTS/run_tests.log"; status=1; }
 "$PYTHON" tools/test_results.py junit gtest_core "$RESULTS/rs_symbol_grounding/gtest-test_core.xml" \
   "$RESULTS" || status=1
-stage_end "pytest, mypy and catkin run_tests"
+echo "-- fuzz"
+tail -n 10 "$RESULTS/fuzz.log"
+[[ "$(cat "$RESULTS/fuzz.rc")" == 0 ]] || status=1
+"$PYTHON" tools/test_results.py junit fuzz "$RESULTS/fuzz.xml" "$RESULTS" || status=1
+stage_end "pytest, mypy, catkin run_tests and fuzzing"
 
 stage_start "rostest tests/, $JOBS at a time"
 # A rostest counts as passed only if its test nodes ran tests and no required node died,
