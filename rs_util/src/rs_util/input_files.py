@@ -69,15 +69,28 @@ def load_yaml(
 
 def parse_yaml(text: str, where: str = "<text>", max_depth: int = MAX_DEPTH) -> Any:
     """The YAML document in ``text`` (``where`` names it in errors), read safely."""
-    loader = _BoundedLoader(text, where, max_depth)
+    try:
+        # PyYAML's reader checks every character as the loader is made: a NUL or another
+        # control character is refused there, before any parsing.
+        loader = _BoundedLoader(text, where, max_depth)
+    except yaml.reader.ReaderError as error:
+        raise InputFileError(f"{where}:{_unacceptable(text, error)}") from None
     try:
         return loader.get_single_data()
     except yaml.YAMLError as error:
         if isinstance(error, _Refused):
             raise InputFileError(str(error)) from None
+        if isinstance(error, yaml.reader.ReaderError):
+            raise InputFileError(f"{where}:{_unacceptable(text, error)}") from None
         raise InputFileError(f"{where}: not valid YAML: {' '.join(str(error).split())}") from None
     finally:
         loader.dispose()
+
+
+def _unacceptable(text: str, error: yaml.reader.ReaderError) -> str:
+    """Where and which character YAML does not allow (NUL, other controls, lone surrogates)."""
+    line = text.count("\n", 0, error.position) + 1
+    return f"{line}: character U+{error.character:04X} is not allowed in YAML"
 
 
 def load_json(

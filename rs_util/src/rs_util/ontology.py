@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from rs_util.concepts import ENGLISH, NOTHING, WORDS, Facet, SentenceForms, Side, read_symbol
-from rs_util.input_files import InputFileError, load_yaml
+from rs_util.input_files import MAX_DEPTH, InputFileError, load_yaml
 
 
 class OntologyError(ValueError):
@@ -144,6 +144,8 @@ class Ontology:
 
     def generalise(self, word: str, depth: int) -> str:
         """The ancestor of ``word`` at ``depth`` (root = 0), or ``word`` if it is shallower."""
+        if depth < 0:
+            raise OntologyError(f"depth {depth} of '{word}': depths count from the root, 0")
         path = self.ancestors(word)
         return path[max(0, len(path) - 1 - depth)]
 
@@ -179,6 +181,8 @@ def _add_tree(
 ) -> None:
     if not isinstance(tree, Mapping) or (depth == 0 and len(tree) != 1):
         raise OntologyError(f"the '{facet.value}' tree must be a mapping with one root")
+    if depth >= MAX_DEPTH:  # a mapping not read from a file has no nesting limit yet
+        raise OntologyError(f"the '{facet.value}' tree is more than {MAX_DEPTH} deep")
     for name, children in tree.items():
         if not isinstance(name, str) or not _NAME.match(name):
             raise OntologyError(f"'{name}' is not a name of one word")
