@@ -68,9 +68,23 @@ class SituationDistances:
     def n_situations(self) -> int:
         return self.features.shape[0]
 
+    def check(self, situations: np.ndarray) -> None:
+        """`SnapshotError` unless every situation has a row: the feature matrix must pair
+        with the dataset it is used with, one row per situation."""
+        outside = situations[(situations < 0) | (situations >= self.n_situations)]
+        if outside.size:
+            raise SnapshotError(
+                f"situation {int(outside[0])} has no row: the feature matrix has "
+                f"{self.n_situations} rows, one per situation of the dataset it was made for",
+                "situation_features",
+                self.features.shape,
+                self.features.dtype,
+            )
+
     def rows(self, situations: np.ndarray) -> np.ndarray:
         """Distances from each of ``situations`` to every situation, (len, n_situations)."""
         situations = np.asarray(situations, dtype=np.int64)
+        self.check(situations)
         missing = np.unique(situations[~self.known_[situations]])
         if missing.size:
             x = self.features[missing]

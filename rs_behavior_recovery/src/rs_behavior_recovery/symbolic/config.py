@@ -9,11 +9,11 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from rs_behavior_recovery.symbolic.calibrated import ExploreBy
-from rs_behavior_recovery.symbolic.errors import RepresentationError
+from rs_behavior_recovery.symbolic.errors import FormulaError, RepresentationError
 from rs_behavior_recovery.symbolic.files import CONFIG_DIR
 from rs_behavior_recovery.symbolic.formulas import load_formulas
 from rs_behavior_recovery.symbolic.representations import Representation, load_representations
-from rs_util.ontology import Ontology
+from rs_util.ontology import Ontology, OntologyError
 
 
 class SymbolicLearner(enum.Enum):
@@ -93,9 +93,13 @@ def load_symbolic_config(source: Mapping | str | os.PathLike | None = None) -> S
 
 def build(config: SymbolicConfig) -> tuple[Ontology, list[Representation]]:
     """The ontology and the representations a config names."""
-    ontology = Ontology.from_file(_resolve(config.ontology))
-    formulas = load_formulas(_resolve(config.formulas), ontology)
-    representations = load_representations(_resolve(config.representations), ontology, formulas)
+    ontology = Ontology.from_file(_resolve(config.ontology, "ontology", OntologyError))
+    formulas = load_formulas(_resolve(config.formulas, "formulas", FormulaError), ontology)
+    representations = load_representations(
+        _resolve(config.representations, "representations", RepresentationError),
+        ontology,
+        formulas,
+    )
     if config.use:
         by_name = {r.name: r for r in representations}
         missing = [name for name in config.use if name not in by_name]
@@ -107,9 +111,15 @@ def build(config: SymbolicConfig) -> tuple[Ontology, list[Representation]]:
     return ontology, representations
 
 
-def _resolve(name: str) -> Path:
+def _resolve(name: str, key: str, error: type[ValueError]) -> Path:
+    """The data file a setting names; ``error`` names the setting if there is no such file."""
     path = Path(os.path.expanduser(name))
-    return path if path.is_absolute() else CONFIG_DIR / path
+    path = path if path.is_absolute() else CONFIG_DIR / path
+    if "\0" in name or not path.is_file():
+        raise error(
+            f"'{key}': no such file {str(path)!r} (a relative path is read from {CONFIG_DIR})"
+        )
+    return path
 
 
 PRESETS: dict[str, dict] = {

@@ -41,6 +41,11 @@ _KEYWORDS = {
     "~": "¬",
     "!": "¬",
 }
+MAX_FORMULA_DEPTH = 100
+"""Deepest nesting of negations, quantifiers and parentheses a formula may have (ours nest
+at most 4 deep): the parser, evaluation and description recurse once per level, so a
+formula nested thousands deep is refused with its position instead of exhausting Python's
+recursion."""
 
 
 # -- the syntax tree ------------------------------------------------------------------------
@@ -191,6 +196,7 @@ class _Parser:
             self.tokens.append((_KEYWORDS.get(token.lower(), token), start))
             position = match.end()
         self.i = 0
+        self.depth = 0
         self.bound: list[str] = []
 
     def parse(self) -> Node:
@@ -217,7 +223,20 @@ class _Parser:
         return operands[0] if len(operands) == 1 else And(tuple(operands))
 
     def _unary(self) -> Node:
+        self.depth += 1
+        try:
+            return self._nested()
+        finally:
+            self.depth -= 1
+
+    def _nested(self) -> Node:
         token, position = self._next("a formula")
+        if self.depth > MAX_FORMULA_DEPTH and token in ("¬", "∃", "∀", "("):
+            raise FormulaError(
+                f"nested more than {MAX_FORMULA_DEPTH} deep (MAX_FORMULA_DEPTH)",
+                self.text,
+                position,
+            )
         if token == "¬":
             return Not(self._unary())
         if token in ("∃", "∀"):

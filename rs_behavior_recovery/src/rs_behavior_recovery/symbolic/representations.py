@@ -194,9 +194,8 @@ def build_representation(
     if kind is RepresentationKind.ORIGINAL:
         return Original(name, ontology)
     if kind is RepresentationKind.ONTOLOGY:
-        return OntologyGeneralisation(
-            name, ontology, int(entry["concept_depth"]), int(entry["property_depth"])
-        )
+        depths = [_depth(entry, key, name, where) for key in _FIELDS[kind]]
+        return OntologyGeneralisation(name, ontology, *depths)
     key = str(entry["formula"])
     try:
         formula = formulas[key] if key in formulas else parse_formula(key, ontology)
@@ -213,3 +212,14 @@ _FIELDS = {
     RepresentationKind.SELECTION: ("formula",),
     RepresentationKind.LABEL: ("formula",),
 }
+
+
+def _depth(entry: Mapping[str, Any], key: str, name: str, where: str) -> int:
+    """A depth of the ontology trees (root = 0): a whole number of at least 0."""
+    value = entry[key]
+    if isinstance(value, bool) or not isinstance(value, int) or value < 0:
+        raise RepresentationError(
+            f"{where}: representation '{name}': field '{key}' must be an integer of at "
+            f"least 0 (root = 0), got {value!r}"
+        )
+    return value
