@@ -80,21 +80,30 @@ def parse_location(url_or_path: str | os.PathLike | URL) -> Location:
                     f"{mask_secrets(text)!r} looks like a URL but is none this store knows; "
                     f"use {FORMS}"
                 )
-            path = Path(text).expanduser().resolve()
-            return Location(Backend.SQLITE, URL.create("sqlite", database=str(path)))
+            return Location(Backend.SQLITE, URL.create("sqlite", database=_file(text)))
         try:
             url = make_url(text)
-        except sa.exc.ArgumentError:
+        except (sa.exc.ArgumentError, ValueError):  # ValueError: a port that is no number
             raise StoreError(
                 f"cannot read the store URL {mask_secrets(text)!r}: use {FORMS}"
             ) from None
     backend = url.get_backend_name()
     if backend == "sqlite":
         if url.database not in (None, "", ":memory:"):
-            url = url.set(database=str(Path(url.database).expanduser().resolve()))
+            url = url.set(database=_file(url.database))
         return Location(Backend.SQLITE, url.set(drivername="sqlite+pysqlite"))
     if backend == "postgresql":
         if url.drivername == "postgresql":
             url = url.set(drivername="postgresql+psycopg2")
         return Location(Backend.POSTGRESQL, url)
     raise StoreError(f"unsupported store {url.render_as_string(hide_password=True)}: use {FORMS}")
+
+
+def _file(path: str) -> str:
+    """The absolute path of an SQLite file; `StoreError` for one no file can have."""
+    if "\0" in path:
+        raise StoreError(f"store path {mask_secrets(path)!r}: a path cannot hold a NUL character")
+    try:
+        return str(Path(path).expanduser().resolve())
+    except RuntimeError as error:  # "~name" of no user: no home folder to expand
+        raise StoreError(f"store path {mask_secrets(path)!r}: {error}") from None
