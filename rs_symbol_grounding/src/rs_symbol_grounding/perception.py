@@ -124,6 +124,13 @@ class Intrinsics:
     cx: float
     cy: float
 
+    def __post_init__(self) -> None:
+        # The core refuses focal lengths of 0 or less; NaN or infinity would pass it and
+        # place every point nowhere, a frame answered with "nothing" and no warning.
+        values = (self.fx, self.fy, self.cx, self.cy)
+        if not all(np.isfinite(value) for value in values):
+            raise ValueError(f"intrinsics (fx, fy, cx, cy) must be finite, got {values}")
+
     @classmethod
     def from_camera_info(cls, info: CameraInfoLike) -> Intrinsics:
         """From anything with a row-major 3 x 3 ``K`` (sensor_msgs/CameraInfo, en_sim)."""
@@ -137,8 +144,10 @@ class Intrinsics:
             return value
         if hasattr(value, "K"):
             return cls.from_camera_info(value)
-        fx, fy, cx, cy = (float(v) for v in value)
-        return cls(fx, fy, cx, cy)
+        values = [float(v) for v in value]
+        if len(values) != 4:
+            raise ValueError(f"intrinsics are four numbers (fx, fy, cx, cy), got {len(values)}")
+        return cls(*values)
 
 
 IntrinsicsLike = Intrinsics | CameraInfoLike | Sequence[float]
