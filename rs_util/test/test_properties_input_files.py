@@ -272,3 +272,68 @@ properties:
   location: {Location: {Middle: null, Side: {Left: null, Right: null}}}
   distance: {Distance: {Nearby: null, Distant: null}}
 """
+
+
+# -- observations: sentences, observation strings, mappings ---------------------------------
+SENTENCE_WORDS = st.sampled_from(
+    [
+        "there",
+        "is",
+        "a",
+        "an",
+        "red",
+        "blue",
+        "ball",
+        "box",
+        "person",
+        "human",
+        "nearby",
+        "on",
+        "the",
+        "left",
+        "right",
+        "middle",
+        "in",
+        "and",
+        "nothing",
+        "distant",
+        "side",
+        "thing",
+        ",",
+        ".",
+        "é",
+        "\x00",
+        "",
+    ]
+)
+OBSERVATIONS = st.one_of(
+    st.none(),
+    st.lists(SENTENCE_WORDS, max_size=10).map(" ".join),
+    st.text(max_size=12),
+    st.lists(
+        st.one_of(
+            st.sampled_from(["nothing", "red-ball-left-nearby", "box", "ball-", "-", "NOTHING"]),
+            st.dictionaries(
+                st.sampled_from(["type", "colour", "location", "distance", "size"]),
+                st.one_of(SENTENCE_WORDS, SCALARS),
+                max_size=3,
+            ),
+            SCALARS,
+        ),
+        max_size=4,
+    ),
+    SCALARS,
+)
+
+
+@given(OBSERVATIONS)
+def test_any_observation_is_concepts_or_one_error_of_the_vocabulary(observation):
+    from rs_util.concepts import Concept, VocabularyError
+    from rs_util.sentence import SentenceError, to_concepts
+
+    try:
+        concepts = to_concepts(observation, _workspace_ontology())
+    except (SentenceError, VocabularyError, OntologyError) as error:
+        assert str(error) and "\n" not in one_line(error)
+    else:
+        assert all(isinstance(concept, Concept) for concept in concepts)

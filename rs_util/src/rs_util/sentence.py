@@ -20,7 +20,7 @@ reads whatever an observation is: a sentence, observation strings or words by fa
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from typing import Any
 
 from rs_util.concepts import NOTHING, WORDS, Concept, Facet, Side, subject
@@ -54,6 +54,10 @@ def to_concepts(observation: Any, ontology: Ontology) -> list[Concept]:
         return []
     if isinstance(observation, str):
         return parse_sentence(observation, ontology)
+    if isinstance(observation, Mapping) or not isinstance(observation, Iterable):
+        raise OntologyError(
+            f"cannot read {observation!r} as an observation: a sentence or a list of concepts"
+        )
     concepts = []
     for item in observation:
         if isinstance(item, Concept):
