@@ -95,5 +95,8 @@ def representation_msg(
 
 def position_pose(position: Sequence[float]) -> Pose:
     """The pose of a position (x, y, z) with the identity orientation."""
-    x, y, z = (float(v) for v in position)
+    values = [float(v) for v in position]
+    if len(values) != 3:
+        raise ValueError(f"a position is three numbers (x, y, z), got {values}")
+    x, y, z = values
     return Pose(position=Point(x, y, z), orientation=Quaternion(0.0, 0.0, 0.0, 1.0))
