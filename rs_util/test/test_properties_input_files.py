@@ -174,6 +174,17 @@ def test_any_config_mapping_is_a_config_or_one_config_error(source):
         assert isinstance(config, Outer) and isinstance(config.inner, Inner)
 
 
+@given(st.integers(0, 3000), st.sampled_from(["inner", "count", "x.y"]))
+def test_a_config_mapping_nested_to_any_depth_is_a_config_or_one_config_error(depth, key):
+    source: dict = {"rate": 1.0}
+    for _ in range(depth):
+        source = {key: source}
+    try:
+        load_config(Outer, source, where="/brain")
+    except ConfigError as error:
+        _one_line_naming(error, "/brain")
+
+
 @given(yaml_texts())
 def test_any_config_file_is_a_config_or_one_config_error(text):
     with tempfile.TemporaryDirectory() as folder:

@@ -25,7 +25,7 @@ import typing
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any, TypeVar
 
-from rs_util.input_files import InputFileError, load_yaml, parse_yaml
+from rs_util.input_files import MAX_DEPTH, InputFileError, load_yaml, parse_yaml
 from rs_util.secrets import mask_secrets
 
 T = TypeVar("T")
@@ -180,8 +180,10 @@ def _settings(schema: type, prefix: str = "") -> dict[str, Any]:
     return out
 
 
-def _nest(source: Mapping[str, Any], where: str) -> dict[str, Any]:
+def _nest(source: Mapping[str, Any], where: str, depth: int = 0) -> dict[str, Any]:
     """Turn dotted keys into nested dictionaries."""
+    if depth > MAX_DEPTH:  # ROS parameters and mappings in code have no YAML nesting limit
+        raise ConfigError(f"{where or 'config'}: nested more than {MAX_DEPTH} deep (max_depth)")
     nested: dict[str, Any] = {}
     for key, value in source.items():
         if not isinstance(key, str):
@@ -191,7 +193,7 @@ def _nest(source: Mapping[str, Any], where: str) -> dict[str, Any]:
         for part in parts[:-1]:
             node = node.setdefault(part, {})
         if isinstance(value, Mapping):
-            node.setdefault(parts[-1], {}).update(_nest(value, where))
+            node.setdefault(parts[-1], {}).update(_nest(value, where, depth + 1))
         else:
             node[parts[-1]] = value
     return nested
