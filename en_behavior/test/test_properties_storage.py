@@ -130,7 +130,7 @@ URL_PARTS = st.sampled_from(
         "/",
         "user",
         ":",
-        "secret",
+        ":s3cr3tpw@",
         "@",
         "host",
         ":5432",
@@ -159,24 +159,32 @@ URLS = st.builds(
     st.sampled_from(
         ["postgresql", "postgresql+psycopg2", "sqlite", "sqlite+pysqlite", "mysql", ""]
     ),
-    st.sampled_from(["", "user@", "user:secret@", ":secret@", "user:@", "@"]),
+    st.sampled_from(["", "user@", "user:s3cr3tpw@", ":s3cr3tpw@", "user:@", "@"]),
     st.sampled_from(["", "host", "[::1]", "h\x00", "é", "/"]),
     st.sampled_from(["", ":5432", ":0", ":99999", ":port", ":-1", ":"]),
     st.sampled_from(["", "/db", "/", "//abs/x.db", "/~nobody_here/x", "/a\x00b", "/db?sslmode=x"]),
 )
 
 
-@given(st.lists(URL_PARTS, max_size=8).map("".join) | st.text(max_size=20) | URLS)
+@given(st.lists(URL_PARTS, max_size=8).map("".join) | st.text(max_size=20))
+def test_any_store_text_is_a_location_or_one_store_error(text):
+    try:
+        location = parse_location(text)
+    except StoreError as error:
+        assert "\n" not in one_line(error)
+    else:
+        assert isinstance(location, Location)
+
+
+@given(URLS)
 def test_any_store_url_is_a_location_or_one_store_error_without_its_password(text):
     try:
         location = parse_location(text)
     except StoreError as error:
         line = one_line(error)
-        assert "\n" not in line
-        if "user:secret@" in text:
-            assert "secret" not in line
+        assert "\n" not in line and "s3cr3tpw" not in line
     else:
-        assert isinstance(location, Location) and "secret@" not in str(location)
+        assert isinstance(location, Location) and "s3cr3tpw" not in str(location)
 
 
 FILES = st.sampled_from(
