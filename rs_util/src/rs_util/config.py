@@ -190,10 +190,21 @@ def _nest(source: Mapping[str, Any], where: str, depth: int = 0) -> dict[str, An
             raise ConfigError(f"{where or 'config'}: key {key!r} is not a string")
         node = nested
         parts = key.split(".")
-        for part in parts[:-1]:
+        for at, part in enumerate(parts[:-1]):
             node = node.setdefault(part, {})
+            if not isinstance(node, dict):  # {"inner": 1, "inner.rate": 2}
+                section = ".".join(parts[: at + 1])
+                raise ConfigError(
+                    f"{where or 'config'}: '{key}' is inside '{section}', which is given a "
+                    f"value ({node!r}), not a mapping"
+                )
         if isinstance(value, Mapping):
-            node.setdefault(parts[-1], {}).update(_nest(value, where, depth + 1))
+            section = node.setdefault(parts[-1], {})
+            if not isinstance(section, dict):
+                raise ConfigError(
+                    f"{where or 'config'}: '{key}' is given a value ({section!r}) and a mapping"
+                )
+            section.update(_nest(value, where, depth + 1))
         else:
             node[parts[-1]] = value
     return nested
