@@ -349,7 +349,11 @@ def load_scenario(name_or_path: str | os.PathLike) -> Scenario:
     path = Path(name_or_path)
     if path.suffix not in (".yaml", ".yml"):
         path = SCENARIO_DIR / f"{name_or_path}.yaml"
-    if not path.is_file():
+    try:
+        found = path.is_file()
+    except (OSError, ValueError):  # a name no file can have: too long, a NUL
+        found = False
+    if not found:
         known = ", ".join(available_scenarios())
         raise ScenarioError(f"{path}: no such scenario file (known scenarios: {known})")
     try:

@@ -130,7 +130,7 @@ def parse_grid(data: Any, path: Path) -> Grid:
     rewards = data.get("rewards")
     if rewards is not None and not isinstance(rewards, str):
         raise fail("rewards", f"must be a reward table's path or null, got {rewards!r}")
-    if rewards is not None and not Path(_relative(rewards, path)).is_file():
+    if rewards is not None and not _is_file(_relative(rewards, path)):
         raise fail("rewards", f"{rewards!r}: no such file")
     grid = Grid(
         name,
@@ -206,3 +206,11 @@ def _relative(name: str, grid_path: Path) -> str:
     if name.endswith((".yaml", ".yml")) and not os.path.isabs(name):
         return os.fspath((grid_path.parent / name).resolve())
     return name
+
+
+def _is_file(name: str) -> bool:
+    """Whether ``name`` is a file; a name no file can have (too long, a NUL) is none."""
+    try:
+        return Path(name).is_file()
+    except (OSError, ValueError):
+        return False
