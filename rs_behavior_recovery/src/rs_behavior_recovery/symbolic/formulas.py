@@ -46,6 +46,9 @@ MAX_FORMULA_DEPTH = 100
 at most 4 deep): the parser, evaluation and description recurse once per level, so a
 formula nested thousands deep is refused with its position instead of exhausting Python's
 recursion."""
+MAX_QUANTIFIERS = 6
+"""Most quantifiers inside each other (ours: 1): evaluation visits every assignment of the
+scene's concepts to their variables, ``n**k`` for ``k`` of them, so more would not end."""
 
 
 # -- the syntax tree ------------------------------------------------------------------------
@@ -240,6 +243,12 @@ class _Parser:
         if token == "¬":
             return Not(self._unary())
         if token in ("∃", "∀"):
+            if len(self.bound) >= MAX_QUANTIFIERS:
+                raise FormulaError(
+                    f"more than {MAX_QUANTIFIERS} quantifiers inside each other (MAX_QUANTIFIERS)",
+                    self.text,
+                    position,
+                )
             variable = self._variable()
             self._accept(".")
             self.bound.append(variable)
