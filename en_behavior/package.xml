@@ -28,5 +28,5 @@
   <exec_depend>python3-alembic</exec_depend>
   <exec_depend>python3-psycopg2</exec_depend>
   <test_depend>python3-pytest</test_depend>
-  <test_depend>python3-hypothesis-pip</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
 </package>

@@ -14,5 +14,5 @@
   <!-- The peer recoverer peer/vw: Vowpal Wabbit's contextual bandit, from pip. -->
   <exec_depend>python3-vowpalwabbit-pip</exec_depend>
   <test_depend>python3-pytest</test_depend>
-  <test_depend>python3-hypothesis-pip</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
 </package>

@@ -41,5 +41,5 @@
   <exec_depend>python3-dask</exec_depend>
   <exec_depend>python3-distributed</exec_depend>
   <test_depend>python3-pytest</test_depend>
-  <test_depend>python3-hypothesis-pip</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
 </package>

@@ -20,6 +20,6 @@
   <exec_depend>python3-sklearn</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>python3-pytest</test_depend>
-  <test_depend>python3-hypothesis-pip</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
   <test_depend>geometry_msgs</test_depend>
 </package>

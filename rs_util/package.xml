@@ -12,5 +12,5 @@
   <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
-  <test_depend>python3-hypothesis-pip</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
 </package>
