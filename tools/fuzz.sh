@@ -20,7 +20,7 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 SOURCE="$ROOT/rs_symbol_grounding/fuzz"
 BUILD="$ROOT/build/fuzz"
-TARGETS=(fuzz_perceive fuzz_segmentation fuzz_features)
+TARGETS=(fuzz_perceive fuzz_segmentation fuzz_features fuzz_labelled_pcd)
 
 usage() {
   sed -n '5,7p' "$0" | sed 's/^# *//' >&2

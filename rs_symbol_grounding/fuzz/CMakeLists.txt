@@ -14,7 +14,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "libFuzzer needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
 endif()
 
-find_package(PCL 1.10 REQUIRED COMPONENTS common features search kdtree segmentation sample_consensus)
+find_package(PCL 1.10 REQUIRED COMPONENTS common features io search kdtree segmentation sample_consensus)
 
 set(SANITIZERS address,undefined)
 # The core under test: this checkout's, or another's (-DRS_FUZZ_CORE=<its rs_symbol_grounding>).
@@ -35,7 +35,7 @@ target_compile_options(core_fuzz PUBLIC -O1 -g -fno-omit-frame-pointer
   -fsanitize=fuzzer-no-link,${SANITIZERS} -fno-sanitize-recover=undefined)
 target_link_options(core_fuzz PUBLIC -fsanitize=${SANITIZERS})
 
-foreach(target fuzz_perceive fuzz_segmentation fuzz_features)
+foreach(target fuzz_perceive fuzz_segmentation fuzz_features fuzz_labelled_pcd)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE core_fuzz)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -88,6 +88,23 @@ inline PerceptionConfig pickConfig(FuzzedDataProvider& in) {
   return c;
 }
 
+// The object stage for real depth (object_stage.hpp) now and then, with settings near its
+// defaults or out of their ranges; otherwise the simulator's region growing.
+inline void pickObjects(FuzzedDataProvider& in, ObjectConfig& o) {
+  if (in.ConsumeIntegralInRange(0, 2) != 0) return;
+  o.stage = SurfaceStage::kObjects;
+  if (!in.ConsumeBool()) return;
+  o.support_min_pixels = pickInt(in, 40, -5, 5000);
+  o.support_angular_deg = pickDouble(in, o.support_angular_deg, -5.0, 200.0);
+  o.support_distance = pickDouble(in, o.support_distance, -1.0, 1.0);
+  o.support_max_curvature = pickDouble(in, o.support_max_curvature, -1.0, 1.0);
+  o.support_margin = pickDouble(in, o.support_margin, -1.0, 1.0);
+  o.cluster_distance = pickDouble(in, o.cluster_distance, -1.0, 1.0);
+  o.concave_deg = pickDouble(in, o.concave_deg, -10.0, 400.0);
+  o.min_object_pixels = pickInt(in, o.min_object_pixels, -5, 5000);
+  o.object_surfaces = in.ConsumeBool();
+}
+
 // A camera pose: the identity, the nominal mounting, a rigid one from angles and a
 // translation, or sixteen arbitrary values.
 inline CameraPose pickPose(FuzzedDataProvider& in, const FilterConfig& filter) {

@@ -1,5 +1,6 @@
-// The whole pipeline (perceiveSurfaces, what _core._perceive calls): depth and colour of any
-// size (empty, one row or column, smaller than the normal window), NaN and infinity
+// The whole pipeline (perceiveSurfaces, what _core._perceive calls), with either surface
+// stage (the simulator's region growing, or the object stage for real depth): depth and
+// colour of any size (empty, one row or column, smaller than the normal window), NaN and infinity
 // patterns, any intrinsics, settings and camera pose. std::invalid_argument is the core's
 // answer to bad input; anything else (a crash, a sanitizer report, another exception, a
 // timeout) is a finding.
@@ -23,7 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   FuzzedDataProvider in(data, size);
   const int height = in.ConsumeIntegralInRange(0, 72);
   const int width = in.ConsumeIntegralInRange(0, 96);
-  const sg::PerceptionConfig config = fz::pickConfig(in);
+  sg::PerceptionConfig config = fz::pickConfig(in);
+  fz::pickObjects(in, config.objects);
   const sg::CameraPose pose = fz::pickPose(in, config.filter);
   sg::Intrinsics k;
   k.fx = fz::pickDouble(in, 570.3 * width / 640.0, -10.0, 2000.0);

@@ -156,3 +156,44 @@ def test_a_file_that_is_no_pcd_is_refused_by_name(tmp_path):
     path.write_text("not a cloud\n")
     with pytest.raises(ValueError, match="frame.pcd"):
         load_labelled_frame(path)
+
+
+def _pcd_header(**change: str) -> str:
+    lines = {
+        "FIELDS": "x y z rgba label",
+        "SIZE": "4 4 4 4 4",
+        "TYPE": "F F F U U",
+        "COUNT": "1 1 1 1 1",
+        "WIDTH": "4",
+        "HEIGHT": "3",
+        "POINTS": "12",
+        "DATA": "binary",
+    }
+    lines.update(change)
+    return "VERSION 0.7\n" + "".join(f"{key} {value}\n" for key, value in lines.items())
+
+
+@pytest.mark.parametrize(
+    "change, body_bytes, said",
+    [
+        ({"COUNT": "1 1 1 1 99999999999"}, 240, "COUNT"),  # PCL threw std::length_error
+        ({"SIZE": "4 4 4 4 3"}, 240, "SIZE"),
+        ({"TYPE": "F F F U X"}, 240, "TYPE"),
+        ({"SIZE": "4 4 4"}, 240, "one value per field"),
+        ({"POINTS": "13"}, 240, "is not POINTS"),
+        ({"WIDTH": "-4"}, 240, "WIDTH"),
+        ({"DATA": "zip"}, 240, "DATA"),
+        ({}, 100, "binary body of 100 bytes"),
+        ({"DATA": "binary_compressed"}, 4, "compressed body"),
+        ({"DATA": "binary_compressed"}, 240, "compressed sizes"),
+    ],
+)
+def test_a_pcd_header_its_body_cannot_match_is_refused_naming_the_field(
+    tmp_path, change, body_bytes, said
+):
+    path = tmp_path / "frame.pcd"
+    path.write_bytes(_pcd_header(**change).encode() + bytes(range(256))[:body_bytes])
+    with pytest.raises(ValueError, match="frame.pcd") as refusal:
+        load_labelled_frame(path)
+    assert said in str(refusal.value)
+    assert "\n" not in str(refusal.value)

@@ -157,6 +157,13 @@ TEST(Settings, EachSettingOutOfItsRangeIsRefusedNamingIt) {
       {"features.plane_threshold", [&](auto& c) { c.features.plane_threshold = nan; }},
       {"features.max_iterations", [](auto& c) { c.features.max_iterations = 0; }},
       {"features.max_radius", [&](auto& c) { c.features.max_radius = inf; }},
+      {"objects.support_min_pixels", [](auto& c) { c.objects.support_min_pixels = 0; }},
+      {"objects.support_angular_deg", [&](auto& c) { c.objects.support_angular_deg = nan; }},
+      {"objects.support_distance", [](auto& c) { c.objects.support_distance = -0.1; }},
+      {"objects.support_margin", [&](auto& c) { c.objects.support_margin = inf; }},
+      {"objects.cluster_distance", [](auto& c) { c.objects.cluster_distance = 0.0; }},
+      {"objects.concave_deg", [](auto& c) { c.objects.concave_deg = 181.0; }},
+      {"objects.min_object_pixels", [](auto& c) { c.objects.min_object_pixels = 0; }},
   };
   for (const auto& [field, change] : cases) {
     sg::PerceptionConfig config;

@@ -16,6 +16,7 @@ from rs_util.concepts import (
     VocabularyError,
     label_of,
     sentence_of,
+    word_of,
 )
 
 BALL = Concept(ConceptType.BALL, Colour.RED, Location.MIDDLE, Distance.NEARBY)
@@ -123,3 +124,13 @@ def test_only_nearby_middle_blocks():
 def test_every_word_belongs_to_one_facet():
     words = [word.value for kind in WORDS.values() for word in kind]
     assert len(words) == len(set(words)) and NOTHING not in words
+
+
+@pytest.mark.parametrize("word", ["\n", "a\x00b", "x" * 5000, "it's"])
+def test_an_unknown_word_is_shown_on_one_short_line(word):
+    with pytest.raises(VocabularyError) as refusal:
+        word_of(Facet.TYPE, word)
+    message = str(refusal.value)
+    assert "\n" not in message and "\x00" not in message
+    assert len(message) < 120
+    assert message.startswith("unknown type ")

@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parents[2]
 PYTHON = ROOT / ".venv" / "bin" / "python"
 """The interpreter tools/setup.sh builds the workspace for."""
 PACKAGES = sorted(path.parent.name for path in ROOT.glob("*/package.xml"))
-CODE_FOLDERS = {"src", "test", "include", "nodes", "scripts"}
+CODE_FOLDERS = {"src", "test", "include", "nodes", "scripts", "fuzz"}
 """A package's top-level folders that are no data; every other one is installed to share/."""
 EXECUTABLE_FOLDERS = ("nodes", "scripts")
 WITH_EXECUTABLES = [p for p in PACKAGES if any((ROOT / p / f).is_dir() for f in EXECUTABLE_FOLDERS)]

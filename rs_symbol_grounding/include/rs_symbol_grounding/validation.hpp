@@ -22,10 +22,11 @@ class FrameTooSmall : public std::invalid_argument {
 };
 
 // Every field within the range it is documented for (config.hpp; config.py has the same
-// limits), non-finite values refused where they make no sense. checkConfig checks all three.
+// limits), non-finite values refused where they make no sense. checkConfig checks all four.
 void checkFilter(const FilterConfig& filter);
 void checkSegmentation(const SegmentationConfig& segmentation);
 void checkFeatures(const FeatureConfig& features);
+void checkObjects(const ObjectConfig& objects);
 void checkConfig(const PerceptionConfig& config);
 
 // Focal lengths finite and positive, the principal point finite.

@@ -2,37 +2,140 @@
 
 #include <pcl/io/pcd_io.h>
 
+#include <cstdint>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace rs_symbol_grounding {
 
 namespace {
 
-// PCL's reader trusts a header it cannot parse (text that is no PCD file can crash it):
-// the header's DATA line must come within its first lines, after FIELDS, WIDTH and POINTS.
-bool hasPcdHeader(const std::string& path) {
-  std::ifstream file(path);
-  std::string line;
-  int seen = 0;
-  for (int n = 0; n < 64 && std::getline(file, line); ++n) {
-    if (line.rfind("FIELDS", 0) == 0 || line.rfind("WIDTH", 0) == 0 || line.rfind("POINTS", 0) == 0)
-      ++seen;
-    if (line.rfind("DATA ", 0) == 0) return seen == 3;
+// PCL's reader trusts its header: a size or count it cannot use (a huge COUNT, a SIZE of 3,
+// more POINTS than the body holds) ends in a crash or in an exception of the standard
+// library. The header is therefore read here first, each field bounded, and the body's
+// length checked against it; only a file that passes goes to PCL.
+constexpr int kMaxHeaderLines = 64;
+constexpr std::size_t kMaxFields = 64;
+constexpr long kMaxCount = 1024;
+constexpr long kMaxPoints = 50'000'000;
+
+[[noreturn]] void refuse(const std::string& path, const std::string& what) {
+  throw std::invalid_argument(path + ": not a readable PCD file (" + what + ")");
+}
+
+std::vector<std::string> words(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> out;
+  for (std::string word; in >> word;) out.push_back(word);
+  return out;
+}
+
+long number(const std::string& path, const std::string& field, const std::string& word, long low,
+            long high) {
+  std::size_t used = 0;
+  long value = 0;
+  try {
+    value = std::stol(word, &used);
+  } catch (const std::exception&) {
+    used = 0;
   }
-  return false;
+  if (used != word.size() || value < low || value > high)
+    refuse(path, field + " '" + word.substr(0, 20) + "' is not a whole number within " +
+                     std::to_string(low) + ".." + std::to_string(high));
+  return value;
+}
+
+void checkHeader(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::invalid_argument(path + ": cannot be opened");
+  std::vector<std::string> fields, sizes, types, counts;
+  long width = -1, height = 1, points = -1;
+  std::string data;
+  std::string line;
+  for (int n = 0; n < kMaxHeaderLines && data.empty() && std::getline(file, line); ++n) {
+    const auto w = words(line);
+    if (w.empty() || w[0][0] == '#') continue;
+    const std::vector<std::string> rest(w.begin() + 1, w.end());
+    if (w[0] == "FIELDS")
+      fields = rest;
+    else if (w[0] == "SIZE")
+      sizes = rest;
+    else if (w[0] == "TYPE")
+      types = rest;
+    else if (w[0] == "COUNT")
+      counts = rest;
+    else if (w[0] == "WIDTH" && rest.size() == 1)
+      width = number(path, "WIDTH", rest[0], 1, kMaxPoints);
+    else if (w[0] == "HEIGHT" && rest.size() == 1)
+      height = number(path, "HEIGHT", rest[0], 1, kMaxPoints);
+    else if (w[0] == "POINTS" && rest.size() == 1)
+      points = number(path, "POINTS", rest[0], 1, kMaxPoints);
+    else if (w[0] == "DATA" && rest.size() == 1)
+      data = rest[0];
+    else if (w[0] != "VERSION" && w[0] != "VIEWPOINT")
+      refuse(path, "unknown header line '" + w[0].substr(0, 20) + "'");
+  }
+  if (data.empty())
+    refuse(path, "no DATA line within the first " + std::to_string(kMaxHeaderLines) + " lines");
+  if (data != "ascii" && data != "binary" && data != "binary_compressed")
+    refuse(path, "DATA '" + data.substr(0, 20) + "' is none of ascii, binary, binary_compressed");
+  if (fields.empty() || fields.size() > kMaxFields)
+    refuse(path, "FIELDS names 1.." + std::to_string(kMaxFields) + " fields");
+  if (counts.empty()) counts.assign(fields.size(), "1");
+  if (sizes.size() != fields.size() || types.size() != fields.size() ||
+      counts.size() != fields.size())
+    refuse(path, "SIZE, TYPE and COUNT do not name one value per field");
+  if (width < 0 || points < 0) refuse(path, "no WIDTH or no POINTS");
+  if (width * height != points)
+    refuse(path, "WIDTH x HEIGHT (" + std::to_string(width) + " x " + std::to_string(height) +
+                     ") is not POINTS (" + std::to_string(points) + ")");
+  long point_bytes = 0;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const long size = number(path, "SIZE", sizes[i], 1, 8);
+    if (size != 1 && size != 2 && size != 4 && size != 8)
+      refuse(path, "SIZE '" + sizes[i] + "' is not 1, 2, 4 or 8 bytes");
+    if (types[i] != "F" && types[i] != "I" && types[i] != "U")
+      refuse(path, "TYPE '" + types[i].substr(0, 20) + "' is none of F, I, U");
+    if (types[i] == "F" && size < 4)
+      refuse(path, "a TYPE F field of " + sizes[i] + " bytes, not 4 or 8");
+    point_bytes += size * number(path, "COUNT", counts[i], 1, kMaxCount);
+  }
+  // What follows the DATA line (getline stopped there; a body PCL reads as text has no end
+  // mark, so its length is all that is checked).
+  const std::streamoff body_start = static_cast<std::streamoff>(file.tellg());
+  file.seekg(0, std::ios::end);
+  const std::streamoff end = static_cast<std::streamoff>(file.tellg());
+  const std::streamoff body = body_start < 0 || end < body_start ? 0 : end - body_start;
+  if (data == "binary" && body < static_cast<std::streamoff>(points * point_bytes))
+    refuse(path, "a binary body of " + std::to_string(body) + " bytes for " +
+                     std::to_string(points) + " points of " + std::to_string(point_bytes));
+  if (data == "binary_compressed") {
+    std::uint32_t sizes_of[2] = {0, 0};  // compressed, uncompressed
+    file.seekg(body_start);
+    if (body < 8 || !file.read(reinterpret_cast<char*>(sizes_of), sizeof sizes_of))
+      refuse(path, "a compressed body without its sizes");
+    if (sizes_of[0] > static_cast<std::uint64_t>(body) - 8 ||
+        sizes_of[1] != static_cast<std::uint64_t>(points * point_bytes))
+      refuse(path, "compressed sizes that do not match the body and the header");
+  }
 }
 
 }  // namespace
 
 LabelledCloud::Ptr loadLabelledPcd(const std::string& path) {
-  if (!hasPcdHeader(path))
-    throw std::invalid_argument(path + ": not a PCD file (no FIELDS, WIDTH, POINTS and DATA)");
+  checkHeader(path);
   auto cloud = LabelledCloud::Ptr(new LabelledCloud);
   pcl::PCDReader reader;
-  if (reader.read(path, *cloud) != 0)
-    throw std::invalid_argument(path + ": not a readable PCD file");
+  try {
+    if (reader.read(path, *cloud) != 0) refuse(path, "PCL could not read it");
+  } catch (const std::invalid_argument&) {
+    throw;
+  } catch (const std::exception& error) {
+    refuse(path, error.what());
+  }
   if (cloud->empty()) throw std::invalid_argument(path + ": a cloud without points");
   return cloud;
 }

@@ -84,10 +84,27 @@ void checkFeatures(const FeatureConfig& t) {
           "finite and at least 'features.min_radius' (" + text(t.min_radius) + ")", t.max_radius);
 }
 
+void checkObjects(const ObjectConfig& o) {
+  require(o.stage == SurfaceStage::kRegions || o.stage == SurfaceStage::kObjects, "objects.stage",
+          "regions or objects", static_cast<double>(static_cast<int>(o.stage)));
+  require(o.support_min_pixels >= 3, "objects.support_min_pixels", "at least 3",
+          o.support_min_pixels);
+  positive(o.support_angular_deg, "objects.support_angular_deg");
+  positive(o.support_distance, "objects.support_distance");
+  positive(o.support_max_curvature, "objects.support_max_curvature");
+  require(o.support_margin >= 0.0 && std::isfinite(o.support_margin), "objects.support_margin",
+          "finite and at least 0", o.support_margin);
+  positive(o.cluster_distance, "objects.cluster_distance");
+  require(o.concave_deg > 0.0 && o.concave_deg <= 180.0, "objects.concave_deg",
+          "greater than 0 and at most 180", o.concave_deg);
+  require(o.min_object_pixels >= 1, "objects.min_object_pixels", "at least 1", o.min_object_pixels);
+}
+
 void checkConfig(const PerceptionConfig& config) {
   checkFilter(config.filter);
   checkSegmentation(config.segmentation);
   checkFeatures(config.features);
+  checkObjects(config.objects);
 }
 
 void checkIntrinsics(const Intrinsics& intrinsics) {

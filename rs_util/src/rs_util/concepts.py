@@ -139,8 +139,19 @@ def word_of(facet: Facet, text: object) -> Word:
     elif other is not None:
         message = f"'{word}' is a {other.value}, not a {facet.value} (known: {known})"
     else:
-        message = f"unknown {facet.value} '{word}' (known: {known})"
+        message = f"unknown {facet.value} {_shown(word)} (known: {known})"
     raise VocabularyError(message, text, facet)
+
+
+SHOWN_CHARACTERS = 40
+"""How much of an unknown word an error shows."""
+
+
+def _shown(word: str) -> str:
+    """``word`` quoted for a one-line message: control characters escaped, long ones cut."""
+    if len(word) > SHOWN_CHARACTERS:
+        return repr(word[:SHOWN_CHARACTERS]) + "..."
+    return repr(word)
 
 
 def facet_of(word: str) -> Facet | None:
