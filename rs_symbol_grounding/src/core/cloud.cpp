@@ -63,8 +63,9 @@ void cloudFromRgbd(const ImageView<float>& depth, const ImageView<std::uint8_t>&
                    const CameraPose& camera_pose, Cloud& cloud) {
   check(depth, rgb, intrinsics, filter);
   const int s = filter.stride;
-  const int rows = static_cast<int>((depth.height + s - 1LL) / s);  // no overflow for any stride
-  const int cols = static_cast<int>((depth.width + s - 1LL) / s);
+  // In 64 bits from the first sum: no overflow for any stride.
+  const int rows = static_cast<int>((static_cast<long long>(depth.height) + s - 1) / s);
+  const int cols = static_cast<int>((static_cast<long long>(depth.width) + s - 1) / s);
   cloud.resize(static_cast<std::size_t>(rows) * cols);  // keeps its memory between frames
   cloud.width = cols;
   cloud.height = rows;
