@@ -186,6 +186,7 @@ def _pcd_header(**change: str) -> str:
         ({}, 100, "binary body of 100 bytes"),
         ({"DATA": "binary_compressed"}, 4, "compressed body"),
         ({"DATA": "binary_compressed"}, 240, "compressed sizes"),
+        ({"DATA": "ascii"}, 240, "point 0 has"),  # PCL's text reader read past its buffer
     ],
 )
 def test_a_pcd_header_its_body_cannot_match_is_refused_naming_the_field(

@@ -3,6 +3,7 @@
 #include <pcl/io/pcd_io.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -112,6 +113,32 @@ void checkHeader(const std::string& path) {
   if (data == "binary" && body < static_cast<std::streamoff>(points * point_bytes))
     refuse(path, "a binary body of " + std::to_string(body) + " bytes for " +
                      std::to_string(points) + " points of " + std::to_string(point_bytes));
+  if (data == "ascii") {
+    // PCL's text reader misreads lines it cannot parse (seen: a read past its buffer under
+    // AddressSanitizer): every point is one line of as many numbers as the fields count.
+    file.clear();
+    file.seekg(body_start);
+    long values = 0;
+    for (std::size_t i = 0; i < counts.size(); ++i) values += std::stol(counts[i]);
+    long lines = 0;
+    for (std::string text; lines < points && std::getline(file, text);) {
+      const auto numbers = words(text);
+      if (numbers.empty()) continue;
+      if (static_cast<long>(numbers.size()) != values)
+        refuse(path, "point " + std::to_string(lines) + " has " + std::to_string(numbers.size()) +
+                         " values, not " + std::to_string(values));
+      for (const auto& value : numbers) {
+        char* end = nullptr;
+        std::strtod(value.c_str(), &end);
+        if (end == value.c_str() || *end != '\0')
+          refuse(path, "point " + std::to_string(lines) + " holds '" + value.substr(0, 20) +
+                           "', which is no number");
+      }
+      ++lines;
+    }
+    if (lines < points)
+      refuse(path, std::to_string(lines) + " points of text for POINTS " + std::to_string(points));
+  }
   if (data == "binary_compressed") {
     std::uint32_t sizes_of[2] = {0, 0};  // compressed, uncompressed
     file.seekg(body_start);
