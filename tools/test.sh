@@ -59,7 +59,12 @@ pytest_pid=$!
 } &
 beside_pid=$!
 wait "$pytest_pid" || status=1
-tail -n 30 "$RESULTS/pytest.log"
+# Its failures in full when there are any (up to 2000 lines), else its closing lines.
+if grep -q '^=* FAILURES =*$' "$RESULTS/pytest.log"; then
+  sed -n '/^=* FAILURES =*$/,$p' "$RESULTS/pytest.log" | head -n 2000
+else
+  tail -n 30 "$RESULTS/pytest.log"
+fi
 "$PYTHON" tools/test_results.py junit pytest "$RESULTS/pytest.xml" "$RESULTS" || status=1
 wait "$beside_pid" || true
 echo "-- mypy"

@@ -61,8 +61,10 @@ def test_reproduce_writes_the_summary_metrics_and_report_of_a_figure(tmp_path):
     assert "reproduce.figures_wall_s" in metrics and "reproduce.wall_s" not in metrics
     # Every stage is timed, in wall and CPU seconds, and the report shows it.
     for stage in ("fig4.1", "share_and_report"):
-        assert float(metrics[f"reproduce.stage_{stage}.wall_s"]["value"]) > 0.0
+        assert float(metrics[f"reproduce.stage_{stage}.wall_s"]["value"]) >= 0.0
         assert float(metrics[f"reproduce.stage_{stage}.cpu_s"]["value"]) >= 0.0
+    # The share of the oracle may take under the rows' 10 ms; 20 runs of a figure do not.
+    assert float(metrics["reproduce.stage_fig4.1.wall_s"]["value"]) > 0.0
     report = (tmp_path / "REPORT.md").read_text()
     assert "![fig4.1](fig4.1.png)" in report and (tmp_path / "fig4.1.png").stat().st_size > 0
     assert "| fig4.1 | " in report.split("## Stages of the main job")[1]
