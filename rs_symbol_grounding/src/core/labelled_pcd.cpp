@@ -4,10 +4,12 @@
 
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rs_symbol_grounding {
@@ -49,7 +51,16 @@ long number(const std::string& path, const std::string& field, const std::string
   return value;
 }
 
-void checkHeader(const std::string& path) {
+// What the header says, once checked: the fields' names, sizes in bytes, types and counts.
+struct Header {
+  std::vector<std::string> fields, types;
+  std::vector<long> sizes, counts;
+  long width = 0, height = 0, points = 0, point_bytes = 0;
+  std::string data;
+  std::streamoff body_start = 0;
+};
+
+Header checkHeader(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) throw std::invalid_argument(path + ": cannot be opened");
   std::vector<std::string> fields, sizes, types, counts;
@@ -93,9 +104,18 @@ void checkHeader(const std::string& path) {
   if (width * height != points)
     refuse(path, "WIDTH x HEIGHT (" + std::to_string(width) + " x " + std::to_string(height) +
                      ") is not POINTS (" + std::to_string(points) + ")");
+  Header header;
+  header.fields = fields;
+  header.types = types;
+  header.width = width;
+  header.height = height;
+  header.points = points;
+  header.data = data;
   long point_bytes = 0;
   for (std::size_t i = 0; i < fields.size(); ++i) {
     const long size = number(path, "SIZE", sizes[i], 1, 8);
+    header.sizes.push_back(size);
+    header.counts.push_back(number(path, "COUNT", counts[i], 1, kMaxCount));
     if (size != 1 && size != 2 && size != 4 && size != 8)
       refuse(path, "SIZE '" + sizes[i] + "' is not 1, 2, 4 or 8 bytes");
     if (types[i] != "F" && types[i] != "I" && types[i] != "U")
@@ -148,12 +168,83 @@ void checkHeader(const std::string& path) {
         sizes_of[1] != static_cast<std::uint64_t>(points * point_bytes))
       refuse(path, "compressed sizes that do not match the body and the header");
   }
+  header.point_bytes = point_bytes;
+  header.body_start = body_start;
+  return header;
+}
+
+// One value of a binary body as a double, from its bytes by its type and size.
+double valueAt(const char* at, const std::string& type, long size) {
+  if (type == "F") {
+    if (size == 4) {
+      float value;
+      std::memcpy(&value, at, 4);
+      return value;
+    }
+    double value;
+    std::memcpy(&value, at, 8);
+    return value;
+  }
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, at, static_cast<std::size_t>(size));  // little-endian, as PCL writes
+  if (type == "I" && size < 8 && (bits >> (8 * size - 1)) & 1) bits |= ~0ULL << (8 * size);
+  return type == "I" ? static_cast<double>(static_cast<std::int64_t>(bits))
+                     : static_cast<double>(bits);
+}
+
+// A binary body read here rather than by PCL, whose binary reader misread a body it was
+// given with a header like this one (seen: a write past its buffer under AddressSanitizer).
+LabelledCloud::Ptr readBinary(const std::string& path, const Header& header) {
+  struct Field {
+    long offset = -1, size = 0;
+    std::string type;
+  };
+  Field x, y, z, colour, label;
+  long offset = 0;
+  for (std::size_t i = 0; i < header.fields.size(); ++i) {
+    const Field field{offset, header.sizes[i], header.types[i]};
+    const std::string& name = header.fields[i];
+    if (name == "x") x = field;
+    if (name == "y") y = field;
+    if (name == "z") z = field;
+    if (name == "rgb" || name == "rgba") colour = field;
+    if (name == "label") label = field;
+    offset += header.sizes[i] * header.counts[i];
+  }
+  for (const auto& [name, field] : {std::pair<const char*, const Field&>{"x", x},
+                                    {"y", y},
+                                    {"z", z},
+                                    {"rgb or rgba", colour},
+                                    {"label", label}})
+    if (field.offset < 0) refuse(path, std::string("no field ") + name);
+  if (colour.size != 4) refuse(path, "a colour field of 4 bytes");
+  std::ifstream file(path, std::ios::binary);
+  file.seekg(header.body_start);
+  std::vector<char> body(static_cast<std::size_t>(header.points * header.point_bytes));
+  if (!file.read(body.data(), static_cast<std::streamsize>(body.size())))
+    refuse(path, "a binary body shorter than the header says");
+  auto cloud = LabelledCloud::Ptr(new LabelledCloud);
+  cloud->resize(static_cast<std::size_t>(header.points));
+  cloud->width = static_cast<std::uint32_t>(header.width);
+  cloud->height = static_cast<std::uint32_t>(header.height);
+  cloud->is_dense = false;
+  for (long n = 0; n < header.points; ++n) {
+    const char* point = body.data() + n * header.point_bytes;
+    auto& p = (*cloud)[static_cast<std::size_t>(n)];
+    p.x = static_cast<float>(valueAt(point + x.offset, x.type, x.size));
+    p.y = static_cast<float>(valueAt(point + y.offset, y.type, y.size));
+    p.z = static_cast<float>(valueAt(point + z.offset, z.type, z.size));
+    std::memcpy(&p.rgba, point + colour.offset, 4);
+    p.label = static_cast<std::uint32_t>(valueAt(point + label.offset, label.type, label.size));
+  }
+  return cloud;
 }
 
 }  // namespace
 
 LabelledCloud::Ptr loadLabelledPcd(const std::string& path) {
-  checkHeader(path);
+  const Header header = checkHeader(path);
+  if (header.data == "binary") return readBinary(path, header);
   auto cloud = LabelledCloud::Ptr(new LabelledCloud);
   pcl::PCDReader reader;
   try {
