@@ -9,8 +9,8 @@ The snapshot is a rendered entrance (a wall with a door, a box in front of it an
 beside it, the floor) at 640 x 480, or ``--frames FILE.npz`` with ``rgb<i>`` / ``d<i>``
 arrays (dataset frames). A decision with ``N`` stored experiences is, per view of the
 ``objects`` preset (scene, front, front_shape), the matching distance from the failure's
-segments to every stored snapshot's
-(:func:`.object_sets.set_distance_rows`) and the state placed on their evidence
+segments to every stored snapshot's (:meth:`.object_sets.StoredSets.distances`, the
+stored sets laid out as they are stored) and the state placed on their evidence
 (:func:`.evidence.evidence_states`), then the deciding view's action values and the
 exploration's choice. Each figure is the median of ``--repeats`` medians.
 """
@@ -37,8 +37,8 @@ from rs_behavior_recovery.non_symbolic.evidence import evidence_states
 from rs_behavior_recovery.non_symbolic.features import FeatureConfig, snapshot_features
 from rs_behavior_recovery.non_symbolic.object_sets import (
     SetWeights,
+    StoredSets,
     segment_points,
-    set_distance_rows,
 )
 
 OBJECTS = FeatureConfig("objects")
@@ -82,10 +82,13 @@ def time_describe(frames: list[tuple[np.ndarray, np.ndarray]], repeats: int) -> 
 def time_decide(stored: np.ndarray, query: np.ndarray, repeats: int, decisions: int) -> float:
     rng = np.random.default_rng(0)
     weights = SetWeights()
-    views = [
-        segment_points(np.vstack([query[None], stored]), OBJECTS.objects, weights, view)
-        for view, _ in load_non_symbolic_config(OBJECTS_PRESET).object_view_list()
-    ]
+    views = []
+    for view, _ in load_non_symbolic_config(OBJECTS_PRESET).object_view_list():
+        points, present = segment_points(
+            np.vstack([query[None], stored]), OBJECTS.objects, weights, view
+        )
+        # The stored snapshots' sets are made as each is stored, not per decision.
+        views.append((points[:1], present[:1], StoredSets(points[1:], present[1:])))
     n_states = 13
     states = rng.integers(0, n_states, size=(1, stored.shape[0]))
     exploration = make_exploration(
@@ -98,10 +101,8 @@ def time_decide(stored: np.ndarray, query: np.ndarray, repeats: int, decisions: 
         for _ in range(decisions):
             start = CLOCK()
             found = []
-            for points, present in views:
-                distance = set_distance_rows(
-                    points[:1], present[:1], points[1:], present[1:], weights.missing
-                )
+            for points, present, sets in views:
+                distance = sets.distances(points, present, weights.missing)
                 found.append(evidence_states(distance, states, np.array([n_states]), 0.3, 1.5))
             state = int(found[0][0][0])
             arms = ArmStatistics(np.ones((1, 4), np.int64), table[state][None], table[state][None])

@@ -16,6 +16,7 @@ from rs_behavior_recovery.non_symbolic.object_sets import (
     ObjectView,
     SetDistances,
     SetWeights,
+    StoredSets,
     segment_points,
     set_distance_rows,
 )
@@ -63,6 +64,21 @@ def random_sets(rng, n, slots=4, dims=5):
     points = rng.normal(size=(n, slots, dims))
     present = rng.random((n, slots)) < 0.6
     return np.where(present[:, :, None], points, 0.0), present
+
+
+def test_stored_sets_answer_in_the_stored_order_whatever_the_slots_order():
+    rng = np.random.default_rng(5)
+    points, present = random_sets(rng, 40)
+    stored = StoredSets(points, present)
+    slots = rng.permuted(np.tile(np.arange(4), (40, 1)), axis=1)
+    shuffled = StoredSets(
+        np.take_along_axis(points, slots[:, :, None], axis=1),
+        np.take_along_axis(present, slots, axis=1),
+    )
+    got = stored.distances(points[:6], present[:6], 0.9)
+    np.testing.assert_allclose(shuffled.distances(points[:6], present[:6], 0.9), got)
+    np.testing.assert_allclose(np.diag(got[:, :6]), 0.0, atol=1e-6)  # each set is itself
+    assert got.shape == (6, 40)
 
 
 def test_the_set_distance_is_the_optimal_assignment_with_unmatched_segments():

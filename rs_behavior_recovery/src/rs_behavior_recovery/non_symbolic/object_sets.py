@@ -100,6 +100,103 @@ def segment_points(
     return np.where(present[:, :, None], points, 0.0), present
 
 
+class StoredSets:
+    """Stored segment sets, ``points`` (n, S, D) and ``present`` (n, S), laid out once for
+    every query's matching.
+
+    A matching does not depend on the order of a set's slots, so each set's segments are
+    moved to its first slots and the sets sorted by how many they hold: stored slot ``j``
+    then holds a segment in exactly the first ``count_j`` sets, and a query's pair costs
+    with it are one product over those sets alone (absent slots cost nothing to compare).
+    The slots' squared norms are kept, and, where every set holds at most one segment,
+    each set's one point. A decision compares one failure with every stored snapshot:
+    this leaves it the products over the segments that exist and the matching's
+    arithmetic.
+    """
+
+    def __init__(self, points: np.ndarray, present: np.ndarray) -> None:
+        self.points = points
+        self.present = present
+        n, slots, dims = points.shape
+        counts = present.sum(axis=1)
+        # Present slots first within a set (stable), sets by count, most first.
+        within = np.argsort(~present, axis=1, kind="stable")
+        packed = np.take_along_axis(points, within[:, :, None], axis=1)
+        self.order = np.argsort(-counts, kind="stable")
+        self.rank = np.empty(n, dtype=np.int64)
+        self.rank[self.order] = np.arange(n)
+        packed = packed[self.order]
+        sorted_counts = counts[self.order]
+        self.counts = [int((sorted_counts > j).sum()) for j in range(slots)]
+        """How many of the sorted sets hold a segment in slot ``j``: the first ones."""
+        self.blocks = [np.ascontiguousarray(packed[: self.counts[j], j]) for j in range(slots)]
+        self.norms = [np.einsum("md,md->m", block, block) for block in self.blocks]
+        self.single = bool(counts.max(initial=0) <= 1)
+        if self.single:
+            # Absent slots are all zero, so a set's one point is the sum of its slots.
+            self.sums = points.sum(axis=1)
+            self.sum_norms = np.einsum("nd,nd->n", self.sums, self.sums)
+            self.has = present.any(axis=1)
+
+    def __len__(self) -> int:
+        return int(self.points.shape[0])
+
+    def distances(self, query: np.ndarray, query_present: np.ndarray, missing: float) -> np.ndarray:
+        """The matching distance from each of ``q`` query sets, ``query`` (q, S, D) and
+        ``query_present`` (q, S), to each stored set, (q, n)."""
+        if self.single and query_present.sum(axis=1).max(initial=0) <= 1:
+            return self._single(query, query_present, missing)
+        q, slots, dims = query.shape
+        n = len(self)
+        flat = query.reshape(q * slots, dims)
+        query_norms = np.einsum("md,md->m", flat, flat)[:, None]
+        absent = missing * query_present.astype(float)  # (q, S): a query segment unmatched
+        # Pair costs (q, S query, S stored, n sorted sets): where both hold a segment,
+        # their distance capped at leaving both unmatched; one absent: the present one
+        # unmatched; both absent: nothing.
+        cost = np.empty((q, slots, slots, n))
+        for j, (block, norms) in enumerate(zip(self.blocks, self.norms, strict=True)):
+            held = block.shape[0]
+            squared = flat @ block.T  # (q*S, held)
+            squared *= -2.0
+            squared += query_norms
+            squared += norms[None, :]
+            np.maximum(squared, 0.0, out=squared)
+            np.sqrt(squared, out=squared)
+            np.minimum(squared, 2.0 * missing, out=squared)
+            matched = squared.reshape(q, slots, held)
+            cost[:, :, j, :held] = np.where(query_present[:, :, None], matched, missing)
+            cost[:, :, j, held:] = absent[:, :, None]
+        # The least-cost pairing of the slots: a dynamic programme over the stored slots
+        # already taken (the query's slots in order), 2^S subsets instead of S! pairings.
+        best: dict[int, np.ndarray] = {0: np.zeros((q, n))}
+        for i in range(slots):
+            step: dict[int, np.ndarray] = {}
+            for taken, total in best.items():
+                for j in range(slots):
+                    if taken >> j & 1:
+                        continue
+                    value = total + cost[:, i, j]
+                    key = taken | 1 << j
+                    if key in step:
+                        np.minimum(step[key], value, out=step[key])
+                    else:
+                        step[key] = value
+            best = step
+        return best[(1 << slots) - 1][:, self.rank]
+
+    def _single(self, query: np.ndarray, query_present: np.ndarray, missing: float) -> np.ndarray:
+        """:meth:`distances` where every set holds at most one segment (a ``front`` view):
+        the pair's distance capped at ``2 * missing``, ``missing`` when one is absent."""
+        a = query.sum(axis=1)
+        has_a, has_b = query_present.any(axis=1)[:, None], self.has[None, :]
+        squared = (
+            np.einsum("qd,qd->q", a, a)[:, None] + self.sum_norms[None, :] - 2.0 * a @ self.sums.T
+        )
+        matched = np.minimum(np.sqrt(np.maximum(squared, 0.0)), 2.0 * missing)
+        return np.where(has_a & has_b, matched, missing * (has_a ^ has_b))
+
+
 def set_distance_rows(
     query: np.ndarray,
     query_present: np.ndarray,
@@ -110,60 +207,9 @@ def set_distance_rows(
     """The matching distance from each of ``q`` query sets to each of ``n`` sets, (q, n).
 
     ``query`` (q, S, D), ``query_present`` (q, S); ``points`` (n, S, D), ``present`` (n, S).
+    Comparing many queries with the same sets: make their :class:`StoredSets` once.
     """
-    if query_present.sum(axis=1).max(initial=0) <= 1 and present.sum(axis=1).max(initial=0) <= 1:
-        return _single_distance_rows(query, query_present, points, present, missing)
-    q, slots, dims = query.shape
-    n = points.shape[0]
-    # Squared pair distances by one product (|a|^2 + |b|^2 - 2 a.b), (q, S, n, S).
-    flat = points.reshape(n * slots, dims)
-    squared = (
-        np.einsum("qsd,qsd->qs", query, query)[:, :, None]
-        + np.einsum("md,md->m", flat, flat)[None, None, :]
-        - 2.0 * query @ flat.T
-    ).reshape(q, slots, n, slots)
-    # Pair costs (S query, S stored, q, n): matched, capped at leaving both unmatched; one
-    # absent: the present one unmatched; both absent: nothing.
-    matched = np.minimum(np.sqrt(np.maximum(squared, 0.0)), 2.0 * missing)
-    a = query_present[:, :, None, None]
-    b = present[None, None, :, :]
-    cost = np.where(a & b, matched, missing * (a ^ b)).transpose(1, 3, 0, 2).copy()
-    # The least-cost pairing of the slots: a dynamic programme over the stored slots
-    # already taken (the query's slots in order), 2^S subsets instead of S! pairings.
-    best: dict[int, np.ndarray] = {0: np.zeros((q, n))}
-    for i in range(slots):
-        step: dict[int, np.ndarray] = {}
-        for taken, total in best.items():
-            for j in range(slots):
-                if taken >> j & 1:
-                    continue
-                value = total + cost[i, j]
-                key = taken | 1 << j
-                if key in step:
-                    np.minimum(step[key], value, out=step[key])
-                else:
-                    step[key] = value
-        best = step
-    return best[(1 << slots) - 1]
-
-
-def _single_distance_rows(
-    query: np.ndarray,
-    query_present: np.ndarray,
-    points: np.ndarray,
-    present: np.ndarray,
-    missing: float,
-) -> np.ndarray:
-    """:func:`set_distance_rows` where every set holds at most one segment (a ``front``
-    view): the pair's distance capped at ``2 * missing``, ``missing`` when one is absent."""
-    # Absent slots are all zero, so a set's one point is the sum of its slots.
-    a, b = query.sum(axis=1), points.sum(axis=1)
-    has_a, has_b = query_present.any(axis=1)[:, None], present.any(axis=1)[None, :]
-    squared = (
-        np.einsum("qd,qd->q", a, a)[:, None] + np.einsum("nd,nd->n", b, b)[None, :] - 2.0 * a @ b.T
-    )
-    matched = np.minimum(np.sqrt(np.maximum(squared, 0.0)), 2.0 * missing)
-    return np.where(has_a & has_b, matched, missing * (has_a ^ has_b))
+    return StoredSets(points, present).distances(query, query_present, missing)
 
 
 class SetDistances:
@@ -186,6 +232,7 @@ class SetDistances:
                 np.asarray(features).dtype,
             )
         self.points_, self.present_ = segment_points(features, config, weights, view)
+        self.stored_ = StoredSets(self.points_, self.present_)
         self.missing = weights.missing
         n = self.points_.shape[0]
         self.table_ = np.zeros((n, n))
@@ -201,12 +248,8 @@ class SetDistances:
         missing = np.unique(situations[~self.known_[situations]])
         for chunk in np.array_split(missing, max(1, missing.size // 8)):
             if chunk.size:
-                self.table_[chunk] = set_distance_rows(
-                    self.points_[chunk],
-                    self.present_[chunk],
-                    self.points_,
-                    self.present_,
-                    self.missing,
+                self.table_[chunk] = self.stored_.distances(
+                    self.points_[chunk], self.present_[chunk], self.missing
                 )
                 self.table_[chunk, chunk] = 0.0
                 self.known_[chunk] = True
