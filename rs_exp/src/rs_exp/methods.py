@@ -20,9 +20,11 @@ from rs_behavior_recovery.plugins import Need, RecovererPlugin
 EXPERIMENT_PLUGINS = {
     "oracle": "rs_exp.oracle:ORACLE",
     "peer": "rs_behavior_recovery.peer.plugin:PLUGIN",
+    "peer_raw": "rs_behavior_recovery.peer.plugin:RAW_PLUGIN",
 }
-"""The recoverers only the experiments have, by name: the oracle and the peer (``peer/vw``,
-Vowpal Wabbit's contextual bandit)."""
+"""The recoverers only the experiments have, by name: the oracle and the peers (``peer/vw``,
+Vowpal Wabbit's contextual bandit over the situations' concepts; ``peer_raw/vw``, over
+their raw feature vectors)."""
 
 
 @dataclasses.dataclass(frozen=True)

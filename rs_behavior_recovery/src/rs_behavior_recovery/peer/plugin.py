@@ -12,7 +12,15 @@ import dataclasses
 from collections.abc import Callable
 from typing import Any
 
-from rs_behavior_recovery.peer.vw import Context, VWBatch, VWExploration, concept_tokens
+import numpy as np
+
+from rs_behavior_recovery.peer.vw import (
+    Context,
+    VWBatch,
+    VWExploration,
+    concept_tokens,
+    feature_tokens,
+)
 from rs_behavior_recovery.plugins import BatchInputs, BatchLearner, Need, Presets, RecovererPlugin
 
 
@@ -77,3 +85,23 @@ def vw_plugin(
 
 PLUGIN = vw_plugin()
 """``peer/vw`` (ε-greedy) and ``peer/vw_squarecb``: VW over the situations' concepts."""
+
+RAW_FEATURES = "objects"
+"""The feature set the raw-feature peer is given: ``non_symbolic/objects``' segment
+vectors (``features.kind: objects``), what that learner compares."""
+
+
+def _raw_features(inputs: BatchInputs) -> Any:
+    if inputs.situation_features is None:
+        return None
+    return np.load(inputs.situation_features(RAW_FEATURES))
+
+
+RAW_PLUGIN = vw_plugin(
+    context=feature_tokens,
+    needs=frozenset({Need.FEATURES}),
+    situations=_raw_features,
+    name="peer_raw",
+)
+"""``peer_raw/vw`` and ``peer_raw/vw_squarecb``: VW whose context is each situation's raw
+feature vector (:data:`RAW_FEATURES`), the yardstick of the non-symbolic learners."""

@@ -45,6 +45,15 @@ def concept_tokens(concepts: Sequence[Concept]) -> list[str]:
     return sorted(tokens) or ["nothing"]
 
 
+def feature_tokens(vector: np.ndarray) -> list[str]:
+    """A raw feature vector as VW's numeric features ``f<i>:<value>``, its zeros left out
+    (VW reads an absent feature as 0); ``empty`` for an all-zero vector."""
+    values = np.asarray(vector, dtype=np.float64).ravel()
+    if not np.isfinite(values).all():
+        raise ValueError("a feature vector holds NaN or infinite values")
+    return [f"f{i}:{values[i]:.6g}" for i in np.flatnonzero(values)] or ["empty"]
+
+
 class VWBatch:
     """``R`` independent VW contextual bandits over the situations' contexts."""
 
