@@ -3,7 +3,8 @@
 ``FailureContext.observation`` is the failure's snapshot: a ``(colour, depth)`` pair, a
 mapping with ``colour`` and ``depth``, or a ready feature vector of the feature set's
 size (450 values for 5.1's). ``rule`` picks the learner: the selected neighbours of the
-thesis, discovered states (:mod:`.discovery`) or several views (:mod:`.views_learner`).
+thesis, discovered states (:mod:`.discovery`), several views (:mod:`.views_learner`) or
+segment sets in views (:mod:`.objects_learner`).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from rs_behavior_recovery.non_symbolic.config import (
 from rs_behavior_recovery.non_symbolic.discovery import DiscoveryLearner
 from rs_behavior_recovery.non_symbolic.features import as_feature_vector
 from rs_behavior_recovery.non_symbolic.learner import Choice, NonSymbolicLearner
+from rs_behavior_recovery.non_symbolic.objects_learner import ObjectsLearner
 from rs_behavior_recovery.non_symbolic.remembered import (
     features_from_words,
     features_word,
@@ -64,6 +66,20 @@ class NonSymbolicRecoverer(Recoverer):
                 n_actions=len(self.actions_),
                 random_state=random_state,
                 blocks=self.config.features.hue_depth_blocks,
+                kin=self.config.kin_config(),
+            )
+        if self.config.rule is ValueRule.OBJECTS:
+            self.views_ = ObjectsLearner(
+                self.config.object_view_list(),
+                self.config.features.objects,
+                self.config.set_weights,
+                make_exploration(self.config.exploration),
+                self.config.state_rule,
+                self.config.radius,
+                self.config.bandwidth,
+                self.config.concentration,
+                n_actions=len(self.actions_),
+                random_state=random_state,
                 kin=self.config.kin_config(),
             )
         if self.config.rule is ValueRule.DISCOVERED_STATES:

@@ -89,11 +89,19 @@ class ViewsLearner:
         """The first view's memory: every snapshot's action and reward, in order."""
         return self.learners_[0].memory_
 
-    def look(self, features: np.ndarray) -> ViewsLook:
-        """The snapshot's state in every view, and the deciding view."""
-        vectors = [
+    def vectors(self, features: np.ndarray) -> list[np.ndarray]:
+        """The snapshot in each view."""
+        return [
             m[0] for m in view_matrices(features[None], self.views, self.depth_bins, self.blocks)
         ]
+
+    def why_new(self, view: int) -> str:
+        """Why a snapshot opens a new state in ``view``, for the explanation."""
+        return f"nothing I remember within {self.radii[view]:g}"
+
+    def look(self, features: np.ndarray) -> ViewsLook:
+        """The snapshot's state in every view, and the deciding view."""
+        vectors = self.vectors(features)
         found = [
             learner.place(vector) for learner, vector in zip(self.learners_, vectors, strict=True)
         ]
@@ -193,7 +201,7 @@ def explain(
     v = look.view
     view, state = learner.views[v].value, int(look.states[v])
     if look.new[v]:
-        where = f"a new state {state} (nothing I remember within {learner.radii[v]:g})"
+        where = f"a new state {state} ({learner.why_new(v)})"
     else:
         where = f"state {state} (nearest remembered snapshot {look.distance[v]:.3f} away)"
     successes, tries = learner.record(look, action)
