@@ -28,13 +28,57 @@ def test_every_drawn_sentence_is_a_command_or_parses_as_a_scene():
 
 
 def test_the_jsgf_names_the_words_phrases_and_commands():
-    text = SPEECH.grammar.jsgf()
+    text = SPEECH.grammar.jsgf(factored=False)
     assert text.startswith("#JSGF V1.0;")
     for said in ("a distant red person", "a yellow box", "on the left", "in the middle"):
         assert said in text
     for command in ("push it", "ask the person", "take another route", "go on", "stop"):
         assert command in text
     assert "an red" not in text and "a distant" in text
+    factored = SPEECH.grammar.jsgf()
+    assert "a ( distant | nearby | <NULL> ) ( blue | green | red | yellow | <NULL> )" in factored
+
+
+def fsg(grammar, tmp_path, factored=True):
+    """The grammar's JSGF as pocketsphinx compiles it."""
+    from pocketsphinx import FsgModel, LogMath
+
+    path = tmp_path / f"{'factored' if factored else 'listed'}.jsgf"
+    path.write_text(grammar.jsgf(factored=factored))
+    return FsgModel.jsgf_read_file(str(path), LogMath(), 1.0)
+
+
+def variants(sentence):
+    """The sentence, with two neighbouring words swapped and with the other article."""
+    words = sentence.split()
+    yield sentence
+    for i in range(len(words) - 1):
+        yield " ".join([*words[:i], words[i + 1], words[i], *words[i + 2 :]])
+    for i, word in enumerate(words):
+        if word in ("a", "an"):
+            yield " ".join([*words[:i], "an" if word == "a" else "a", *words[i + 1 :]])
+
+
+@pytest.mark.parametrize(
+    ("synonyms", "also"),
+    [("{}", []), ("{ball: [orb], box: [crate]}", ["there is an orb", "there is a red orb"])],
+)
+def test_the_factored_grammar_says_what_the_listed_one_says(tmp_path, synonyms, also):
+    # with "orb" some heads take "an": the factored heads branch on the article
+    text = ONTOLOGY_FILE.read_text().replace("  synonyms: {}\n", f"  synonyms: {synonyms}\n")
+    (tmp_path / "ontology.yaml").write_text(text)
+    settings = tmp_path / "speech.yaml"
+    settings.write_text(
+        f"grammar: {{ontology: {tmp_path / 'ontology.yaml'}}}\ncommands: {{push it: push}}\n"
+    )
+    grammar = load_speech(settings).grammar
+    factored, listed = fsg(grammar, tmp_path), fsg(grammar, tmp_path, factored=False)
+    rng = np.random.default_rng(7)
+    said = {grammar.sample(rng) for _ in range(400)} | set(also)
+    heard = {variant for sentence in said for variant in variants(sentence)}
+    accepted = {s for s in heard if listed.accept(s)}
+    assert said <= accepted and len(accepted) < len(heard)
+    assert {s for s in heard if factored.accept(s)} == accepted
 
 
 def test_the_thesis_sentence_is_a_sentence_of_the_grammar():
@@ -51,7 +95,10 @@ def test_a_synonym_added_to_a_copy_of_the_ontology_file_is_in_the_grammar(tmp_pa
     settings = tmp_path / "speech.yaml"
     settings.write_text(f"grammar: {{ontology: {ontology}}}\ncommands: {{push it: push}}\n")
     speech = load_speech(settings)
-    assert "human" in speech.grammar.words() and "a red human" in speech.grammar.jsgf()
+    assert "human" in speech.grammar.words() and "a red human" in speech.grammar.jsgf(
+        factored=False
+    )
+    assert fsg(speech.grammar, tmp_path).accept("there is a red human")
     heard = understand(
         Recognition("there is a human nearby", 0.5, 1.0), speech.ontology, speech.commands, 0.05
     )

@@ -69,6 +69,18 @@ def test_an_utterance_heard_first_is_heard_alike_after_50_others():
     assert fresh.recognise(utterance, SPEECH.grammar) == first
 
 
+def test_the_factored_grammar_hears_what_the_listed_grammar_hears(recogniser):
+    from rs_speech.audio import with_noise
+
+    listed = Recogniser(factored_grammar=False)
+    utterance = synthesise("there is a green box on the left", SPEECH.voice)
+    for audio in (utterance, with_noise(utterance, 10.0, np.random.default_rng(3))):
+        heard = recogniser.recognise(audio, SPEECH.grammar)
+        before = listed.recognise(audio, SPEECH.grammar)
+        assert heard.sentence == before.sentence
+        assert heard.confidence == pytest.approx(before.confidence, abs=0.02)
+
+
 def test_without_the_best_path_the_forward_search_hears_the_sentence_without_a_confidence():
     forward = Recogniser(best_path=False)
     heard = forward.recognise(synthesise("push it", SPEECH.voice), SPEECH.grammar)

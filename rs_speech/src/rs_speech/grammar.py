@@ -8,12 +8,20 @@ sides of the noun its facet allows, read as the ontology's phrases ("on the left
 the article the words call for. A word added to the ontology file is in the grammar.
 
 `Grammar.jsgf` writes it for the recogniser (JSGF); `Grammar.sample` draws sentences of it.
+The words before a noun are written factored by default: one optional choice per facet and
+then the noun (``a ( distant | nearby | <NULL> ) ( blue | ... | <NULL> ) ( ball | ... )``)
+rather than every head listed on its own. Both say the same sentences with the same
+probability (each head of a placement 1/its count), but the factored grammar has a few states
+where the listed one has a branch per head: pocketsphinx's lattice has a node per word, start
+frame and grammar state, and building it is quadratic in its nodes, so a noisy utterance's
+best path costs several times less (`rs_speech.recognition`).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import itertools
+import math
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -65,8 +73,9 @@ class Grammar:
         return {word for text in texts for word in text.split()}
 
     # -- JSGF ------------------------------------------------------------------------------
-    def jsgf(self, name: str = "robot") -> str:
-        """The grammar in JSGF: ``public <utterance> = <scene> | <command>;``."""
+    def jsgf(self, name: str = "robot", *, factored: bool = True) -> str:
+        """The grammar in JSGF: ``public <utterance> = <scene> | <command>;``; ``factored``:
+        the words before the noun as one choice per facet, else every head listed."""
         rules = ["public <utterance> = <scene> | <command>;"]
         rules.append(f"<command> = {_alternatives(sorted(self.commands))};")
         nested = "<phrase>"
@@ -78,15 +87,45 @@ class Grammar:
         for i, placement in enumerate(placements):
             before = [facet for facet in SENTENCE_ORDER if placement.get(facet) is Side.BEFORE]
             after = [facet for facet in SENTENCE_ORDER if placement.get(facet) is Side.AFTER]
-            heads = sorted(set(self._heads(before)))
+            head = self._factored_heads(before) if factored else self._listed_heads(before)
             tail = " ".join(f"[ {_alternatives(sorted(self.properties[f]))} ]" for f in after)
-            rules.append(f"<phrase_{i}> = ( {_alternatives(heads)} ) {tail};".replace(" ;", ";"))
+            rules.append(f"<phrase_{i}> = {head} {tail};".replace(" ;", ";"))
         return "#JSGF V1.0;\n" + f"grammar {name};\n" + "\n".join(rules) + "\n"
 
     def _placements(self) -> list[dict[Facet, Side]]:
         """One side per property for each way the properties of several sides may stand."""
         choices = [[(facet, side) for side in self.sides[facet]] for facet in SENTENCE_ORDER]
         return [dict(choice) for choice in itertools.product(*choices)]
+
+    def _listed_heads(self, before: Sequence[Facet]) -> str:
+        """Every head of the placement an alternative of its own."""
+        return f"( {_alternatives(sorted(set(self._heads(before))))} )"
+
+    def _factored_heads(self, before: Sequence[Facet]) -> str:
+        """The heads as the article, one optional word of each facet in ``before`` and the
+        noun, so that each of the N heads keeps probability 1/N. The article goes with the
+        first word said: where not every first word takes the same one, a branch per
+        article and facet said first, weighted by the number of heads it says."""
+        options = [sorted(self.properties[facet]) for facet in before]
+        nouns = sorted(self.nouns)
+        articles = {subject(word).split()[0] for words in [*options, nouns] for word in words}
+        if len(articles) == 1:
+            choices = [f"( {_alternatives(words)} | <NULL> )" for words in options]
+            return " ".join([articles.pop(), *choices, f"( {_alternatives(nouns)} )"])
+        branches = []
+        for first, words in enumerate([*options, nouns]):
+            later = options[first + 1 :]
+            rest = [f"( {_alternatives(w)} | <NULL> )" for w in later]
+            follows = math.prod(len(w) + 1 for w in later)  # the heads after each first word
+            if first < len(options):
+                rest.append(f"( {_alternatives(nouns)} )")
+                follows *= len(nouns)
+            for article in sorted(articles):
+                taking = [w for w in words if subject(w).split()[0] == article]
+                if taking:
+                    said = " ".join([f"( {_alternatives(taking)} )", *rest])
+                    branches.append(f"/{len(taking) * follows}/ {article} {said}")
+        return f"( {_alternatives(branches)} )"
 
     def _heads(self, before: Sequence[Facet]) -> list[str]:
         """Article, words before the noun (each facet's optional) and the noun."""

@@ -2,12 +2,16 @@
 
 A `Recogniser` loads the speaker-independent acoustic model once. By default the sentence
 heard is the best path through the lattice of the utterance and its confidence that path's
-posterior; in grammar mode most of the CPU time of a noisy utterance goes into that lattice
-(pocketsphinx's FSG lattice grows with the noise), so ``best_path=False`` takes the forward
-search's best sentence alone, several times faster, without a confidence. `recognise` decodes one
-utterance in grammar mode (JSGF, `rs_speech.grammar`) or, with no grammar, as free
-dictation with the model's language model. The confidence is the decoder's posterior
-probability of the sentence.
+posterior. In grammar mode most of the CPU time of a noisy utterance goes into building that
+lattice: pocketsphinx makes a node per word, start frame and grammar state and looks each one
+up in a list, so the time grows with the square of the nodes, which grow with the noise and
+with the grammar's states. The grammar is therefore given factored (`Grammar.jsgf`, the same
+sentences with the same probabilities in a few states): on the round trip's sentences it
+hears the same sentences as the listed grammar at a fraction of the time. ``best_path=False``
+takes the forward search's best sentence alone, faster still, without a confidence.
+`recognise` decodes one utterance in grammar mode (JSGF, `rs_speech.grammar`) or, with no
+grammar, as free dictation with the model's language model. The confidence is the decoder's
+posterior probability of the sentence.
 """
 
 from __future__ import annotations
@@ -46,13 +50,20 @@ class Recognition:
 
 
 class Recogniser:
-    """pocketsphinx's decoder with one grammar search and the language model."""
+    """pocketsphinx's decoder with one grammar search and the language model.
+
+    ``best_path``: hear the lattice's best path and its posterior (default), else the forward
+    search's sentence without a confidence. ``factored_grammar``: give the decoder the grammar
+    factored (default: the same sentences, several times faster in noise), else with every
+    head of a phrase listed, as the round trip's figures before it were heard.
+    """
 
     def __init__(
         self,
         max_seconds: float = MAX_SECONDS,
         noise_floor: float = NOISE_FLOOR,
         best_path: bool = True,
+        factored_grammar: bool = True,
     ) -> None:
         from pocketsphinx import Decoder  # the model loads here, once
 
@@ -60,6 +71,7 @@ class Recogniser:
         self.max_seconds = max_seconds
         self.noise_floor = noise_floor
         self.best_path = best_path
+        self.factored_grammar = factored_grammar
         self._decoder = Decoder(
             samprate=SAMPLE_RATE, dither=True, bestpath=best_path, loglevel="FATAL"
         )
@@ -97,7 +109,7 @@ class Recogniser:
     def _search(self, grammar: Grammar | None) -> str:
         if grammar is None:
             return self._dictation
-        text = grammar.jsgf()
+        text = grammar.jsgf(factored=self.factored_grammar)
         if text not in self._grammars:
             missing = self.missing_words(grammar)
             if missing:

@@ -45,6 +45,13 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
         "--no-best-path: the forward search's sentence, several times faster in noise, "
         "no confidence",
     )
+    parser.add_argument(
+        "--factored-grammar",
+        action=argparse.BooleanOptionalAction,
+        default=True,
+        help="give the decoder the grammar factored (default: the same sentences, several "
+        "times faster in noise); --no-factored-grammar: every head of a phrase listed",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser.parse_args(argv)
 
@@ -63,6 +70,7 @@ def main(argv: list[str] | None = None) -> int:
         not args.no_progress,
         args.jobs,
         args.best_path,
+        args.factored_grammar,
     )
     return 0
 
@@ -76,6 +84,7 @@ def measure(
     progress: bool = True,
     jobs: int | None = None,
     best_path: bool = True,
+    factored_grammar: bool = True,
 ) -> list[tuple[str, str, str]]:
     """Run the round trip, clean and at ``snr`` dB, into ``out``; its metrics rows."""
     speech = load_speech(config)
@@ -87,7 +96,9 @@ def measure(
     jobs = min(jobs or len(os.sched_getaffinity(0)), len(tasks))
     bar = tqdm(total=len(tasks) * len(noises), desc="speech", disable=not progress)
     heard: list[list[Trial]] = []
-    for sentence in _heard(tasks, config, jobs, best_path):
+    for sentence in _heard(
+        tasks, config, jobs, dict(best_path=best_path, factored_grammar=factored_grammar)
+    ):
         heard.append(sentence)
         bar.update(len(sentence))
     bar.close()
@@ -125,22 +136,22 @@ _worker: dict[str, Any] = {}
 
 
 def _heard(
-    tasks: Sequence[Task], config: Path | None, jobs: int, best_path: bool
+    tasks: Sequence[Task], config: Path | None, jobs: int, ears: dict[str, bool]
 ) -> Iterator[list[Trial]]:
     """The trials of each of ``tasks`` (one per noise) in their order, heard by ``jobs``
-    processes."""
+    processes, each with a recogniser of the arguments ``ears``."""
     if jobs <= 1:
-        _start_worker(config, best_path)
+        _start_worker(config, ears)
         yield from map(_hear, tasks)
         return
     context = multiprocessing.get_context("spawn")  # a fresh decoder in a fresh process
-    with context.Pool(jobs, initializer=_start_worker, initargs=(config, best_path)) as pool:
+    with context.Pool(jobs, initializer=_start_worker, initargs=(config, ears)) as pool:
         yield from pool.imap(_hear, tasks)
 
 
-def _start_worker(config: Path | None, best_path: bool) -> None:
+def _start_worker(config: Path | None, ears: dict[str, bool]) -> None:
     _worker["speech"] = load_speech(config)
-    _worker["recogniser"] = Recogniser(best_path=best_path)
+    _worker["recogniser"] = Recogniser(**ears)
 
 
 def _hear(task: Task) -> list[Trial]:
