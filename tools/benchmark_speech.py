@@ -8,7 +8,8 @@ grammar, cut or padded with silence to 3.0 s) heard in grammar mode, pinned to o
 (what one core spends; the wall time too, which a loaded machine inflates). Records
 ``speech.synthesis_ms`` and ``speech.recognise_3s_ms`` in the metrics CSV (targets: at most
 300 ms and 1000 ms), and the mean CPU time of the sentences at 10 dB SNR heard with the
-lattice's best path and with the forward search alone (``speech.recognise_snr10_ms``,
+lattice's best path, with it on the grammar with every head listed and with the forward
+search alone (``speech.recognise_snr10_ms``, ``speech.recognise_snr10_listed_ms``,
 ``speech.recognise_snr10_forward_ms``).
 
 Usage: ``tools/benchmark_speech.py [--repeats 5] [--metrics results/metrics.csv]``
@@ -71,24 +72,30 @@ def main(argv: list[str] | None = None) -> int:
     hear = lambda: recogniser.recognise(audio, speech.grammar)  # noqa: E731
     recognition = median_ms(hear, args.repeats, time.process_time)
     wall = median_ms(hear, args.repeats)
-    # In noise the lattice of the best path takes most of the time: the sentences at 10 dB
-    # SNR heard with it and with the forward search alone, CPU time per sentence.
+    # In noise the lattice of the best path takes most of the time, the more the grammar's
+    # states: the sentences at 10 dB SNR heard with it (on the factored and on the listed
+    # grammar) and with the forward search alone, CPU time per sentence.
     noisy = [
         with_noise(synthesise(s, speech.voice), 10.0, np.random.default_rng(n))
         for n, s in enumerate(sentences)
     ]
     noisy_ms = {}
-    for best_path in (True, False):
-        ears = recogniser if best_path else Recogniser(best_path=False)
+    every = {
+        "best": recogniser,
+        "listed": Recogniser(factored_grammar=False),
+        "forward": Recogniser(best_path=False),
+    }
+    for name, ears in every.items():
         ears.recognise(noisy[0], speech.grammar)  # its grammar compiles once, here
         started = time.process_time()
         for utterance in noisy:
             ears.recognise(utterance, speech.grammar)
-        noisy_ms[best_path] = 1000 * (time.process_time() - started) / len(noisy)
+        noisy_ms[name] = 1000 * (time.process_time() - started) / len(noisy)
     print(f"synthesis of a sentence: median {synthesis:.1f} ms (target <= {SYNTHESIS_MS:.0f})")
     print(
-        f"a sentence at 10 dB SNR: {noisy_ms[True]:.1f} ms of CPU with the best path, "
-        f"{noisy_ms[False]:.1f} ms with the forward search alone (mean of {len(noisy)})"
+        f"a sentence at 10 dB SNR: {noisy_ms['best']:.1f} ms of CPU with the best path, "
+        f"{noisy_ms['listed']:.1f} ms with it on the listed grammar, "
+        f"{noisy_ms['forward']:.1f} ms with the forward search alone (mean of {len(noisy)})"
     )
     print(
         f"recognising a 3 s utterance on one core: median {recognition:.1f} ms of CPU "
@@ -102,8 +109,9 @@ def main(argv: list[str] | None = None) -> int:
             ("speech.synthesis_ms", f"{synthesis:.2f}", "ms"),
             ("speech.recognise_3s_ms", f"{recognition:.2f}", "ms"),
             ("speech.recognise_3s_wall_ms", f"{wall:.2f}", "ms"),
-            ("speech.recognise_snr10_ms", f"{noisy_ms[True]:.2f}", "ms"),
-            ("speech.recognise_snr10_forward_ms", f"{noisy_ms[False]:.2f}", "ms"),
+            ("speech.recognise_snr10_ms", f"{noisy_ms['best']:.2f}", "ms"),
+            ("speech.recognise_snr10_listed_ms", f"{noisy_ms['listed']:.2f}", "ms"),
+            ("speech.recognise_snr10_forward_ms", f"{noisy_ms['forward']:.2f}", "ms"),
         ],
     )
     return 0 if synthesis <= SYNTHESIS_MS and recognition <= RECOGNISE_3S_MS else 1

@@ -48,6 +48,39 @@ def fsg(grammar, tmp_path, factored=True):
     return FsgModel.jsgf_read_file(str(path), LogMath(), 1.0)
 
 
+def transitions(model, path):
+    """The compiled grammar's word and null transitions (its nulls closed) as pocketsphinx
+    writes them, its start and final states."""
+    model.writefile(str(path))
+    arcs: dict[str | None, list[tuple[int, int, float]]] = {}
+    states = {}
+    for line in path.read_text().splitlines():
+        field = line.split()
+        if field[:1] in (["START_STATE"], ["FINAL_STATE"]):
+            states[field[0]] = int(field[1])
+        elif field[:1] == ["TRANSITION"]:
+            word = field[4] if len(field) > 4 else None
+            arcs.setdefault(word, []).append((int(field[1]), int(field[2]), float(field[3])))
+    return arcs, states["START_STATE"], states["FINAL_STATE"]
+
+
+def best_path_probability(grammar, sentence):
+    """The probability of the sentence's likeliest path through ``transitions``; 0 if none."""
+    arcs, start, final = grammar
+
+    def step(best, word):
+        after = dict(best) if word is None else {}
+        for source, target, p in arcs.get(word, []):
+            if source in best:
+                after[target] = max(after.get(target, 0.0), best[source] * p)
+        return after
+
+    best = step({start: 1.0}, None)
+    for word in sentence.split():
+        best = step(step(best, word), None)
+    return best.get(final, 0.0)
+
+
 def variants(sentence):
     """The sentence, with two neighbouring words swapped and with the other article."""
     words = sentence.split()
@@ -69,16 +102,25 @@ def test_the_factored_grammar_says_what_the_listed_one_says(tmp_path, synonyms, 
     (tmp_path / "ontology.yaml").write_text(text)
     settings = tmp_path / "speech.yaml"
     settings.write_text(
-        f"grammar: {{ontology: {tmp_path / 'ontology.yaml'}}}\ncommands: {{push it: push}}\n"
+        f"grammar: {{ontology: {tmp_path / 'ontology.yaml'}}}\n"
+        "commands: {push it: push, push the box: push, go: continue, go on: continue}\n"
     )
     grammar = load_speech(settings).grammar
     factored, listed = fsg(grammar, tmp_path), fsg(grammar, tmp_path, factored=False)
     rng = np.random.default_rng(7)
-    said = {grammar.sample(rng) for _ in range(400)} | set(also)
+    said = {grammar.sample(rng) for _ in range(400)} | set(also) | {"go", "go on"}
     heard = {variant for sentence in said for variant in variants(sentence)}
     accepted = {s for s in heard if listed.accept(s)}
     assert said <= accepted and len(accepted) < len(heard)
     assert {s for s in heard if factored.accept(s)} == accepted
+    listed, factored = (
+        transitions(listed, tmp_path / "l.fsg"),
+        transitions(factored, tmp_path / "f.fsg"),
+    )
+    for sentence in said:  # and each with the same probability
+        probability = best_path_probability(listed, sentence)
+        assert probability > 0.0
+        assert best_path_probability(factored, sentence) == pytest.approx(probability, rel=1e-3)
 
 
 def test_the_thesis_sentence_is_a_sentence_of_the_grammar():
