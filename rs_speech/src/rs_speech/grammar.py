@@ -10,13 +10,13 @@ the article the words call for. A word added to the ontology file is in the gram
 `Grammar.jsgf` writes it for the recogniser (JSGF); `Grammar.sample` draws sentences of it.
 The grammar is written factored by default: the words before a noun as one optional choice
 per facet and then the noun (``a ( distant | nearby | <NULL> ) ( blue | ... | <NULL> ) ( ball
-| ... )``) rather than every head listed on its own, and alternatives that begin alike with
-their first words said once (``on the ( left | right )``), each branch weighted by the
-alternatives it says. Both grammars say the same sentences, each with the same probability,
-but the factored one has a few states where the listed one has a branch per head:
-pocketsphinx's lattice has a node per word, start frame and grammar state, and building it
-is quadratic in its nodes, so a noisy utterance's best path costs several times less
-(`rs_speech.recognition`).
+| ... )``) rather than every head listed on its own. Both grammars say the same sentences,
+each with the same probability (each of a placement's N heads 1/N), but the factored one has
+a few states where the listed one has a branch per head: pocketsphinx's lattice has a node
+per word, start frame and grammar state, and building it is quadratic in its nodes, so a
+noisy utterance's best path costs several times less (`rs_speech.recognition`). (Alternatives
+that begin alike, ``on the ( left | right )``, are left listed: as a tree they saved little
+more and changed more of what was heard in noise.)
 """
 
 from __future__ import annotations
@@ -77,22 +77,20 @@ class Grammar:
     # -- JSGF ------------------------------------------------------------------------------
     def jsgf(self, name: str = "robot", *, factored: bool = True) -> str:
         """The grammar in JSGF: ``public <utterance> = <scene> | <command>;``; ``factored``
-        (default): the words before the noun one choice per facet and alternatives that
-        begin alike as a tree, else every head and alternative listed."""
+        (default): the words before the noun one choice per facet, else every head listed."""
         rules = ["public <utterance> = <scene> | <command>;"]
-        say = _tree if factored else _alternatives
-        rules.append(f"<command> = {say(sorted(self.commands))};")
+        rules.append(f"<command> = {_alternatives(sorted(self.commands))};")
         nested = "<phrase>"
         for _ in range(self.max_phrases - 1):
             nested = f"<phrase> [ and {nested} ]"
-        rules.append(f"<scene> = ( {say(SCENE_START)} ) ( {NOTHING} | {nested} );")
+        rules.append(f"<scene> = ( {_alternatives(SCENE_START)} ) ( {NOTHING} | {nested} );")
         placements = self._placements()
         rules.append(f"<phrase> = {' | '.join(f'<phrase_{i}>' for i in range(len(placements)))};")
         for i, placement in enumerate(placements):
             before = [facet for facet in SENTENCE_ORDER if placement.get(facet) is Side.BEFORE]
             after = [facet for facet in SENTENCE_ORDER if placement.get(facet) is Side.AFTER]
             head = self._factored_heads(before) if factored else self._listed_heads(before)
-            tail = " ".join(f"[ {say(sorted(self.properties[f]))} ]" for f in after)
+            tail = " ".join(f"[ {_alternatives(sorted(self.properties[f]))} ]" for f in after)
             rules.append(f"<phrase_{i}> = {head} {tail};".replace(" ;", ";"))
         return "#JSGF V1.0;\n" + f"grammar {name};\n" + "\n".join(rules) + "\n"
 
@@ -166,38 +164,3 @@ class Grammar:
 
 def _alternatives(texts: Sequence[str]) -> str:
     return " | ".join(texts)
-
-
-def _tree(texts: Sequence[str]) -> str:
-    """The alternatives ``texts`` with their shared first words said once (``in the middle |
-    on the ( left | right )``), each branch weighted by the texts it says, so that each text
-    keeps probability 1/len(texts), as an alternative of its own has (a JSGF optional's
-    <NULL> weighs 1, one text)."""
-    return _weighed(_branches(texts), group=False)
-
-
-def _branches(texts: Sequence[str]) -> list[tuple[int, str]]:
-    """The texts by their first word: (how many it says, JSGF) for each."""
-    after: dict[str, list[str]] = {}
-    for text in texts:
-        first, _, rest = text.partition(" ")
-        after.setdefault(first, []).append(rest)
-    branches = []
-    for first, rests in after.items():
-        if len(rests) == 1:
-            branches.append((1, f"{first} {rests[0]}".rstrip()))
-            continue
-        inner = _branches([rest for rest in rests if rest])
-        inner += [(1, "<NULL>")] if "" in rests else []  # a text the others go on from
-        branches.append((len(rests), f"{first} {_weighed(inner, group=True)}"))
-    return branches
-
-
-def _weighed(branches: list[tuple[int, str]], group: bool) -> str:
-    if len(branches) == 1:
-        return branches[0][1]
-    if all(count == 1 for count, _ in branches):
-        said = _alternatives([text for _, text in branches])
-    else:
-        said = _alternatives([f"/{count}/ {text}" for count, text in branches])
-    return f"( {said} )" if group else said
