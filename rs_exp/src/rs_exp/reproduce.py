@@ -254,9 +254,9 @@ def prepare_real_depth() -> list[tuple[str, object, str]]:
 
 SPEECH_SENTENCES = 200
 QUICK_SPEECH_SENTENCES = 10
-"""Sentences of the speech round trip; in noise the decoder takes 3-4 s of one core a
-sentence (clean about 0.6 s), so the quick run hears only a few; the sentences are heard
-on ``--jobs`` processes."""
+"""Sentences of the speech round trip; in noise the decoder takes about 0.5 s of one core a
+sentence (clean about 0.2 s; 130 s of CPU for the 200, both conditions), so the quick run
+hears only a few; the sentences are heard on ``--jobs`` processes."""
 
 
 def prepare_speech(
