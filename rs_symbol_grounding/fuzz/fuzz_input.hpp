@@ -101,6 +101,10 @@ inline void pickObjects(FuzzedDataProvider& in, ObjectConfig& o) {
   o.support_margin = pickDouble(in, o.support_margin, -1.0, 1.0);
   o.cluster_distance = pickDouble(in, o.cluster_distance, -1.0, 1.0);
   o.concave_deg = pickDouble(in, o.concave_deg, -10.0, 400.0);
+  o.colour_chroma = pickDouble(in, 0.05, -1.0, 2.0);
+  o.colour_min_intensity = pickDouble(in, o.colour_min_intensity, -10.0, 300.0);
+  o.surface_concave_deg = pickDouble(in, 10.0, -10.0, 400.0);
+  o.surface_chroma = pickDouble(in, o.surface_chroma, -1.0, 2.0);
   o.min_object_pixels = pickInt(in, o.min_object_pixels, -5, 5000);
   o.object_surfaces = in.ConsumeBool();
 }

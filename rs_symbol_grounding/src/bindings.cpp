@@ -203,6 +203,10 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("support_margin", &Obj::support_margin)
       .def_readwrite("cluster_distance", &Obj::cluster_distance)
       .def_readwrite("concave_deg", &Obj::concave_deg)
+      .def_readwrite("colour_chroma", &Obj::colour_chroma)
+      .def_readwrite("colour_min_intensity", &Obj::colour_min_intensity)
+      .def_readwrite("surface_concave_deg", &Obj::surface_concave_deg)
+      .def_readwrite("surface_chroma", &Obj::surface_chroma)
       .def_readwrite("min_object_pixels", &Obj::min_object_pixels)
       .def_readwrite("object_surfaces", &Obj::object_surfaces);
 

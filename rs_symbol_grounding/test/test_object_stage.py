@@ -126,6 +126,60 @@ def test_the_concave_crease_parts_a_box_standing_on_a_box():
     assert len(objects_of(segment(depth, RGB, K, convex_only))) == 1
 
 
+FLUSH = ((-0.2, 0.0, 1.0, 1.2, 0.15), (0.0, 0.2, 1.0, 1.2, 0.15))
+"""Two boxes side by side, touching along a flat contact: their tops and fronts are flush."""
+COLOURS = np.array([[180, 180, 180], [200, 60, 60], [60, 160, 200]], np.uint8)
+"""The table grey, the first box red, the second blue."""
+
+
+GEOMETRY_ONLY = {"objects.colour_chroma": 0.0, "objects.surface_chroma": 0.0}
+CELLS_ONLY = GEOMETRY_ONLY | {"objects.concave_deg": 180.0, "objects.surface_concave_deg": 180.0}
+"""Neither colour nor a crease parts neighbouring cells or surfaces: distance alone."""
+
+
+def test_colour_parts_touching_boxes_that_no_distance_or_crease_parts():
+    depth, which = scene(boxes=FLUSH)
+    rgb = COLOURS[which]
+    assert len(objects_of(segment(depth, rgb, K, load_config(KINECT, GEOMETRY_ONLY)))) == 1
+    coloured = load_config(KINECT, GEOMETRY_ONLY | {"objects.colour_chroma": 0.1})
+    found = objects_of(segment(depth, rgb, K, coloured))
+    assert len(found) == 2
+    grid = np.zeros((H, W), bool)
+    grid[::2, ::2] = True
+    for k in (1, 2):
+        box = set(np.flatnonzero((which == k) & grid).tolist())
+        assert max(iou(box, pixels) for pixels in found.values()) > 0.8
+    # One colour for both: the colour test parts nothing.
+    assert len(objects_of(segment(depth, RGB, K, coloured))) == 1
+
+
+def test_surfaces_meeting_concavely_part_what_the_cells_joined():
+    depth, which = scene(boxes=STACKED)
+    cells_only = CELLS_ONLY
+    assert len(objects_of(segment(depth, RGB, K, load_config(KINECT, cells_only)))) == 1
+    surfaces = load_config(KINECT, cells_only | {"objects.surface_concave_deg": 10.0})
+    found = objects_of(segment(depth, RGB, K, surfaces))
+    assert len(found) == 2
+    grid = np.zeros((H, W), bool)
+    grid[::2, ::2] = True
+    for k in (1, 2):
+        box = set(np.flatnonzero((which == k) & grid).tolist())
+        assert max(iou(box, pixels) for pixels in found.values()) > 0.8
+    # Every point of the objects is still in one surface.
+    joined = objects_of(segment(depth, RGB, K, load_config(KINECT, cells_only)))
+    assert set().union(*found.values()) == set().union(*joined.values())
+
+
+def test_surfaces_of_different_colours_part_what_the_cells_joined():
+    depth, which = scene(boxes=STACKED)
+    rgb = COLOURS[which]
+    cells_only = CELLS_ONLY
+    assert len(objects_of(segment(depth, rgb, K, load_config(KINECT, cells_only)))) == 1
+    coloured = load_config(KINECT, cells_only | {"objects.surface_chroma": 0.1})
+    assert len(objects_of(segment(depth, rgb, K, coloured))) == 2
+    assert len(objects_of(segment(depth, RGB, K, coloured))) == 1
+
+
 def test_a_labelled_pcd_file_becomes_images_and_its_intrinsics(tmp_path):
     depth, which = scene()
     v, u = np.mgrid[0:H, 0:W]

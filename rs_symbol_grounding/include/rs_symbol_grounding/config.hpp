@@ -99,6 +99,10 @@ struct ObjectConfig {
   double support_margin = 0.01;    // metres: points this close to a supporting plane are on it
   double cluster_distance = 0.01;  // metres at 1 m depth between neighbours of one object (z^2)
   double concave_deg = 180.0;      // neighbours meeting concavely at more are parted (180: never)
+  double colour_chroma = 0.0;  // neighbours whose chromaticities differ more are parted (0: never)
+  double colour_min_intensity = 0.0;   // 0-255: darker cells' chromaticity is not compared
+  double surface_concave_deg = 180.0;  // adjacent surfaces meeting concavely at more are parted
+  double surface_chroma = 0.0;  // adjacent surfaces whose mean chromaticities differ more: parted
   int min_object_pixels = 300;
   bool object_surfaces = true;  // the smooth surfaces inside each object, not the object whole
 };

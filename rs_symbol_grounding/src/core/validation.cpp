@@ -97,6 +97,14 @@ void checkObjects(const ObjectConfig& o) {
   positive(o.cluster_distance, "objects.cluster_distance");
   require(o.concave_deg > 0.0 && o.concave_deg <= 180.0, "objects.concave_deg",
           "greater than 0 and at most 180", o.concave_deg);
+  require(o.colour_chroma >= 0.0 && std::isfinite(o.colour_chroma), "objects.colour_chroma",
+          "finite and at least 0", o.colour_chroma);
+  require(o.colour_min_intensity >= 0.0 && o.colour_min_intensity <= 255.0,
+          "objects.colour_min_intensity", "from 0 to 255", o.colour_min_intensity);
+  require(o.surface_concave_deg > 0.0 && o.surface_concave_deg <= 180.0,
+          "objects.surface_concave_deg", "greater than 0 and at most 180", o.surface_concave_deg);
+  require(o.surface_chroma >= 0.0 && std::isfinite(o.surface_chroma), "objects.surface_chroma",
+          "finite and at least 0", o.surface_chroma);
   require(o.min_object_pixels >= 1, "objects.min_object_pixels", "at least 1", o.min_object_pixels);
 }
 

@@ -186,6 +186,18 @@ class ObjectConfig:
     concave_deg: float = _OBJECTS.concave_deg
     """Neighbours whose normals meet in a concave crease of more than this are parted
     (LCCP's convexity test: two stacked boxes); 180 never parts them."""
+    colour_chroma: float = _OBJECTS.colour_chroma
+    """Neighbours both brighter than ``colour_min_intensity`` whose chromaticities (r, g of
+    R / (R + G + B), ...) differ by more than this are parted: objects touching along a flat
+    contact; 0 compares no colour."""
+    colour_min_intensity: float = _OBJECTS.colour_min_intensity
+    """0-255: the chromaticity of a darker cell is noise, and is not compared."""
+    surface_concave_deg: float = _OBJECTS.surface_concave_deg
+    """Adjacent surfaces of one object whose mean normals differ by more than this and
+    meet concavely (LCCP's test on surfaces) become objects apart; 180 never parts them."""
+    surface_chroma: float = _OBJECTS.surface_chroma
+    """Adjacent surfaces whose mean chromaticities differ by more than this become objects
+    apart; 0 compares no colour."""
     min_object_pixels: int = _OBJECTS.min_object_pixels
     object_surfaces: bool = _OBJECTS.object_surfaces
     """Each object's smooth surfaces (region growing inside it), else the object whole."""
@@ -200,6 +212,18 @@ class ObjectConfig:
         _above(self, "concave_deg", 0.0)
         if self.concave_deg > 180.0:
             raise ValueError(f"'objects.concave_deg' must be at most 180, got {self.concave_deg}")
+        _at_least(self, "colour_chroma", 0.0)
+        if not 0.0 <= self.colour_min_intensity <= 255.0:
+            raise ValueError(
+                "'objects.colour_min_intensity' must be from 0 to 255, "
+                f"got {self.colour_min_intensity}"
+            )
+        _above(self, "surface_concave_deg", 0.0)
+        if self.surface_concave_deg > 180.0:
+            raise ValueError(
+                f"'objects.surface_concave_deg' must be at most 180, got {self.surface_concave_deg}"
+            )
+        _at_least(self, "surface_chroma", 0.0)
         _at_least(self, "min_object_pixels", 1)
 
 
