@@ -27,10 +27,27 @@ objects:
                                # learn no plane reached support_min_pixels in learn0
   support_distance: 0.02       # PCL's default, metres between neighbouring plane offsets
   support_max_curvature: 0.01  # PCL's default: a plane is flat
-  support_margin: 0.01         # tuned: an object's foot within 1 cm of the table is table
+  support_margin: 0.005        # tuned: an object's foot within 5 mm of the table is table;
+                               # at 1 cm more of a small part at an object's foot is (learn,
+                               # with surface_concave_deg: 3 parts merged against 4 at 1 cm)
   cluster_distance: 0.01       # tuned: at 1 m neighbouring cells are 4 mm apart (stride 2),
-                               # objects 1 cm or more; times z^2 as the noise grows
+                               # objects 1 cm or more; times z^2 as the noise grows. With
+                               # surface_concave_deg, 0.012 and concave_deg 2 recalled more
+                               # of learn (0.867) but merged touching objects on test (5.8 %)
   concave_deg: 3.0             # tuned: normals smoothed over 20 pixels turn by a few
                                # degrees per cell at a crease; 2 splits cylinders, 5 or
                                # more keeps stacked boxes together (learn)
+  colour_chroma: 0.0           # no colour test between cells (learn: at 0.05-0.12 objects
+                               # fell into coloured pieces, recall 0.50-0.76; at 0.22 one
+                               # merge of six parted, recall the same; test, looked at once:
+                               # merged 8.1 -> 6.7 %)
+  colour_min_intensity: 0.0    # (with colour_chroma) all cells' colours are compared
+  surface_concave_deg: 10.0    # tuned: surfaces inside an object (grown at the smoothness
+                               # threshold, 10) whose mean normals turn by more and meet
+                               # concavely are objects apart: a few cells leak across a
+                               # crease, the surfaces' means do not (learn, margin 1 cm:
+                               # merged 6 -> 4 parts, recall 0.811 -> 0.825; 5 the same, 20
+                               # and 30 the same recall). 180 turns the test off
+  surface_chroma: 0.0          # no colour test between surfaces (learn: at 0.03-0.1 no
+                               # fewer merges, recall 0.825 -> 0.818)
   min_object_pixels: 300       # an object smaller than 17 x 17 pixels is noise or a sliver

@@ -46,5 +46,9 @@ objects:                       # the object stage for real depth (config/kinect.
   support_margin: 0.01         # metres: points this close to a support's plane are on it
   cluster_distance: 0.01       # metres between neighbours of one object at 1 m (times z^2)
   concave_deg: 180.0           # a concave crease sharper than this parts objects (180: none)
+  colour_chroma: 0.0           # neighbours' chromaticities differing more part them (0: none)
+  colour_min_intensity: 0.0    # 0-255: darker cells' colours are not compared
+  surface_concave_deg: 180.0   # adjacent surfaces meeting concavely at more part (180: none)
+  surface_chroma: 0.0          # adjacent surfaces' mean chromaticities differing more (0: none)
   min_object_pixels: 300       # full-resolution pixels
   object_surfaces: true        # each object's smooth surfaces (false: the object whole)

@@ -60,6 +60,11 @@ RGB = np.full((H, W, 3), 180, np.uint8)
 OBJECTS = load_config(KINECT)
 
 
+GEOMETRY_ONLY = {"objects.colour_chroma": 0.0, "objects.surface_chroma": 0.0}
+CELLS_ONLY = GEOMETRY_ONLY | {"objects.concave_deg": 180.0, "objects.surface_concave_deg": 180.0}
+"""Neither colour nor a crease parts neighbouring cells or surfaces: distance alone."""
+
+
 def objects_of(surfaces):
     """{object: set of pixels} of the perceived surfaces."""
     found: dict[int, set[int]] = {}
@@ -107,7 +112,7 @@ def test_without_support_or_creases_the_table_and_its_boxes_are_one_object():
     unsupported = {"objects.support_min_pixels": 10 * H * W}
     # The boxes meet the table in concave creases: those alone part them from it.
     assert len(objects_of(segment(depth, RGB, K, load_config(KINECT, unsupported)))) == 3
-    plain = load_config(KINECT, unsupported | {"objects.concave_deg": 180.0})
+    plain = load_config(KINECT, unsupported | CELLS_ONLY)
     found = objects_of(segment(depth, RGB, K, plain))
     assert len(found) == 1
     assert len(next(iter(found.values()))) > 0.9 * np.isfinite(depth[::2, ::2]).sum()
@@ -122,7 +127,7 @@ def test_the_concave_crease_parts_a_box_standing_on_a_box():
     for k in (1, 2):
         box = set(np.flatnonzero((which == k) & grid).tolist())
         assert max(iou(box, pixels) for pixels in found.values()) > 0.8
-    convex_only = load_config(KINECT, {"objects.concave_deg": 180.0})
+    convex_only = load_config(KINECT, CELLS_ONLY)
     assert len(objects_of(segment(depth, RGB, K, convex_only))) == 1
 
 
@@ -130,11 +135,6 @@ FLUSH = ((-0.2, 0.0, 1.0, 1.2, 0.15), (0.0, 0.2, 1.0, 1.2, 0.15))
 """Two boxes side by side, touching along a flat contact: their tops and fronts are flush."""
 COLOURS = np.array([[180, 180, 180], [200, 60, 60], [60, 160, 200]], np.uint8)
 """The table grey, the first box red, the second blue."""
-
-
-GEOMETRY_ONLY = {"objects.colour_chroma": 0.0, "objects.surface_chroma": 0.0}
-CELLS_ONLY = GEOMETRY_ONLY | {"objects.concave_deg": 180.0, "objects.surface_concave_deg": 180.0}
-"""Neither colour nor a crease parts neighbouring cells or surfaces: distance alone."""
 
 
 def test_colour_parts_touching_boxes_that_no_distance_or_crease_parts():
@@ -155,9 +155,9 @@ def test_colour_parts_touching_boxes_that_no_distance_or_crease_parts():
 
 def test_surfaces_meeting_concavely_part_what_the_cells_joined():
     depth, which = scene(boxes=STACKED)
-    cells_only = CELLS_ONLY
-    assert len(objects_of(segment(depth, RGB, K, load_config(KINECT, cells_only)))) == 1
-    surfaces = load_config(KINECT, cells_only | {"objects.surface_concave_deg": 10.0})
+    cells_only = load_config(KINECT, CELLS_ONLY)
+    assert len(objects_of(segment(depth, RGB, K, cells_only))) == 1
+    surfaces = load_config(KINECT, CELLS_ONLY | {"objects.surface_concave_deg": 10.0})
     found = objects_of(segment(depth, RGB, K, surfaces))
     assert len(found) == 2
     grid = np.zeros((H, W), bool)
@@ -166,16 +166,15 @@ def test_surfaces_meeting_concavely_part_what_the_cells_joined():
         box = set(np.flatnonzero((which == k) & grid).tolist())
         assert max(iou(box, pixels) for pixels in found.values()) > 0.8
     # Every point of the objects is still in one surface.
-    joined = objects_of(segment(depth, RGB, K, load_config(KINECT, cells_only)))
+    joined = objects_of(segment(depth, RGB, K, cells_only))
     assert set().union(*found.values()) == set().union(*joined.values())
 
 
 def test_surfaces_of_different_colours_part_what_the_cells_joined():
     depth, which = scene(boxes=STACKED)
     rgb = COLOURS[which]
-    cells_only = CELLS_ONLY
-    assert len(objects_of(segment(depth, rgb, K, load_config(KINECT, cells_only)))) == 1
-    coloured = load_config(KINECT, cells_only | {"objects.surface_chroma": 0.1})
+    assert len(objects_of(segment(depth, rgb, K, load_config(KINECT, CELLS_ONLY)))) == 1
+    coloured = load_config(KINECT, CELLS_ONLY | {"objects.surface_chroma": 0.1})
     assert len(objects_of(segment(depth, rgb, K, coloured))) == 2
     assert len(objects_of(segment(depth, RGB, K, coloured))) == 1
 

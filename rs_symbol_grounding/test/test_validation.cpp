@@ -163,6 +163,10 @@ TEST(Settings, EachSettingOutOfItsRangeIsRefusedNamingIt) {
       {"objects.support_margin", [&](auto& c) { c.objects.support_margin = inf; }},
       {"objects.cluster_distance", [](auto& c) { c.objects.cluster_distance = 0.0; }},
       {"objects.concave_deg", [](auto& c) { c.objects.concave_deg = 181.0; }},
+      {"objects.colour_chroma", [&](auto& c) { c.objects.colour_chroma = nan; }},
+      {"objects.colour_min_intensity", [](auto& c) { c.objects.colour_min_intensity = 256.0; }},
+      {"objects.surface_concave_deg", [](auto& c) { c.objects.surface_concave_deg = 0.0; }},
+      {"objects.surface_chroma", [](auto& c) { c.objects.surface_chroma = -0.1; }},
       {"objects.min_object_pixels", [](auto& c) { c.objects.min_object_pixels = 0; }},
   };
   for (const auto& [field, change] : cases) {

@@ -189,8 +189,9 @@ def evaluate(
 
 TUNING_GRID: dict[str, tuple[object, ...]] = {
     "objects.concave_deg": (2.0, 3.0, 5.0),
-    "objects.cluster_distance": (0.008, 0.01, 0.012),
-    "objects.support_margin": (0.01, 0.02),
+    "objects.cluster_distance": (0.01, 0.012),
+    "objects.support_margin": (0.005, 0.01),
+    "objects.surface_concave_deg": (10.0, 180.0),
 }
 """The settings `tune` searches, on the learn split alone."""
 
