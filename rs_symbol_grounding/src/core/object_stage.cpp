@@ -64,15 +64,15 @@ struct Chroma {
   float r = 0.0f, g = 0.0f, intensity = 0.0f;
 };
 
+Chroma chromaOf(const pcl::PointXYZRGB& p) {
+  const float sum = static_cast<float>(p.r) + static_cast<float>(p.g) + static_cast<float>(p.b);
+  if (!(sum > 0.0f)) return {1.0f / 3.0f, 1.0f / 3.0f, 0.0f};
+  return {p.r / sum, p.g / sum, sum / 3.0f};
+}
+
 void chromaticities(const Cloud& cloud, std::vector<Chroma>& out) {
   out.resize(cloud.size());
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const auto& p = cloud[i];
-    const float sum = static_cast<float>(p.r) + static_cast<float>(p.g) + static_cast<float>(p.b);
-    out[i].intensity = sum / 3.0f;
-    out[i].r = sum > 0.0f ? p.r / sum : 1.0f / 3.0f;
-    out[i].g = sum > 0.0f ? p.g / sum : 1.0f / 3.0f;
-  }
+  for (std::size_t i = 0; i < cloud.size(); ++i) out[i] = chromaOf(cloud[i]);
 }
 
 // PCL's EuclideanClusterComparator test (both points off the support, closer than the
@@ -246,9 +246,8 @@ class SurfaceGroups {
         const Eigen::Vector3f m = normals_[i].getNormalVector3fMap();
         if (m.allFinite()) normal_[s] += m;
         centroid_[s] += p.getVector3fMap();
-        const float sum =
-            static_cast<float>(p.r) + static_cast<float>(p.g) + static_cast<float>(p.b);
-        if (sum > 0.0f) chroma_mean_[s] += Eigen::Vector2f(p.r / sum, p.g / sum);
+        const Chroma c = chromaOf(p);
+        chroma_mean_[s] += Eigen::Vector2f(c.r, c.g);
       }
       const float count = static_cast<float>(std::max<std::size_t>(1, grown[s].indices.size()));
       if (normal_[s].norm() > 0.0f) normal_[s].normalize();

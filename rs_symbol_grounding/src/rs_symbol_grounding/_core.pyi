@@ -83,6 +83,10 @@ class _ObjectConfig:
     support_margin: float
     cluster_distance: float
     concave_deg: float
+    colour_chroma: float
+    colour_min_intensity: float
+    surface_concave_deg: float
+    surface_chroma: float
     min_object_pixels: int
     object_surfaces: bool
     def __init__(self) -> None: ...
