@@ -13,6 +13,9 @@
   <!-- Perception settings: empty for the simulator's; a real camera's profile, e.g.
        $(find rs_symbol_grounding)/config/kinect.yaml (the object stage for real depth). -->
   <arg name="config" default=""/>
+  <!-- Frames kept waiting: 1, the newest only (a live camera); a bag played at the camera's
+       rate keeps every frame with at least as many as it has (docs/perception.md). -->
+  <arg name="queue" default="1"/>
 
   <node name="symbol_perception" pkg="rs_symbol_grounding" type="symbol_perception"
         output="screen">
@@ -20,6 +23,7 @@
     <param name="input" value="$(arg input)"/>
     <param name="config" value="$(arg config)"/>
     <param name="reference_frame" value="$(arg reference_frame)"/>
+    <param name="queue" value="$(arg queue)"/>
     <remap from="camera" to="$(arg camera)"/>
     <remap from="symbols" to="$(arg symbols)"/>
   </node>

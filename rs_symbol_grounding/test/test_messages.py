@@ -174,6 +174,17 @@ def test_the_mailbox_keeps_only_the_newest_frame_and_counts_the_dropped():
     assert box.take(timeout=2.0) == "late"
 
 
+def test_a_mailbox_of_several_slots_gives_every_frame_in_order_until_it_is_full():
+    box = LatestFrame(capacity=3)
+    for n in range(3):
+        box.put(n)
+    assert [box.take(timeout=0.0) for _ in range(3)] == [0, 1, 2] and box.dropped == 0
+    for n in range(5):
+        box.put(n)
+    assert [box.take(timeout=0.0) for _ in range(3)] == [2, 3, 4] and box.dropped == 2
+    assert box.take(timeout=0.01) is None
+
+
 def test_a_transform_becomes_the_matrix_of_its_rotation_and_translation():
     t = Transform()
     t.translation.x, t.translation.y, t.translation.z = 1.0, 2.0, 3.0

@@ -29,6 +29,7 @@ naming no file is one FATAL line, and exit status 2.
 
 from __future__ import annotations
 
+import collections
 import dataclasses
 import enum
 import gc
@@ -97,32 +98,39 @@ class NodeConfig:
     wait_for_templates: float = 0.0
     """Launched beside training: wait up to this many wall seconds for a templates file
     written after the node started; 0: the file must be there."""
+    queue: int = 1
+    """Frames kept waiting for the worker, oldest first: 1 keeps only the newest (a live
+    camera: perception is never behind); a recorded bag played at the camera's rate keeps
+    every frame with as many as it has (each perceived, later than it came)."""
 
 
 class LatestFrame:
-    """A one-slot mailbox: `put` replaces what is waiting, `take` waits for something."""
+    """A mailbox of `capacity` slots: `put` adds (replacing the oldest waiting item when
+    full; with one slot, what is waiting), `take` waits for the oldest."""
 
-    def __init__(self) -> None:
+    def __init__(self, capacity: int = 1) -> None:
         self._ready = threading.Condition()
-        self._item: Any = None
+        self._items: collections.deque[Any] = collections.deque()
+        self._capacity = capacity
         self._closed = False
         self.dropped = 0
         """Items replaced before anyone took them."""
 
     def put(self, item: Any) -> None:
         with self._ready:
-            if self._item is not None:
+            if len(self._items) >= self._capacity:
+                self._items.popleft()
                 self.dropped += 1
-            self._item = item
+            self._items.append(item)
             self._ready.notify()
 
     def take(self, timeout: float | None = None) -> Any:
-        """The waiting item (the slot is then empty), or None after `timeout` or `close`."""
+        """The oldest waiting item (its slot is then empty), or None after `timeout` or
+        `close`."""
         with self._ready:
-            if self._item is None and not self._closed:
+            if not self._items and not self._closed:
                 self._ready.wait(timeout)
-            item, self._item = self._item, None
-            return item
+            return self._items.popleft() if self._items else None
 
     def close(self) -> None:
         with self._ready:
@@ -157,7 +165,7 @@ class SymbolPerceptionNode:
         self.perception = perception
         self.sentence = sentence
         """Concepts -> the sentence they read as."""
-        self.mailbox = LatestFrame()
+        self.mailbox = LatestFrame(config.queue)
         self.counters = Counters()
         self._info: Any = None
         """The newest camera info (``~input: cloud``)."""
@@ -184,7 +192,9 @@ class SymbolPerceptionNode:
             self.tf_listener = tf2_ros.TransformListener(self.tf_buffer)
         if self.config.input is InputKind.IMAGES:
             topics = [
-                message_filters.Subscriber(topic, kind, queue_size=2, **CAMERA_TRANSPORT)
+                message_filters.Subscriber(
+                    topic, kind, queue_size=max(2, self.config.queue), **CAMERA_TRANSPORT
+                )
                 for topic, kind in (
                     ("camera/rgb/image_raw", Image),
                     ("camera/depth/image_raw", Image),
@@ -192,7 +202,7 @@ class SymbolPerceptionNode:
                 )
             ]
             self.sync = message_filters.ApproximateTimeSynchronizer(
-                topics, queue_size=5, slop=self.config.sync_slop
+                topics, queue_size=max(5, self.config.queue), slop=self.config.sync_slop
             )
             self.sync.registerCallback(self._on_images)
         else:
@@ -201,7 +211,7 @@ class SymbolPerceptionNode:
                 "camera/depth/points",
                 PointCloud2,
                 self._on_cloud,
-                queue_size=1,
+                queue_size=self.config.queue,
                 buff_size=4 * IMAGE_BUFFER,
                 tcp_nodelay=True,
             )
@@ -379,7 +389,12 @@ def wait_for_new_file(path: Path, timeout: float) -> None:
 
 def read_config(parameters: dict[str, Any], where: str) -> NodeConfig:
     """The node's private parameters as its settings (`rs_msgs.node.start_node` logs them)."""
-    return load_config(NodeConfig, parameters, where=where)
+    return load_config(NodeConfig, parameters, where=where, check=_check)
+
+
+def _check(key: str, value: Any) -> None:
+    if key == "queue" and value < 1:
+        raise ValueError("must be at least 1 (1: only the newest frame)")
 
 
 def main(argv: list[str] | None = None) -> int:
