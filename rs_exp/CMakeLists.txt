@@ -19,6 +19,8 @@ list(APPEND NODES scripts/generate_dataset scripts/situation_features)
 list(APPEND NODES scripts/benchmark_perception)
 # The object stage scored on public labelled Kinect recordings (mOSD), when present.
 list(APPEND NODES scripts/real_depth_perception)
+# A camera's bag of those recordings, and teaching perception on them.
+list(APPEND NODES scripts/camera_bag scripts/teach_perception)
 # Figure 7.4's frames of a dataset situation (pybullet: the build's Python).
 list(APPEND NODES nodes/save_frames)
 # The dataset world: scenario failures replayed from the dataset bags (docs/dataset.md).
