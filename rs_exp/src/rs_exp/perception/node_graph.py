@@ -9,6 +9,7 @@ import os
 import signal
 import subprocess
 import time
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -67,7 +68,17 @@ def quaternion(rotation: np.ndarray) -> tuple[float, float, float, float]:
 class Graph:
     """A master and the node in their own ROS home, ended by `close`."""
 
-    def __init__(self, folder: Path, templates: Path, core: int, reference_frame: str = "") -> None:
+    def __init__(
+        self,
+        folder: Path,
+        templates: Path,
+        core: int,
+        reference_frame: str = "",
+        parameters: Sequence[str] = (),
+        sim_time: bool = False,
+    ) -> None:
+        """``parameters``: more of the node's, as ``_name:=value``; ``sim_time``: the node
+        reads the clock of ``/clock`` (a bag played with ``--clock``)."""
         port = free_port()
         self.folder = folder
         self.env = {
@@ -79,8 +90,11 @@ class Graph:
         os.environ.update(ROS_MASTER_URI=self.env["ROS_MASTER_URI"], ROS_HOME=str(folder))
         self.processes = [self._spawn(["rosmaster", "--core", "-p", str(port)], "master")]
         self._wait_for_master()
+        if sim_time:
+            subprocess.run(["rosparam", "set", "/use_sim_time", "true"], env=self.env, check=True)
         node = ["rosrun", "rs_symbol_grounding", "symbol_perception", f"_templates:={templates}"]
         node += [f'_reference_frame:="{reference_frame}"', "_input:=images"]
+        node += list(parameters)
         self.node = self._spawn(["taskset", "-c", str(core), *node], "node")
         self.processes.append(self.node)
 
