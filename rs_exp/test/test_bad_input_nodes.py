@@ -75,6 +75,12 @@ NODES = {
         "symbol_perception: error:",
         "'max_age' must be a number",
     ),
+    "symbol_perception_no_queue": (
+        "rs_symbol_grounding/nodes/symbol_perception",
+        lambda t: ["_queue:=0"],
+        "symbol_perception: error:",
+        "'queue' must be at least 1",
+    ),
     "symbol_perception_no_templates": (
         "rs_symbol_grounding/nodes/symbol_perception",
         lambda t: ["_templates:=" + str(t / "missing.npz")],

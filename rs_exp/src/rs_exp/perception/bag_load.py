@@ -74,7 +74,6 @@ def listen_and_play(
 ) -> dict[str, Any]:
     """In a process of its own (rospy joins one master once): play the bag, time the frames
     going out and the symbols coming in."""
-    import rosgraph
     import rospy
     from sensor_msgs.msg import CameraInfo
 
@@ -95,27 +94,21 @@ def listen_and_play(
 
     rospy.Subscriber("camera/rgb/camera_info", CameraInfo, on_info, queue_size=1000)
     rospy.Subscriber("symbols", SymbolicRepresentation, on_symbols, queue_size=1000)
-    master = rosgraph.Master("/bag_load")
     deadline = time.monotonic() + 120.0
     while time.monotonic() < deadline:
-        _, subscribers, _ = master.getSystemState()
+        _, subscribers, _ = rospy.get_master().getSystemState()[2]
         if any(t == "/camera/rgb/image_raw" and "/symbol_perception" in n for t, n in subscribers):
             break
         time.sleep(0.2)
     time.sleep(2.0)  # templates loaded once subscribed; let it settle
     cpu_start = cpu_seconds(node_pid)
-    player = [
-        "taskset",
-        "-c",
-        str(core),
-        "rosbag",
-        "play",
-        "--clock",
-        "-q",
-        "--wait-for-subscribers",
-    ]
-    player += ["-d", "1", str(bag)]  # each topic connected, and a second more
-    subprocess.run(player, check=True, stdout=subprocess.DEVNULL)
+    player = ["rosbag", "play", "--clock", "-q", "--wait-for-subscribers", "-d", "1", str(bag)]
+    subprocess.run(  # on the other core; once each topic is connected, and a second more
+        player,
+        check=True,
+        stdout=subprocess.DEVNULL,
+        preexec_fn=lambda: os.sched_setaffinity(0, {core}),
+    )
     # Until every frame is answered (queue all), or no symbols came for QUIET seconds.
     while True:
         with lock:
