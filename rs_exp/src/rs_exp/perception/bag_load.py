@@ -103,6 +103,9 @@ def listen_and_play(
     time.sleep(2.0)  # templates loaded once subscribed; let it settle
     cpu_start = cpu_seconds(node_pid)
     player = ["rosbag", "play", "--clock", "-q", "--wait-for-subscribers", "-d", "1", str(bag)]
+    # rosbag play drops the oldest of more than --queue messages waiting for a subscriber
+    # (default 100): a node behind by more loses frames before it hears them.
+    player += [f"--queue={max(100, frames)}"]
     subprocess.run(  # on the other core; once each topic is connected, and a second more
         player,
         check=True,
