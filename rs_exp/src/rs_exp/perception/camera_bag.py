@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from rs_exp.perception.node_load import IntrinsicsInfo
 from rs_exp.perception.real_depth import frame_paths
 from rs_symbol_grounding.recordings import LabelledFrame, load_labelled_frame
 from rs_util.cli import ArgumentParser, entry_point, positive_int
@@ -51,20 +52,8 @@ def frame_messages(frame: LabelledFrame, stamp: float, frame_id: str = CAMERA_FR
     return [
         image_msg(np.ascontiguousarray(frame.rgb, dtype=np.uint8), "rgb8", head),
         image_msg(millimetres, "16UC1", head),
-        camera_info_msg(_Info(frame), head),
+        camera_info_msg(IntrinsicsInfo(frame.depth.shape, frame.intrinsics), head),
     ]
-
-
-class _Info:
-    """What `camera_info_msg` reads, from a recording's fitted intrinsics."""
-
-    def __init__(self, frame: LabelledFrame) -> None:
-        k = frame.intrinsics
-        self.height, self.width = frame.depth.shape
-        self.distortion_model, self.D = "plumb_bob", [0.0] * 5
-        self.K = [k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0]
-        self.R = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
-        self.P = [k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0]
 
 
 def write_camera_bag(

@@ -66,15 +66,15 @@ def frames(dataset: Path, count: int, stamp_frame: str = CAMERA_FRAME) -> list[F
     for rgb, depth, k, _, _ in dataset_samples(dataset, "failure", count):
         head = header(0.0, stamp_frame)
         mm = np.where(np.isfinite(depth), np.round(depth * 1000.0), 0).astype("<u2")
-        info = _Info(rgb.shape, k)
+        info = IntrinsicsInfo(rgb.shape, k)
         messages.append(
             (rgb_image_msg(rgb, head), depth_image_msg(mm, head), camera_info_msg(info, head))
         )
     return messages
 
 
-class _Info:
-    """What `camera_info_msg` reads of a camera info, from intrinsics."""
+class IntrinsicsInfo:
+    """What `camera_info_msg` reads of a camera info, from intrinsics (no distortion)."""
 
     def __init__(self, shape: tuple[int, ...], k: Intrinsics) -> None:
         self.height, self.width = shape[:2]
