@@ -12,10 +12,10 @@ Perception takes 50-100 ms a frame, slower than a camera streams, so the callbac
 put the newest frame into a one-slot mailbox and a worker perceives whatever is newest when
 it is free: frames in between are dropped (``dropped``), and a frame older than
 ``~max_age`` seconds when the worker takes it is dropped as stale. ``~queue`` > 1 keeps that
-many frames waiting, oldest first: a bag played at the camera's rate, every frame perceived. Properties are read in
-``~reference_frame`` (tf from the camera's optical frame at the frame's stamp): ``base_link``
-by default; ``entrance`` in the simulator and on replay, where left, middle and right mean
-what they mean in the ground truth.
+many frames waiting, oldest first: a bag played at the camera's rate, every frame perceived.
+Properties are read in ``~reference_frame`` (tf from the camera's optical frame at the
+frame's stamp): ``base_link`` by default; ``entrance`` in the simulator and on replay, where
+left, middle and right mean what they mean in the ground truth.
 
 A frame perception cannot read (wrong encoding or fields, mismatched sizes, no transform)
 is logged as an error naming the problem; the node goes on with the next frame. A frame
