@@ -117,3 +117,16 @@ def test_a_bad_frame_list_of_the_bag_tool_is_one_line_and_exit_2(tmp_path, capsy
     assert camera_bag.main(["--data", str(tmp_path), "--frames", "a-b", "--out", "x.bag"]) == 2
     error = capsys.readouterr().err.strip()
     assert error.startswith("camera_bag: error: --frames") and "\n" not in error
+
+
+@needs_mosd
+def test_a_point_on_no_surface_is_one_line_naming_the_lesson_and_exit_2(tmp_path, capsys):
+    path = tmp_path / "lessons.yaml"
+    path.write_text(
+        f"frames: {MOSD}\nlessons:\n"
+        "  - {frame: learn/learn4.pcd, point: [0, 0], say: this is a red box}\n"
+    )
+    assert teach.main(["--lessons", str(path), "--out", str(tmp_path / "t.npz")]) == 2
+    error = capsys.readouterr().err.strip()
+    assert "lessons[0].point: no surface within 8 pixels of (0, 0) in learn4.pcd" in error, error
+    assert "\n" not in error and not (tmp_path / "t.npz").exists()
