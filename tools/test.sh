@@ -40,25 +40,44 @@ eval "$(bash tools/start_dask.sh --export)"
 # tests and a short run of each fuzz target; then the cross-package rostests, RS_TEST_JOBS at a time, each on a master of its own.
 JOBS="${RS_TEST_JOBS:-$(nproc)}"
 [[ "$JOBS" =~ ^[1-9][0-9]*$ ]] || { echo "test.sh: RS_TEST_JOBS must be a positive integer, not '$JOBS'" >&2; exit 2; }
-stage_start() { stage_began=$SECONDS; echo "== $1"; }
-stage_end() { echo "== $1: $((SECONDS - stage_began)) s"; }
+# The CPU seconds (user + sys) of this shell's finished children so far (bash's `times`),
+# written to a file: the stage lines and each part's .cpu file give the work, not only the wall.
+children_cpu() {
+  times >"$RESULTS/.times.$BASHPID"
+  awk 'function s(t) { split(t, a, "m"); sub("s", "", a[2]); return a[1] * 60 + a[2] }
+       NR == 2 { printf "%.0f\n", s($1) + s($2) }' "$RESULTS/.times.$BASHPID"
+  rm -f "$RESULTS/.times.$BASHPID"
+}
+stage_start() { stage_began=$SECONDS; stage_cpu=$(children_cpu); echo "== $1"; }
+stage_end() { echo "== $1: $((SECONDS - stage_began)) s wall, $(($(children_cpu) - stage_cpu)) s CPU"; }
 
 stage_start "pytest on $JOBS workers; mypy, catkin run_tests and fuzzing beside it"
 # Exit 5 (nothing collected) is a failure as well; the verdict below says so.
-"$PYTHON" -m pytest -q -p no:cacheprovider -n "$JOBS" --dist loadfile \
-  --junitxml="$RESULTS/pytest.xml" >"$RESULTS/pytest.log" 2>&1 &
+{
+  status=0
+  "$PYTHON" -m pytest -q -p no:cacheprovider -n "$JOBS" --dist loadfile \
+    --junitxml="$RESULTS/pytest.xml" >"$RESULTS/pytest.log" 2>&1 || status=$?
+  echo "$status" >"$RESULTS/pytest.rc"
+  children_cpu >"$RESULTS/pytest.cpu"
+} &
 pytest_pid=$!
 {
   bash tools/typecheck.sh --junit-xml "$RESULTS/mypy.xml" >"$RESULTS/mypy.log" 2>&1
   echo $? >"$RESULTS/mypy.rc"
+  children_cpu >"$RESULTS/mypy.cpu"
   make -C build -s run_tests >"$RESULTS/run_tests.log" 2>&1
   echo $? >"$RESULTS/run_tests.rc"
+  echo $(($(children_cpu) - $(cat "$RESULTS/mypy.cpu"))) >"$RESULTS/run_tests.cpu"
   # Each fuzz target of the perception core for 10 s (tools/fuzz.sh builds them first).
   bash tools/fuzz.sh all 10 --junit-xml "$RESULTS/fuzz.xml" >"$RESULTS/fuzz.log" 2>&1
   echo $? >"$RESULTS/fuzz.rc"
+  echo $(($(children_cpu) - $(cat "$RESULTS/mypy.cpu") - $(cat "$RESULTS/run_tests.cpu"))) \
+    >"$RESULTS/fuzz.cpu"
 } &
 beside_pid=$!
-wait "$pytest_pid" || status=1
+wait "$pytest_pid" || true
+[[ "$(cat "$RESULTS/pytest.rc")" == 0 ]] || status=1
+echo "-- pytest: $((SECONDS - stage_began)) s wall, $(cat "$RESULTS/pytest.cpu") s CPU"
 # Its failures in full when there are any (up to 2000 lines), else its closing lines.
 if grep -q '^=* FAILURES =*$' "$RESULTS/pytest.log"; then
   sed -n '/^=* FAILURES =*$/,$p' "$RESULTS/pytest.log" | head -n 2000
@@ -67,6 +86,7 @@ else
 fi
 "$PYTHON" tools/test_results.py junit pytest "$RESULTS/pytest.xml" "$RESULTS" || status=1
 wait "$beside_pid" || true
+echo "-- mypy, catkin run_tests, fuzz: $(cat "$RESULTS/mypy.cpu"), $(cat "$RESULTS/run_tests.cpu"), $(cat "$RESULTS/fuzz.cpu") s CPU"
 echo "-- mypy"
 tail -n 20 "$RESULTS/mypy.log"
 [[ "$(cat "$RESULTS/mypy.rc")" == 0 ]] || status=1
@@ -91,6 +111,7 @@ rostest_one() {
   rostest --results-base-dir="$RESULTS/rostest" --results-filename="$name.xml" "$launch" \
     >"$RESULTS/$name.log" 2>&1
   echo $? >"$RESULTS/$name.rc"
+  children_cpu >"$RESULTS/$name.cpu"
 }
 mapfile -t launches < <(find tests -name '*.test' | sort)
 running=()
@@ -107,7 +128,7 @@ done
 wait
 for launch in "${launches[@]}"; do
   name="$(basename "$(dirname "$launch")")_$(basename "$launch" .test)"
-  echo "-- $launch"
+  echo "-- $launch ($(cat "$RESULTS/$name.cpu" 2>/dev/null) s CPU)"
   [[ "$(cat "$RESULTS/$name.rc" 2>/dev/null)" == 0 ]] || { tail -n 40 "$RESULTS/$name.log"; status=1; }
   grep -E "SUMMARY|RESULT|TESTS:|ERRORS:|FAILURES:" "$RESULTS/$name.log" | tr '\n' ' '; echo
   "$PYTHON" tools/test_results.py rostest "$name" "$RESULTS/$name.log" "$RESULTS" || status=1
