@@ -8,11 +8,15 @@ lookups (rs_util.files) land in ``share/``, ``run_experiment`` draws the curves 
 space draws, and ``arena.launch`` runs RITA and the brain through their attempts.
 
 Building takes a few minutes (the PCL core), once for the module; ``-m "not install_space"``
-leaves these tests out.
+leaves these tests out. The C++ objects of the workspace's own build/ are reused where their
+compile flags are those of this build and they are newer than every file they were compiled
+from (their .o.d lists), as a compiler cache would: the install space then links and installs
+what a clean build compiles, without compiling the PCL core a second time.
 """
 
 import json
 import os
+import shutil
 import subprocess
 from dataclasses import dataclass
 from pathlib import Path
@@ -58,26 +62,34 @@ def install_space(tmp_path_factory) -> InstallSpace:
     fresh = {"HOME": str(home), "PATH": SYSTEM_PATH, "LANG": "C.UTF-8"}
     assert PYTHON.is_file(), f"no {PYTHON}: run tools/setup.sh"
     log = base / "build.log"
+    catkin_make = [
+        "catkin_make",
+        "--source",
+        str(ROOT),
+        "--directory",
+        str(base),
+        f"-DCMAKE_INSTALL_PREFIX={prefix}",
+        f"-DPYTHON_EXECUTABLE={PYTHON}",
+        "-DCATKIN_ENABLE_TESTING=OFF",
+        "-DCMAKE_BUILD_TYPE=Release",
+    ]
     with log.open("w") as stream:
-        build = subprocess.run(
-            [
-                "catkin_make",
-                "--source",
-                str(ROOT),
-                "--directory",
-                str(base),
-                f"-DCMAKE_INSTALL_PREFIX={prefix}",
-                f"-DPYTHON_EXECUTABLE={PYTHON}",
-                "-DCATKIN_ENABLE_TESTING=OFF",
-                "-DCMAKE_BUILD_TYPE=Release",
-                "install",
-            ],
-            env=fresh,
-            cwd=base,
-            stdout=stream,
-            stderr=subprocess.STDOUT,
-            timeout=3600,
-        )
+        # Configure only (the make target that checks the build system), reuse the
+        # objects that are up to date in build/, then build and install.
+        for target in ("cmake_check_build_system", "install"):
+            build = subprocess.run(
+                [*catkin_make, target],
+                env=fresh,
+                cwd=base,
+                stdout=stream,
+                stderr=subprocess.STDOUT,
+                timeout=3600,
+            )
+            if build.returncode != 0:
+                break
+            if target == "cmake_check_build_system":
+                stream.write(f"reused {reuse_objects(ROOT / 'build', base / 'build')} objects\n")
+                stream.flush()
     assert build.returncode == 0, "catkin_make install failed:\n" + "".join(
         log.read_text().splitlines(keepends=True)[-40:]
     )
@@ -91,6 +103,40 @@ def install_space(tmp_path_factory) -> InstallSpace:
     env = dict(line.split("=", 1) for line in sourced.split("\0") if line)
     env.update(ROS_HOME=str(home / ".ros"), MPLBACKEND="Agg")
     return InstallSpace(prefix, env, home)
+
+
+def reuse_objects(built: Path, fresh: Path) -> int:
+    """Copies into the configured tree fresh the objects of the tree built that it would
+    compile alike: the same flags.make (its own folder aside) and each object newer than
+    every file its .o.d names. Returns how many were copied (0 when build/ is absent)."""
+    copied = 0
+    for flags in sorted(fresh.glob("*/CMakeFiles/*.dir/flags.make")):
+        folder = flags.parent.relative_to(fresh)
+        theirs = built / folder / "flags.make"
+        wanted = flags.read_text().replace(str(fresh.parent), str(ROOT))
+        if not theirs.is_file() or theirs.read_text() != wanted:
+            continue
+        for obj in sorted((built / folder).rglob("*.o")):
+            if up_to_date(obj):
+                target = fresh / obj.relative_to(built)
+                target.parent.mkdir(parents=True, exist_ok=True)
+                shutil.copyfile(obj, target)  # a new mtime: newer than flags.make
+                copied += 1
+    return copied
+
+
+def up_to_date(obj: Path) -> bool:
+    """Whether the object is newer than every file its depfile (obj.d, from -MD) names."""
+    depfile = obj.with_name(obj.name + ".d")
+    if not depfile.is_file():
+        return False
+    _target, _, depends = depfile.read_text().replace("\\\n", " ").partition(":")
+    built = obj.stat().st_mtime
+    for name in depends.split():
+        path = Path(name)
+        if not path.is_absolute() or not path.is_file() or path.stat().st_mtime > built:
+            return False
+    return True
 
 
 def source_files(package: str, folder: str):
