@@ -37,7 +37,9 @@ eval "$(bash tools/start_dask.sh --export)"
 # Independent parts run side by side, each on its own share of the cores: pytest's test files
 # spread over RS_TEST_JOBS workers (pytest-xdist, a file's tests in one worker, so that a
 # file's shared server or cluster is used by one test at a time), beside mypy, catkin's
-# tests and a short run of each fuzz target; then the cross-package rostests, RS_TEST_JOBS at a time, each on a master of its own.
+# tests and a short run of each fuzz target, and beside the cross-package rostests,
+# RS_TEST_JOBS at a time, each on a master of its own (most of their time is waiting on
+# their worlds' clocks and timers, so they fill the cores the others leave idle).
 JOBS="${RS_TEST_JOBS:-$(nproc)}"
 [[ "$JOBS" =~ ^[1-9][0-9]*$ ]] || { echo "test.sh: RS_TEST_JOBS must be a positive integer, not '$JOBS'" >&2; exit 2; }
 # The CPU seconds (user + sys) of this shell's finished children so far (bash's `times`),
@@ -51,7 +53,7 @@ children_cpu() {
 stage_start() { stage_began=$SECONDS; stage_cpu=$(children_cpu); echo "== $1"; }
 stage_end() { echo "== $1: $((SECONDS - stage_began)) s wall, $(($(children_cpu) - stage_cpu)) s CPU"; }
 
-stage_start "pytest on $JOBS workers; mypy, catkin run_tests and fuzzing beside it"
+stage_start "pytest on $JOBS workers; mypy, catkin run_tests, fuzzing and the rostests beside it"
 # Exit 5 (nothing collected) is a failure as well; the verdict below says so.
 {
   status=0
@@ -75,6 +77,42 @@ pytest_pid=$!
     >"$RESULTS/fuzz.cpu"
 } &
 beside_pid=$!
+# The cross-package rostests run beside all of it, $JOBS at a time, the longest first (their
+# last measured wall times), the rest by name. A rostest counts as passed only if its test
+# nodes ran tests and no required node died, whatever rostest's own RESULT line says
+# (tools/test_results.py). rostest starts each master on a free port of its own, so that runs
+# side by side do not meet, nor meet the servers and files of the pytest run.
+LONGEST_ROSTESTS=(recovery_layer/recovery_layer.test brain/brain_ground_truth.test
+  recovery_layer/recovery_layer_kill.test replay/replay_symbolic.test replay/replay_perception.test
+  speech/speech_teaching.test replay/replay_perception_calibrated.test)
+rostest_one() {
+  local launch="$1" name
+  name="$(basename "$(dirname "$launch")")_$(basename "$launch" .test)"
+  rostest --results-base-dir="$RESULTS/rostest" --results-filename="$name.xml" "$launch" \
+    >"$RESULTS/$name.log" 2>&1
+  echo $? >"$RESULTS/$name.rc"
+  children_cpu >"$RESULTS/$name.cpu"
+}
+mapfile -t launches < <(
+  printf 'tests/%s\n' "${LONGEST_ROSTESTS[@]}"
+  find tests -name '*.test' | sort | grep -vxF -f <(printf 'tests/%s\n' "${LONGEST_ROSTESTS[@]}")
+)
+{
+  running=()
+  for launch in "${launches[@]}"; do
+    [[ -f "$launch" ]] || continue
+    while ((${#running[@]} >= JOBS)); do
+      wait -n || true
+      alive=()
+      for pid in "${running[@]}"; do kill -0 "$pid" 2>/dev/null && alive+=("$pid"); done
+      running=("${alive[@]}")
+    done
+    rostest_one "$launch" &
+    running+=($!)
+  done
+  wait
+} &
+rostests_pid=$!
 wait "$pytest_pid" || true
 [[ "$(cat "$RESULTS/pytest.rc")" == 0 ]] || status=1
 echo "-- pytest: $((SECONDS - stage_began)) s wall, $(cat "$RESULTS/pytest.cpu") s CPU"
@@ -99,41 +137,18 @@ echo "-- fuzz"
 tail -n 10 "$RESULTS/fuzz.log"
 [[ "$(cat "$RESULTS/fuzz.rc")" == 0 ]] || status=1
 "$PYTHON" tools/test_results.py junit fuzz "$RESULTS/fuzz.xml" "$RESULTS" || status=1
-stage_end "pytest, mypy, catkin run_tests and fuzzing"
-
-stage_start "rostest tests/, $JOBS at a time"
-# A rostest counts as passed only if its test nodes ran tests and no required node died,
-# whatever rostest's own RESULT line says (tools/test_results.py). rostest starts each
-# master on a free port of its own, so that runs side by side do not meet.
-rostest_one() {
-  local launch="$1" name
-  name="$(basename "$(dirname "$launch")")_$(basename "$launch" .test)"
-  rostest --results-base-dir="$RESULTS/rostest" --results-filename="$name.xml" "$launch" \
-    >"$RESULTS/$name.log" 2>&1
-  echo $? >"$RESULTS/$name.rc"
-  children_cpu >"$RESULTS/$name.cpu"
-}
-mapfile -t launches < <(find tests -name '*.test' | sort)
-running=()
+wait "$rostests_pid" || true
+echo "-- rostest tests/: $((SECONDS - stage_began)) s wall after the start"
 for launch in "${launches[@]}"; do
-  while ((${#running[@]} >= JOBS)); do
-    wait -n || true
-    alive=()
-    for pid in "${running[@]}"; do kill -0 "$pid" 2>/dev/null && alive+=("$pid"); done
-    running=("${alive[@]}")
-  done
-  rostest_one "$launch" &
-  running+=($!)
-done
-wait
-for launch in "${launches[@]}"; do
+  [[ -f "$launch" ]] || continue
   name="$(basename "$(dirname "$launch")")_$(basename "$launch" .test)"
   echo "-- $launch ($(cat "$RESULTS/$name.cpu" 2>/dev/null) s CPU)"
   [[ "$(cat "$RESULTS/$name.rc" 2>/dev/null)" == 0 ]] || { tail -n 40 "$RESULTS/$name.log"; status=1; }
   grep -E "SUMMARY|RESULT|TESTS:|ERRORS:|FAILURES:" "$RESULTS/$name.log" | tr '\n' ' '; echo
   "$PYTHON" tools/test_results.py rostest "$name" "$RESULTS/$name.log" "$RESULTS" || status=1
 done
-stage_end "rostest tests/"
+stage_end "pytest, mypy, catkin run_tests, fuzzing and the rostests"
+
 
 # The slowest 20 test cases of every runner, then one closing line over every junit file.
 "$PYTHON" tools/test_results.py slowest "$RESULTS" 20
