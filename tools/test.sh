@@ -39,7 +39,10 @@ eval "$(bash tools/start_dask.sh --export)"
 # file's shared server or cluster is used by one test at a time), beside mypy, catkin's
 # tests and a short run of each fuzz target, and beside the cross-package rostests,
 # RS_TEST_JOBS at a time, each on a master of its own (most of their time is waiting on
-# their worlds' clocks and timers, so they fill the cores the others leave idle).
+# their worlds' clocks and timers, so they fill the cores the others leave idle). The others
+# run 5 nice levels below them: a rostest's world and learner get the core when they wake, so
+# that its timings (a recovery's duration, simulated time against a wall-time limit) are
+# those of a machine running it alone.
 JOBS="${RS_TEST_JOBS:-$(nproc)}"
 [[ "$JOBS" =~ ^[1-9][0-9]*$ ]] || { echo "test.sh: RS_TEST_JOBS must be a positive integer, not '$JOBS'" >&2; exit 2; }
 # The CPU seconds (user + sys) of this shell's finished children so far (bash's `times`),
@@ -57,21 +60,21 @@ stage_start "pytest on $JOBS workers; mypy, catkin run_tests, fuzzing and the ro
 # Exit 5 (nothing collected) is a failure as well; the verdict below says so.
 {
   status=0
-  "$PYTHON" -m pytest -q -p no:cacheprovider -n "$JOBS" --dist loadfile \
+  nice -n 5 "$PYTHON" -m pytest -q -p no:cacheprovider -n "$JOBS" --dist loadfile \
     --junitxml="$RESULTS/pytest.xml" >"$RESULTS/pytest.log" 2>&1 || status=$?
   echo "$status" >"$RESULTS/pytest.rc"
   children_cpu >"$RESULTS/pytest.cpu"
 } &
 pytest_pid=$!
 {
-  bash tools/typecheck.sh --junit-xml "$RESULTS/mypy.xml" >"$RESULTS/mypy.log" 2>&1
+  nice -n 5 bash tools/typecheck.sh --junit-xml "$RESULTS/mypy.xml" >"$RESULTS/mypy.log" 2>&1
   echo $? >"$RESULTS/mypy.rc"
   children_cpu >"$RESULTS/mypy.cpu"
-  make -C build -s run_tests >"$RESULTS/run_tests.log" 2>&1
+  nice -n 5 make -C build -s run_tests >"$RESULTS/run_tests.log" 2>&1
   echo $? >"$RESULTS/run_tests.rc"
   echo $(($(children_cpu) - $(cat "$RESULTS/mypy.cpu"))) >"$RESULTS/run_tests.cpu"
   # Each fuzz target of the perception core for 10 s (tools/fuzz.sh builds them first).
-  bash tools/fuzz.sh all 10 --junit-xml "$RESULTS/fuzz.xml" >"$RESULTS/fuzz.log" 2>&1
+  nice -n 5 bash tools/fuzz.sh all 10 --junit-xml "$RESULTS/fuzz.xml" >"$RESULTS/fuzz.log" 2>&1
   echo $? >"$RESULTS/fuzz.rc"
   echo $(($(children_cpu) - $(cat "$RESULTS/mypy.cpu") - $(cat "$RESULTS/run_tests.cpu"))) \
     >"$RESULTS/fuzz.cpu"
