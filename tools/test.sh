@@ -24,6 +24,10 @@ rm -rf "$RESULTS"
 mkdir -p "$RESULTS"
 # Plots are drawn without a screen.
 export MPLBACKEND=Agg
+# The rostests' datasets, templates and recordings (RS_TEST_TMP, /tmp when unset) go to this
+# run's own folder: runs of other clones on the same machine write the same /tmp names.
+export RS_TEST_TMP="$RESULTS/tmp"
+mkdir -p "$RS_TEST_TMP"
 status=0
 
 # A real PostgreSQL on loopback for the fleet tests of the experience store, and a Dask
