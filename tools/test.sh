@@ -71,15 +71,19 @@ stage_start "pytest on $JOBS workers; mypy, catkin run_tests, fuzzing and the ro
 } &
 pytest_pid=$!
 {
-  nice -n 5 bash tools/typecheck.sh --junit-xml "$RESULTS/mypy.xml" >"$RESULTS/mypy.log" 2>&1
-  echo $? >"$RESULTS/mypy.rc"
+  # Each part's status is kept, not fatal: a type error must not skip the C++ tests.
+  rc=0
+  nice -n 5 bash tools/typecheck.sh --junit-xml "$RESULTS/mypy.xml" >"$RESULTS/mypy.log" 2>&1 || rc=$?
+  echo $rc >"$RESULTS/mypy.rc"
   children_cpu >"$RESULTS/mypy.cpu"
-  nice -n 5 make -C build -s run_tests >"$RESULTS/run_tests.log" 2>&1
-  echo $? >"$RESULTS/run_tests.rc"
+  rc=0
+  nice -n 5 make -C build -s run_tests >"$RESULTS/run_tests.log" 2>&1 || rc=$?
+  echo $rc >"$RESULTS/run_tests.rc"
   echo $(($(children_cpu) - $(cat "$RESULTS/mypy.cpu"))) >"$RESULTS/run_tests.cpu"
   # Each fuzz target of the perception core for 10 s (tools/fuzz.sh builds them first).
-  nice -n 5 bash tools/fuzz.sh all 10 --junit-xml "$RESULTS/fuzz.xml" >"$RESULTS/fuzz.log" 2>&1
-  echo $? >"$RESULTS/fuzz.rc"
+  rc=0
+  nice -n 5 bash tools/fuzz.sh all 10 --junit-xml "$RESULTS/fuzz.xml" >"$RESULTS/fuzz.log" 2>&1 || rc=$?
+  echo $rc >"$RESULTS/fuzz.rc"
   echo $(($(children_cpu) - $(cat "$RESULTS/mypy.cpu") - $(cat "$RESULTS/run_tests.cpu"))) \
     >"$RESULTS/fuzz.cpu"
 } &
@@ -93,11 +97,11 @@ LONGEST_ROSTESTS=(recovery_layer/recovery_layer.test brain/brain_ground_truth.te
   recovery_layer/recovery_layer_kill.test replay/replay_symbolic.test replay/replay_perception.test
   speech/speech_teaching.test replay/replay_perception_calibrated.test)
 rostest_one() {
-  local launch="$1" name
+  local launch="$1" name rc=0
   name="$(basename "$(dirname "$launch")")_$(basename "$launch" .test)"
   rostest --results-base-dir="$RESULTS/rostest" --results-filename="$name.xml" "$launch" \
-    >"$RESULTS/$name.log" 2>&1
-  echo $? >"$RESULTS/$name.rc"
+    >"$RESULTS/$name.log" 2>&1 || rc=$?
+  echo $rc >"$RESULTS/$name.rc"
   children_cpu >"$RESULTS/$name.cpu"
 }
 mapfile -t launches < <(
