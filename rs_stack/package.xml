@@ -13,6 +13,7 @@
   <exec_depend>rs_exp</exec_depend>
   <exec_depend>rs_symbol_grounding</exec_depend>
   <exec_depend>rs_speech</exec_depend>
+  <exec_depend>en_nav</exec_depend>
   <exec_depend>en_description</exec_depend>
   <exec_depend>en_sim</exec_depend>
   <export><metapackage/></export>

@@ -22,7 +22,7 @@ else
 fi
 
 # Every package's Python, its nodes included (scripts without .py only call their main()).
-PACKAGES=(rs_util rs_msgs rs_behavior_recovery rs_symbol_grounding rs_speech en_behavior en_sim rs_exp)
+PACKAGES=(rs_util rs_msgs rs_behavior_recovery rs_symbol_grounding rs_speech en_nav en_behavior en_sim rs_exp)
 SOURCES=()
 for package in "${PACKAGES[@]}"; do
   SOURCES+=("$package/src/$package")

@@ -11,6 +11,7 @@ drive:
   start_lateral: 1.0       # ...up to this far to either side...
   start_yaw: 0.5           # ...with up to this heading error
   corner_margin: 1.5       # alternative_route passes the room's corners this far out
+  cmd_vel_hold: 0.5        # a cmd_vel drives this long (control_period: lock-step with move_base)
 detection:
   stop_distance: 0.9       # a laser return this close ahead, inside the corridor,
   corridor_half_width: 0.32

@@ -114,6 +114,18 @@ NODES = {
         "speak: error:",
         "'output' is 'radio', expected one of auto, sound_card, files",
     ),
+    "move_base_bad_parameter": (
+        "en_nav/nodes/move_base",
+        lambda t: ["_blocked/patience:=-1.0"],
+        "move_base: error:",
+        "blocked.patience",
+    ),
+    "move_base_unknown_parameter": (
+        "en_nav/nodes/move_base",
+        lambda t: ["_goal/tolerance:=0.2"],
+        "move_base: error:",
+        "goal.tolerance",
+    ),
     "brain_bad_parameter": (
         "en_behavior/nodes/brain",
         lambda t: ["_rate:=fast"],

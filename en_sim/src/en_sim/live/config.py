@@ -36,6 +36,11 @@ class DriveConfig:
     """...with up to this heading error (thesis 3.8's orientation noise)."""
     corner_margin: float = 1.5
     """`alternative_route` passes the room's corners this far out."""
+    cmd_vel_hold: float = 0.5
+    """A `cmd_vel` (when no behaviour drives) drives for this long. A controller that
+    sends one each control period (en_nav's move_base) runs in lock-step with the
+    physics at ``control_period``: each command is one period, and the physics waits for
+    the next."""
 
 
 @dataclass(frozen=True)

@@ -194,7 +194,7 @@ class RitaSimNode:
             return
         try:
             linear, angular = messages.twist_values(Twist().deserialize(raw._buff))
-            if not self.world.drive_manual(linear, angular):
+            if not self.world.drive_manual(linear, angular, self.config.drive.cmd_vel_hold):
                 rospy.logwarn_throttle(5.0, "rita_sim: cmd_vel ignored while a behaviour drives")
         except Exception as error:  # a broken message must not stop the simulator
             rospy.logerr_throttle(2.0, f"rita_sim: ignored a cmd_vel from {sender}: {error}")
