@@ -9,6 +9,7 @@
   <build_depend>message_generation</build_depend>
   <depend>std_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>actionlib_msgs</depend>
   <exec_depend>message_runtime</exec_depend>
   <!-- The conversions and the node start beside the messages (src/rs_msgs). -->
   <exec_depend>rs_util</exec_depend>

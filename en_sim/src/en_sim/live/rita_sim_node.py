@@ -4,7 +4,8 @@ Thin ROS glue over `ArenaWorld` (ROS-free). One loop in the main thread owns pyb
 subscribers and services only queue what arrived, under a lock; each loop step moves the
 queue into the world, advances it (`ArenaWorld.tick`), publishes what came out, the
 sensors that are due and `/clock`. Topics, parameters and the lock-step are described in
-docs/live_demo.md.
+docs/live_demo.md. Push, ask and the alternative route are served as actions too
+(`recovery_servers`: ``~push``, ``~ask``, ``~alternative_route``).
 """
 
 from __future__ import annotations
@@ -47,6 +48,7 @@ from rs_util.config import dotted_keys, flatten
 
 from . import messages
 from .config import LiveConfig, load_config
+from .recovery_servers import RecoveryServers
 from .world import ArenaWorld, FailureNotice, Report, Said
 
 FRAME_DELIVERY = 0.3
@@ -125,6 +127,8 @@ class RitaSimNode:
             self.record.parent.mkdir(parents=True, exist_ok=True)
             self.record.write_text("")
             rospy.Subscriber("recovery/experience", Experience, self._experience, queue_size=1000)
+        self.recoveries = RecoveryServers(self.world, self._enqueue)
+        self.recoveries.setup()
         rospy.Service("~save_frames", Trigger, self._in_loop(self._save_frames))
         rospy.Service("~render", Trigger, self._in_loop(self._render))
         frames = self.world.sensor_frames(_FRAMES)
@@ -134,10 +138,14 @@ class RitaSimNode:
 
     def _queue(self, handler: Callable[[Any], None]) -> Callable[[Any], None]:
         def cache(message: Any) -> None:
-            with self.lock:
-                self.inbox.append(lambda: handler(message))
+            self._enqueue(lambda: handler(message))
 
         return cache
+
+    def _enqueue(self, job: Callable[[], None]) -> None:
+        """Have the loop run ``job`` (pybullet is the loop's)."""
+        with self.lock:
+            self.inbox.append(job)
 
     def _in_loop(self, work: Callable[[], str]) -> Callable[[Any], TriggerResponse]:
         """A service handler that has the loop do `work` (pybullet is the loop's) and waits."""
@@ -285,9 +293,12 @@ class RitaSimNode:
                 self._publish_failure(item)
             elif isinstance(item, Said):
                 self.say.publish(String(data=item.sentence))
+        self.recoveries.end_orphans()
         self._write_episodes()
 
     def _publish_report(self, report: Report) -> None:
+        if self.recoveries.report(report):  # a served recovery goal's
+            return
         message = BehaviourStatus(
             id=report.id,
             behaviour=report.behaviour.value,
