@@ -10,6 +10,8 @@
   <depend>std_msgs</depend>
   <depend>rs_msgs</depend>
   <depend>rs_util</depend>
+  <!-- The blocked rule's corridor distance, the same as the navigation's. -->
+  <exec_depend>en_nav</exec_depend>
   <!-- The remote behaviours' states and the solutions the world carries out. -->
   <depend>en_behavior</depend>
   <depend>rs_behavior_recovery</depend>

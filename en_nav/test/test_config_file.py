@@ -1,8 +1,8 @@
 """The node's YAML file lists every setting with its default."""
 
 import yaml
-from en_nav import NavConfig, load_config
 
+from en_nav import NavConfig, load_config
 from rs_util.config import dotted_keys, flatten
 from rs_util.files import package_path
 

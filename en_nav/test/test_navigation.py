@@ -3,6 +3,7 @@
 import math
 
 import pytest
+
 from en_nav import NavConfig, Navigation, Outcome, Pose, corridor_distance, load_config
 
 PERIOD = 0.1

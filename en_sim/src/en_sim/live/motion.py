@@ -11,8 +11,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
+from en_nav.navigation import corridor_distance as nav_corridor_distance
 from en_sim import LaserScan, Pose2D
 
 _TURN_IN_PLACE = 0.6
@@ -24,14 +23,9 @@ _CORNER_RADIUS = 0.3
 
 def corridor_distance(scan: LaserScan, half_width: float) -> float:
     """Distance ahead (laser x) of the nearest return within `half_width` of the centre
-    line; +inf when the corridor is free up to the laser's range."""
-    ranges = np.asarray(scan.ranges, dtype=float)
-    angles = scan.angle_min + scan.angle_increment * np.arange(ranges.size)
-    finite = np.isfinite(ranges)
-    x = ranges[finite] * np.cos(angles[finite])
-    y = ranges[finite] * np.sin(angles[finite])
-    ahead = x[(x > 0.0) & (np.abs(y) < half_width)]
-    return float(ahead.min()) if ahead.size else math.inf
+    line; +inf when the corridor is free up to the laser's range. The blocked rule's
+    measure, the same as en_nav's move_base sees on the `scan` topic."""
+    return nav_corridor_distance(scan.ranges, scan.angle_min, scan.angle_increment, half_width)
 
 
 @dataclass
