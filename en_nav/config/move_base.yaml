@@ -14,6 +14,9 @@ blocked:
   stop_distance: 0.9       # rita_sim's detection: a laser return this close ahead,
   corridor_half_width: 0.32  # inside the corridor,
   patience: 1.5            # for this long: the goal is aborted ("blocked: ... in the way")
+progress:
+  stall_time: 4.0          # rita_sim's detection: driving less than stall_progress closer
+  stall_progress: 0.05     # in this long aborts the goal ("stalled: ...")
 frame: odom                # the frame of goals and odometry: the arena's world frame
 rate: 10.0                 # control steps per second (rita_sim's control period 0.1 s)
 odom_timeout: 1.0

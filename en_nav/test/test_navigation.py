@@ -129,3 +129,21 @@ def test_the_corridor_distance_is_the_nearest_return_inside_the_corridor():
 def test_a_bad_parameter_is_refused_naming_its_key(values, key):
     with pytest.raises(ValueError, match=key.replace(".", r"\.")):
         load_config(values)
+
+
+def test_driving_that_gets_no_closer_is_aborted_as_stalled():
+    """Wheels spinning against something beside the corridor: the pose does not change."""
+    config = NavConfig()
+    navigation, stuck, t = Navigation(Pose(5.0, 0.0, 0.0), config), Pose(1.0, 0.0, 0.0), 0.0
+    while (step := navigation.step(stuck, math.inf, t)).outcome is Outcome.DRIVING:
+        assert step.linear > 0.0
+        t = round(t + PERIOD, 9)
+        assert t < 10.0, "never gave up"
+    assert step.outcome is Outcome.STALLED and step.reason.startswith("stalled: ")
+    assert t == pytest.approx(config.progress.stall_time)
+
+
+def test_waiting_in_front_of_an_obstacle_is_not_a_stall():
+    config = load_config({"blocked.patience": 10.0})
+    step, *_ = drive(Navigation(Pose(5.0, 0.0, 0.0), config), Pose(0.0, 0.0, 0.0), wall_at(3.0))
+    assert step.outcome is Outcome.BLOCKED  # after 10 s of waiting, not a stall after 4

@@ -15,3 +15,11 @@ def test_the_navigation_drives_at_the_live_demo_s_speeds_and_period():
     nav, live = NavConfig(), LiveConfig().drive
     assert (nav.drive.cruise_speed, nav.drive.turn_speed) == (live.cruise_speed, live.turn_speed)
     assert 1.0 / nav.rate == live.control_period
+
+
+def test_the_navigation_s_stall_rule_has_the_live_demo_s_numbers():
+    progress, detection = NavConfig().progress, LiveConfig().detection
+    assert (progress.stall_time, progress.stall_progress) == (
+        detection.stall_time,
+        detection.stall_progress,
+    )

@@ -58,10 +58,21 @@ class BlockedConfig:
 
 
 @dataclass(frozen=True)
+class ProgressConfig:
+    """When a goal makes no progress (rita_sim's detection: a stall of ``enter_room``)."""
+
+    stall_time: float = 4.0
+    """Driving towards the goal without getting ``stall_progress`` closer for this long
+    (s) aborts it: the robot is stuck on something beside its corridor."""
+    stall_progress: float = 0.05
+
+
+@dataclass(frozen=True)
 class NavConfig:
     drive: DriveConfig = field(default_factory=DriveConfig)
     goal: GoalConfig = field(default_factory=GoalConfig)
     blocked: BlockedConfig = field(default_factory=BlockedConfig)
+    progress: ProgressConfig = field(default_factory=ProgressConfig)
     frame: str = "odom"
     """The frame goals are in (empty frame_id: this one) and the odometry's: the arena's
     world frame (en_sim.frames.WORLD_FRAME), which is its map."""
@@ -87,7 +98,7 @@ def load_config(values: dict[str, Any] | None = None, where: str = "move_base") 
 
 _POSITIVE = {"drive.cruise_speed", "drive.turn_speed", "drive.heading_gain", "rate"}
 _POSITIVE |= {"goal.xy_tolerance", "goal.yaw_tolerance", "odom_timeout", "scan_timeout"}
-_POSITIVE |= {"blocked.stop_distance", "blocked.corridor_half_width"}
+_POSITIVE |= {"blocked.stop_distance", "blocked.corridor_half_width", "progress.stall_time"}
 _NAMES = {"frame", "action", "odom_topic", "scan_topic", "cmd_vel_topic"}
 
 

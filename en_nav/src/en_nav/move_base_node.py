@@ -8,7 +8,8 @@ callback steps a `Navigation` at ``~rate`` (the ROS clock: simulated time under
 
 - SUCCEEDED, text "arrived", within the goal's tolerances;
 - ABORTED, text "blocked: ... in the way", when the way stayed blocked ``~blocked/patience``
-  seconds; ABORTED too for a goal it cannot drive to (another frame, a zero quaternion) or
+  seconds, or "stalled: ..." when driving got it no closer for ``~progress/stall_time``;
+  ABORTED too for a goal it cannot drive to (another frame, a zero quaternion) or
   when odometry or the laser scan stop coming;
 - PREEMPTED on a cancel or a new goal.
 
@@ -134,7 +135,7 @@ class MoveBaseNode:
             if step.outcome is Outcome.ARRIVED:
                 self._end(self.server.set_succeeded, "arrived")
                 return
-            if step.outcome is Outcome.BLOCKED:
+            if step.outcome in (Outcome.BLOCKED, Outcome.STALLED):
                 rospy.loginfo("move_base: %s", step.reason)
                 self._end(self.server.set_aborted, step.reason)
                 return

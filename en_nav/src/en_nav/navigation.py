@@ -12,7 +12,8 @@ the last metre; (2) once within ``xy_tolerance`` (latched, as move_base's
 ``yaw_tolerance`` of it, the goal is reached. While it drives towards the goal the laser's
 corridor ahead is its way: a return closer than ``stop_distance`` (and closer than the
 goal) stops it, and a way blocked for ``patience`` seconds aborts the goal, as rita_sim's
-``enter_room`` fails at a blocked entrance (thesis 3.6).
+``enter_room`` fails at a blocked entrance (thesis 3.6); so does driving that gets it less
+than ``stall_progress`` closer in ``stall_time`` (stuck on something beside the corridor).
 """
 
 from __future__ import annotations
@@ -48,6 +49,8 @@ class Outcome(enum.Enum):
     """Within the position and yaw tolerances: the goal succeeded."""
     BLOCKED = "blocked"
     """The way stayed blocked for ``blocked.patience`` seconds: the goal is aborted."""
+    STALLED = "stalled"
+    """Driving towards the goal got it no closer for ``progress.stall_time``: aborted."""
 
 
 @dataclass(frozen=True)
@@ -92,6 +95,8 @@ class Navigation:
         """Within ``xy_tolerance`` once: only the yaw is left (latched)."""
         self.blocked_since: float | None = None
         """When the way ahead became blocked (None: it is free)."""
+        self.progress_mark: tuple[float, float] | None = None
+        """(when, distance) of the last progress while driving (None: not driving)."""
 
     def distance(self, pose: Pose) -> float:
         return math.hypot(self.goal.x - pose.x, self.goal.y - pose.y)
@@ -105,7 +110,7 @@ class Navigation:
             self.at_position = True
         # (2), (3): at the position, turn to the goal's yaw.
         if self.at_position:
-            self.blocked_since = None
+            self.blocked_since = self.progress_mark = None
             error = _wrap(self.goal.yaw - pose.yaw)
             if abs(error) <= goal.yaw_tolerance:
                 return Step(*STOP, Outcome.ARRIVED)
@@ -113,7 +118,7 @@ class Navigation:
         # (1) towards the position: on the spot while the heading is far off.
         heading = _wrap(math.atan2(self.goal.y - pose.y, self.goal.x - pose.x) - pose.yaw)
         if abs(heading) > drive.turn_in_place:
-            self.blocked_since = None
+            self.blocked_since = self.progress_mark = None
             return Step(0.0, self._turn(heading, spot=True), Outcome.DRIVING)
         blocked = self.config.blocked
         if ahead < blocked.stop_distance and ahead < distance:
@@ -126,8 +131,21 @@ class Navigation:
                     f"{waited:.1f} s ({distance:.2f} m from the goal)"
                 )
                 return Step(*STOP, Outcome.BLOCKED, reason)
+            self.progress_mark = None
             return Step(*STOP, Outcome.DRIVING)  # stop in front of it: it may move away
         self.blocked_since = None
+        progress = self.config.progress
+        if (
+            self.progress_mark is None
+            or distance <= self.progress_mark[1] - progress.stall_progress
+        ):
+            self.progress_mark = (now, distance)
+        elif now - self.progress_mark[0] >= progress.stall_time - _EPSILON:
+            reason = (
+                f"stalled: less than {progress.stall_progress:g} m closer to the goal in "
+                f"{now - self.progress_mark[0]:.1f} s ({distance:.2f} m from it)"
+            )
+            return Step(*STOP, Outcome.STALLED, reason)
         speed = min(drive.cruise_speed, drive.approach + distance)
         return Step(speed * math.cos(heading), self._turn(heading, spot=False), Outcome.DRIVING)
 
