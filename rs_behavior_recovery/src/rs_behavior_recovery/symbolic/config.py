@@ -62,6 +62,12 @@ class SymbolicConfig:
     refit_every: int = 4
     """Induced learner: attempts between regrowing the trees (twice, then four times as
     many later on)."""
+    level_facets: int = 0
+    """Induced learner: 0, the tree alone; 1 or 2, the tree averaged with the partitions by
+    the ontology's leaf level of every set of that many facets or fewer (by type; by type
+    and colour; ...), each weighed by its marginal likelihood."""
+    cell_cost: float = 3.0
+    """Induced learner with ``level_facets``: nats a partition pays per cell beyond one."""
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.epsilon <= 1.0:
@@ -76,6 +82,8 @@ class SymbolicConfig:
             raise ValueError(f"leaf_strength must be positive, got {self.leaf_strength}")
         if self.max_depth < 0 or self.refit_every < 1:
             raise ValueError("max_depth must be >= 0 and refit_every >= 1")
+        if not 0 <= self.level_facets <= 4:
+            raise ValueError(f"level_facets must lie in 0..4, got {self.level_facets}")
         if self.learner is not SymbolicLearner.NAIVE_BAYES and self.epsilon > 0.0:
             raise ValueError(
                 "epsilon is for learner naive_bayes; "

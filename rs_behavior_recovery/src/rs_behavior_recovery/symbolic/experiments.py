@@ -16,7 +16,7 @@ import numpy as np
 from rs_behavior_recovery.symbolic.calibrated import CalibratedBatch
 from rs_behavior_recovery.symbolic.config import SymbolicConfig, SymbolicLearner, build
 from rs_behavior_recovery.symbolic.induced import InducedBatch
-from rs_behavior_recovery.symbolic.induced_tests import candidate_tests
+from rs_behavior_recovery.symbolic.induced_tests import candidate_tests, level_partitions
 from rs_behavior_recovery.symbolic.learner import SymbolicBatch
 from rs_util.ontology import Ontology
 from rs_util.sentence import to_concepts
@@ -86,8 +86,9 @@ def make_induced(
     config: SymbolicConfig, ontology: Ontology, n_runs: int, random_state: Any
 ) -> InducedBatch:
     """The induced learner over the tests the ontology allows, for ``n_runs`` runs."""
+    tests = candidate_tests(ontology)
     return InducedBatch(
-        candidate_tests(ontology),
+        tests,
         n_runs=n_runs,
         prior_strength=config.prior_strength,
         split_cost=config.split_cost,
@@ -95,4 +96,6 @@ def make_induced(
         max_depth=config.max_depth,
         refit_every=config.refit_every,
         random_state=random_state,
+        partitions=level_partitions(tests, config.level_facets) if config.level_facets else (),
+        cell_cost=config.cell_cost,
     )

@@ -33,6 +33,8 @@ import numpy as np
 
 from rs_behavior_recovery.ground_truth.exploration.base import greedy
 from rs_behavior_recovery.solutions import SOLUTIONS
+from scipy.special import betaln
+
 from rs_behavior_recovery.symbolic.calibrated import smoothed_rate, success_reward
 from rs_behavior_recovery.symbolic.induced_tests import CandidateTest
 from rs_util.concepts import Concept, scene_key
@@ -103,6 +105,8 @@ class InducedBatch:
         max_depth: int = 4,
         refit_every: int = 4,
         random_state: Any = None,
+        partitions: Sequence[Sequence[int]] = (),
+        cell_cost: float = 3.0,
     ) -> None:
         if not tests:
             raise ValueError("need at least one candidate test")
@@ -139,6 +143,18 @@ class InducedBatch:
         self.next_refit_ = self.refit_every
         self._tables: tuple[np.ndarray, ...] = ()
         self._runs = np.arange(n_runs)
+        # Model averaging (empty ``partitions``: the tree alone, as above). Partition ``p``
+        # puts scenes whose tests ``partitions[p]`` hold alike into one cell.
+        self.partitions = [np.asarray(tests, dtype=np.int64) for tests in partitions]
+        self.cell_cost = float(cell_cost)
+        n_parts = len(self.partitions)
+        self.cells_: list[dict[bytes, int]] = [{} for _ in range(n_parts)]
+        self.cell_of_ = np.zeros((n_parts, 16), dtype=np.int64)
+        self.cell_success_ = np.zeros((n_runs, n_parts, 4, n_actions), dtype=np.int64)
+        self.cell_failure_ = np.zeros((n_runs, n_parts, 4, n_actions), dtype=np.int64)
+        self.weights_ = np.zeros((n_runs, 1 + n_parts))
+        self.weights_[:, 0] = 1.0
+        self._parts = np.arange(n_parts)
 
     # -- scenes -----------------------------------------------------------------------------
     def add_scene(self, concepts: Sequence[Concept]) -> int:
@@ -153,6 +169,7 @@ class InducedBatch:
             self.success_ = np.pad(self.success_, grow)
             self.failure_ = np.pad(self.failure_, grow)
             self.leaf_of_ = np.pad(self.leaf_of_, ((0, 0), (0, scene)))
+            self.cell_of_ = np.pad(self.cell_of_, ((0, 0), (0, scene)))
         row = np.zeros(len(self.tests), dtype=bool)
         for concept in concepts:
             judged = self._by_concept.get(concept)
@@ -161,6 +178,14 @@ class InducedBatch:
                 self._by_concept[concept] = judged
             row |= judged
         self.holds_[scene] = row
+        for p, tests in enumerate(self.partitions):
+            code = row[tests].tobytes()
+            cell = self.cells_[p].setdefault(code, len(self.cells_[p]))
+            if cell == self.cell_success_.shape[2]:
+                grow = ((0, 0), (0, 0), (0, cell), (0, 0))
+                self.cell_success_ = np.pad(self.cell_success_, grow)
+                self.cell_failure_ = np.pad(self.cell_failure_, grow)
+            self.cell_of_[p, scene] = cell
         for run, tree in enumerate(self.trees_):
             if len(tree.test) > 1:  # a single leaf routes every scene to leaf 0
                 self.leaf_of_[run, scene] = tree.route(row[None])[0]
@@ -187,6 +212,8 @@ class InducedBatch:
         failure = self.leaf_failure_[self._runs, leaf]
         m, prior = self.prior_strength, self.prior_mean()
         rate = (success + m * prior) / (success + failure + m)
+        if self.partitions:
+            rate = self._averaged_rate(rate, scenes)
         # The scene's own counts, the leaf's rate their prior: what the tree does not
         # separate yet, a scene met often enough does.
         m, own = self.leaf_strength, (self._runs, scenes)
@@ -218,10 +245,54 @@ class InducedBatch:
         self.n_success_[self._runs, actions] += success
         self.n_failure_[self._runs, actions] += ~success
         self.reward_sum_[self._runs, actions] += np.where(success, rewards, 0.0)
+        if self.partitions:
+            cells = self.cell_of_[:, scenes].T  # (R, P)
+            index = (self._runs[:, None], self._parts[None], cells, actions[:, None])
+            self.cell_success_[index] += success[:, None]
+            self.cell_failure_[index] += ~success[:, None]
         self.learned_ += 1
         if self.learned_ >= self.next_refit_:
             self.refit()
             self.next_refit_ = self.learned_ + self.refit_step(self.learned_)
+            if self.partitions:
+                self.weights_ = self.model_weights()
+
+    # -- model averaging --------------------------------------------------------------------
+    def _averaged_rate(self, tree_rate: np.ndarray, scenes: np.ndarray) -> np.ndarray:
+        """The success rate ``(R, A)`` of each run's scene, averaged over the tree and the
+        partitions by their posterior weights."""
+        m, prior = self.prior_strength, self.prior_mean()
+        cells = self.cell_of_[:, scenes].T  # (R, P)
+        success = self.cell_success_[self._runs[:, None], self._parts[None], cells]
+        failure = self.cell_failure_[self._runs[:, None], self._parts[None], cells]
+        rates = (success + m * prior[:, None]) / (success + failure + m)  # (R, P, A)
+        w = self.weights_
+        return w[:, :1] * tree_rate + np.einsum("rp,rpa->ra", w[:, 1:], rates)
+
+    def model_weights(self) -> np.ndarray:
+        """Posterior weight ``(R, 1 + P)`` of the tree and of each partition: the log
+        marginal likelihood of all outcomes less ``split_cost`` per leaf beyond the first
+        (the tree) or ``cell_cost`` per cell beyond the first (a partition)."""
+        m, prior = self.prior_strength, self.prior_mean()
+        alpha, beta = m * prior, m * (1.0 - prior)
+
+        def evidence(s: np.ndarray, f: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+            a, b = alpha[:, None, None], beta[:, None, None]
+            ln = betaln(s + a, f + b) - betaln(a, b)
+            return ln.sum(axis=(-1, -2)), (s + f).any(axis=-1).sum(axis=-1)
+
+        tree, leaves = evidence(self.leaf_success_[:, None], self.leaf_failure_[:, None])
+        parts, cells = evidence(self.cell_success_, self.cell_failure_)
+        score = np.concatenate(
+            [
+                tree - self.split_cost * np.maximum(leaves - 1, 0),
+                parts - self.cell_cost * np.maximum(cells - 1, 0),
+            ],
+            axis=1,
+        )
+        score -= score.max(axis=1, keepdims=True)
+        weight = np.exp(score)
+        return weight / weight.sum(axis=1, keepdims=True)
 
     def refit_step(self, learned: int) -> int:
         """Attempts between refits: ``refit_every`` at first, twice and four times that
@@ -323,6 +394,9 @@ class InducedBatch:
         """Append a solution for every run (a behaviour declared a new one)."""
         for name in ("success_", "failure_", "leaf_success_", "leaf_failure_"):
             setattr(self, name, np.pad(getattr(self, name), ((0, 0), (0, 0), (0, 1))))
+        for name in ("cell_success_", "cell_failure_"):
+            grow = ((0, 0), (0, 0), (0, 0), (0, 1))
+            setattr(self, name, np.pad(getattr(self, name), grow))
         for name in ("n_success_", "n_failure_", "reward_sum_"):
             setattr(self, name, np.pad(getattr(self, name), ((0, 0), (0, 1))))
         self.n_actions += 1

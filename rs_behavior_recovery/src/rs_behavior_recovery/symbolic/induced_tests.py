@@ -133,3 +133,22 @@ def holds_matrix(tests: Sequence[CandidateTest], scenes: Sequence[Sequence[Conce
                 by_concept[concept] = row
             matrix[s] |= row
     return matrix
+
+
+def level_partitions(tests: Sequence[CandidateTest], max_facets: int = 2) -> list[list[int]]:
+    """Per set of at most ``max_facets`` facets, the tests that name one leaf of each: the
+    scenes alike in all of them share a cell (by type: every type its own cell; by type and
+    colour: every coloured type). The facets' ontology levels, as multiway partitions."""
+    facets = list(Facet)
+    partitions = []
+    for size in range(1, max_facets + 1):
+        for chosen in itertools.combinations(facets, size):
+            members = [
+                index
+                for index, test in enumerate(tests)
+                if tuple(p.facet for p in test.predicates) == chosen
+                and all(len(p.leaves) == 1 for p in test.predicates)
+            ]
+            if members:
+                partitions.append(members)
+    return partitions
