@@ -25,9 +25,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--experiences", type=positive_int, default=10_000)
     parser.add_argument("--decisions", type=positive_int, default=2_000)
     parser.add_argument("--seed", type=non_negative_int, default=0)
+    parser.add_argument(
+        "--preset", default="induced", help="of the symbolic recoverer (induced_averaged)"
+    )
     args = parser.parse_args(argv)
-    median = time_recoverer("symbolic.induced", method_config("symbolic/induced"), args)
-    print(f"symbolic.induced.decision_ms,{median:.3f},ms")
+    name = f"symbolic.{args.preset}"
+    median = time_recoverer(name, method_config(f"symbolic/{args.preset}"), args)
+    print(f"{name}.decision_ms,{median:.3f},ms")
     return 0
 
 

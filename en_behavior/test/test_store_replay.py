@@ -127,7 +127,14 @@ def test_a_restarted_learner_makes_exactly_the_choices_of_an_uninterrupted_one(t
 @pytest.mark.parametrize("stop", [1, 57, 150])
 @pytest.mark.parametrize(
     "name",
-    ["ground_truth", "ground_truth_ie", "symbolic", "symbolic_calibrated", "symbolic_induced"],
+    [
+        "ground_truth",
+        "ground_truth_ie",
+        "symbolic",
+        "symbolic_calibrated",
+        "symbolic_induced",
+        "symbolic_induced_averaged",
+    ],
 )
 def test_a_restarted_recoverer_makes_exactly_the_choices_of_an_uninterrupted_one(
     tmp_path, name, stop
@@ -139,8 +146,8 @@ def test_a_restarted_recoverer_makes_exactly_the_choices_of_an_uninterrupted_one
             return registry.create(
                 "ground_truth", {"exploration": {"scheme": "ie"}}, random_state=3
             )
-        if name in ("symbolic_calibrated", "symbolic_induced"):
-            preset = method_config(name.replace("_", "/"))
+        if name.startswith("symbolic_"):
+            preset = method_config(name.replace("_", "/", 1))
             return registry.create("symbolic", preset, random_state=3)
         return registry.create(name, random_state=3)
 

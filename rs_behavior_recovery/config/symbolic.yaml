@@ -20,3 +20,7 @@ split_cost: 3.0               # log marginal-likelihood gain (nats) a split of a
 leaf_strength: 2.0            # weight, in tries, of a leaf's success rate as a scene's prior
 max_depth: 4                  # depth of its trees
 refit_every: 4                # attempts between regrowing the trees (x2, x4, then 1/16 of all)
+level_facets: 0               # 0: the tree alone; 1-4: averaged with the ontology's leaf-level
+                              # partitions of up to that many facets (preset induced_averaged: 2)
+cell_cost: 3.0                # nats such a partition pays per cell beyond one (preset: 0)
+sample_model: false           # each choice draws one model by its weight (preset: true)

@@ -10,7 +10,11 @@ from rs_behavior_recovery.recoverer import Decision, FailureContext
 from rs_behavior_recovery.symbolic.config import load_symbolic_config
 from rs_behavior_recovery.symbolic.files import ONTOLOGY_FILE
 from rs_behavior_recovery.symbolic.induced import InducedBatch
-from rs_behavior_recovery.symbolic.induced_tests import candidate_tests, facet_predicates
+from rs_behavior_recovery.symbolic.induced_tests import (
+    candidate_tests,
+    facet_predicates,
+    level_partitions,
+)
 from rs_util.concepts import Concept, Facet
 from rs_util.input_files import load_yaml
 from rs_util.ontology import Ontology
@@ -129,3 +133,66 @@ def test_a_tree_is_regrown_from_counts_alone_and_routes_every_scene():
     assert root.describe() == "a person is there on the left"
     leaves = batch.leaf_of_[0, : len(ids)]
     assert set(leaves) <= set(batch.trees_[0].leaf)
+
+
+AVERAGED = load_symbolic_config(method_config("symbolic/induced_averaged"))
+
+
+def test_the_level_partitions_are_each_facet_and_pair_of_facets_at_its_leaves():
+    tests = candidate_tests(ONTOLOGY)
+    partitions = level_partitions(tests, 2)
+    assert len(partitions) == 4 + 6  # every facet, every pair of facets
+    by_type = {tests[t].describe() for t in partitions[0]}
+    assert by_type == {"a box is there", "a ball is there", "a person is there"}
+    assert "a red box is there" in {tests[t].describe() for p in partitions for t in p}
+
+
+def best_by_type(scene):
+    """One solution per type of the first thing: a rule of as many cells as types."""
+    kind = scene[0].type if scene else None
+    return {"box": "push", "ball": "continue", "person": "ask"}.get(kind, "alternative_route")
+
+
+def test_one_solution_per_type_is_found_as_one_partition_and_said_with_its_counts():
+    batch = InducedBatch(
+        candidate_tests(ONTOLOGY),
+        n_runs=1,
+        random_state=0,
+        partitions=level_partitions(candidate_tests(ONTOLOGY), 2),
+        cell_cost=0.0,
+    )
+    rng = np.random.default_rng(5)
+    for _ in range(120):
+        scene = [Concept(TYPES[rng.integers(3)], COLOURS[rng.integers(4)], "middle", "nearby")]
+        index = batch.add_scene(scene)
+        action = int(rng.integers(len(OPTIONS)))
+        worked = OPTIONS[action] == best_by_type(scene) and rng.random() < 0.9
+        batch.learn([index], [action], [0.1 if worked else 0.0])
+    assert int(np.argmax(batch.weights_[0])) == 1  # the partition by type, of all models
+    box = batch.add_scene([Concept("box", "green", "middle", "nearby")])  # a new scene
+    rule, successes, tries = batch.explain(0, box, OPTIONS.index("push"))
+    assert rule == "a box is there"
+    assert 0 < successes <= tries
+    choices = [batch.choose(np.array([box])).action[0] for _ in range(50)]
+    assert np.mean([OPTIONS[c] == "push" for c in choices]) >= 0.8
+
+
+def test_the_averaged_learner_decides_the_same_after_a_replay_and_tells_its_rule():
+    rng = np.random.default_rng(1)
+    first = registry.find("symbolic").recoverer(AVERAGED, random_state=7)
+    scenes = [random_scene(rng) for _ in range(150)]
+    decisions = play(first, scenes, np.random.default_rng(2))
+    rewards_rng = np.random.default_rng(2)
+    again = registry.find("symbolic").recoverer(AVERAGED, random_state=7)
+    for scene, decision in zip(scenes, decisions, strict=True):
+        context = FailureContext("enter_room", OPTIONS, observation=[c.to_text() for c in scene])
+        again.learn(
+            context, Decision(decision.solution), reward(decision.solution, scene, rewards_rng)
+        )
+    contexts = [
+        FailureContext("enter_room", OPTIONS, observation=[c.to_text() for c in random_scene(rng)])
+        for _ in range(40)
+    ]
+    chosen = [first.choose(c) for c in contexts]
+    assert [d.solution for d in chosen] == [again.choose(c).solution for c in contexts]
+    assert all(" worked " in d.explanation or "not tried" in d.explanation for d in chosen)

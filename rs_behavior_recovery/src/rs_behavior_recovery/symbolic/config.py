@@ -68,6 +68,9 @@ class SymbolicConfig:
     and colour; ...), each weighed by its marginal likelihood."""
     cell_cost: float = 3.0
     """Induced learner with ``level_facets``: nats a partition pays per cell beyond one."""
+    sample_model: bool = False
+    """Induced learner with ``level_facets``: each choice draws one model by its weight
+    (False: the weighted mean of the models' rates)."""
 
     def __post_init__(self) -> None:
         if not 0.0 <= self.epsilon <= 1.0:
@@ -138,8 +141,16 @@ PRESETS: dict[str, dict] = {
         "representations": "representations_calibrated.yaml",
     },
     "induced": {"learner": SymbolicLearner.INDUCED.value, "prior_strength": 1.0},
+    "induced_averaged": {
+        "learner": SymbolicLearner.INDUCED.value,
+        "prior_strength": 1.0,
+        "level_facets": 2,
+        "cell_cost": 0.0,
+        "sample_model": True,
+    },
 }
 """Named presets of a method (``symbolic/dynamic``, ``symbolic/bayes``; :mod:`.plugin`): all
 representations of 6.3.4 (equation 6.9), or the original one alone (6.2); or all
 representations read by the calibrated learner (``symbolic/calibrated``); or none listed, the
-tests the induced learner makes of the ontology (``symbolic/induced``)."""
+tests the induced learner makes of the ontology (``symbolic/induced``), or those averaged
+with the ontology's leaf-level partitions (``symbolic/induced_averaged``)."""

@@ -98,4 +98,5 @@ def make_induced(
         random_state=random_state,
         partitions=level_partitions(tests, config.level_facets) if config.level_facets else (),
         cell_cost=config.cell_cost,
+        sample_model=config.sample_model,
     )

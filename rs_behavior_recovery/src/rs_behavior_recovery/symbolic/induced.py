@@ -30,11 +30,10 @@ from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
+from scipy.special import betaln
 
 from rs_behavior_recovery.ground_truth.exploration.base import greedy
 from rs_behavior_recovery.solutions import SOLUTIONS
-from scipy.special import betaln
-
 from rs_behavior_recovery.symbolic.calibrated import smoothed_rate, success_reward
 from rs_behavior_recovery.symbolic.induced_tests import CandidateTest
 from rs_util.concepts import Concept, scene_key
@@ -107,6 +106,7 @@ class InducedBatch:
         random_state: Any = None,
         partitions: Sequence[Sequence[int]] = (),
         cell_cost: float = 3.0,
+        sample_model: bool = False,
     ) -> None:
         if not tests:
             raise ValueError("need at least one candidate test")
@@ -147,6 +147,7 @@ class InducedBatch:
         # puts scenes whose tests ``partitions[p]`` hold alike into one cell.
         self.partitions = [np.asarray(tests, dtype=np.int64) for tests in partitions]
         self.cell_cost = float(cell_cost)
+        self.sample_model = bool(sample_model)
         n_parts = len(self.partitions)
         self.cells_: list[dict[bytes, int]] = [{} for _ in range(n_parts)]
         self.cell_of_ = np.zeros((n_parts, 16), dtype=np.int64)
@@ -267,6 +268,9 @@ class InducedBatch:
         failure = self.cell_failure_[self._runs[:, None], self._parts[None], cells]
         rates = (success + m * prior[:, None]) / (success + failure + m)  # (R, P, A)
         w = self.weights_
+        if self.sample_model:  # one model per run, drawn by its weight
+            drawn = (self.rng_.random(self.n_runs)[:, None] > w.cumsum(axis=1)).sum(axis=1)
+            w = np.eye(w.shape[1])[np.minimum(drawn, w.shape[1] - 1)]
         return w[:, :1] * tree_rate + np.einsum("rp,rpa->ra", w[:, 1:], rates)
 
     def model_weights(self) -> np.ndarray:
@@ -401,6 +405,26 @@ class InducedBatch:
             setattr(self, name, np.pad(getattr(self, name), ((0, 0), (0, 1))))
         self.n_actions += 1
         return self.n_actions - 1
+
+    def explain(self, run: int, scene: int, action: int) -> tuple[str, int, int]:
+        """The rule behind a choice and the chosen solution's successes and tries under it:
+        the scene's leaf in the tree, or, where a partition weighs more, the scene's cell
+        of it (``a red box is there``)."""
+        model = int(np.argmax(self.weights_[run]))
+        if model == 0:
+            leaf = int(self.leaf_of_[run, scene])
+            success = int(self.leaf_success_[run, leaf, action])
+            tries = success + int(self.leaf_failure_[run, leaf, action])
+            return self.describe_leaf(run, leaf), success, tries
+        part, cell = model - 1, int(self.cell_of_[model - 1, scene])
+        success = int(self.cell_success_[run, part, cell, action])
+        tries = success + int(self.cell_failure_[run, part, cell, action])
+        tests = self.partitions[part]
+        holds = [self.tests[t].describe() for t in tests[self.holds_[scene, tests]]]
+        if holds:
+            return " and ".join(holds), success, tries
+        fails = [self.tests[t].describe() for t in tests]
+        return f"it is not so that {' or that '.join(fails)}", success, tries
 
     def describe_leaf(self, run: int, leaf: int) -> str:
         """The rule of a leaf: ``a person is there on the left``, with what does not hold."""

@@ -46,14 +46,9 @@ class InducedRecoverer(Recoverer):
         available = self.actions_.available(context.options)[None]
         choice = self.batch_.choose(np.array([scene]), available)
         solution = self.actions_[int(choice.action[0])]
-        leaf = int(choice.leaf[0])
-        rule = self.batch_.describe_leaf(0, leaf)
+        rule, successes, tries = self.batch_.explain(0, scene, int(choice.action[0]))
         explanation = explain_rule(
-            solution,
-            rule,
-            successes=int(choice.successes[0]),
-            tries=int(choice.tries[0]),
-            exploring=bool(choice.exploring[0]),
+            solution, rule, successes=successes, tries=tries, exploring=bool(choice.exploring[0])
         )
         return Decision(solution, explanation, f"induced:{rule}")
 
