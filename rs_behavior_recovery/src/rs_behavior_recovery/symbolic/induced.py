@@ -183,9 +183,9 @@ class InducedBatch:
             code = row[tests].tobytes()
             cell = self.cells_[p].setdefault(code, len(self.cells_[p]))
             if cell == self.cell_success_.shape[2]:
-                grow = ((0, 0), (0, 0), (0, cell), (0, 0))
-                self.cell_success_ = np.pad(self.cell_success_, grow)
-                self.cell_failure_ = np.pad(self.cell_failure_, grow)
+                more = ((0, 0), (0, 0), (0, cell), (0, 0))
+                self.cell_success_ = np.pad(self.cell_success_, more)
+                self.cell_failure_ = np.pad(self.cell_failure_, more)
             self.cell_of_[p, scene] = cell
         for run, tree in enumerate(self.trees_):
             if len(tree.test) > 1:  # a single leaf routes every scene to leaf 0
