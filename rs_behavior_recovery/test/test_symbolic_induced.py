@@ -2,6 +2,7 @@
 with its counts, and the same decisions after a replay of its experiences."""
 
 import numpy as np
+import pytest
 import yaml
 
 from rs_behavior_recovery import registry
@@ -99,13 +100,15 @@ def test_the_rule_of_a_person_on_the_left_is_found_and_said_with_its_counts():
     assert "asking worked" in asked[-1].explanation
 
 
-def test_a_recoverer_taught_the_same_experiences_decides_the_same():
+@pytest.mark.parametrize("preset", ["induced", "induced_averaged"])
+def test_a_recoverer_taught_the_same_experiences_decides_the_same(preset):
+    config = load_symbolic_config(method_config(f"symbolic/{preset}"))
     rng = np.random.default_rng(1)
-    first = registry.find("symbolic").recoverer(INDUCED, random_state=7)
+    first = registry.find("symbolic").recoverer(config, random_state=7)
     scenes = [random_scene(rng) for _ in range(150)]
     decisions = play(first, scenes, np.random.default_rng(2))
     rewards_rng = np.random.default_rng(2)
-    again = registry.find("symbolic").recoverer(INDUCED, random_state=7)
+    again = registry.find("symbolic").recoverer(config, random_state=7)
     for scene, decision in zip(scenes, decisions, strict=True):
         context = FailureContext("enter_room", OPTIONS, observation=[c.to_text() for c in scene])
         again.learn(
@@ -115,9 +118,9 @@ def test_a_recoverer_taught_the_same_experiences_decides_the_same():
     contexts = [
         FailureContext("enter_room", OPTIONS, observation=[c.to_text() for c in s]) for s in later
     ]
-    assert [first.choose(c).solution for c in contexts] == [
-        again.choose(c).solution for c in contexts
-    ]
+    chosen = [first.choose(c) for c in contexts]
+    assert [d.solution for d in chosen] == [again.choose(c).solution for c in contexts]
+    assert all(" worked " in d.explanation or "not tried" in d.explanation for d in chosen)
 
 
 def test_a_tree_is_regrown_from_counts_alone_and_routes_every_scene():
@@ -133,9 +136,6 @@ def test_a_tree_is_regrown_from_counts_alone_and_routes_every_scene():
     assert root.describe() == "a person is there on the left"
     leaves = batch.leaf_of_[0, : len(ids)]
     assert set(leaves) <= set(batch.trees_[0].leaf)
-
-
-AVERAGED = load_symbolic_config(method_config("symbolic/induced_averaged"))
 
 
 def test_the_level_partitions_are_each_facet_and_pair_of_facets_at_its_leaves():
@@ -175,24 +175,3 @@ def test_one_solution_per_type_is_found_as_one_partition_and_said_with_its_count
     assert 0 < successes <= tries
     choices = [batch.choose(np.array([box])).action[0] for _ in range(50)]
     assert np.mean([OPTIONS[c] == "push" for c in choices]) >= 0.8
-
-
-def test_the_averaged_learner_decides_the_same_after_a_replay_and_tells_its_rule():
-    rng = np.random.default_rng(1)
-    first = registry.find("symbolic").recoverer(AVERAGED, random_state=7)
-    scenes = [random_scene(rng) for _ in range(150)]
-    decisions = play(first, scenes, np.random.default_rng(2))
-    rewards_rng = np.random.default_rng(2)
-    again = registry.find("symbolic").recoverer(AVERAGED, random_state=7)
-    for scene, decision in zip(scenes, decisions, strict=True):
-        context = FailureContext("enter_room", OPTIONS, observation=[c.to_text() for c in scene])
-        again.learn(
-            context, Decision(decision.solution), reward(decision.solution, scene, rewards_rng)
-        )
-    contexts = [
-        FailureContext("enter_room", OPTIONS, observation=[c.to_text() for c in random_scene(rng)])
-        for _ in range(40)
-    ]
-    chosen = [first.choose(c) for c in contexts]
-    assert [d.solution for d in chosen] == [again.choose(c).solution for c in contexts]
-    assert all(" worked " in d.explanation or "not tried" in d.explanation for d in chosen)
