@@ -16,6 +16,9 @@
   <!-- Frames kept waiting: 1, the newest only (a live camera); a bag played at the camera's
        rate keeps every frame with at least as many as it has (docs/perception.md). -->
   <arg name="queue" default="1"/>
+  <!-- Frames perceived at once, published in the order they came: 1, one at a time; 2 keeps
+       up with a Kinect's 30 Hz in the object stage on two cores (docs/perception.md). -->
+  <arg name="workers" default="1"/>
   <!-- Wall seconds to wait for a templates file written after the start (beside teaching). -->
   <arg name="wait_for_templates" default="0.0"/>
 
@@ -26,6 +29,7 @@
     <param name="config" value="$(arg config)"/>
     <param name="reference_frame" value="$(arg reference_frame)"/>
     <param name="queue" value="$(arg queue)"/>
+    <param name="workers" value="$(arg workers)"/>
     <param name="wait_for_templates" value="$(arg wait_for_templates)"/>
     <remap from="camera" to="$(arg camera)"/>
     <remap from="symbols" to="$(arg symbols)"/>

@@ -2,6 +2,7 @@
 
 import math
 import threading
+import time
 
 import numpy as np
 import pytest
@@ -14,7 +15,7 @@ from rs_symbol_grounding.messages import (
     frame_from_images,
     transform_matrix,
 )
-from rs_symbol_grounding.node import LatestFrame
+from rs_symbol_grounding.node import MAX_WORKERS, InOrder, LatestFrame, read_config
 
 H, W = 6, 8
 
@@ -185,6 +186,27 @@ def test_a_mailbox_of_several_slots_gives_every_frame_in_order_until_it_is_full(
     assert box.take(timeout=0.01) is None
 
 
+def test_workers_finish_the_items_in_the_order_they_were_taken():
+    box = LatestFrame(capacity=100)
+    for n in range(40):
+        box.put(n)
+    order, finished = InOrder(box), []
+
+    def work():
+        while (taken := order.take(timeout=0.0)) is not None:
+            ticket, item = taken
+            time.sleep(0.001 * ((item * 7) % 5))  # later items often done first
+            with order.turn(ticket):
+                finished.append(item)
+
+    workers = [threading.Thread(target=work) for _ in range(4)]
+    for worker in workers:
+        worker.start()
+    for worker in workers:
+        worker.join(10.0)
+    assert finished == list(range(40))
+
+
 def test_a_transform_becomes_the_matrix_of_its_rotation_and_translation():
     t = Transform()
     t.translation.x, t.translation.y, t.translation.z = 1.0, 2.0, 3.0
@@ -194,3 +216,11 @@ def test_a_transform_becomes_the_matrix_of_its_rotation_and_translation():
     t.rotation.w = t.rotation.z = 0.0
     with pytest.raises(FrameError, match="invalid rotation"):
         transform_matrix(t)
+
+
+def test_workers_are_one_by_default_and_a_count_out_of_range_is_refused_naming_it():
+    assert read_config({}, "/symbol_perception").workers == 1
+    assert read_config({"workers": 2}, "/symbol_perception").workers == 2
+    for bad in (0, -1, MAX_WORKERS + 1):
+        with pytest.raises(ValueError, match=f"workers.*must be 1 to {MAX_WORKERS}"):
+            read_config({"workers": bad}, "/symbol_perception")

@@ -13,6 +13,8 @@ put the newest frame into a one-slot mailbox and a worker perceives whatever is 
 it is free: frames in between are dropped (``dropped``), and a frame older than
 ``~max_age`` seconds when the worker takes it is dropped as stale. ``~queue`` > 1 keeps that
 many frames waiting, oldest first: a bag played at the camera's rate, every frame perceived.
+``~workers`` > 1 perceives that many frames at once (the core releases the GIL), each with
+the symbols one worker gives it, published in the order the frames came (`InOrder`).
 Properties are read in ``~reference_frame`` (tf from the camera's optical frame at the
 frame's stamp): ``base_link`` by default; ``entrance`` in the simulator and on replay, where
 left, middle and right mean what they mean in the ground truth.
@@ -31,12 +33,13 @@ naming no file is one FATAL line, and exit status 2.
 from __future__ import annotations
 
 import collections
+import contextlib
 import dataclasses
 import enum
 import gc
 import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -54,7 +57,7 @@ from .messages import (
     frame_from_images,
     transform_matrix,
 )
-from .node_timing import StageTimes
+from .node_timing import FrameClock, StageTimes
 from .perception import DepthImageError, DepthProblem, FrameTooSmallError, depth_problem
 from .pipeline import SymbolPerception
 
@@ -67,6 +70,10 @@ older than the last."""
 CAMERA_TRANSPORT = {"buff_size": IMAGE_BUFFER, "tcp_nodelay": True}
 """How the camera topics are read: whole frames, and no Nagle delay of a frame's last
 segment."""
+
+
+MAX_WORKERS = 16
+"""The most ``~workers``: more threads than a robot's cores only wait for each other."""
 
 
 class InputKind(enum.Enum):
@@ -103,6 +110,11 @@ class NodeConfig:
     """Frames kept waiting for the worker, oldest first: 1 keeps only the newest (a live
     camera: perception is never behind); a recorded bag played at the camera's rate keeps
     every frame with as many as it has (each perceived, later than it came)."""
+    workers: int = 1
+    """Threads perceiving frames at once, each its own frame (the core works without the
+    GIL), their symbols published in the order the frames came: 1 perceives one frame at a
+    time; 2 on a two-core machine keeps up with a camera whose frames take a core longer
+    than its frame period (a Kinect's 30 Hz in the object stage, docs/perception.md)."""
 
 
 class LatestFrame:
@@ -139,6 +151,65 @@ class LatestFrame:
             self._ready.notify_all()
 
 
+class InOrder:
+    """Items of a mailbox perceived by several workers and finished in the order they were
+    taken: `take` hands out the oldest item with its ticket (0, 1, ...), ``with
+    turn(ticket)`` waits until every earlier ticket's turn has ended. Every ticket taken
+    must have its turn, or the later ones wait for ever."""
+
+    def __init__(self, mailbox: LatestFrame) -> None:
+        self._mailbox = mailbox
+        self._taking = threading.Lock()
+        self._turns = threading.Condition()
+        self._issued = 0
+        self._serving = 0
+
+    def take(self, timeout: float | None = None) -> tuple[int, Any] | None:
+        """(ticket, the oldest waiting item), or None after `timeout` or the mailbox's
+        `close`."""
+        with self._taking:
+            item = self._mailbox.take(timeout)
+            if item is None:
+                return None
+            ticket = self._issued
+            self._issued += 1
+        return ticket, item
+
+    @contextlib.contextmanager
+    def turn(self, ticket: int) -> Iterator[None]:
+        with self._turns:
+            self._turns.wait_for(lambda: self._serving == ticket)
+        try:
+            yield
+        finally:
+            with self._turns:
+                self._serving += 1
+                self._turns.notify_all()
+
+
+@dataclasses.dataclass
+class Outcome:
+    """What perceiving one item gave: its symbols' message, or why it has none (one of the
+    other fields)."""
+
+    message: Any = None
+    concepts: int = 0
+    clock: FrameClock | None = None
+    error: str | None = None
+    """The frame could not be read or perceived (`error_text`)."""
+    unreadable: DepthProblem | None = None
+    too_small: tuple[tuple[int, ...], FrameTooSmallError] | None = None
+    stale_age: float = 0.0
+    """Without a message and any other reason: stale, this many seconds old."""
+
+
+def error_text(error: Exception) -> str:
+    """How a frame's error is logged: its message, with its type when unexpected."""
+    if isinstance(error, (FrameError, ValueError, RuntimeError)):
+        return str(error)
+    return f"unexpected {type(error).__name__}: {error}"
+
+
 @dataclasses.dataclass
 class Counters:
     """What became of the frames the node received."""
@@ -167,6 +238,8 @@ class SymbolPerceptionNode:
         self.sentence = sentence
         """Concepts -> the sentence they read as."""
         self.mailbox = LatestFrame(config.queue)
+        self.order = InOrder(self.mailbox)
+        """The workers take items in the order received and finish them in that order."""
         self.counters = Counters()
         self._info: Any = None
         """The newest camera info (``~input: cloud``)."""
@@ -216,8 +289,12 @@ class SymbolPerceptionNode:
                 buff_size=4 * IMAGE_BUFFER,
                 tcp_nodelay=True,
             )
-        self.worker = threading.Thread(target=self._work, name="symbol_perception", daemon=True)
-        self.worker.start()
+        self.workers = [
+            threading.Thread(target=self._work, name=f"symbol_perception_{k}", daemon=True)
+            for k in range(self.config.workers)
+        ]
+        for worker in self.workers:
+            worker.start()
         rospy.on_shutdown(self.mailbox.close)
 
     # -- callbacks: only cache (no perception here) -------------------------------------------
@@ -235,54 +312,50 @@ class SymbolPerceptionNode:
             info = self._info
         self.mailbox.put(("cloud", cloud, info))
 
-    # -- the worker ---------------------------------------------------------------------------
+    # -- the workers --------------------------------------------------------------------------
     def _work(self) -> None:
         import rospy
 
         while not rospy.is_shutdown():
-            item = self.mailbox.take(timeout=0.5)
-            if item is None:
+            taken = self.order.take(timeout=0.5)
+            if taken is None:
                 continue
+            ticket, item = taken
             try:
-                self.process(item)
-            except (FrameError, ValueError, RuntimeError) as error:
-                self.counters.errors += 1
-                rospy.logerr("%s: frame dropped: %s", rospy.get_name(), error)
+                outcome = self.perceive(item)
             except Exception as error:  # the node must survive whatever a frame holds
-                self.counters.errors += 1
-                rospy.logerr(
-                    "%s: frame dropped: unexpected %s: %s",
-                    rospy.get_name(),
-                    type(error).__name__,
-                    error,
-                )
+                outcome = Outcome(error=error_text(error))
+            with self.order.turn(ticket):
+                try:
+                    self.finish(outcome)
+                except Exception as error:
+                    self.counters.errors += 1
+                    rospy.logerr("%s: frame dropped: %s", rospy.get_name(), error_text(error))
 
     def process(self, item: tuple[Any, ...]) -> bool:
         """Perceive one mailbox item and publish its symbols; False if it was stale or its
         depth unreadable."""
+        return self.finish(self.perceive(item))
+
+    def perceive(self, item: tuple[Any, ...]) -> Outcome:
+        """The work of one mailbox item (any worker, in parallel with the others): its
+        symbols as a message, or why it has none. Counting, logging and publishing are
+        `finish`'s, in the order the items were received."""
         import rospy
 
         clock = self.times.frame()
         try:
             frame = self.frame(item)
         except (DepthFrameError, DepthImageError) as error:
-            return self._unreadable(error.problem)
+            return Outcome(unreadable=error.problem)
         clock.lap("conversion")
         age = (rospy.Time.now() - frame.header.stamp).to_sec()
         clock.add("waiting", 1000.0 * age)
         if age > self.config.max_age:
-            self.counters.stale += 1
-            rospy.logwarn_throttle(
-                5.0,
-                "%s: dropped a stale frame (%.2f s old, ~max_age %.2f)",
-                rospy.get_name(),
-                age,
-                self.config.max_age,
-            )
-            return False
+            return Outcome(stale_age=age)
         problem = depth_problem(frame.depth, self.perception.config)
         if problem is not None:
-            return self._unreadable(problem)
+            return Outcome(unreadable=problem)
         clock.lap("checks")
         camera_pose = self.camera_pose(frame)
         clock.lap("transform")
@@ -291,16 +364,45 @@ class SymbolPerceptionNode:
                 frame.rgb, frame.depth, frame.intrinsics, camera_pose=camera_pose
             )
         except FrameTooSmallError as error:
-            return self._too_small(frame.depth.shape, error)
+            return Outcome(too_small=(frame.depth.shape, error))
         clock.lap("perception")
         header = type(frame.header)(
             stamp=frame.header.stamp, frame_id=self.config.reference_frame or frame.header.frame_id
         )
-        self.publisher.publish(representation_msg(concepts, header, self.sentence(concepts)))
+        message = representation_msg(concepts, header, self.sentence(concepts))
+        clock.lap("message")
+        return Outcome(message=message, concepts=len(concepts), clock=clock)
+
+    def finish(self, outcome: Outcome) -> bool:
+        """Publish an item's symbols or count why it has none; True if published."""
+        import rospy
+
+        if outcome.error is not None:
+            self.counters.errors += 1
+            rospy.logerr("%s: frame dropped: %s", rospy.get_name(), outcome.error)
+            return False
+        if outcome.unreadable is not None:
+            return self._unreadable(outcome.unreadable)
+        if outcome.too_small is not None:
+            return self._too_small(*outcome.too_small)
+        if outcome.message is None:
+            self.counters.stale += 1
+            rospy.logwarn_throttle(
+                5.0,
+                "%s: dropped a stale frame (%.2f s old, ~max_age %.2f)",
+                rospy.get_name(),
+                outcome.stale_age,
+                self.config.max_age,
+            )
+            return False
+        clock = outcome.clock
+        assert clock is not None  # a message has its clock
+        clock.lap("order")
+        self.publisher.publish(outcome.message)
         clock.lap("publish")
         clock.done()
         self.counters.published += 1
-        rospy.logdebug("%s: %d concepts; %s", rospy.get_name(), len(concepts), clock.text())
+        rospy.logdebug("%s: %d concepts; %s", rospy.get_name(), outcome.concepts, clock.text())
         return True
 
     def _unreadable(self, problem: DepthProblem) -> bool:
@@ -396,6 +498,8 @@ def read_config(parameters: dict[str, Any], where: str) -> NodeConfig:
 def _check(key: str, value: Any) -> None:
     if key == "queue" and value < 1:
         raise ValueError("must be at least 1 (1: only the newest frame)")
+    if key == "workers" and not 1 <= value <= MAX_WORKERS:
+        raise ValueError(f"must be 1 to {MAX_WORKERS} (1: one frame at a time)")
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -19,9 +19,19 @@ import time
 
 import numpy as np
 
-STAGES: tuple[str, ...] = ("waiting", "conversion", "checks", "transform", "perception", "publish")
-"""A frame's stages in the node: ``waiting`` from its stamp until the worker took it (ROS
-time: the transport, the synchroniser and the mailbox), then the worker's own."""
+STAGES: tuple[str, ...] = (
+    "waiting",
+    "conversion",
+    "checks",
+    "transform",
+    "perception",
+    "message",
+    "order",
+    "publish",
+)
+"""A frame's stages in the node: ``waiting`` from its stamp until a worker took it (ROS
+time: the transport, the synchroniser and the mailbox), then the worker's own; ``order``
+is the wait for the earlier frames' symbols to go out (``~workers`` > 1)."""
 
 KEPT = 3000
 """Frames whose laps are kept for the medians (the newest: two minutes at 25 Hz, under 1 MB)."""
@@ -63,7 +73,7 @@ class StageTimes:
         }
         self.frames = 0
         self.worker_cpu = 0.0
-        """CPU seconds of the worker thread in the frames it perceived."""
+        """CPU seconds of the worker threads in the frames they perceived."""
         self._process_cpu = time.process_time()
 
     def frame(self) -> FrameClock:
@@ -86,6 +96,6 @@ class StageTimes:
         return (
             f"{parts} ms (medians of the newest {min(self.frames, KEPT)} frames); CPU "
             f"{1000.0 * process / self.frames:.1f} ms per perceived frame, of which the "
-            f"worker {1000.0 * self.worker_cpu / self.frames:.1f} ms (the rest: receiving "
+            f"workers {1000.0 * self.worker_cpu / self.frames:.1f} ms (the rest: receiving "
             "and synchronising every frame)"
         )

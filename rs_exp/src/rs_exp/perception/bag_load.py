@@ -1,7 +1,8 @@
 """The ``symbol_perception`` node on a real camera's bag played at its rate: what it keeps up
 with, and its CPU per frame.
 
-    nice -n 10 .venv/bin/python tools/benchmark_real_camera.py [--repeat 7] [--repeats 3]
+    nice -n 10 .venv/bin/python tools/benchmark_real_camera.py [--repeat 7] [--repeats 3] \
+        [--workers 1,2]
 
 The bag is mOSD's organised test frames (`camera_bag`, 30 Hz, ``--repeat`` times over), the
 templates those of ``rs_exp/test/data/mosd_lessons.yaml`` (`teach`), the node's profile
@@ -16,6 +17,10 @@ out). Two modes of the node:
   symbols per second from the first frame out to the last symbols (the node's throughput
   when it never idles), and that none is lost.
 
+Each mode runs with each of ``--workers`` (the node's ``~workers``): with one the node is
+pinned to ``--core`` and the player to the other, with more the node and the player share
+both cores (the node's workers perceive frames at once).
+
 Per run the node's CPU milliseconds per published frame (its process, all threads, /proc)
 and its own closing lines (stage medians, worker CPU); with ``--repeats`` the median of each
 figure. A benchmark, not a test: the figures depend on the machine and its load.
@@ -23,6 +28,7 @@ figure. A benchmark, not a test: the figures depend on the machine and its load.
 
 from __future__ import annotations
 
+import argparse
 import dataclasses
 import multiprocessing
 import os
@@ -51,6 +57,7 @@ MODES = {"queue 1": 1, "queue all": 0}
 @dataclasses.dataclass
 class Run:
     mode: str
+    workers: int
     sent: int
     send_rate_hz: float
     published: int
@@ -62,15 +69,16 @@ class Run:
 
     def line(self) -> str:
         return (
-            f"{self.mode}: sent {self.sent} at {self.send_rate_hz:.1f} Hz, published "
-            f"{self.published} ({self.sent - self.published} dropped), "
+            f"{self.mode}, workers {self.workers}: sent {self.sent} at "
+            f"{self.send_rate_hz:.1f} Hz, published {self.published} "
+            f"({self.sent - self.published} dropped), "
             f"{self.symbols_per_s:.1f} symbols/s, {self.cpu_ms_per_frame:.1f} CPU ms per "
             f"published frame, load {self.load:.1f}"
         )
 
 
 def listen_and_play(
-    bag: Path, frames: int, node_pid: int, queue_all: bool, core: int
+    bag: Path, frames: int, node_pid: int, queue_all: bool, cores: set[int]
 ) -> dict[str, Any]:
     """In a process of its own (rospy joins one master once): play the bag, time the frames
     going out and the symbols coming in."""
@@ -106,11 +114,11 @@ def listen_and_play(
     # rosbag play drops the oldest of more than --queue messages waiting for a subscriber
     # (default 100): a node behind by more loses frames before it hears them.
     player += [f"--queue={max(100, frames)}"]
-    subprocess.run(  # on the other core; once each topic is connected, and a second more
+    subprocess.run(  # on `cores`; once each topic is connected, and a second more
         player,
         check=True,
         stdout=subprocess.DEVNULL,
-        preexec_fn=lambda: os.sched_setaffinity(0, {core}),
+        preexec_fn=lambda: os.sched_setaffinity(0, cores),
     )
     # Until every frame is answered (queue all), or no symbols came for QUIET seconds.
     while True:
@@ -136,25 +144,28 @@ def listen_and_play(
     }
 
 
-def _child(bag: Path, frames: int, pid: int, queue_all: bool, core: int, sender: Any) -> None:
-    sender.send(listen_and_play(bag, frames, pid, queue_all, core))
+def _child(bag: Path, frames: int, pid: int, queue_all: bool, cores: set[int], sender: Any) -> None:
+    sender.send(listen_and_play(bag, frames, pid, queue_all, cores))
 
 
-def run_once(mode: str, bag: Path, frames: int, templates: Path, core: int) -> Run:
+def run_once(mode: str, workers: int, bag: Path, frames: int, templates: Path, core: int) -> Run:
     load = os.getloadavg()[0]
     queue = MODES[mode] or frames
     parameters = [
         f"_config:={package_path(*teach.PROFILE)}",
         f"_queue:={queue}",
+        f"_workers:={workers}",
     ]
+    # One worker: the node on its core, the player on the other; more: both share both.
+    node_cores, player_cores = (str(core), {1 - core}) if workers == 1 else ("0,1", {0, 1})
     if queue > 1:  # a frame waits up to the bag's length (its clock) to be perceived
         parameters.append("_max_age:=1000000.0")
     with tempfile.TemporaryDirectory(prefix="bag_load_") as folder:
-        graph = Graph(Path(folder), templates, core, "", parameters, sim_time=True)
+        graph = Graph(Path(folder), templates, node_cores, "", parameters, sim_time=True)
         try:
             context = multiprocessing.get_context("fork")
             receiver, sender = context.Pipe(duplex=False)
-            args = (bag, frames, graph.node.pid, MODES[mode] == 0, 1 - core, sender)
+            args = (bag, frames, graph.node.pid, MODES[mode] == 0, player_cores, sender)
             process = context.Process(target=_child, args=args, daemon=True)
             process.start()
             sender.close()
@@ -166,7 +177,17 @@ def run_once(mode: str, bag: Path, frames: int, templates: Path, core: int) -> R
     if result is None:
         raise SystemExit(f"benchmark_real_camera: the {mode} run gave no figures")
     load = max(load, os.getloadavg()[0])
-    return Run(mode, load=load, counters=report["counters"], stages=report["stages"], **result)
+    return Run(
+        mode, workers, load=load, counters=report["counters"], stages=report["stages"], **result
+    )
+
+
+def worker_counts(text: str) -> tuple[int, ...]:
+    """``1,2`` as (1, 2): each a count of workers, 1 or more."""
+    counts = tuple(int(part) if part.strip().isdigit() else 0 for part in text.split(","))
+    if not all(counts):
+        raise argparse.ArgumentTypeError(f"not counts of workers of 1 or more: {text!r}")
+    return counts
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -180,6 +201,9 @@ def _main(argv: list[str]) -> None:
     parser.add_argument("--repeats", type=positive_int, default=3, help="runs per mode")
     parser.add_argument("--rate", type=float, default=camera_bag.KINECT_RATE)
     parser.add_argument("--core", type=int, default=0, choices=(0, 1), help="the node's core")
+    parser.add_argument(
+        "--workers", type=worker_counts, default=(1, 2), help="the node's ~workers, e.g. 1,2"
+    )
     args = parser.parse_args(argv)
     frames, skipped = load_split(args.data, "test")
     with tempfile.TemporaryDirectory(prefix="benchmark_real_camera_") as folder:
@@ -191,20 +215,21 @@ def _main(argv: list[str]) -> None:
             f"benchmark_real_camera: {len(stamps)} frames ({len(frames)} mOSD test frames, "
             f"{', '.join(skipped)} unorganised, x{args.repeat}) at {args.rate:g} Hz"
         )
-        runs: dict[str, list[Run]] = {m: [] for m in MODES}
+        runs: dict[tuple[str, int], list[Run]] = {(m, w): [] for w in args.workers for m in MODES}
         for _ in range(args.repeats):
-            for mode in MODES:
-                run = run_once(mode, bag, len(stamps), templates, args.core)
-                runs[mode].append(run)
+            for mode, workers in runs:
+                run = run_once(mode, workers, bag, len(stamps), templates, args.core)
+                runs[mode, workers].append(run)
                 print(f"  {run.line()}\n    node: {run.counters}\n    stages: {run.stages}")
-    for mode, done in runs.items():
+    for (mode, workers), done in runs.items():
         median = {
             f: statistics.median(getattr(r, f) for r in done)
             for f in ("send_rate_hz", "published", "symbols_per_s", "cpu_ms_per_frame", "load")
         }
         m = median
         print(
-            f"median of {len(done)}, {mode}: sent {done[0].sent} at {m['send_rate_hz']:.1f} Hz, "
+            f"median of {len(done)}, {mode}, workers {workers}: sent {done[0].sent} at "
+            f"{m['send_rate_hz']:.1f} Hz, "
             f"published {m['published']:g}, {m['symbols_per_s']:.1f} symbols/s, "
             f"{m['cpu_ms_per_frame']:.1f} CPU ms per published frame, load {m['load']:.1f}"
         )

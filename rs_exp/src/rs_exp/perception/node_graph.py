@@ -72,7 +72,7 @@ class Graph:
         self,
         folder: Path,
         templates: Path,
-        core: int,
+        core: int | str,
         reference_frame: str = "",
         parameters: Sequence[str] = (),
         sim_time: bool = False,
