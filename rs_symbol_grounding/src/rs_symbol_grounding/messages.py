@@ -156,21 +156,22 @@ def depth_image(msg: Any) -> np.ndarray:
     encoding = msg.encoding.upper()
     if encoding in ("16UC1", "MONO16"):
         millimetres = _pixels(msg, "depth", 1, np.uint16)[:, :, 0]
+        none = millimetres == 0
+        if none.all():  # every pixel 0, no return
+            raise DepthFrameError(DepthProblem.NOT_POSITIVE)
         depth = np.divide(millimetres, np.float32(1000.0), dtype=np.float32)
-        depth[millimetres == 0] = np.nan
-    elif encoding == "32FC1":
-        depth = _pixels(msg, "depth", 1, np.float32)[:, :, 0].astype(np.float32)
-        problem = depth_problem(depth, PerceptionConfig().plain())
-        if problem is not None:
-            raise DepthFrameError(problem)
-        depth[~np.isfinite(depth) | (depth <= 0)] = np.nan
-    else:
+        depth[none] = np.nan
+        return depth
+    if encoding != "32FC1":
         raise FrameError(
             f"depth image has encoding {msg.encoding!r}; expected 16UC1 "
             "(millimetres) or 32FC1 (metres)"
         )
-    if not np.isfinite(depth).any():  # 16UC1: every pixel 0, no return
-        raise DepthFrameError(DepthProblem.NOT_POSITIVE)
+    depth = _pixels(msg, "depth", 1, np.float32)[:, :, 0].astype(np.float32)
+    problem = depth_problem(depth, PerceptionConfig().plain())
+    if problem is not None:
+        raise DepthFrameError(problem)
+    depth[~np.isfinite(depth) | (depth <= 0)] = np.nan
     return depth
 
 
