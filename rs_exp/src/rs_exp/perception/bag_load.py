@@ -63,6 +63,9 @@ class Run:
     published: int
     symbols_per_s: float
     cpu_ms_per_frame: float
+    cores: float
+    """The node's CPU seconds per second of the run's window: how many cores it had (at
+    most 1 with one worker); with ``queue all`` symbols/s = cores x 1000 / CPU ms."""
     load: float
     counters: str
     stages: str
@@ -73,7 +76,7 @@ class Run:
             f"{self.send_rate_hz:.1f} Hz, published {self.published} "
             f"({self.sent - self.published} dropped), "
             f"{self.symbols_per_s:.1f} symbols/s, {self.cpu_ms_per_frame:.1f} CPU ms per "
-            f"published frame, load {self.load:.1f}"
+            f"published frame on {self.cores:.2f} cores, load {self.load:.1f}"
         )
 
 
@@ -141,6 +144,7 @@ def listen_and_play(
         "published": len(answered),
         "symbols_per_s": len(answered) / window if window > 0 else float("nan"),
         "cpu_ms_per_frame": 1000.0 * cpu / len(answered) if answered else float("nan"),
+        "cores": cpu / window if window > 0 else float("nan"),
     }
 
 
@@ -224,12 +228,20 @@ def _main(argv: list[str]) -> None:
     for (mode, workers), done in runs.items():
         median = {
             f: statistics.median(getattr(r, f) for r in done)
-            for f in ("send_rate_hz", "published", "symbols_per_s", "cpu_ms_per_frame", "load")
+            for f in (
+                "send_rate_hz",
+                "published",
+                "symbols_per_s",
+                "cpu_ms_per_frame",
+                "cores",
+                "load",
+            )
         }
         m = median
         print(
             f"median of {len(done)}, {mode}, workers {workers}: sent {done[0].sent} at "
             f"{m['send_rate_hz']:.1f} Hz, "
             f"published {m['published']:g}, {m['symbols_per_s']:.1f} symbols/s, "
-            f"{m['cpu_ms_per_frame']:.1f} CPU ms per published frame, load {m['load']:.1f}"
+            f"{m['cpu_ms_per_frame']:.1f} CPU ms per published frame on {m['cores']:.2f} "
+            f"cores, load {m['load']:.1f}"
         )
