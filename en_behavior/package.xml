@@ -18,6 +18,7 @@
        goals, requests and messages from YAML (genpy). -->
   <exec_depend>actionlib</exec_depend>
   <exec_depend>actionlib_msgs</exec_depend>
+  <exec_depend>move_base_msgs</exec_depend>
   <exec_depend>genpy</exec_depend>
   <!-- A py_trees Fallback that learns the order of its recoveries (learned_fallback). -->
   <exec_depend>python3-py-trees-pip</exec_depend>

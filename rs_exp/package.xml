@@ -19,6 +19,7 @@
   <exec_depend>rs_symbol_grounding</exec_depend>
   <!-- The speech round trip of the report. -->
   <exec_depend>rs_speech</exec_depend>
+  <exec_depend>en_nav</exec_depend>
   <!-- The dataset world and the replay (dataset_world, replay_perception.launch). -->
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>sensor_msgs</exec_depend>

@@ -22,7 +22,7 @@ add_message_files(FILES
   Heard.msg
   Spoken.msg
 )
-add_service_files(FILES GetStatistics.srv)
+add_service_files(FILES GetStatistics.srv NextAttempt.srv)
 # Recoveries served as actions (push, ask, alternative_route: rita_sim's servers).
 add_action_files(FILES Recovery.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)

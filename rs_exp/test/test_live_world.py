@@ -288,3 +288,41 @@ def test_with_speech_a_person_hears_the_spoken_ask_through_the_recogniser():
     assert world.hear("I will push, because a box blocks the entrance.") == []
     report, _ = recover(world, "ask")
     assert report.state is FINISHED and report.behaviour is WorldBehaviour.ENTER_ROOM
+
+
+def test_an_attempt_staged_for_move_base_fails_and_ends_with_its_results(world):
+    """`~next_attempt` builds the failure and puts RITA at its start; move_base's abort is
+    the failure (the event names the brain's instance, with the label), the first goal after
+    it is the choice to continue, and that goal's end is the outcome."""
+    world.next_attempt = first_attempt_with(world, "ball")
+    world.stage(7, "2")
+    episode = world.episode
+    assert episode.entrance == "south" and episode.label == "ball" and "ball" in world.sim.obstacles
+    start, stand = world.sim.robot_pose(), world.layout.stand_pose(1)
+    assert math.dist((start.x, start.y), (stand.x, stand.y)) < 2.0, "near the south stand pose"
+    world.navigation_ended(False, True, "blocked: something 0.81 m ahead stayed in the way")
+    notice = next(item for item in world.take_outbox() if isinstance(item, FailureNotice))
+    assert (notice.id, notice.label, notice.best) == (7, "ball", "push")
+    assert notice.parameters == {"entrance": "2"} and episode.failed_at == world.now
+    world.navigation_ended(False, True, "blocked: again")  # a second abort: no new failure
+    assert not any(isinstance(item, FailureNotice) for item in world.take_outbox())
+    assert episode.chosen is None and episode.success is None
+    world.navigation_started()
+    world.navigation_ended(True, False, "arrived")
+    assert episode.chosen == "continue" and episode.success is True
+
+
+def test_a_recovery_after_a_staged_failure_is_the_choice_and_a_preempted_goal_tells_nothing(world):
+    world.next_attempt = first_attempt_with(world, "box")
+    world.stage(7, "south")
+    world.navigation_ended(False, False, "")  # preempted before the failure
+    assert world.episode.failed_at is None
+    world.navigation_ended(False, True, "blocked: ...")
+    send(world, 100, "push", "start", {"entrance": "2"})
+    assert world.episode.chosen == "push"
+    send(world, 100, "push", "cancel", {})
+    world.navigation_started()  # the resumed task's goal: the choice stays push
+    world.navigation_ended(False, True, "blocked: ...")
+    assert world.episode.chosen == "push" and world.episode.success is False
+    with pytest.raises(ValueError, match="unknown entrance"):
+        world.stage(8, "north")

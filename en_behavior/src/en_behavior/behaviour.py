@@ -20,6 +20,7 @@ from typing import Any
 from en_behavior.clock import Clock
 from en_behavior.memory import Memory
 from en_behavior.state import BehaviourState
+from rs_behavior_recovery.recoverer import FailureStatus
 
 
 @dataclasses.dataclass(frozen=True)
@@ -32,6 +33,8 @@ class Failure:
     """When the failure happened, in seconds of the brain's clock."""
     label: str | None = None
     """Ground-truth failure state, when the world tells it (thesis 4)."""
+    status: FailureStatus | None = None
+    """What the server said, for a behaviour carried out as an action goal."""
 
 
 class Behaviour:
@@ -152,10 +155,16 @@ class Behaviour:
         """End well (at ``stamp``, default now); running sub-behaviours are cancelled."""
         self._end(BehaviourState.FINISHED, stamp)
 
-    def fail(self, reason: str, label: str | None = None, stamp: float | None = None) -> None:
+    def fail(
+        self,
+        reason: str,
+        label: str | None = None,
+        stamp: float | None = None,
+        status: FailureStatus | None = None,
+    ) -> None:
         """End badly with ``reason`` (``failed(reason)``); running sub-behaviours are cancelled."""
         ended_at = self._end(BehaviourState.FAILED, stamp)
-        self.failure = Failure(reason=reason, stamp=ended_at, label=label)
+        self.failure = Failure(reason=reason, stamp=ended_at, label=label, status=status)
 
     # -- sub-behaviours ------------------------------------------------------------------
     def start_child(self, child: Behaviour) -> Behaviour:

@@ -42,6 +42,7 @@ from en_behavior.config import ConfigError, load_config
 from en_behavior.experience import ExperienceStore, describe
 from en_behavior.failure_handling import FailureHandler
 from en_behavior.memory import Memory
+from en_behavior.ros_action_executor import ActionExecutor
 from en_behavior.ros_executor import TopicExecutor
 from en_behavior.ros_hearing import HearingCache
 from en_behavior.ros_perception import PerceptionCache
@@ -213,7 +214,20 @@ def main(argv: list[str] | None = None) -> None:
                 error,
             )
             raise SystemExit(2) from error
-    executor = TopicExecutor()
+    navigation = config.navigation
+    executor: TopicExecutor | ActionExecutor
+    if navigation.executor == "actions":
+        executor = ActionExecutor(
+            config.task.behaviour,
+            navigation.goals,
+            navigation.frame,
+            navigation.move_base,
+            navigation.recovery_ns,
+            navigation.world,
+            navigation.label_wait,
+        )
+    else:
+        executor = TopicExecutor()
     perception = PerceptionCache(config.perception_sources)
     heard_key = "symbols" if "+" in config.observation_key else config.observation_key
     hearing = HearingCache(config.hearing_topic, handler, heard_key, config.advice_age)
@@ -232,7 +246,10 @@ def main(argv: list[str] | None = None) -> None:
     # ... setup() creates the middleware ...
     try:
         reporter.setup()
-        executor.setup()
+        if isinstance(executor, ActionExecutor):
+            executor.setup([*config.task.recoveries, *config.task.alternatives])
+        else:
+            executor.setup()
         perception.setup()
         if config.hearing_topic:
             hearing.setup()

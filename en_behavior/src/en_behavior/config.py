@@ -60,6 +60,54 @@ class TaskConfig:
 
 
 @dataclasses.dataclass(frozen=True)
+class NavigationConfig:
+    """How the remote behaviours are carried out: over the behaviour topics, or as goals of
+    action servers (``actions``: the task a move_base goal, the solutions Recovery goals)."""
+
+    executor: str = "topics"
+    """``topics`` (``behaviour/command``, ``behaviour/status``) or ``actions``."""
+    goals: dict = dataclasses.field(
+        default_factory=lambda: {
+            "west": [[-6.7, 0.0, 0.0], [-2.1, 0.0, 0.0]],
+            "south": [[0.0, -6.7, 1.5707963267948966], [0.0, -2.1, 1.5707963267948966]],
+            "east": [[6.7, 0.0, 3.141592653589793], [2.1, 0.0, 3.141592653589793]],
+        }
+    )
+    """The task's route at each entrance, goals ``[x, y, yaw]`` in ``frame`` one after the
+    other: the stand pose in front of it, then 1 m inside the room (entrances 1, 2, 3 are
+    west, south, east)."""
+    frame: str = "odom"
+    move_base: str = "move_base"
+    """The move_base action's namespace."""
+    recovery_ns: str = "rita_sim"
+    """The namespace of the recovery actions (``<recovery_ns>/push``, ...)."""
+    world: str = "rita_sim"
+    """The world that stages each attempt (``<world>/next_attempt``)."""
+    label_wait: float = 2.0
+    """Wall seconds a task's failure waits for the world's failure event on it."""
+
+    def __post_init__(self) -> None:
+        if self.executor not in ("topics", "actions"):
+            raise ValueError(
+                f"navigation.executor must be topics or actions, got {self.executor!r}"
+            )
+        for name, route in self.goals.items():
+            if not isinstance(route, list) or not route:
+                raise ValueError(f"navigation.goals.{name} must be a list of [x, y, yaw]")
+            for pose in route:
+                if not (
+                    isinstance(pose, list)
+                    and len(pose) == 3
+                    and all(isinstance(v, (int, float)) for v in pose)
+                ):
+                    raise ValueError(
+                        f"navigation.goals.{name}: each goal must be [x, y, yaw], got {pose!r}"
+                    )
+        if self.label_wait < 0:
+            raise ValueError(f"navigation.label_wait cannot be negative, got {self.label_wait}")
+
+
+@dataclasses.dataclass(frozen=True)
 class BrainConfig:
     """Everything the brain node reads."""
 
@@ -83,6 +131,7 @@ class BrainConfig:
     timing_origin: TimingOrigin = TimingOrigin.FAILURE
     """Where d_o starts (docs/architecture.md)."""
     task: TaskConfig = dataclasses.field(default_factory=TaskConfig)
+    navigation: NavigationConfig = dataclasses.field(default_factory=NavigationConfig)
     perception: list = dataclasses.field(default_factory=list)
     """Perception topics: a list of ``{topic, type, key}``; empty: the failure events and
     the topics the recoverer's plug-in reads."""
@@ -203,4 +252,12 @@ def _require_list(key: str, value: Any, kinds: tuple[type, ...], allow_empty: bo
             raise ValueError(f"{key}: {item!r} is not a {' or '.join(k.__name__ for k in kinds)}")
 
 
-__all__ = ["BrainConfig", "ConfigError", "PerceptionSource", "TaskConfig", "flatten", "load_config"]
+__all__ = [
+    "BrainConfig",
+    "ConfigError",
+    "NavigationConfig",
+    "PerceptionSource",
+    "TaskConfig",
+    "flatten",
+    "load_config",
+]

@@ -140,6 +140,7 @@ class FailureHandler:
             label=label,
             observation=self._observation(memory, failure.stamp),
             stamp=failure.stamp,
+            status=failure.status,
         )
 
     def _observation(self, memory: Memory, stamp: float) -> Any:

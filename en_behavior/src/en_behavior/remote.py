@@ -18,11 +18,13 @@ import abc
 import dataclasses
 import itertools
 import secrets
+import time
 from collections.abc import Mapping
 from typing import Any
 
 from en_behavior.behaviour import Behaviour
 from en_behavior.state import BehaviourState, Command
+from rs_behavior_recovery.recoverer import FailureStatus
 
 
 @dataclasses.dataclass(frozen=True)
@@ -36,6 +38,10 @@ class ExecutorStatus:
     """When the executor reached ``state`` (its clock, which is the brain's clock in ROS)."""
     reason: str = ""
     label: str = ""
+    status: FailureStatus | None = None
+    """How a remote server said the behaviour failed (an action executor's)."""
+    stamp_wall: float = dataclasses.field(default_factory=time.monotonic)
+    """When the report was made, in monotonic wall seconds."""
 
 
 class Executor(abc.ABC):
@@ -111,7 +117,12 @@ class RemoteBehaviour(Behaviour):
             self.finish(stamp=status.stamp)
             self.executor.forget(self.id)
         elif status.state is BehaviourState.FAILED:
-            self.fail(status.reason or "failed", label=status.label or None, stamp=status.stamp)
+            self.fail(
+                status.reason or "failed",
+                label=status.label or None,
+                stamp=status.stamp,
+                status=status.status,
+            )
         elif status.state is BehaviourState.CANCELLED:
             self.cancel()
 

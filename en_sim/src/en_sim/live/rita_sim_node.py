@@ -20,7 +20,9 @@ from typing import Any
 
 import rospy
 import tf2_ros
+from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Twist
+from move_base_msgs.msg import MoveBaseActionGoal, MoveBaseActionResult
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import CameraInfo, Image, JointState, LaserScan, PointCloud2
@@ -43,6 +45,7 @@ from rs_msgs.msg import (
     SymbolicRepresentation,
 )
 from rs_msgs.node import start_node
+from rs_msgs.srv import NextAttempt, NextAttemptRequest, NextAttemptResponse
 from rs_util.cli import entry_point
 from rs_util.config import dotted_keys, flatten
 
@@ -121,6 +124,14 @@ class RitaSimNode:
         self.commands = rospy.Subscriber(
             "behaviour/command", BehaviourCommand, self._queue(self._command), queue_size=1000
         )
+        # An attempt staged for move_base: its failure and outcome are move_base's results.
+        rospy.Subscriber(
+            "move_base/goal", MoveBaseActionGoal, self._queue(self._nav_goal), queue_size=100
+        )
+        self.nav_results = rospy.Subscriber(
+            "move_base/result", MoveBaseActionResult, self._queue(self._nav_result), queue_size=100
+        )
+        rospy.Service("~next_attempt", NextAttempt, self._next_attempt)
         rospy.Subscriber("cmd_vel", rospy.AnyMsg, self._queue(self._cmd_vel), queue_size=10)
         rospy.Subscriber("say", String, self._queue(self._heard), queue_size=100)
         if self.record:
@@ -169,7 +180,37 @@ class RitaSimNode:
 
         return serve
 
+    def _next_attempt(self, request: NextAttemptRequest) -> NextAttemptResponse:
+        """``~next_attempt``: the loop stages the attempt; the answer waits for it."""
+        done = threading.Event()
+        answer = NextAttemptResponse(success=False, message="the simulation loop is not running")
+
+        def job() -> None:
+            try:
+                self.world.stage(request.instance, request.entrance)
+                attempt = self.world.episode.attempt if self.world.episode else 0
+                answer.success, answer.message = True, f"attempt {attempt} staged"
+            except ValueError as error:
+                rospy.logerr("rita_sim: cannot stage an attempt: %s", error)
+                answer.message = str(error)
+            done.set()
+
+        self._enqueue(job)
+        done.wait(timeout=30.0)
+        return answer
+
     # -- inputs (run by the loop) -------------------------------------------------------
+    def _nav_goal(self, _message: MoveBaseActionGoal) -> None:
+        self.world.navigation_started()
+
+    def _nav_result(self, message: MoveBaseActionResult) -> None:
+        state = message.status.status
+        self.world.navigation_ended(
+            state == GoalStatus.SUCCEEDED,
+            state in (GoalStatus.ABORTED, GoalStatus.REJECTED),
+            message.status.text,
+        )
+
     def _command(self, message: BehaviourCommand) -> None:
         parameters = {p.key: p.value for p in message.parameters}
         command: Command | None = None
@@ -238,9 +279,14 @@ class RitaSimNode:
         deadline = time.monotonic() + timeout
         self.clock.publish(Clock(clock=messages.stamp(self.world.now)))
         while not rospy.is_shutdown() and time.monotonic() < deadline:
+            brain = (
+                self.status.get_num_connections() and self.commands.get_num_connections()
+            ) or (  # a brain over actions: it listens to failures, move_base is up
+                self.nav_results.get_num_connections()
+                and self.failure.get_num_connections() >= needed + 1
+            )
             if (
-                self.status.get_num_connections()
-                and self.commands.get_num_connections()
+                brain
                 and self.truth.get_num_connections() >= needed
                 and (not needed or self.failure.get_num_connections() >= needed + 1)
             ):

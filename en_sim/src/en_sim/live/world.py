@@ -122,6 +122,8 @@ class ArenaWorld:
         self._scan: LaserScan | None = None
         self.next_attempt = 0
         self._ears: SpokenHearing | None = None
+        self.staged: tuple[int, dict[str, str]] | None = None
+        """The brain's task instance and its parameters, for an attempt staged for move_base."""
         """Index in the scenario draw of the next episode's situation (tests may skip ahead)."""
 
     # -- lifetime -----------------------------------------------------------------------
@@ -166,6 +168,53 @@ class ArenaWorld:
         elif command is Command.CANCEL:
             instance.behaviour.end()
             del self.instances[id]
+
+    # -- attempts driven by move_base and the recovery actions ----------------------------
+    def stage(self, id: int, entrance: str) -> None:
+        """The next attempt at ``entrance`` for a task driven by move_base
+        (``~next_attempt``): its failure situation built, RITA at its start. ``id`` is the
+        brain's task instance, which the failure event names. ValueError: an unknown
+        entrance."""
+        where = _entrance(entrance)
+        self.manual = None
+        self._new_episode(where)
+        self.sim.stop()
+        self.staged = (id, {"entrance": str(entrance)})
+
+    def navigation_started(self) -> None:
+        """A move_base goal: the first one after the failure is the choice to continue."""
+        episode = self.episode
+        if self.staged is None or episode is None or episode.failed_at is None:
+            return
+        if episode.chosen is None:
+            episode.chosen = WorldBehaviour.ENTER_ROOM.solution.value
+
+    def navigation_ended(self, succeeded: bool, aborted: bool, reason: str) -> None:
+        """A move_base goal's end. The first abort of a staged attempt is its failure (the
+        failure event and the truth, as `enter_room`'s failure is); after a choice, the
+        end of the goal is the attempt's outcome. A preempted goal tells nothing."""
+        episode = self.episode
+        if self.staged is None or episode is None or not (succeeded or aborted):
+            return
+        if episode.failed_at is None and aborted:
+            id, parameters = self.staged
+            episode.failed_at = self.now
+            self.outbox.append(
+                FailureNotice(
+                    id,
+                    WorldBehaviour.ENTER_ROOM,
+                    parameters,
+                    reason,
+                    episode.label,
+                    episode.best,
+                    episode.attempt,
+                    self.now,
+                )
+            )
+            if "passer_by" in self.sim.obstacles and self._willing("passer_by", 2):
+                self.sim.step_aside("passer_by")  # the failure resolves itself
+        elif episode.chosen is not None:
+            episode.success = succeeded
 
     @property
     def busy(self) -> bool:
@@ -264,6 +313,7 @@ class ArenaWorld:
         if kind is WorldBehaviour.ENTER_ROOM:
             behaviour = EnterRoom(id, entrance)
             self._new_episode(entrance)
+            self.staged = None
         elif kind is WorldBehaviour.PUSH:
             behaviour = Push(id, entrance)
         elif kind is WorldBehaviour.ASK:
