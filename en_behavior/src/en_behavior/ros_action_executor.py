@@ -20,6 +20,7 @@ on it, whose label it carries.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import threading
 import time
@@ -83,6 +84,8 @@ class ActionExecutor(Executor):
         self._reports: dict[int, ExecutorStatus] = {}
         self._labels: dict[int, str] = {}
         self._staged: set[int] = set()
+        self._released: dict[int, ExecutorStatus] = {}
+        """Task instance id -> its failure report as handed out, with its label."""
         self._legs: dict[int, int] = {}
         """Task instance id -> the index of its current goal in the route."""
         self._clients: dict[str, actionlib.ActionClient] = {}
@@ -103,24 +106,31 @@ class ActionExecutor(Executor):
             self._outbox.append((command, behaviour))
 
     def status(self, id: int) -> ExecutorStatus | None:
+        """The newest report; a task's failure once it carries the world's label (or
+        waited ``label_wait`` for it), the same object from then on (a behaviour tells a
+        stale report by its identity)."""
         with self._lock:
             report = self._reports.get(id)
-            if report is None or report.state is not BehaviourState.FAILED or report.label:
-                return report
-            if report.behaviour != self.task:
+            if (
+                report is None
+                or report.state is not BehaviourState.FAILED
+                or report.behaviour != self.task
+                or report is self._released.get(id)
+            ):
                 return report
             label = self._labels.get(id)
             if label is None and time.monotonic() - report.stamp_wall < self.label_wait:
                 return None  # the world's failure event is on its way
-            return ExecutorStatus(
-                report.id, report.behaviour, report.state, report.stamp, report.reason, label or ""
-            )
+            released = dataclasses.replace(report, label=label or "")
+            self._reports[id] = self._released[id] = released
+            return released
 
     def forget(self, id: int) -> None:
         with self._lock:
             self._reports.pop(id, None)
             self._handles.pop(id, None)
             self._legs.pop(id, None)
+            self._released.pop(id, None)
 
     # -- body step -------------------------------------------------------------------------
     def flush(self) -> None:
