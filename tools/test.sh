@@ -49,16 +49,18 @@ eval "$(bash tools/start_dask.sh --export)"
 # those of a machine running it alone.
 JOBS="${RS_TEST_JOBS:-$(nproc)}"
 [[ "$JOBS" =~ ^[1-9][0-9]*$ ]] || { echo "test.sh: RS_TEST_JOBS must be a positive integer, not '$JOBS'" >&2; exit 2; }
-# The CPU seconds (user + sys) of this shell's finished children so far (bash's `times`),
-# written to a file: the stage lines and each part's .cpu file give the work, not only the wall.
+# The CPU seconds (user + sys) of this shell's finished children so far (bash's `times`), in
+# CPU: the stage lines and each part's .cpu file give the work, not only the wall. It must run
+# in the shell itself: in a command substitution it would count that subshell's children alone.
 children_cpu() {
-  times >"$RESULTS/.times.$BASHPID"
-  awk 'function s(t) { split(t, a, "m"); sub("s", "", a[2]); return a[1] * 60 + a[2] }
-       NR == 2 { printf "%.0f\n", s($1) + s($2) }' "$RESULTS/.times.$BASHPID"
-  rm -f "$RESULTS/.times.$BASHPID"
+  local file="$RESULTS/.times.$BASHPID"
+  times >"$file"
+  CPU=$(awk 'function s(t) { split(t, a, "m"); sub("s", "", a[2]); return a[1] * 60 + a[2] }
+       NR == 2 { printf "%.0f\n", s($1) + s($2) }' "$file")
+  rm -f "$file"
 }
-stage_start() { stage_began=$SECONDS; stage_cpu=$(children_cpu); echo "== $1"; }
-stage_end() { echo "== $1: $((SECONDS - stage_began)) s wall, $(($(children_cpu) - stage_cpu)) s CPU"; }
+stage_start() { stage_began=$SECONDS; children_cpu; stage_cpu=$CPU; echo "== $1"; }
+stage_end() { children_cpu; echo "== $1: $((SECONDS - stage_began)) s wall, $((CPU - stage_cpu)) s CPU"; }
 
 stage_start "pytest on $JOBS workers; mypy, catkin run_tests, fuzzing and the rostests beside it"
 # Exit 5 (nothing collected) is a failure as well; the verdict below says so.
@@ -67,7 +69,8 @@ stage_start "pytest on $JOBS workers; mypy, catkin run_tests, fuzzing and the ro
   nice -n 5 "$PYTHON" -m pytest -q -p no:cacheprovider -n "$JOBS" --dist loadfile \
     --junitxml="$RESULTS/pytest.xml" >"$RESULTS/pytest.log" 2>&1 || status=$?
   echo "$status" >"$RESULTS/pytest.rc"
-  children_cpu >"$RESULTS/pytest.cpu"
+  children_cpu
+  echo "$CPU" >"$RESULTS/pytest.cpu"
 } &
 pytest_pid=$!
 {
@@ -75,17 +78,21 @@ pytest_pid=$!
   rc=0
   nice -n 5 bash tools/typecheck.sh --junit-xml "$RESULTS/mypy.xml" >"$RESULTS/mypy.log" 2>&1 || rc=$?
   echo $rc >"$RESULTS/mypy.rc"
-  children_cpu >"$RESULTS/mypy.cpu"
+  children_cpu
+  mypy_cpu=$CPU
+  echo "$mypy_cpu" >"$RESULTS/mypy.cpu"
   rc=0
   nice -n 5 make -C build -s run_tests >"$RESULTS/run_tests.log" 2>&1 || rc=$?
   echo $rc >"$RESULTS/run_tests.rc"
-  echo $(($(children_cpu) - $(cat "$RESULTS/mypy.cpu"))) >"$RESULTS/run_tests.cpu"
+  children_cpu
+  run_tests_cpu=$((CPU - mypy_cpu))
+  echo "$run_tests_cpu" >"$RESULTS/run_tests.cpu"
   # Each fuzz target of the perception core for 10 s (tools/fuzz.sh builds them first).
   rc=0
   nice -n 5 bash tools/fuzz.sh all 10 --junit-xml "$RESULTS/fuzz.xml" >"$RESULTS/fuzz.log" 2>&1 || rc=$?
   echo $rc >"$RESULTS/fuzz.rc"
-  echo $(($(children_cpu) - $(cat "$RESULTS/mypy.cpu") - $(cat "$RESULTS/run_tests.cpu"))) \
-    >"$RESULTS/fuzz.cpu"
+  children_cpu
+  echo $((CPU - mypy_cpu - run_tests_cpu)) >"$RESULTS/fuzz.cpu"
 } &
 beside_pid=$!
 # The cross-package rostests run beside all of it, $JOBS at a time, the longest first (their
@@ -102,7 +109,8 @@ rostest_one() {
   rostest --results-base-dir="$RESULTS/rostest" --results-filename="$name.xml" "$launch" \
     >"$RESULTS/$name.log" 2>&1 || rc=$?
   echo $rc >"$RESULTS/$name.rc"
-  children_cpu >"$RESULTS/$name.cpu"
+  children_cpu
+  echo "$CPU" >"$RESULTS/$name.cpu"
 }
 mapfile -t launches < <(
   printf 'tests/%s\n' "${LONGEST_ROSTESTS[@]}"
