@@ -112,6 +112,10 @@ rostest_one() {
   children_cpu
   echo "$CPU" >"$RESULTS/$name.cpu"
 }
+# Rostests of data kept outside git (docs/perception.md says how to fetch it) are not started
+# without it: each counts as one skipped case that names what is missing.
+declare -A NEEDS=([tests/real_camera/real_camera_bag.test]="${RS_WORKSPACE:-$ROOT}/data/mOSD/learn")
+lacks_data() { [[ -n "${NEEDS[$1]:-}" && ! -d "${NEEDS[$1]}" ]]; }
 mapfile -t launches < <(
   printf 'tests/%s\n' "${LONGEST_ROSTESTS[@]}"
   find tests -name '*.test' | sort | grep -vxF -f <(printf 'tests/%s\n' "${LONGEST_ROSTESTS[@]}")
@@ -120,6 +124,7 @@ mapfile -t launches < <(
   running=()
   for launch in "${launches[@]}"; do
     [[ -f "$launch" ]] || continue
+    lacks_data "$launch" && continue
     while ((${#running[@]} >= JOBS)); do
       wait -n || true
       alive=()
@@ -161,6 +166,10 @@ echo "-- rostest tests/: $((SECONDS - stage_began)) s wall after the start"
 for launch in "${launches[@]}"; do
   [[ -f "$launch" ]] || continue
   name="$(basename "$(dirname "$launch")")_$(basename "$launch" .test)"
+  if lacks_data "$launch"; then
+    "$PYTHON" tools/test_results.py skipped "$name" "no ${NEEDS[$launch]}" "$RESULTS" || status=1
+    continue
+  fi
   echo "-- $launch ($(cat "$RESULTS/$name.cpu" 2>/dev/null) s CPU)"
   [[ "$(cat "$RESULTS/$name.rc" 2>/dev/null)" == 0 ]] || { tail -n 40 "$RESULTS/$name.log"; status=1; }
   grep -E "SUMMARY|RESULT|TESTS:|ERRORS:|FAILURES:" "$RESULTS/$name.log" | tr '\n' ' '; echo

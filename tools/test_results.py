@@ -8,6 +8,7 @@ verdict is written as a junit file of its own, so that the closing line counts i
     test_results.py rostest NAME LOG RESULTS   # after `rostest --results-base-dir=RESULTS/rostest
                                                #   --results-filename=NAME.xml ... >LOG 2>&1`
     test_results.py junit NAME JUNIT RESULTS   # after `pytest --junitxml=JUNIT`, a gtest
+    test_results.py skipped NAME WHY RESULTS   # a run not started, e.g. without its data
     test_results.py summary RESULTS            # "tests: N passed, N failed, N skipped"
     test_results.py slowest RESULTS [N]        # the N (20) slowest test cases, slowest first
 
@@ -86,6 +87,19 @@ def write_verdict(results: Path, name: str, problems: list[str]) -> None:
     )
 
 
+def write_skipped(results: Path, name: str, why: str) -> None:
+    """One skipped test case, in results/verdicts/NAME.xml: a run not started, and why."""
+    folder = results / "verdicts"
+    folder.mkdir(parents=True, exist_ok=True)
+    case = (
+        f'<testcase classname="verdict" name={quoteattr(name)}>'
+        f"<skipped message={quoteattr(why)}/></testcase>"
+    )
+    (folder / f"{name}.xml").write_text(
+        f'<?xml version="1.0" encoding="utf-8"?><testsuite name="verdicts">{case}</testsuite>\n'
+    )
+
+
 def summary(results: Path) -> tuple[int, int, int]:
     """Passed, failed and skipped test cases over every junit file below results."""
     passed = failed = skipped = 0
@@ -142,6 +156,10 @@ def main(argv: list[str]) -> int:
         print(f"the {len(cases)} slowest test cases:")
         for seconds, name in cases:
             print(f"{seconds:8.1f} s  {name}")
+        return 0
+    if len(argv) == 4 and argv[0] == "skipped":
+        write_skipped(Path(argv[3]), argv[1], argv[2])
+        print(f"{argv[1]}: skipped: {argv[2]}")
         return 0
     if len(argv) == 4 and argv[0] in ("rostest", "junit"):
         kind, name, source, results = argv[0], argv[1], Path(argv[2]), Path(argv[3])

@@ -6,6 +6,7 @@ The rostests here are real: rostest runs the launch files in fixtures/ with thei
 import os
 import subprocess
 import sys
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import pytest
@@ -149,3 +150,17 @@ def test_a_count_that_is_not_a_number_is_refused_in_one_line(tmp_path):
     run = verdict("slowest", str(tmp_path), "many")
     assert run.returncode == 2
     assert run.stderr.strip() == "slowest: the count must be a whole number, not 'many'"
+
+
+def test_a_run_not_started_is_counted_skipped_with_its_reason(tmp_path):
+    (tmp_path / "pytest.xml").write_text(
+        '<testsuite><testcase classname="a" name="t"/></testsuite>'
+    )
+    run = verdict("skipped", "real_camera_bag", 'no data/mOSD <"&"> here', str(tmp_path))
+    assert run.returncode == 0
+    assert run.stdout.strip() == 'real_camera_bag: skipped: no data/mOSD <"&"> here'
+    written = ET.parse(tmp_path / "verdicts" / "real_camera_bag.xml").getroot()
+    assert written.find("testcase/skipped").get("message") == 'no data/mOSD <"&"> here'
+    summary = verdict("summary", str(tmp_path))
+    assert summary.returncode == 0
+    assert summary.stdout.strip() == "tests: 1 passed, 0 failed, 1 skipped"
