@@ -84,7 +84,8 @@ def load_lessons(
     path: str | os.PathLike, ontology: Ontology, frames: str | os.PathLike | None = None
 ) -> list[Lesson]:
     """The lessons of a lessons file, frame paths under `frames` if given (else under the
-    file's ``frames``); `LessonError` naming the field of a bad one."""
+    file's ``frames``); `LessonError` naming the field of a bad one, and
+    `rs_util.cli.InputError` naming the file when it is not YAML the project reads."""
     path = Path(path)
     data = load_yaml(path)
     if not isinstance(data, Mapping) or "lessons" not in data:
