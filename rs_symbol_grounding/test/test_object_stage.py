@@ -122,11 +122,7 @@ def test_the_concave_crease_parts_a_box_standing_on_a_box():
     depth, which = scene(boxes=STACKED)
     found = objects_of(segment(depth, RGB, K, OBJECTS))
     assert len(found) == 2
-    grid = np.zeros((H, W), bool)
-    grid[::2, ::2] = True
-    for k in (1, 2):
-        box = set(np.flatnonzero((which == k) & grid).tolist())
-        assert max(iou(box, pixels) for pixels in found.values()) > 0.8
+    assert_each_box_found(which, found)
     convex_only = load_config(KINECT, CELLS_ONLY)
     assert len(objects_of(segment(depth, RGB, K, convex_only))) == 1
 
@@ -137,6 +133,15 @@ COLOURS = np.array([[180, 180, 180], [200, 60, 60], [60, 160, 200]], np.uint8)
 """The table grey, the first box red, the second blue."""
 
 
+def assert_each_box_found(which, found):
+    """Each of the two boxes of ``which`` is one found object (IoU > 0.8 on the stride's grid)."""
+    grid = np.zeros((H, W), bool)
+    grid[::2, ::2] = True
+    for k in (1, 2):
+        box = set(np.flatnonzero((which == k) & grid).tolist())
+        assert max(iou(box, pixels) for pixels in found.values()) > 0.8
+
+
 def test_colour_parts_touching_boxes_that_no_distance_or_crease_parts():
     depth, which = scene(boxes=FLUSH)
     rgb = COLOURS[which]
@@ -144,11 +149,7 @@ def test_colour_parts_touching_boxes_that_no_distance_or_crease_parts():
     coloured = load_config(KINECT, GEOMETRY_ONLY | {"objects.colour_chroma": 0.1})
     found = objects_of(segment(depth, rgb, K, coloured))
     assert len(found) == 2
-    grid = np.zeros((H, W), bool)
-    grid[::2, ::2] = True
-    for k in (1, 2):
-        box = set(np.flatnonzero((which == k) & grid).tolist())
-        assert max(iou(box, pixels) for pixels in found.values()) > 0.8
+    assert_each_box_found(which, found)
     # One colour for both: the colour test parts nothing.
     assert len(objects_of(segment(depth, RGB, K, coloured))) == 1
 
@@ -160,11 +161,7 @@ def test_surfaces_meeting_concavely_part_what_the_cells_joined():
     surfaces = load_config(KINECT, CELLS_ONLY | {"objects.surface_concave_deg": 10.0})
     found = objects_of(segment(depth, RGB, K, surfaces))
     assert len(found) == 2
-    grid = np.zeros((H, W), bool)
-    grid[::2, ::2] = True
-    for k in (1, 2):
-        box = set(np.flatnonzero((which == k) & grid).tolist())
-        assert max(iou(box, pixels) for pixels in found.values()) > 0.8
+    assert_each_box_found(which, found)
     # Every point of the objects is still in one surface.
     joined = objects_of(segment(depth, RGB, K, cells_only))
     assert set().union(*found.values()) == set().union(*joined.values())
