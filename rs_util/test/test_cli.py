@@ -2,7 +2,15 @@
 
 import pytest
 
-from rs_util.cli import MAX_LINE, ArgumentParser, InputError, entry_point, one_line, positive_int
+from rs_util.cli import (
+    MAX_LINE,
+    ArgumentParser,
+    InputError,
+    entry_point,
+    non_negative_float,
+    one_line,
+    positive_int,
+)
 from rs_util.secrets import mask_secrets
 
 
@@ -45,6 +53,22 @@ def test_the_parser_says_its_error_in_one_line_without_abbreviations(capsys):
         assert exited.value.code == 2
         lines = capsys.readouterr().err.splitlines()
         assert len(lines) == 1 and lines[0].startswith("prog: error: ")
+
+
+@pytest.mark.parametrize("text", ["-0.5", "nan", "inf", "-inf", "soon", "", "1e400"])
+def test_a_non_negative_float_refuses_negative_infinite_and_not_a_number(text, capsys):
+    parser = ArgumentParser(prog="prog")
+    parser.add_argument("--pause", type=non_negative_float)
+    with pytest.raises(SystemExit) as exited:
+        parser.parse_args([f"--pause={text}"])
+    assert exited.value.code == 2
+    lines = capsys.readouterr().err.splitlines()
+    assert len(lines) == 1 and "--pause" in lines[0] and "at least 0" in lines[0]
+
+
+@pytest.mark.parametrize("text, value", [("0", 0.0), ("0.1", 0.1), ("2e3", 2000.0)])
+def test_a_non_negative_float_is_read(text, value):
+    assert non_negative_float(text) == value
 
 
 @pytest.mark.parametrize(

@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import functools
 import inspect
+import math
 import os
 import sys
 import traceback
@@ -159,6 +160,17 @@ def positive_int(text: str) -> int:
 def non_negative_int(text: str) -> int:
     """An argparse ``type``: an integer of at least 0."""
     return _bounded_int(text, 0, "an integer of at least 0")
+
+
+def non_negative_float(text: str) -> float:
+    """An argparse ``type``: a finite number of at least 0."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number of at least 0, got {text!r}") from None
+    if not math.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError(f"must be a number of at least 0, got {text!r}")
+    return value
 
 
 def _bounded_int(text: str, least: int, what: str) -> int:
