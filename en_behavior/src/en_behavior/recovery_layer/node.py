@@ -128,7 +128,11 @@ class LayerServer:
     def start(self) -> None:
         self.server.start()  # makes the subscribers
         actions = self.server.action_server
-        low_latency(self.setup_.config.action, actions.goal_sub, actions.cancel_sub)
+        low_latency(
+            self.setup_.config.action,
+            (actions.goal_sub, actions.cancel_sub),
+            (actions.status_pub, actions.result_pub, actions.feedback_pub),
+        )
 
     def execute(self, goal: Any) -> None:
         config = self.setup_.config

@@ -74,17 +74,24 @@ def action_types(name: str) -> ActionTypes:
 ACTION_TOPICS = ("goal", "cancel", "status", "result", "feedback")
 
 
-def low_latency(namespace: str, *subscribers: Any) -> None:
-    """TCP_NODELAY on this node's connections of the action at ``namespace``: without it,
-    Nagle's algorithm holds a small goal or result back for tens of milliseconds, and the
-    layer would add that to every goal. Publishers: the sockets accepted from now on;
-    subscribers (actionlib's, just made): the connections they are about to request."""
+def low_latency(namespace: str, subscribers: tuple[Any, ...], publishers: tuple[Any, ...]) -> None:
+    """The least latency on this node's connections of the action at ``namespace``.
+
+    - TCP_NODELAY: without it, Nagle's algorithm holds a small goal or result back for tens
+      of milliseconds. Publishers: the sockets accepted from now on; subscribers
+      (actionlib's, just made): the connections they are about to request.
+    - Messages written by the thread that publishes them: actionlib's publishers queue each
+      message for a writer thread of its connection, a hand-over between threads (and their
+      interpreter lock) per message. Connections made from now on write at once; the
+      messages of an action are small, and its peers read them as they come."""
     from rospy.impl.tcpros import get_tcpros_handler
 
     for topic in ACTION_TOPICS:
         get_tcpros_handler().set_tcp_nodelay(rospy.resolve_name(f"{namespace}/{topic}"), True)
     for subscriber in subscribers:
         subscriber.impl.set_tcp_nodelay(True)
+    for publisher in publishers:
+        publisher.impl.set_queue_size(None)
 
 
 def message_class(kind: str, name: str) -> type:
@@ -120,7 +127,11 @@ class ActionCall:
         self.server_wait = server_wait
         self.client = actionlib.SimpleActionClient(name, types.action)
         actions = self.client.action_client
-        low_latency(name, actions.status_sub, actions.result_sub, actions.feedback_sub)
+        low_latency(
+            name,
+            (actions.status_sub, actions.result_sub, actions.feedback_sub),
+            (actions.pub_goal, actions.pub_cancel),
+        )
 
     def send(
         self,
