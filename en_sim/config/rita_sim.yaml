@@ -49,6 +49,7 @@ pacing:
   idle_step: 0.05          # simulated s per loop while the brain decides...
   idle_wall: 0.01          # ...taking this much wall time
   max_speed: 0.0           # simulated s per wall s while behaviours run; 0: as fast as it goes
+  controller_wait: 1.0     # wall s the clock waits for move_base's next cmd_vel during its goals
 frames_dir: ""
 frames_at_failures: 0
 record: ""

@@ -133,6 +133,11 @@ class PacingConfig:
     """...and the wall seconds each such step takes, so the brain's 10 Hz ticks see it."""
     max_speed: float = 0.0
     """Upper bound of simulated seconds per wall second while behaviours run; 0: none."""
+    controller_wait: float = 1.0
+    """While a move_base goal is active and no command drives the robot, the clock waits up
+    to this many wall seconds for the controller's next ``cmd_vel`` instead of idling on:
+    the controller's time is then the physics' (lock-step), whatever the load. Past it (a
+    controller that died or fell behind) the clock idles on. 0: it never waits."""
 
 
 @dataclass(frozen=True)

@@ -81,6 +81,10 @@ class _Schedule:
         return True
 
 
+CONTROLLER_POLL = 0.0005
+"""Wall seconds between looks for the controller's next command (lock-step)."""
+
+
 class RitaSimNode:
     def __init__(self, config: LiveConfig, sim: SimConfig) -> None:
         self.config = config
@@ -94,6 +98,12 @@ class RitaSimNode:
         }
         self.record = Path(config.record) if config.record else None
         self._recorded: set[int] = set()  # attempt numbers already in the record
+        self.navigation_goals: set[str] = set()
+        """The ids of move_base's goals that have no result yet."""
+        self._awaiting: float | None = None
+        """Since when (wall) the clock waits for the controller's next command."""
+        self._late = False
+        """Whether that wait has run out (and was logged)."""
 
     # -- middleware ---------------------------------------------------------------------
     def setup(self) -> None:
@@ -200,10 +210,12 @@ class RitaSimNode:
         return answer
 
     # -- inputs (run by the loop) -------------------------------------------------------
-    def _nav_goal(self, _message: MoveBaseActionGoal) -> None:
+    def _nav_goal(self, message: MoveBaseActionGoal) -> None:
+        self.navigation_goals.add(message.goal_id.id)
         self.world.navigation_started()
 
     def _nav_result(self, message: MoveBaseActionResult) -> None:
+        self.navigation_goals.discard(message.status.goal_id.id)
         state = message.status.status
         self.world.navigation_ended(
             state == GoalStatus.SUCCEEDED,
@@ -304,6 +316,9 @@ class RitaSimNode:
                 inbox, self.inbox = self.inbox, []
             for job in inbox:
                 job()
+            if self._awaits_controller(began):
+                time.sleep(CONTROLLER_POLL)
+                continue
             busy = self.world.busy
             dt = self.world.tick()
             self._publish_outbox()
@@ -315,6 +330,29 @@ class RitaSimNode:
                 else (dt / pacing.max_speed if pacing.max_speed else 0.0)
             )
             time.sleep(max(0.0, wall - (time.monotonic() - began)))
+
+    def _awaits_controller(self, wall: float) -> bool:
+        """Lock-step with move_base: while one of its goals is active and no command drives
+        the robot, the clock stands still until the controller's next ``cmd_vel`` comes
+        (``pacing.controller_wait`` wall seconds at most). Otherwise idle steps would run
+        the controller's clock on while the physics stands still: its blocked patience would
+        pass with a pushed ball still rolling, however the machine is loaded."""
+        wait = self.config.pacing.controller_wait
+        if not self.navigation_goals or wait <= 0 or self.world.busy:
+            self._awaiting = None
+            return False
+        if self._awaiting is None:
+            self._awaiting, self._late = wall, False
+        if wall - self._awaiting < wait:
+            return True
+        if not self._late:
+            self._late = True
+            rospy.logwarn(
+                "rita_sim: no cmd_vel for %g s of wall time during a move_base goal; "
+                "the clock goes on",
+                wait,
+            )
+        return False
 
     def close(self) -> None:
         """After the loop (ROS shut down): record the last episode, disconnect pybullet."""
