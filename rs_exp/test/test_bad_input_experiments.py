@@ -277,6 +277,7 @@ OTHER_COMMANDS = {
     "features_jobs_zero": (situation_features, ["--jobs", "0"], "--jobs"),
     "benchmark_training_zero": (benchmark_perception, ["--training", "0"], "--training"),
     "benchmark_failures_negative": (benchmark_perception, ["--failures", "-1"], "--failures"),
+    "benchmark_workers_too_many": (benchmark_perception, ["--workers", "4096"], "--workers"),
     "live_demo_unknown_recoverer": (measure_live_demo, ["--recoverer", "oracle"], "--recoverer"),
 }
 

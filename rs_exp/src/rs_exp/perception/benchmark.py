@@ -6,16 +6,24 @@ growing, features, template classification), on one core. Samples come from the 
 dataset when ``--dataset`` names one (default ``data/dataset`` if its index exists), else
 from the simulator (`samples.rendered_samples`, cached under /tmp).
 
-    rosrun rs_exp benchmark_perception [--failures 117] [--training 2] [--profile]
+With ``--workers N`` the frames (training and failure) are perceived by N processes, each
+pinned to a core of its own, one frame at a time: a frame is still timed on one core, and
+the templates, symbols and exact match are those of one process (the results come back in
+the frames' order).
+
+    rosrun rs_exp benchmark_perception [--failures 117] [--training 2] [--workers 1] [--profile]
     .venv/bin/python tools/benchmark_perception.py ...        # the same, without rosrun
 """
 
 from __future__ import annotations
 
 import dataclasses
+import multiprocessing
 import os
 import time
+from collections.abc import Callable, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -30,7 +38,7 @@ from rs_exp.perception.samples import (
 )
 from rs_exp.results_io import update_metrics
 from rs_symbol_grounding.config import PerceptionConfig, load_config
-from rs_symbol_grounding.pipeline import Evaluation, train
+from rs_symbol_grounding.pipeline import Evaluation, fit, observation
 from rs_util.cli import ArgumentParser, entry_point, positive_int
 
 
@@ -46,21 +54,59 @@ class VariantResult:
         return float(np.median(self.ms_per_frame))
 
 
+_WORK: dict[str, Any] = {}
+"""What the forked workers read: the function they map (set before the pool forks)."""
+
+
+def _pin_worker(cores: Any) -> None:
+    """A pool worker's start: a core of its own, the next of ``cores`` (a shared queue)."""
+    os.sched_setaffinity(0, {cores.get()})
+
+
+def _call(item: Any) -> Any:
+    return _WORK["function"](item)
+
+
+def mapped(function: Callable[[Any], Any], items: Sequence[Any], cores: list[int]) -> list[Any]:
+    """``function`` of each item in order: in this process with one core, else in one
+    forked process per core, each pinned to its core and taking one item at a time."""
+    if len(cores) <= 1:
+        return [function(item) for item in items]
+    context = multiprocessing.get_context("fork")
+    queue = context.Queue()
+    for core in cores:
+        queue.put(core)
+    _WORK["function"] = function
+    try:
+        with context.Pool(len(cores), initializer=_pin_worker, initargs=(queue,)) as pool:
+            return pool.map(_call, items, chunksize=1)
+    finally:
+        _WORK.clear()
+
+
 def run_variant(
     name: str,
     config: PerceptionConfig,
     training: list[PerceptionSample],
     failures: list[PerceptionSample],
     profile: bool = False,
+    cores: list[int] | None = None,
 ) -> VariantResult:
-    perception = train(training, config)
-    evaluation = Evaluation.for_classes(perception.templates.classes_)
-    times = []
-    for rgb, depth, intrinsics, truth, camera_pose in failures:
+    cores = cores or []
+    observations = mapped(lambda sample: observation(sample, config), training, cores)
+    perception = fit((o for o in observations if o is not None), config)
+
+    def timed(sample: PerceptionSample) -> tuple[float, Any]:
+        rgb, depth, intrinsics, _truth, camera_pose = sample
         start = time.perf_counter()
         predicted = perception.perceive(rgb, depth, intrinsics, camera_pose=camera_pose)
-        times.append(1000.0 * (time.perf_counter() - start))
-        evaluation.add(truth, predicted)
+        return 1000.0 * (time.perf_counter() - start), predicted
+
+    evaluation = Evaluation.for_classes(perception.templates.classes_)
+    times = []
+    for sample, (ms, predicted) in zip(failures, mapped(timed, failures, cores), strict=True):
+        times.append(ms)
+        evaluation.add(sample[3], predicted)
     stages = median_profile(perception, failures) if profile else None
     return VariantResult(name, times, evaluation, stages)
 
@@ -85,12 +131,22 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--metrics", type=Path, default=Path("results/metrics.csv"))
     parser.add_argument("--all-cores", action="store_true", help="do not pin to one core")
     parser.add_argument(
+        "--workers",
+        type=positive_int,
+        default=1,
+        help="processes perceiving the frames, each pinned to a core of its own",
+    )
+    parser.add_argument(
         "--profile", action="store_true", help="also the median milliseconds of every stage"
     )
     args = parser.parse_args(argv)
     config = load_config(args.config)  # a bad file is refused before any frame is made
-    if not args.all_cores:
-        os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
+    available = sorted(os.sched_getaffinity(0))
+    if args.workers > len(available):
+        parser.error(f"--workers {args.workers}: this process may run on {len(available)} cores")
+    cores = available[: args.workers] if args.workers > 1 else []
+    if not args.all_cores and not cores:
+        os.sched_setaffinity(0, {available[0]})
     dataset = args.dataset or (
         Path("data/dataset") if Path("data/dataset/index.json").exists() else None
     )
@@ -102,10 +158,11 @@ def main(argv: list[str] | None = None) -> int:
         training = list(rendered_samples(training_plan(args.training)))
         failures = list(rendered_samples(failure_plan(args.failures)))
         source = "simulator renders"
-    print(f"{source}: {len(training)} training samples, {len(failures)} failure frames")
+    workers = f", {args.workers} workers (a core each)" if cores else ""
+    print(f"{source}: {len(training)} training samples, {len(failures)} failure frames{workers}")
     results = [
-        run_variant("filtered", config, training, failures, args.profile),
-        run_variant("plain", config.plain(), training, failures, args.profile),
+        run_variant("filtered", config, training, failures, args.profile, cores),
+        run_variant("plain", config.plain(), training, failures, args.profile, cores),
     ]
     for r in results:
         print(
