@@ -59,7 +59,7 @@ echo "benchmarks -> $METRICS"
 "$PYTHON" tools/benchmark_symbolic.py --metrics "$METRICS"
 "$PYTHON" tools/benchmark_store.py --metrics "$METRICS"
 "$PYTHON" tools/crash_test.py --metrics "$METRICS"
-"$PYTHON" tools/benchmark_perception.py --dataset "$ROOT/data/dataset" --metrics "$METRICS"
+"$PYTHON" tools/benchmark_perception.py --dataset "$ROOT/data/dataset" --workers "$(nproc)" --metrics "$METRICS"
 "$PYTHON" tools/benchmark_node_load.py --dataset "$ROOT/data/dataset" \
   --templates "$ROOT/data/perception/templates.npz" --repeats 3 --metrics "$METRICS"
 echo "kill tests of the brain: waiting for them"
