@@ -111,6 +111,7 @@ class RitaSimNode:
         p = rospy.Publisher
         self.clock = p("/clock", Clock, queue_size=10)
         self.odom = p("odom", Odometry, queue_size=10)
+        self.ground_truth = p("base_pose_ground_truth", Odometry, queue_size=10)
         self.joints = p("joint_states", JointState, queue_size=10)
         self.scan = p("scan", LaserScan, queue_size=10)
         self.rgb = p("camera/rgb/image_raw", Image, queue_size=2)
@@ -470,6 +471,10 @@ class RitaSimNode:
         if self.schedules["odom"].due(now):
             pose, (v, omega) = world.sim.odometry(), world.velocity()
             self.odom.publish(messages.odometry(pose, v, omega, now))
+            # The true pose in the same frame (the arena's world frame, where the wheel
+            # odometry starts each attempt), as Stage's base_pose_ground_truth: a
+            # localisation's stand-in for a controller that must not drift.
+            self.ground_truth.publish(messages.odometry(world.pose(), v, omega, now))
             self._publish_pose()
         if self.schedules["joint_states"].due(now):
             self.joints.publish(messages.joint_state(world.sim.joint_states(), now))
