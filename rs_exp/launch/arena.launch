@@ -66,6 +66,9 @@
   <node if="$(eval executor == 'actions')" name="move_base" pkg="en_nav" type="move_base"
         required="true" output="$(arg output)">
     <rosparam command="load" file="$(find en_nav)/config/move_base.yaml"/>
+    <!-- rita_sim's true pose, as a localisation would give it: the wheel odometry drifts
+         a few centimetres and degrees on each approach, enough to push a ball askew -->
+    <param name="odom_topic" value="base_pose_ground_truth"/>
   </node>
 
   <node if="$(arg speech)" name="speak" pkg="rs_speech" type="speak" output="$(arg output)"/>
