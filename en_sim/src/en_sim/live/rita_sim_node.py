@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import math
+import signal
 import threading
 import time
 from collections.abc import Callable
@@ -104,6 +105,8 @@ class RitaSimNode:
         """Since when (wall) the clock waits for the controller's next command."""
         self._late = False
         """Whether that wait has run out (and was logged)."""
+        self._stop = False
+        """Set by SIGINT or SIGTERM (`stop`): the loop ends, then the node shuts down."""
 
     # -- middleware ---------------------------------------------------------------------
     def setup(self) -> None:
@@ -291,7 +294,7 @@ class RitaSimNode:
         needed = rospy.get_param("~truth_subscribers", 0)
         deadline = time.monotonic() + timeout
         self.clock.publish(Clock(clock=messages.stamp(self.world.now)))
-        while not rospy.is_shutdown() and time.monotonic() < deadline:
+        while not self.stopped() and time.monotonic() < deadline:
             brain = (
                 self.status.get_num_connections() and self.commands.get_num_connections()
             ) or (  # a brain over actions: it listens to failures, move_base is up
@@ -311,7 +314,7 @@ class RitaSimNode:
     def spin(self) -> None:
         self.wait_for_peers()
         pacing = self.config.pacing
-        while not rospy.is_shutdown():
+        while not self.stopped():
             began = time.monotonic()
             with self.lock:
                 inbox, self.inbox = self.inbox, []
@@ -354,6 +357,16 @@ class RitaSimNode:
                 wait,
             )
         return False
+
+    def stop(self, *_signal: Any) -> None:
+        """A signal handler: it only sets a flag. rospy's own handler would run the shutdown
+        hooks and join threads in the main thread at whatever point the signal found it,
+        e.g. inside a publish holding that topic's lock; roslaunch then escalated to SIGKILL
+        before the node recorded its last episode and disconnected pybullet."""
+        self._stop = True
+
+    def stopped(self) -> bool:
+        return self._stop or rospy.is_shutdown()
 
     def close(self) -> None:
         """After the loop (ROS shut down): record the last episode, disconnect pybullet."""
@@ -549,10 +562,13 @@ def settings(parameters: tuple[LiveConfig, SimConfig]) -> dict[str, Any]:
 @entry_point("rita_sim", report=rospy.logfatal)
 def main() -> None:
     """A bad parameter is one line in the log, and exit status 2."""
-    config, sim = start_node("rita_sim", read_parameters, settings=settings)
+    config, sim = start_node("rita_sim", read_parameters, settings=settings, disable_signals=True)
     node = RitaSimNode(config, sim)
+    for number in (signal.SIGINT, signal.SIGTERM):  # roslaunch's, in this order
+        signal.signal(number, node.stop)
     node.setup()
     try:
         node.spin()
     finally:
         node.close()
+        rospy.signal_shutdown("rita_sim: stopped")
