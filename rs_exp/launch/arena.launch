@@ -37,10 +37,12 @@
        space; from an install space set RS_WORKSPACE, or this argument, or the paths below. -->
   <arg name="workspace" default="$(eval optenv('RS_WORKSPACE') or find('rs_exp') + '/..')"/>
   <arg name="templates" default="$(arg workspace)/data/perception/templates.npz"/>
-  <!-- executor:=actions: the brain drives enter_room as a goal of en_nav's move_base and
+  <!-- executor (actions): the brain drives enter_room as a goal of en_nav's move_base and
        runs the recoveries as rita_sim's Recovery actions, rita_sim staging each attempt
-       (~next_attempt) and holding a cmd_vel for one control period (lock-step). -->
-  <arg name="executor" default="topics"/>
+       (~next_attempt) and holding a cmd_vel for one control period (lock-step).
+       executor:=topics: rita_sim carries out the brain's behaviours over the behaviour
+       topics, as the dataset and replay worlds do. -->
+  <arg name="executor" default="actions"/>
   <!-- Test nodes that must listen to world/truth before simulated time starts. -->
   <arg name="truth_subscribers" default="0"/>
 
