@@ -90,6 +90,10 @@ CONFIGS = {
     "stride_zero": ({"filter.stride": 0}, "filter.stride"),
     "bandwidth_zero": ({"templates.bandwidth": 0.0}, "templates.bandwidth"),
     "iterations_zero": ({"features.max_iterations": 0}, "features.max_iterations"),
+    "iterations_beyond_the_limit": (
+        {"features.max_iterations": 2**31 - 1},
+        "'features.max_iterations' must be at most 100000",
+    ),
     "negative_instances": ({"templates.max_instances": -1}, "templates.max_instances"),
 }
 

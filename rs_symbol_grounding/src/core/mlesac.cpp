@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace rs_symbol_grounding {
@@ -33,8 +34,9 @@ bool ScaledMlesac::computeModel(int /*debug_verbosity_level*/) {
   const double normalization_factor = 1.0 / (std::sqrt(2 * M_PI) * sigma);
   const double v = scale_.diagonal;
   const int iterations_em = getEMIterations();
-  unsigned skipped_count = 0;
-  const unsigned max_skip = max_iterations_ * 10;
+  std::uint64_t skipped_count = 0;
+  // Ten times an iteration limit as large as an int holds does not fit in an int.
+  const std::uint64_t max_skip = 10 * static_cast<std::uint64_t>(std::max(max_iterations_, 0));
   model_.clear();
   exponentials_.resize(indices_size);
   inlier_probabilities_.resize(indices_size);

@@ -15,6 +15,9 @@ namespace {
 // The widest window of grid cells region growing is given: beyond it the padded grid's
 // size overflows long before a robot could wait for it.
 constexpr int kMaxWindow = 255;
+// The most MLESAC iterations a model fit is given: each costs a pass over up to
+// max_model_points points, and a surface's four fits at this limit already take seconds.
+constexpr int kMaxIterations = 100000;
 
 std::string text(double value) {
   std::ostringstream out;
@@ -77,7 +80,8 @@ void checkFeatures(const FeatureConfig& t) {
   positive(t.cylinder_threshold, "features.cylinder_threshold");
   positive(t.sphere_threshold, "features.sphere_threshold");
   positive(t.line_threshold, "features.line_threshold");
-  require(t.max_iterations >= 1, "features.max_iterations", "at least 1", t.max_iterations);
+  require(t.max_iterations >= 1 && t.max_iterations <= kMaxIterations, "features.max_iterations",
+          "within 1.." + std::to_string(kMaxIterations), t.max_iterations);
   require(t.max_model_points >= 3, "features.max_model_points", "at least 3", t.max_model_points);
   positive(t.min_radius, "features.min_radius");
   require(t.max_radius >= t.min_radius && std::isfinite(t.max_radius), "features.max_radius",

@@ -49,6 +49,10 @@ _SECTIONS = {
 }
 
 
+MAX_ITERATIONS = 100_000
+"""The most MLESAC iterations of a model fit (the core refuses more as well)."""
+
+
 def _at_least(section: object, name: str, least: float) -> None:
     value = getattr(section, name)
     if not value >= least:
@@ -150,6 +154,11 @@ class FeatureConfig:
             _above(self, name, 0.0)
         _above(self, "line_threshold", 0.0)
         _at_least(self, "max_iterations", 1)
+        if self.max_iterations > MAX_ITERATIONS:
+            raise ValueError(
+                f"'features.max_iterations' must be at most {MAX_ITERATIONS}, "
+                f"got {self.max_iterations}"
+            )
         _at_least(self, "max_model_points", 3)
         _above(self, "min_radius", 0.0)
         if self.max_radius < self.min_radius:
