@@ -21,6 +21,7 @@ frame: odom                # the frame of goals and odometry: the arena's world 
 rate: 10.0                 # control steps per second (rita_sim's control period 0.1 s)
 odom_timeout: 1.0
 scan_timeout: 1.0
+sensor_sync: 0.0           # wall s a step waits for odometry and a scan newer than the last step's
 action: move_base
 odom_topic: odom
 scan_topic: scan

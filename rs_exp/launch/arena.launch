@@ -71,6 +71,8 @@
     <!-- rita_sim's true pose, as a localisation would give it: the wheel odometry drifts
          a few centimetres and degrees on each approach, enough to push a ball askew -->
     <param name="odom_topic" value="base_pose_ground_truth"/>
+    <!-- each step waits for the pose and scan of the period rita_sim just ran -->
+    <param name="sensor_sync" value="0.2"/>
   </node>
 
   <node if="$(arg speech)" name="speak" pkg="rs_speech" type="speak" output="$(arg output)"/>

@@ -82,6 +82,10 @@ class NavConfig:
     """A goal is aborted when no odometry came for this long (s)."""
     scan_timeout: float = 1.0
     """...or no laser scan: a robot that cannot see its way does not drive it."""
+    sensor_sync: float = 0.0
+    """Wall seconds each control step waits for odometry and a scan newer than those of the
+    last step (a simulator in lock-step publishes them with its clock, on topics that may
+    come later than the clock); 0: the newest as they came (a real robot's drivers)."""
     action: str = "move_base"
     """The action's name (resolved in the node's namespace)."""
     odom_topic: str = "odom"

@@ -69,6 +69,10 @@ class MoveBaseNode:
         """The newest odometry and when it came (ROS time)."""
         self.ahead: tuple[float, float] | None = None
         """The laser's corridor distance and when it came."""
+        self.stamps = (-math.inf, -math.inf)
+        """The header stamps of the newest odometry and scan."""
+        self.fresh = threading.Condition(self.lock)
+        """Notified whenever odometry or a scan comes."""
 
     def setup(self) -> None:
         config = self.config
@@ -95,6 +99,8 @@ class MoveBaseNode:
             return
         with self.lock:
             self.pose = (pose, rospy.get_time())
+            self.stamps = (message.header.stamp.to_sec(), self.stamps[1])
+            self.fresh.notify_all()
 
     def _scan(self, message: LaserScan) -> None:
         half_width = self.config.blocked.corridor_half_width
@@ -107,6 +113,8 @@ class MoveBaseNode:
             return
         with self.lock:
             self.ahead = (ahead, rospy.get_time())
+            self.stamps = (self.stamps[0], message.header.stamp.to_sec())
+            self.fresh.notify_all()
 
     # -- the action ----------------------------------------------------------------------
     def execute(self, goal: MoveBaseGoal) -> None:
@@ -117,13 +125,18 @@ class MoveBaseNode:
             return
         navigation = Navigation(target, self.config)
         rate, started = rospy.Rate(self.config.rate), rospy.get_time()
+        used: tuple[float, float] | None = None  # the sensors' stamps of the last step
         while not rospy.is_shutdown():
             if self.server.is_preempt_requested():
                 self._end(self.server.set_preempted, "preempted")
                 return
             now = rospy.get_time()
             with self.lock:
-                pose, ahead = self.pose, self.ahead
+                if used is not None and self.config.sensor_sync > 0:
+                    self.fresh.wait_for(
+                        lambda last=used: self._newer(last), timeout=self.config.sensor_sync
+                    )
+                pose, ahead, used = self.pose, self.ahead, self.stamps
             missing = self._missing(pose, ahead, now, started)
             if missing:
                 self._end(self.server.set_aborted, missing)
@@ -143,6 +156,10 @@ class MoveBaseNode:
             self.server.publish_feedback(self._feedback(pose[0], now))
             self._sleep(rate)
         self._drive(0.0, 0.0)
+
+    def _newer(self, stamps: tuple[float, float]) -> bool:
+        """Have odometry and a scan newer than ``stamps`` come? (Called under the lock.)"""
+        return all(new > old for new, old in zip(self.stamps, stamps, strict=True))
 
     @staticmethod
     def _sleep(rate: rospy.Rate) -> None:
