@@ -18,6 +18,7 @@ Whenever a goal ends, a zero ``cmd_vel`` stops the robot.
 
 from __future__ import annotations
 
+import functools
 import math
 import threading
 from typing import Any
@@ -134,7 +135,7 @@ class MoveBaseNode:
             with self.lock:
                 if used is not None and self.config.sensor_sync > 0:
                     self.fresh.wait_for(
-                        lambda last=used: self._newer(last), timeout=self.config.sensor_sync
+                        functools.partial(self._newer, used), timeout=self.config.sensor_sync
                     )
                 pose, ahead, used = self.pose, self.ahead, self.stamps
             missing = self._missing(pose, ahead, now, started)
