@@ -17,4 +17,5 @@
   <exec_depend>python3-numpy</exec_depend>
   <test_depend>python3-yaml</test_depend>
   <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
 </package>
