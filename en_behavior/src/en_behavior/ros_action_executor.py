@@ -82,7 +82,8 @@ class ActionExecutor(Executor):
         self._handles: dict[int, Any] = {}
         """Instance id -> the goal handle of its current goal."""
         self._reports: dict[int, ExecutorStatus] = {}
-        self._labels: dict[int, str] = {}
+        self._labels: dict[int, tuple[str, float]] = {}
+        """Task instance id -> the label and stamp of the world's failure event on it."""
         self._staged: set[int] = set()
         self._released: dict[int, ExecutorStatus] = {}
         """Task instance id -> its failure report as handed out, with its label."""
@@ -118,10 +119,12 @@ class ActionExecutor(Executor):
                 or report is self._released.get(id)
             ):
                 return report
-            label = self._labels.get(id)
-            if label is None and time.monotonic() - report.stamp_wall < self.label_wait:
+            event = self._labels.get(id)
+            if event is None and time.monotonic() - report.stamp_wall < self.label_wait:
                 return None  # the world's failure event is on its way
-            released = dataclasses.replace(report, label=label or "")
+            # The failure's stamp is the world's, as its event says, when it told one.
+            label, stamp = event if event is not None else ("", 0.0)
+            released = dataclasses.replace(report, label=label, stamp=stamp or report.stamp)
             self._reports[id] = self._released[id] = released
             return released
 
@@ -252,7 +255,8 @@ class ActionExecutor(Executor):
     def _on_failure(self, event: FailureEvent) -> None:
         if event.label:
             with self._lock:
-                self._labels[event.behaviour_id] = event.label
+                stamp = event.header.stamp.to_sec()
+                self._labels[event.behaviour_id] = (event.label, stamp)
 
 
 def _entrance_name(entrance: object) -> str:
