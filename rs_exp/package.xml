@@ -25,6 +25,10 @@
   <exec_depend>sensor_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>tf2_ros</exec_depend>
+  <!-- Its behaviours as actions: move_base's for the task, Recovery goals for the rest. -->
+  <exec_depend>actionlib</exec_depend>
+  <exec_depend>actionlib_msgs</exec_depend>
+  <exec_depend>move_base_msgs</exec_depend>
   <!-- The live demo's measurement runs arena.launch. -->
   <exec_depend>roslaunch</exec_depend>
   <!-- The dataset: rosbags of encoded images and tf, rendered in pybullet. -->

@@ -46,6 +46,8 @@
   </node>
 
   <node name="brain" pkg="en_behavior" type="brain" required="true" output="$(arg output)">
+    <rosparam command="load" file="$(find rs_exp)/config/dataset_world_navigation.yaml"
+              ns="navigation"/>
     <param name="recoverer" value="$(arg recoverer)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="attempts" value="$(arg attempts)"/>

@@ -227,32 +227,25 @@ def test_a_command_is_read_into_enums_and_unknown_text_is_refused_naming_the_kno
         Command.parse(9, "push", "pause")
 
 
-def test_the_node_reads_each_command_where_it_comes_in_and_logs_one_it_cannot_read(monkeypatch):
-    import rospy
-
-    from rs_exp.dataset_world_node import CommandInbox
-    from rs_msgs.msg import BehaviourCommand, KeyValue
-
-    logged = []
-    monkeypatch.setattr(rospy, "logwarn", lambda *args: logged.append(args[0] % args[1:]))
-    inbox = CommandInbox()
-    inbox.received(BehaviourCommand(id=1, behaviour="enter_room", command="start"))
-    inbox.received(BehaviourCommand(id=2, behaviour="grasp", command="start"))
-    inbox.received(BehaviourCommand(id=3, behaviour="push", command="jump"))
-    inbox.received(
-        BehaviourCommand(id=4, behaviour="ask", command="halt", parameters=[KeyValue("a", "b")])
-    )
-    assert inbox.take() == [
-        Command(1, WorldBehaviour.ENTER_ROOM, Verb.START),
-        Command(4, WorldBehaviour.ASK, Verb.HALT, (("a", "b"),)),
-    ]
-    assert inbox.take() == []
-    assert logged == [
-        "dataset_world: ignored command 2: unknown behaviour 'grasp' "
-        "(known: enter_room, push, ask, alternative_route)",
-        "dataset_world: ignored command 3: unknown command 'jump' "
-        "(known: start, halt, resume, cancel)",
-    ]
+def test_a_goal_of_enter_room_starts_continues_or_resumes_as_its_failure_stands():
+    """What each move_base goal of an instance asks for (the node's action servers)."""
+    world, recorder = world_of(Solution.CONTINUE, Solution.PUSH)
+    entrance = (("entrance", "1"),)
+    first = world.enter_command(1, entrance)
+    assert first == Command(1, WorldBehaviour.ENTER_ROOM, Verb.START, entrance)
+    fail_once(world, recorder, first)
+    assert world.enter_command(1).command is Verb.START  # no solution yet: Continue
+    run(world, 7.0, commands=[world.enter_command(1)])
+    assert recorder.events == [("status", "enter_room", "finished", 9.0, "", "")]
+    recorder.events.clear()
+    run(world, 2.0, commands=[world.enter_command(2)])  # a new instance: the next attempt
+    assert recorder.events[-1][:3] == ("status", "enter_room", "failed")
+    run(world, 5.0, commands=[Command.parse(3, "push", "start")])
+    assert world.enter_command(2).command is Verb.RESUME  # after the push
+    assert world.enter_command(7).command is Verb.START  # not the instance that failed
+    run(world, 5.0, commands=[world.enter_command(2)])
+    assert recorder.events[-1] == ("status", "enter_room", "finished", 21.0, "", "")
+    assert world.done
 
 
 def test_outcomes_follow_the_reward_model():

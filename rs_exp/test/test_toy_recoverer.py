@@ -179,6 +179,8 @@ def test_run_experiment_refuses_a_plug_in_it_cannot_import_in_one_line(tmp_path)
 BRAIN_LAUNCH = """<launch>
   <param name="use_sim_time" value="true"/>
   <node name="brain" pkg="en_behavior" type="brain" required="true" output="log">
+    <rosparam command="load" file="$(find rs_exp)/config/dataset_world_navigation.yaml"
+              ns="navigation"/>
     <param name="recoverer" value="{method}"/>
     <param name="seed" value="3"/>
     <param name="attempts" value="{attempts}"/>

@@ -52,6 +52,9 @@ class DatasetWorldConfig:
     subscriber_timeout: float = 30.0
     """Wall seconds to wait for the brain, the test nodes and whoever makes the symbols to
     subscribe."""
+    move_base: str = "move_base"
+    """Where the task's ``move_base_msgs/MoveBaseAction`` is served (as move_base serves it
+    on a robot); the solutions are ``~push``, ``~ask`` and ``~alternative_route``."""
     journal: str = ""
     """A file to append every outcome the world reports to, one JSON line each
     (``rs_exp.replay_world.Outcome``); empty: none."""

@@ -1,7 +1,9 @@
 """The ``dataset_world`` node: scenario failures replayed from the dataset bags, outcomes
 from SPEC 2.
 
-The logic is `rs_exp.replay_world` (ROS-free); this is its rospy part. It owns time: it
+The logic is `rs_exp.replay_world` (ROS-free); this is its rospy part. Its behaviours are
+actions, as RITA's are (`rs_exp.dataset_world_actions`): the brain's action executor drives
+the task as move_base goals and the solutions as Recovery goals. It owns time: it
 publishes ``/clock`` (``use_sim_time``), ``~speed`` simulated seconds per wall second,
 and holds it still while it replays a situation (``~settle`` wall seconds), so the brain
 has the perception before the failure. Its parameters are `DatasetWorldConfig`'s
@@ -12,7 +14,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import threading
 import time
 from pathlib import Path
 
@@ -28,6 +29,7 @@ from en_sim.world_behaviours import BehaviourState
 from rs_exp.dataset import Dataset
 from rs_exp.dataset.errors import DatasetError
 from rs_exp.dataset.topics import ReplayTopic
+from rs_exp.dataset_world_actions import ActionFront
 from rs_exp.dataset_world_config import DatasetWorldConfig, load_config
 from rs_exp.replay_world import (
     FAILURE_REASON,
@@ -42,8 +44,6 @@ from rs_exp.replay_world import (
 from rs_exp.reward import RewardModel
 from rs_exp.scenario import load_scenario
 from rs_msgs.msg import (
-    BehaviourCommand,
-    BehaviourStatus,
     FailureEvent,
     GroundTruth,
     KeyValue,
@@ -81,7 +81,10 @@ def main() -> None:
         folder,
         sum(a.shown != a.situation for a in plan),
     )
-    output = RosOutput(dataset, config.settle, config.truth_symbols, config.perception_timeout)
+    front = ActionFront(config.move_base)
+    output = RosOutput(
+        dataset, front, config.settle, config.truth_symbols, config.perception_timeout
+    )
     world = ReplayWorld(
         plan,
         output,
@@ -91,12 +94,9 @@ def main() -> None:
         journal=Journal(config.journal),
     )
     clock = rospy.Publisher("/clock", Clock, queue_size=10)
-    inbox = CommandInbox()
-    commands = rospy.Subscriber(
-        "behaviour/command", BehaviourCommand, inbox.received, queue_size=1000
-    )
-    wait_for_subscribers(config, output, commands)
-    run(config, world, inbox, clock)
+    front.setup()
+    wait_for_subscribers(config, output, front)
+    run(config, world, front, clock)
 
 
 def wait_for_index(folder: Path, timeout: float) -> None:
@@ -134,14 +134,19 @@ class RosOutput:
     """`WorldOutput` as ROS messages."""
 
     def __init__(
-        self, dataset: Dataset | None, settle: float, truth_symbols: bool, perception_timeout: float
+        self,
+        dataset: Dataset | None,
+        front: ActionFront,
+        settle: float,
+        truth_symbols: bool,
+        perception_timeout: float,
     ) -> None:
-        self.dataset, self.settle, self.truth_symbols = dataset, settle, truth_symbols
+        self.dataset, self.front = dataset, front
+        self.settle, self.truth_symbols = settle, truth_symbols
         self.perception_timeout = perception_timeout
         self.perception = {
             name: rospy.Publisher(name, cls, queue_size=10) for name, cls in CLASSES.items()
         }
-        self.status_pub = rospy.Publisher("behaviour/status", BehaviourStatus, queue_size=100)
         self.failure_pub = rospy.Publisher("failure", FailureEvent, queue_size=100)
         self.truth = rospy.Publisher("world/truth", String, queue_size=1000)
         self.answer = PerceptionAnswer()
@@ -197,57 +202,19 @@ class RosOutput:
         reason: str = "",
         label: str = "",
     ) -> None:
-        message = BehaviourStatus(
-            id=command.id,
-            behaviour=command.behaviour.value,
-            state=state.value,
-            reason=reason,
-            label=label,
-        )
-        message.header.stamp = rospy.Time.from_sec(stamp)
-        self.status_pub.publish(message)
+        self.front.status(command, state, reason)
 
 
-class CommandInbox:
-    """The brain's commands as the subscriber received them; the clock loop takes them."""
-
-    def __init__(self) -> None:
-        self.lock = threading.Lock()
-        self.commands: list[Command] = []
-
-    def received(self, message: BehaviourCommand) -> None:
-        try:
-            command = Command.parse(
-                message.id,
-                message.behaviour,
-                message.command,
-                tuple((p.key, p.value) for p in message.parameters),
-            )
-        except ValueError as error:  # the world goes on without it
-            rospy.logwarn("dataset_world: ignored command %d: %s", message.id, error)
-            return
-        with self.lock:
-            self.commands.append(command)
-
-    def take(self) -> list[Command]:
-        with self.lock:
-            taken, self.commands = self.commands, []
-        return taken
-
-
-def wait_for_subscribers(
-    config: DatasetWorldConfig, output: RosOutput, commands: rospy.Subscriber
-) -> None:
-    """Until the brain, ``~truth_subscribers`` test nodes and whoever makes the symbols
-    listen (at most ``~subscriber_timeout`` wall seconds): they must before the first
-    failure."""
+def wait_for_subscribers(config: DatasetWorldConfig, output: RosOutput, front: ActionFront) -> None:
+    """Until the brain's action clients, ``~truth_subscribers`` test nodes and whoever makes
+    the symbols are connected (at most ``~subscriber_timeout`` wall seconds): they must be
+    before the first failure."""
     deadline = time.monotonic() + config.subscriber_timeout
     while (
         not rospy.is_shutdown()
         and time.monotonic() < deadline
         and not (
-            output.status_pub.get_num_connections()
-            and commands.get_num_connections()
+            front.connected()
             and output.symbols_source.get_num_connections()
             and output.truth.get_num_connections() >= config.truth_subscribers
         )
@@ -257,14 +224,12 @@ def wait_for_subscribers(
 
 
 def run(
-    config: DatasetWorldConfig, world: ReplayWorld, inbox: CommandInbox, clock: rospy.Publisher
+    config: DatasetWorldConfig, world: ReplayWorld, front: ActionFront, clock: rospy.Publisher
 ) -> None:
-    """Move simulated time on at ``~speed`` and carry out the commands that came meanwhile."""
+    """Move simulated time on at ``~speed`` and carry out the goals that came meanwhile."""
     step = config.speed / config.clock_rate
     while not rospy.is_shutdown():
         time.sleep(1.0 / config.clock_rate)
         clock.publish(Clock(clock=rospy.Time.from_sec(world.now + step)))
-        for command in world.advance(step, inbox.take()):
-            rospy.logwarn(
-                "dataset_world: cannot %s %s", command.command.value, command.behaviour.value
-            )
+        for command in world.advance(step, front.take(world)):
+            front.refuse(command)

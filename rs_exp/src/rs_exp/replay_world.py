@@ -134,7 +134,7 @@ def plan_attempts(
 
 @dataclasses.dataclass(frozen=True)
 class Command:
-    """A ``rs_msgs/BehaviourCommand`` as plain data."""
+    """What a goal asks of the world: a verb for an instance of one of its behaviours."""
 
     id: int
     behaviour: WorldBehaviour
@@ -246,6 +246,19 @@ class ReplayWorld:
         heapq.heappush(self._events, (due, next(self._order), action))
 
     # -- the behaviours --------------------------------------------------------------------
+    def enter_command(self, id: int, parameters: tuple[tuple[str, str], ...] = ()) -> Command:
+        """What a new goal of ``enter_room``'s instance ``id`` asks for: to resume it after
+        a push or an ask was chosen for its pending failure, else to start it (the first
+        start of an attempt, or Continue after its failure)."""
+        pending = self.pending
+        resuming = (
+            pending is not None
+            and pending.enter_id == id
+            and pending.chosen in (Solution.PUSH, Solution.ASK)
+        )
+        verb = Verb.RESUME if resuming else Verb.START
+        return Command(id, WorldBehaviour.ENTER_ROOM, verb, parameters)
+
     def command(self, command: Command) -> bool:
         """Carry out ``command``; False if this world cannot (``resume push``, say)."""
         entering = command.behaviour is WorldBehaviour.ENTER_ROOM
