@@ -122,8 +122,12 @@ class ActionExecutor(Executor):
             event = self._labels.get(id)
             if event is None and time.monotonic() - report.stamp_wall < self.label_wait:
                 return None  # the world's failure event is on its way
-            # The failure's stamp is the world's, as its event says, when it told one.
+            # The failure's stamp is the world's, as its event says, when it told one: the
+            # event is the attempt's first failure's; a later one (after Continue) keeps the
+            # label and has the stamp the executor read it at.
             label, stamp = event if event is not None else ("", 0.0)
+            if event is not None:
+                self._labels[id] = (label, 0.0)
             released = dataclasses.replace(report, label=label, stamp=stamp or report.stamp)
             self._reports[id] = self._released[id] = released
             return released
@@ -134,6 +138,7 @@ class ActionExecutor(Executor):
             self._handles.pop(id, None)
             self._legs.pop(id, None)
             self._released.pop(id, None)
+            self._labels.pop(id, None)
 
     # -- body step -------------------------------------------------------------------------
     def flush(self) -> None:
