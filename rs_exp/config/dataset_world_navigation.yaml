@@ -2,7 +2,6 @@
 # namespace as "navigation"): the task is one move_base goal at the entrance, which the
 # world serves on move_base, and the solutions are Recovery goals to the world's own
 # actions. The world's node is named "world" in the launch files and rostests.
-executor: actions
 move_base: move_base
 recovery_ns: world
 world: world
