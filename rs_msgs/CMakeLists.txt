@@ -16,8 +16,6 @@ add_message_files(FILES
   Experience.msg
   SolutionStatistics.msg
   GroundTruth.msg
-  BehaviourCommand.msg
-  BehaviourStatus.msg
   AudioChunk.msg
   Heard.msg
   Spoken.msg

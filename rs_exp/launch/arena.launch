@@ -37,12 +37,6 @@
        space; from an install space set RS_WORKSPACE, or this argument, or the paths below. -->
   <arg name="workspace" default="$(eval optenv('RS_WORKSPACE') or find('rs_exp') + '/..')"/>
   <arg name="templates" default="$(arg workspace)/data/perception/templates.npz"/>
-  <!-- executor (actions): the brain drives enter_room as a goal of en_nav's move_base and
-       runs the recoveries as rita_sim's Recovery actions, rita_sim staging each attempt
-       (~next_attempt) and holding a cmd_vel for one control period (lock-step).
-       executor:=topics: rita_sim carries out the brain's behaviours over the behaviour
-       topics, as the dataset and replay worlds do. -->
-  <arg name="executor" default="actions"/>
   <!-- Test nodes that must listen to world/truth before simulated time starts. -->
   <arg name="truth_subscribers" default="0"/>
 
@@ -60,13 +54,15 @@
     <param name="frames_at_failures" value="$(arg frames_at_failures)"/>
     <param name="truth_subscribers" value="$(arg truth_subscribers)"/>
     <param name="recovery/speech" value="$(arg speech)"/>
-    <param if="$(eval executor == 'actions')" name="drive/cmd_vel_hold" value="0.1"/>
+    <!-- a cmd_vel drives for one control period of move_base (lock-step) -->
+    <param name="drive/cmd_vel_hold" value="0.1"/>
     <param name="truth_symbols" value="true" unless="$(arg perception)"/>
     <param name="truth_symbols" value="false" if="$(arg perception)"/>
   </node>
 
-  <node if="$(eval executor == 'actions')" name="move_base" pkg="en_nav" type="move_base"
-        required="true" output="$(arg output)">
+  <!-- The brain drives enter_room as goals of en_nav's move_base and runs the recoveries as
+       rita_sim's Recovery actions; rita_sim stages each attempt (~next_attempt). -->
+  <node name="move_base" pkg="en_nav" type="move_base" required="true" output="$(arg output)">
     <rosparam command="load" file="$(find en_nav)/config/move_base.yaml"/>
     <!-- rita_sim's true pose, as a localisation would give it: the wheel odometry drifts
          a few centimetres and degrees on each approach, enough to push a ball askew -->
@@ -89,6 +85,5 @@
     <param name="attempts" value="$(arg attempts)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
     <param name="rate" value="$(arg rate)"/>
-    <param name="navigation/executor" value="$(arg executor)"/>
   </node>
 </launch>

@@ -38,7 +38,8 @@ class WorldClock(Clock):
 
 class WorldExecutor(Executor):
     """One brain life's executor: commands to the world, the world's reports on the ids
-    this life issued (a report on any other id is dropped, as ``TopicExecutor`` does)."""
+    this life issued (a report on any other id is dropped: the action executor hears only
+    of the goals it sent)."""
 
     def __init__(self):
         self.names, self.reports, self.outbox = {}, {}, []

@@ -17,7 +17,7 @@ FINISHED, FAILED = BehaviourState.FINISHED, BehaviourState.FAILED
 
 
 def send(world, id, behaviour, command, parameters):
-    """A command as the node reads it from a ``BehaviourCommand``'s text."""
+    """A command by its names, as a recovery goal reaches the world."""
     world.command(id, behaviour_of(behaviour), command_of(command), parameters)
 
 
@@ -242,30 +242,6 @@ def test_the_sensor_frames_sit_where_the_urdf_puts_them(world):
     assert x == pytest.approx(0.24, abs=0.03) and y == pytest.approx(0, abs=1e-3)
     assert z == pytest.approx(0.28, abs=0.03)
     assert frames["top_camera_rgb_optical_frame"][0][2] == pytest.approx(1.19, abs=0.03)
-
-
-def test_the_node_fails_a_start_it_cannot_read_and_logs_every_bad_command(monkeypatch):
-    from types import SimpleNamespace
-
-    import rospy
-
-    from en_sim.live.rita_sim_node import RitaSimNode
-    from rs_msgs.msg import BehaviourCommand
-
-    node, sent, logged = RitaSimNode.__new__(RitaSimNode), [], []
-    node.world = ArenaWorld()  # not set up: reading the command fails first
-    node.status = SimpleNamespace(publish=sent.append)
-    monkeypatch.setattr(rospy, "logerr", lambda *args: logged.append(args[0] % args[1:]))
-    node._command(BehaviourCommand(id=5, behaviour="dance", command="start"))
-    node._command(BehaviourCommand(id=6, behaviour="push", command="jump"))
-    known = "enter_room, push, ask, alternative_route"
-    assert [(m.id, m.behaviour, m.state, m.reason) for m in sent] == [
-        (5, "dance", "failed", f"unknown behaviour 'dance' (known: {known})")
-    ]
-    assert logged == [
-        f"rita_sim: cannot start dance 5: unknown behaviour 'dance' (known: {known})",
-        "rita_sim: cannot jump push 6: unknown command 'jump' (known: start, halt, resume, cancel)",
-    ]
 
 
 def test_a_new_brains_enter_room_ends_what_a_dead_brain_left_running(world):

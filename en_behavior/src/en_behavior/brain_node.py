@@ -9,8 +9,9 @@ behaviour at ``~rate`` Hz of ROS time (simulated time when ``use_sim_time`` is s
 * sensor integration: perception topics (``failure``, ``symbols``, ...) into memory, and
   what people say on ``heard`` (a scene as symbols, a command as the next recovery);
 * behaviours: episodes of ``enter_room`` with failure recovery;
-* body: ``rs_msgs/BehaviourCommand`` on ``behaviour/command`` to the executor, whose
-  ``rs_msgs/BehaviourStatus`` reports arrive on ``behaviour/status``.
+* body: the remote behaviours as action goals (``ros_action_executor``): the task a route of
+  ``move_base_msgs/MoveBaseAction`` goals, the solutions ``rs_msgs/RecoveryAction`` goals,
+  each attempt staged on the world's ``next_attempt`` (``~navigation``).
 
 The brain claims its robot name on the store (a second live brain of that name is
 refused) and keeps an experience the store refuses, in memory and in a journal fsynced
@@ -43,7 +44,6 @@ from en_behavior.experience import ExperienceStore, describe
 from en_behavior.failure_handling import FailureHandler
 from en_behavior.memory import Memory
 from en_behavior.ros_action_executor import ActionExecutor
-from en_behavior.ros_executor import TopicExecutor
 from en_behavior.ros_hearing import HearingCache
 from en_behavior.ros_perception import PerceptionCache
 from en_behavior.ros_reporter import RosRecoveryReporter
@@ -215,19 +215,15 @@ def main(argv: list[str] | None = None) -> None:
             )
             raise SystemExit(2) from error
     navigation = config.navigation
-    executor: TopicExecutor | ActionExecutor
-    if navigation.executor == "actions":
-        executor = ActionExecutor(
-            config.task.behaviour,
-            navigation.goals,
-            navigation.frame,
-            navigation.move_base,
-            navigation.recovery_ns,
-            navigation.world,
-            navigation.label_wait,
-        )
-    else:
-        executor = TopicExecutor()
+    executor = ActionExecutor(
+        config.task.behaviour,
+        navigation.goals,
+        navigation.frame,
+        navigation.move_base,
+        navigation.recovery_ns,
+        navigation.world,
+        navigation.label_wait,
+    )
     perception = PerceptionCache(config.perception_sources)
     heard_key = "symbols" if "+" in config.observation_key else config.observation_key
     hearing = HearingCache(config.hearing_topic, handler, heard_key, config.advice_age)
@@ -246,10 +242,7 @@ def main(argv: list[str] | None = None) -> None:
     # ... setup() creates the middleware ...
     try:
         reporter.setup()
-        if isinstance(executor, ActionExecutor):
-            executor.setup([*config.task.recoveries, *config.task.alternatives])
-        else:
-            executor.setup()
+        executor.setup([*config.task.recoveries, *config.task.alternatives])
         perception.setup()
         if config.hearing_topic:
             hearing.setup()

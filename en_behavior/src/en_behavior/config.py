@@ -61,11 +61,9 @@ class TaskConfig:
 
 @dataclasses.dataclass(frozen=True)
 class NavigationConfig:
-    """How the remote behaviours are carried out: over the behaviour topics, or as goals of
-    action servers (``actions``: the task a move_base goal, the solutions Recovery goals)."""
+    """How the remote behaviours are carried out: as goals of action servers, the task a
+    route of move_base goals, the solutions Recovery goals."""
 
-    executor: str = "topics"
-    """``topics`` (``behaviour/command``, ``behaviour/status``) or ``actions``."""
     goals: dict = dataclasses.field(
         default_factory=lambda: {
             "west": [[-6.7, 0.0, 0.0], [-2.1, 0.0, 0.0]],
@@ -87,10 +85,6 @@ class NavigationConfig:
     """Wall seconds a task's failure waits for the world's failure event on it."""
 
     def __post_init__(self) -> None:
-        if self.executor not in ("topics", "actions"):
-            raise ValueError(
-                f"navigation.executor must be topics or actions, got {self.executor!r}"
-            )
         for name, route in self.goals.items():
             if not isinstance(route, list) or not route:
                 raise ValueError(f"navigation.goals.{name} must be a list of [x, y, yaw]")

@@ -3,8 +3,8 @@
 A :class:`RemoteBehaviour` runs inside the hierarchy like any other behaviour, but its
 work is done elsewhere: its life-cycle transitions become :class:`Command` messages to an
 :class:`Executor`, and it ends when the executor reports ``finished`` or ``failed``. The
-brain node implements the executor with the ``behaviour/command`` and
-``behaviour/status`` topics; tests use an in-process one.
+brain node's executor sends action goals (``en_behavior.ros_action_executor``); tests use
+an in-process one.
 
 Instance ids are unique across restarts of the brain: each process numbers its
 instances on from a random start (:data:`FIRST_ID`) in the 32 bits of the messages, so a
@@ -60,7 +60,8 @@ class Executor(abc.ABC):
 
 
 ID_SPACE = 2**32
-"""``rs_msgs/BehaviourCommand.id`` is a uint32."""
+"""Instance ids travel as uint32 (``rs_msgs/NextAttempt.instance``,
+``rs_msgs/FailureEvent.behaviour_id``)."""
 ID_RUN = 2**24
 """Ids one process may issue before they wrap (16 M instances: years of attempts)."""
 

@@ -2,8 +2,8 @@
 
 A behaviour is started, runs until it ends by ``finished`` or ``failed(reason)``, and
 may in between be halted and resumed (Halt and resume, thesis 4.1 (c)) or cancelled
-(Cancel and replace, 4.1 (b)). The same vocabulary travels over the ``behaviour/command``
-and ``behaviour/status`` topics, so the strings are part of the interface.
+(Cancel and replace, 4.1 (b)). The worlds read the same vocabulary
+(``en_sim.world_behaviours``), so the strings are part of the interface.
 """
 
 from __future__ import annotations

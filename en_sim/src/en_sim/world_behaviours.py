@@ -4,9 +4,9 @@ is read.
 The dataset world (`rs_exp.replay_world`) and the live demo's world (`en_sim.live.world`)
 execute the same four behaviours (thesis 3.6.1): the task ``enter_room`` and the
 behaviours of its solutions. Commands and states are the brain's vocabulary
-(`en_behavior.state`). A ``rs_msgs/BehaviourCommand``'s text becomes these enums once,
-where the message comes in (`behaviour_of`, `command_of`); a name outside them is a
-ValueError that says what is known.
+(`en_behavior.state`). A behaviour's or a command's name becomes these enums once, where
+it comes in (`behaviour_of`, `command_of`); a name outside them is a ValueError that says
+what is known.
 """
 
 from __future__ import annotations
@@ -47,8 +47,7 @@ def behaviour_of(name: str) -> WorldBehaviour:
 
 
 def command_of(text: str) -> Command:
-    """The command a ``BehaviourCommand`` gives (ValueError: not start, halt, resume or
-    cancel)."""
+    """The command ``text`` names (ValueError: not start, halt, resume or cancel)."""
     return _member(Command, text, "command")
 
 

@@ -85,7 +85,6 @@ def run_demo(
     scenario: str = "scenario1",
     recoverer: str = "ground_truth",
     env: Mapping[str, str] | None = None,
-    executor: str = "topics",
 ) -> Run:
     """One `arena.launch`: it ends by itself after the brain's last attempt.
 
@@ -117,7 +116,6 @@ def run_demo(
         f"scenario:={scenario}",
         f"recoverer:={recoverer}",
         f"record:={record}",
-        f"executor:={executor}",
         "output:=log",
     ]
     if frames_dir is not None and frames:
@@ -184,17 +182,8 @@ def main(argv: list[str] | None = None) -> int:
         help="arena.launch's recoverer (default ground_truth; another one's rows are "
         "demo.<recoverer>.*)",
     )
-    parser.add_argument(
-        "--executor",
-        choices=("topics", "actions"),
-        default="topics",
-        help="how the brain's behaviours run: the behaviour topics, or move_base and the "
-        "recovery actions (rows demo.actions.*)",
-    )
     args = parser.parse_args(argv)
     prefix = "demo." if args.recoverer == "ground_truth" else f"demo.{args.recoverer}."
-    if args.executor == "actions":
-        prefix += "actions."
     runs = []
     for n in range(args.runs):
         frames_dir = args.out / "frames" if n == 0 else None
@@ -205,7 +194,6 @@ def main(argv: list[str] | None = None) -> int:
             frames_dir,
             args.frames if n == 0 else 0,
             recoverer=args.recoverer,
-            executor=args.executor,
         )
         print(f"run {n + 1}: {len(run.attempts)} attempts in {run.wall_s:.1f} s")
         runs.append(run)

@@ -1,11 +1,13 @@
-"""The `rita_sim` node: RITA in the pybullet arena, and the executor of the brain's behaviours.
+"""The `rita_sim` node: RITA in the pybullet arena, the world of the brain's actions.
 
 Thin ROS glue over `ArenaWorld` (ROS-free). One loop in the main thread owns pybullet:
 subscribers and services only queue what arrived, under a lock; each loop step moves the
 queue into the world, advances it (`ArenaWorld.tick`), publishes what came out, the
 sensors that are due and `/clock`. Topics, parameters and the lock-step are described in
-docs/live_demo.md. Push, ask and the alternative route are served as actions too
-(`recovery_servers`: ``~push``, ``~ask``, ``~alternative_route``).
+docs/live_demo.md. move_base (en_nav's, or a robot's) drives RITA to the goals of the task;
+this node stages each attempt (``~next_attempt``), follows move_base's goals and results,
+and serves push, ask and the alternative route as actions (`recovery_servers`: ``~push``,
+``~ask``, ``~alternative_route``).
 """
 
 from __future__ import annotations
@@ -34,12 +36,9 @@ from en_sim import Entrance, SimConfig
 from en_sim import load_config as load_sim_config
 from en_sim.frames import ENTRANCE_FRAME, WORLD_FRAME, on_floor, stand_frame
 from en_sim.perception_answer import PerceptionAnswer
-from en_sim.world_behaviours import BehaviourState, Command, behaviour_of, command_of
 from rs_msgs.camera import camera_info_msg, image_msg
 from rs_msgs.concepts import representation_msg
 from rs_msgs.msg import (
-    BehaviourCommand,
-    BehaviourStatus,
     Experience,
     FailureEvent,
     KeyValue,
@@ -122,7 +121,6 @@ class RitaSimNode:
         self.rgb_info = p("camera/rgb/camera_info", CameraInfo, queue_size=2)
         self.depth_info = p("camera/depth/camera_info", CameraInfo, queue_size=2)
         self.points = p("camera/depth/points", PointCloud2, queue_size=2)
-        self.status = p("behaviour/status", BehaviourStatus, queue_size=100)
         self.failure = p("failure", FailureEvent, queue_size=100)
         self.truth = p("world/truth", String, queue_size=1000)
         self.label = p("ground_truth/label", String, queue_size=10, latch=True)
@@ -135,9 +133,6 @@ class RitaSimNode:
             rospy.Subscriber("symbols", SymbolicRepresentation, self.answer.received, queue_size=10)
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
-        self.commands = rospy.Subscriber(
-            "behaviour/command", BehaviourCommand, self._queue(self._command), queue_size=1000
-        )
         # An attempt staged for move_base: its failure and outcome are move_base's results.
         rospy.Subscriber(
             "move_base/goal", MoveBaseActionGoal, self._queue(self._nav_goal), queue_size=100
@@ -227,27 +222,6 @@ class RitaSimNode:
             message.status.text,
         )
 
-    def _command(self, message: BehaviourCommand) -> None:
-        parameters = {p.key: p.value for p in message.parameters}
-        command: Command | None = None
-        try:
-            command = command_of(message.command)
-            self.world.command(message.id, behaviour_of(message.behaviour), command, parameters)
-        except ValueError as error:
-            rospy.logerr(
-                "rita_sim: cannot %s %s %d: %s",
-                message.command,
-                message.behaviour,
-                message.id,
-                error,
-            )
-            if command is Command.START:  # the brain waits for the behaviour's end
-                failed = BehaviourState.FAILED.value
-                status = BehaviourStatus(
-                    id=message.id, behaviour=message.behaviour, state=failed, reason=str(error)
-                )
-                self._publish_status(status, self.world.now)
-
     def _cmd_vel(self, raw: rospy.AnyMsg) -> None:
         kind = raw._connection_header.get("type", "?")
         sender = raw._connection_header.get("callerid", "?")
@@ -295,9 +269,8 @@ class RitaSimNode:
         deadline = time.monotonic() + timeout
         self.clock.publish(Clock(clock=messages.stamp(self.world.now)))
         while not self.stopped() and time.monotonic() < deadline:
+            # A brain listens to failures, and move_base is up.
             brain = (
-                self.status.get_num_connections() and self.commands.get_num_connections()
-            ) or (  # a brain over actions: it listens to failures, move_base is up
                 self.nav_results.get_num_connections()
                 and self.failure.get_num_connections() >= needed + 1
             )
@@ -395,20 +368,9 @@ class RitaSimNode:
         self._write_episodes()
 
     def _publish_report(self, report: Report) -> None:
-        if self.recoveries.report(report):  # a served recovery goal's
-            return
-        message = BehaviourStatus(
-            id=report.id,
-            behaviour=report.behaviour.value,
-            state=report.state.value,
-            reason=report.reason,
-            label=report.label,
-        )
-        self._publish_status(message, report.stamp)
-
-    def _publish_status(self, message: BehaviourStatus, stamp: float) -> None:
-        message.header.stamp = messages.stamp(stamp)
-        self.status.publish(message)
+        """A served recovery goal's report ends or updates it; the task's own are move_base's
+        (its result is what the brain reads)."""
+        self.recoveries.report(report)
 
     def _publish_failure(self, notice: FailureNotice) -> None:
         episode = self.world.episode

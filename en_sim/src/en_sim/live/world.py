@@ -49,7 +49,8 @@ _COLOURS = (Colour.RED, Colour.GREEN, Colour.BLUE, Colour.YELLOW)
 
 @dataclass(frozen=True)
 class Report:
-    """A behaviour's state for `behaviour/status`, stamped with the world's clock."""
+    """A behaviour's state (a served recovery goal's end or feedback), stamped with the
+    world's clock."""
 
     id: int
     behaviour: WorldBehaviour
@@ -144,9 +145,9 @@ class ArenaWorld:
     def command(
         self, id: int, behaviour: WorldBehaviour, command: Command, parameters: dict[str, str]
     ) -> None:
-        """Carry out one `behaviour/command` (its text read by
-        `en_sim.world_behaviours.behaviour_of` and `command_of`); raises ValueError for one
-        it cannot."""
+        """Carry out one command on a behaviour instance (a recovery goal's, or a test's;
+        names read by `en_sim.world_behaviours.behaviour_of` and `command_of`); raises
+        ValueError for one it cannot."""
         instance = self.instances.get(id)
         if command is Command.START:
             if instance is None:
