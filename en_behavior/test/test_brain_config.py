@@ -35,6 +35,10 @@ def test_nested_and_dotted_keys_override_the_defaults_as_ros_parameters_do():
         ({"timing_origin": "lunch"}, "expected one of failure, start"),
         ({"perception": [{"topic": "symbols"}]}, "perception\\[0\\]"),
         ({"perception": [{"topic": "s", "type": "Symbols", "key": "s"}]}, "not package/Message"),
+        ({"navigation": {"executor": "topics"}}, "unknown key 'navigation.executor'"),
+        ({"navigation": {"lost_after": -1.0}}, "navigation.lost_after must be finite"),
+        ({"navigation": {"result_timeout": float("inf")}}, "navigation.result_timeout must be"),
+        ({"navigation": {"goals": {"west": [[1.0, 2.0]]}}}, "navigation.goals.west: each goal"),
     ],
 )
 def test_a_bad_value_is_refused_with_the_key_named(source, complaint):
@@ -47,3 +51,4 @@ def test_every_value_is_listed_for_the_log_under_its_dotted_key():
     assert keys["exploration.epsilon"] == 0.1
     assert keys["task.max_attempts"] == 1
     assert keys["timing_origin"] == "failure"
+    assert (keys["navigation.lost_after"], keys["navigation.result_timeout"]) == (5.0, 120.0)

@@ -223,6 +223,8 @@ def main(argv: list[str] | None = None) -> None:
         navigation.recovery_ns,
         navigation.world,
         navigation.label_wait,
+        navigation.lost_after,
+        navigation.result_timeout,
     )
     perception = PerceptionCache(config.perception_sources)
     heard_key = "symbols" if "+" in config.observation_key else config.observation_key

@@ -13,6 +13,7 @@ plug-in declares (:meth:`BrainConfig.with_robot_inputs`).
 from __future__ import annotations
 
 import dataclasses
+import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -83,6 +84,12 @@ class NavigationConfig:
     """The world that stages each attempt (``<world>/next_attempt``)."""
     label_wait: float = 2.0
     """Wall seconds a task's failure waits for the world's failure event on it."""
+    lost_after: float = 5.0
+    """Seconds of ROS time a goal's server may send no status (or leave the goal unlisted)
+    before the goal is LOST, a failure; 0: never. actionlib servers send it at 5 Hz."""
+    result_timeout: float = 120.0
+    """Seconds of ROS time a goal may take before it is cancelled as a failure (outcome
+    ``timeout``); 0: no limit."""
 
     def __post_init__(self) -> None:
         for name, route in self.goals.items():
@@ -97,8 +104,10 @@ class NavigationConfig:
                     raise ValueError(
                         f"navigation.goals.{name}: each goal must be [x, y, yaw], got {pose!r}"
                     )
-        if self.label_wait < 0:
-            raise ValueError(f"navigation.label_wait cannot be negative, got {self.label_wait}")
+        for key in ("label_wait", "lost_after", "result_timeout"):
+            value = getattr(self, key)
+            if not math.isfinite(value) or value < 0:
+                raise ValueError(f"navigation.{key} must be finite and not negative, got {value}")
 
 
 @dataclasses.dataclass(frozen=True)

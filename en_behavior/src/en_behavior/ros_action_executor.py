@@ -15,7 +15,10 @@ Outcomes as the recovery layer reads them (`en_behavior.recovery_layer.ros_actio
 SUCCEEDED finishes; ABORTED, REJECTED and LOST fail, with the status text as the reason
 and, as ``status``, the outcome and the result's code; PREEMPTED and RECALLED cancel. A
 task's failure waits (up to ``label_wait`` wall seconds) for the world's failure event
-on it, whose label it carries.
+on it, whose label it carries. rospy's action client waits for ever on a server that
+died, so the body step also watches every goal in flight: one whose server sent no
+status for ``lost_after`` seconds of ROS time, or never listed it, is LOST; one without a
+result after ``result_timeout`` seconds is cancelled and fails as ``timeout``.
 """
 
 from __future__ import annotations
@@ -42,6 +45,8 @@ from rs_msgs.srv import NextAttempt, NextAttemptRequest
 
 FAILED = {GoalStatus.ABORTED, GoalStatus.REJECTED, GoalStatus.LOST}
 CANCELLED = {GoalStatus.PREEMPTED, GoalStatus.RECALLED}
+OWN_FINDINGS = ("lost", "timeout")
+"""Failures the executor finds itself (`_watch`): no world announces them, none is waited for."""
 ENTRANCES = ("west", "south", "east")
 """The entrances 1, 2, 3 by name, as ``~navigation/goals`` names them."""
 
@@ -69,6 +74,8 @@ class ActionExecutor(Executor):
         recovery_ns: str = "rita_sim",
         world: str = "rita_sim",
         label_wait: float = 2.0,
+        lost_after: float = 5.0,
+        result_timeout: float = 120.0,
     ) -> None:
         self.task = task
         self.goals = {str(name): [tuple(pose) for pose in route] for name, route in goals.items()}
@@ -77,6 +84,8 @@ class ActionExecutor(Executor):
         self.recovery_ns = recovery_ns
         self.world = world
         self.label_wait = label_wait
+        self.lost_after = lost_after
+        self.result_timeout = result_timeout
         self._lock = threading.Lock()
         self._outbox: list[tuple[Command, RemoteBehaviour]] = []
         self._handles: dict[int, Any] = {}
@@ -90,6 +99,8 @@ class ActionExecutor(Executor):
         self._legs: dict[int, int] = {}
         """Task instance id -> the index of its current goal in the route."""
         self._clients: dict[str, actionlib.ActionClient] = {}
+        self._sent: dict[int, _Watch] = {}
+        """Instance id -> its goal in flight, watched for its server's silence."""
 
     def setup(self, recoveries: Sequence[str]) -> None:
         """The action clients, the staging service and the failure events."""
@@ -120,7 +131,12 @@ class ActionExecutor(Executor):
             ):
                 return report
             event = self._labels.get(id)
-            if event is None and time.monotonic() - report.stamp_wall < self.label_wait:
+            announced = report.status is None or report.status.outcome not in OWN_FINDINGS
+            if (
+                event is None
+                and announced
+                and time.monotonic() - report.stamp_wall < self.label_wait
+            ):
                 return None  # the world's failure event is on its way
             # The failure's stamp is the world's, as its event says, when it told one: the
             # event is the attempt's first failure's; a later one (after Continue) keeps the
@@ -139,6 +155,7 @@ class ActionExecutor(Executor):
             self._legs.pop(id, None)
             self._released.pop(id, None)
             self._labels.pop(id, None)
+            self._sent.pop(id, None)
 
     # -- body step -------------------------------------------------------------------------
     def flush(self) -> None:
@@ -161,6 +178,44 @@ class ActionExecutor(Executor):
                     handle.cancel()
                 if command is Command.CANCEL:
                     self.forget(behaviour.id)
+        self._watch()
+
+    def _watch(self) -> None:
+        """Fail the goals in flight that no status of their server lists any more (it died,
+        or never got the goal), or that ran out of time."""
+        now = rospy.get_time()
+        with self._lock:
+            flying = [(id, self._handles.get(id), watch) for id, watch in self._sent.items()]
+        for id, handle, watch in flying:
+            if handle is None or handle.get_comm_state() == CommState.DONE:
+                with self._lock:
+                    self._sent.pop(id, None)
+                continue
+            client = self._clients[watch.behaviour.name]
+            latest = client.last_status_msg
+            if latest is not None and latest is not watch.seen:
+                watch.seen = latest
+                goal = handle.comm_state_machine.action_goal.goal_id.id
+                if any(status.goal_id.id == goal for status in latest.status_list):
+                    watch.listed = now
+            if self.lost_after and now - watch.listed > self.lost_after:
+                outcome, text = (
+                    "lost",
+                    f"no status of the goal from {client.ns} for {self.lost_after:g} s",
+                )
+            elif self.result_timeout and now - watch.sent > self.result_timeout:
+                outcome, text = "timeout", f"no result within {self.result_timeout:g} s"
+            else:
+                continue
+            handle.cancel()  # a server that is there after all stops it
+            with self._lock:
+                self._sent.pop(id, None)
+                if self._handles.get(id) != handle:
+                    continue  # a newer goal of the instance went out meanwhile
+                self._handles[id] = None  # its late callbacks are ignored
+            rospy.logwarn("%s %d: %s", watch.behaviour.name, id, text)
+            failure = FailureStatus(outcome, text)
+            self._report(watch.behaviour, BehaviourState.FAILED, text, status=failure)
 
     def _stage_and_send(self, behaviour: RemoteBehaviour) -> None:
         entrance = str(behaviour.parameters.get("entrance", ""))
@@ -230,6 +285,8 @@ class ActionExecutor(Executor):
         handle = client.send_goal(goal, transition_cb=transition)
         with self._lock:
             self._handles[id] = handle
+            now = rospy.get_time()
+            self._sent[id] = _Watch(behaviour, sent=now, listed=now)
         transition(handle)
 
     def _next_leg(self, behaviour: RemoteBehaviour) -> bool:
@@ -262,6 +319,17 @@ class ActionExecutor(Executor):
             with self._lock:
                 stamp = event.header.stamp.to_sec()
                 self._labels[event.behaviour_id] = (event.label, stamp)
+
+
+@dataclasses.dataclass
+class _Watch:
+    """A goal in flight: when (ROS time) it went, when a status of its server last listed
+    it, and the newest status message looked at."""
+
+    behaviour: RemoteBehaviour
+    sent: float
+    listed: float
+    seen: Any = None
 
 
 def _entrance_name(entrance: object) -> str:
