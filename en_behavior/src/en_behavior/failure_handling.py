@@ -133,6 +133,11 @@ class FailureHandler:
         memory = behaviour.memory
         assert memory is not None
         label = failure.label or self._reported_label(memory, behaviour, failure)
+        if label is None and failure.status is not None:
+            # No world labels it (a real robot, a server that died): the server's own
+            # account, "aborted: blocked ..." or "lost: no status ...", as the recovery
+            # layer labels its failures.
+            label = failure.status.state
         return FailureContext(
             behaviour=behaviour.name,
             options=tuple(options),
