@@ -15,8 +15,10 @@ move_base):
 - ``~next_attempt`` (``rs_msgs/NextAttempt``): the instance and entrance of the next
   ``enter_room``; it answers at once.
 
-What the world cannot carry out (resuming an instance that did not fail) is ABORTED with
-the reason. A cancelled goal is PREEMPTED at once; the world's outcome of it is dropped.
+What the world cannot carry out (resuming an instance that did not fail, a second
+solution under way) is ABORTED with the reason, and so are the goals of an attempt
+abandoned mid-recovery. A cancelled goal is PREEMPTED at once; the world's outcome of it
+is dropped. Every goal ends (the property test of the replay world).
 The failure event on ``failure`` names the instance, as the executor waits for it.
 
 Callbacks run on rospy's threads and only queue: the clock loop takes the goals

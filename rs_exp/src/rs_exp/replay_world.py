@@ -64,6 +64,8 @@ REASONS = {
     Solution.ALTERNATIVE_ROUTE: "the other entrance is blocked too",
 }
 """Why an attempt with each solution failed."""
+ABANDONED = "abandoned: a new enter_room started"
+"""What the goals of an abandoned attempt's recovery end with."""
 
 
 class ReplayWorldError(RuntimeError):
@@ -200,6 +202,8 @@ class _Pending:
     started: float = 0.0
     duration: float = 0.0
     success: bool = False
+    open: list[Command] = dataclasses.field(default_factory=list)
+    """The commands of its recovery the world has still to report on (a client waits)."""
 
 
 class ReplayWorld:
@@ -265,6 +269,8 @@ class ReplayWorld:
         kind, pending = command.command, self.pending
         if entering and kind is Verb.START:
             if pending is not None and pending.enter_id == command.id:
+                if pending.chosen is not None:
+                    return False  # its recovery is under way: one solution per failure
                 self._choose(Solution.CONTINUE, command)
             else:
                 self._enter(command)
@@ -280,31 +286,25 @@ class ReplayWorld:
                 return False
             if pending.chosen is not None and pending.success:
                 resumed: _Pending = pending  # (its type, for the closure)
+                pending.open.append(command)
                 self.at(
                     max(self.now, pending.started + pending.duration),
                     lambda due: self._resolve(resumed, command, due, BehaviourState.FINISHED),
+                )
+            elif pending.chosen is not None:  # resumed before its recovery fails: with it
+                chosen, label = pending.chosen, pending.attempt.label
+                self.at(
+                    max(self.now, pending.started + pending.duration),
+                    lambda due: self.output.status(
+                        command, BehaviourState.FAILED, due, REASONS[chosen], label
+                    ),
                 )
         elif kind not in (Verb.HALT, Verb.CANCEL):  # known once the next behaviour starts
             return False
         return True
 
     def _enter(self, command: Command) -> None:
-        pending = self.pending
-        if pending is not None:  # its brain went on (or died): it ends unreported
-            solution = pending.chosen.value if pending.chosen is not None else ""
-            self.journal(
-                Outcome(
-                    pending.attempt.number,
-                    pending.attempt.label,
-                    pending.enter_id,
-                    pending.failed_at,
-                    solution,
-                    False,
-                    self.now,
-                    abandoned=True,
-                )
-            )
-        self.pending = None
+        self._abandon()
         if self.next_attempt >= len(self.plan):
             self.at(
                 self.now + self.approach,
@@ -317,9 +317,32 @@ class ReplayWorld:
         self.at(self.now + self.approach, lambda due: self._fail(command, attempt, due))
 
     def _fail(self, command: Command, attempt: PlannedAttempt, stamp: float) -> None:
+        self._abandon()  # two attempts approached at once: the older failure is dropped
         self.pending = _Pending(attempt, command.id, failed_at=stamp)
         self.output.failure(command, attempt, stamp)
         self.output.status(command, BehaviourState.FAILED, stamp, FAILURE_REASON, attempt.label)
+
+    def _abandon(self) -> None:
+        """The pending failure's brain went on (or died): nothing of it is learned, but
+        whoever still waits on the goals of its recovery hears the end."""
+        pending, self.pending = self.pending, None
+        if pending is None:
+            return
+        for left in pending.open:
+            self.output.status(left, BehaviourState.FAILED, self.now, ABANDONED)
+        solution = pending.chosen.value if pending.chosen is not None else ""
+        self.journal(
+            Outcome(
+                pending.attempt.number,
+                pending.attempt.label,
+                pending.enter_id,
+                pending.failed_at,
+                solution,
+                False,
+                self.now,
+                abandoned=True,
+            )
+        )
 
     def _choose(self, solution: Solution, command: Command) -> None:
         assert self.pending is not None  # a solution is chosen for the failure pending
@@ -327,11 +350,13 @@ class ReplayWorld:
         chosen, best = SOLUTIONS.index(solution), SOLUTIONS.index(pending.attempt.best)
         success, duration = self.rewards.sample(np.array([chosen]), np.array([best]), self.rng)
         pending.chosen, pending.started = solution, self.now
+        pending.open.append(command)
         pending.success, pending.duration = bool(success[0]), float(duration[0])
         if solution in (Solution.PUSH, Solution.ASK) and pending.success:
             # The recovery behaviour takes half the time; the resumed enter_room the rest.
             def recovered(due: float) -> None:
                 if self.pending is pending:  # not abandoned meanwhile
+                    pending.open.remove(command)
                     self.output.status(command, BehaviourState.FINISHED, due)
 
             self.at(self.now + pending.duration / 2, recovered)
