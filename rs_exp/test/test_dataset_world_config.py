@@ -30,6 +30,7 @@ def test_the_defaults_are_the_nodes_parameters_of_before():
         "perception_timeout": 5.0,
         "truth_subscribers": 0,
         "subscriber_timeout": 30.0,
+        "move_base": "move_base",
         "journal": "",
     }
     assert load_config() == load_config({}) == DatasetWorldConfig()
