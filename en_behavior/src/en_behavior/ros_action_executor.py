@@ -99,6 +99,8 @@ class ActionExecutor(Executor):
         self._legs: dict[int, int] = {}
         """Task instance id -> the index of its current goal in the route."""
         self._clients: dict[str, actionlib.ActionClient] = {}
+        self._unsent: dict[int, tuple[RemoteBehaviour, float]] = {}
+        """Instance id -> its goal held back until its server is connected, since when."""
         self._sent: dict[int, _Watch] = {}
         """Instance id -> its goal in flight, watched for its server's silence."""
 
@@ -156,6 +158,7 @@ class ActionExecutor(Executor):
             self._released.pop(id, None)
             self._labels.pop(id, None)
             self._sent.pop(id, None)
+            self._unsent.pop(id, None)
 
     # -- body step -------------------------------------------------------------------------
     def flush(self) -> None:
@@ -174,6 +177,7 @@ class ActionExecutor(Executor):
             else:
                 with self._lock:
                     handle = self._handles.get(behaviour.id)
+                    self._unsent.pop(behaviour.id, None)  # a goal held back is not sent
                 if handle is not None and handle.get_comm_state() != CommState.DONE:
                     handle.cancel()
                 if command is Command.CANCEL:
@@ -181,9 +185,24 @@ class ActionExecutor(Executor):
         self._watch()
 
     def _watch(self) -> None:
-        """Fail the goals in flight that no status of their server lists any more (it died,
-        or never got the goal), or that ran out of time."""
+        """Send the goals held back whose server is now connected, fail those whose server
+        did not come within ``lost_after``; fail the goals in flight that no status of
+        their server lists any more (it died, or never got the goal), or that ran out of
+        time."""
         now = rospy.get_time()
+        with self._lock:
+            unsent = list(self._unsent.items())
+        for id, (behaviour, since) in unsent:
+            client = self._clients[behaviour.name]
+            if _connected(client):
+                self._send_goal(behaviour)
+            elif self.lost_after and now - since > self.lost_after:
+                with self._lock:
+                    self._unsent.pop(id, None)
+                text = f"no action server {client.ns} for {self.lost_after:g} s"
+                rospy.logwarn("%s %d: %s", behaviour.name, id, text)
+                failure = FailureStatus("lost", text)
+                self._report(behaviour, BehaviourState.FAILED, text, status=failure)
         with self._lock:
             flying = [(id, self._handles.get(id), watch) for id, watch in self._sent.items()]
         for id, handle, watch in flying:
@@ -248,6 +267,12 @@ class ActionExecutor(Executor):
             self._report(behaviour, BehaviourState.FAILED, reason)
             return
         id = behaviour.id
+        if not _connected(client):  # a goal sent now would be lost: sent once it is
+            with self._lock:
+                self._unsent.setdefault(id, (behaviour, rospy.get_time()))
+            return
+        with self._lock:
+            self._unsent.pop(id, None)
 
         def transition(handle: Any) -> None:
             with self._lock:  # each callback wraps the goal's state machine anew: compare
@@ -319,6 +344,20 @@ class ActionExecutor(Executor):
             with self._lock:
                 stamp = event.header.stamp.to_sec()
                 self._labels[event.behaviour_id] = (event.label, stamp)
+
+
+def _connected(client: actionlib.ActionClient) -> bool:
+    """Whether a goal sent now reaches ``client``'s server and its result comes back (what
+    ``ActionClient.wait_for_server`` waits for, looked at once)."""
+    status = client.last_status_msg
+    if status is None:
+        return False
+    server = status._connection_header.get("callerid", "")
+    return (
+        client.pub_goal.impl.has_connection(server)
+        and client.pub_cancel.impl.has_connection(server)
+        and any(c.callerid_pub == server for c in client.result_sub.impl.connections)
+    )
 
 
 @dataclasses.dataclass
