@@ -52,6 +52,8 @@ ROBOT = "crash_brain"
 ID_RUN = 2**24
 """Ids one brain process issues at most (``en_behavior.remote.ID_RUN``)."""
 LIFE = "=== a new life of the brain\n"
+NAVIGATION = ROOT / "rs_exp" / "config" / "dataset_world_navigation.yaml"
+"""The brain's ~navigation against the dataset world."""
 
 
 class Graph:
@@ -78,6 +80,10 @@ class Graph:
         self.master = self._spawn(["rosmaster", "--core", "-p", str(port)], "master")
         self._wait_for_master()
         subprocess.run(["rosparam", "set", "/use_sim_time", "true"], env=self.env, check=True)
+        # The brain drives the world's actions, as the launch files have it.
+        subprocess.run(
+            ["rosparam", "load", str(NAVIGATION), "/brain/navigation"], env=self.env, check=True
+        )
         self.world = self._spawn(
             ["rosrun", "rs_exp", "dataset_world", "__name:=world", '_dataset:=""']
             + [f"_seed:={seed}", "_attempts:=100000", "_approach:=1.0", f"_speed:={speed}"]
