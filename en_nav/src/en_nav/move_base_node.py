@@ -133,9 +133,18 @@ class MoveBaseNode:
                 return
             now = rospy.get_time()
             with self.lock:
-                if used is not None and self.config.sensor_sync > 0:
-                    self.fresh.wait_for(
+                if (
+                    used is not None
+                    and self.config.sensor_sync > 0
+                    and not self.fresh.wait_for(
                         functools.partial(self._newer, used), timeout=self.config.sensor_sync
+                    )
+                ):
+                    rospy.logwarn_throttle(
+                        5.0,
+                        "move_base: no new odometry and scan within %g s of wall time; "
+                        "this step drives on the last ones",
+                        self.config.sensor_sync,
                     )
                 pose, ahead, used = self.pose, self.ahead, self.stamps
             missing = self._missing(pose, ahead, now, started)

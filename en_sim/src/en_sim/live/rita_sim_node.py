@@ -141,7 +141,9 @@ class RitaSimNode:
             "move_base/result", MoveBaseActionResult, self._queue(self._nav_result), queue_size=100
         )
         rospy.Service("~next_attempt", NextAttempt, self._next_attempt)
-        rospy.Subscriber("cmd_vel", rospy.AnyMsg, self._queue(self._cmd_vel), queue_size=10)
+        self.cmd_vel = rospy.Subscriber(
+            "cmd_vel", rospy.AnyMsg, self._queue(self._cmd_vel), queue_size=10
+        )
         rospy.Subscriber("say", String, self._queue(self._heard), queue_size=100)
         if self.record:
             self.record.parent.mkdir(parents=True, exist_ok=True)
@@ -269,9 +271,10 @@ class RitaSimNode:
         deadline = time.monotonic() + timeout
         self.clock.publish(Clock(clock=messages.stamp(self.world.now)))
         while not self.stopped() and time.monotonic() < deadline:
-            # A brain listens to failures, and move_base is up.
+            # A brain listens to failures, and move_base is up: its results and its cmd_vel.
             brain = (
                 self.nav_results.get_num_connections()
+                and self.cmd_vel.get_num_connections()
                 and self.failure.get_num_connections() >= needed + 1
             )
             if (
@@ -315,7 +318,12 @@ class RitaSimNode:
         the controller's clock on while the physics stands still: its blocked patience would
         pass with a pushed ball still rolling, however the machine is loaded."""
         wait = self.config.pacing.controller_wait
-        if not self.navigation_goals or wait <= 0 or self.world.busy:
+        if (
+            not self.navigation_goals
+            or wait <= 0
+            or self.world.busy
+            or not self.cmd_vel.get_num_connections()  # no controller (it died): none to wait for
+        ):
             self._awaiting = None
             return False
         if self._awaiting is None:
