@@ -205,6 +205,20 @@ class _Pending:
     open: list[Command] = dataclasses.field(default_factory=list)
     """The commands of its recovery the world has still to report on (a client waits)."""
 
+    def outcome(self, success: bool, ended: float, abandoned: bool = False) -> Outcome:
+        """What the world reports of this failure when it ends at ``ended``."""
+        solution = self.chosen.value if self.chosen is not None else ""
+        return Outcome(
+            self.attempt.number,
+            self.attempt.label,
+            self.enter_id,
+            self.failed_at,
+            solution,
+            success,
+            ended,
+            abandoned=abandoned,
+        )
+
 
 class ReplayWorld:
     """The world's behaviours on a simulated clock that only ``advance`` moves."""
@@ -330,19 +344,7 @@ class ReplayWorld:
             return
         for left in pending.open:
             self.output.status(left, BehaviourState.FAILED, self.now, ABANDONED)
-        solution = pending.chosen.value if pending.chosen is not None else ""
-        self.journal(
-            Outcome(
-                pending.attempt.number,
-                pending.attempt.label,
-                pending.enter_id,
-                pending.failed_at,
-                solution,
-                False,
-                self.now,
-                abandoned=True,
-            )
-        )
+        self.journal(pending.outcome(False, self.now, abandoned=True))
 
     def _choose(self, solution: Solution, command: Command) -> None:
         assert self.pending is not None  # a solution is chosen for the failure pending
@@ -387,17 +389,7 @@ class ReplayWorld:
         label = "" if finished else pending.attempt.label
         self.output.status(command, state, stamp, reason, label)
         self.pending = None
-        self.journal(
-            Outcome(
-                pending.attempt.number,
-                pending.attempt.label,
-                pending.enter_id,
-                pending.failed_at,
-                pending.chosen.value,
-                finished,
-                stamp,
-            )
-        )
+        self.journal(pending.outcome(finished, stamp))
 
 
 def perception_messages(
