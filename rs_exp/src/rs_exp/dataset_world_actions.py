@@ -73,17 +73,18 @@ class ActionFront:
             self.move_base,
             MoveBaseAction,
             goal_cb=lambda handle: self._queue(lambda world: self._task(world, handle)),
-            cancel_cb=lambda handle: self._queue(lambda world: self._cancel(handle)),
+            cancel_cb=self._cancel_callback(MoveBaseResult()),
             auto_start=False,
         )
         self._servers.append(task)
+        cancelled = RecoveryResult(outcome=RecoveryResult.CANCELED, message="cancelled")
         for kind in SOLUTIONS:
             self._servers.append(
                 actionlib.ActionServer(
                     f"~{kind.value}",
                     RecoveryAction,
                     goal_cb=self._solution_callback(kind),
-                    cancel_cb=lambda handle: self._queue(lambda world: self._cancel(handle)),
+                    cancel_cb=self._cancel_callback(cancelled),
                     auto_start=False,
                 )
             )
@@ -106,6 +107,14 @@ class ActionFront:
     def _solution_callback(self, kind: WorldBehaviour) -> Callable[[Any], None]:
         def received(handle: Any) -> None:
             self._queue(lambda world: self._solution(kind, handle))
+
+        return received
+
+    def _cancel_callback(self, result: Any) -> Callable[[Any], None]:
+        """Cancels end a goal of this server with ``result``."""
+
+        def received(handle: Any) -> None:
+            self._queue(lambda world: self._cancel(handle, result))
 
         return received
 
@@ -147,7 +156,7 @@ class ActionFront:
         self._solutions[id] = handle
         return Command(id, kind, Verb.START, parameters)
 
-    def _cancel(self, handle: Any) -> None:
+    def _cancel(self, handle: Any, result: Any) -> None:
         goal_id = handle.get_goal_id().id
         for served in (self._tasks, self._solutions):
             for id, current in list(served.items()):
@@ -159,18 +168,15 @@ class ActionFront:
             GoalStatus.RECALLING,
             GoalStatus.PREEMPTING,
         ):
-            result = RecoveryResult(outcome=RecoveryResult.CANCELED, message="cancelled")
-            handle.set_canceled(result if _is_solution(handle) else MoveBaseResult(), "cancelled")
+            handle.set_canceled(result, "cancelled")
 
     # -- the world's reports -------------------------------------------------------------
     def status(self, command: Command, state: BehaviourState, reason: str = "") -> None:
         """End the goal ``command`` came from as the world reports it."""
         task = command.behaviour is WorldBehaviour.ENTER_ROOM
-        handle = (self._tasks if task else self._solutions).get(command.id)
+        handle = (self._tasks if task else self._solutions).pop(command.id, None)
         if handle is None or not _active(handle):
             return  # cancelled or superseded meanwhile
-        if not task:
-            del self._solutions[command.id]
         if state is BehaviourState.FINISHED:
             result = MoveBaseResult() if task else RecoveryResult(outcome=RecoveryResult.SUCCESS)
             handle.set_succeeded(result, "succeeded")
@@ -193,7 +199,3 @@ class ActionFront:
 
 def _active(handle: Any) -> bool:
     return handle.get_goal_status().status in (GoalStatus.ACTIVE, GoalStatus.PREEMPTING)
-
-
-def _is_solution(handle: Any) -> bool:
-    return hasattr(handle.get_goal(), "entrances")
