@@ -92,6 +92,8 @@ class NavigationConfig:
     ``timeout``); 0: no limit."""
 
     def __post_init__(self) -> None:
+        if not isinstance(self.goals, dict):
+            raise ValueError(f"navigation.goals must be a mapping of routes, got {self.goals!r}")
         for name, route in self.goals.items():
             if not isinstance(route, list) or not route:
                 raise ValueError(f"navigation.goals.{name} must be a list of [x, y, yaw]")
@@ -99,10 +101,14 @@ class NavigationConfig:
                 if not (
                     isinstance(pose, list)
                     and len(pose) == 3
-                    and all(isinstance(v, (int, float)) for v in pose)
+                    and all(
+                        isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+                        for v in pose
+                    )
                 ):
                     raise ValueError(
-                        f"navigation.goals.{name}: each goal must be [x, y, yaw], got {pose!r}"
+                        f"navigation.goals.{name}: each goal must be [x, y, yaw] of finite "
+                        f"numbers, got {pose!r}"
                     )
         for key in ("label_wait", "lost_after", "result_timeout"):
             value = getattr(self, key)
