@@ -58,6 +58,11 @@ def odometry_pose(message: Odometry) -> Pose:
     return Pose(p.x, p.y, _yaw(q))
 
 
+def _stamp(stamp: rospy.Time) -> float:
+    """A message's measurement time; one without a stamp (0) counts as measured on arrival."""
+    return stamp.to_sec() if not stamp.is_zero() else rospy.get_time()
+
+
 def _yaw(q: Any) -> float:
     return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
@@ -100,7 +105,7 @@ class MoveBaseNode:
             return
         with self.lock:
             self.pose = (pose, rospy.get_time())
-            self.stamps = (message.header.stamp.to_sec(), self.stamps[1])
+            self.stamps = (_stamp(message.header.stamp), self.stamps[1])
             self.fresh.notify_all()
 
     def _scan(self, message: LaserScan) -> None:
@@ -114,7 +119,7 @@ class MoveBaseNode:
             return
         with self.lock:
             self.ahead = (ahead, rospy.get_time())
-            self.stamps = (self.stamps[0], message.header.stamp.to_sec())
+            self.stamps = (self.stamps[0], _stamp(message.header.stamp))
             self.fresh.notify_all()
 
     # -- the action ----------------------------------------------------------------------
@@ -127,6 +132,10 @@ class MoveBaseNode:
         navigation = Navigation(target, self.config)
         rate, started = rospy.Rate(self.config.rate), rospy.get_time()
         used: tuple[float, float] | None = None  # the sensors' stamps of the last step
+        # Odometry and a scan measured before the goal came may show the robot where it
+        # was before it was moved (a simulator's next attempt teleports it): the first step
+        # waits for both to be newer than the goal.
+        waiting = True
         while not rospy.is_shutdown():
             if self.server.is_preempt_requested():
                 self._end(self.server.set_preempted, "preempted")
@@ -147,6 +156,12 @@ class MoveBaseNode:
                         self.config.sensor_sync,
                     )
                 pose, ahead, used = self.pose, self.ahead, self.stamps
+            if waiting:
+                pose = pose if used[0] > started else None
+                ahead = ahead if used[1] > started else None
+                waiting = pose is None or ahead is None
+                if waiting:
+                    used = None
             missing = self._missing(pose, ahead, now, started)
             if missing:
                 self._end(self.server.set_aborted, missing)
