@@ -167,6 +167,9 @@ class MoveBaseNode:
                 self._end(self.server.set_aborted, missing)
                 return
             if pose is None or ahead is None:  # the first messages are still to come
+                # Standing still meanwhile is also a command: a simulator in lock-step runs
+                # its clock on one control period for it, and measures anew.
+                self._drive(0.0, 0.0)
                 self._sleep(rate)
                 continue
             step = navigation.step(pose[0], ahead[0], now)
