@@ -156,13 +156,18 @@ class MoveBaseNode:
                         self.config.sensor_sync,
                     )
                 pose, ahead, used = self.pose, self.ahead, self.stamps
+            older = (-math.inf, -math.inf)  # stamps of sensors that came, but before the goal
             if waiting:
+                older = (
+                    used[0] if used[0] <= started else -math.inf,
+                    used[1] if used[1] <= started else -math.inf,
+                )
                 pose = pose if used[0] > started else None
                 ahead = ahead if used[1] > started else None
                 waiting = pose is None or ahead is None
                 if waiting:
                     used = None
-            missing = self._missing(pose, ahead, now, started)
+            missing = self._missing(pose, ahead, now, started, older)
             if missing:
                 self._end(self.server.set_aborted, missing)
                 return
@@ -202,18 +207,26 @@ class MoveBaseNode:
         ahead: tuple[float, float] | None,
         now: float,
         started: float,
+        older: tuple[float, float] = (-math.inf, -math.inf),
     ) -> str:
         """Why the server cannot drive now ("" when it can): a sensor silent for longer
-        than its timeout (its first message is waited for as long from the goal's start)."""
+        than its timeout (its first message is waited for as long from the goal's start;
+        `older`: the stamps of messages that came meanwhile, measured before the goal)."""
         config = self.config
         checks = (
-            (pose, config.odom_topic, "odometry", config.odom_timeout),
-            (ahead, config.scan_topic, "laser scan", config.scan_timeout),
+            (pose, config.odom_topic, "odometry", config.odom_timeout, older[0]),
+            (ahead, config.scan_topic, "laser scan", config.scan_timeout, older[1]),
         )
-        for cached, topic, what, timeout in checks:
+        for cached, topic, what, timeout, stamp in checks:
             last = started if cached is None else max(cached[1], started)
             if now - last > timeout:
-                return f"no {what} on {rospy.resolve_name(topic)} for {timeout:g} s"
+                where = rospy.resolve_name(topic)
+                if cached is None and math.isfinite(stamp):
+                    return (
+                        f"no {what} on {where} measured after the goal came, for {timeout:g} s"
+                        f" (the newest is stamped {started - stamp:.3g} s before it)"
+                    )
+                return f"no {what} on {where} for {timeout:g} s"
         return ""
 
     def _feedback(self, pose: Pose, now: float) -> MoveBaseFeedback:
