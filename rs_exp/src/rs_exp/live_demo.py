@@ -15,9 +15,11 @@ to `--metrics` (only these rows), plus the PNGs of the first `--frames` failures
 
 from __future__ import annotations
 
+import argparse
 import contextlib
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -27,12 +29,36 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from rs_behavior_recovery.methods import robot_method
 from rs_exp.results_io import update_metrics
 from rs_util.cli import ArgumentParser, entry_point, non_negative_int, positive_int
 from rs_util.network import free_port
 
 RECOVERERS = ("ground_truth", "symbolic", "non_symbolic")
-"""What arena.launch's ``recoverer`` takes."""
+"""The recoverers arena.launch's ``recoverer`` takes, each with an optional ``/preset``."""
+
+
+def recoverer_method(text: str) -> str:
+    """``--recoverer``: a recoverer of :data:`RECOVERERS`, with an optional preset and
+    overrides as the robot runs them (``non_symbolic/objects``)."""
+    family = text.partition("/")[0]
+    if family not in RECOVERERS:
+        raise argparse.ArgumentTypeError(
+            f"{text!r}: arena.launch takes {', '.join(RECOVERERS)}, each with an optional /preset"
+        )
+    try:
+        robot_method(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error)) from None
+    return text
+
+
+def metric_prefix(recoverer: str) -> str:
+    """``demo.`` for the ground-truth demo; ``demo.<recoverer>.`` for another one, its
+    preset and overrides in the name (``demo.non_symbolic.objects.``)."""
+    if recoverer == "ground_truth":
+        return "demo."
+    return "demo." + re.sub(r"[^A-Za-z0-9_.]+", "_", recoverer.replace("/", ".")) + "."
 
 
 @dataclass(frozen=True)
@@ -177,13 +203,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--frames", type=positive_int, default=4, help="failures to save as PNGs")
     parser.add_argument(
         "--recoverer",
-        choices=RECOVERERS,
+        type=recoverer_method,
         default="ground_truth",
-        help="arena.launch's recoverer (default ground_truth; another one's rows are "
-        "demo.<recoverer>.*)",
+        help="arena.launch's recoverer: ground_truth (default), symbolic or non_symbolic, "
+        "with an optional /preset (non_symbolic/objects); another one's rows are "
+        "demo.<recoverer>.<preset>.*",
     )
     args = parser.parse_args(argv)
-    prefix = "demo." if args.recoverer == "ground_truth" else f"demo.{args.recoverer}."
+    prefix = metric_prefix(args.recoverer)
     runs = []
     for n in range(args.runs):
         frames_dir = args.out / "frames" if n == 0 else None
