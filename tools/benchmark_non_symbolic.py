@@ -9,7 +9,7 @@ those states, passed as feature vectors, over ``--decisions`` decisions, ``--rep
 times (default 3). Prints each repeat's median and 95th percentile, the median over the
 repeats, the selected k, and the time to describe one 640 x 480 snapshot. The target is
 a median decision of at most 2 ms with 10,000 experiences, and a snapshot described in at
-most 10 ms. ``--preset views`` times the robot's default, the recoverer of several
+most 10 ms. ``--preset views`` times the recoverer of several
 views of the heading-invariant features, ``--preset discovery`` the one of discovered
 states on them (any non-symbolic preset works). Run from the workspace root,
 with the devel space sourced or ``PYTHONPATH=rs_behavior_recovery/src:rs_util/src``.

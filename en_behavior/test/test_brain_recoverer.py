@@ -37,9 +37,9 @@ def test_exploration_parameters_override_the_preset_s_exploration_key_by_key():
     assert (exploration.scheme.value, exploration.n) == ("naive", 10)
 
 
-def test_without_a_preset_the_non_symbolic_robot_runs_views_on_the_camera_images():
+def test_without_a_preset_the_non_symbolic_robot_runs_objects_on_the_camera_images():
     built = brain(recoverer="non_symbolic")
-    assert built.settings.rule is ValueRule.VIEWS
+    assert built.settings.rule is ValueRule.OBJECTS
     assert built.config.observation_key == "colour+depth"
     assert [(s.topic, s.key) for s in built.config.perception_sources] == [
         ("failure", "failure"),

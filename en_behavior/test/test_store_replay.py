@@ -232,7 +232,7 @@ def snapshot(label, attempt):
     return {"colour": colour, "depth": depth}
 
 
-@pytest.mark.parametrize("preset", ["views", "discovery"])
+@pytest.mark.parametrize("preset", ["objects", "views", "discovery"])
 def test_a_restarted_non_symbolic_recoverer_learns_its_snapshots_again(tmp_path, preset):
     # The store keeps the features the recoverer computed (FailureHandler.stored_observation):
     # a restarted brain learns them again and chooses as the uninterrupted one.

@@ -88,7 +88,7 @@ def test_the_experiment_options_are_read_for_the_recoverers_that_need_them():
 
 
 def test_the_robot_runs_the_robot_preset_and_refuses_the_experiment_options():
-    assert robot_method("non_symbolic").config == method_config("non_symbolic/views")
+    assert robot_method("non_symbolic").config == method_config("non_symbolic/objects")
     assert robot_method("symbolic").config == method_config("symbolic/dynamic")
     for method in ("symbolic/dynamic+sp", "non_symbolic/dynamic,dataset="):
         with pytest.raises(ValueError, match="what an experiment hands the recoverer"):

@@ -13,9 +13,9 @@
        roslaunch rs_exp arena.launch recoverer:=symbolic perception:=true
        and with the calibrated symbolic learner:
        roslaunch rs_exp arena.launch recoverer:=symbolic/calibrated perception:=true
-       recoverer:=non_symbolic runs its robot preset, views (discovered states in several
-       views of the hue x depth features, config/views.yaml); another preset or override
-       is named in the method, e.g.
+       recoverer:=non_symbolic runs its robot preset, objects (the snapshot's segments
+       compared as sets, states on evidence); another preset or override is named in the
+       method, e.g.
        roslaunch rs_exp arena.launch recoverer:=non_symbolic/discovery
        roslaunch rs_exp arena.launch recoverer:=non_symbolic/views,radius=0.05 -->
   <arg name="recoverer" default="ground_truth"/>

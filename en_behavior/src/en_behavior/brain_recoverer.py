@@ -2,7 +2,7 @@
 plug-in declares (ROS-free, so that it is tested without a master).
 
 ``~recoverer`` is a method string (``symbolic/calibrated``; without a preset the plug-in's
-robot preset, e.g. ``non_symbolic`` runs ``views``); ``~recoverer_config`` and
+robot preset, e.g. ``non_symbolic`` runs ``objects``); ``~recoverer_config`` and
 ``~exploration`` override its preset. Where the parameters name no ``~perception`` or
 ``~observation_key``, the plug-in's robot inputs fill them in.
 """

@@ -87,7 +87,7 @@ TARGETS: tuple[Target, ...] = (
     ),
     Target(
         ("non_symbolic.views.decision_ms",),
-        "views (the robot's), 10,000 experiences: at most 2 ms",
+        "views, 10,000 experiences: at most 2 ms",
         high=2.0,
     ),
     Target(

@@ -215,7 +215,7 @@ VIEWS = {
 """``views``: discovered states in the hue view of the whole snapshot (radius 0.06) and
 the near-hue view of what stands in front of the doorway (0.08), the least predictive
 log-loss deciding (:mod:`.views`), a young state guided by its kin (:mod:`.kin`);
-``config/views.yaml``, the robot's default."""
+``config/views.yaml``."""
 OBJECTS = {
     "features.kind": "objects",
     "rule": ValueRule.OBJECTS.value,

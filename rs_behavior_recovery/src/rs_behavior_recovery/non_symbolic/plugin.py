@@ -1,11 +1,11 @@
 """The non-symbolic recoverer as a plug-in (thesis chapter 5): it compares snapshots itself.
 
 Its presets: the selections of figure 5.4 (``dynamic``, ``all``, ``kN``, ``k<N>``), the
-recoverers beyond the thesis (``discovery``, ``views``) and the exploration schemes
+recoverers beyond the thesis (``discovery``, ``views``, ``objects``) and the exploration schemes
 (``ie``, ``naive<N>``: dynamic selection with them); overrides may name the exploration's
 keys alone. Its batch learner needs the feature vectors of the dataset situations; the
-robot hands it the failure's colour and depth images and runs ``views`` unless its method
-names another preset (``config/views.yaml`` holds the same settings).
+robot hands it the failure's colour and depth images and runs ``objects`` unless its method
+names another preset.
 """
 
 from __future__ import annotations
@@ -61,8 +61,8 @@ PLUGIN = RecovererPlugin(
     presets=Presets(named=PRESETS, numbered={"k": fixed_selection}, default="egreedy")
     + exploration_presets(),
     needs=frozenset({Need.FEATURES}),
-    robot=RobotInputs(observation_key="colour+depth", perception=CAMERA, preset="views"),
+    robot=RobotInputs(observation_key="colour+depth", perception=CAMERA, preset="objects"),
     summary="uses the rewards of the most similar snapshots it remembers (chapter 5)",
 )
 """``non_symbolic``: the thesis's defaults in the experiments (``non_symbolic/egreedy``),
-``views`` on the robot."""
+``objects`` on the robot."""
