@@ -155,19 +155,13 @@ class MoveBaseNode:
                         "this step drives on the last ones",
                         self.config.sensor_sync,
                     )
-                pose, ahead, used = self.pose, self.ahead, self.stamps
-            older = (-math.inf, -math.inf)  # stamps of sensors that came, but before the goal
+                pose, ahead, stamps = self.pose, self.ahead, self.stamps
             if waiting:
-                older = (
-                    used[0] if used[0] <= started else -math.inf,
-                    used[1] if used[1] <= started else -math.inf,
-                )
-                pose = pose if used[0] > started else None
-                ahead = ahead if used[1] > started else None
+                pose = pose if stamps[0] > started else None
+                ahead = ahead if stamps[1] > started else None
                 waiting = pose is None or ahead is None
-                if waiting:
-                    used = None
-            missing = self._missing(pose, ahead, now, started, older)
+            used = None if waiting else stamps
+            missing = self._missing(pose, ahead, now, started, stamps)
             if missing:
                 self._end(self.server.set_aborted, missing)
                 return
@@ -207,15 +201,15 @@ class MoveBaseNode:
         ahead: tuple[float, float] | None,
         now: float,
         started: float,
-        older: tuple[float, float] = (-math.inf, -math.inf),
+        stamps: tuple[float, float] = (-math.inf, -math.inf),
     ) -> str:
         """Why the server cannot drive now ("" when it can): a sensor silent for longer
         than its timeout (its first message is waited for as long from the goal's start;
-        `older`: the stamps of messages that came meanwhile, measured before the goal)."""
+        `stamps`: the newest messages' stamps, which tell one measured before the goal)."""
         config = self.config
         checks = (
-            (pose, config.odom_topic, "odometry", config.odom_timeout, older[0]),
-            (ahead, config.scan_topic, "laser scan", config.scan_timeout, older[1]),
+            (pose, config.odom_topic, "odometry", config.odom_timeout, stamps[0]),
+            (ahead, config.scan_topic, "laser scan", config.scan_timeout, stamps[1]),
         )
         for cached, topic, what, timeout, stamp in checks:
             last = started if cached is None else max(cached[1], started)
